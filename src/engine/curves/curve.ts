@@ -1,0 +1,169 @@
+import { InvalidInputError } from '../errors';
+
+export type CurveKind =
+  | 'polyline'
+  | 'lagrange'
+  | 'hermite'
+  | 'catmull-rom'
+  | 'blended-parabolas'
+  | 'bezier'
+  | 'b-spline'
+  | 'kochanek-bartels'
+  | 'four-point';
+
+/**
+ * A space curve P(u). `u` in [0, 1] spans the whole curve; with n segments, segment i
+ * covers [i/n, (i+1)/n]. Derivatives are analytic and taken with respect to that global u.
+ */
+export interface Curve {
+  readonly kind: CurveKind;
+  readonly segmentCount: number;
+  /** True when the curve passes through every point it was built from. */
+  readonly interpolating: boolean;
+  point(u: number, out?: Float64Array): Float64Array;
+  /** dP/du at global u. */
+  derivative(u: number, out?: Float64Array): Float64Array;
+  /** d2P/du2 at global u. */
+  secondDerivative(u: number, out?: Float64Array): Float64Array;
+  /** Evaluates P at every u of `us`, writing x, y, z of sample i at out[3i..3i+2]. */
+  pointsInto(us: ArrayLike<number>, out: Float64Array): Float64Array;
+}
+
+/**
+ * What the arc-length code needs beyond the public interface: each segment as a
+ * polynomial in its local v in [0, 1], P_i(v) = sum_k c_k v^k, coefficients stored
+ * [c0x c0y c0z c1x c1y c1z ...], (degree + 1) * 3 numbers per segment.
+ */
+export interface PolynomialSegments {
+  readonly degree: number;
+  readonly coefficients: Float64Array;
+}
+
+export function hasPolynomialSegments(curve: Curve): curve is Curve & PolynomialSegments {
+  const c = curve as Partial<PolynomialSegments>;
+  return typeof c.degree === 'number' && c.coefficients instanceof Float64Array;
+}
+
+export function requireParameter(u: number): void {
+  if (!(u >= 0 && u <= 1)) {
+    throw new InvalidInputError('u', `must be a number in [0, 1], got ${String(u)}`);
+  }
+}
+
+function requireOut(out: Float64Array, needed: number): Float64Array {
+  if (!(out instanceof Float64Array) || out.length < needed) {
+    throw new InvalidInputError('out', `must be a Float64Array of at least ${needed} numbers`);
+  }
+  return out;
+}
+
+/** Throws unless `out` can hold one vector of 3 numbers. */
+export function requireVectorOut(out: Float64Array): Float64Array {
+  return requireOut(out, 3);
+}
+
+/** Throws unless `out` can hold 3 numbers for every u of `us`. */
+export function requireBatchOut(us: ArrayLike<number>, out: Float64Array): Float64Array {
+  return requireOut(out, us.length * 3);
+}
+
+/**
+ * A curve of n cubic segments in monomial form. Every piecewise formulation of the
+ * chapter (Hermite, Catmull-Rom, blended parabolas, Bezier, B-spline, Kochanek-Bartels,
+ * 4-point form, and the polyline as cubics with c2 = c3 = 0) reduces to this once its
+ * coefficients are computed, so evaluation is one Horner step per coordinate.
+ */
+export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
+  readonly degree = 3;
+  readonly segmentCount: number;
+
+  constructor(
+    readonly kind: CurveKind,
+    readonly interpolating: boolean,
+    /** 12 numbers per segment: c0, c1, c2, c3, each x y z. */
+    readonly coefficients: Float64Array,
+  ) {
+    this.segmentCount = coefficients.length / 12;
+  }
+
+  point(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
+    requireParameter(u);
+    requireVectorOut(out);
+    const n = this.segmentCount;
+    const i = u >= 1 ? n - 1 : Math.floor(u * n);
+    const v = u * n - i;
+    const c = this.coefficients;
+    const o = i * 12;
+    for (let d = 0; d < 3; d++) {
+      out[d] = c[o + d]! + v * (c[o + 3 + d]! + v * (c[o + 6 + d]! + v * c[o + 9 + d]!));
+    }
+    return out;
+  }
+
+  derivative(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
+    requireParameter(u);
+    requireVectorOut(out);
+    const n = this.segmentCount;
+    const i = u >= 1 ? n - 1 : Math.floor(u * n);
+    const v = u * n - i;
+    const c = this.coefficients;
+    const o = i * 12;
+    // dP/du = n * dP/dv, since v = n u - i
+    for (let d = 0; d < 3; d++) {
+      out[d] = n * (c[o + 3 + d]! + v * (2 * c[o + 6 + d]! + v * 3 * c[o + 9 + d]!));
+    }
+    return out;
+  }
+
+  secondDerivative(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
+    requireParameter(u);
+    requireVectorOut(out);
+    const n = this.segmentCount;
+    const i = u >= 1 ? n - 1 : Math.floor(u * n);
+    const v = u * n - i;
+    const c = this.coefficients;
+    const o = i * 12;
+    const n2 = n * n;
+    for (let d = 0; d < 3; d++) {
+      out[d] = n2 * (2 * c[o + 6 + d]! + 6 * v * c[o + 9 + d]!);
+    }
+    return out;
+  }
+
+  pointsInto(us: ArrayLike<number>, out: Float64Array): Float64Array {
+    requireBatchOut(us, out);
+    const n = this.segmentCount;
+    const c = this.coefficients;
+    for (let k = 0, j = 0; k < us.length; k++, j += 3) {
+      const u = us[k]!;
+      if (!(u >= 0 && u <= 1)) requireParameter(u);
+      const i = u >= 1 ? n - 1 : Math.floor(u * n);
+      const v = u * n - i;
+      const o = i * 12;
+      out[j] = c[o]! + v * (c[o + 3]! + v * (c[o + 6]! + v * c[o + 9]!));
+      out[j + 1] = c[o + 1]! + v * (c[o + 4]! + v * (c[o + 7]! + v * c[o + 10]!));
+      out[j + 2] = c[o + 2]! + v * (c[o + 5]! + v * (c[o + 8]! + v * c[o + 11]!));
+    }
+    return out;
+  }
+}
+
+/**
+ * Writes the cubic Hermite segment from p0 to p1 with tangents m0, m1 (with respect to
+ * the segment's own v in [0, 1]) into segment `segment` of `coefficients`.
+ * P(v) = p0 + m0 v + (-3p0 + 3p1 - 2m0 - m1) v^2 + (2p0 - 2p1 + m0 + m1) v^3.
+ */
+export function writeHermiteSegment(
+  coefficients: Float64Array, segment: number,
+  p0: ArrayLike<number>, o0: number, p1: ArrayLike<number>, o1: number,
+  m0: ArrayLike<number>, om0: number, m1: ArrayLike<number>, om1: number,
+): void {
+  const o = segment * 12;
+  for (let d = 0; d < 3; d++) {
+    const a = p0[o0 + d]!, b = p1[o1 + d]!, ta = m0[om0 + d]!, tb = m1[om1 + d]!;
+    coefficients[o + d] = a;
+    coefficients[o + 3 + d] = ta;
+    coefficients[o + 6 + d] = -3 * a + 3 * b - 2 * ta - tb;
+    coefficients[o + 9 + d] = 2 * a - 2 * b + ta + tb;
+  }
+}

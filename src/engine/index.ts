@@ -1,0 +1,31 @@
+/**
+ * inbetween/engine: the interpolation engine, pure TypeScript (gl-matrix only).
+ * Curves through or near key points, arc length by the chapter's six methods, and speed
+ * control along a path: p = P(U(S(t))).
+ */
+export { InvalidInputError } from './errors';
+export type { Vec3Like } from './validate';
+
+export { createCurve, CURVE_KINDS } from './curves/index';
+export type {
+  Curve, CurveKind, CurveSpec, CatmullRomParameterization,
+  PolylineSpec, LagrangeSpec, HermiteSpec, CatmullRomSpec, BlendedParabolasSpec,
+  BezierSpec, BSplineSpec, KochanekBartelsSpec, FourPointSpec,
+} from './curves/index';
+
+export { arcLength, ARC_LENGTH_METHODS, defaultTolerance } from './arclength/methods';
+export type { ArcLengthMethod, ArcLengthOptions } from './arclength/methods';
+export { parameterizeByArcLength } from './arclength/parameterize';
+export type { ArcLengthParameterization, ParameterizeOptions } from './arclength/parameterize';
+export { gaussLegendre, MAX_GAUSS_ORDER } from './arclength/gaussLegendre';
+export type { GaussLegendreRule } from './arclength/gaussLegendre';
+
+export {
+  easeLinear, easeSine, easeSinePiecewise, easeCubic, easeConstantAcceleration,
+  easeReverse, easeInOut, speedCurve,
+} from './speed/ease';
+export type { Ease, SpeedCurve } from './speed/ease';
+export { distanceTimeCurve } from './speed/distanceTime';
+export { velocityTimeCurve } from './speed/velocityTime';
+export { createPathMotion } from './speed/pathMotion';
+export type { PathMotion, PathMotionOptions } from './speed/pathMotion';
