@@ -1,0 +1,184 @@
+import { expect, test } from '@playwright/test';
+import { canvasColourCount, canvasImage, centerOf, drag, keyCount, openEditor, pathSignature, shoot, waitForSave } from './helpers';
+
+test.describe('editor', () => {
+  test('opens on the sample project with the path, the 3D preview and the speed graph', async ({ page }) => {
+    await openEditor(page);
+    expect(await keyCount(page)).toBe(6);
+    await expect(page.getByTestId('path-length')).toContainText('length');
+    await expect(page.getByTestId('distance-curve')).toHaveAttribute('d', /M.*L/);
+    // the WebGL canvas shows a real picture: background, grid, path, keys, object
+    expect(await canvasColourCount(page)).toBeGreaterThan(20);
+    await shoot(page, '01-sample-project');
+  });
+
+  test('adding and dragging a key changes the path and the moving object; undo brings it back', async ({ page }) => {
+    await openEditor(page);
+    const before = await pathSignature(page);
+    const canvasBefore = await canvasImage(page);
+
+    // click empty space in the top view: a new key at the end
+    const view = (await page.getByTestId('path-view-xz').boundingBox())!;
+    await page.mouse.click(view.x + view.width * 0.9, view.y + view.height * 0.85);
+    await expect.poll(() => keyCount(page)).toBe(7);
+    await expect(page.getByTestId('key-inspector')).toContainText('Key 7');
+
+    // drag key 3 in the top view
+    const key = page.getByTestId('key-xz-2');
+    const start = await centerOf(key);
+    await drag(page, start, { x: start.x + 60, y: start.y + 50 });
+    const after = await pathSignature(page);
+    expect(after).not.toBe(before);
+    await expect(page.getByTestId('key-inspector')).toContainText('Key 3');
+    await expect.poll(() => canvasImage(page)).not.toBe(canvasBefore);
+    await shoot(page, '02-key-added-and-dragged');
+
+    // one drag is one undo step; the click that added a key is another
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('key-xz-2')).toHaveCount(1);
+    await expect.poll(() => pathSignature(page)).not.toBe(after);
+    await page.keyboard.press('Control+z');
+    await expect.poll(() => keyCount(page)).toBe(6);
+    await expect.poll(() => pathSignature(page)).toBe(before);
+    await page.keyboard.press('Control+Shift+z');
+    await expect.poll(() => keyCount(page)).toBe(7);
+  });
+
+  test('typing a coordinate moves the key; bad text is refused with a message', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('key-xz-0').click();
+    const x = page.getByTestId('key-x');
+    await x.fill('-2.5');
+    await x.press('Enter');
+    await expect(page.getByTestId('key-xz-0').locator('title')).toContainText('(-2.5,');
+    await x.fill('abc');
+    await x.press('Enter');
+    await expect(page.getByRole('alert').filter({ hasText: 'not a number' })).toBeVisible();
+    await expect(x).toHaveValue('-2.5');
+  });
+
+  test('the ease preset and its parameters reshape the distance-time graph', async ({ page }) => {
+    await openEditor(page);
+    const graph = page.getByTestId('distance-curve');
+    const sinePiecewise = await graph.getAttribute('d');
+    await page.getByTestId('ease-preset').selectOption('constant-acceleration');
+    await expect(graph).not.toHaveAttribute('d', sinePiecewise!);
+    const acceleration = await graph.getAttribute('d');
+    await page.getByTestId('ease-t1').fill('0.45');
+    await expect(graph).not.toHaveAttribute('d', acceleration!);
+    await shoot(page, '03-constant-acceleration');
+    await page.keyboard.press('Control+z');
+    await expect(graph).toHaveAttribute('d', acceleration!);
+  });
+
+  test('distance keys: drag a key, and a drag that would need negative speed is stopped and marked', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('timing-mode-distance-time').click();
+    const graph = page.getByTestId('distance-curve');
+    const before = await graph.getAttribute('d');
+    const key = page.getByTestId('distance-key-1');
+    const start = await centerOf(key);
+    await drag(page, start, { x: start.x + 40, y: start.y - 30 });
+    await expect(graph).not.toHaveAttribute('d', before!);
+
+    // drag key 2 far above key 3: distance would have to go back after it
+    const second = await centerOf(page.getByTestId('distance-key-2'));
+    const third = await centerOf(page.getByTestId('distance-key-1'));
+    await page.mouse.move(third.x, third.y);
+    await page.mouse.down();
+    await page.mouse.move(third.x, second.y - 80, { steps: 6 });
+    await expect(page.getByTestId('negative-speed-mark')).toBeVisible();
+    await expect(page.getByText('that would need negative speed')).toBeVisible();
+    await shoot(page, '04-negative-speed-mark');
+    await page.mouse.up();
+    await expect(page.getByTestId('negative-speed-mark')).toHaveCount(0);
+    // the key stopped at its neighbour: never above the next key
+    const held = await centerOf(page.getByTestId('distance-key-1'));
+    const next = await centerOf(page.getByTestId('distance-key-2'));
+    expect(held.y).toBeGreaterThanOrEqual(next.y - 0.5);
+  });
+
+  test('velocity keys draw the speed; the distance curve follows', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('timing-mode-velocity-time').click();
+    const distance = page.getByTestId('distance-curve');
+    const before = await distance.getAttribute('d');
+    const key = await centerOf(page.getByTestId('velocity-key-1'));
+    await drag(page, key, { x: key.x + 80, y: key.y + 40 });
+    await expect(distance).not.toHaveAttribute('d', before!);
+    await expect(page.getByText(/Scaled to cover/)).toBeVisible();
+    await shoot(page, '05-velocity-keys');
+  });
+
+  test('the preview shows any frame it is given, and plays', async ({ page }) => {
+    await openEditor(page);
+    const first = await canvasImage(page);
+    const frame = page.getByTestId('frame');
+    await frame.fill('48');
+    await frame.press('Enter');
+    await expect(page.getByTestId('time-readout')).toHaveText('2 s');
+    const middle = await canvasImage(page);
+    expect(middle).not.toBe(first);
+    await shoot(page, '06-frame-48');
+    await page.getByTestId('play').click();
+    await expect.poll(() => page.getByTestId('time-readout').textContent(), { timeout: 5000 }).not.toBe('2 s');
+    await page.keyboard.press('Space');
+  });
+
+  test('the project comes back after a reload', async ({ page }) => {
+    await openEditor(page);
+    const key = page.getByTestId('key-xz-1');
+    const start = await centerOf(key);
+    await drag(page, start, { x: start.x - 50, y: start.y + 40 });
+    await page.getByTestId('ease-preset').selectOption('cubic');
+    await waitForSave(page);
+    const moved = await pathSignature(page);
+    await page.reload();
+    await expect(page.getByTestId('path-length')).toBeVisible();
+    expect(await pathSignature(page)).toBe(moved);
+    await expect(page.getByTestId('ease-preset')).toHaveValue('cubic');
+  });
+
+  test('a bad file is refused with a message and the open project is kept', async ({ page }) => {
+    await openEditor(page);
+    const before = await pathSignature(page);
+    await page.getByTestId('open-file').setInputFiles({
+      name: 'broken.json', mimeType: 'application/json',
+      buffer: Buffer.from(JSON.stringify({ version: 1, name: 'x', fps: 24, path: { kind: 'catmull-rom', parameterization: 'uniform', closed: false, keys: [{ position: [0, 'a', 0] }] } })),
+    });
+    await expect(page.getByTestId('notice')).toContainText('Could not open broken.json: path.keys[0].position[1]');
+    await expect(page.getByTestId('notice')).toContainText('Your project was not changed');
+    expect(await pathSignature(page)).toBe(before);
+    await page.getByTestId('open-file').setInputFiles({ name: 'not-json.json', mimeType: 'application/json', buffer: Buffer.from('{ nope') });
+    await expect(page.getByTestId('notice')).toContainText('not valid JSON');
+    await shoot(page, '07-bad-file-refused');
+  });
+
+  test('a downloaded project opens again', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('curve-kind').selectOption('b-spline');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
+    const path = await download.path();
+    const bspline = await pathSignature(page);
+    await page.getByTestId('curve-kind').selectOption('polyline');
+    await expect.poll(() => pathSignature(page)).not.toBe(bspline);
+    await page.getByTestId('open-file').setInputFiles(path);
+    await expect.poll(() => pathSignature(page)).toBe(bspline);
+    await expect(page.getByTestId('curve-kind')).toHaveValue('b-spline');
+  });
+
+  test('a curve kind that cannot use the keys says why', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('curve-kind').selectOption('four-point');
+    await expect(page.getByTestId('curve-error')).toContainText('3n + 1');
+    await shoot(page, '08-four-point-needs-3n-plus-1');
+    // six keys: delete two to get 3n + 1 = 4
+    await page.getByTestId('key-xz-5').click();
+    await page.keyboard.press('Delete');
+    await expect(page.getByTestId('curve-error')).toContainText('got 5');
+    await page.getByTestId('key-xz-4').click();
+    await page.keyboard.press('Delete');
+    await expect(page.getByTestId('curve-error')).toHaveCount(0);
+    await expect(page.getByTestId('curve-xz')).toHaveAttribute('d', /M.*L/);
+  });
+});

@@ -1,0 +1,76 @@
+import { mkdirSync } from 'node:fs';
+import { expect, type Locator, type Page } from '@playwright/test';
+
+export const SCREENSHOTS = 'reports/screenshots';
+
+/** Saves a screenshot where a person can look at it (Playwright wipes test-results/). */
+export async function shoot(page: Page, name: string): Promise<void> {
+  mkdirSync(SCREENSHOTS, { recursive: true });
+  await page.screenshot({ path: `${SCREENSHOTS}/${name}.png` });
+}
+
+/** Opens the editor and waits for the path and the 3D preview. */
+export async function openEditor(page: Page): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto('/');
+  await expect(page.getByTestId('curve-xz')).toHaveAttribute('d', /M.*L/);
+  await expect(page.getByTestId('preview-canvas')).toBeVisible();
+  await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement).width > 100);
+  expect(errors).toEqual([]);
+}
+
+/** The preview canvas as a data URL (the renderer keeps its drawing buffer). */
+export async function canvasImage(page: Page): Promise<string> {
+  return page.getByTestId('preview-canvas').evaluate((canvas: HTMLCanvasElement) => canvas.toDataURL('image/png'));
+}
+
+/** How many distinct colours the canvas shows, from a coarse sample: a blank canvas has one. */
+export async function canvasColourCount(page: Page): Promise<number> {
+  return page.getByTestId('preview-canvas').evaluate((canvas: HTMLCanvasElement) => {
+    const copy = document.createElement('canvas');
+    copy.width = 160;
+    copy.height = 100;
+    const context = copy.getContext('2d')!;
+    context.drawImage(canvas, 0, 0, copy.width, copy.height);
+    const data = context.getImageData(0, 0, copy.width, copy.height).data;
+    const colours = new Set<number>();
+    for (let i = 0; i < data.length; i += 4) colours.add((data[i]! << 16) | (data[i + 1]! << 8) | data[i + 2]!);
+    return colours.size;
+  });
+}
+
+export async function centerOf(locator: Locator): Promise<{ x: number; y: number }> {
+  const box = (await locator.boundingBox())!;
+  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+}
+
+/** Drags like a hand does: press, several moves, release. */
+export async function drag(page: Page, from: { x: number; y: number }, to: { x: number; y: number }): Promise<void> {
+  await page.mouse.move(from.x, from.y);
+  await page.mouse.down();
+  await page.mouse.move((from.x + to.x) / 2, (from.y + to.y) / 2, { steps: 4 });
+  await page.mouse.move(to.x, to.y, { steps: 4 });
+  await page.mouse.up();
+}
+
+export async function keyCount(page: Page): Promise<number> {
+  return page.locator('[data-testid^="key-xz-"]').count();
+}
+
+/** Waits until the autosave has written the latest change. */
+export async function waitForSave(page: Page): Promise<void> {
+  await expect(page.getByTestId('save-state')).toHaveText('Saved');
+}
+
+/**
+ * The path in world units, as the page shows it: every key's coordinates (from its
+ * tooltip) and the length. Unlike the SVG path data it does not change when a view is
+ * framed or resized, only when the path does.
+ */
+export async function pathSignature(page: Page): Promise<string> {
+  await expect(page.locator('[data-testid^="key-xz-"]').first()).toBeAttached();
+  const keys = await page.locator('[data-testid^="key-xz-"] title').allTextContents();
+  const length = (await page.getByTestId('path-length').textContent()) ?? '';
+  return `${keys.join(' ')} | ${length}`;
+}

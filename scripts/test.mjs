@@ -1,0 +1,74 @@
+#!/usr/bin/env node
+// npm test: type check, unit tests, production build, browser tests; then one line
+// `total: N passed, N failed, N skipped` summed from the Vitest and Playwright JSON reports
+// (the type check and the build count as one test each).
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
+
+const totals = { passed: 0, failed: 0, skipped: 0 };
+const failures = [];
+
+function run(label, command, args) {
+  console.log(`\n== ${label}: ${command} ${args.join(' ')}`);
+  const result = spawnSync(command, args, { stdio: 'inherit', env: process.env });
+  return result.status === 0;
+}
+
+function readJson(path) {
+  try {
+    return JSON.parse(readFileSync(path, 'utf8'));
+  } catch {
+    return null;
+  }
+}
+
+function step(label, ok) {
+  if (ok) totals.passed += 1;
+  else {
+    totals.failed += 1;
+    failures.push(label);
+  }
+}
+
+mkdirSync('reports', { recursive: true });
+for (const file of ['reports/unit.json', 'reports/e2e.json']) rmSync(file, { force: true });
+
+step('typecheck', run('typecheck', 'npx', ['tsc', '--noEmit']));
+
+const unitOk = run('unit tests', 'npx', ['vitest', 'run', '--reporter=default', '--reporter=json', '--outputFile=reports/unit.json']);
+const unit = readJson('reports/unit.json');
+if (unit) {
+  totals.passed += unit.numPassedTests;
+  totals.failed += unit.numFailedTests;
+  totals.skipped += unit.numPendingTests + unit.numTodoTests;
+  if (unit.numFailedTests > 0 || (!unitOk && unit.numFailedTests === 0)) failures.push('unit tests');
+  if (!unitOk && unit.numFailedTests === 0) totals.failed += 1; // a suite failed to load
+} else {
+  step('unit tests (no report)', false);
+}
+
+const built = run('build', 'npx', ['vite', 'build']);
+step('build', built);
+
+if (built) {
+  const e2eOk = run('browser tests', 'npx', ['playwright', 'test', '-c', 'e2e/playwright.config.ts']);
+  const e2e = readJson('reports/e2e.json');
+  if (e2e?.stats) {
+    totals.passed += e2e.stats.expected + (e2e.stats.flaky ?? 0);
+    totals.failed += e2e.stats.unexpected;
+    totals.skipped += e2e.stats.skipped;
+    if (!e2eOk && e2e.stats.unexpected === 0) {
+      totals.failed += 1;
+      failures.push('browser tests (run failed)');
+    } else if (e2e.stats.unexpected > 0) failures.push('browser tests');
+  } else {
+    step('browser tests (no report)', false);
+  }
+} else {
+  step('browser tests (not run: the build failed)', false);
+}
+
+if (failures.length) console.log(`\nfailed: ${failures.join(', ')}`);
+if (existsSync('reports/screenshots')) console.log('screenshots: reports/screenshots/');
+console.log(`total: ${totals.passed} passed, ${totals.failed} failed, ${totals.skipped} skipped`);
+process.exit(totals.failed > 0 ? 1 : 0);

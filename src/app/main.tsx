@@ -1,0 +1,3 @@
+import { mountEditor } from '../ui/mountEditor';
+
+void mountEditor(document.getElementById('root')!);

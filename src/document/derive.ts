@@ -1,0 +1,108 @@
+import {
+  createCurve, distanceTimeCurve, easeConstantAcceleration, easeCubic, easeLinear, easeSine,
+  easeSinePiecewise, InvalidInputError, velocityTimeCurve,
+  type Curve, type CurveSpec, type SpeedCurve,
+} from '../engine/index';
+import type { PathDoc, TimingDoc, Vec3 } from './schema';
+
+/** Curve kinds whose keys carry tangents the user can drag. */
+export const TANGENT_KINDS = new Set(['hermite', 'bezier']);
+/** Curve kinds that can close into a loop. */
+export const CLOSABLE_KINDS = new Set(['catmull-rom', 'kochanek-bartels']);
+/** Kinds and the knot spacings they accept. */
+export const PARAMETERIZATIONS: Partial<Record<string, readonly PathDoc['parameterization'][]>> = {
+  'catmull-rom': ['uniform', 'centripetal', 'chordal'],
+  'blended-parabolas': ['uniform', 'chordal'],
+};
+
+/**
+ * The tangent a key uses in Hermite and Bezier paths: its own when the user set one,
+ * otherwise the automatic one of uniform Catmull-Rom, (P_{i+1} - P_{i-1}) / 2, with
+ * one-sided chords at the ends (as Blender's "auto" handles follow their neighbours).
+ */
+export function keyTangent(path: PathDoc, index: number): Vec3 {
+  const key = path.keys[index]!;
+  if (key.tangent) return key.tangent;
+  const keys = path.keys;
+  const before = keys[Math.max(0, index - 1)]!.position;
+  const after = keys[Math.min(keys.length - 1, index + 1)]!.position;
+  const scale = index === 0 || index === keys.length - 1 ? 1 : 0.5;
+  return [0, 1, 2].map((d) => (after[d]! - before[d]!) * scale) as Vec3;
+}
+
+/** The engine spec for the document's path. */
+export function curveSpecFromPath(path: PathDoc): CurveSpec {
+  const points = path.keys.map((key) => key.position);
+  switch (path.kind) {
+    case 'catmull-rom':
+      return { kind: 'catmull-rom', points, parameterization: path.parameterization, closed: path.closed };
+    case 'blended-parabolas':
+      return { kind: 'blended-parabolas', points, parameterization: path.parameterization === 'chordal' ? 'chordal' : 'uniform' };
+    case 'kochanek-bartels':
+      return {
+        kind: 'kochanek-bartels', points, closed: path.closed,
+        tension: path.keys.map((k) => k.tension), continuity: path.keys.map((k) => k.continuity), bias: path.keys.map((k) => k.bias),
+      };
+    case 'hermite':
+      return { kind: 'hermite', points, tangents: path.keys.map((_, i) => keyTangent(path, i)) };
+    case 'bezier':
+      return { kind: 'bezier', points: bezierControlPoints(path) };
+    default:
+      return { kind: path.kind, points };
+  }
+}
+
+/**
+ * Bezier control points from keys and tangents: between keys K_i and K_{i+1}, the handles
+ * K_i + T_i / 3 and K_{i+1} - T_{i+1} / 3, since a cubic Bezier's end tangent is three
+ * times its first control leg. The Bezier path then equals the Hermite path on the same
+ * keys: the interior control points play the role of the tangents.
+ */
+export function bezierControlPoints(path: PathDoc): Vec3[] {
+  const out: Vec3[] = [];
+  path.keys.forEach((key, i) => {
+    const t = keyTangent(path, i);
+    const p = key.position;
+    if (i > 0) out.push([p[0] - t[0] / 3, p[1] - t[1] / 3, p[2] - t[2] / 3]);
+    out.push(p);
+    if (i < path.keys.length - 1) out.push([p[0] + t[0] / 3, p[1] + t[1] / 3, p[2] + t[2] / 3]);
+  });
+  return out;
+}
+
+export type Built<T> = { ok: true; value: T } | { ok: false; error: InvalidInputError };
+
+function attempt<T>(build: () => T): Built<T> {
+  try {
+    return { ok: true, value: build() };
+  } catch (error) {
+    if (error instanceof InvalidInputError) return { ok: false, error };
+    throw error;
+  }
+}
+
+/** The path as an engine curve, or the engine's reason it cannot be built (too few keys, ...). */
+export function buildCurve(path: PathDoc): Built<Curve> {
+  return attempt(() => createCurve(curveSpecFromPath(path)));
+}
+
+/** The speed control the timing describes, as an ease with its velocity. */
+export function buildEase(timing: TimingDoc): Built<SpeedCurve> {
+  return attempt(() => {
+    const { preset } = timing;
+    switch (timing.mode) {
+      case 'distance-time':
+        return distanceTimeCurve(timing.distanceKeys);
+      case 'velocity-time':
+        return velocityTimeCurve(timing.velocityKeys);
+      case 'preset':
+        switch (preset.kind) {
+          case 'linear': return easeLinear();
+          case 'sine': return easeSine();
+          case 'sine-piecewise': return easeSinePiecewise(preset.k1, preset.k2);
+          case 'cubic': return easeCubic();
+          case 'constant-acceleration': return easeConstantAcceleration(preset.t1, preset.t2);
+        }
+    }
+  });
+}

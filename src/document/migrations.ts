@@ -1,0 +1,36 @@
+import { PROJECT_VERSION } from './schema';
+
+/**
+ * One step per version: MIGRATIONS[v] turns a version-v project into version v + 1.
+ * Version 1 is the first, so the table is empty; a change to the schema adds a step here
+ * and bumps PROJECT_VERSION, and old files keep opening.
+ */
+const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<string, unknown>> = {};
+
+export class MigrationError extends Error {
+  constructor(readonly field: string, message: string) {
+    super(message);
+    this.name = 'MigrationError';
+  }
+}
+
+/** Brings raw parsed JSON up to PROJECT_VERSION, or says why it cannot. */
+export function migrate(raw: unknown): unknown {
+  if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) {
+    throw new MigrationError('(root)', 'is not a project: expected a JSON object');
+  }
+  let project = raw as Record<string, unknown>;
+  const version = project.version;
+  if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) {
+    throw new MigrationError('version', `must be a whole number from 1, got ${JSON.stringify(version)}`);
+  }
+  if (version > PROJECT_VERSION) {
+    throw new MigrationError('version', `is ${version}, newer than this editor (${PROJECT_VERSION}); open it in a newer inbetween`);
+  }
+  for (let v = version; v < PROJECT_VERSION; v++) {
+    const step = MIGRATIONS[v];
+    if (!step) throw new MigrationError('version', `has no migration from ${v} to ${v + 1}`);
+    project = { ...step(project), version: v + 1 };
+  }
+  return project;
+}

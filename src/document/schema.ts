@@ -1,0 +1,82 @@
+import { z } from 'zod';
+import { CURVE_KINDS } from '../engine/index';
+
+/** The version this editor writes. Older files are migrated on load (see migrations.ts). */
+export const PROJECT_VERSION = 1;
+
+const finite = z.number().refine(Number.isFinite, 'must be a finite number');
+const vec3 = z.tuple([finite, finite, finite]);
+
+export const pathKeySchema = z.object({
+  position: vec3,
+  /** Hermite / Bezier tangent dP/dv at the key; null means automatic (the Catmull-Rom tangent). */
+  tangent: vec3.nullable(),
+  /** Kochanek-Bartels parameters of this key. */
+  tension: finite,
+  continuity: finite,
+  bias: finite,
+});
+
+export const pathSchema = z.object({
+  kind: z.enum(CURVE_KINDS as [typeof CURVE_KINDS[number], ...typeof CURVE_KINDS[number][]]),
+  /** Knot spacing for Catmull-Rom (all three) and blended parabolas (uniform or chordal). */
+  parameterization: z.enum(['uniform', 'centripetal', 'chordal']),
+  /** Closes Catmull-Rom and Kochanek-Bartels paths into a loop. */
+  closed: z.boolean(),
+  keys: z.array(pathKeySchema),
+});
+
+export const EASE_PRESETS = ['linear', 'sine', 'sine-piecewise', 'cubic', 'constant-acceleration'] as const;
+
+const unit = finite.refine((x) => x >= 0 && x <= 1, 'must lie in [0, 1]');
+const pair = z.tuple([finite, finite]);
+
+export const timingSchema = z.object({
+  durationSec: finite.refine((x) => x > 0, 'must be positive'),
+  /** Which of the three ways of controlling speed drives the motion. */
+  mode: z.enum(['preset', 'distance-time', 'velocity-time']),
+  preset: z.object({
+    kind: z.enum(EASE_PRESETS),
+    k1: unit, k2: unit, t1: unit, t2: unit,
+  }),
+  /** Normalized (t, s) keys of the distance-time curve, from (0, 0) to (1, 1). */
+  distanceKeys: z.array(pair).min(2),
+  /** Normalized (t, v) keys of the velocity-time curve; v is a relative speed. */
+  velocityKeys: z.array(pair).min(2),
+}).superRefine((timing, ctx) => {
+  const { preset, distanceKeys, velocityKeys } = timing;
+  if (preset.k2 < preset.k1) ctx.addIssue({ code: 'custom', path: ['preset', 'k2'], message: 'must not be less than k1' });
+  if (preset.t2 < preset.t1) ctx.addIssue({ code: 'custom', path: ['preset', 't2'], message: 'must not be less than t1' });
+  const first = distanceKeys[0]!, last = distanceKeys[distanceKeys.length - 1]!;
+  if (first[0] !== 0 || first[1] !== 0) ctx.addIssue({ code: 'custom', path: ['distanceKeys', 0], message: 'must be [0, 0]' });
+  if (last[0] !== 1 || last[1] !== 1) ctx.addIssue({ code: 'custom', path: ['distanceKeys', distanceKeys.length - 1], message: 'must be [1, 1]' });
+  distanceKeys.forEach(([t, s], i) => {
+    if (i === 0) return;
+    const [tBefore, sBefore] = distanceKeys[i - 1]!;
+    if (!(t > tBefore)) ctx.addIssue({ code: 'custom', path: ['distanceKeys', i, 0], message: 'goes back in time' });
+    if (s < sBefore) ctx.addIssue({ code: 'custom', path: ['distanceKeys', i, 1], message: 'goes back in distance (needs negative speed)' });
+  });
+  velocityKeys.forEach(([t, v], i) => {
+    if (t < 0 || t > 1) ctx.addIssue({ code: 'custom', path: ['velocityKeys', i, 0], message: 'must lie in [0, 1]' });
+    if (i > 0 && !(t > velocityKeys[i - 1]![0])) ctx.addIssue({ code: 'custom', path: ['velocityKeys', i, 0], message: 'goes back in time' });
+    if (v < 0) ctx.addIssue({ code: 'custom', path: ['velocityKeys', i, 1], message: 'is a negative speed' });
+  });
+  if (velocityKeys[0]![0] !== 0 || velocityKeys[velocityKeys.length - 1]![0] !== 1) {
+    ctx.addIssue({ code: 'custom', path: ['velocityKeys'], message: 'must run from t = 0 to t = 1' });
+  }
+});
+
+export const projectSchema = z.object({
+  version: z.literal(PROJECT_VERSION),
+  name: z.string().max(200),
+  fps: z.number().int().min(1).max(240),
+  path: pathSchema,
+  timing: timingSchema,
+});
+
+export type Vec3 = [number, number, number];
+export type PathKey = z.infer<typeof pathKeySchema>;
+export type PathDoc = z.infer<typeof pathSchema>;
+export type TimingDoc = z.infer<typeof timingSchema>;
+export type EasePreset = (typeof EASE_PRESETS)[number];
+export type Project = z.infer<typeof projectSchema>;

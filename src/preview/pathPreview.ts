@@ -1,0 +1,174 @@
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import type { Curve, PathMotion, Vec3Like } from '../engine/index';
+
+const PATH_SAMPLES = 512;
+const COLORS = {
+  background: 0x1d2026,
+  path: 0x7fb2ff,
+  key: 0xe8e8e8,
+  selected: 0xffa94d,
+  object: 0xff6b6b,
+  frames: 0xb7e07a,
+};
+
+/**
+ * The 3D preview of a path and the object travelling it: the curve as a line, its key
+ * points, a dot at the object's position on every frame (their spacing is the speed
+ * control made visible) and the object itself, pointing along the path. Time is passed
+ * in (setTime), so a test can put it at any frame. Renders only when asked.
+ */
+export class PathPreview {
+  readonly renderer: THREE.WebGLRenderer;
+  private readonly scene = new THREE.Scene();
+  private readonly camera = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
+  private readonly controls: OrbitControls;
+  private readonly pathLine: THREE.Line;
+  private readonly keyGroup = new THREE.Group();
+  private frameDots: THREE.InstancedMesh;
+  private readonly dotGeometry = new THREE.SphereGeometry(0.045, 8, 6);
+  private readonly dotMaterial = new THREE.MeshBasicMaterial({ color: COLORS.frames });
+  private readonly object: THREE.Group;
+  private readonly keyGeometry = new THREE.SphereGeometry(0.12, 16, 12);
+  private readonly keyMaterial = new THREE.MeshStandardMaterial({ color: COLORS.key });
+  private readonly selectedMaterial = new THREE.MeshStandardMaterial({ color: COLORS.selected, emissive: 0x442200 });
+  private curve: Curve | null = null;
+  private motion: PathMotion | null = null;
+  private readonly position = new Float64Array(3);
+  private readonly tangent = new Float64Array(3);
+  private readonly bounds = new THREE.Box3();
+  private framed = false;
+
+  constructor(canvas: HTMLCanvasElement) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(2, globalThis.devicePixelRatio ?? 1));
+    this.scene.background = new THREE.Color(COLORS.background);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x303040, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(4, 10, 6);
+    this.scene.add(sun);
+    const grid = new THREE.GridHelper(20, 20, 0x555a66, 0x33363d);
+    this.scene.add(grid, new THREE.AxesHelper(1.5));
+
+    this.pathLine = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: COLORS.path }));
+    this.frameDots = new THREE.InstancedMesh(this.dotGeometry, this.dotMaterial, 0);
+    this.object = makeArrow();
+    this.scene.add(this.pathLine, this.keyGroup, this.frameDots, this.object);
+
+    this.camera.position.set(7, 9, 12);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.enableDamping = false;
+    this.controls.addEventListener('change', () => this.render());
+  }
+
+  /** Shows `curve` (or nothing, when the path cannot be built) and its key points. */
+  setPath(curve: Curve | null, keys: ReadonlyArray<Vec3Like>, selected: number | null): void {
+    this.curve = curve;
+    const geometry = this.pathLine.geometry;
+    if (curve) {
+      const us = new Float64Array(PATH_SAMPLES + 1).map((_, i) => i / PATH_SAMPLES);
+      const points = curve.pointsInto(us, new Float64Array(us.length * 3));
+      geometry.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(points), 3));
+    } else {
+      geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(0), 3));
+    }
+    geometry.computeBoundingSphere();
+
+    this.keyGroup.clear();
+    this.bounds.makeEmpty();
+    keys.forEach((p, i) => {
+      const mesh = new THREE.Mesh(this.keyGeometry, i === selected ? this.selectedMaterial : this.keyMaterial);
+      mesh.position.set(p[0]!, p[1]!, p[2]!);
+      if (i === selected) mesh.scale.setScalar(1.4);
+      this.keyGroup.add(mesh);
+      this.bounds.expandByPoint(mesh.position);
+    });
+    if (!this.framed && keys.length > 1) {
+      this.frameAll();
+      this.framed = true;
+    }
+  }
+
+  /** Sets the speed control; the dots mark the object's position at every frame. */
+  setMotion(motion: PathMotion | null, fps: number): void {
+    this.motion = motion;
+    const frames = motion ? Math.max(1, Math.round(motion.durationSec * fps)) : -1;
+    this.scene.remove(this.frameDots);
+    this.frameDots.dispose();
+    this.frameDots = new THREE.InstancedMesh(this.dotGeometry, this.dotMaterial, frames + 1);
+    const place = new THREE.Matrix4();
+    for (let f = 0; f <= frames; f++) {
+      motion!.positionAt(Math.min(motion!.durationSec, f / fps), this.position);
+      place.makeTranslation(this.position[0]!, this.position[1]!, this.position[2]!);
+      this.frameDots.setMatrixAt(f, place);
+    }
+    this.frameDots.instanceMatrix.needsUpdate = true;
+    this.scene.add(this.frameDots);
+  }
+
+  /** Puts the object where the motion has it at `timeSec`, facing along the path. */
+  setTime(timeSec: number): void {
+    const motion = this.motion, curve = this.curve;
+    this.object.visible = motion !== null && curve !== null;
+    if (!motion || !curve) return;
+    const t = Math.min(motion.durationSec, Math.max(0, timeSec));
+    const u = motion.parameterAt(t);
+    curve.point(u, this.position);
+    curve.derivative(u, this.tangent);
+    this.object.position.set(this.position[0]!, this.position[1]!, this.position[2]!);
+    const speed = Math.hypot(this.tangent[0]!, this.tangent[1]!, this.tangent[2]!);
+    if (speed > 1e-12) {
+      this.object.lookAt(
+        this.position[0]! + this.tangent[0]! / speed,
+        this.position[1]! + this.tangent[1]! / speed,
+        this.position[2]! + this.tangent[2]! / speed,
+      );
+    }
+  }
+
+  /** Points the camera at the key points, from above and to the side. */
+  frameAll(): void {
+    if (this.bounds.isEmpty()) return;
+    const center = this.bounds.getCenter(new THREE.Vector3());
+    const radius = Math.max(2, this.bounds.getSize(new THREE.Vector3()).length() / 2);
+    const direction = new THREE.Vector3(0.45, 0.55, 0.7).normalize();
+    this.camera.position.copy(center).addScaledVector(direction, radius * 2.6);
+    this.controls.target.copy(center);
+    this.controls.update();
+    this.render();
+  }
+
+  resize(width: number, height: number): void {
+    if (width <= 0 || height <= 0) return;
+    this.renderer.setSize(width, height, false);
+    this.camera.aspect = width / height;
+    this.camera.updateProjectionMatrix();
+    this.render();
+  }
+
+  render(): void {
+    this.renderer.render(this.scene, this.camera);
+  }
+
+  dispose(): void {
+    this.controls.dispose();
+    this.renderer.dispose();
+    this.keyGeometry.dispose();
+    this.dotGeometry.dispose();
+    this.frameDots.dispose();
+  }
+}
+
+/** An arrow made of primitives, pointing down its local +z (what lookAt aims). */
+function makeArrow(): THREE.Group {
+  const group = new THREE.Group();
+  const material = new THREE.MeshStandardMaterial({ color: COLORS.object, emissive: 0x330000 });
+  const head = new THREE.Mesh(new THREE.ConeGeometry(0.22, 0.5, 20), material);
+  head.rotation.x = Math.PI / 2;
+  head.position.z = 0.15;
+  const body = new THREE.Mesh(new THREE.CylinderGeometry(0.09, 0.09, 0.45, 16), material);
+  body.rotation.x = Math.PI / 2;
+  body.position.z = -0.25;
+  group.add(head, body);
+  return group;
+}

@@ -1,0 +1,70 @@
+import { StrictMode, useEffect, useState } from 'react';
+import { createRoot } from 'react-dom/client';
+import {
+  indexedDbStorage, loadAutosaved, ProjectStore, sampleProject, startAutosave,
+  type Project, type ProjectStorage, type SaveState,
+} from '../document/index';
+import { Editor } from './Editor';
+
+export interface MountEditorOptions {
+  /** Where the project is kept between sessions; default IndexedDB. */
+  storage?: ProjectStorage;
+  /** The project to open when nothing was saved; default the sample. */
+  initialProject?: Project;
+  /** Called after every change of the project (edit, undo, redo, open). */
+  onChange?: (project: Project) => void;
+}
+
+export interface MountedEditor {
+  readonly store: ProjectStore;
+  unmount(): void;
+}
+
+/**
+ * Opens the editor in `element`: the autosaved project if there is one (else the given
+ * or sample project), saved again on every change and when the page is hidden.
+ */
+export async function mountEditor(element: HTMLElement, options: MountEditorOptions = {}): Promise<MountedEditor> {
+  const storage = options.storage ?? indexedDbStorage();
+  let notice: string | null = null;
+  let project = options.initialProject ?? sampleProject();
+  try {
+    const saved = await loadAutosaved(storage);
+    if (saved?.ok) project = saved.project;
+    else if (saved) notice = `The autosaved project could not be opened (${saved.error}); it was kept aside and ${options.initialProject ? 'the given project' : 'the sample'} opened instead.`;
+  } catch (error) {
+    notice = `The browser's storage could not be read (${(error as Error).message}); changes may not be saved.`;
+  }
+  const store = new ProjectStore(project);
+  let reportSaveState: (state: SaveState) => void = () => {};
+  const autosave = startAutosave(store, storage, { onState: (state) => reportSaveState(state) });
+  const unsubscribe = options.onChange ? store.subscribe(() => options.onChange!(store.project)) : () => {};
+  const flush = () => void autosave.flush();
+  const onVisibility = () => document.visibilityState === 'hidden' && flush();
+  window.addEventListener('pagehide', flush);
+  document.addEventListener('visibilitychange', onVisibility);
+
+  function Root() {
+    const [saveState, setSaveState] = useState<SaveState>('saved');
+    useEffect(() => {
+      reportSaveState = setSaveState;
+      return () => {
+        reportSaveState = () => {};
+      };
+    }, []);
+    return <Editor store={store} saveState={saveState} initialNotice={notice} />;
+  }
+  const root = createRoot(element);
+  root.render(<StrictMode><Root /></StrictMode>);
+  return {
+    store,
+    unmount: () => {
+      void autosave.flush();
+      autosave.stop();
+      unsubscribe();
+      window.removeEventListener('pagehide', flush);
+      document.removeEventListener('visibilitychange', onVisibility);
+      root.unmount();
+    },
+  };
+}

@@ -1,0 +1,74 @@
+import { memoryStorage, validateProject, type Project, type ProjectStorage, type ProjectStore } from '../document/index';
+import { mountEditor } from '../ui/mountEditor';
+
+export interface MountOptions {
+  /** The project to open (checked by the schema); default the sample. */
+  project?: Project;
+  /** 'browser' keeps the project in IndexedDB across reloads; default 'memory' (the host keeps it). */
+  storage?: 'browser' | 'memory' | ProjectStorage;
+  /** Every change of the project: edits, undo, redo, opened files. */
+  onChange?: (project: Project) => void;
+}
+
+export interface EditorHandle {
+  readonly store: ProjectStore;
+  getProject(): Project;
+  /** Replaces the project (one undoable step); a project that fails the schema is refused. */
+  setProject(project: unknown): void;
+  unmount(): void;
+}
+
+/** Embeds the editor in `element` of a host page. */
+export async function mount(element: HTMLElement, options: MountOptions = {}): Promise<EditorHandle> {
+  let initialProject: Project | undefined;
+  if (options.project !== undefined) {
+    const checked = validateProject(options.project);
+    if (!checked.ok) throw new Error(`inbetween: the project passed to mount() is invalid: ${checked.error}`);
+    initialProject = checked.project;
+  }
+  const storage = options.storage === 'browser' ? undefined : options.storage === 'memory' || !options.storage ? memoryStorage() : options.storage;
+  const mounted = await mountEditor(element, { storage, initialProject, onChange: options.onChange });
+  return {
+    store: mounted.store,
+    getProject: () => mounted.store.project,
+    setProject: (project) => {
+      const checked = validateProject(project);
+      if (!checked.ok) throw new Error(`inbetween: setProject refused the project: ${checked.error}`);
+      mounted.store.apply('Replace project', () => checked.project);
+    },
+    unmount: mounted.unmount,
+  };
+}
+
+/**
+ * `<inbetween-editor>`: the editor as a custom element. It fills its own box (give it a
+ * height), keeps its project in memory (attribute storage="browser" for IndexedDB), and
+ * dispatches a `change` event with the project as `detail` after every change.
+ */
+export class InbetweenEditorElement extends HTMLElement {
+  private handle: Promise<EditorHandle> | null = null;
+
+  connectedCallback(): void {
+    if (this.handle) return;
+    this.style.display ||= 'block';
+    this.handle = mount(this, {
+      storage: this.getAttribute('storage') === 'browser' ? 'browser' : 'memory',
+      onChange: (project) => this.dispatchEvent(new CustomEvent('change', { detail: project })),
+    });
+  }
+
+  disconnectedCallback(): void {
+    const handle = this.handle;
+    this.handle = null;
+    void handle?.then((h) => h.unmount());
+  }
+
+  /** The editor's handle, once mounted. */
+  get editor(): Promise<EditorHandle> | null {
+    return this.handle;
+  }
+}
+
+if (typeof customElements !== 'undefined' && !customElements.get('inbetween-editor')) {
+  customElements.define('inbetween-editor', InbetweenEditorElement);
+}
