@@ -21,7 +21,11 @@ export interface BlendedParabolasSpec {
 export function createBlendedParabolas(spec: BlendedParabolasSpec): PiecewiseCubicCurve {
   const p = flattenPoints(spec.points, 3, 'points');
   const count = p.length / 3;
-  const knots = knotsFor(p, spec.parameterization ?? 'uniform');
+  const parameterization = spec.parameterization ?? 'uniform';
+  if (parameterization !== 'uniform' && parameterization !== 'chordal') {
+    throw new InvalidInputError('parameterization', `blended parabolas take 'uniform' or 'chordal', got ${String(parameterization)}`);
+  }
+  const knots = knotsFor(p, parameterization);
   const n = count - 1;
   const c = new Float64Array(n * 12);
   for (let i = 0; i < n; i++) {

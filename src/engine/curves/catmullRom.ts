@@ -1,3 +1,4 @@
+import { InvalidInputError } from '../errors';
 import { flattenPoints, type Vec3Like } from '../validate';
 import { PiecewiseCubicCurve, writeHermiteSegment } from './curve';
 import { segmentNeighbourhood, segmentsThrough } from './neighbourhood';
@@ -16,18 +17,23 @@ const scratchNeighbours = new Float64Array(12);
 const scratchTangents = new Float64Array(6);
 
 /**
- * Catmull-Rom spline through every point, C1 at the joins. Uniform: the tangent at P_i is
+ * Catmull-Rom spline through every point. Uniform: C1 at the joins, the tangent at P_i is
  * (P_{i+1} - P_{i-1}) / 2. Centripetal and chordal: the tangent of the non-uniform
  * Catmull-Rom (Barry-Goldman) with knot gaps dt = |chord|^alpha,
  *   m_1 = (P1 - P0)/dt0 - (P2 - P0)/(dt0 + dt1) + (P2 - P1)/dt1,
  * rescaled by dt1 to the segment's own [0, 1]. This is the construction of three.js's
  * CatmullRomCurve3, including its guard for repeated points (a gap under 1e-4 borrows its
- * neighbour's), so the two agree at every u.
+ * neighbour's), so the two agree at every u. Centripetal and chordal curves are C1 in their
+ * knot parameter; since each segment gets 1/n of u whatever its knot gap, in u they are G1:
+ * at a join the tangent keeps its direction and its length scales by dt_i / dt_{i-1}.
  */
 export function createCatmullRom(spec: CatmullRomSpec): PiecewiseCubicCurve {
   const closed = spec.closed ?? false;
   const p = flattenPoints(spec.points, closed ? 3 : 2, 'points');
   const parameterization = spec.parameterization ?? 'centripetal';
+  if (parameterization !== 'uniform' && parameterization !== 'centripetal' && parameterization !== 'chordal') {
+    throw new InvalidInputError('parameterization', `must be 'uniform', 'centripetal' or 'chordal', got ${String(parameterization)}`);
+  }
   const n = segmentsThrough(p.length / 3, closed);
   const c = new Float64Array(n * 12);
   const q = scratchNeighbours;

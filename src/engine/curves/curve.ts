@@ -44,9 +44,10 @@ export function hasPolynomialSegments(curve: Curve): curve is Curve & Polynomial
   return typeof c.degree === 'number' && c.coefficients instanceof Float64Array;
 }
 
-export function requireParameter(u: number): void {
+/** Throws unless `u` is a number in [0, 1]; `field` names it in the caller's terms (`u`, `us[3]`). */
+export function requireParameter(u: number, field = 'u'): void {
   if (!(u >= 0 && u <= 1)) {
-    throw new InvalidInputError('u', `must be a number in [0, 1], got ${String(u)}`);
+    throw new InvalidInputError(field, `must be a number in [0, 1], got ${String(u)}`);
   }
 }
 
@@ -136,7 +137,7 @@ export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
     const c = this.coefficients;
     for (let k = 0, j = 0; k < us.length; k++, j += 3) {
       const u = us[k]!;
-      if (!(u >= 0 && u <= 1)) requireParameter(u);
+      if (!(u >= 0 && u <= 1)) requireParameter(u, `us[${k}]`);
       const i = u >= 1 ? n - 1 : Math.floor(u * n);
       const v = u * n - i;
       const o = i * 12;

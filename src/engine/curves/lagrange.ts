@@ -84,7 +84,7 @@ export class LagrangeCurve implements Curve, PolynomialSegments {
     const x = this.knots, a = this.newton, last = this.degree;
     for (let i = 0; i < us.length; i++) {
       const u = us[i]!;
-      if (!(u >= 0 && u <= 1)) requireParameter(u);
+      if (!(u >= 0 && u <= 1)) requireParameter(u, `us[${i}]`);
       let px = a[last * 3]!, py = a[last * 3 + 1]!, pz = a[last * 3 + 2]!;
       for (let k = last - 1; k >= 0; k--) {
         const w = u - x[k]!;

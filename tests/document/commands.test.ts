@@ -1,0 +1,90 @@
+import { describe, expect, it } from 'vitest';
+import {
+  buildCurve, buildEase, insertTimingKey, keyTangent, moveTimingKey, removeTimingKey, sampleProject, setPathKind,
+  setPreset, timingKeyBounds, validateProject, bezierControlPoints, setKeyTangent,
+} from '../../src/document/index';
+import { createCurve } from '../../src/engine/index';
+
+describe('document/commands', () => {
+  describe('moveTimingKey', () => {
+    it('stops a distance key at its neighbours, so distance never goes back', () => {
+      const project = sampleProject();
+      // distanceKeys: [0,0] [0.3,0.15] [0.7,0.85] [1,1]; key 1 may go from s 0 to 0.85
+      const moved = moveTimingKey(project, 'distanceKeys', 1, 0.5, 2);
+      expect(moved.timing.distanceKeys[1]).toEqual([0.5, 0.85]);
+      expect(validateProject(moved).ok).toBe(true);
+      const early = moveTimingKey(project, 'distanceKeys', 1, -1, -1);
+      expect(early.timing.distanceKeys[1]![0]).toBeGreaterThan(0);
+      expect(early.timing.distanceKeys[1]![1]).toBe(0);
+    });
+
+    it('keeps the end keys pinned at (0, 0) and (1, 1)', () => {
+      const moved = moveTimingKey(sampleProject(), 'distanceKeys', 3, 0.5, 0.2);
+      expect(moved.timing.distanceKeys[3]).toEqual([1, 1]);
+    });
+
+    it('never lets speed go below zero', () => {
+      const moved = moveTimingKey(sampleProject(), 'velocityKeys', 1, 0.3, -5);
+      expect(moved.timing.velocityKeys[1]).toEqual([0.3, 0]);
+      expect(timingKeyBounds(sampleProject().timing, 'velocityKeys', 0)).toMatchObject({ tMin: 0, tMax: 0, yMin: 0 });
+    });
+  });
+
+  describe('insertTimingKey / removeTimingKey', () => {
+    it('inserts in time order, clamped between neighbours, and removes interior keys only', () => {
+      const { project, index } = insertTimingKey(sampleProject(), 'distanceKeys', 0.5, 0.95);
+      expect(index).toBe(2);
+      expect(project.timing.distanceKeys[2]).toEqual([0.5, 0.85]);
+      expect(removeTimingKey(project, 'distanceKeys', 0)).toBe(project);
+      expect(removeTimingKey(project, 'distanceKeys', 2).timing.distanceKeys).toHaveLength(4);
+    });
+  });
+
+  describe('setPreset', () => {
+    it('pushes k2 along when k1 passes it, like two range handles', () => {
+      const project = setPreset(sampleProject(), { k1: 0.9 });
+      expect(project.timing.preset).toMatchObject({ k1: 0.9, k2: 0.9 });
+      expect(buildEase(project.timing).ok).toBe(true);
+    });
+  });
+
+  describe('setPathKind', () => {
+    it('moves a centripetal path to chordal knots for blended parabolas, which have no centripetal form', () => {
+      const project = setPathKind(sampleProject(), 'blended-parabolas');
+      expect(project.path.parameterization).toBe('chordal');
+      expect(buildCurve(project.path).ok).toBe(true);
+    });
+  });
+});
+
+describe('document/derive', () => {
+  describe('bezierControlPoints', () => {
+    it('gives the Bezier path that equals the Hermite path on the same keys and tangents', () => {
+      const path = setKeyTangent(setPathKind(sampleProject(), 'hermite'), 2, [4, -1, 2]).path;
+      const hermite = buildCurve(path);
+      const bezier = createCurve({ kind: 'bezier', points: bezierControlPoints(path) });
+      expect(hermite.ok).toBe(true);
+      for (let i = 0; i <= 50; i++) {
+        const a = hermite.ok ? hermite.value.point(i / 50) : null;
+        const b = bezier.point(i / 50);
+        for (let d = 0; d < 3; d++) expect(b[d]).toBeCloseTo(a![d]!, 12);
+      }
+    });
+  });
+
+  describe('keyTangent', () => {
+    it('is (P_{i+1} - P_{i-1}) / 2 when automatic', () => {
+      const path = sampleProject().path;
+      // keys 1 and 3: [-3, 2, -1.5] and [0.5, 2.5, 0.5] -> ((0.5 + 3) / 2, (2.5 - 2) / 2, (0.5 + 1.5) / 2)
+      expect(keyTangent(path, 2)).toEqual([1.75, 0.25, 1]);
+    });
+  });
+
+  describe('buildCurve', () => {
+    it('reports the engine\'s reason when the keys do not fit the kind', () => {
+      const result = buildCurve(setPathKind(sampleProject(), 'four-point').path);
+      expect(result.ok).toBe(false);
+      expect(!result.ok && result.error.field).toBe('points');
+    });
+  });
+});

@@ -1,0 +1,26 @@
+import { describe, expect, it } from 'vitest';
+// the package's own name, as README.md shows it
+import { arcLength, createCurve, createPathMotion, easeSinePiecewise, parameterizeByArcLength } from 'inbetween/engine';
+
+describe('engine (README example)', () => {
+  describe('inbetween/engine', () => {
+    it('runs the README example as written', () => {
+      const path = createCurve({
+        kind: 'catmull-rom',
+        points: [[0, 0, 0], [2, 1, 0], [4, 0, 2], [6, 1, 1]],
+        parameterization: 'centripetal',
+      });
+      expect(path.point(0.5)).toHaveLength(3);
+      const length = arcLength(path);
+      // the chords 0-1, 1-2, 2-3 are sqrt(5), 3, sqrt(6): the curve is a little longer than their sum
+      expect(length).toBeGreaterThan(Math.sqrt(5) + 3 + Math.sqrt(6));
+      expect(arcLength(path, { method: 'supersampling', samples: 500 })).toBeCloseTo(length, 4);
+      const byDistance = parameterizeByArcLength(path);
+      const u = byDistance.parameterAt(byDistance.length / 2);
+      expect(byDistance.distanceAt(u)).toBeCloseTo(length / 2, 10);
+      const motion = createPathMotion(path, easeSinePiecewise(0.2, 0.8), { durationSec: 4 });
+      const position = motion.positionAt(1.5, new Float64Array(3));
+      expect(Array.from(position)).toEqual(Array.from(path.point(motion.parameterAt(1.5))));
+    });
+  });
+});
