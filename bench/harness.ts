@@ -1,0 +1,114 @@
+/**
+ * Timing and printing for the bench. Times come from performance.now(); every comparison
+ * warms both sides up, calibrates how many calls make a round, then runs the rounds of the
+ * two sides interleaved (A B B A ...) so drift on a shared machine hits both alike, and
+ * reports the median round.
+ */
+
+/** One side of a timing: `run` does `ops` operations and returns something to keep. */
+export interface Timed {
+  readonly ops: number;
+  readonly run: () => number;
+}
+
+export interface TimingOptions {
+  warmupMs?: number;
+  roundMs?: number;
+  rounds?: number;
+}
+
+/** Keeps results alive so the JIT cannot drop the work. */
+export let sink = 0;
+
+function calibrate(t: Timed, warmupMs: number, roundMs: number): number {
+  let calls = 0;
+  const start = performance.now();
+  let now = start;
+  while (now - start < warmupMs || calls < 3) {
+    sink += t.run();
+    calls++;
+    now = performance.now();
+  }
+  const perCall = (now - start) / calls;
+  return Math.max(1, Math.round(roundMs / Math.max(perCall, 1e-6)));
+}
+
+function round(t: Timed, reps: number): number {
+  const start = performance.now();
+  for (let r = 0; r < reps; r++) sink += t.run();
+  const elapsed = performance.now() - start;
+  return (elapsed * 1e6) / (reps * t.ops);
+}
+
+function median(xs: number[]): number {
+  const s = [...xs].sort((a, b) => a - b);
+  const m = s.length >> 1;
+  return s.length % 2 ? s[m]! : (s[m - 1]! + s[m]!) / 2;
+}
+
+/** Median ns per operation of `a` and `b`, measured in interleaved rounds. */
+export function compare(a: Timed, b: Timed, options: TimingOptions = {}): { a: number; b: number } {
+  const warmupMs = options.warmupMs ?? 120;
+  const roundMs = options.roundMs ?? 25;
+  const rounds = options.rounds ?? 9;
+  const repsA = calibrate(a, warmupMs, roundMs);
+  const repsB = calibrate(b, warmupMs, roundMs);
+  const ta: number[] = [], tb: number[] = [];
+  for (let r = 0; r < rounds; r++) {
+    if (r % 2 === 0) {
+      ta.push(round(a, repsA));
+      tb.push(round(b, repsB));
+    } else {
+      tb.push(round(b, repsB));
+      ta.push(round(a, repsA));
+    }
+  }
+  return { a: median(ta), b: median(tb) };
+}
+
+/** Seeded PRNG (mulberry32), so random orders are the same every run. */
+export function mulberry32(seed: number): () => number {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+export type Row = readonly [measure: string, ours: string, three: string, ratio: string, goal: string, met: string];
+
+const HEADER: Row = ['measure', 'inbetween', 'three.js', 'ratio', 'goal', 'met?'];
+
+/** Prints a plain-text table with the bench's fixed columns. */
+export function printTable(title: string, rows: readonly Row[], notes: readonly string[] = []): void {
+  const all = [HEADER, ...rows];
+  const widths = HEADER.map((_, c) => Math.max(...all.map((r) => r[c]!.length)));
+  const line = (r: Row): string => r.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]!) : cell.padStart(widths[c]!))).join(' | ');
+  const rule = widths.map((w) => '-'.repeat(w)).join('-+-');
+  console.log(`\n${title}`);
+  console.log(line(HEADER));
+  console.log(rule);
+  for (const r of rows) console.log(line(r));
+  for (const n of notes) console.log(`  ${n}`);
+}
+
+/** 3 significant digits in exponent form: 1.23e-7; exact 0 as "0". */
+export function sci(x: number): string {
+  if (x === 0) return '0';
+  return x.toExponential(2).replace('e+', 'e');
+}
+
+/** A time in ns with sensible precision, or in us/ms when large. */
+export function ns(x: number): string {
+  if (x >= 1e6) return `${(x / 1e6).toPrecision(3)} ms`;
+  if (x >= 1e3) return `${(x / 1e3).toPrecision(3)} us`;
+  return `${x.toPrecision(3)} ns`;
+}
+
+export function times(x: number): string {
+  if (!Number.isFinite(x)) return 'inf';
+  return x >= 100 ? `${x.toExponential(1).replace('e+', 'e')}x` : `${x.toPrecision(3)}x`;
+}
