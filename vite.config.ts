@@ -5,5 +5,11 @@ export default defineConfig({
   plugins: [react()],
   server: { host: '127.0.0.1', port: 5173, strictPort: true },
   preview: { host: '127.0.0.1', port: 4173, strictPort: true },
-  build: { outDir: 'dist', sourcemap: true, chunkSizeWarningLimit: 1500 },
+  build: {
+    outDir: 'dist',
+    sourcemap: true,
+    chunkSizeWarningLimit: 1500,
+    // the editor, and a host page that embeds it as <inbetween-editor>
+    rollupOptions: { input: { editor: 'index.html', widget: 'widget.html' } },
+  },
 });

@@ -1,3 +1,4 @@
+import './app.css';
 import { mountEditor } from '../ui/mountEditor';
 
 void mountEditor(document.getElementById('root')!);

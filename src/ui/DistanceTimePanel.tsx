@@ -38,8 +38,8 @@ const MODES: { mode: TimingDoc['mode']; label: string; hint: string }[] = [
 ];
 
 const MARGIN = { left: 52, right: 14, top: 22, gap: 26 };
-const DISTANCE_HEIGHT = 170;
-const VELOCITY_HEIGHT = 90;
+const DISTANCE_HEIGHT = 150;
+const VELOCITY_HEIGHT = 80;
 const SAMPLES = 300;
 
 interface Drag { list: TimingKeyList; index: number; velocityScale: number }

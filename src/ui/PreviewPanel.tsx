@@ -69,7 +69,7 @@ export function PreviewPanel(props: PreviewPanelProps) {
     <section className="panel preview-panel" aria-label="Preview">
       <header className="panel-header">
         <h2>Preview</h2>
-        <span className="muted">drag to orbit, wheel to zoom; green dots: the object's position at every frame</span>
+        <span className="muted">drag: orbit · wheel: zoom · green dots: the object on every frame</span>
         <span className="spacer" />
         <button type="button" onClick={() => preview.current?.frameAll()}>Frame</button>
       </header>
