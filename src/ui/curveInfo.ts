@@ -5,7 +5,7 @@ export const CURVE_INFO: Record<CurveKind, { label: string; summary: string }> =
   polyline: { label: 'Polyline', summary: 'Straight lines between keys. Passes through every key; corners at the keys (C0).' },
   lagrange: { label: 'Lagrange polynomial', summary: 'One polynomial through all keys. Global control: moving one key moves the whole path, and many keys make it wiggle.' },
   hermite: { label: 'Hermite', summary: 'Cubic segments with a tangent per key (drag the square handles; double-click one to make it automatic). C1.' },
-  'catmull-rom': { label: 'Catmull-Rom', summary: 'Passes through every key with tangents from its neighbours. C1. Centripetal spacing avoids loops and cusps.' },
+  'catmull-rom': { label: 'Catmull-Rom', summary: 'Passes through every key, its tangent there set by the neighbours; smooth at every key. Centripetal spacing avoids loops and cusps.' },
   'blended-parabolas': { label: 'Blended parabolas', summary: 'Each segment blends the parabolas through its neighbouring keys; equal to Catmull-Rom inside, one parabola at each end.' },
   bezier: { label: 'Bezier', summary: 'Cubic Bezier segments; the square handles are the interior control points and play the role of Hermite tangents.' },
   'b-spline': { label: 'B-spline', summary: 'Uniform cubic B-spline: passes near, not through, the keys (dashed control polygon). C2: the smoothest. Needs 4 keys.' },

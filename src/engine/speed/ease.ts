@@ -77,7 +77,7 @@ export function easeCubic(): SpeedCurve {
  * decelerate uniformly to rest at 1, with v0 = 2 / (t2 - t1 + 1) so the area under the
  * trapezoid of velocity is 1. Distance is the integral: v0 t^2 / (2 t1), then
  * v0 t1 / 2 + v0 (t - t1), then (by symmetry from the end) 1 - v0 (1 - t)^2 / (2 (1 - t2)),
- * which makes s(1) exactly 1. Velocity is continuous everywhere.
+ * which makes s(1) exactly 1 (and so does the cruise when t2 = 1). Velocity is continuous everywhere.
  */
 export function easeConstantAcceleration(t1: number, t2: number): SpeedCurve {
   requireInRange(t1, 0, 1, 't1');
@@ -88,7 +88,11 @@ export function easeConstantAcceleration(t1: number, t2: number): SpeedCurve {
     (t) => {
       requireTime(t);
       if (t < t1) return (v0 * t * t) / (2 * t1);
-      if (t <= t2) return (v0 * t1) / 2 + v0 * (t - t1);
+      if (t <= t2) {
+        const s = (v0 * t1) / 2 + v0 * (t - t1);
+        // with t2 = 1 the cruise runs to the end, where v0 (1 - t1/2) rounds near 1, not to it
+        return t2 === 1 ? (t === 1 ? 1 : Math.min(1, s)) : s;
+      }
       return 1 - (v0 * (1 - t) * (1 - t)) / (2 * (1 - t2));
     },
     (t) => {

@@ -17,22 +17,31 @@ export class MonotoneCubic {
     for (let k = 0; k + 1 < xs.length; k++) this.areas[k + 1] = this.areas[k]! + this.integralInInterval(k, 1);
   }
 
+  /**
+   * The Hermite cubic written as y_k plus its rise, y_k + (y_k+1 - y_k) t^2 (3 - 2t) +
+   * h (d_k t (1-t)^2 - d_k+1 t^2 (1-t)), and kept inside [y_k, y_k+1]: exact arithmetic
+   * never leaves that range (the slopes are limited so that each piece is monotone), and
+   * rounding must not either, or a hold would wobble by an ulp and a curve that should never
+   * go back would, at the keys and on flat stretches.
+   */
   value(x: number): number {
     const k = this.interval(x);
     const h = this.xs[k + 1]! - this.xs[k]!;
     const t = (x - this.xs[k]!) / h;
-    const t2 = t * t, t3 = t2 * t;
-    return (2 * t3 - 3 * t2 + 1) * this.ys[k]! + (t3 - 2 * t2 + t) * h * this.slopes[k]!
-      + (-2 * t3 + 3 * t2) * this.ys[k + 1]! + (t3 - t2) * h * this.slopes[k + 1]!;
+    const y0 = this.ys[k]!, y1 = this.ys[k + 1]!;
+    const u = 1 - t;
+    const y = y0 + (y1 - y0) * t * t * (3 - 2 * t) + h * (this.slopes[k]! * t * u * u - this.slopes[k + 1]! * t * t * u);
+    return Math.min(Math.max(y, Math.min(y0, y1)), Math.max(y0, y1));
   }
 
+  /** The derivative of `value`; it has the sign of the piece's rise (each piece is monotone). */
   slope(x: number): number {
     const k = this.interval(x);
     const h = this.xs[k + 1]! - this.xs[k]!;
     const t = (x - this.xs[k]!) / h;
-    const t2 = t * t;
-    return ((6 * t2 - 6 * t) * this.ys[k]! + (6 * t - 6 * t2) * this.ys[k + 1]!) / h
-      + (3 * t2 - 4 * t + 1) * this.slopes[k]! + (3 * t2 - 2 * t) * this.slopes[k + 1]!;
+    const rise = this.ys[k + 1]! - this.ys[k]!;
+    const d = (6 * t * (1 - t) * rise) / h + (1 - t) * (1 - 3 * t) * this.slopes[k]! + t * (3 * t - 2) * this.slopes[k + 1]!;
+    return rise > 0 ? Math.max(0, d) : rise < 0 ? Math.min(0, d) : d;
   }
 
   /** The integral of the interpolant from xs[0] to x, exact (a quartic per interval). */

@@ -23,6 +23,8 @@ export interface PathMotionOptions {
   durationSec?: number;
   /** How arc length is computed; default adaptive Gauss at 1e-12. */
   arcLength?: ParameterizeOptions;
+  /** A u(s) map of this same curve to reuse instead of building one. */
+  parameterization?: ArcLengthParameterization;
 }
 
 const EASE_SLACK = 1e-12;
@@ -36,7 +38,7 @@ export function createPathMotion(curve: Curve, ease: Ease, options: PathMotionOp
   if (typeof ease !== 'function') throw new InvalidInputError('ease', 'must be a function from normalized time to normalized distance');
   const durationSec = requireFinite(options.durationSec ?? 1, 'durationSec');
   if (!(durationSec > 0)) throw new InvalidInputError('durationSec', `must be positive, got ${durationSec}`);
-  const parameterization = parameterizeByArcLength(curve, options.arcLength);
+  const parameterization = options.parameterization ?? parameterizeByArcLength(curve, options.arcLength);
   const length = parameterization.length;
 
   const distanceAt = (timeSec: number): number => {
