@@ -1,5 +1,6 @@
 import type { Curve } from '../curves/curve';
 import { forEachPiece, LengthTableBuilder, type LengthTable } from './lengthTable';
+import { gaussLegendre } from './gaussLegendre';
 import { gaussSegmentLength } from './quadrature';
 import { segmentSpeed } from './segmentSpeed';
 
@@ -15,9 +16,10 @@ const MAX_LEVEL = 40;
  */
 export function adaptiveGaussTable(curve: Curve, from: number, to: number, tolerance: number, order: number): LengthTable {
   const speed = segmentSpeed(curve);
+  const rule = gaussLegendre(order);
   let estimate = 0;
   forEachPiece(curve.segmentCount, from, to, (segment, va, vb) => {
-    estimate += gaussSegmentLength(speed, segment, va, vb, order);
+    estimate += gaussSegmentLength(speed, segment, va, vb, rule);
   });
   const absolute = tolerance * estimate;
   const builder = new LengthTableBuilder();
@@ -25,8 +27,8 @@ export function adaptiveGaussTable(curve: Curve, from: number, to: number, toler
   const width = to - from;
   const refine = (segment: number, va: number, vb: number, whole: number, level: number): void => {
     const vm = (va + vb) / 2;
-    const left = gaussSegmentLength(speed, segment, va, vm, order);
-    const right = gaussSegmentLength(speed, segment, vm, vb, order);
+    const left = gaussSegmentLength(speed, segment, va, vm, rule);
+    const right = gaussSegmentLength(speed, segment, vm, vb, rule);
     const share = width > 0 ? (vb - va) / n / width : 1;
     if (level >= MAX_LEVEL || (level >= MIN_LEVEL && Math.abs(left + right - whole) <= absolute * share)) {
       builder.add(segment, va, vm, left);
@@ -37,7 +39,7 @@ export function adaptiveGaussTable(curve: Curve, from: number, to: number, toler
     refine(segment, vm, vb, right, level + 1);
   };
   forEachPiece(curve.segmentCount, from, to, (segment, va, vb) => {
-    refine(segment, va, vb, gaussSegmentLength(speed, segment, va, vb, order), 0);
+    refine(segment, va, vb, gaussSegmentLength(speed, segment, va, vb, rule), 0);
   });
   return builder.build('adaptive-gauss', curve.segmentCount, 'quadrature', order);
 }

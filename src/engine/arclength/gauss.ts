@@ -1,5 +1,6 @@
 import type { Curve } from '../curves/curve';
 import { forEachPiece, LengthTableBuilder, type LengthTable } from './lengthTable';
+import { gaussLegendre } from './gaussLegendre';
 import { gaussSegmentLength } from './quadrature';
 import { segmentSpeed } from './segmentSpeed';
 
@@ -11,9 +12,10 @@ import { segmentSpeed } from './segmentSpeed';
  */
 export function gaussTable(curve: Curve, from: number, to: number, order: number): LengthTable {
   const speed = segmentSpeed(curve);
+  const rule = gaussLegendre(order);
   const builder = new LengthTableBuilder();
   forEachPiece(curve.segmentCount, from, to, (segment, va, vb) => {
-    builder.add(segment, va, vb, gaussSegmentLength(speed, segment, va, vb, order));
+    builder.add(segment, va, vb, gaussSegmentLength(speed, segment, va, vb, rule));
   });
   return builder.build('gauss', curve.segmentCount, 'quadrature', order);
 }

@@ -29,6 +29,8 @@ export class LengthTableBuilder {
   private v1 = new Float64Array(64);
   private s = new Float64Array(65);
   private count = 0;
+  /** Kahan's compensation: the low bits the running sum lost, so 1e5 leaves add up to 1 ulp, not 1e5. */
+  private lost = 0;
 
   add(segment: number, v0: number, v1: number, length: number): void {
     if (this.count === this.segment.length) this.grow();
@@ -36,7 +38,10 @@ export class LengthTableBuilder {
     this.segment[k] = segment;
     this.v0[k] = v0;
     this.v1[k] = v1;
-    this.s[k + 1] = this.s[k]! + length;
+    const term = length - this.lost;
+    const sum = this.s[k]! + term;
+    this.lost = sum - this.s[k]! - term;
+    this.s[k + 1] = sum;
   }
 
   get total(): number {

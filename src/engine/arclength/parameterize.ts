@@ -1,6 +1,7 @@
 import type { Curve } from '../curves/curve';
 import { InvalidInputError } from '../errors';
 import { requireFinite } from '../validate';
+import { gaussLegendre, type GaussLegendreRule } from './gaussLegendre';
 import type { LengthTable } from './lengthTable';
 import { buildLengthTable, defaultTolerance, type ArcLengthMethod, type ArcLengthOptions } from './methods';
 import { gaussSegmentLength } from './quadrature';
@@ -51,6 +52,8 @@ class TableParameterization implements ArcLengthParameterization {
   private readonly speedStart: Float64Array;
   private readonly speedEnd: Float64Array;
   private readonly absoluteTolerance: number;
+  /** The Gauss rule of the table's leaves, when distances inside a leaf come from quadrature. */
+  private readonly rule: GaussLegendreRule;
   private lastByU = 0;
   private lastByS = 0;
 
@@ -73,6 +76,7 @@ class TableParameterization implements ArcLengthParameterization {
       }
     }
     this.absoluteTolerance = tolerance * this.length;
+    this.rule = gaussLegendre(Math.max(1, leaves.order));
   }
 
   distanceAt(u: number): number {
@@ -115,7 +119,7 @@ class TableParameterization implements ArcLengthParameterization {
       return t.s[k]! + ((t.s[k + 1]! - t.s[k]!) * (v - v0)) / (v1 - v0);
     }
     if (v >= v1) return t.s[k + 1]!;
-    return t.s[k]! + gaussSegmentLength(this.speed, t.segment[k]!, v0, v, t.order);
+    return t.s[k]! + gaussSegmentLength(this.speed, t.segment[k]!, v0, v, this.rule);
   }
 
   /** Newton on f(v) = s(v) - s inside leaf k, with bisection fallback; returns local v. */
@@ -127,7 +131,7 @@ class TableParameterization implements ArcLengthParameterization {
     let v = hermiteGuess(s, s0, s1, lo, hi, this.speedStart[k]!, this.speedEnd[k]!);
     const start = lo;
     for (let step = 0; step < MAX_NEWTON_STEPS; step++) {
-      const f = s0 + gaussSegmentLength(this.speed, segment, start, v, t.order) - s;
+      const f = s0 + gaussSegmentLength(this.speed, segment, start, v, this.rule) - s;
       if (Math.abs(f) <= this.absoluteTolerance) return v;
       if (f > 0) hi = v;
       else lo = v;

@@ -1,9 +1,9 @@
-import { gaussLegendre } from './gaussLegendre';
+import type { GaussLegendreRule } from './gaussLegendre';
 import type { SegmentSpeed } from './segmentSpeed';
 
-/** integral of |dP/dv| over [va, vb] of one segment by the n-point Gauss-Legendre rule. */
-export function gaussSegmentLength(speed: SegmentSpeed, segment: number, va: number, vb: number, order: number): number {
-  const { nodes, weights } = gaussLegendre(order);
+/** integral of |dP/dv| over [va, vb] of one segment by a Gauss-Legendre rule (see gaussLegendre). */
+export function gaussSegmentLength(speed: SegmentSpeed, segment: number, va: number, vb: number, rule: GaussLegendreRule): number {
+  const { nodes, weights } = rule;
   const half = (vb - va) / 2;
   const mid = (va + vb) / 2;
   let sum = 0;
