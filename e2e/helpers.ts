@@ -40,9 +40,17 @@ export async function canvasColourCount(page: Page): Promise<number> {
   });
 }
 
+/** The centre of an element once layout has settled (two reads 100 ms apart agree). */
 export async function centerOf(locator: Locator): Promise<{ x: number; y: number }> {
-  const box = (await locator.boundingBox())!;
-  return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  let last = '';
+  for (let attempt = 0; attempt < 30; attempt++) {
+    const box = (await locator.boundingBox())!;
+    const here = `${box.x.toFixed(1)},${box.y.toFixed(1)}`;
+    if (here === last) return { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+    last = here;
+    await locator.page().waitForTimeout(100);
+  }
+  throw new Error('the element kept moving');
 }
 
 /** Drags like a hand does: press, several moves, release. */
