@@ -154,24 +154,22 @@ class TableParameterization implements ArcLengthParameterization {
   }
 
   private leafByU(u: number): number {
-    const x = this.u;
-    const last = this.leaves.leafCount - 1;
-    let k = this.lastByU;
-    if (x[k]! <= u && u <= x[k + 1]!) return k;
-    if (k < last && x[k + 1]! <= u && u <= x[k + 2]!) return (this.lastByU = k + 1);
-    k = upperBound(x, u, last);
-    return (this.lastByU = k);
+    return (this.lastByU = findLeaf(this.u, u, this.leaves.leafCount - 1, this.lastByU));
   }
 
   private leafByS(s: number): number {
-    const x = this.leaves.s;
-    const last = this.leaves.leafCount - 1;
-    let k = this.lastByS;
-    if (x[k]! <= s && s <= x[k + 1]!) return k;
-    if (k < last && x[k + 1]! <= s && s <= x[k + 2]!) return (this.lastByS = k + 1);
-    k = upperBound(x, s, last);
-    return (this.lastByS = k);
+    return (this.lastByS = findLeaf(this.leaves.s, s, this.leaves.leafCount - 1, this.lastByS));
   }
+}
+
+/**
+ * The leaf k in [0, last] with x[k] <= value <= x[k + 1]: the hinted leaf or the next one
+ * when lookups come in order (playback), else by binary search.
+ */
+function findLeaf(x: Float64Array, value: number, last: number, hint: number): number {
+  if (x[hint]! <= value && value <= x[hint + 1]!) return hint;
+  if (hint < last && x[hint + 1]! <= value && value <= x[hint + 2]!) return hint + 1;
+  return upperBound(x, value, last);
 }
 
 /** The leaf k in [0, last] with x[k] <= value <= x[k + 1], by binary search. */

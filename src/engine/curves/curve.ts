@@ -68,6 +68,9 @@ export function requireBatchOut(us: ArrayLike<number>, out: Float64Array): Float
   return requireOut(out, us.length * 3);
 }
 
+/** Scratch of PiecewiseCubicCurve.locate: the local v of the segment it found. */
+const located = { v: 0 };
+
 /**
  * A curve of n cubic segments in monomial form. Every piecewise formulation of the
  * chapter (Hermite, Catmull-Rom, blended parabolas, Bezier, B-spline, Kochanek-Bartels,
@@ -88,13 +91,8 @@ export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
   }
 
   point(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
-    requireParameter(u);
-    requireVectorOut(out);
-    const n = this.segmentCount;
-    const i = u >= 1 ? n - 1 : Math.floor(u * n);
-    const v = u * n - i;
-    const c = this.coefficients;
-    const o = i * 12;
+    const o = this.locate(u, out);
+    const c = this.coefficients, v = located.v;
     for (let d = 0; d < 3; d++) {
       out[d] = c[o + d]! + v * (c[o + 3 + d]! + v * (c[o + 6 + d]! + v * c[o + 9 + d]!));
     }
@@ -102,13 +100,8 @@ export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
   }
 
   derivative(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
-    requireParameter(u);
-    requireVectorOut(out);
-    const n = this.segmentCount;
-    const i = u >= 1 ? n - 1 : Math.floor(u * n);
-    const v = u * n - i;
-    const c = this.coefficients;
-    const o = i * 12;
+    const o = this.locate(u, out);
+    const c = this.coefficients, v = located.v, n = this.segmentCount;
     // dP/du = n * dP/dv, since v = n u - i
     for (let d = 0; d < 3; d++) {
       out[d] = n * (c[o + 3 + d]! + v * (2 * c[o + 6 + d]! + v * 3 * c[o + 9 + d]!));
@@ -117,18 +110,25 @@ export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
   }
 
   secondDerivative(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
-    requireParameter(u);
-    requireVectorOut(out);
-    const n = this.segmentCount;
-    const i = u >= 1 ? n - 1 : Math.floor(u * n);
-    const v = u * n - i;
-    const c = this.coefficients;
-    const o = i * 12;
-    const n2 = n * n;
+    const o = this.locate(u, out);
+    const c = this.coefficients, v = located.v, n2 = this.segmentCount * this.segmentCount;
     for (let d = 0; d < 3; d++) {
       out[d] = n2 * (2 * c[o + 6 + d]! + 6 * v * c[o + 9 + d]!);
     }
     return out;
+  }
+
+  /**
+   * Checks u and out, and finds u's segment: returns the offset of its coefficients and
+   * leaves its local v in `located.v`. u = 1 belongs to the last segment, at v = 1.
+   */
+  private locate(u: number, out: Float64Array): number {
+    requireParameter(u);
+    requireVectorOut(out);
+    const n = this.segmentCount;
+    const i = u >= 1 ? n - 1 : Math.floor(u * n);
+    located.v = u * n - i;
+    return i * 12;
   }
 
   pointsInto(us: ArrayLike<number>, out: Float64Array): Float64Array {

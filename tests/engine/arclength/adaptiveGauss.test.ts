@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { arcLength, defaultTolerance, parameterizeByArcLength } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { ALL_SHAPES, nearCusp, phCubic, relativeError, tightLoop } from './shapes';
 
 const method = 'adaptive-gauss' as const;

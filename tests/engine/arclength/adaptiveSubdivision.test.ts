@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { arcLength, createCurve, defaultTolerance, parameterizeByArcLength } from '../../../src/engine/index';
 import { bezierArcLength, type Point3 } from '../../reference/arcLengthReference';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { ALL_SHAPES, nearCusp, relativeError, straightPolyline, tightLoop } from './shapes';
 
 const method = 'adaptive' as const;

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { ARC_LENGTH_METHODS, arcLength, defaultTolerance, type ArcLengthMethod, type Curve } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { ALL_SHAPES, CORE_SHAPES, catmullRom, referenceLength, relativeError, tightLoop } from './shapes';
 
 describe('arclength/methods', () => {

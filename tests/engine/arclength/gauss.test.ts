@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { arcLength } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import {
   catmullRom, gentleParabola, helix, lagrangeQuartic, nearCusp, phCubic, relativeError, straightCubic,
   straightPolyline, tightLoop, type Shape,

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { MAX_GAUSS_ORDER, gaussLegendre } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 
 /** integral over [-1, 1] of x^k: 2 / (k + 1) for even k, 0 for odd. */
 const moment = (k: number) => (k % 2 === 0 ? 2 / (k + 1) : 0);

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { createCurve, parameterizeByArcLength } from '../../../src/engine/index';
 import { arcLengthReference, bezierSpeed, type Point3 } from '../../reference/arcLengthReference';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { CORE_SHAPES, catmullRom, helix, nearCusp, referenceLength, tightLoop } from './shapes';
 
 const SHAPES = [...CORE_SHAPES, catmullRom, helix];

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { arcLength, parameterizeByArcLength } from '../../../src/engine/index';
 import { bezierPoint, type Point3 } from '../../reference/arcLengthReference';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import {
   catmullRom, gentleParabola, helix, lagrangeQuartic, nearCusp, relativeError, straightCubic,
   straightPolyline, tightLoop, type Shape,

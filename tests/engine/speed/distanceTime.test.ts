@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { distanceTimeCurve } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { derivative } from '../../reference/numeric';
 import { DISTANCE_PAIRS } from './easeCases';
 

@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import {
   easeConstantAcceleration, easeCubic, easeInOut, easeLinear, easeReverse, easeSine, easeSinePiecewise, speedCurve,
 } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { derivative } from '../../reference/numeric';
 
 const PI = Math.PI;

@@ -4,7 +4,7 @@ import {
   arcLength, createCurve, createPathMotion, easeConstantAcceleration, easeLinear, easeSine, parameterizeByArcLength,
   type Ease,
 } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { nearCusp, referenceLength, tightLoop } from '../arclength/shapes';
 
 describe('speed/pathMotion', () => {

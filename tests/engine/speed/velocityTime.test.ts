@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { velocityTimeCurve } from '../../../src/engine/index';
-import { expectInvalidInput } from '../../reference/assertions';
+import { expectInvalidInput } from '../../helpers/invalid';
 import { integrate } from '../../reference/numeric';
 import { VELOCITY_PAIRS } from './easeCases';
 

@@ -1,0 +1,51 @@
+import { forEachPiece, LengthTableBuilder } from './lengthTable';
+
+/** A length estimate for [va, vb] of one segment: a chord, or a Gauss-Legendre sum. */
+export type IntervalMeasure = (segment: number, va: number, vb: number) => number;
+
+export interface RefinementOptions {
+  /** Relative to the whole length. */
+  tolerance: number;
+  /** Halvings every segment gets before the test starts. */
+  minLevel: number;
+  /** Halvings after which an interval is kept whatever the test says (rounding territory). */
+  maxLevel: number;
+}
+
+/**
+ * The adaptive scheme both adaptive methods share (the chapter's "compare successive
+ * approximations and see if they agree within some tolerance"): an interval's estimate is
+ * compared with the sum of its halves' estimates; where they agree within the interval's
+ * share of the tolerance the halves become table leaves, otherwise each half is refined.
+ * Testing starts only after `minLevel` halvings, since an interval can agree with its
+ * halves by accident (an S-bend whose midpoint lies on the chord). The tolerance is made
+ * absolute with a first estimate of the length at that minimum level.
+ */
+export function refineAdaptively(
+  segmentCount: number, from: number, to: number, measure: IntervalMeasure, options: RefinementOptions,
+): LengthTableBuilder {
+  const { minLevel, maxLevel } = options;
+  const pieces = 1 << minLevel;
+  let estimate = 0;
+  forEachPiece(segmentCount, from, to, (segment, va, vb) => {
+    for (let k = 0; k < pieces; k++) estimate += measure(segment, va + ((vb - va) * k) / pieces, va + ((vb - va) * (k + 1)) / pieces);
+  });
+  const absolute = options.tolerance * estimate;
+  const builder = new LengthTableBuilder();
+  const width = to - from;
+  const refine = (segment: number, va: number, vb: number, whole: number, level: number): void => {
+    const vm = (va + vb) / 2;
+    const left = measure(segment, va, vm);
+    const right = measure(segment, vm, vb);
+    const share = width > 0 ? (vb - va) / segmentCount / width : 1;
+    if (level >= maxLevel || (level >= minLevel && Math.abs(left + right - whole) <= absolute * share)) {
+      builder.add(segment, va, vm, left);
+      builder.add(segment, vm, vb, right);
+      return;
+    }
+    refine(segment, va, vm, left, level + 1);
+    refine(segment, vm, vb, right, level + 1);
+  };
+  forEachPiece(segmentCount, from, to, (segment, va, vb) => refine(segment, va, vb, measure(segment, va, vb), 0));
+  return builder;
+}
