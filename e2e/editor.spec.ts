@@ -170,15 +170,66 @@ test.describe('editor', () => {
   test('a curve kind that cannot use the keys says why', async ({ page }) => {
     await openEditor(page);
     await page.getByTestId('curve-kind').selectOption('four-point');
-    await expect(page.getByTestId('curve-error')).toContainText('3n + 1');
+    await expect(page.getByTestId('curve-error')).toContainText('needs 4, 7, 10, … keys (3n + 1); this path has 6: add 1 or delete 2');
     await shoot(page, '08-four-point-needs-3n-plus-1');
     // six keys: delete two to get 3n + 1 = 4
     await page.getByTestId('key-xz-5').click();
     await page.keyboard.press('Delete');
-    await expect(page.getByTestId('curve-error')).toContainText('got 5');
+    await expect(page.getByTestId('curve-error')).toContainText('this path has 5: add 2 or delete 1');
     await page.getByTestId('key-xz-4').click();
     await page.keyboard.press('Delete');
     await expect(page.getByTestId('curve-error')).toHaveCount(0);
     await expect(page.getByTestId('curve-xz')).toHaveAttribute('d', /M.*L/);
+  });
+});
+
+test.describe('editor details', () => {
+  test('a tangent handle drags, and a double-click makes it automatic again', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('curve-kind').selectOption('hermite');
+    await page.getByTestId('key-xz-2').click();
+    const handle = page.getByTestId('handle-xz-2-out');
+    const automatic = await pathSignature(page);
+    const start = await centerOf(handle);
+    await drag(page, start, { x: start.x + 40, y: start.y - 30 });
+    await expect(page.getByTestId('key-inspector')).toContainText('Tangent');
+    const shaped = await pathSignature(page);
+    expect(shaped).not.toBe(automatic);
+    await shoot(page, '10-hermite-tangent-handle');
+    await handle.dblclick();
+    await expect.poll(() => pathSignature(page)).toBe(automatic);
+  });
+
+  test('Undo stays off after a click that changed nothing; Enter in a field hands Ctrl+Z back to the editor', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('key-xz-1').click();
+    await expect(page.getByTestId('undo')).toBeDisabled();
+    const before = await pathSignature(page);
+    const y = page.getByTestId('key-y');
+    await y.fill('3.5');
+    await y.press('Enter');
+    await expect.poll(() => pathSignature(page)).not.toBe(before);
+    await expect(page.getByTestId('undo')).toBeEnabled();
+    await page.keyboard.press('Control+z');
+    await expect.poll(() => pathSignature(page)).toBe(before);
+  });
+
+  test('a value out of range is kept within it, and says so', async ({ page }) => {
+    await openEditor(page);
+    const duration = page.getByTestId('duration');
+    await duration.fill('100000');
+    await duration.press('Enter');
+    await expect(duration).toHaveValue('600');
+    await expect(page.getByText('kept within 0.1 to 600')).toBeVisible();
+  });
+
+  test('a speed key can be typed as well as dragged', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('timing-mode-distance-time').click();
+    await page.getByTestId('distance-key-1').click();
+    const t = page.getByTestId('timing-key-t');
+    await t.fill('2');
+    await t.press('Enter');
+    await expect(page.getByTestId('distance-key-1').locator('title')).toContainText('t 2 s');
   });
 });

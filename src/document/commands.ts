@@ -69,7 +69,7 @@ export function setName(project: Project, name: string): Project {
 }
 
 export function setFps(project: Project, fps: number): Project {
-  return { ...project, fps: Math.round(Math.min(240, Math.max(1, fps))) };
+  return { ...project, fps: Math.round(Math.min(240, Math.max(1, fps)) * 1000) / 1000 };
 }
 
 export function setDuration(project: Project, durationSec: number): Project {

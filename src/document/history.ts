@@ -66,7 +66,9 @@ export class ProjectStore {
   private readonly undoStack: HistoryEntry[] = [];
   private readonly redoStack: HistoryEntry[] = [];
   private gesture: { label: string; base: Project } | null = null;
+  private version = 0;
   private readonly listeners = new Set<() => void>();
+  private readonly commitListeners = new Set<() => void>();
 
   constructor(project: Project, private readonly limit = 500) {
     this.current = project;
@@ -76,7 +78,7 @@ export class ProjectStore {
     return this.current;
   }
   get canUndo(): boolean {
-    return this.undoStack.length > 0 || this.gesture !== null;
+    return this.undoStack.length > 0;
   }
   get canRedo(): boolean {
     return this.redoStack.length > 0;
@@ -95,12 +97,22 @@ export class ProjectStore {
 
   getSnapshot = (): Project => this.current;
 
+  /**
+   * Hears each finished change: an edit, the end of a gesture, an undo or a redo; not the
+   * live updates inside a drag. (For hosts that want one event per change.)
+   */
+  subscribeCommits = (listener: () => void): (() => void) => {
+    this.commitListeners.add(listener);
+    return () => this.commitListeners.delete(listener);
+  };
+
   /** One edit, one undo step. */
   apply(label: string, edit: (project: Project) => Project): void {
     if (this.gesture) this.endGesture();
-    const next = edit(this.current);
-    this.record(label, this.current, next);
+    const before = this.current;
+    const next = edit(before);
     this.set(next);
+    this.record(label, before, next);
   }
 
   /** Starts a gesture (a drag): updates until endGesture make one undo step. */
@@ -131,6 +143,7 @@ export class ProjectStore {
     if (!entry) return;
     this.redoStack.push(entry);
     this.set(applyChanges(this.current, entry.changes, 'before'));
+    this.committed();
   }
 
   redo(): void {
@@ -139,6 +152,7 @@ export class ProjectStore {
     if (!entry) return;
     this.undoStack.push(entry);
     this.set(applyChanges(this.current, entry.changes, 'after'));
+    this.committed();
   }
 
   private record(label: string, before: Project, after: Project): void {
@@ -147,6 +161,17 @@ export class ProjectStore {
     this.undoStack.push({ label, changes });
     if (this.undoStack.length > this.limit) this.undoStack.shift();
     this.redoStack.length = 0;
+    this.committed();
+  }
+
+  private committed(): void {
+    this.version += 1;
+    for (const listener of this.commitListeners) listener();
+  }
+
+  /** Counts finished changes: a snapshot for whatever shows the history (the Undo button). */
+  get historyVersion(): number {
+    return this.version;
   }
 
   private set(next: Project): void {

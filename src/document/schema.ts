@@ -5,16 +5,21 @@ import { CURVE_KINDS } from '../engine/index';
 export const PROJECT_VERSION = 1;
 
 const finite = z.number().refine(Number.isFinite, 'must be a finite number');
-const vec3 = z.tuple([finite, finite, finite]);
+/** Scene coordinates stay within a million units: far beyond any shot, far below overflow. */
+export const MAX_COORDINATE = 1e6;
+const coordinate = finite.refine((x) => Math.abs(x) <= MAX_COORDINATE, `must lie within ±${MAX_COORDINATE}`);
+const vec3 = z.tuple([coordinate, coordinate, coordinate]);
+/** Kochanek-Bartels parameters live in [-1, 1]. */
+const shape = finite.refine((x) => x >= -1 && x <= 1, 'must lie in [-1, 1]');
 
 export const pathKeySchema = z.object({
   position: vec3,
   /** Hermite / Bezier tangent dP/dv at the key; null means automatic (the Catmull-Rom tangent). */
   tangent: vec3.nullable(),
   /** Kochanek-Bartels parameters of this key. */
-  tension: finite,
-  continuity: finite,
-  bias: finite,
+  tension: shape,
+  continuity: shape,
+  bias: shape,
 });
 
 export const pathSchema = z.object({
@@ -69,7 +74,8 @@ export const timingSchema = z.object({
 export const projectSchema = z.object({
   version: z.literal(PROJECT_VERSION),
   name: z.string().max(200),
-  fps: z.number().int().min(1).max(240),
+  /** Frames per second; fractional rates (23.976, 29.97) are allowed. */
+  fps: finite.refine((x) => x >= 1 && x <= 240, 'must lie in [1, 240]'),
   path: pathSchema,
   timing: timingSchema,
 });

@@ -58,6 +58,8 @@ export class PathPreview {
     this.camera.position.set(7, 9, 12);
     this.controls = new OrbitControls(this.camera, canvas);
     this.controls.enableDamping = false;
+    this.controls.minDistance = 0.5;
+    this.controls.maxDistance = 150;
     this.controls.addEventListener('change', () => this.render());
   }
 

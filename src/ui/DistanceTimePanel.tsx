@@ -5,7 +5,7 @@ import {
 } from '../document/index';
 import type { SpeedCurve } from '../engine/index';
 import { releaseFocus } from './focus';
-import { NumberField } from './NumberField';
+import { NumberField, RangeField } from './NumberField';
 import { formatNumber, gridStep } from './viewMath';
 
 export type TimingSelection = { list: TimingKeyList; index: number } | null;
@@ -131,6 +131,11 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
     if (result.index < 0) return;
     store.apply(list === 'distanceKeys' ? 'Add distance key' : 'Add velocity key', () => result.project);
     onSelect({ list, index: result.index });
+    if (result.project.timing[list][result.index]![1] !== value) {
+      // the key went in at the nearest value that keeps the speed non-negative: say so
+      setBlocked({ list, index: result.index, message: list === 'distanceKeys' ? 'Placed at the limit: distance cannot go back, that would need negative speed' : 'Speed cannot go below zero' });
+      window.setTimeout(() => setBlocked(null), 1500);
+    }
   };
 
   const onMove = (event: PointerEvent<SVGSVGElement>) => {
@@ -198,14 +203,14 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
         )}
         {timing.mode === 'preset' && preset.kind === 'sine-piecewise' && (
           <>
-            <RangeField label="k1" value={preset.k1} onChange={(v) => presetEdit('Set k1', { k1: v })} scrub={scrub} />
-            <RangeField label="k2" value={preset.k2} onChange={(v) => presetEdit('Set k2', { k2: v })} scrub={scrub} />
+            <RangeField label="k1" testId="ease-k1" value={preset.k1} onChange={(v) => presetEdit('Set k1', { k1: v })} scrub={scrub} />
+            <RangeField label="k2" testId="ease-k2" value={preset.k2} onChange={(v) => presetEdit('Set k2', { k2: v })} scrub={scrub} />
           </>
         )}
         {timing.mode === 'preset' && preset.kind === 'constant-acceleration' && (
           <>
-            <RangeField label="t1" value={preset.t1} onChange={(v) => presetEdit('Set t1', { t1: v })} scrub={scrub} />
-            <RangeField label="t2" value={preset.t2} onChange={(v) => presetEdit('Set t2', { t2: v })} scrub={scrub} />
+            <RangeField label="t1" testId="ease-t1" value={preset.t1} onChange={(v) => presetEdit('Set t1', { t1: v })} scrub={scrub} />
+            <RangeField label="t2" testId="ease-t2" value={preset.t2} onChange={(v) => presetEdit('Set t2', { t2: v })} scrub={scrub} />
           </>
         )}
         <span className="spacer" />
@@ -215,16 +220,25 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
           onChange={(v) => store.apply('Set frame rate', (p) => setFps(p, v))} />
       </header>
       {easeError && <p className="error" role="alert">{easeError}</p>}
+      {selected && timing.mode === (selected.list === 'distanceKeys' ? 'distance-time' : 'velocity-time') && timing[selected.list][selected.index] && (
+        <TimingKeyInspector store={store} timing={timing} selection={selected} length={length} />
+      )}
       <div className="timing-graph" ref={container}>
         {width > 0 && (
           <svg width={width} height={height} data-testid="timing-graph" onPointerDown={onDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp}>
             <rect className="ruler" x={MARGIN.left} y={0} width={plotWidth} height={MARGIN.top - 4}><title>Drag to scrub time</title></rect>
-            {ticksBetween(0, duration, timeStep).map((sec) => (
-              <g key={sec}>
-                <line className="grid" x1={xOf(sec / duration)} x2={xOf(sec / duration)} y1={MARGIN.top} y2={velocityTop + VELOCITY_HEIGHT} />
-                <text className="grid-label" x={xOf(sec / duration) + 2} y={12}>{formatNumber(sec, 2)}s</text>
-              </g>
-            ))}
+            {ticksBetween(0, duration, timeStep).map((sec) => {
+              const x = xOf(sec / duration);
+              const nearEnd = x > MARGIN.left + plotWidth - 30;
+              return (
+                <g key={sec}>
+                  <line className="grid" x1={x} x2={x} y1={MARGIN.top} y2={velocityTop + VELOCITY_HEIGHT} />
+                  <text className="grid-label" x={nearEnd ? x - 2 : x + 2} y={12} textAnchor={nearEnd ? 'end' : 'start'}>
+                    {formatNumber(sec, decimalsFor(timeStep))}s
+                  </text>
+                </g>
+              );
+            })}
             {[0, 0.25, 0.5, 0.75, 1].map((s) => (
               <g key={s}>
                 <line className={s === 0 ? 'axis' : 'grid'} x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={sY(s)} y2={sY(s)} />
@@ -273,18 +287,28 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
   );
 }
 
-function RangeField({ label, value, onChange, scrub }: {
-  label: string; value: number; onChange: (v: number) => void; scrub: { onScrubStart: () => void; onScrubEnd: () => void };
+/** Typed values for the selected speed key: its time in seconds, its distance (or relative speed). */
+function TimingKeyInspector({ store, timing, selection, length }: {
+  store: ProjectStore; timing: TimingDoc; selection: NonNullable<TimingSelection>; length: number | null;
 }) {
+  const { list, index } = selection;
+  const [t, y] = timing[list][index]!;
+  const bounds = timingKeyBounds(timing, list, index);
+  const scale = list === 'distanceKeys' ? (length ?? 1) : 1;
+  const label = list === 'distanceKeys' ? 'distance key' : 'velocity key';
+  const set = (nextT: number, nextY: number) => store.apply(`Set ${label} ${index + 1}`, (p) => moveTimingKey(p, list, index, nextT, nextY));
+  const fixedTime = bounds.tMin === bounds.tMax;
   return (
-    <span className="range-field">
-      <input
-        type="range" min={0} max={1} step={0.01} value={value} aria-label={label} data-testid={`ease-${label}`}
-        onPointerDown={scrub.onScrubStart} onPointerUp={scrub.onScrubEnd}
-        onChange={(e) => onChange(Number(e.target.value))}
-      />
-      <NumberField label={label} value={value} min={0} max={1} step={0.01} onChange={onChange} {...scrub} />
-    </span>
+    <div className="inspector-row timing-inspector" data-testid="timing-key-inspector">
+      <strong>{list === 'distanceKeys' ? 'Distance' : 'Velocity'} key {index + 1}</strong>
+      <NumberField label="t" unit="s" value={t * timing.durationSec} disabled={fixedTime} testId="timing-key-t"
+        min={bounds.tMin * timing.durationSec} max={bounds.tMax * timing.durationSec} step={1 / 24}
+        onChange={(v) => set(v / timing.durationSec, y)} />
+      <NumberField label={list === 'distanceKeys' ? 's' : 'speed'} value={y * scale} disabled={bounds.yMin === bounds.yMax} testId="timing-key-value"
+        min={bounds.yMin * scale} max={Number.isFinite(bounds.yMax) ? bounds.yMax * scale : 1e6} step={list === 'distanceKeys' ? 0.1 : 0.05}
+        onChange={(v) => set(t, v / scale)} />
+      {fixedTime && <span className="muted">{list === 'distanceKeys' ? 'The first and last keys pin the start and the end.' : 'End keys stay at the start and the end in time.'}</span>}
+    </div>
   );
 }
 
@@ -321,6 +345,12 @@ function relativeVelocityPath(timing: TimingDoc, ease: SpeedCurve | null, xOf: (
 
 function ticksBetween(from: number, to: number, step: number): number[] {
   const out: number[] = [];
-  for (let x = Math.ceil(from / step) * step; x <= to + 1e-9; x += step) out.push(Number(x.toFixed(6)));
+  const first = Math.ceil(from / step - 1e-9);
+  for (let k = 0; k < 500 && (first + k) * step <= to * (1 + 1e-9); k++) out.push((first + k) * step);
   return out;
+}
+
+/** Enough decimals to tell ticks `step` apart: 0.5 -> 1, 0.02 -> 2. */
+function decimalsFor(step: number): number {
+  return Math.max(0, Math.ceil(-Math.log10(step) - 1e-9));
 }

@@ -4,6 +4,7 @@ import {
   type ProjectStore, type SaveState,
 } from '../document/index';
 import { DistanceTimePanel, type TimingSelection } from './DistanceTimePanel';
+import { PanelBoundary } from './PanelBoundary';
 import { PathPanel } from './PathPanel';
 import { useCurveModel, useMotionModel } from './pathModel';
 import { PreviewPanel } from './PreviewPanel';
@@ -16,6 +17,8 @@ export interface EditorProps {
   saveState?: SaveState;
   /** A message to show once (e.g. why an autosaved project could not be opened). */
   initialNotice?: string | null;
+  /** 'page': shortcuts work anywhere (the editor is the page); 'focus': only once the editor was clicked (embedded). */
+  keyboard?: 'page' | 'focus';
 }
 
 type Selection = { type: 'path'; index: number } | ({ type: 'timing' } & NonNullable<TimingSelection>) | null;
@@ -31,8 +34,21 @@ function isTextEntry(target: EventTarget | null): boolean {
  * project store. Keyboard: Ctrl+Z / Ctrl+Shift+Z (or Ctrl+Y) undo and redo, Delete
  * removes the selected key, Space plays, Home / End and the arrow keys move in time.
  */
-export function Editor({ store, saveState, initialNotice = null }: EditorProps) {
+export function Editor({ store, saveState, initialNotice = null, keyboard = 'page' }: EditorProps) {
+  const root = useRef<HTMLDivElement>(null);
+  // embedded in a host page, the editor takes shortcuts only after a click inside it
+  const active = useRef(keyboard === 'page');
+  useEffect(() => {
+    if (keyboard === 'page') return;
+    const onPointer = (event: PointerEvent) => {
+      active.current = root.current?.contains(event.target as Node) ?? false;
+    };
+    window.addEventListener('pointerdown', onPointer, true);
+    return () => window.removeEventListener('pointerdown', onPointer, true);
+  }, [keyboard]);
   const project = useSyncExternalStore(store.subscribe, store.getSnapshot);
+  // re-render when the history changes without the project changing (the end of a drag)
+  useSyncExternalStore(store.subscribeCommits, () => store.historyVersion);
   const curve = useCurveModel(project.path);
   const motion = useMotionModel(curve, project.timing);
   const [selection, setSelection] = useState<Selection>(null);
@@ -77,6 +93,12 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
     return () => cancelAnimationFrame(frame);
   }, [playing, duration, viewState.loop]);
 
+  // Play at the end of a motion that does not loop starts it again from the beginning
+  const togglePlay = useCallback(() => {
+    if (!playing && clampedTime >= duration) setTimeSec(0);
+    setPlaying(!playing);
+  }, [playing, clampedTime, duration]);
+
   const deleteSelection = useCallback(() => {
     if (!selection) return;
     if (selection.type === 'path') {
@@ -95,7 +117,7 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
 
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
-      if (isTextEntry(event.target)) return;
+      if (!active.current || isTextEntry(event.target)) return;
       const mod = event.ctrlKey || event.metaKey;
       const key = event.key.toLowerCase();
       if (mod && key === 'z') {
@@ -110,7 +132,7 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
         deleteSelection();
       } else if (event.key === ' ') {
         event.preventDefault();
-        setPlaying((p) => !p);
+        togglePlay();
       } else if (event.key === 'Home') {
         goTo(0);
       } else if (event.key === 'End') {
@@ -125,7 +147,7 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
-  }, [store, deleteSelection, goTo, duration, fps, clampedTime]);
+  }, [store, deleteSelection, goTo, duration, fps, clampedTime, togglePlay]);
 
   const objectPosition = useMemo(() => (motion.motion ? motion.motion.positionAt(Math.min(motion.motion.durationSec, clampedTime)) : null), [motion, clampedTime]);
 
@@ -154,7 +176,7 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
   const timingSelected: TimingSelection = selection?.type === 'timing' ? { list: selection.list, index: selection.index } : null;
 
   return (
-    <div className="editor">
+    <div className="editor" ref={root}>
       <header className="topbar">
         <span className="brand">inbetween</span>
         <input
@@ -186,6 +208,11 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
           <button type="button" onClick={() => setNotice(null)} aria-label="Dismiss">×</button>
         </div>
       )}
+      <PanelBoundary
+        resetKey={project}
+        onUndo={() => store.undo()}
+        onSample={() => store.apply('New project from sample', (p) => replaceProject(p, sampleProject()))}
+      >
       <main className="workspace">
         <PathPanel
           store={store} path={project.path} model={curve} objectPosition={objectPosition}
@@ -195,7 +222,7 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
         <PreviewPanel
           path={project.path} curve={curve} motion={motion} fps={fps} durationSec={duration} timeSec={clampedTime}
           playing={playing} loop={viewState.loop} selected={pathSelected}
-          onTime={goTo} onPlaying={setPlaying} onLoop={(loop) => updateViewState({ loop })}
+          onTime={goTo} onTogglePlay={togglePlay} onLoop={(loop) => updateViewState({ loop })}
         />
         <DistanceTimePanel
           store={store} timing={project.timing} fps={fps} ease={motion.ease} easeError={motion.easeError}
@@ -203,6 +230,7 @@ export function Editor({ store, saveState, initialNotice = null }: EditorProps) 
           selected={timingSelected} onSelect={(s) => setSelection(s ? { type: 'timing', ...s } : null)}
         />
       </main>
+      </PanelBoundary>
     </div>
   );
 }

@@ -1,8 +1,8 @@
 import {
-  keyTangent, moveKey, removeKey, setKeyShape, setKeyTangent, TANGENT_KINDS,
+  keyTangent, MAX_COORDINATE, moveKey, removeKey, setKeyShape, setKeyTangent, TANGENT_KINDS,
   type PathDoc, type ProjectStore, type Vec3,
 } from '../document/index';
-import { NumberField } from './NumberField';
+import { NumberField, RangeField } from './NumberField';
 
 /** Typed values for the selected key: position, and its tangent or tension/continuity/bias. */
 export function KeyInspector({ store, path, selected, onSelect }: {
@@ -45,7 +45,8 @@ export function KeyInspector({ store, path, selected, onSelect }: {
       <div className="inspector-row">
         <strong>Key {n}</strong>
         {[0, 1, 2].map((d) => (
-          <NumberField key={d} label={'xyz'[d]!} value={key.position[d]!} testId={`key-${'xyz'[d]}`} onChange={(v) => setCoordinate(d, v)} {...scrub} />
+          <NumberField key={d} label={'xyz'[d]!} value={key.position[d]!} testId={`key-${'xyz'[d]}`} min={-MAX_COORDINATE} max={MAX_COORDINATE}
+            onChange={(v) => setCoordinate(d, v)} {...scrub} />
         ))}
         <button
           type="button"
@@ -62,7 +63,8 @@ export function KeyInspector({ store, path, selected, onSelect }: {
         <div className="inspector-row">
           <span className="row-label">Tangent {key.tangent ? '' : '(auto)'}</span>
           {[0, 1, 2].map((d) => (
-            <NumberField key={d} label={`t${'xyz'[d]}`} value={tangent[d]!} testId={`tangent-${'xyz'[d]}`} onChange={(v) => setTangent(d, v)} {...scrub} />
+            <NumberField key={d} label={`t${'xyz'[d]}`} value={tangent[d]!} testId={`tangent-${'xyz'[d]}`} min={-MAX_COORDINATE} max={MAX_COORDINATE}
+              onChange={(v) => setTangent(d, v)} {...scrub} />
           ))}
           <button type="button" disabled={!key.tangent} onClick={() => store.apply(`Auto tangent of key ${n}`, (p) => setKeyTangent(p, selected, null))}>
             Auto
@@ -72,13 +74,16 @@ export function KeyInspector({ store, path, selected, onSelect }: {
       {path.kind === 'kochanek-bartels' && (
         <div className="inspector-row">
           {(['tension', 'continuity', 'bias'] as const).map((name) => (
-            <NumberField
+            <RangeField
               key={name} label={name} value={key[name]} min={-1} max={1} step={0.05} testId={`key-${name}`}
               onChange={(v) => edit(`Set ${name} of key ${n}`, (p) => setKeyShape(p, selected, { [name]: v }))}
-              {...scrub}
+              scrub={scrub}
             />
           ))}
         </div>
+      )}
+      {path.kind === 'kochanek-bartels' && key.tension === 1 && (
+        <p className="muted hint">Tension 1 shrinks both tangents at this key to zero, so continuity and bias have nothing left to shape.</p>
       )}
     </div>
   );

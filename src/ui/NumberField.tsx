@@ -27,8 +27,17 @@ export interface NumberFieldProps {
 export function NumberField(props: NumberFieldProps) {
   const { label, value, onChange, step = 0.1, min = -Infinity, max = Infinity, digits = 3, unit, testId, disabled } = props;
   const [text, setText] = useState(formatNumber(value, digits));
-  const [error, setError] = useState<string | null>(null);
+  const [message, setMessage] = useState<{ kind: 'error' | 'note'; text: string } | null>(null);
   const editing = useRef(false);
+  const input = useRef<HTMLInputElement>(null);
+
+  // a refusal or a clamp is said for a moment, then the field is quiet again
+  useEffect(() => {
+    if (!message) return;
+    const timer = setTimeout(() => setMessage(null), 4000);
+    return () => clearTimeout(timer);
+  }, [message]);
+  const error = message?.kind === 'error' ? message.text : null;
   const scrub = useRef<{ x: number; start: number; moved: boolean } | null>(null);
 
   useEffect(() => {
@@ -38,33 +47,35 @@ export function NumberField(props: NumberFieldProps) {
   const clamp = (x: number) => Math.min(max, Math.max(min, x));
 
   const commit = () => {
+    if (!editing.current) return;
     editing.current = false;
     const parsed = Number(text.trim());
     if (text.trim() === '' || !Number.isFinite(parsed)) {
-      setError(`"${text}" is not a number`);
+      setMessage({ kind: 'error', text: `"${text}" is not a number; kept ${formatNumber(value, digits)}` });
       setText(formatNumber(value, digits));
       return;
     }
-    setError(null);
     const next = clamp(parsed);
+    setMessage(next !== parsed ? { kind: 'note', text: `kept within ${formatNumber(min, digits)} to ${formatNumber(max, digits)}` } : null);
     setText(formatNumber(next, digits));
     if (next !== value) onChange(next);
   };
 
   const onKeyDown = (event: KeyboardEvent<HTMLInputElement>) => {
+    // Enter and Escape hand the keyboard back to the editor, so Ctrl+Z and Space work next
     if (event.key === 'Enter') {
       commit();
-      (event.target as HTMLInputElement).select();
+      input.current?.blur();
     } else if (event.key === 'Escape') {
       editing.current = false;
-      setError(null);
+      setMessage(null);
       setText(formatNumber(value, digits));
-      (event.target as HTMLInputElement).blur();
+      input.current?.blur();
     } else if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
       event.preventDefault();
       const next = clamp(value + (event.key === 'ArrowUp' ? 1 : -1) * step * (event.shiftKey ? 10 : 1));
       editing.current = false;
-      setError(null);
+      setMessage(null);
       onChange(next);
     }
   };
@@ -96,6 +107,7 @@ export function NumberField(props: NumberFieldProps) {
         {label}
       </span>
       <input
+        ref={input}
         type="text"
         inputMode="decimal"
         value={text}
@@ -103,7 +115,7 @@ export function NumberField(props: NumberFieldProps) {
         data-testid={testId}
         aria-invalid={error ? true : undefined}
         onFocus={(event) => {
-          editing.current = true;
+          setMessage(null);
           event.target.select();
         }}
         onChange={(event) => {
@@ -114,7 +126,24 @@ export function NumberField(props: NumberFieldProps) {
         onKeyDown={onKeyDown}
       />
       {unit && <span className="number-unit">{unit}</span>}
-      {error && <span className="field-error" role="alert">{error}</span>}
+      {message && <span className={message.kind === 'error' ? 'field-error' : 'field-note'} role={message.kind === 'error' ? 'alert' : 'status'}>{message.text}</span>}
     </label>
+  );
+}
+
+/** A slider with its number beside it: drag either, type the number; one drag is one undo step. */
+export function RangeField({ label, value, onChange, scrub, min = 0, max = 1, step = 0.01, testId }: {
+  label: string; value: number; onChange: (v: number) => void; scrub: { onScrubStart: () => void; onScrubEnd: () => void };
+  min?: number; max?: number; step?: number; testId?: string;
+}) {
+  return (
+    <span className="range-field">
+      <input
+        type="range" min={min} max={max} step={step} value={value} aria-label={label} data-testid={testId}
+        onPointerDown={scrub.onScrubStart} onPointerUp={scrub.onScrubEnd}
+        onChange={(e) => onChange(Number(e.target.value))}
+      />
+      <NumberField label={label} value={value} min={min} max={max} step={step} onChange={onChange} {...scrub} />
+    </span>
   );
 }

@@ -82,7 +82,7 @@ export function PathPanel(props: PathPanelProps) {
       <p className="curve-summary">
         <strong>{info.label}.</strong> {info.summary}
       </p>
-      {model.curveError && <p className="error" role="alert" data-testid="curve-error">Cannot build this path: {model.curveError}</p>}
+      {model.curveError && <p className="error" role="alert" data-testid="curve-error">{model.curveError}</p>}
       <div className="path-views">
         {(['xz', 'xy'] as const).map((axes) => (
           <PathView
@@ -93,8 +93,8 @@ export function PathPanel(props: PathPanelProps) {
       </div>
       <div className="legend">
         <span><i className="swatch curve-swatch" /> path</span>
-        {viewState.tickCount > 0 && <span><i className="swatch tick-swatch" /> ticks every 1/{viewState.tickCount} of the length</span>}
-        {viewState.tickCount > 0 && viewState.showEqualU && <span><i className="swatch u-swatch" /> equal steps in u: uneven where speed along the curve varies</span>}
+        {ticks && <span><i className="swatch tick-swatch" /> ticks every 1/{viewState.tickCount} of the length</span>}
+        {ticks?.atEqualU && <span><i className="swatch u-swatch" /> equal steps in u: uneven where speed along the curve varies</span>}
         {model.arcLength && <span data-testid="path-length">length {formatNumber(model.arcLength.length, 4)}</span>}
       </div>
       <KeyInspector store={store} path={path} selected={selected} onSelect={onSelect} />
@@ -121,7 +121,7 @@ function computeTicks(model: CurveModel, count: number, showEqualU: boolean): Pa
 
 const METHOD_LABELS: Record<ArcLengthMethod, string> = {
   analytic: 'Analytic',
-  'forward-differencing': 'Forward differencing (1000 steps)',
+  'forward-differencing': 'Forward differencing (1000 steps: the supersampling points, by additions)',
   supersampling: 'Supersampling (1000 samples)',
   adaptive: 'Adaptive subdivision (chords)',
   gauss: 'Gauss-Legendre (16 points per segment)',
@@ -159,7 +159,7 @@ function ArcLengthMethods({ curve }: { curve: Curve }) {
                   <>
                     <td>{row.value.toFixed(9)}</td>
                     <td>{row.method === 'adaptive-gauss' ? 'reference' : row.error.toExponential(1)}</td>
-                    <td>{row.ms.toFixed(2)} ms</td>
+                    <td>{row.ms >= 0.1 ? `${row.ms.toFixed(1)} ms` : "< 0.1 ms"}</td>
                   </>
                 )}
               </tr>

@@ -1,4 +1,4 @@
-import { useEffect, useLayoutEffect, useMemo, useRef, useState, type PointerEvent, type WheelEvent } from 'react';
+import { useEffect, useLayoutEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
   insertKey, keyTangent, moveKey, setKeyTangent, TANGENT_KINDS,
   type PathDoc, type ProjectStore, type Vec3,
@@ -53,6 +53,8 @@ export function PathView(props: PathViewProps) {
   const [size, setSize] = useState<[number, number]>([0, 0]);
   const [view, setView] = useState<ViewTransform | null>(null);
   const drag = useRef<Drag | null>(null);
+  const lastHandlePress = useRef<{ index: number; side: number; time: number } | null>(null);
+  const svg = useRef<SVGSVGElement>(null);
   const a = verticalAxis(axes);
 
   useLayoutEffect(() => {
@@ -83,11 +85,11 @@ export function PathView(props: PathViewProps) {
 
   const tangents = TANGENT_KINDS.has(path.kind) ? path.keys.map((_, i) => keyTangent(path, i)) : null;
 
-  const toWorld = (event: PointerEvent | WheelEvent): [number, number] => {
+  const toWorld = (event: PointerEvent): [number, number] => {
     const box = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
     return pxToWorld(view!, event.clientX - box.left, event.clientY - box.top);
   };
-  const localPx = (event: PointerEvent | WheelEvent): [number, number] => {
+  const localPx = (event: PointerEvent): [number, number] => {
     const box = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
     return [event.clientX - box.left, event.clientY - box.top];
   };
@@ -108,6 +110,16 @@ export function PathView(props: PathViewProps) {
     releaseFocus();
     if (event.button !== 0 || !view) return;
     event.stopPropagation();
+    // a second press on the same handle soon after: the double-click that makes it automatic
+    // (pointer capture sends the browser's own dblclick to the svg, not to the handle)
+    const now = event.timeStamp;
+    const last = lastHandlePress.current;
+    lastHandlePress.current = { index, side, time: now };
+    if (last && last.index === index && last.side === side && now - last.time < 400) {
+      lastHandlePress.current = null;
+      store.apply(`Auto tangent of key ${index + 1}`, (p) => setKeyTangent(p, index, null));
+      return;
+    }
     (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
     drag.current = { kind: 'handle', index, side };
     onSelect(index);
@@ -184,18 +196,30 @@ export function PathView(props: PathViewProps) {
     onSelect(index);
   };
 
-  const onWheel = (event: WheelEvent<SVGSVGElement>) => {
-    if (!view) return;
-    const [x, y] = localPx(event);
-    const [wx, wy] = pxToWorld(view, x, y);
-    const pxPerUnit = Math.min(2000, Math.max(2, view.pxPerUnit * Math.exp(-event.deltaY * 0.0015)));
-    const sign = axes === 'xz' ? 1 : -1;
-    setView({
-      ...view,
-      pxPerUnit,
-      centerInWorld: [wx - (x - view.widthPx / 2) / pxPerUnit, wy - (sign * (y - view.heightPx / 2)) / pxPerUnit],
-    });
-  };
+  // wheel zooms about the pointer; a native non-passive listener, so the page does not scroll too
+  useEffect(() => {
+    const element = svg.current;
+    if (!element) return;
+    const onWheel = (event: globalThis.WheelEvent) => {
+      event.preventDefault();
+      const box = element.getBoundingClientRect();
+      const x = event.clientX - box.left, y = event.clientY - box.top;
+      const factor = Math.min(1.25, Math.max(0.8, Math.exp(-event.deltaY * 0.0015)));
+      setView((current) => {
+        if (!current) return current;
+        const [wx, wy] = pxToWorld(current, x, y);
+        const pxPerUnit = Math.min(2000, Math.max(2, current.pxPerUnit * factor));
+        const sign = axes === 'xz' ? 1 : -1;
+        return {
+          ...current,
+          pxPerUnit,
+          centerInWorld: [wx - (x - current.widthPx / 2) / pxPerUnit, wy - (sign * (y - current.heightPx / 2)) / pxPerUnit],
+        };
+      });
+    };
+    element.addEventListener('wheel', onWheel, { passive: false });
+    return () => element.removeEventListener('wheel', onWheel);
+  }, [axes, view !== null]);
 
   const curveD = useMemo(() => {
     if (!view || !model.samples) return '';
@@ -214,6 +238,7 @@ export function PathView(props: PathViewProps) {
       </div>
       {view && (
         <svg
+          ref={svg}
           width={size[0]}
           height={size[1]}
           data-testid={`path-view-${axes}`}
@@ -221,7 +246,6 @@ export function PathView(props: PathViewProps) {
           onPointerMove={onMove}
           onPointerUp={onUp}
           onPointerCancel={onUp}
-          onWheel={onWheel}
         >
           <Grid view={view} />
           {path.kind === 'b-spline' || path.kind === 'lagrange' || path.kind === 'four-point' ? (
@@ -234,6 +258,7 @@ export function PathView(props: PathViewProps) {
             return <circle className="object-dot" cx={x} cy={y} r={5} />;
           })()}
           {tangents && path.keys.map((key, i) => {
+            if (i !== selected) return null;
             const t = tangents[i]!;
             const [kx, ky] = worldToPx(view, key.position);
             return [1, -1].map((side) => {
@@ -247,7 +272,6 @@ export function PathView(props: PathViewProps) {
                     x={hx - 4} y={hy - 4} width={8} height={8}
                     data-testid={`handle-${axes}-${i}-${side === 1 ? 'out' : 'in'}`}
                     onPointerDown={(e) => onHandleDown(e, i, side as 1 | -1)}
-                    onDoubleClick={() => store.apply(`Auto tangent of key ${i + 1}`, (p) => setKeyTangent(p, i, null))}
                   >
                     <title>{key.tangent ? 'Tangent handle (double-click for automatic)' : 'Automatic tangent: drag to set it'}</title>
                   </rect>
@@ -283,15 +307,20 @@ function Grid({ view }: { view: ViewTransform }) {
   const lines = [];
   const xs = [Math.min(left, right), Math.max(left, right)];
   const ys = [Math.min(top, bottom), Math.max(top, bottom)];
-  for (let x = Math.ceil(xs[0]! / step) * step; x <= xs[1]!; x += step) {
+  // counted loops: far from the origin, x += step could round back to x and never end
+  const firstX = Math.ceil(xs[0]! / step);
+  for (let k = 0; k < 400 && (firstX + k) * step <= xs[1]!; k++) {
+    const x = (firstX + k) * step;
     const [px] = worldToPx(view, view.axes === 'xz' ? [x, 0, 0] : [x, 0, 0]);
     lines.push(<line key={`x${x}`} className={Math.abs(x) < step / 2 ? 'axis' : 'grid'} x1={px} y1={0} x2={px} y2={view.heightPx} />);
-    lines.push(<text key={`tx${x}`} className="grid-label" x={px + 3} y={view.heightPx - 4}>{formatNumber(x, 2)}</text>);
+    if (px > 28) lines.push(<text key={`tx${x}`} className="grid-label" x={px + 3} y={view.heightPx - 4}>{formatNumber(x, 2)}</text>);
   }
-  for (let y = Math.ceil(ys[0]! / step) * step; y <= ys[1]!; y += step) {
+  const firstY = Math.ceil(ys[0]! / step);
+  for (let k = 0; k < 400 && (firstY + k) * step <= ys[1]!; k++) {
+    const y = (firstY + k) * step;
     const [, py] = worldToPx(view, view.axes === 'xz' ? [0, 0, y] : [0, y, 0]);
     lines.push(<line key={`y${y}`} className={Math.abs(y) < step / 2 ? 'axis' : 'grid'} x1={0} y1={py} x2={view.widthPx} y2={py} />);
-    lines.push(<text key={`ty${y}`} className="grid-label" x={3} y={py - 3}>{formatNumber(y, 2)}</text>);
+    if (py < view.heightPx - 18 && py > 26) lines.push(<text key={`ty${y}`} className="grid-label" x={3} y={py - 3}>{formatNumber(y, 2)}</text>);
   }
   return <g>{lines}</g>;
 }

@@ -17,7 +17,7 @@ export interface PreviewPanelProps {
   loop: boolean;
   selected: number | null;
   onTime: (timeSec: number) => void;
-  onPlaying: (playing: boolean) => void;
+  onTogglePlay: () => void;
   onLoop: (loop: boolean) => void;
 }
 
@@ -27,7 +27,7 @@ export interface PreviewPanelProps {
  * given, so playback, scrubbing and tests all drive it the same way.
  */
 export function PreviewPanel(props: PreviewPanelProps) {
-  const { path, curve, motion, fps, durationSec, timeSec, playing, loop, selected, onTime, onPlaying, onLoop } = props;
+  const { path, curve, motion, fps, durationSec, timeSec, playing, loop, selected, onTime, onTogglePlay, onLoop } = props;
   const canvas = useRef<HTMLCanvasElement>(null);
   const holder = useRef<HTMLDivElement>(null);
   const preview = useRef<PathPreview | null>(null);
@@ -80,7 +80,7 @@ export function PreviewPanel(props: PreviewPanelProps) {
       </div>
       <div className="transport">
         <button type="button" onClick={() => onTime(0)} title="Go to start (Home)" aria-label="Go to start"><Icon shape="start" /></button>
-        <button type="button" data-testid="play" onClick={() => onPlaying(!playing)} title="Play / pause (Space)" aria-label={playing ? 'Pause' : 'Play'}>
+        <button type="button" data-testid="play" onClick={onTogglePlay} title="Play / pause (Space)" aria-label={playing ? 'Pause' : 'Play'}>
           <Icon shape={playing ? 'pause' : 'play'} />
         </button>
         <button type="button" onClick={() => onTime(durationSec)} title="Go to end (End)" aria-label="Go to end"><Icon shape="end" /></button>

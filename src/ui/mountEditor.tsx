@@ -11,8 +11,14 @@ export interface MountEditorOptions {
   storage?: ProjectStorage;
   /** The project to open when nothing was saved; default the sample. */
   initialProject?: Project;
-  /** Called after every change of the project (edit, undo, redo, open). */
+  /** Called after every finished change of the project (an edit, a whole drag, undo, redo, open). */
   onChange?: (project: Project) => void;
+  /** Live updates too: every step of a drag. */
+  onInput?: (project: Project) => void;
+  /** Whether the status line says "Saved" (not for hosts that keep the project themselves). */
+  showSaveState?: boolean;
+  /** 'page': shortcuts work anywhere on the page (the editor is the page); 'focus': only after the editor was clicked. */
+  keyboard?: 'page' | 'focus';
 }
 
 export interface MountedEditor {
@@ -38,7 +44,12 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
   const store = new ProjectStore(project);
   let reportSaveState: (state: SaveState) => void = () => {};
   const autosave = startAutosave(store, storage, { onState: (state) => reportSaveState(state) });
-  const unsubscribe = options.onChange ? store.subscribe(() => options.onChange!(store.project)) : () => {};
+  const stopChange = options.onChange ? store.subscribeCommits(() => options.onChange!(store.project)) : () => {};
+  const stopInput = options.onInput ? store.subscribe(() => options.onInput!(store.project)) : () => {};
+  const unsubscribe = () => {
+    stopChange();
+    stopInput();
+  };
   const flush = () => void autosave.flush();
   const onVisibility = () => document.visibilityState === 'hidden' && flush();
   window.addEventListener('pagehide', flush);
@@ -52,7 +63,7 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
         reportSaveState = () => {};
       };
     }, []);
-    return <Editor store={store} saveState={saveState} initialNotice={notice} />;
+    return <Editor store={store} saveState={options.showSaveState === false ? undefined : saveState} initialNotice={notice} keyboard={options.keyboard ?? 'page'} />;
   }
   const root = createRoot(element);
   root.render(<StrictMode><Root /></StrictMode>);

@@ -4,6 +4,7 @@ import {
   createPathMotion, InvalidInputError, parameterizeByArcLength,
   type ArcLengthParameterization, type Curve, type PathMotion, type SpeedCurve,
 } from '../engine/index';
+import { describeCurveProblem, describeTimingProblem } from './messages';
 
 export const CURVE_SAMPLES = 400;
 
@@ -23,27 +24,23 @@ export interface MotionModel {
   readonly motion: PathMotion | null;
 }
 
-function message(error: unknown): string {
-  if (error instanceof InvalidInputError) return error.message;
-  throw error;
-}
-
 export function deriveCurveModel(path: PathDoc): CurveModel {
   const built = buildCurve(path);
-  if (!built.ok) return { curve: null, curveError: built.error.message, samples: null, arcLength: null };
+  if (!built.ok) return { curve: null, curveError: describeCurveProblem(path, built.error), samples: null, arcLength: null };
   const curve = built.value;
   const us = new Float64Array(CURVE_SAMPLES + 1).map((_, i) => i / CURVE_SAMPLES);
   const samples = curve.pointsInto(us, new Float64Array(us.length * 3));
   try {
     return { curve, curveError: null, samples, arcLength: parameterizeByArcLength(curve) };
   } catch (error) {
-    return { curve, curveError: message(error), samples, arcLength: null };
+    if (!(error instanceof InvalidInputError)) throw error;
+    return { curve, curveError: describeCurveProblem(path, error), samples, arcLength: null };
   }
 }
 
 export function deriveMotionModel(curve: CurveModel, timing: TimingDoc): MotionModel {
   const built = buildEase(timing);
-  if (!built.ok) return { ease: null, easeError: built.error.message, motion: null };
+  if (!built.ok) return { ease: null, easeError: describeTimingProblem(built.error), motion: null };
   if (!curve.curve || !curve.arcLength) return { ease: built.value, easeError: null, motion: null };
   const motion = createPathMotion(curve.curve, built.value, { durationSec: timing.durationSec, parameterization: curve.arcLength });
   return { ease: built.value, easeError: null, motion };

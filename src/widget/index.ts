@@ -6,8 +6,10 @@ export interface MountOptions {
   project?: Project;
   /** 'browser' keeps the project in IndexedDB across reloads; default 'memory' (the host keeps it). */
   storage?: 'browser' | 'memory' | ProjectStorage;
-  /** Every change of the project: edits, undo, redo, opened files. */
+  /** Every finished change of the project: an edit, a whole drag, undo, redo, an opened file. */
   onChange?: (project: Project) => void;
+  /** Live updates as well: every step of a drag. */
+  onInput?: (project: Project) => void;
 }
 
 export interface EditorHandle {
@@ -27,7 +29,13 @@ export async function mount(element: HTMLElement, options: MountOptions = {}): P
     initialProject = checked.project;
   }
   const storage = options.storage === 'browser' ? undefined : options.storage === 'memory' || !options.storage ? memoryStorage() : options.storage;
-  const mounted = await mountEditor(element, { storage, initialProject, onChange: options.onChange });
+  const mounted = await mountEditor(element, {
+    storage, initialProject, onChange: options.onChange, onInput: options.onInput,
+    // embedded: the host owns saving unless it asked for the browser's storage, and the
+    // editor takes the keyboard only once it was clicked
+    showSaveState: options.storage === 'browser' || (typeof options.storage === 'object'),
+    keyboard: 'focus',
+  });
   return {
     store: mounted.store,
     getProject: () => mounted.store.project,
@@ -43,7 +51,8 @@ export async function mount(element: HTMLElement, options: MountOptions = {}): P
 /**
  * `<inbetween-editor>`: the editor as a custom element. It fills its own box (give it a
  * height), keeps its project in memory (attribute storage="browser" for IndexedDB), and
- * dispatches a `change` event with the project as `detail` after every change.
+ * dispatches `change` (project as `detail`) after every finished change and `input` on every
+ * live update of a drag, as form controls do.
  */
 export class InbetweenEditorElement extends HTMLElement {
   private handle: Promise<EditorHandle> | null = null;
@@ -54,6 +63,7 @@ export class InbetweenEditorElement extends HTMLElement {
     this.handle = mount(this, {
       storage: this.getAttribute('storage') === 'browser' ? 'browser' : 'memory',
       onChange: (project) => this.dispatchEvent(new CustomEvent('change', { detail: project })),
+      onInput: (project) => this.dispatchEvent(new CustomEvent('input', { detail: project })),
     });
   }
 

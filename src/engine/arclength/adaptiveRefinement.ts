@@ -1,3 +1,4 @@
+import { InvalidInputError } from '../errors';
 import { forEachPiece, LengthTableBuilder } from './lengthTable';
 
 /** A length estimate for [va, vb] of one segment: a chord, or a Gauss-Legendre sum. */
@@ -30,6 +31,9 @@ export function refineAdaptively(
   forEachPiece(segmentCount, from, to, (segment, va, vb) => {
     for (let k = 0; k < pieces; k++) estimate += measure(segment, va + ((vb - va) * k) / pieces, va + ((vb - va) * (k + 1)) / pieces);
   });
+  if (!Number.isFinite(estimate)) {
+    throw new InvalidInputError('curve', 'is too large to measure: its length overflows a double');
+  }
   const absolute = options.tolerance * estimate;
   const builder = new LengthTableBuilder();
   const width = to - from;

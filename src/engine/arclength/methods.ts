@@ -86,7 +86,11 @@ export function buildLengthTable(curve: Curve, options: ArcLengthOptions = {}): 
  */
 export function arcLength(curve: Curve, options: ArcLengthOptions = {}): number {
   const table = buildLengthTable(curve, options);
-  return table.s[table.leafCount]!;
+  const length = table.s[table.leafCount]!;
+  if (!Number.isFinite(length)) {
+    throw new InvalidInputError('curve', 'is too large to measure: its length overflows a double (coordinates near 1e308?)');
+  }
+  return length;
 }
 
 /** The tolerance a method uses when none is given. */

@@ -35,6 +35,9 @@ const MAX_NEWTON_STEPS = 60;
 export function parameterizeByArcLength(curve: Curve, options: ParameterizeOptions = {}): ArcLengthParameterization {
   const table = buildLengthTable(curve, { ...options, from: 0, to: 1 });
   const length = table.s[table.leafCount]!;
+  if (!Number.isFinite(length)) {
+    throw new InvalidInputError('curve', 'is too large to measure: its length overflows a double (coordinates near 1e308?)');
+  }
   if (!(length > 0)) {
     throw new InvalidInputError('curve', 'has zero length: every point coincides, so distance along it cannot pick a position');
   }

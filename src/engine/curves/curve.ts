@@ -58,6 +58,18 @@ function requireOut(out: Float64Array, needed: number): Float64Array {
   return out;
 }
 
+/**
+ * Finite points can still make infinite coefficients (differences of coordinates near
+ * 1e308 overflow); such a curve would put Infinity and NaN into everything measured on it.
+ */
+export function requireFiniteCoefficients(coefficients: Float64Array): void {
+  for (let i = 0; i < coefficients.length; i++) {
+    if (!Number.isFinite(coefficients[i])) {
+      throw new InvalidInputError('points', 'are too far apart: the curve through them overflows a double (keep coordinates well below 1e150)');
+    }
+  }
+}
+
 /** Throws unless `out` can hold one vector of 3 numbers. */
 export function requireVectorOut(out: Float64Array): Float64Array {
   return requireOut(out, 3);
@@ -88,6 +100,7 @@ export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
     readonly coefficients: Float64Array,
   ) {
     this.segmentCount = coefficients.length / 12;
+    requireFiniteCoefficients(coefficients);
   }
 
   point(u: number, out: Float64Array = new Float64Array(3)): Float64Array {

@@ -1,6 +1,6 @@
 import { InvalidInputError } from '../errors';
 import { flattenPoints, requireFinite, type Vec3Like } from '../validate';
-import { requireBatchOut, requireParameter, requireVectorOut, type Curve, type PolynomialSegments } from './curve';
+import { requireBatchOut, requireFiniteCoefficients, requireParameter, requireVectorOut, type Curve, type PolynomialSegments } from './curve';
 
 export interface LagrangeSpec {
   kind: 'lagrange';
@@ -34,6 +34,8 @@ export class LagrangeCurve implements Curve, PolynomialSegments {
     this.knots = lagrangeKnots(spec.knots, count);
     this.newton = dividedDifferences(p, this.knots);
     this.coefficients = monomialCoefficients(this.newton, this.knots);
+    requireFiniteCoefficients(this.newton);
+    requireFiniteCoefficients(this.coefficients);
   }
 
   point(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
