@@ -12,6 +12,7 @@ export type SegmentPoint = (segment: number, v: number, out: Float64Array, offse
 
 const scratch = new Float64Array(3);
 
+/** The arc-length integrand of `curve`, inlined on the coefficients when it is a piecewise cubic. */
 export function segmentSpeed(curve: Curve): SegmentSpeed {
   if (hasPolynomialSegments(curve) && curve.degree === 3) {
     const c = curve.coefficients;
@@ -30,6 +31,7 @@ export function segmentSpeed(curve: Curve): SegmentSpeed {
   };
 }
 
+/** Points of `curve` by segment and local v, inlined on the coefficients when it is a piecewise cubic. */
 export function segmentPoint(curve: Curve): SegmentPoint {
   if (hasPolynomialSegments(curve) && curve.degree === 3) {
     const c = curve.coefficients;

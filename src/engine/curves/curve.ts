@@ -39,6 +39,7 @@ export interface PolynomialSegments {
   readonly coefficients: Float64Array;
 }
 
+/** Whether `curve` exposes its segments as polynomials (every curve createCurve makes does). */
 export function hasPolynomialSegments(curve: Curve): curve is Curve & PolynomialSegments {
   const c = curve as Partial<PolynomialSegments>;
   return typeof c.degree === 'number' && c.coefficients instanceof Float64Array;

@@ -102,6 +102,7 @@ export class LagrangeCurve implements Curve, PolynomialSegments {
   }
 }
 
+/** The Lagrange polynomial through `spec.points` (see LagrangeCurve). */
 export function createLagrange(spec: LagrangeSpec): LagrangeCurve {
   return new LagrangeCurve(spec);
 }

@@ -14,6 +14,7 @@ export function speedCurve(distance: Ease, velocity: (t: number) => number): Spe
   return Object.assign((t: number) => distance(t), { velocity });
 }
 
+/** Throws unless t is a normalized time in [0, 1]: what every ease accepts. */
 export function requireTime(t: number): number {
   if (!(t >= 0 && t <= 1)) throw new InvalidInputError('t', `must be a normalized time in [0, 1], got ${String(t)}`);
   return t;

@@ -422,3 +422,15 @@ describe('curves', () => {
     });
   });
 });
+
+describe('curves (overflow)', () => {
+  describe('createCurve', () => {
+    it('refuses finite points whose curve overflows, rather than returning Infinity later', () => {
+      // P1 - P0 = 2e308 overflows: every formulation's coefficients would be infinite
+      for (const kind of ['polyline', 'catmull-rom', 'b-spline', 'lagrange'] as const) {
+        const points = [[-1e308, 0, 0], [1e308, 0, 0], [-1e308, 1, 0], [1e308, 1, 0]];
+        expectInvalidInput(() => createCurve({ kind, points } as CurveSpec), 'points');
+      }
+    });
+  });
+});
