@@ -29,3 +29,22 @@ export { distanceTimeCurve } from './speed/distanceTime';
 export { velocityTimeCurve } from './speed/velocityTime';
 export { createPathMotion } from './speed/pathMotion';
 export type { PathMotion, PathMotionOptions } from './speed/pathMotion';
+
+// rotation: quaternions [x, y, z, w] on gl-matrix's layout
+export { slerp, nlerp } from './rotation/slerp';
+export { bisect, double } from './rotation/operators';
+export {
+  conjugate as quatConjugate, dot as quatDot, exp as quatExp, log as quatLog, multiply as quatMultiply,
+  normalizeQuat, rotationAngle, sphereAngle,
+} from './rotation/quaternion';
+export type { QuatLike } from './rotation/quaternion';
+export { createQuaternionSpline, QUATERNION_METHODS } from './rotation/quaternionSpline';
+export type { QuaternionMethod, QuaternionSpline } from './rotation/quaternionSpline';
+export { parameterizeByAngle } from './rotation/angularParameterization';
+export type { AngleParameterization } from './rotation/angularParameterization';
+export { createRotationMotion, createKeyedRotation } from './rotation/rotationMotion';
+export type { RotationMotion } from './rotation/rotationMotion';
+export {
+  EULER_ORDERS, quatFromEuler, eulerFromQuat, quatFromAxisAngle, axisAngleFromQuat, mat3FromQuat, quatFromMat3,
+} from './rotation/conversions';
+export type { EulerOrder } from './rotation/conversions';

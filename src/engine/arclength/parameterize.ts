@@ -41,10 +41,15 @@ export function parameterizeByArcLength(curve: Curve, options: ParameterizeOptio
   if (!(length > 0)) {
     throw new InvalidInputError('curve', 'has zero length: every point coincides, so distance along it cannot pick a position');
   }
-  return new TableParameterization(curve, table, options.tolerance ?? defaultTolerance(table.method));
+  return new TableParameterization(table, options.tolerance ?? defaultTolerance(table.method), curve);
 }
 
-class TableParameterization implements ArcLengthParameterization {
+/**
+ * The map between u and distance given by a length table (see parameterizeByArcLength).
+ * `curve` is needed only when the table's leaves are measured by quadrature; tables with
+ * linear leaves (chord sums, or the angles of a rotation curve) work without one.
+ */
+export class TableParameterization implements ArcLengthParameterization {
   readonly method: ArcLengthMethod;
   readonly length: number;
   private readonly n: number;
@@ -60,12 +65,13 @@ class TableParameterization implements ArcLengthParameterization {
   private lastByU = 0;
   private lastByS = 0;
 
-  constructor(curve: Curve, private readonly leaves: LengthTable, tolerance: number) {
+  constructor(private readonly leaves: LengthTable, tolerance: number, curve: Curve | null = null) {
     this.method = leaves.method;
     this.length = leaves.s[leaves.leafCount]!;
     this.n = leaves.segmentCount;
-    this.speed = segmentSpeed(curve);
-    this.speedSlope = segmentSpeedSlope(curve);
+    if (leaves.interior === 'quadrature' && !curve) throw new InvalidInputError('curve', 'is needed to measure inside quadrature leaves');
+    this.speed = curve ? segmentSpeed(curve) : () => NaN;
+    this.speedSlope = curve ? segmentSpeedSlope(curve) : () => NaN;
     const count = leaves.leafCount;
     this.u = new Float64Array(count + 1);
     for (let k = 0; k < count; k++) this.u[k] = (leaves.segment[k]! + leaves.v0[k]!) / this.n;
