@@ -66,6 +66,29 @@ export function compare(a: Timed, b: Timed, options: TimingOptions = {}): { a: n
   return { a: median(ta), b: median(tb) };
 }
 
+/**
+ * Median ns per operation of each of `sides`, measured like `compare` but for any number of
+ * sides: every side is warmed up twice over, then each round runs every side once, starting
+ * from a different side each round.
+ */
+export function compareMany(sides: readonly Timed[], options: TimingOptions = {}): number[] {
+  const warmupMs = options.warmupMs ?? 120;
+  const roundMs = options.roundMs ?? 25;
+  const rounds = options.rounds ?? 9;
+  // two warm-up passes: code shared between sides (one engine function reached from several
+  // sides) sees every side's types before any side is calibrated and timed
+  for (const t of sides) calibrate(t, warmupMs / 2, roundMs);
+  const reps = sides.map((t) => calibrate(t, warmupMs / 2, roundMs));
+  const results: number[][] = sides.map(() => []);
+  for (let r = 0; r < rounds; r++) {
+    for (let k = 0; k < sides.length; k++) {
+      const i = (r + k) % sides.length;
+      results[i]!.push(round(sides[i]!, reps[i]!));
+    }
+  }
+  return results.map(median);
+}
+
 /** Seeded PRNG (mulberry32), so random orders are the same every run. */
 export function mulberry32(seed: number): () => number {
   let a = seed >>> 0;
@@ -84,12 +107,17 @@ const HEADER: Row = ['measure', 'inbetween', 'three.js', 'ratio', 'goal', 'met?'
 
 /** Prints a plain-text table with the bench's fixed columns. */
 export function printTable(title: string, rows: readonly Row[], notes: readonly string[] = []): void {
-  const all = [HEADER, ...rows];
-  const widths = HEADER.map((_, c) => Math.max(...all.map((r) => r[c]!.length)));
-  const line = (r: Row): string => r.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]!) : cell.padStart(widths[c]!))).join(' | ');
+  printGrid(title, HEADER, rows, notes);
+}
+
+/** Prints a plain-text table with any columns: the first left-aligned, the rest right-aligned. */
+export function printGrid(title: string, header: readonly string[], rows: ReadonlyArray<readonly string[]>, notes: readonly string[] = []): void {
+  const all = [header, ...rows];
+  const widths = header.map((_, c) => Math.max(...all.map((r) => r[c]!.length)));
+  const line = (r: readonly string[]): string => r.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]!) : cell.padStart(widths[c]!))).join(' | ');
   const rule = widths.map((w) => '-'.repeat(w)).join('-+-');
   console.log(`\n${title}`);
-  console.log(line(HEADER));
+  console.log(line(header));
   console.log(rule);
   for (const r of rows) console.log(line(r));
   for (const n of notes) console.log(`  ${n}`);

@@ -1,6 +1,7 @@
 /**
  * npm run bench: the engine's Catmull-Rom curves and arc length side by side with three.js
- * CatmullRomCurve3 on the same points, in one run. Prints plain-text tables of accuracy,
+ * CatmullRomCurve3 on the same points, then (bench/rotation.ts) slerp and quaternion splines
+ * against three.js and gl-matrix, in one run. Prints plain-text tables of accuracy,
  * time and the ratio three.js / inbetween (above 1: inbetween is better, i.e. more accurate
  * or faster). Goals are reported, never asserted; the process fails only when the two
  * curves are not the same curve (then no comparison would be fair).
@@ -13,6 +14,7 @@ import {
 import { compare, mulberry32, ns, printTable, sci, times, type Row } from './harness';
 import { CASES, threeCurveType, type BenchCase } from './pointSets';
 import { legendreRule, ourDerivativeLength, ReferenceCurve, ruleSelfCheck } from './reference';
+import { rotationBench } from './rotation';
 
 const started = performance.now();
 
@@ -429,6 +431,7 @@ function main(): void {
   sampleTable(cases);
   batchTable(cases);
   constructionTable(cases);
+  rotationBench();
   console.log(`\nbench done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 
