@@ -1,6 +1,6 @@
 import { CLOSABLE_KINDS, PARAMETERIZATIONS } from './derive';
 import { pathKey } from './sample';
-import type { EasePreset, PathDoc, PathKey, Project, TimingDoc, Vec3 } from './schema';
+import type { EasePreset, PathDoc, PathKey, Project, Quat, RotationDoc, TimingDoc, Vec3 } from './schema';
 
 /**
  * Edits of the project, each a pure function returning a new project that shares every
@@ -115,8 +115,10 @@ export function timingKeyBounds(timing: TimingDoc, list: TimingKeyList, index: n
   const keys = timing[list];
   const last = keys.length - 1;
   const fixedTime = index === 0 || index === last;
-  const tMin = fixedTime ? keys[index]![0] : keys[index - 1]![0] + MIN_KEY_GAP;
-  const tMax = fixedTime ? keys[index]![0] : keys[index + 1]![0] - MIN_KEY_GAP;
+  let tMin = fixedTime ? keys[index]![0] : keys[index - 1]![0] + MIN_KEY_GAP;
+  let tMax = fixedTime ? keys[index]![0] : keys[index + 1]![0] - MIN_KEY_GAP;
+  // neighbours closer than two gaps (possible in a file): the key stays where it is in time
+  if (tMin > tMax) tMin = tMax = keys[index]![0];
   if (list === 'distanceKeys') {
     if (fixedTime) return { tMin, tMax, yMin: keys[index]![1], yMax: keys[index]![1] };
     return { tMin, tMax, yMin: keys[index - 1]![1], yMax: keys[index + 1]![1] };
@@ -155,4 +157,53 @@ export function removeTimingKey(project: Project, list: TimingKeyList, index: nu
 /** Replaces the whole project (opening a file), as one undoable step. */
 export function replaceProject(_: Project, next: Project): Project {
   return next;
+}
+
+// orientation keys
+
+function withRotation(project: Project, edit: (rotation: RotationDoc) => RotationDoc): Project {
+  return { ...project, rotation: edit(project.rotation) };
+}
+
+export function setRotationMethod(project: Project, method: RotationDoc['method']): Project {
+  return withRotation(project, (r) => ({ ...r, method }));
+}
+
+export function setRotationTiming(project: Project, timing: RotationDoc['timing']): Project {
+  return withRotation(project, (r) => ({ ...r, timing }));
+}
+
+/** Keys closer in time than this are the same key: setting one there replaces it. */
+export const ROTATION_KEY_MERGE_SEC = 1e-3;
+
+/** Sets the orientation at timeSec: replaces a key there, or inserts one in time order. */
+export function setRotationKeyAt(project: Project, timeSec: number, q: Quat): { project: Project; index: number } {
+  const keys = project.rotation.keys;
+  const t = Math.max(0, timeSec);
+  const existing = keys.findIndex((k) => Math.abs(k.timeSec - t) < ROTATION_KEY_MERGE_SEC);
+  if (existing >= 0) {
+    return { project: withRotation(project, (r) => ({ ...r, keys: keys.map((k, i) => (i === existing ? { ...k, q } : k)) })), index: existing };
+  }
+  const index = keys.filter((k) => k.timeSec < t).length;
+  const next = keys.slice();
+  next.splice(index, 0, { timeSec: t, q });
+  return { project: withRotation(project, (r) => ({ ...r, keys: next })), index };
+}
+
+export function setRotationKeyQuat(project: Project, index: number, q: Quat): Project {
+  return withRotation(project, (r) => ({ ...r, keys: r.keys.map((k, i) => (i === index ? { ...k, q } : k)) }));
+}
+
+/** Moves a key in time, kept between its neighbours (so keys stay in order) and at or after 0. */
+export function moveRotationKeyTime(project: Project, index: number, timeSec: number): Project {
+  return withRotation(project, (r) => {
+    const before = r.keys[index - 1]?.timeSec ?? -Infinity;
+    const after = r.keys[index + 1]?.timeSec ?? Infinity;
+    const t = Math.min(after - ROTATION_KEY_MERGE_SEC, Math.max(before + ROTATION_KEY_MERGE_SEC, 0, timeSec));
+    return { ...r, keys: r.keys.map((k, i) => (i === index ? { ...k, timeSec: t } : k)) };
+  });
+}
+
+export function removeRotationKey(project: Project, index: number): Project {
+  return withRotation(project, (r) => ({ ...r, keys: r.keys.filter((_, i) => i !== index) }));
 }

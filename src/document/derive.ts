@@ -1,9 +1,9 @@
 import {
-  createCurve, distanceTimeCurve, easeConstantAcceleration, easeCubic, easeLinear, easeSine,
+  createCurve, createKeyedRotation, createQuaternionSpline, createRotationMotion, distanceTimeCurve, easeConstantAcceleration, easeCubic, easeLinear, easeSine,
   easeSinePiecewise, InvalidInputError, velocityTimeCurve,
-  type Curve, type CurveSpec, type SpeedCurve,
+  type Curve, type CurveSpec, type QuaternionSpline, type SpeedCurve,
 } from '../engine/index';
-import type { PathDoc, TimingDoc, Vec3 } from './schema';
+import type { PathDoc, RotationDoc, TimingDoc, Vec3 } from './schema';
 
 /** Curve kinds whose keys carry tangents the user can drag. */
 export const TANGENT_KINDS = new Set(['hermite', 'bezier']);
@@ -104,5 +104,38 @@ export function buildEase(timing: TimingDoc): Built<SpeedCurve> {
           case 'constant-acceleration': return easeConstantAcceleration(preset.t1, preset.t2);
         }
     }
+  });
+}
+
+/** The orientation track as the engine sees it: the curve through the keys and orientation over time. */
+export interface RotationBuild {
+  /** null with fewer than two keys. */
+  readonly spline: QuaternionSpline | null;
+  /** Orientation at any time of the motion: held before the first key and after the last. */
+  orientationAt(timeSec: number, out: Float64Array): Float64Array;
+}
+
+/**
+ * Orientation over [0, durationSec] from the keys: with 'keys' timing each key is reached at
+ * its time; 'even' turns at constant angular speed over the whole motion; 'path-ease' turns
+ * by the fraction of the path covered (the speed control's ease). null without keys (the
+ * object then faces along the path).
+ */
+export function buildRotation(rotation: RotationDoc, durationSec: number, ease: SpeedCurve | null): Built<RotationBuild | null> {
+  return attempt(() => {
+    const keys = rotation.keys;
+    if (keys.length === 0) return null;
+    if (keys.length === 1) {
+      const q = keys[0]!.q;
+      return { spline: null, orientationAt: (_t: number, out: Float64Array) => (out.set(q), out) };
+    }
+    const spline = createQuaternionSpline(keys.map((k) => k.q), { method: rotation.method });
+    if (rotation.timing === 'keys') {
+      const keyed = createKeyedRotation(spline, keys.map((k) => k.timeSec));
+      const first = keys[0]!.timeSec, last = keys[keys.length - 1]!.timeSec;
+      return { spline, orientationAt: (t: number, out: Float64Array) => keyed.orientationAt(Math.min(last, Math.max(first, t)), out) };
+    }
+    const paced = createRotationMotion(spline, rotation.timing === 'even' || !ease ? easeLinear() : ease, { durationSec });
+    return { spline, orientationAt: (t: number, out: Float64Array) => paced.orientationAt(Math.min(durationSec, Math.max(0, t)), out) };
   });
 }

@@ -1,11 +1,14 @@
 import { PROJECT_VERSION } from './schema';
 
 /**
- * One step per version: MIGRATIONS[v] turns a version-v project into version v + 1.
- * Version 1 is the first, so the table is empty; a change to the schema adds a step here
- * and bumps PROJECT_VERSION, and old files keep opening.
+ * One step per version: MIGRATIONS[v] turns a version-v project into version v + 1. A
+ * change to the schema adds a step here and bumps PROJECT_VERSION, and old files keep
+ * opening.
  */
-const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<string, unknown>> = {};
+const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<string, unknown>> = {
+  // 2 added orientation keys; a version-1 project had none (its object faced along the path)
+  1: (project) => ({ ...project, rotation: { method: 'bezier', timing: 'keys', keys: [] } }),
+};
 
 export class MigrationError extends Error {
   constructor(readonly field: string, message: string) {

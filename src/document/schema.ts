@@ -1,8 +1,8 @@
 import { z } from 'zod';
-import { CURVE_KINDS } from '../engine/index';
+import { CURVE_KINDS, QUATERNION_METHODS } from '../engine/index';
 
 /** The version this editor writes. Older files are migrated on load (see migrations.ts). */
-export const PROJECT_VERSION = 1;
+export const PROJECT_VERSION = 2;
 
 const finite = z.number().refine(Number.isFinite, 'must be a finite number');
 /** Scene coordinates stay within a million units: far beyond any shot, far below overflow. */
@@ -50,6 +50,8 @@ export const timingSchema = z.object({
   velocityKeys: z.array(pair).min(2),
 }).superRefine((timing, ctx) => {
   const { preset, distanceKeys, velocityKeys } = timing;
+  // refinements run even when .min(2) failed: the lists may be empty here
+  if (distanceKeys.length < 2 || velocityKeys.length < 2) return;
   if (preset.k2 < preset.k1) ctx.addIssue({ code: 'custom', path: ['preset', 'k2'], message: 'must not be less than k1' });
   if (preset.t2 < preset.t1) ctx.addIssue({ code: 'custom', path: ['preset', 't2'], message: 'must not be less than t1' });
   const first = distanceKeys[0]!, last = distanceKeys[distanceKeys.length - 1]!;
@@ -71,6 +73,27 @@ export const timingSchema = z.object({
   }
 });
 
+/** A unit quaternion [x, y, z, w]; files may carry rounding, so within 1e-6 of unit length. */
+const unitQuat = z.tuple([finite, finite, finite, finite])
+  .refine((q) => Math.abs(Math.hypot(...q) - 1) <= 1e-6, 'must be a unit quaternion [x, y, z, w]');
+
+export const ROTATION_TIMINGS = ['keys', 'even', 'path-ease'] as const;
+
+export const rotationSchema = z.object({
+  /** How orientation moves between keys (the engine's createQuaternionSpline methods). */
+  method: z.enum(QUATERNION_METHODS as [typeof QUATERNION_METHODS[number], ...typeof QUATERNION_METHODS[number][]]),
+  /** 'keys': each key at its time; 'even': constant angular speed over the motion; 'path-ease': the angle turned follows the speed control's ease. */
+  timing: z.enum(ROTATION_TIMINGS),
+  /** Orientation keys in time; none means the object faces along the path. */
+  keys: z.array(z.object({ timeSec: finite.refine((t) => t >= 0, 'must not be negative'), q: unitQuat })),
+}).superRefine((rotation, ctx) => {
+  rotation.keys.forEach((key, i) => {
+    if (i > 0 && !(key.timeSec > rotation.keys[i - 1]!.timeSec)) {
+      ctx.addIssue({ code: 'custom', path: ['keys', i, 'timeSec'], message: 'must be later than the key before' });
+    }
+  });
+});
+
 export const projectSchema = z.object({
   version: z.literal(PROJECT_VERSION),
   name: z.string().max(200),
@@ -78,6 +101,7 @@ export const projectSchema = z.object({
   fps: finite.refine((x) => x >= 1 && x <= 240, 'must lie in [1, 240]'),
   path: pathSchema,
   timing: timingSchema,
+  rotation: rotationSchema,
 });
 
 export type Vec3 = [number, number, number];
@@ -85,4 +109,7 @@ export type PathKey = z.infer<typeof pathKeySchema>;
 export type PathDoc = z.infer<typeof pathSchema>;
 export type TimingDoc = z.infer<typeof timingSchema>;
 export type EasePreset = (typeof EASE_PRESETS)[number];
+export type RotationDoc = z.infer<typeof rotationSchema>;
+export type RotationKey = RotationDoc['keys'][number];
+export type Quat = [number, number, number, number];
 export type Project = z.infer<typeof projectSchema>;

@@ -35,7 +35,7 @@ export { slerp, nlerp } from './rotation/slerp';
 export { bisect, double } from './rotation/operators';
 export {
   conjugate as quatConjugate, dot as quatDot, exp as quatExp, log as quatLog, multiply as quatMultiply,
-  normalizeQuat, rotationAngle, sphereAngle,
+  normalizeQuat, rotateVector, rotationAngle, sphereAngle,
 } from './rotation/quaternion';
 export type { QuatLike } from './rotation/quaternion';
 export { createQuaternionSpline, QUATERNION_METHODS } from './rotation/quaternionSpline';
@@ -45,6 +45,6 @@ export type { AngleParameterization } from './rotation/angularParameterization';
 export { createRotationMotion, createKeyedRotation } from './rotation/rotationMotion';
 export type { RotationMotion } from './rotation/rotationMotion';
 export {
-  EULER_ORDERS, quatFromEuler, eulerFromQuat, quatFromAxisAngle, axisAngleFromQuat, mat3FromQuat, quatFromMat3,
+  EULER_ORDERS, quatFromEuler, eulerFromQuat, quatFromAxisAngle, axisAngleFromQuat, mat3FromQuat, quatFromMat3, quatFromForwardUp,
 } from './rotation/conversions';
 export type { EulerOrder } from './rotation/conversions';

@@ -1,8 +1,10 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
 import type { Curve, PathMotion, Vec3Like } from '../engine/index';
 
 const PATH_SAMPLES = 512;
+const MAX_DOTS = 2000;
 const COLORS = {
   background: 0x1d2026,
   path: 0x7fb2ff,
@@ -15,8 +17,9 @@ const COLORS = {
 /**
  * The 3D preview of a path and the object travelling it: the curve as a line, its key
  * points, a dot at the object's position on every frame (their spacing is the speed
- * control made visible) and the object itself, pointing along the path. Time is passed
- * in (setTime), so a test can put it at any frame. Renders only when asked.
+ * control made visible) and the object itself, a small plane, facing along the path or
+ * turned by the orientation keys, with a rotation gizmo to key it. Time is passed in
+ * (setTime), so a test can put it at any frame. Renders only when asked.
  */
 export class PathPreview {
   readonly renderer: THREE.WebGLRenderer;
@@ -38,6 +41,8 @@ export class PathPreview {
   private readonly tangent = new Float64Array(3);
   private readonly bounds = new THREE.Box3();
   private framed = false;
+  private gizmo: TransformControls | null = null;
+  private gizmoHandlers: { onStart(): void; onChange(q: Float64Array): void; onEnd(): void } | null = null;
 
   constructor(canvas: HTMLCanvasElement) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
@@ -52,7 +57,7 @@ export class PathPreview {
 
     this.pathLine = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: COLORS.path }));
     this.frameDots = new THREE.InstancedMesh(this.dotGeometry, this.dotMaterial, 0);
-    this.object = makeArrow();
+    this.object = makePlane();
     this.scene.add(this.pathLine, this.keyGroup, this.frameDots, this.object);
 
     this.camera.position.set(7, 9, 12);
@@ -94,13 +99,15 @@ export class PathPreview {
   /** Sets the speed control; the dots mark the object's position at every frame. */
   setMotion(motion: PathMotion | null, fps: number): void {
     this.motion = motion;
-    const frames = motion ? Math.max(1, Math.round(motion.durationSec * fps)) : -1;
+    // one dot a frame, up to MAX_DOTS (a long shot at a high rate is drawn every few frames)
+    const frames = motion ? Math.min(MAX_DOTS, Math.max(1, Math.round(motion.durationSec * fps))) : -1;
+    const dt = motion ? motion.durationSec / frames : 0;
     this.scene.remove(this.frameDots);
     this.frameDots.dispose();
     this.frameDots = new THREE.InstancedMesh(this.dotGeometry, this.dotMaterial, frames + 1);
     const place = new THREE.Matrix4();
     for (let f = 0; f <= frames; f++) {
-      motion!.positionAt(Math.min(motion!.durationSec, f / fps), this.position);
+      motion!.positionAt(Math.min(motion!.durationSec, f * dt), this.position);
       place.makeTranslation(this.position[0]!, this.position[1]!, this.position[2]!);
       this.frameDots.setMatrixAt(f, place);
     }
@@ -108,16 +115,23 @@ export class PathPreview {
     this.scene.add(this.frameDots);
   }
 
-  /** Puts the object where the motion has it at `timeSec`, facing along the path. */
-  setTime(timeSec: number): void {
+  /**
+   * Puts the object where the motion has it at `timeSec`: turned by `orientation` (a unit
+   * quaternion [x, y, z, w], nose along local +z) when given, else facing along the path.
+   */
+  setTime(timeSec: number, orientation: ArrayLike<number> | null = null): void {
     const motion = this.motion, curve = this.curve;
     this.object.visible = motion !== null && curve !== null;
     if (!motion || !curve) return;
     const t = Math.min(motion.durationSec, Math.max(0, timeSec));
     const u = motion.parameterAt(t);
     curve.point(u, this.position);
-    curve.derivative(u, this.tangent);
     this.object.position.set(this.position[0]!, this.position[1]!, this.position[2]!);
+    if (orientation) {
+      this.object.quaternion.set(orientation[0]!, orientation[1]!, orientation[2]!, orientation[3]!);
+      return;
+    }
+    curve.derivative(u, this.tangent);
     const speed = Math.hypot(this.tangent[0]!, this.tangent[1]!, this.tangent[2]!);
     if (speed > 1e-12) {
       this.object.lookAt(
@@ -126,6 +140,40 @@ export class PathPreview {
         this.position[2]! + this.tangent[2]! / speed,
       );
     }
+  }
+
+  /**
+   * Shows a rotation gizmo (three.js TransformControls) on the object, or hides it with
+   * null. Dragging it reports the object's new orientation; orbiting pauses meanwhile.
+   */
+  setRotationGizmo(handlers: { onStart(): void; onChange(q: Float64Array): void; onEnd(): void } | null): void {
+    this.gizmoHandlers = handlers;
+    if (!handlers) {
+      if (this.gizmo) {
+        this.gizmo.detach();
+        this.scene.remove(this.gizmo.getHelper());
+      }
+      return;
+    }
+    if (!this.gizmo) {
+      const gizmo = new TransformControls(this.camera, this.renderer.domElement);
+      gizmo.setMode('rotate');
+      gizmo.setSpace('local');
+      gizmo.size = 0.8;
+      gizmo.addEventListener('dragging-changed', (event) => {
+        this.controls.enabled = !event.value;
+        if (event.value) this.gizmoHandlers?.onStart();
+        else this.gizmoHandlers?.onEnd();
+      });
+      gizmo.addEventListener('objectChange', () => {
+        const q = this.object.quaternion;
+        this.gizmoHandlers?.onChange(Float64Array.of(q.x, q.y, q.z, q.w));
+      });
+      gizmo.addEventListener('change', () => this.render());
+      this.gizmo = gizmo;
+    }
+    this.gizmo.attach(this.object);
+    this.scene.add(this.gizmo.getHelper());
   }
 
   /** Points the camera at the key points, from above and to the side. */
@@ -154,6 +202,7 @@ export class PathPreview {
 
   dispose(): void {
     this.controls.dispose();
+    this.gizmo?.dispose();
     this.renderer.dispose();
     this.keyGeometry.dispose();
     this.dotGeometry.dispose();
@@ -161,16 +210,27 @@ export class PathPreview {
   }
 }
 
-/** An arrow made of primitives, pointing down its local +z (what lookAt aims). */
-function makeArrow(): THREE.Group {
+/**
+ * A small plane made of primitives, nose along local +z, up along +y, right wing along -x:
+ * its heading, pitch and bank can all be read at a glance, which an arrow's roll cannot.
+ */
+function makePlane(): THREE.Group {
   const group = new THREE.Group();
-  const material = new THREE.MeshStandardMaterial({ color: COLORS.object, emissive: 0x330000 });
-  const head = new THREE.Mesh(new THREE.ConeGeometry(0.22, 0.5, 20), material);
-  head.rotation.x = Math.PI / 2;
-  head.position.z = 0.15;
-  const body = new THREE.Mesh(new THREE.CylinderGeometry(0.09, 0.09, 0.45, 16), material);
-  body.rotation.x = Math.PI / 2;
-  body.position.z = -0.25;
-  group.add(head, body);
+  const body = new THREE.MeshStandardMaterial({ color: COLORS.object, emissive: 0x330000 });
+  const wing = new THREE.MeshStandardMaterial({ color: 0xf2f2f2 });
+  const fin = new THREE.MeshStandardMaterial({ color: 0xffd166 });
+  const fuselage = new THREE.Mesh(new THREE.CylinderGeometry(0.07, 0.05, 0.7, 14), body);
+  fuselage.rotation.x = Math.PI / 2;
+  const nose = new THREE.Mesh(new THREE.ConeGeometry(0.07, 0.18, 14), body);
+  nose.rotation.x = Math.PI / 2;
+  nose.position.z = 0.44;
+  const wings = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.025, 0.16), wing);
+  wings.position.z = 0.06;
+  const tailplane = new THREE.Mesh(new THREE.BoxGeometry(0.34, 0.02, 0.1), wing);
+  tailplane.position.z = -0.3;
+  const rudder = new THREE.Mesh(new THREE.BoxGeometry(0.02, 0.18, 0.12), fin);
+  rudder.position.set(0, 0.09, -0.3);
+  group.add(fuselage, nose, wings, tailplane, rudder);
+  group.scale.setScalar(2);
   return group;
 }

@@ -146,6 +146,12 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
     }
     const d = drag.current;
     if (!d) return;
+    // an undo or an edit in the middle of the drag ended its gesture: the drag ends with it
+    if (!store.inGesture) {
+      drag.current = null;
+      setBlocked(null);
+      return;
+    }
     const t = tOf(x);
     const value = d.list === 'distanceKeys' ? sOf(y) : (1 - (y - velocityTop) / VELOCITY_HEIGHT) * d.velocityScale;
     const bounds = timingKeyBounds(store.project.timing, d.list, d.index);

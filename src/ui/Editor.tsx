@@ -1,13 +1,18 @@
 import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import {
-  parseProject, removeKey, removeTimingKey, replaceProject, sampleProject, serializeProject, setName,
-  type ProjectStore, type SaveState,
+  parseProject, removeKey, removeRotationKey, removeTimingKey, replaceProject, sampleProject, serializeProject, setName,
+  setRotationKeyAt, setRotationKeyQuat,
+  type ProjectStore, type Quat, type SaveState,
 } from '../document/index';
+import { quatFromForwardUp, type Curve, type PathMotion } from '../engine/index';
 import { DistanceTimePanel, type TimingSelection } from './DistanceTimePanel';
 import { PanelBoundary } from './PanelBoundary';
 import { PathPanel } from './PathPanel';
 import { useCurveModel, useMotionModel } from './pathModel';
 import { PreviewPanel } from './PreviewPanel';
+import { RotationPanel } from './RotationPanel';
+import { useRotationModel } from './rotationModel';
+import { formatNumber } from './viewMath';
 import { loadViewState, saveViewState, type ViewState } from './viewState';
 import './styles.css';
 
@@ -21,12 +26,26 @@ export interface EditorProps {
   keyboard?: 'page' | 'focus';
 }
 
-type Selection = { type: 'path'; index: number } | ({ type: 'timing' } & NonNullable<TimingSelection>) | null;
+type Selection =
+  | { type: 'path'; index: number }
+  | ({ type: 'timing' } & NonNullable<TimingSelection>)
+  | { type: 'rotation'; index: number }
+  | null;
 
-function isTextEntry(target: EventTarget | null): boolean {
+/**
+ * Whether the focused control uses this key itself: text fields every key, menus the
+ * arrows and Space, sliders the arrows, Home and End, buttons and checkboxes Space and Enter.
+ */
+function keyBelongsToControl(target: EventTarget | null, key: string): boolean {
   if (!(target instanceof HTMLElement)) return false;
-  const tag = target.tagName;
-  return tag === 'TEXTAREA' || tag === 'SELECT' || (tag === 'INPUT' && !['checkbox', 'range', 'button'].includes((target as HTMLInputElement).type)) || target.isContentEditable;
+  if (target.isContentEditable || target.tagName === 'TEXTAREA') return true;
+  if (target.tagName === 'SELECT') return key.startsWith('Arrow') || key === ' ' || key === 'Home' || key === 'End';
+  if (target.tagName === 'BUTTON') return key === ' ' || key === 'Enter';
+  if (target.tagName !== 'INPUT') return false;
+  const type = (target as HTMLInputElement).type;
+  if (type === 'range') return key.startsWith('Arrow') || key === 'Home' || key === 'End' || key === 'PageUp' || key === 'PageDown';
+  if (type === 'checkbox' || type === 'button') return key === ' ' || key === 'Enter';
+  return true;
 }
 
 /**
@@ -55,8 +74,16 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
   const [timeSec, setTimeSec] = useState(0);
   const [playing, setPlaying] = useState(false);
   const [viewState, setViewState] = useState<ViewState>(loadViewState);
+  const viewStateRef = useRef(viewState);
+  viewStateRef.current = viewState;
   const [notice, setNotice] = useState<{ kind: 'error' | 'info'; text: string } | null>(initialNotice ? { kind: 'error', text: initialNotice } : null);
   const fileInput = useRef<HTMLInputElement>(null);
+  // information fades after a while; a refusal stays until it is dismissed
+  useEffect(() => {
+    if (notice?.kind !== 'info') return;
+    const timer = setTimeout(() => setNotice(null), 6000);
+    return () => clearTimeout(timer);
+  }, [notice]);
   const duration = project.timing.durationSec;
   const fps = project.fps;
 
@@ -104,7 +131,13 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
     if (selection.type === 'path') {
       if (!store.project.path.keys[selection.index]) return;
       store.apply(`Delete key ${selection.index + 1}`, (p) => removeKey(p, selection.index));
+    } else if (selection.type === 'rotation') {
+      if (!store.project.rotation.keys[selection.index]) return;
+      store.apply(`Delete orientation key ${selection.index + 1}`, (p) => removeRotationKey(p, selection.index));
     } else {
+      // a speed key is only deleted while its curve is the one on show
+      const showing = store.project.timing.mode === (selection.list === 'distanceKeys' ? 'distance-time' : 'velocity-time');
+      if (!showing || viewStateRef.current.bottomTab !== 'speed') return;
       const keys = store.project.timing[selection.list];
       if (selection.index <= 0 || selection.index >= keys.length - 1) {
         setNotice({ kind: 'info', text: 'The first and last keys of a speed curve stay: they pin the start and the end.' });
@@ -115,9 +148,43 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
     setSelection(null);
   }, [selection, store]);
 
+  const objectPosition = useMemo(() => (motion.motion ? motion.motion.positionAt(Math.min(motion.motion.durationSec, clampedTime)) : null), [motion, clampedTime]);
+  const rotationModel = useRotationModel(project.rotation, duration, motion.ease);
+  // the keyed orientation now, else the plane's own along the path (what keying would capture)
+  const keyedOrientation = useMemo(() => (rotationModel.build ? rotationModel.build.orientationAt(clampedTime, new Float64Array(4)) : null), [rotationModel, clampedTime]);
+  const orientation = useMemo(() => keyedOrientation ?? facingAlongPath(curve.curve, motion.motion, clampedTime), [keyedOrientation, curve, motion, clampedTime]);
+
+  // the gizmo keys the orientation at the playhead: it edits the key there, or makes one
+  const gizmoKey = useRef<number>(-1);
+  const gizmo = viewState.gizmo && orientation ? {
+    onStart: () => {
+      store.beginGesture(`Rotate orientation at ${formatNumber(clampedTime, 2)} s`);
+      const current = store.project;
+      const result = setRotationKeyAt(current, clampedTime, Array.from(orientation) as Quat);
+      store.updateGesture(() => result.project);
+      gizmoKey.current = result.index;
+      setSelection({ type: 'rotation', index: result.index });
+      updateViewState({ bottomTab: 'rotation' });
+    },
+    onChange: (q: Float64Array) => {
+      if (gizmoKey.current >= 0) store.updateGesture((p) => setRotationKeyQuat(p, gizmoKey.current, Array.from(q) as Quat));
+    },
+    onEnd: () => {
+      store.endGesture();
+      gizmoKey.current = -1;
+    },
+  } : null;
+
+  const keyOrientationNow = useCallback(() => {
+    if (!orientation) return;
+    const result = setRotationKeyAt(store.project, clampedTime, Array.from(orientation) as Quat);
+    store.apply(`Key orientation at ${formatNumber(clampedTime, 2)} s`, () => result.project);
+    setSelection({ type: 'rotation', index: result.index });
+  }, [orientation, clampedTime, store]);
+
   useEffect(() => {
     const onKey = (event: KeyboardEvent) => {
-      if (!active.current || isTextEntry(event.target)) return;
+      if (!active.current || keyBelongsToControl(event.target, event.key)) return;
       const mod = event.ctrlKey || event.metaKey;
       const key = event.key.toLowerCase();
       if (mod && key === 'z') {
@@ -143,13 +210,15 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
         goTo((Math.round(clampedTime * fps) + step) / fps);
       } else if (event.key === 'Escape') {
         setSelection(null);
+      } else if (!mod && key === 'i') {
+        keyOrientationNow();
+      } else if (!mod && key === 'r') {
+        updateViewState({ gizmo: !viewStateRef.current.gizmo });
       }
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
-  }, [store, deleteSelection, goTo, duration, fps, clampedTime, togglePlay]);
-
-  const objectPosition = useMemo(() => (motion.motion ? motion.motion.positionAt(Math.min(motion.motion.durationSec, clampedTime)) : null), [motion, clampedTime]);
+  }, [store, deleteSelection, goTo, duration, fps, clampedTime, togglePlay, keyOrientationNow, updateViewState]);
 
   const download = () => {
     const blob = new Blob([serializeProject(store.project)], { type: 'application/json' });
@@ -223,14 +292,50 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
           path={project.path} curve={curve} motion={motion} fps={fps} durationSec={duration} timeSec={clampedTime}
           playing={playing} loop={viewState.loop} selected={pathSelected}
           onTime={goTo} onTogglePlay={togglePlay} onLoop={(loop) => updateViewState({ loop })}
+          orientation={keyedOrientation} gizmo={gizmo} onToggleGizmo={() => updateViewState({ gizmo: !viewState.gizmo })}
         />
-        <DistanceTimePanel
-          store={store} timing={project.timing} fps={fps} ease={motion.ease} easeError={motion.easeError}
-          length={curve.arcLength?.length ?? null} timeSec={clampedTime} onScrub={goTo}
-          selected={timingSelected} onSelect={(s) => setSelection(s ? { type: 'timing', ...s } : null)}
-        />
+        <div className="bottom-area">
+          <div className="tabs" role="tablist">
+            {(['speed', 'rotation'] as const).map((tab) => (
+              <button key={tab} type="button" role="tab" aria-selected={viewState.bottomTab === tab} data-testid={`tab-${tab}`}
+                className={viewState.bottomTab === tab ? 'active' : ''} onClick={() => updateViewState({ bottomTab: tab })}>
+                {tab === 'speed' ? 'Speed along the path' : `Rotation (${project.rotation.keys.length} keys)`}
+              </button>
+            ))}
+          </div>
+          {viewState.bottomTab === 'speed' ? (
+            <DistanceTimePanel
+              store={store} timing={project.timing} fps={fps} ease={motion.ease} easeError={motion.easeError}
+              length={curve.arcLength?.length ?? null} timeSec={clampedTime} onScrub={goTo}
+              selected={timingSelected} onSelect={(s) => setSelection(s ? { type: 'timing', ...s } : null)}
+            />
+          ) : (
+            <RotationPanel
+              store={store} rotation={project.rotation} durationSec={duration} fps={fps} ease={motion.ease} model={rotationModel}
+              orientation={orientation} timeSec={clampedTime} onScrub={goTo}
+              selected={selection?.type === 'rotation' ? selection.index : null}
+              onSelect={(index) => setSelection(index === null ? null : { type: 'rotation', index })}
+              eulerOrder={viewState.eulerOrder} onEulerOrder={(eulerOrder) => updateViewState({ eulerOrder })}
+            />
+          )}
+        </div>
       </main>
       </PanelBoundary>
     </div>
   );
+}
+
+const UP = Float64Array.of(0, 1, 0);
+
+/** The plane's orientation when no keys turn it: nose along the path, head up. */
+function facingAlongPath(curve: Curve | null, motion: PathMotion | null, timeSec: number): Float64Array | null {
+  if (!curve || !motion) return null;
+  const tangent = curve.derivative(motion.parameterAt(Math.min(motion.durationSec, timeSec)));
+  if (Math.hypot(tangent[0]!, tangent[1]!, tangent[2]!) === 0) return null;
+  try {
+    return quatFromForwardUp(new Float64Array(4), tangent, UP);
+  } catch {
+    // flying straight up or down: no heading to keep the head up against
+    return null;
+  }
 }

@@ -26,7 +26,9 @@ export interface NumberFieldProps {
  */
 export function NumberField(props: NumberFieldProps) {
   const { label, value, onChange, step = 0.1, min = -Infinity, max = Infinity, digits = 3, unit, testId, disabled } = props;
-  const [text, setText] = useState(formatNumber(value, digits));
+  // what the user is typing; null when the field shows the value itself
+  const [draft, setDraft] = useState<string | null>(null);
+  const text = draft ?? formatNumber(value, digits);
   const [message, setMessage] = useState<{ kind: 'error' | 'note'; text: string } | null>(null);
   const editing = useRef(false);
   const input = useRef<HTMLInputElement>(null);
@@ -40,24 +42,19 @@ export function NumberField(props: NumberFieldProps) {
   const error = message?.kind === 'error' ? message.text : null;
   const scrub = useRef<{ x: number; start: number; moved: boolean } | null>(null);
 
-  useEffect(() => {
-    if (!editing.current) setText(formatNumber(value, digits));
-  }, [value, digits]);
-
   const clamp = (x: number) => Math.min(max, Math.max(min, x));
 
   const commit = () => {
     if (!editing.current) return;
     editing.current = false;
+    setDraft(null);
     const parsed = Number(text.trim());
     if (text.trim() === '' || !Number.isFinite(parsed)) {
       setMessage({ kind: 'error', text: `"${text}" is not a number; kept ${formatNumber(value, digits)}` });
-      setText(formatNumber(value, digits));
       return;
     }
     const next = clamp(parsed);
     setMessage(next !== parsed ? { kind: 'note', text: `kept within ${formatNumber(min, digits)} to ${formatNumber(max, digits)}` } : null);
-    setText(formatNumber(next, digits));
     if (next !== value) onChange(next);
   };
 
@@ -69,12 +66,13 @@ export function NumberField(props: NumberFieldProps) {
     } else if (event.key === 'Escape') {
       editing.current = false;
       setMessage(null);
-      setText(formatNumber(value, digits));
+      setDraft(null);
       input.current?.blur();
     } else if (event.key === 'ArrowUp' || event.key === 'ArrowDown') {
       event.preventDefault();
       const next = clamp(value + (event.key === 'ArrowUp' ? 1 : -1) * step * (event.shiftKey ? 10 : 1));
       editing.current = false;
+      setDraft(null);
       setMessage(null);
       onChange(next);
     }
@@ -115,12 +113,12 @@ export function NumberField(props: NumberFieldProps) {
         data-testid={testId}
         aria-invalid={error ? true : undefined}
         onFocus={(event) => {
-          setMessage(null);
+          if (message) setMessage(null);
           event.target.select();
         }}
         onChange={(event) => {
           editing.current = true;
-          setText(event.target.value);
+          setDraft(event.target.value);
         }}
         onBlur={commit}
         onKeyDown={onKeyDown}
@@ -140,7 +138,7 @@ export function RangeField({ label, value, onChange, scrub, min = 0, max = 1, st
     <span className="range-field">
       <input
         type="range" min={min} max={max} step={step} value={value} aria-label={label} data-testid={testId}
-        onPointerDown={scrub.onScrubStart} onPointerUp={scrub.onScrubEnd}
+        onPointerDown={scrub.onScrubStart} onPointerUp={scrub.onScrubEnd} onPointerCancel={scrub.onScrubEnd}
         onChange={(e) => onChange(Number(e.target.value))}
       />
       <NumberField label={label} value={value} min={min} max={max} step={step} onChange={onChange} {...scrub} />

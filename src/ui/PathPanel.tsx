@@ -1,4 +1,4 @@
-import { useMemo, useState } from 'react';
+import { useMemo, useRef, useState } from 'react';
 import {
   CLOSABLE_KINDS, PARAMETERIZATIONS, setClosed, setParameterization, setPathKind,
   type PathDoc, type ProjectStore,
@@ -98,7 +98,7 @@ export function PathPanel(props: PathPanelProps) {
         {model.arcLength && <span data-testid="path-length">length {formatNumber(model.arcLength.length, 4)}</span>}
       </div>
       <KeyInspector store={store} path={path} selected={selected} onSelect={onSelect} />
-      {model.curve && <ArcLengthMethods curve={model.curve} />}
+      {model.curve && <ArcLengthMethods curve={model.curve} busy={store.inGesture} />}
     </section>
   );
 }
@@ -129,8 +129,12 @@ const METHOD_LABELS: Record<ArcLengthMethod, string> = {
 };
 
 /** The chapter's six arc-length methods on this path, side by side, with their error. */
-function ArcLengthMethods({ curve }: { curve: Curve }) {
+function ArcLengthMethods({ curve: live, busy }: { curve: Curve; busy: boolean }) {
   const [open, setOpen] = useState(false);
+  // measured again when a drag ends, not on every step of it
+  const settled = useRef(live);
+  if (!busy) settled.current = live;
+  const curve = settled.current;
   const rows = useMemo(() => {
     if (!open) return [];
     const reference = arcLength(curve);

@@ -79,7 +79,7 @@ export function PathView(props: PathViewProps) {
       const all = model.samples ? Float64Array.from([...keyPoints, ...model.samples]) : keyPoints;
       setView(fitView(axes, all, size[0], size[1]));
     } else {
-      setView((v) => (v ? { ...v, widthPx: size[0], heightPx: size[1] } : v));
+      setView((v) => (v && (v.widthPx !== size[0] || v.heightPx !== size[1]) ? { ...v, widthPx: size[0], heightPx: size[1] } : v));
     }
   }, [size, frameRequest, axes, keyPoints, model.samples]);
 
@@ -136,6 +136,11 @@ export function PathView(props: PathViewProps) {
   const onMove = (event: PointerEvent<SVGSVGElement>) => {
     const d = drag.current;
     if (!d || !view) return;
+    // an undo or an edit in the middle of the drag ended its gesture: the drag ends with it
+    if (d.kind !== 'background' && !store.inGesture) {
+      drag.current = null;
+      return;
+    }
     if (d.kind === 'key') {
       const [wx, wy] = toWorld(event);
       const p = store.project.path.keys[d.index]!.position;
@@ -170,7 +175,7 @@ export function PathView(props: PathViewProps) {
     drag.current = null;
     if (!d || !view) return;
     if (d.kind === 'background') {
-      if (!d.moved) addKeyAt(localPx(event), toWorld(event));
+      if (!d.moved && event.type === 'pointerup') addKeyAt(localPx(event), toWorld(event));
       return;
     }
     store.endGesture();
@@ -178,19 +183,13 @@ export function PathView(props: PathViewProps) {
 
   const addKeyAt = ([x, y]: [number, number], [wx, wy]: [number, number]) => {
     const keys = path.keys;
-    let best = { index: keys.length, distance: Infinity, along: 0 };
-    for (let i = 0; i + 1 < keys.length; i++) {
-      const [x0, y0] = worldToPx(view!, keys[i]!.position);
-      const [x1, y1] = worldToPx(view!, keys[i + 1]!.position);
-      const hit = distanceToSegmentPx(x, y, x0, y0, x1, y1);
-      if (hit.distance < best.distance) best = { index: i + 1, distance: hit.distance, along: hit.along };
-    }
-    const inserting = best.distance <= INSERT_DISTANCE_PX;
-    const index = inserting ? best.index : keys.length;
-    // the coordinate this view does not show: between the neighbours, or the last key's
+    const hit = nearestOnCurve(view!, model.samples, x, y);
+    const inserting = hit !== null && hit.distancePx <= INSERT_DISTANCE_PX && keys.length >= 2;
+    // a click on the curve goes in between the keys it passes there, in curve order
+    const index = inserting ? keysBefore(path, hit!.u) : keys.length;
+    // the coordinate this view does not show: the curve's there, or the last key's
     const hidden = axes === 'xz' ? 1 : 2;
-    const before = keys[index - 1]?.position, after = keys[index]?.position;
-    const depth = inserting && before && after ? before[hidden]! + best.along * (after[hidden]! - before[hidden]!) : (keys[keys.length - 1]?.position[hidden] ?? 0);
+    const depth = inserting ? hit!.point[hidden]! : (keys[keys.length - 1]?.position[hidden] ?? 0);
     const position: Vec3 = axes === 'xz' ? [wx, depth, wy] : [wx, wy, depth];
     store.apply(`Add key ${index + 1}`, (project) => insertKey(project, index, position));
     onSelect(index);
@@ -298,6 +297,39 @@ export function PathView(props: PathViewProps) {
       )}
     </div>
   );
+}
+
+/** The sample of the drawn curve nearest (x, y) in the view: its u, distance and 3D point. */
+function nearestOnCurve(view: ViewTransform, samples: Float64Array | null, x: number, y: number): { u: number; distancePx: number; point: Vec3 } | null {
+  if (!samples || samples.length < 6) return null;
+  const count = samples.length / 3;
+  let best: { u: number; distancePx: number; point: Vec3 } | null = null;
+  let [x0, y0] = worldToPx(view, samples, 0);
+  for (let i = 1; i < count; i++) {
+    const [x1, y1] = worldToPx(view, samples, i * 3);
+    const hit = distanceToSegmentPx(x, y, x0, y0, x1, y1);
+    if (!best || hit.distance < best.distancePx) {
+      const a = (i - 1) * 3, b = i * 3;
+      const point = [0, 1, 2].map((d) => samples[a + d]! + hit.along * (samples[b + d]! - samples[a + d]!)) as Vec3;
+      best = { u: (i - 1 + hit.along) / (count - 1), distancePx: hit.distance, point };
+    }
+    x0 = x1;
+    y0 = y1;
+  }
+  return best;
+}
+
+/**
+ * How many keys come before curve parameter u. Interpolating paths pass key i at
+ * u = i / (N - 1) (i / N when closed); a B-spline's key i pulls hardest at about
+ * u = (i - 1) / (N - 3).
+ */
+function keysBefore(path: PathDoc, u: number): number {
+  const n = path.keys.length;
+  const keyU = (i: number) => path.kind === 'b-spline' ? (i - 1) / Math.max(1, n - 3) : path.closed ? i / n : i / (n - 1);
+  let index = 0;
+  while (index < n && keyU(index) < u) index++;
+  return Math.max(1, index);
 }
 
 function Grid({ view }: { view: ViewTransform }) {

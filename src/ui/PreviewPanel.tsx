@@ -18,6 +18,11 @@ export interface PreviewPanelProps {
   selected: number | null;
   onTime: (timeSec: number) => void;
   onTogglePlay: () => void;
+  /** The plane's orientation now; null: it faces along the path. */
+  orientation: Float64Array | null;
+  /** The rotation gizmo: shown with handlers, hidden with null. */
+  gizmo: { onStart(): void; onChange(q: Float64Array): void; onEnd(): void } | null;
+  onToggleGizmo: () => void;
   onLoop: (loop: boolean) => void;
 }
 
@@ -27,7 +32,7 @@ export interface PreviewPanelProps {
  * given, so playback, scrubbing and tests all drive it the same way.
  */
 export function PreviewPanel(props: PreviewPanelProps) {
-  const { path, curve, motion, fps, durationSec, timeSec, playing, loop, selected, onTime, onTogglePlay, onLoop } = props;
+  const { path, curve, motion, fps, durationSec, timeSec, playing, loop, selected, onTime, onTogglePlay, onLoop, orientation, gizmo, onToggleGizmo } = props;
   const canvas = useRef<HTMLCanvasElement>(null);
   const holder = useRef<HTMLDivElement>(null);
   const preview = useRef<PathPreview | null>(null);
@@ -56,12 +61,23 @@ export function PreviewPanel(props: PreviewPanelProps) {
   useEffect(() => {
     preview.current?.setMotion(motion.motion, fps);
   }, [motion, fps]);
+  // the gizmo calls whatever handlers are current, without being rebuilt when they change
+  const gizmoHandlers = useRef(gizmo);
+  gizmoHandlers.current = gizmo;
+  useEffect(() => {
+    preview.current?.setRotationGizmo(gizmo ? {
+      onStart: () => gizmoHandlers.current?.onStart(),
+      onChange: (q) => gizmoHandlers.current?.onChange(q),
+      onEnd: () => gizmoHandlers.current?.onEnd(),
+    } : null);
+    preview.current?.render();
+  }, [gizmo !== null]);
   useEffect(() => {
     const p = preview.current;
     if (!p) return;
-    p.setTime(timeSec);
+    p.setTime(timeSec, orientation);
     p.render();
-  }, [path.keys, curve, motion, fps, selected, timeSec]);
+  }, [path.keys, curve, motion, fps, selected, timeSec, orientation]);
 
   const frames = Math.max(1, Math.round(durationSec * fps));
   const frame = Math.round(timeSec * fps);
@@ -69,8 +85,10 @@ export function PreviewPanel(props: PreviewPanelProps) {
     <section className="panel preview-panel" aria-label="Preview">
       <header className="panel-header">
         <h2>Preview</h2>
-        <span className="muted">drag: orbit · wheel: zoom · green dots: the object on every frame</span>
+        <span className="muted">drag: orbit · wheel: zoom · green dots: the plane on every frame</span>
         <span className="spacer" />
+        <button type="button" data-testid="gizmo-toggle" className={gizmo ? 'active' : ''} aria-pressed={gizmo !== null} onClick={onToggleGizmo}
+          title="Turn the plane with a rotation gizmo; each turn keys the orientation at the playhead (R)">Rotate</button>
         <button type="button" onClick={() => preview.current?.frameAll()}>Frame</button>
       </header>
       <div className="preview-canvas" ref={holder}>

@@ -1,3 +1,5 @@
+import { EULER_ORDERS, type EulerOrder } from '../engine/index';
+
 /**
  * What the editor shows, not what the project is: kept out of the project file and out
  * of undo, remembered per browser in localStorage.
@@ -8,9 +10,15 @@ export interface ViewState {
   /** Also mark equal steps in u, to show why arc length matters. */
   showEqualU: boolean;
   loop: boolean;
+  /** Which editor fills the bottom of the window. */
+  bottomTab: 'speed' | 'rotation';
+  /** The Euler order orientation keys are typed in (degrees). */
+  eulerOrder: EulerOrder;
+  /** The rotation gizmo on the plane in the preview. */
+  gizmo: boolean;
 }
 
-export const DEFAULT_VIEW_STATE: ViewState = { tickCount: 20, showEqualU: true, loop: true };
+export const DEFAULT_VIEW_STATE: ViewState = { tickCount: 20, showEqualU: true, loop: true, bottomTab: 'speed', eulerOrder: 'YXZ', gizmo: false };
 const STORAGE_KEY = 'inbetween.view';
 
 export function loadViewState(): ViewState {
@@ -21,6 +29,9 @@ export function loadViewState(): ViewState {
       tickCount: Number.isInteger(raw.tickCount) && raw.tickCount! >= 0 && raw.tickCount! <= 200 ? raw.tickCount! : DEFAULT_VIEW_STATE.tickCount,
       showEqualU: typeof raw.showEqualU === 'boolean' ? raw.showEqualU : DEFAULT_VIEW_STATE.showEqualU,
       loop: typeof raw.loop === 'boolean' ? raw.loop : DEFAULT_VIEW_STATE.loop,
+      bottomTab: raw.bottomTab === 'rotation' || raw.bottomTab === 'speed' ? raw.bottomTab : DEFAULT_VIEW_STATE.bottomTab,
+      eulerOrder: (EULER_ORDERS as readonly string[]).includes(raw.eulerOrder as string) ? raw.eulerOrder! : DEFAULT_VIEW_STATE.eulerOrder,
+      gizmo: typeof raw.gizmo === 'boolean' ? raw.gizmo : DEFAULT_VIEW_STATE.gizmo,
     };
   } catch {
     return DEFAULT_VIEW_STATE;

@@ -56,8 +56,14 @@ export async function mount(element: HTMLElement, options: MountOptions = {}): P
  */
 export class InbetweenEditorElement extends HTMLElement {
   private handle: Promise<EditorHandle> | null = null;
+  private pendingUnmount: ReturnType<typeof setTimeout> | null = null;
 
   connectedCallback(): void {
+    // moved within the page (removed and inserted in one task): keep the same editor
+    if (this.pendingUnmount !== null) {
+      clearTimeout(this.pendingUnmount);
+      this.pendingUnmount = null;
+    }
     if (this.handle) return;
     this.style.display ||= 'block';
     this.handle = mount(this, {
@@ -68,9 +74,12 @@ export class InbetweenEditorElement extends HTMLElement {
   }
 
   disconnectedCallback(): void {
-    const handle = this.handle;
-    this.handle = null;
-    void handle?.then((h) => h.unmount());
+    this.pendingUnmount = setTimeout(() => {
+      this.pendingUnmount = null;
+      const handle = this.handle;
+      this.handle = null;
+      void handle?.then((h) => h.unmount());
+    }, 0);
   }
 
   /** The editor's handle, once mounted. */

@@ -88,3 +88,37 @@ describe('document/derive', () => {
     });
   });
 });
+
+describe('document/commands (tight keys)', () => {
+  describe('moveTimingKey', () => {
+    it('keeps a key in time when its neighbours are closer than two gaps, so the project stays valid', () => {
+      const project = sampleProject();
+      project.timing.distanceKeys = [[0, 0], [0.5, 0.2], [0.5004, 0.3], [0.5008, 0.4], [1, 1]];
+      const moved = moveTimingKey(project, 'distanceKeys', 2, 0.1, 0.35);
+      expect(moved.timing.distanceKeys[2]).toEqual([0.5004, 0.35]);
+      expect(validateProject(moved).ok).toBe(true);
+    });
+  });
+});
+
+describe('document/commands (rotation)', () => {
+  describe('setRotationKeyAt', () => {
+    it('replaces the key at that time or inserts one in time order', async () => {
+      const { setRotationKeyAt, removeRotationKey, moveRotationKeyTime } = await import('../../src/document/index');
+      const project = sampleProject();
+      // sample keys at 0, 1.4, 2.7, 4 s
+      const replaced = setRotationKeyAt(project, 1.4, [0, 0, 0, 1]);
+      expect(replaced.index).toBe(1);
+      expect(replaced.project.rotation.keys).toHaveLength(4);
+      expect(replaced.project.rotation.keys[1]!.q).toEqual([0, 0, 0, 1]);
+      const inserted = setRotationKeyAt(project, 2, [0, 1, 0, 0]);
+      expect(inserted.index).toBe(2);
+      expect(inserted.project.rotation.keys.map((k) => k.timeSec)).toEqual([0, 1.4, 2, 2.7, 4]);
+      expect(validateProject(inserted.project).ok).toBe(true);
+      // moved past its neighbour, a key stops just before it
+      const moved = moveRotationKeyTime(project, 1, 3.5);
+      expect(moved.rotation.keys[1]!.timeSec).toBeCloseTo(2.7 - 1e-3, 12);
+      expect(removeRotationKey(project, 0).rotation.keys).toHaveLength(3);
+    });
+  });
+});

@@ -54,3 +54,29 @@ describe('document/io', () => {
     });
   });
 });
+
+describe('document/io (bad lists)', () => {
+  describe('validateProject', () => {
+    it('refuses empty speed-key lists with a message instead of throwing', () => {
+      for (const list of ['distanceKeys', 'velocityKeys'] as const) {
+        const bad = sampleProject();
+        bad.timing[list] = [];
+        expect(validateProject(bad)).toMatchObject({ ok: false, field: `timing.${list}` });
+      }
+    });
+  });
+});
+
+describe('document/migrations', () => {
+  describe('migrate', () => {
+    it('opens a version-1 file (before orientation keys) with an empty rotation track', () => {
+      const current = sampleProject();
+      const { rotation: _rotation, ...rest } = current;
+      const v1 = { ...rest, version: 1 };
+      const result = validateProject(JSON.parse(JSON.stringify(v1)));
+      expect(result.ok).toBe(true);
+      expect(result.ok && result.project.rotation).toEqual({ method: 'bezier', timing: 'keys', keys: [] });
+      expect(result.ok && result.project.version).toBe(PROJECT_VERSION);
+    });
+  });
+});

@@ -1,6 +1,9 @@
 import { describe, expect, it } from 'vitest';
 // the package's own name, as README.md shows it
-import { arcLength, createCurve, createPathMotion, easeSinePiecewise, parameterizeByArcLength } from 'inbetween/engine';
+import {
+  arcLength, createCurve, createKeyedRotation, createPathMotion, createQuaternionSpline, easeSinePiecewise,
+  parameterizeByArcLength, quatFromEuler, rotationAngle,
+} from 'inbetween/engine';
 
 describe('engine (README example)', () => {
   describe('inbetween/engine', () => {
@@ -21,6 +24,19 @@ describe('engine (README example)', () => {
       const motion = createPathMotion(path, easeSinePiecewise(0.2, 0.8), { durationSec: 4 });
       const position = motion.positionAt(1.5, new Float64Array(3));
       expect(Array.from(position)).toEqual(Array.from(path.point(motion.parameterAt(1.5))));
+    });
+  });
+
+  describe('rotation', () => {
+    it('runs the README rotation example as written', () => {
+      const deg = Math.PI / 180;
+      const keys = [[0, 0, 0], [0, 90, 0], [30, 180, 20]].map((e) => quatFromEuler(new Float64Array(4), e.map((a) => a * deg), 'YXZ'));
+      const spline = createQuaternionSpline(keys, { method: 'bezier' });
+      const track = createKeyedRotation(spline, [0, 1.5, 4]);
+      const q = track.orientationAt(2, new Float64Array(4));
+      expect(Math.hypot(...q)).toBeCloseTo(1, 14);
+      // at 1.5 s the track is exactly at the second key
+      expect(rotationAngle(track.orientationAt(1.5), keys[1]!)).toBeLessThan(1e-14);
     });
   });
 });

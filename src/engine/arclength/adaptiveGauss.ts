@@ -7,6 +7,8 @@ import { segmentSpeed } from './segmentSpeed';
 
 const MIN_LEVEL = 1;
 const MAX_LEVEL = 40;
+/** A smooth segment needs tens of Gauss leaves at 1e-12; 2000 leaves room for near-cusps. */
+export const GAUSS_LEAVES_PER_SEGMENT = 2_000;
 
 /**
  * Adaptive Gaussian integration (Guenter and Parent 1990, "Computing the arc length of
@@ -18,6 +20,6 @@ export function adaptiveGaussTable(curve: Curve, from: number, to: number, toler
   const speed = segmentSpeed(curve);
   const rule = gaussLegendre(order);
   const measure = (segment: number, va: number, vb: number) => gaussSegmentLength(speed, segment, va, vb, rule);
-  const builder = refineAdaptively(curve.segmentCount, from, to, measure, { tolerance, minLevel: MIN_LEVEL, maxLevel: MAX_LEVEL });
+  const builder = refineAdaptively(curve.segmentCount, from, to, measure, { tolerance, minLevel: MIN_LEVEL, maxLevel: MAX_LEVEL, leavesPerSegment: GAUSS_LEAVES_PER_SEGMENT });
   return builder.build('adaptive-gauss', curve.segmentCount, 'quadrature', order);
 }

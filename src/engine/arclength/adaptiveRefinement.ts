@@ -11,6 +11,18 @@ export interface RefinementOptions {
   minLevel: number;
   /** Halvings after which an interval is kept whatever the test says (rounding territory). */
   maxLevel: number;
+  /** Leaves a segment may have in all (see leafBudget). */
+  leavesPerSegment: number;
+}
+
+/**
+ * Leaves at most in one table: `leavesPerSegment` a segment, and at least ten segments'
+ * worth. A curve whose evaluation is noisier than the tolerance (a Lagrange polynomial
+ * through many keys) would otherwise fail the test at random and halve down to maxLevel
+ * everywhere: 2^40 intervals. Past the budget intervals are kept as they are.
+ */
+export function leafBudget(segmentCount: number, leavesPerSegment: number): number {
+  return leavesPerSegment * Math.max(10, segmentCount);
 }
 
 /**
@@ -36,13 +48,17 @@ export function refineAdaptively(
   }
   const absolute = options.tolerance * estimate;
   const builder = new LengthTableBuilder();
+  const budget = leafBudget(segmentCount, options.leavesPerSegment);
   const width = to - from;
   const refine = (segment: number, va: number, vb: number, whole: number, level: number): void => {
     const vm = (va + vb) / 2;
     const left = measure(segment, va, vm);
     const right = measure(segment, vm, vb);
     const share = width > 0 ? (vb - va) / segmentCount / width : 1;
-    if (level >= maxLevel || (level >= minLevel && Math.abs(left + right - whole) <= absolute * share)) {
+    const difference = Math.abs(left + right - whole);
+    // below 64 ulps of the halves the difference is rounding, not error
+    const agreed = difference <= absolute * share || difference <= 64 * Number.EPSILON * (Math.abs(left) + Math.abs(right));
+    if (level >= maxLevel || builder.count >= budget || (level >= minLevel && agreed)) {
       builder.add(segment, va, vm, left);
       builder.add(segment, vm, vb, right);
       return;

@@ -28,13 +28,13 @@ export class LengthTableBuilder {
   private v0 = new Float64Array(64);
   private v1 = new Float64Array(64);
   private s = new Float64Array(65);
-  private count = 0;
+  private size = 0;
   /** Kahan's compensation: the low bits the running sum lost, so 1e5 leaves add up to 1 ulp, not 1e5. */
   private lost = 0;
 
   add(segment: number, v0: number, v1: number, length: number): void {
-    if (this.count === this.segment.length) this.grow();
-    const k = this.count++;
+    if (this.size === this.segment.length) this.grow();
+    const k = this.size++;
     this.segment[k] = segment;
     this.v0[k] = v0;
     this.v1[k] = v1;
@@ -44,12 +44,17 @@ export class LengthTableBuilder {
     this.s[k + 1] = sum;
   }
 
+  /** Leaves added so far. */
+  get count(): number {
+    return this.size;
+  }
+
   get total(): number {
-    return this.s[this.count]!;
+    return this.s[this.size]!;
   }
 
   build(method: ArcLengthMethod, segmentCount: number, interior: 'linear' | 'quadrature', order = 0): LengthTable {
-    const k = this.count;
+    const k = this.size;
     return {
       method, segmentCount, interior, order, leafCount: k,
       segment: this.segment.slice(0, k), v0: this.v0.slice(0, k), v1: this.v1.slice(0, k), s: this.s.slice(0, k + 1),

@@ -16,7 +16,8 @@ export interface AngleParameterization {
 
 const MIN_LEVEL = 2;
 const MAX_LEVEL = 30;
-const SECANT_STEPS = 3;
+/** Regula falsi steps inside a leaf; the Illinois variant converges superlinearly, so this is a guard, not a budget. */
+const MAX_ROOT_STEPS = 60;
 const a = new Float64Array(4), m = new Float64Array(4), b = new Float64Array(4);
 
 /**
@@ -25,8 +26,11 @@ const a = new Float64Array(4), m = new Float64Array(4), b = new Float64Array(4);
  * (4 (angle(a, m) + angle(m, b)) - angle(a, b)) / 3, whose error falls as h^5 where a
  * single chord's falls as h^3; intervals are refined adaptively (as for arc length) to the
  * tolerance, relative to the total. Inside a leaf, u(angle) starts from linear
- * interpolation and takes secant steps on the same measure. Stepping equal angles then
- * turns at constant speed, whatever the curve's own pace (lerp bunches up mid-arc).
+ * interpolation and is refined by the Illinois variant of regula falsi on the same
+ * measure, bracketed by the leaf's ends, until it meets the tolerance (a fixed three
+ * steps at the leaf's mean slope stopped up to 1e-8 short where the pace varies across a
+ * wide leaf, as lerp's does along one great arc). Stepping equal angles then
+ * turns at constant speed, whatever the curve's own pace (lerp turns fastest mid-arc).
  */
 export function parameterizeByAngle(spline: QuaternionSpline, options: { tolerance?: number } = {}): AngleParameterization {
   const tolerance = requireFinite(options.tolerance ?? 1e-10, 'tolerance');
@@ -39,7 +43,7 @@ export function parameterizeByAngle(spline: QuaternionSpline, options: { toleran
     at(segment, vb, b);
     return (4 * (rotationAngle(a, m) + rotationAngle(m, b)) - rotationAngle(a, b)) / 3;
   };
-  const table = refineAdaptively(n, 0, 1, measure, { tolerance, minLevel: MIN_LEVEL, maxLevel: MAX_LEVEL }).build('adaptive', n, 'linear');
+  const table = refineAdaptively(n, 0, 1, measure, { tolerance, minLevel: MIN_LEVEL, maxLevel: MAX_LEVEL, leavesPerSegment: 2_000 }).build('adaptive', n, 'linear');
   const totalAngle = table.s[table.leafCount]!;
   if (!(totalAngle > 0)) {
     throw new InvalidInputError('keys', 'do not turn: every key is the same orientation, so angle cannot pick one');
@@ -78,13 +82,26 @@ class AngleTable implements AngleParameterization {
     const segment = t.segment[k]!, v0 = t.v0[k]!, v1 = t.v1[k]!;
     const s0 = t.s[k]!, s1 = t.s[k + 1]!;
     if (!(s1 > s0)) return (segment + v0) / t.segmentCount;
-    // secant steps on f(v) = s0 + angle(v0, v) - target, from the linear guess
-    const slope = (s1 - s0) / (v1 - v0);
-    let v = v0 + (target - s0) / slope;
-    for (let step = 0; step < SECANT_STEPS; step++) {
+    // f(v) = s0 + angle(v0, v) - target on [v0, v1], where f(v0) <= 0 <= f(v1) (the leaf's
+    // own measure is s1 - s0): the Illinois method from the linear guess
+    let a = v0, fa = s0 - target, b = v1, fb = s1 - target;
+    let v = Math.min(v1, Math.max(v0, v0 + ((target - s0) / (s1 - s0)) * (v1 - v0)));
+    let kept = 0;
+    for (let step = 0; step < MAX_ROOT_STEPS; step++) {
       const f = s0 + (v > v0 ? this.measure(segment, v0, v) : 0) - target;
       if (Math.abs(f) <= this.absoluteTolerance) break;
-      v = Math.min(v1, Math.max(v0, v - f / slope));
+      if (f < 0) {
+        a = v; fa = f;
+        if (kept === -1) fb /= 2; // b kept twice: halve its weight (Illinois)
+        kept = -1;
+      } else {
+        b = v; fb = f;
+        if (kept === 1) fa /= 2;
+        kept = 1;
+      }
+      const next = (a * fb - b * fa) / (fb - fa);
+      v = next > a && next < b ? next : (a + b) / 2;
+      if (!(b - a > 1e-16 * Math.max(1, Math.abs(b)))) break;
     }
     return Math.min(1, (segment + v) / t.segmentCount);
   }

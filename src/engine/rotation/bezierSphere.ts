@@ -47,10 +47,9 @@ export class BezierSphere {
 
   /** The four control points of segment n: q_n, a_n, b_{n+1}, q_{n+1} (for drawing the construction). */
   controlPoints(n: number): Float64Array[] {
+    // the three arcs start at q_n, a_n and b_{n+1}
     const o = n * 27;
-    const b = new Float64Array(4);
-    arcPoint(b, this.arcs, o + 9, 1);
-    return [keyAt(this.keys, n).slice(), this.arcs.slice(o, o + 4), b, keyAt(this.keys, n + 1).slice()];
+    return [keyAt(this.keys, n).slice(), this.arcs.slice(o + 9, o + 13), this.arcs.slice(o + 18, o + 22), keyAt(this.keys, n + 1).slice()];
   }
 
   at(segment: number, v: number, out: Float64Array): Float64Array {

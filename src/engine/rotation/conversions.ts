@@ -64,9 +64,11 @@ export function eulerFromQuat(out: Float64Array, q: QuatLike, order: EulerOrder 
   rowMatrix(m, q);
   const at = (r: number, c: number, matrix: Float64Array = m) => matrix[r * 3 + c]!;
   const cosB = Math.hypot(at(i, i), at(i, j));
-  // within 1e-12 of the lock only a + c (or a - c) is defined: a = 0 then, and the rebuilt
-  // rotation is off by at most cos(b) |a| < 1e-12 rad
-  const a = cosB > 1e-12 ? Math.atan2(-s * at(j, k), at(k, k)) : 0;
+  // at the lock only a + c (or a - c) is defined: a = 0 there. cos(b) > 1e-14 still gives a
+  // from the matrix (any a works, b and c absorb it); below it, the entries a would come
+  // from are rounding noise (about 1e-15 at b = +-pi/2 exactly), and a = 0 leaves the
+  // rebuilt rotation off by at most cos(b) < 1e-14 rad (a 1e-12 cut-off left 1e-12 rad)
+  const a = cosB > 1e-14 ? Math.atan2(-s * at(j, k), at(k, k)) : 0;
   // R_A(-a) R: rows j and k turn by -a about axis i
   const ca = Math.cos(a), sa = Math.sin(a);
   for (let c = 0; c < 3; c++) {
@@ -74,7 +76,9 @@ export function eulerFromQuat(out: Float64Array, q: QuatLike, order: EulerOrder 
     turned[j * 3 + c] = ca * at(j, c) + s * sa * at(k, c);
     turned[k * 3 + c] = -s * sa * at(j, c) + ca * at(k, c);
   }
-  const b = Math.atan2(s * at(i, k, turned), at(k, k, turned));
+  // the turned (k, k) entry is cos b >= 0 up to rounding, which can dip below 0 at the lock:
+  // clamped, b stays in [-pi/2, pi/2]
+  const b = Math.atan2(s * at(i, k, turned), Math.max(0, at(k, k, turned)));
   const c = Math.atan2(s * at(j, i, turned), at(j, j, turned));
   out[i] = a;
   out[j] = b;
@@ -139,5 +143,36 @@ export function quatFromMat3(out: Float64Array, matrix: ArrayLike<number>): Floa
   const det = mat3.determinant(matrix as unknown as mat3);
   if (!(det > 0)) throw new InvalidInputError('matrix', 'must be a rotation, not a reflection (its determinant is negative)');
   quat.fromMat3(out, matrix as unknown as mat3);
+  return quat.normalize(out, out) as Float64Array;
+}
+
+const basis = new Float64Array(9);
+
+/**
+ * The rotation that turns local +z to `forward` and local +y as near `up` as it can go
+ * (the part of up perpendicular to forward): how an object or a camera is aimed, as
+ * gluLookAt builds its frame. Refuses a zero forward and an up parallel to it.
+ */
+export function quatFromForwardUp(out: Float64Array, forward: Vec3Like, up: Vec3Like): Float64Array {
+  for (let d = 0; d < 3; d++) {
+    requireFinite(forward[d]!, `forward[${d}]`);
+    requireFinite(up[d]!, `up[${d}]`);
+  }
+  const fn = Math.hypot(forward[0]!, forward[1]!, forward[2]!);
+  if (!(fn > 0)) throw new InvalidInputError('forward', 'must not be zero');
+  const zx = forward[0]! / fn, zy = forward[1]! / fn, zz = forward[2]! / fn;
+  // x = up x z, then y = z x x
+  let xx = up[1]! * zz - up[2]! * zy, xy = up[2]! * zx - up[0]! * zz, xz = up[0]! * zy - up[1]! * zx;
+  const xn = Math.hypot(xx, xy, xz);
+  if (!(xn > 1e-12 * Math.max(1, Math.hypot(up[0]!, up[1]!, up[2]!)))) {
+    throw new InvalidInputError('up', 'must not be parallel to forward: the roll about forward would be undefined');
+  }
+  xx /= xn; xy /= xn; xz /= xn;
+  const yx = zy * xz - zz * xy, yy = zz * xx - zx * xz, yz = zx * xy - zy * xx;
+  // columns x, y, z of the rotation matrix (column-major, as gl-matrix)
+  basis[0] = xx; basis[1] = xy; basis[2] = xz;
+  basis[3] = yx; basis[4] = yy; basis[5] = yz;
+  basis[6] = zx; basis[7] = zy; basis[8] = zz;
+  quat.fromMat3(out, basis as unknown as mat3);
   return quat.normalize(out, out) as Float64Array;
 }

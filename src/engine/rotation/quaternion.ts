@@ -1,4 +1,4 @@
-import { quat, type ReadonlyQuat } from 'gl-matrix';
+import { quat, vec3, type ReadonlyQuat, type ReadonlyVec3 } from 'gl-matrix';
 import { InvalidInputError } from '../errors';
 
 /**
@@ -57,12 +57,17 @@ export function conjugate(out: Float64Array, q: QuatLike): Float64Array {
  * digits near 0 and near pi.
  */
 export function sphereAngle(a: QuatLike, b: QuatLike): number {
-  let d = 0, s = 0;
+  let d = 0, s = 0, na = 0, nb = 0;
   for (let i = 0; i < 4; i++) {
     const x = a[i]!, y = b[i]!;
     d += (x - y) * (x - y);
     s += (x + y) * (x + y);
+    na += x * x;
+    nb += y * y;
   }
+  // the formula is the angle only between unit quaternions (NaN fails here too)
+  if (!(Math.abs(na - 1) <= 2 * UNIT_TOLERANCE)) requireUnitQuat(a, 'a');
+  if (!(Math.abs(nb - 1) <= 2 * UNIT_TOLERANCE)) requireUnitQuat(b, 'b');
   return 2 * Math.atan2(Math.sqrt(d), Math.sqrt(s));
 }
 
@@ -82,6 +87,7 @@ export function rotationAngle(a: QuatLike, b: QuatLike): number {
 export function log(out: Float64Array, q: QuatLike): Float64Array {
   const x = q[0]!, y = q[1]!, z = q[2]!, w = q[3]!;
   const s = Math.sqrt(x * x + y * y + z * z);
+  if (!(Math.abs(s * s + w * w - 1) <= 2 * UNIT_TOLERANCE)) requireUnitQuat(q, 'q');
   const half = Math.atan2(s, w);
   // half / sin(half) -> 1 as the rotation vanishes; s = sin(half) for unit q
   const k = s > 1e-300 ? half / s : 1;
@@ -95,6 +101,7 @@ export function log(out: Float64Array, q: QuatLike): Float64Array {
 export function exp(out: Float64Array, v: ArrayLike<number>): Float64Array {
   const x = v[0]!, y = v[1]!, z = v[2]!;
   const half = Math.sqrt(x * x + y * y + z * z);
+  if (!Number.isFinite(half)) throw new InvalidInputError('v', `must have 3 finite numbers, got [${Array.from(v).join(', ')}]`);
   // sin(h)/h by its series below 1e-4, where the quotient loses digits
   const k = half > 1e-4 ? Math.sin(half) / half : 1 - (half * half) / 6;
   out[0] = x * k;
@@ -102,4 +109,9 @@ export function exp(out: Float64Array, v: ArrayLike<number>): Float64Array {
   out[2] = z * k;
   out[3] = Math.cos(half);
   return out;
+}
+
+/** out = v turned by the unit quaternion q (q v q^-1), as gl-matrix's vec3.transformQuat. */
+export function rotateVector(out: Float64Array, q: QuatLike, v: ArrayLike<number>): Float64Array {
+  return vec3.transformQuat(out, v as unknown as ReadonlyVec3, gl(q)) as Float64Array;
 }

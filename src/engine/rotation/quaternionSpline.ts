@@ -61,8 +61,16 @@ export function createQuaternionSpline(keys: ReadonlyArray<QuatLike>, options: {
     keys: flat,
     at(u: number, out: Float64Array = new Float64Array(4)): Float64Array {
       if (!(u >= 0 && u <= 1)) throw new InvalidInputError('u', `must be a number in [0, 1], got ${String(u)}`);
-      const i = u >= 1 ? segmentCount - 1 : Math.floor(u * segmentCount);
-      return evaluator.at(i, u * segmentCount - i, out);
+      const x = u * segmentCount;
+      // u = i / (N - 1) is rounded to a double and u (N - 1) rounded again: within
+      // (N - 1) eps of i, where floor() may land one segment early (15/22 * 22 < 15). That
+      // is key i, and the curve meets it exactly; the shift is at most eps in u.
+      const key = Math.round(x);
+      if (Math.abs(x - key) <= segmentCount * Number.EPSILON) {
+        return key >= segmentCount ? evaluator.at(segmentCount - 1, 1, out) : evaluator.at(key, 0, out);
+      }
+      const i = Math.min(segmentCount - 1, Math.floor(x));
+      return evaluator.at(i, x - i, out);
     },
   };
 }

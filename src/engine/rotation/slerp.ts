@@ -1,5 +1,8 @@
 import { InvalidInputError } from '../errors';
-import type { QuatLike } from './quaternion';
+import { UNIT_TOLERANCE, type QuatLike } from './quaternion';
+
+/** How far |q|^2 may be from 1 (|q| within UNIT_TOLERANCE of 1), as requireUnitQuat. */
+const UNIT_SQUARED = 2 * UNIT_TOLERANCE;
 
 /**
  * Spherical linear interpolation along the shorter arc (Shoemake 1985):
@@ -13,21 +16,22 @@ import type { QuatLike } from './quaternion';
 export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
   const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
   let bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short b); NaN fails too
+  const na = ax * ax + ay * ay + az * az + aw * aw, nb = bx * bx + by * by + bz * bz + bw * bw;
+  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
   let d2 = (ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2 + (aw - bw) ** 2;
   let s2 = (ax + bx) ** 2 + (ay + by) ** 2 + (az + bz) ** 2 + (aw + bw) ** 2;
-  // |a - b|^2 + |a + b|^2 = 2 (|a|^2 + |b|^2) = 4 for unit inputs: a free check that also catches NaN
-  if (!(Math.abs(d2 + s2 - 4) <= 1e-5) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
   if (s2 < d2) {
     bx = -bx; by = -by; bz = -bz; bw = -bw;
     const t = d2; d2 = s2; s2 = t;
   }
   // the ends exactly: at u = 0 the first key, at u = 1 the second (with the sign it took)
-  if (d2 === 0 || u === 0) {
-    out[0] = ax; out[1] = ay; out[2] = az; out[3] = aw;
-    return out;
-  }
   if (u === 1) {
     out[0] = bx; out[1] = by; out[2] = bz; out[3] = bw;
+    return out;
+  }
+  if (d2 === 0 || u === 0) {
+    out[0] = ax; out[1] = ay; out[2] = az; out[3] = aw;
     return out;
   }
   const d = Math.sqrt(d2), s = Math.sqrt(s2);
@@ -47,13 +51,20 @@ export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): F
  * outer blend, whose ends may lie on opposite hemispheres; flipping there would jump.
  */
 export function slerpAsGiven(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
+  const na = a[0]! * a[0]! + a[1]! * a[1]! + a[2]! * a[2]! + a[3]! * a[3]!;
+  const nb = b[0]! * b[0]! + b[1]! * b[1]! + b[2]! * b[2]! + b[3]! * b[3]!;
+  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
   const d2 = (a[0]! - b[0]!) ** 2 + (a[1]! - b[1]!) ** 2 + (a[2]! - b[2]!) ** 2 + (a[3]! - b[3]!) ** 2;
   const s2 = (a[0]! + b[0]!) ** 2 + (a[1]! + b[1]!) ** 2 + (a[2]! + b[2]!) ** 2 + (a[3]! + b[3]!) ** 2;
-  if (!(Math.abs(d2 + s2 - 4) <= 1e-5) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
+  // the ends exactly, as slerp: squad's outer blend has weight 0 at the keys, so the keys stay exact
+  if (u === 1) {
+    for (let i = 0; i < 4; i++) out[i] = b[i]!;
+    return out;
+  }
   const d = Math.sqrt(d2), s = Math.sqrt(s2);
   const w = 2 * Math.atan2(d, s);
   const sinW = (d * s) / 2;
-  if (d2 === 0 || !(sinW > 0)) {
+  if (d2 === 0 || u === 0 || !(sinW > 0)) {
     for (let i = 0; i < 4; i++) out[i] = a[i]!;
     return out;
   }
@@ -62,21 +73,39 @@ export function slerpAsGiven(out: Float64Array, a: QuatLike, b: QuatLike, u: num
   return out;
 }
 
+/** Names the first of a, b, u that is wrong (a first, as the message reads). */
 function throwBadSlerp(a: QuatLike, b: QuatLike, u: number): never {
-  if (!(u >= 0 && u <= 1)) throw new InvalidInputError('u', `must be a number in [0, 1], got ${String(u)}`);
-  const na = Math.hypot(a[0]!, a[1]!, a[2]!, a[3]!);
-  if (!(Math.abs(na - 1) <= 1e-5)) throw new InvalidInputError('a', `must be a unit quaternion, got length ${na}`);
-  throw new InvalidInputError('b', `must be a unit quaternion, got length ${Math.hypot(b[0]!, b[1]!, b[2]!, b[3]!)}`);
+  for (const [q, field] of [[a, 'a'], [b, 'b']] as const) {
+    if (!q || q.length !== 4) throw new InvalidInputError(field, 'must be a quaternion [x, y, z, w]');
+    const n2 = q[0]! * q[0]! + q[1]! * q[1]! + q[2]! * q[2]! + q[3]! * q[3]!;
+    if (!(Math.abs(n2 - 1) <= UNIT_SQUARED)) {
+      throw new InvalidInputError(field, Number.isFinite(n2)
+        ? `must be a unit quaternion (length 1), got length ${Math.sqrt(n2)}`
+        : `must have 4 finite numbers, got [${Array.from(q).join(', ')}]`);
+    }
+  }
+  throw new InvalidInputError('u', `must be a number in [0, 1], got ${String(u)}`);
 }
 
 /**
  * Linear interpolation of the quaternions, then normalization, along the shorter arc:
- * the same path as slerp but not at an even pace (the chapter's "not equally spaced"), the
- * inbetweens bunch up in the middle of a wide arc.
+ * the same path as slerp but not at an even pace (the chapter's "not equally spaced"): equal
+ * steps along the chord subtend the largest angles mid-arc, where the chord is nearest the
+ * centre, so the inbetweens spread out in the middle of a wide arc and bunch up near the keys.
  */
 export function nlerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
-  if (!(u >= 0 && u <= 1)) throw new InvalidInputError('u', `must be a number in [0, 1], got ${String(u)}`);
-  const sign = a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]! + a[3]! * b[3]! < 0 ? -1 : 1;
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!, bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  // the same unit check as slerp's (it also catches NaN), so that a bad key is named, not normalized away
+  const na = ax * ax + ay * ay + az * az + aw * aw, nb = bx * bx + by * by + bz * bz + bw * bw;
+  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
+  const sign = ax * bx + ay * by + az * bz + aw * bw < 0 ? -1 : 1;
+  // the ends exactly, as slerp
+  if (u === 0 || u === 1) {
+    const k = u === 0 ? 1 : sign;
+    const q = u === 0 ? a : b;
+    for (let i = 0; i < 4; i++) out[i] = k * q[i]!;
+    return out;
+  }
   let n = 0;
   for (let i = 0; i < 4; i++) {
     out[i] = (1 - u) * a[i]! + sign * u * b[i]!;

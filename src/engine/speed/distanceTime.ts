@@ -23,7 +23,12 @@ export function readTimedPairs(pairs: ReadonlyArray<readonly [number, number]>, 
     }
   }
   const t0 = t[0]!, span = t[count - 1]! - t0;
-  for (let i = 0; i < count; i++) t[i] = i === count - 1 ? 1 : (t[i]! - t0) / span;
+  for (let i = 0; i < count; i++) {
+    t[i] = i === count - 1 ? 1 : (t[i]! - t0) / span;
+    if (i > 0 && !(t[i]! > t[i - 1]!)) {
+      throw new InvalidInputError(`pairs[${i}].t`, `is too close to the pair before it to tell apart once time is scaled to [0, 1]`);
+    }
+  }
   return { t, value };
 }
 

@@ -54,3 +54,21 @@ describe('arclength/adaptiveGauss', () => {
     });
   });
 });
+
+describe('arclength/adaptiveRefinement', () => {
+  describe('refineAdaptively (through parameterizeByArcLength)', () => {
+    it('stays within its leaf budget on a curve noisier than the tolerance (Lagrange through 30 keys)', async () => {
+      const { createCurve } = await import('../../../src/engine/index');
+      const { leafBudget } = await import('../../../src/engine/arclength/adaptiveRefinement');
+      const { GAUSS_LEAVES_PER_SEGMENT } = await import('../../../src/engine/arclength/adaptiveGauss');
+      // Newton-form evaluation of a degree-29 polynomial on equal knots is noisy to ~1e-9:
+      // the halves-versus-whole test would fail at random and halve to 2^40 intervals
+      const points = Array.from({ length: 30 }, (_, i) => [i, Math.sin(i * 0.7) * 2, Math.cos(i * 0.3)]);
+      const map = parameterizeByArcLength(createCurve({ kind: 'lagrange', points }));
+      // once the budget is reached, each interval still on the recursion stack (at most one per
+      // level, 40 levels) closes with its two halves: at most 80 leaves over
+      expect(map.table().u.length - 1).toBeLessThanOrEqual(leafBudget(1, GAUSS_LEAVES_PER_SEGMENT) + 80);
+      expect(Number.isFinite(map.length)).toBe(true);
+    });
+  });
+});

@@ -107,3 +107,12 @@ describe('speed/distanceTime', () => {
     });
   });
 });
+
+describe('speed/distanceTime (scaled times)', () => {
+  describe('distanceTimeCurve', () => {
+    it('refuses times that become equal once scaled to [0, 1], rather than returning NaN', () => {
+      // (5e-324 - 0) / 3 underflows to 0: the first two times merge
+      expectInvalidInput(() => distanceTimeCurve([[0, 0], [5e-324, 0.5], [3, 1]]), 'pairs[1].t');
+    });
+  });
+});

@@ -1,0 +1,182 @@
+import { readFile } from 'node:fs/promises';
+import { expect, test, type Page } from '@playwright/test';
+import { canvasImage, centerOf, openEditor, shoot, waitForSave } from './helpers';
+
+
+/** A pixel of the gizmo's red (x-axis) ring on the preview canvas, in page coordinates. */
+async function redRingPoint(page: Page): Promise<{ x: number; y: number } | null> {
+  const canvas = page.getByTestId('preview-canvas');
+  const box = (await canvas.boundingBox())!;
+  const found = await canvas.evaluate((element: HTMLCanvasElement) => {
+    const copy = document.createElement('canvas');
+    copy.width = element.clientWidth;
+    copy.height = element.clientHeight;
+    const context = copy.getContext('2d')!;
+    context.drawImage(element, 0, 0, copy.width, copy.height);
+    const { data, width, height } = context.getImageData(0, 0, copy.width, copy.height);
+    for (let y = 0; y < height; y += 2) {
+      for (let x = 0; x < width; x += 2) {
+        const i = (y * width + x) * 4;
+        if (data[i]! > 200 && data[i + 1]! < 50 && data[i + 2]! < 50) return { x, y };
+      }
+    }
+    return null;
+  });
+  return found ? { x: box.x + found.x, y: box.y + found.y } : null;
+}
+
+test.describe('rotation', () => {
+  test('typed Euler and axis-angle values reshape the sphere path and the angular speed', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-rotation').click();
+    await expect(page.getByTestId('sphere-path')).toHaveAttribute('d', /M.*L/);
+    const sphere = await page.getByTestId('sphere-path').getAttribute('d');
+    const speed = await page.getByTestId('angular-speed').getAttribute('d');
+
+    await page.getByTestId('rotation-key-1').click();
+    await expect(page.getByTestId('rotation-key-inspector')).toContainText('Orientation key 2');
+    const yaw = page.getByTestId('euler-y');
+    await yaw.fill('120');
+    await yaw.press('Enter');
+    await expect(page.getByTestId('sphere-path')).not.toHaveAttribute('d', sphere!);
+    await expect(page.getByTestId('euler-y')).toHaveValue('120');
+
+    await page.getByTestId('rotation-key-2').click();
+    await expect(page.getByTestId('rotation-key-inspector')).toContainText('Orientation key 3');
+    const angle = page.getByTestId('axis-angle');
+    await angle.fill('30');
+    await angle.press('Enter');
+    await expect(page.getByTestId('axis-angle')).toHaveValue('30');
+    await expect(page.getByTestId('angular-speed')).not.toHaveAttribute('d', speed!);
+    await shoot(page, '11-rotation-typed-keys');
+  });
+
+  test('switching methods changes the sphere path and the speed plot; slerp is flat between keys', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-rotation').click();
+    const bezier = await page.getByTestId('angular-speed').getAttribute('d');
+    await page.getByTestId('rotation-method').selectOption('slerp');
+    await expect(page.getByTestId('angular-speed')).not.toHaveAttribute('d', bezier!);
+    // slerp turns at constant speed between keys: the middle of each segment is flat in the plot
+    const points = (await page.getByTestId('angular-speed').getAttribute('d'))!.split(/[ML]/).filter(Boolean).map((p) => Number(p.split(',')[1]));
+    const middle = points.slice(10, 40);
+    expect(Math.max(...middle) - Math.min(...middle)).toBeLessThan(1.5);
+    await page.getByTestId('rotation-method').selectOption('c2');
+    await expect(page.getByTestId('sphere-ghost-slerp')).toBeVisible();
+    await shoot(page, '12-rotation-c2-with-ghosts');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('rotation-method')).toHaveValue('slerp');
+  });
+
+  test('the gizmo keys the orientation at the playhead; undo removes it; the keys come back after a reload', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-rotation').click();
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(4);
+    const frame = page.getByTestId('frame');
+    await frame.fill('12');
+    await frame.press('Enter');
+    await page.getByTestId('gizmo-toggle').click();
+    const before = await canvasImage(page);
+    await expect.poll(() => redRingPoint(page)).not.toBeNull();
+    const ring = (await redRingPoint(page))!;
+    await page.mouse.move(ring.x, ring.y);
+    await page.mouse.down();
+    await page.mouse.move(ring.x + 25, ring.y + 30, { steps: 8 });
+    await page.mouse.up();
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(5);
+    await expect(page.getByTestId('rotation-key-inspector')).toContainText('Orientation key 2');
+    await expect.poll(() => canvasImage(page)).not.toBe(before);
+    await shoot(page, '13-gizmo-keyed');
+
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(4);
+    await page.keyboard.press('Control+Shift+z');
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(5);
+    await waitForSave(page);
+    await page.reload();
+    await page.getByTestId('tab-rotation').click();
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(5);
+  });
+
+  test('keys move in time by dragging, and I keys the orientation at the playhead', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-rotation').click();
+    const key = page.getByTestId('rotation-key-1');
+    const start = await centerOf(key);
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    await page.mouse.move(start.x + 60, start.y, { steps: 6 });
+    await page.mouse.up();
+    await expect(page.getByTestId('rotation-key-time')).not.toHaveValue('1.4');
+    await page.getByTestId('frame').fill('72');
+    await page.getByTestId('frame').press('Enter');
+    await page.keyboard.press('i');
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(5);
+    await expect(page.getByTestId('rotation-key-time')).toHaveValue('3');
+  });
+});
+
+test.describe('rotation from scratch', () => {
+  test('an old project without orientation keys: two typed keys and one from the gizmo, methods, undo, reload', async ({ page }) => {
+    await openEditor(page);
+    // a version-1 file: from before orientation keys, so the plane faces along its path
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
+    const current = JSON.parse(await readFile((await download.path())!, 'utf8'));
+    delete current.rotation;
+    current.version = 1;
+    await page.getByTestId('open-file').setInputFiles({ name: 'old.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(current)) });
+    await expect(page.getByTestId('notice')).toContainText('Opened old.json');
+    await page.getByTestId('tab-rotation').click();
+    await expect(page.getByText('No orientation keys')).toBeVisible();
+
+    const frame = page.getByTestId('frame');
+    const typeEuler = async (x: string, y: string, z: string) => {
+      for (const [id, value] of [['euler-x', x], ['euler-y', y], ['euler-z', z]] as const) {
+        await page.getByTestId(id).fill(value);
+        await page.getByTestId(id).press('Enter');
+        await expect(page.getByTestId(id)).toHaveValue(value);
+      }
+    };
+    await frame.fill('0');
+    await frame.press('Enter');
+    await page.getByTestId('rotation-key-now').click();
+    await expect(page.getByTestId('rotation-key-inspector')).toContainText('Orientation key 1');
+    await typeEuler('0', '60', '0');
+    await frame.fill('96');
+    await frame.press('Enter');
+    await page.getByTestId('rotation-key-now').click();
+    await expect(page.getByTestId('rotation-key-inspector')).toContainText('Orientation key 2');
+    await typeEuler('-20', '150', '45');
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(2);
+
+    await frame.fill('48');
+    await frame.press('Enter');
+    await page.getByTestId('gizmo-toggle').click();
+    await expect.poll(() => redRingPoint(page)).not.toBeNull();
+    const ring = (await redRingPoint(page))!;
+    await page.mouse.move(ring.x, ring.y);
+    await page.mouse.down();
+    await page.mouse.move(ring.x + 30, ring.y + 30, { steps: 8 });
+    await page.mouse.up();
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(3);
+
+    const sphere = await page.getByTestId('sphere-path').getAttribute('d');
+    const speed = await page.getByTestId('angular-speed').getAttribute('d');
+    await page.getByTestId('rotation-method').selectOption('lerp');
+    await expect(page.getByTestId('sphere-path')).not.toHaveAttribute('d', sphere!);
+    await expect(page.getByTestId('angular-speed')).not.toHaveAttribute('d', speed!);
+    await shoot(page, '14-rotation-from-scratch-lerp');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('rotation-method')).toHaveValue('bezier');
+    await expect(page.getByTestId('sphere-path')).toHaveAttribute('d', sphere!);
+
+    await waitForSave(page);
+    await page.reload();
+    await page.getByTestId('tab-rotation').click();
+    await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(3);
+    // the gizmo's key at 2 s went in between: the second typed key is now key 3
+    await page.getByTestId('rotation-key-2').click();
+    await expect(page.getByTestId('rotation-key-inspector')).toContainText('Orientation key 3');
+    await expect(page.getByTestId('euler-y')).toHaveValue('150');
+  });
+});

@@ -1,0 +1,61 @@
+import type { QuaternionMethod } from '../engine/index';
+import type { MethodSamples } from './rotationModel';
+import { METHOD_COLORS } from './SphereView';
+import { formatNumber, gridStep } from './viewMath';
+
+export interface AngularSpeedPlotProps {
+  samples: MethodSamples[];
+  method: QuaternionMethod;
+  durationSec: number;
+  keyTimesSec: number[];
+  timeSec: number;
+  width: number;
+  height?: number;
+}
+
+const MARGIN = { left: 46, right: 10, top: 14, bottom: 18 };
+
+/**
+ * How fast the object turns, in degrees per second over time, for the chosen method (bold)
+ * and the others (ghosted): slerp is flat between keys with jumps at them, lerp sags and
+ * peaks, Bezier and squad are smooth through the keys, C2 is smooth in its slope as well.
+ */
+export function AngularSpeedPlot({ samples, method, durationSec, keyTimesSec, timeSec, width, height = 170 }: AngularSpeedPlotProps) {
+  const plotWidth = Math.max(40, width - MARGIN.left - MARGIN.right);
+  const plotHeight = height - MARGIN.top - MARGIN.bottom;
+  let max = 1;
+  for (const s of samples) for (const v of s.speedDegPerSec) max = Math.max(max, v);
+  max *= 1.1;
+  const xOf = (t: number) => MARGIN.left + (t / durationSec) * plotWidth;
+  const yOf = (v: number) => MARGIN.top + (1 - v / max) * plotHeight;
+  const pathOf = (speed: Float64Array): string => {
+    let d = '';
+    const n = speed.length;
+    // each speed belongs to the middle of its sample interval
+    for (let i = 0; i < n; i++) d += `${i === 0 ? 'M' : 'L'}${xOf(((i + 0.5) / n) * durationSec).toFixed(1)},${yOf(speed[i]!).toFixed(1)}`;
+    return d;
+  };
+  const vStep = gridStep(plotHeight / max, 28);
+  const tStep = gridStep(plotWidth / durationSec, 60);
+  const chosen = samples.find((s) => s.method === method);
+  return (
+    <svg width={width} height={height} className="speed-plot" data-testid="angular-speed-plot">
+      {Array.from({ length: Math.floor(max / vStep) + 1 }, (_, k) => k * vStep).map((v) => (
+        <g key={v}>
+          <line className={v === 0 ? 'axis' : 'grid'} x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={yOf(v)} y2={yOf(v)} />
+          <text className="grid-label" x={4} y={yOf(v) + 4}>{formatNumber(v, 0)}</text>
+        </g>
+      ))}
+      {Array.from({ length: Math.floor(durationSec / tStep + 1e-9) + 1 }, (_, k) => k * tStep).map((t) => (
+        <text key={t} className="grid-label" x={xOf(t) + 2} y={height - 4}>{formatNumber(t, 2)}s</text>
+      ))}
+      <text className="axis-title" x={MARGIN.left + 4} y={10}>angular speed (°/s)</text>
+      {keyTimesSec.map((t, i) => <line key={i} className="key-time" x1={xOf(t)} x2={xOf(t)} y1={MARGIN.top} y2={MARGIN.top + plotHeight} />)}
+      {samples.filter((s) => s.method !== method).map((s) => (
+        <path key={s.method} className="speed-ghost" stroke={METHOD_COLORS[s.method]} d={pathOf(s.speedDegPerSec)} />
+      ))}
+      {chosen && <path className="speed-line" stroke={METHOD_COLORS[method]} d={pathOf(chosen.speedDegPerSec)} data-testid="angular-speed" />}
+      {timeSec >= 0 && timeSec <= durationSec && <line className="playhead-line" x1={xOf(timeSec)} x2={xOf(timeSec)} y1={MARGIN.top} y2={MARGIN.top + plotHeight} />}
+    </svg>
+  );
+}

@@ -1,0 +1,230 @@
+import { useLayoutEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
+import {
+  moveRotationKeyTime, removeRotationKey, ROTATION_TIMINGS, setRotationKeyAt, setRotationKeyQuat, setRotationMethod, setRotationTiming,
+  type ProjectStore, type Quat, type RotationDoc,
+} from '../document/index';
+import {
+  axisAngleFromQuat, EULER_ORDERS, eulerFromQuat, QUATERNION_METHODS, quatFromAxisAngle, quatFromEuler, rotateVector,
+  type EulerOrder, type QuaternionMethod, type SpeedCurve,
+} from '../engine/index';
+import { AngularSpeedPlot } from './AngularSpeedPlot';
+import { releaseFocus } from './focus';
+import { NumberField } from './NumberField';
+import { useMethodSamples, type RotationModel } from './rotationModel';
+import { METHOD_COLORS, SphereView } from './SphereView';
+import { formatNumber, gridStep } from './viewMath';
+
+export const METHOD_LABELS: Record<QuaternionMethod, string> = {
+  lerp: 'Lerp (normalized)',
+  slerp: 'Slerp (great arcs)',
+  bezier: 'Bezier on the sphere',
+  squad: 'Squad',
+  c2: 'C2 (cumulative B-spline)',
+};
+const TIMING_LABELS: Record<RotationDoc['timing'], string> = {
+  keys: 'Reach each key at its time',
+  even: 'Even angular speed',
+  'path-ease': 'Follow the speed ease',
+};
+
+export interface RotationPanelProps {
+  store: ProjectStore;
+  rotation: RotationDoc;
+  durationSec: number;
+  fps: number;
+  ease: SpeedCurve | null;
+  model: RotationModel;
+  /** The object's orientation now (from the keys, or facing along the path). */
+  orientation: Float64Array | null;
+  timeSec: number;
+  onScrub: (timeSec: number) => void;
+  selected: number | null;
+  onSelect: (index: number | null) => void;
+  eulerOrder: EulerOrder;
+  onEulerOrder: (order: EulerOrder) => void;
+}
+
+const TIMELINE_HEIGHT = 44;
+const MARGIN = 46;
+const SAMPLES = 240;
+const NOSE = Float64Array.of(0, 0, 1);
+
+/**
+ * The orientation track: keys on a time line (drag to move in time, click the line to
+ * scrub, I keys the orientation at the playhead, Delete removes the selected key), the
+ * selected key typed as Euler degrees or axis and angle, the interpolation method and how
+ * the track is timed; beside it where the nose points on a sphere and the angular speed.
+ */
+export function RotationPanel(props: RotationPanelProps) {
+  const { store, rotation, durationSec, fps, ease, model, orientation, timeSec, onScrub, selected, onSelect, eulerOrder, onEulerOrder } = props;
+  const container = useRef<HTMLDivElement>(null);
+  const [width, setWidth] = useState(0);
+  const drag = useRef<{ index: number } | 'scrub' | null>(null);
+  useLayoutEffect(() => {
+    const element = container.current;
+    if (!element) return;
+    const observer = new ResizeObserver(([entry]) => setWidth(Math.round(entry!.contentRect.width)));
+    observer.observe(element);
+    return () => observer.disconnect();
+  }, []);
+
+  const samples = useMethodSamples(rotation, durationSec, ease, SAMPLES);
+  const keyForwards = useMemo(() => {
+    const out = new Float64Array(rotation.keys.length * 3);
+    rotation.keys.forEach((k, i) => rotateVector(out.subarray(i * 3, i * 3 + 3), k.q, NOSE));
+    return out;
+  }, [rotation.keys]);
+  const currentForward = useMemo(() => (orientation ? rotateVector(new Float64Array(3), orientation, NOSE) : null), [orientation]);
+
+  const plotWidth = Math.max(50, width - 2 * MARGIN);
+  const xOf = (t: number) => MARGIN + (t / durationSec) * plotWidth;
+  const tOf = (x: number) => Math.min(durationSec, Math.max(0, ((x - MARGIN) / plotWidth) * durationSec));
+  const local = (event: PointerEvent) => event.clientX - (event.currentTarget as Element).closest('svg')!.getBoundingClientRect().left;
+
+  const keyNow = () => {
+    if (!orientation) return;
+    const result = setRotationKeyAt(store.project, timeSec, Array.from(orientation) as Quat);
+    store.apply(`Key orientation at ${formatNumber(timeSec, 2)} s`, () => result.project);
+    onSelect(result.index);
+  };
+
+  const onTimelineDown = (event: PointerEvent<SVGSVGElement>) => {
+    releaseFocus();
+    if (event.button !== 0) return;
+    event.currentTarget.setPointerCapture(event.pointerId);
+    drag.current = 'scrub';
+    onScrub(tOf(local(event)));
+  };
+  const onKeyDown = (event: PointerEvent, index: number) => {
+    releaseFocus();
+    if (event.button !== 0) return;
+    event.stopPropagation();
+    (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
+    drag.current = { index };
+    onSelect(index);
+    store.beginGesture(`Move orientation key ${index + 1} in time`);
+  };
+  const onMove = (event: PointerEvent<SVGSVGElement>) => {
+    const d = drag.current;
+    if (!d) return;
+    if (d === 'scrub') onScrub(tOf(local(event)));
+    else if (!store.inGesture) drag.current = null;
+    else store.updateGesture((p) => moveRotationKeyTime(p, d.index, tOf(local(event))));
+  };
+  const onUp = () => {
+    if (drag.current && drag.current !== 'scrub') store.endGesture();
+    drag.current = null;
+  };
+
+  const key = selected !== null ? rotation.keys[selected] : undefined;
+  const step = gridStep(plotWidth / durationSec, 60);
+  return (
+    <section className="panel rotation-panel" aria-label="Rotation">
+      <header className="panel-header">
+        <h2>Rotation</h2>
+        <label>
+          Method{' '}
+          <select value={rotation.method} data-testid="rotation-method" onChange={(e) => store.apply('Change rotation method', (p) => setRotationMethod(p, e.target.value as QuaternionMethod))}>
+            {QUATERNION_METHODS.map((m) => <option key={m} value={m}>{METHOD_LABELS[m]}</option>)}
+          </select>
+        </label>
+        <label>
+          Timing{' '}
+          <select value={rotation.timing} data-testid="rotation-timing" onChange={(e) => store.apply('Change rotation timing', (p) => setRotationTiming(p, e.target.value as RotationDoc['timing']))}>
+            {ROTATION_TIMINGS.map((t) => <option key={t} value={t}>{TIMING_LABELS[t]}</option>)}
+          </select>
+        </label>
+        <button type="button" data-testid="rotation-key-now" disabled={!orientation} onClick={keyNow} title="Key the orientation at the playhead (I)">Key at playhead</button>
+        <span className="spacer" />
+        <span className="method-legend">
+          {QUATERNION_METHODS.map((m) => <span key={m}><i className="swatch" style={{ background: METHOD_COLORS[m] }} /> {m}</span>)}
+        </span>
+      </header>
+      {model.error && <p className="error" role="alert">{model.error}</p>}
+      {rotation.keys.length === 0 && (
+        <p className="muted hint">No orientation keys: the plane faces along the path. Press “Key at playhead” (I), or turn the plane with the rotation gizmo in the preview, to key it.</p>
+      )}
+      <div className="rotation-timeline" ref={container}>
+        {width > 0 && (
+          <svg width={width} height={TIMELINE_HEIGHT} data-testid="rotation-timeline" onPointerDown={onTimelineDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp}>
+            <rect className="ruler" x={MARGIN} y={4} width={plotWidth} height={TIMELINE_HEIGHT - 18} />
+            {Array.from({ length: Math.floor(durationSec / step + 1e-9) + 1 }, (_, k) => k * step).map((t) => (
+              <text key={t} className="grid-label" x={xOf(t) + 2} y={TIMELINE_HEIGHT - 3}>{formatNumber(t, 2)}s</text>
+            ))}
+            {rotation.keys.map((k, i) => (
+              <path
+                key={i} className={`rotation-key${i === selected ? ' selected' : ''}`} data-testid={`rotation-key-${i}`}
+                d={`M${xOf(k.timeSec)},${8}l7,9l-7,9l-7,-9z`} onPointerDown={(e) => onKeyDown(e, i)}
+              >
+                <title>{`Orientation key ${i + 1} at ${formatNumber(k.timeSec, 3)} s`}</title>
+              </path>
+            ))}
+            <line className="playhead-line" x1={xOf(timeSec)} x2={xOf(timeSec)} y1={2} y2={TIMELINE_HEIGHT - 14} />
+          </svg>
+        )}
+      </div>
+      {key && selected !== null && (
+        <RotationKeyInspector store={store} index={selected} timeSec={key.timeSec} q={key.q} fps={fps} eulerOrder={eulerOrder} onEulerOrder={onEulerOrder}
+          onDelete={() => { store.apply(`Delete orientation key ${selected + 1}`, (p) => removeRotationKey(p, selected)); onSelect(null); }} />
+      )}
+      <div className="rotation-views">
+        <SphereView samples={samples} method={rotation.method} keyForwards={keyForwards} currentForward={currentForward} tickEvery={Math.max(1, Math.round(SAMPLES / 24))} />
+        <div className="speed-plot-holder">
+          <AngularSpeedPlot samples={samples} method={rotation.method} durationSec={durationSec} keyTimesSec={rotation.keys.map((k) => k.timeSec)} timeSec={timeSec} width={Math.max(200, width - 260)} />
+          <p className="muted hint">
+            Sphere: where the nose points, ticks at equal time (bunched ticks: slow turning). Plot: angular speed; ghosts are the other methods on the same keys.
+          </p>
+        </div>
+      </div>
+    </section>
+  );
+}
+
+function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEulerOrder, onDelete }: {
+  store: ProjectStore; index: number; timeSec: number; q: Quat; fps: number;
+  eulerOrder: EulerOrder; onEulerOrder: (order: EulerOrder) => void; onDelete: () => void;
+}) {
+  const n = index + 1;
+  const euler = eulerFromQuat(new Float64Array(3), q, eulerOrder);
+  const axis = new Float64Array(3);
+  const angle = axisAngleFromQuat(axis, q);
+  const setQuat = (label: string, next: Float64Array) => store.apply(label, (p) => setRotationKeyQuat(p, index, Array.from(next) as Quat));
+  const setEuler = (d: number, degrees: number) => {
+    const angles = Array.from(euler);
+    angles[d] = (degrees * Math.PI) / 180;
+    setQuat(`Set ${'xyz'[d]} angle of orientation key ${n}`, quatFromEuler(new Float64Array(4), angles, eulerOrder));
+  };
+  const setAxisAngle = (nextAxis: Float64Array, nextAngleRad: number) => {
+    if (Math.hypot(...nextAxis) === 0) return;
+    setQuat(`Set axis and angle of orientation key ${n}`, quatFromAxisAngle(new Float64Array(4), nextAxis, nextAngleRad));
+  };
+  return (
+    <div className="inspector rotation-inspector" data-testid="rotation-key-inspector">
+      <div className="inspector-row">
+        <strong>Orientation key {n}</strong>
+        <NumberField label="time" unit="s" value={timeSec} min={0} max={1e4} step={1 / fps} testId="rotation-key-time"
+          onChange={(v) => store.apply(`Move orientation key ${n} in time`, (p) => moveRotationKeyTime(p, index, v))} />
+        <label>
+          Euler{' '}
+          <select value={eulerOrder} aria-label="Euler order" data-testid="euler-order" onChange={(e) => onEulerOrder(e.target.value as EulerOrder)}>
+            {EULER_ORDERS.map((o) => <option key={o} value={o}>{o}</option>)}
+          </select>
+        </label>
+        {[0, 1, 2].map((d) => (
+          <NumberField key={d} label={'xyz'[d]!} unit="°" value={(euler[d]! * 180) / Math.PI} step={1} digits={2} min={-360} max={360}
+            testId={`euler-${'xyz'[d]}`} onChange={(v) => setEuler(d, v)} />
+        ))}
+        <button type="button" onClick={onDelete} title="Delete this key (Delete)">Delete</button>
+      </div>
+      <div className="inspector-row">
+        <span className="row-label">Axis and angle</span>
+        {[0, 1, 2].map((d) => (
+          <NumberField key={d} label={`a${'xyz'[d]}`} value={axis[d]!} step={0.05} digits={3} min={-1} max={1} testId={`axis-${'xyz'[d]}`}
+            onChange={(v) => { const next = axis.slice(); next[d] = v; setAxisAngle(next, angle); }} />
+        ))}
+        <NumberField label="angle" unit="°" value={(angle * 180) / Math.PI} step={1} digits={2} min={-360} max={360} testId="axis-angle"
+          onChange={(v) => setAxisAngle(axis, (v * Math.PI) / 180)} />
+      </div>
+    </div>
+  );
+}
