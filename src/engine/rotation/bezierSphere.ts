@@ -1,7 +1,7 @@
 import { bisect, double } from './operators';
 import { dot, sphereAngle } from './quaternion';
 import { keyAt } from './keys';
-import { slerp } from './slerp';
+import { slerp, slerpFlat } from './slerp';
 
 const scratch = new Float64Array(4);
 const phantom = new Float64Array(4);
@@ -54,13 +54,15 @@ export class BezierSphere {
 
   at(segment: number, v: number, out: Float64Array): Float64Array {
     // de Casteljau's construction starts and ends at the keys: return them exactly
-    if (v === 0) return copy(out, keyAt(this.keys, segment));
-    if (v === 1) return copy(out, keyAt(this.keys, segment + 1));
+    if (v === 0) return copy(out, this.keys, segment * 4);
+    if (v === 1) return copy(out, this.keys, segment * 4 + 4);
     const o = segment * 27;
-    for (let k = 0; k < 3; k++) arcPoint(level1.subarray(k * 4, k * 4 + 4), this.arcs, o + k * 9, v);
-    slerp(level2.subarray(0, 4), level1.subarray(0, 4), level1.subarray(4, 8), v);
-    slerp(level2.subarray(4, 8), level1.subarray(4, 8), level1.subarray(8, 12), v);
-    return slerp(out, level2.subarray(0, 4), level2.subarray(4, 8), v);
+    arcPoint(level1, 0, this.arcs, o, v);
+    arcPoint(level1, 4, this.arcs, o + 9, v);
+    arcPoint(level1, 8, this.arcs, o + 18, v);
+    slerpFlat(level2, 0, level1, 0, level1, 4, v, true);
+    slerpFlat(level2, 4, level1, 4, level1, 8, v, true);
+    return slerpFlat(out, 0, level2, 0, level2, 4, v, true);
   }
 }
 
@@ -80,13 +82,13 @@ function writeArc(arcs: Float64Array, o: number, p: Float64Array, q: Float64Arra
   arcs[o + 8] = w;
 }
 
-function arcPoint(out: Float64Array, arcs: Float64Array, o: number, v: number): void {
+function arcPoint(out: Float64Array, at: number, arcs: Float64Array, o: number, v: number): void {
   const w = arcs[o + 8]! * v;
   const c = Math.cos(w), s = Math.sin(w);
-  for (let i = 0; i < 4; i++) out[i] = c * arcs[o + i]! + s * arcs[o + 4 + i]!;
+  for (let i = 0; i < 4; i++) out[at + i] = c * arcs[o + i]! + s * arcs[o + 4 + i]!;
 }
 
-function copy(out: Float64Array, q: Float64Array): Float64Array {
-  out[0] = q[0]!; out[1] = q[1]!; out[2] = q[2]!; out[3] = q[3]!;
+function copy(out: Float64Array, q: Float64Array, o: number): Float64Array {
+  out[0] = q[o]!; out[1] = q[o + 1]!; out[2] = q[o + 2]!; out[3] = q[o + 3]!;
   return out;
 }

@@ -3,7 +3,7 @@ import { BezierSphere } from './bezierSphere';
 import { CumulativeBSpline } from './cumulativeBSpline';
 import { keyAt, prepareKeys } from './keys';
 import type { QuatLike } from './quaternion';
-import { nlerp, slerp } from './slerp';
+import { nlerp, slerpFlat } from './slerp';
 import { Squad } from './squad';
 
 export type QuaternionMethod = 'lerp' | 'slerp' | 'bezier' | 'squad' | 'c2';
@@ -43,7 +43,7 @@ export function createQuaternionSpline(keys: ReadonlyArray<QuatLike>, options: {
       evaluator = { at: (i, v, out) => nlerp(out, keyAt(flat, i), keyAt(flat, i + 1), v) };
       break;
     case 'slerp':
-      evaluator = { at: (i, v, out) => slerp(out, keyAt(flat, i), keyAt(flat, i + 1), v) };
+      evaluator = { at: (i, v, out) => slerpFlat(out, 0, flat, i * 4, flat, i * 4 + 4, v, true) };
       break;
     case 'bezier':
       evaluator = new BezierSphere(flat);

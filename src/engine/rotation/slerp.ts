@@ -14,36 +14,7 @@ const UNIT_SQUARED = 2 * UNIT_TOLERANCE;
  * renormalize its linear fallback (2e-7 off unit length). a and b must be unit quaternions.
  */
 export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
-  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
-  let bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
-  // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short b); NaN fails too
-  const na = ax * ax + ay * ay + az * az + aw * aw, nb = bx * bx + by * by + bz * bz + bw * bw;
-  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
-  let d2 = (ax - bx) ** 2 + (ay - by) ** 2 + (az - bz) ** 2 + (aw - bw) ** 2;
-  let s2 = (ax + bx) ** 2 + (ay + by) ** 2 + (az + bz) ** 2 + (aw + bw) ** 2;
-  if (s2 < d2) {
-    bx = -bx; by = -by; bz = -bz; bw = -bw;
-    const t = d2; d2 = s2; s2 = t;
-  }
-  // the ends exactly: at u = 0 the first key, at u = 1 the second (with the sign it took)
-  if (u === 1) {
-    out[0] = bx; out[1] = by; out[2] = bz; out[3] = bw;
-    return out;
-  }
-  if (d2 === 0 || u === 0) {
-    out[0] = ax; out[1] = ay; out[2] = az; out[3] = aw;
-    return out;
-  }
-  const d = Math.sqrt(d2), s = Math.sqrt(s2);
-  const w = 2 * Math.atan2(d, s);
-  const sinW = (d * s) / 2;
-  const ka = Math.sin((1 - u) * w) / sinW;
-  const kb = Math.sin(u * w) / sinW;
-  out[0] = ka * ax + kb * bx;
-  out[1] = ka * ay + kb * by;
-  out[2] = ka * az + kb * bz;
-  out[3] = ka * aw + kb * bw;
-  return out;
+  return slerpFlat(out, 0, a, 0, b, 0, u, true);
 }
 
 /**
@@ -51,25 +22,48 @@ export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): F
  * outer blend, whose ends may lie on opposite hemispheres; flipping there would jump.
  */
 export function slerpAsGiven(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
-  const na = a[0]! * a[0]! + a[1]! * a[1]! + a[2]! * a[2]! + a[3]! * a[3]!;
-  const nb = b[0]! * b[0]! + b[1]! * b[1]! + b[2]! * b[2]! + b[3]! * b[3]!;
-  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
-  const d2 = (a[0]! - b[0]!) ** 2 + (a[1]! - b[1]!) ** 2 + (a[2]! - b[2]!) ** 2 + (a[3]! - b[3]!) ** 2;
-  const s2 = (a[0]! + b[0]!) ** 2 + (a[1]! + b[1]!) ** 2 + (a[2]! + b[2]!) ** 2 + (a[3]! + b[3]!) ** 2;
-  // the ends exactly, as slerp: squad's outer blend has weight 0 at the keys, so the keys stay exact
+  return slerpFlat(out, 0, a, 0, b, 0, u, false);
+}
+
+/**
+ * slerp on quaternions stored at offsets in flat arrays (as three.js's slerpFlat): what the
+ * splines call, so a sample makes no array views. `shortest` chooses the shorter arc.
+ */
+export function slerpFlat(
+  out: Float64Array, o: number, a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number, u: number, shortest: boolean,
+): Float64Array {
+  const ax = a[ao]!, ay = a[ao + 1]!, az = a[ao + 2]!, aw = a[ao + 3]!;
+  let bx = b[bo]!, by = b[bo + 1]!, bz = b[bo + 2]!, bw = b[bo + 3]!;
+  // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short b); NaN fails too
+  const na = ax * ax + ay * ay + az * az + aw * aw, nb = bx * bx + by * by + bz * bz + bw * bw;
+  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) {
+    throwBadSlerp(Array.prototype.slice.call(a, ao, ao + 4), Array.prototype.slice.call(b, bo, bo + 4), u);
+  }
+  let d2 = (ax - bx) * (ax - bx) + (ay - by) * (ay - by) + (az - bz) * (az - bz) + (aw - bw) * (aw - bw);
+  let s2 = (ax + bx) * (ax + bx) + (ay + by) * (ay + by) + (az + bz) * (az + bz) + (aw + bw) * (aw + bw);
+  if (shortest && s2 < d2) {
+    bx = -bx; by = -by; bz = -bz; bw = -bw;
+    const t = d2; d2 = s2; s2 = t;
+  }
+  // the ends exactly: at u = 0 the first key, at u = 1 the second (with the sign it took)
   if (u === 1) {
-    for (let i = 0; i < 4; i++) out[i] = b[i]!;
+    out[o] = bx; out[o + 1] = by; out[o + 2] = bz; out[o + 3] = bw;
     return out;
   }
   const d = Math.sqrt(d2), s = Math.sqrt(s2);
-  const w = 2 * Math.atan2(d, s);
   const sinW = (d * s) / 2;
   if (d2 === 0 || u === 0 || !(sinW > 0)) {
-    for (let i = 0; i < 4; i++) out[i] = a[i]!;
+    out[o] = ax; out[o + 1] = ay; out[o + 2] = az; out[o + 3] = aw;
     return out;
   }
-  const ka = Math.sin((1 - u) * w) / sinW, kb = Math.sin(u * w) / sinW;
-  for (let i = 0; i < 4; i++) out[i] = ka * a[i]! + kb * b[i]!;
+  // atan(d / s) is atan2(d, s) for s >= 0 (s = 0 gives atan(Infinity) = pi/2), and cheaper
+  const w = 2 * Math.atan(d / s);
+  const ka = Math.sin((1 - u) * w) / sinW;
+  const kb = Math.sin(u * w) / sinW;
+  out[o] = ka * ax + kb * bx;
+  out[o + 1] = ka * ay + kb * by;
+  out[o + 2] = ka * az + kb * bz;
+  out[o + 3] = ka * aw + kb * bw;
   return out;
 }
 

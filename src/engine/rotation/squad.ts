@@ -1,6 +1,6 @@
 import { keyAt } from './keys';
 import { conjugate, exp, log, multiply } from './quaternion';
-import { slerp, slerpAsGiven } from './slerp';
+import { slerpAsGiven, slerpFlat } from './slerp';
 
 const inverse = new Float64Array(4), relative = new Float64Array(4);
 const logNext = new Float64Array(3), logPrevious = new Float64Array(3), tangent = new Float64Array(3);
@@ -44,8 +44,8 @@ export class Squad {
   }
 
   at(segment: number, v: number, out: Float64Array): Float64Array {
-    slerp(along, keyAt(this.keys, segment), keyAt(this.keys, segment + 1), v);
-    slerpAsGiven(inner, this.inner.subarray(segment * 4, segment * 4 + 4), this.inner.subarray(segment * 4 + 4, segment * 4 + 8), v);
+    slerpFlat(along, 0, this.keys, segment * 4, this.keys, segment * 4 + 4, v, true);
+    slerpFlat(inner, 0, this.inner, segment * 4, this.inner, segment * 4 + 4, v, false);
     return slerpAsGiven(out, along, inner, 2 * v * (1 - v));
   }
 }
