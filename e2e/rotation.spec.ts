@@ -25,6 +25,16 @@ async function redRingPoint(page: Page): Promise<{ x: number; y: number } | null
   return found ? { x: box.x + found.x, y: box.y + found.y } : null;
 }
 
+/** Turns the plane with the gizmo: a drag that starts on its red ring. */
+async function dragGizmoRing(page: Page): Promise<void> {
+  await expect.poll(() => redRingPoint(page)).not.toBeNull();
+  const ring = (await redRingPoint(page))!;
+  await page.mouse.move(ring.x, ring.y);
+  await page.mouse.down();
+  await page.mouse.move(ring.x + 28, ring.y + 30, { steps: 8 });
+  await page.mouse.up();
+}
+
 test.describe('rotation', () => {
   test('typed Euler and axis-angle values reshape the sphere path and the angular speed', async ({ page }) => {
     await openEditor(page);
@@ -77,12 +87,7 @@ test.describe('rotation', () => {
     await frame.press('Enter');
     await page.getByTestId('gizmo-toggle').click();
     const before = await canvasImage(page);
-    await expect.poll(() => redRingPoint(page)).not.toBeNull();
-    const ring = (await redRingPoint(page))!;
-    await page.mouse.move(ring.x, ring.y);
-    await page.mouse.down();
-    await page.mouse.move(ring.x + 25, ring.y + 30, { steps: 8 });
-    await page.mouse.up();
+    await dragGizmoRing(page);
     await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(5);
     await expect(page.getByTestId('rotation-key-inspector')).toContainText('Orientation key 2');
     await expect.poll(() => canvasImage(page)).not.toBe(before);
@@ -152,12 +157,7 @@ test.describe('rotation from scratch', () => {
     await frame.fill('48');
     await frame.press('Enter');
     await page.getByTestId('gizmo-toggle').click();
-    await expect.poll(() => redRingPoint(page)).not.toBeNull();
-    const ring = (await redRingPoint(page))!;
-    await page.mouse.move(ring.x, ring.y);
-    await page.mouse.down();
-    await page.mouse.move(ring.x + 30, ring.y + 30, { steps: 8 });
-    await page.mouse.up();
+    await dragGizmoRing(page);
     await expect(page.getByTestId(/^rotation-key-\d+$/)).toHaveCount(3);
 
     const sphere = await page.getByTestId('sphere-path').getAttribute('d');

@@ -1,10 +1,11 @@
-import { useLayoutEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
+import { useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
   EASE_PRESETS, insertTimingKey, moveTimingKey, setDuration, setFps, setPreset, setTimingMode, timingKeyBounds,
   type EasePreset, type ProjectStore, type TimingDoc, type TimingKeyList,
 } from '../document/index';
 import type { SpeedCurve } from '../engine/index';
 import { releaseFocus } from './focus';
+import { useElementSize } from './useElementSize';
 import { NumberField, RangeField } from './NumberField';
 import { formatNumber, gridStep } from './viewMath';
 
@@ -52,19 +53,11 @@ interface Drag { list: TimingKeyList; index: number; velocityScale: number }
  */
 export function DistanceTimePanel(props: DistanceTimePanelProps) {
   const { store, timing, fps, ease, easeError, length, timeSec, onScrub, selected, onSelect } = props;
-  const container = useRef<HTMLDivElement>(null);
-  const [width, setWidth] = useState(0);
+  const [container, [width]] = useElementSize<HTMLDivElement>();
   const drag = useRef<Drag | null>(null);
   const scrubbing = useRef(false);
   const [blocked, setBlocked] = useState<{ list: TimingKeyList; index: number; message: string } | null>(null);
 
-  useLayoutEffect(() => {
-    const element = container.current;
-    if (!element) return;
-    const observer = new ResizeObserver(([entry]) => setWidth(Math.round(entry!.contentRect.width)));
-    observer.observe(element);
-    return () => observer.disconnect();
-  }, []);
 
   const duration = timing.durationSec;
   const distanceScale = length ?? 1;

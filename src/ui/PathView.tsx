@@ -1,9 +1,10 @@
-import { useEffect, useLayoutEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
+import { useEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
   insertKey, keyTangent, moveKey, setKeyTangent, TANGENT_KINDS,
   type PathDoc, type ProjectStore, type Vec3,
 } from '../document/index';
 import { releaseFocus } from './focus';
+import { useElementSize } from './useElementSize';
 import type { CurveModel } from './pathModel';
 import {
   distanceToSegmentPx, fitView, formatNumber, gridStep, pxToWorld, verticalAxis, withViewCoordinates, worldToPx,
@@ -49,24 +50,13 @@ const AXIS_NAMES = ['x', 'y', 'z'];
  */
 export function PathView(props: PathViewProps) {
   const { axes, title, store, path, model, ticks, selected, onSelect, frameRequest, objectPosition } = props;
-  const container = useRef<HTMLDivElement>(null);
-  const [size, setSize] = useState<[number, number]>([0, 0]);
+  const [container, size] = useElementSize<HTMLDivElement>();
   const [view, setView] = useState<ViewTransform | null>(null);
   const drag = useRef<Drag | null>(null);
   const lastHandlePress = useRef<{ index: number; side: number; time: number } | null>(null);
   const svg = useRef<SVGSVGElement>(null);
   const a = verticalAxis(axes);
 
-  useLayoutEffect(() => {
-    const element = container.current;
-    if (!element) return;
-    const observer = new ResizeObserver(([entry]) => {
-      const box = entry!.contentRect;
-      setSize([Math.round(box.width), Math.round(box.height)]);
-    });
-    observer.observe(element);
-    return () => observer.disconnect();
-  }, []);
 
   const keyPoints = useMemo(() => Float64Array.from(path.keys.flatMap((k) => k.position)), [path.keys]);
 

@@ -1,4 +1,4 @@
-import { useLayoutEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
+import { useMemo, useRef, type PointerEvent } from 'react';
 import {
   moveRotationKeyTime, removeRotationKey, ROTATION_TIMINGS, setRotationKeyAt, setRotationKeyQuat, setRotationMethod, setRotationTiming,
   type ProjectStore, type Quat, type RotationDoc,
@@ -9,6 +9,7 @@ import {
 } from '../engine/index';
 import { AngularSpeedPlot } from './AngularSpeedPlot';
 import { releaseFocus } from './focus';
+import { useElementSize } from './useElementSize';
 import { NumberField } from './NumberField';
 import { useMethodSamples, type RotationModel } from './rotationModel';
 import { METHOD_COLORS, SphereView } from './SphereView';
@@ -57,16 +58,8 @@ const NOSE = Float64Array.of(0, 0, 1);
  */
 export function RotationPanel(props: RotationPanelProps) {
   const { store, rotation, durationSec, fps, ease, model, orientation, timeSec, onScrub, selected, onSelect, eulerOrder, onEulerOrder } = props;
-  const container = useRef<HTMLDivElement>(null);
-  const [width, setWidth] = useState(0);
+  const [container, [width]] = useElementSize<HTMLDivElement>();
   const drag = useRef<{ index: number } | 'scrub' | null>(null);
-  useLayoutEffect(() => {
-    const element = container.current;
-    if (!element) return;
-    const observer = new ResizeObserver(([entry]) => setWidth(Math.round(entry!.contentRect.width)));
-    observer.observe(element);
-    return () => observer.disconnect();
-  }, []);
 
   const samples = useMethodSamples(rotation, durationSec, ease, SAMPLES);
   const keyForwards = useMemo(() => {
