@@ -194,12 +194,18 @@ export function setRotationKeyQuat(project: Project, index: number, q: Quat): Pr
   return withRotation(project, (r) => ({ ...r, keys: r.keys.map((k, i) => (i === index ? { ...k, q } : k)) }));
 }
 
-/** Moves a key in time, kept between its neighbours (so keys stay in order) and at or after 0. */
-export function moveRotationKeyTime(project: Project, index: number, timeSec: number): Project {
+/**
+ * Moves a key in time, kept between its neighbours (so keys stay in order), at least
+ * `minGapSec` from each (one frame, from the editor) and at or after 0.
+ */
+export function moveRotationKeyTime(project: Project, index: number, timeSec: number, minGapSec = ROTATION_KEY_MERGE_SEC): Project {
   return withRotation(project, (r) => {
+    const own = r.keys[index]!.timeSec;
     const before = r.keys[index - 1]?.timeSec ?? -Infinity;
     const after = r.keys[index + 1]?.timeSec ?? Infinity;
-    const t = Math.min(after - ROTATION_KEY_MERGE_SEC, Math.max(before + ROTATION_KEY_MERGE_SEC, 0, timeSec));
+    const low = Math.max(before + minGapSec, 0), high = after - minGapSec;
+    // neighbours closer than two gaps (possible in a file): the key stays where it is
+    const t = low > high ? own : Math.min(high, Math.max(low, timeSec));
     return { ...r, keys: r.keys.map((k, i) => (i === index ? { ...k, timeSec: t } : k)) };
   });
 }

@@ -1,5 +1,5 @@
 import {
-  createCurve, createKeyedRotation, createQuaternionSpline, createRotationMotion, distanceTimeCurve, easeConstantAcceleration, easeCubic, easeLinear, easeSine,
+  createCurve, createKeyedRotation, parameterizeByAngle, createQuaternionSpline, createRotationMotion, distanceTimeCurve, easeConstantAcceleration, easeCubic, easeLinear, easeSine,
   easeSinePiecewise, InvalidInputError, velocityTimeCurve,
   type Curve, type CurveSpec, type QuaternionSpline, type SpeedCurve,
 } from '../engine/index';
@@ -111,6 +111,8 @@ export function buildEase(timing: TimingDoc): Built<SpeedCurve> {
 export interface RotationBuild {
   /** null with fewer than two keys. */
   readonly spline: QuaternionSpline | null;
+  /** When the motion reaches each key: the keys' own times, or where the pace puts them. */
+  readonly keyTimesSec: readonly number[];
   /** Orientation at any time of the motion: held before the first key and after the last. */
   orientationAt(timeSec: number, out: Float64Array): Float64Array;
 }
@@ -127,15 +129,33 @@ export function buildRotation(rotation: RotationDoc, durationSec: number, ease: 
     if (keys.length === 0) return null;
     if (keys.length === 1) {
       const q = keys[0]!.q;
-      return { spline: null, orientationAt: (_t: number, out: Float64Array) => (out.set(q), out) };
+      return { spline: null, keyTimesSec: [keys[0]!.timeSec], orientationAt: (_t: number, out: Float64Array) => (out.set(q), out) };
+    }
+    const times = keys.map((k) => k.timeSec);
+    if (rotation.timing === 'keys') {
+      // tangents scaled by the key spacing: smooth in time, not only from key to key
+      const spline = createQuaternionSpline(keys.map((k) => k.q), { method: rotation.method, keyTimesSec: times });
+      const keyed = createKeyedRotation(spline, times);
+      const first = keys[0]!.timeSec, last = keys[keys.length - 1]!.timeSec;
+      return { spline, keyTimesSec: times, orientationAt: (t: number, out: Float64Array) => keyed.orientationAt(Math.min(last, Math.max(first, t)), out) };
     }
     const spline = createQuaternionSpline(keys.map((k) => k.q), { method: rotation.method });
-    if (rotation.timing === 'keys') {
-      const keyed = createKeyedRotation(spline, keys.map((k) => k.timeSec));
-      const first = keys[0]!.timeSec, last = keys[keys.length - 1]!.timeSec;
-      return { spline, orientationAt: (t: number, out: Float64Array) => keyed.orientationAt(Math.min(last, Math.max(first, t)), out) };
-    }
-    const paced = createRotationMotion(spline, rotation.timing === 'even' || !ease ? easeLinear() : ease, { durationSec });
-    return { spline, orientationAt: (t: number, out: Float64Array) => paced.orientationAt(Math.min(durationSec, Math.max(0, t)), out) };
+    const byAngle = parameterizeByAngle(spline);
+    const paced = createRotationMotion(spline, rotation.timing === 'even' || !ease ? easeLinear() : ease, { durationSec, byAngle });
+    // when each key is reached: where the angle turned so far equals the key's share of the whole
+    const paceOf = rotation.timing === 'even' || !ease ? (t: number) => t : ease;
+    const reached = keys.map((_, i) => durationSec * invertMonotone(paceOf, byAngle.angleAt(i / (keys.length - 1)) / byAngle.totalAngle));
+    return { spline, keyTimesSec: reached, orientationAt: (t: number, out: Float64Array) => paced.orientationAt(Math.min(durationSec, Math.max(0, t)), out) };
   });
+}
+
+/** The t in [0, 1] where the increasing function `f` reaches `value`, by bisection (to 1e-12). */
+function invertMonotone(f: (t: number) => number, value: number): number {
+  let lo = 0, hi = 1;
+  for (let i = 0; i < 45; i++) {
+    const mid = (lo + hi) / 2;
+    if (f(mid) < value) lo = mid;
+    else hi = mid;
+  }
+  return (lo + hi) / 2;
 }

@@ -211,8 +211,9 @@ export class PathPreview {
 }
 
 /**
- * A small plane made of primitives, nose along local +z, up along +y, right wing along -x:
- * its heading, pitch and bank can all be read at a glance, which an arrow's roll cannot.
+ * A small plane made of primitives, nose along local +z, up along +y (the canopy and the
+ * fin), right wing along -x: its heading, pitch and bank can all be read at a glance,
+ * which an arrow's roll cannot.
  */
 function makePlane(): THREE.Group {
   const group = new THREE.Group();
@@ -230,7 +231,13 @@ function makePlane(): THREE.Group {
   tailplane.position.z = -0.3;
   const rudder = new THREE.Mesh(new THREE.BoxGeometry(0.02, 0.18, 0.12), fin);
   rudder.position.set(0, 0.09, -0.3);
-  group.add(fuselage, nose, wings, tailplane, rudder);
+  // a dark canopy on top and a yellow belly stripe: upright and upside down look different
+  const canopy = new THREE.Mesh(new THREE.SphereGeometry(0.055, 12, 8), new THREE.MeshStandardMaterial({ color: 0x1d3557, roughness: 0.2 }));
+  canopy.scale.set(1, 0.8, 2);
+  canopy.position.set(0, 0.06, 0.16);
+  const belly = new THREE.Mesh(new THREE.BoxGeometry(0.05, 0.02, 0.5), fin);
+  belly.position.set(0, -0.06, 0);
+  group.add(fuselage, nose, wings, tailplane, rudder, canopy, belly);
   group.scale.setScalar(2);
   return group;
 }

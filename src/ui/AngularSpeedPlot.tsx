@@ -7,25 +7,28 @@ export interface AngularSpeedPlotProps {
   samples: MethodSamples[];
   method: QuaternionMethod;
   durationSec: number;
-  keyTimesSec: number[];
+  keyTimesSec: readonly number[];
   timeSec: number;
   width: number;
   height?: number;
+  /** Left and right margins, to share a time axis with the time line above. */
+  margin: { left: number; right: number };
 }
-
-const MARGIN = { left: 46, right: 10, top: 14, bottom: 18 };
 
 /**
  * How fast the object turns, in degrees per second over time, for the chosen method (bold)
  * and the others (ghosted): slerp is flat between keys with jumps at them, lerp sags and
  * peaks, Bezier and squad are smooth through the keys, C2 is smooth in its slope as well.
  */
-export function AngularSpeedPlot({ samples, method, durationSec, keyTimesSec, timeSec, width, height = 170 }: AngularSpeedPlotProps) {
+export function AngularSpeedPlot({ samples, method, durationSec, keyTimesSec, timeSec, width, height = 170, margin }: AngularSpeedPlotProps) {
+  const MARGIN = { ...margin, top: 14, bottom: 18 };
   const plotWidth = Math.max(40, width - MARGIN.left - MARGIN.right);
   const plotHeight = height - MARGIN.top - MARGIN.bottom;
+  // scaled to the chosen method: a ghost's spike is clipped rather than flattening the rest
   let max = 1;
-  for (const s of samples) for (const v of s.speedDegPerSec) max = Math.max(max, v);
-  max *= 1.1;
+  const chosen = samples.find((s) => s.method === method);
+  for (const v of (chosen ?? samples[0])?.speedDegPerSec ?? []) max = Math.max(max, v);
+  max *= 1.15;
   const xOf = (t: number) => MARGIN.left + (t / durationSec) * plotWidth;
   const yOf = (v: number) => MARGIN.top + (1 - v / max) * plotHeight;
   const pathOf = (speed: Float64Array): string => {
@@ -37,9 +40,11 @@ export function AngularSpeedPlot({ samples, method, durationSec, keyTimesSec, ti
   };
   const vStep = gridStep(plotHeight / max, 28);
   const tStep = gridStep(plotWidth / durationSec, 60);
-  const chosen = samples.find((s) => s.method === method);
   return (
     <svg width={width} height={height} className="speed-plot" data-testid="angular-speed-plot">
+      <defs>
+        <clipPath id="speed-plot-area"><rect x={MARGIN.left} y={MARGIN.top - 2} width={plotWidth} height={plotHeight + 2} /></clipPath>
+      </defs>
       {Array.from({ length: Math.floor(max / vStep) + 1 }, (_, k) => k * vStep).map((v) => (
         <g key={v}>
           <line className={v === 0 ? 'axis' : 'grid'} x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={yOf(v)} y2={yOf(v)} />
@@ -51,9 +56,11 @@ export function AngularSpeedPlot({ samples, method, durationSec, keyTimesSec, ti
       ))}
       <text className="axis-title" x={MARGIN.left + 4} y={10}>angular speed (°/s)</text>
       {keyTimesSec.map((t, i) => <line key={i} className="key-time" x1={xOf(t)} x2={xOf(t)} y1={MARGIN.top} y2={MARGIN.top + plotHeight} />)}
-      {samples.filter((s) => s.method !== method).map((s) => (
-        <path key={s.method} className="speed-ghost" stroke={METHOD_COLORS[s.method]} d={pathOf(s.speedDegPerSec)} />
-      ))}
+      <g clipPath="url(#speed-plot-area)">
+        {samples.filter((s) => s.method !== method).map((s) => (
+          <path key={s.method} className="speed-ghost" stroke={METHOD_COLORS[s.method]} d={pathOf(s.speedDegPerSec)} />
+        ))}
+      </g>
       {chosen && <path className="speed-line" stroke={METHOD_COLORS[method]} d={pathOf(chosen.speedDegPerSec)} data-testid="angular-speed" />}
       {timeSec >= 0 && timeSec <= durationSec && <line className="playhead-line" x1={xOf(timeSec)} x2={xOf(timeSec)} y1={MARGIN.top} y2={MARGIN.top + plotHeight} />}
     </svg>

@@ -96,10 +96,11 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
   }, []);
 
   const clampedTime = Math.min(duration, Math.max(0, timeSec));
+  // going to a time lands on a frame, as a frame-based tool's scrubbing does
   const goTo = useCallback((t: number) => {
     setPlaying(false);
-    setTimeSec(Math.min(duration, Math.max(0, t)));
-  }, [duration]);
+    setTimeSec(Math.min(duration, Math.max(0, Math.round(t * fps) / fps)));
+  }, [duration, fps]);
 
   // playback: time advances with the wall clock; at the end it wraps (loop) or stops
   useEffect(() => {
@@ -299,7 +300,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
             {(['speed', 'rotation'] as const).map((tab) => (
               <button key={tab} type="button" role="tab" aria-selected={viewState.bottomTab === tab} data-testid={`tab-${tab}`}
                 className={viewState.bottomTab === tab ? 'active' : ''} onClick={() => updateViewState({ bottomTab: tab })}>
-                {tab === 'speed' ? 'Speed along the path' : `Rotation (${project.rotation.keys.length} keys)`}
+                {tab === 'speed' ? 'Speed along the path' : `Rotation (${project.rotation.keys.length} ${project.rotation.keys.length === 1 ? 'key' : 'keys'})`}
               </button>
             ))}
           </div>

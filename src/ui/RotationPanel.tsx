@@ -46,15 +46,18 @@ export interface RotationPanelProps {
 }
 
 const TIMELINE_HEIGHT = 44;
-const MARGIN = 46;
+/** The time line and the speed plot share one time axis: the same margins and width. */
+export const TIME_MARGIN = { left: 46, right: 12 };
+const SPHERE_SIZE = 240;
 const SAMPLES = 240;
 const NOSE = Float64Array.of(0, 0, 1);
 
 /**
- * The orientation track: keys on a time line (drag to move in time, click the line to
- * scrub, I keys the orientation at the playhead, Delete removes the selected key), the
- * selected key typed as Euler degrees or axis and angle, the interpolation method and how
- * the track is timed; beside it where the nose points on a sphere and the angular speed.
+ * The orientation track: keys on a time line (drag to move in time, snapped to frames;
+ * click the line to scrub; I keys the orientation at the playhead; Delete removes the
+ * selected key), the selected key typed as Euler degrees or axis and angle, the
+ * interpolation method and how the track is timed; below, the angular speed on the same
+ * time axis, and beside it where the nose points on a sphere.
  */
 export function RotationPanel(props: RotationPanelProps) {
   const { store, rotation, durationSec, fps, ease, model, orientation, timeSec, onScrub, selected, onSelect, eulerOrder, onEulerOrder } = props;
@@ -68,10 +71,14 @@ export function RotationPanel(props: RotationPanelProps) {
     return out;
   }, [rotation.keys]);
   const currentForward = useMemo(() => (orientation ? rotateVector(new Float64Array(3), orientation, NOSE) : null), [orientation]);
+  // with 'even' or 'path-ease' timing a key is reached where the pace puts it, not at its own time
+  const keyedInTime = rotation.timing === 'keys';
+  const shownTimes = keyedInTime ? rotation.keys.map((k) => k.timeSec) : (model.build?.keyTimesSec ?? rotation.keys.map((k) => k.timeSec));
 
-  const plotWidth = Math.max(50, width - 2 * MARGIN);
-  const xOf = (t: number) => MARGIN + (t / durationSec) * plotWidth;
-  const tOf = (x: number) => Math.min(durationSec, Math.max(0, ((x - MARGIN) / plotWidth) * durationSec));
+  const plotWidth = Math.max(50, width - TIME_MARGIN.left - TIME_MARGIN.right);
+  const xOf = (t: number) => TIME_MARGIN.left + (t / durationSec) * plotWidth;
+  const tOf = (x: number) => Math.min(durationSec, Math.max(0, ((x - TIME_MARGIN.left) / plotWidth) * durationSec));
+  const toFrame = (t: number) => Math.round(t * fps) / fps;
   const local = (event: PointerEvent) => event.clientX - (event.currentTarget as Element).closest('svg')!.getBoundingClientRect().left;
 
   const keyNow = () => {
@@ -92,9 +99,10 @@ export function RotationPanel(props: RotationPanelProps) {
     releaseFocus();
     if (event.button !== 0) return;
     event.stopPropagation();
+    onSelect(index);
+    if (!keyedInTime) return;
     (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
     drag.current = { index };
-    onSelect(index);
     store.beginGesture(`Move orientation key ${index + 1} in time`);
   };
   const onMove = (event: PointerEvent<SVGSVGElement>) => {
@@ -102,7 +110,7 @@ export function RotationPanel(props: RotationPanelProps) {
     if (!d) return;
     if (d === 'scrub') onScrub(tOf(local(event)));
     else if (!store.inGesture) drag.current = null;
-    else store.updateGesture((p) => moveRotationKeyTime(p, d.index, tOf(local(event))));
+    else store.updateGesture((p) => moveRotationKeyTime(p, d.index, toFrame(tOf(local(event))), 1 / fps));
   };
   const onUp = () => {
     if (drag.current && drag.current !== 'scrub') store.endGesture();
@@ -111,6 +119,9 @@ export function RotationPanel(props: RotationPanelProps) {
 
   const key = selected !== null ? rotation.keys[selected] : undefined;
   const step = gridStep(plotWidth / durationSec, 60);
+  const count = rotation.keys.length;
+  // the selected key is drawn last, so a neighbour never hides it
+  const order = rotation.keys.map((_, i) => i).sort((a, b) => (a === selected ? 1 : b === selected ? -1 : a - b));
   return (
     <section className="panel rotation-panel" aria-label="Rotation">
       <header className="panel-header">
@@ -134,58 +145,76 @@ export function RotationPanel(props: RotationPanelProps) {
         </span>
       </header>
       {model.error && <p className="error" role="alert">{model.error}</p>}
-      {rotation.keys.length === 0 && (
-        <p className="muted hint">No orientation keys: the plane faces along the path. Press “Key at playhead” (I), or turn the plane with the rotation gizmo in the preview, to key it.</p>
+      {count === 0 && (
+        <p className="muted hint panel-hint">No orientation keys: the plane faces along the path. Press “Key at playhead” (I), or turn the plane with the rotation gizmo in the preview (Rotate, R), to key it.</p>
       )}
-      <div className="rotation-timeline" ref={container}>
-        {width > 0 && (
-          <svg width={width} height={TIMELINE_HEIGHT} data-testid="rotation-timeline" onPointerDown={onTimelineDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp}>
-            <rect className="ruler" x={MARGIN} y={4} width={plotWidth} height={TIMELINE_HEIGHT - 18} />
-            {Array.from({ length: Math.floor(durationSec / step + 1e-9) + 1 }, (_, k) => k * step).map((t) => (
-              <text key={t} className="grid-label" x={xOf(t) + 2} y={TIMELINE_HEIGHT - 3}>{formatNumber(t, 2)}s</text>
-            ))}
-            {rotation.keys.map((k, i) => (
-              <path
-                key={i} className={`rotation-key${i === selected ? ' selected' : ''}`} data-testid={`rotation-key-${i}`}
-                d={`M${xOf(k.timeSec)},${8}l7,9l-7,9l-7,-9z`} onPointerDown={(e) => onKeyDown(e, i)}
-              >
-                <title>{`Orientation key ${i + 1} at ${formatNumber(k.timeSec, 3)} s`}</title>
-              </path>
-            ))}
-            <line className="playhead-line" x1={xOf(timeSec)} x2={xOf(timeSec)} y1={2} y2={TIMELINE_HEIGHT - 14} />
-          </svg>
-        )}
-      </div>
-      {key && selected !== null && (
-        <RotationKeyInspector store={store} index={selected} timeSec={key.timeSec} q={key.q} fps={fps} eulerOrder={eulerOrder} onEulerOrder={onEulerOrder}
-          onDelete={() => { store.apply(`Delete orientation key ${selected + 1}`, (p) => removeRotationKey(p, selected)); onSelect(null); }} />
+      {count > 0 && !keyedInTime && (
+        <p className="muted hint panel-hint">
+          {rotation.timing === 'even' ? 'Even angular speed' : 'Following the speed ease'}: the keys are reached where the diamonds sit, so only their order counts; choose “Reach each key at its time” to place them in time.
+        </p>
       )}
-      <div className="rotation-views">
-        <SphereView samples={samples} method={rotation.method} keyForwards={keyForwards} currentForward={currentForward} tickEvery={Math.max(1, Math.round(SAMPLES / 24))} />
-        <div className="speed-plot-holder">
-          <AngularSpeedPlot samples={samples} method={rotation.method} durationSec={durationSec} keyTimesSec={rotation.keys.map((k) => k.timeSec)} timeSec={timeSec} width={Math.max(200, width - 260)} />
-          <p className="muted hint">
-            Sphere: where the nose points, ticks at equal time (bunched ticks: slow turning). Plot: angular speed; ghosts are the other methods on the same keys.
-          </p>
+      <div className="rotation-body">
+        <div className="rotation-time" ref={container}>
+          {width > 0 && (
+            <svg width={width} height={TIMELINE_HEIGHT} data-testid="rotation-timeline" onPointerDown={onTimelineDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp}>
+              <rect className="ruler" x={TIME_MARGIN.left} y={4} width={plotWidth} height={TIMELINE_HEIGHT - 18} />
+              {Array.from({ length: Math.floor(durationSec / step + 1e-9) + 1 }, (_, k) => k * step).map((t) => (
+                <text key={t} className="grid-label" x={xOf(t) + 2} y={TIMELINE_HEIGHT - 3}>{formatNumber(t, 2)}s</text>
+              ))}
+              <line className="playhead-line" x1={xOf(timeSec)} x2={xOf(timeSec)} y1={2} y2={TIMELINE_HEIGHT - 14} />
+              {order.map((i) => (
+                <path
+                  key={i} className={`rotation-key${i === selected ? ' selected' : ''}${keyedInTime ? '' : ' paced'}`} data-testid={`rotation-key-${i}`}
+                  d={`M${xOf(shownTimes[i] ?? 0)},${8}l7,9l-7,9l-7,-9z`} onPointerDown={(e) => onKeyDown(e, i)}
+                >
+                  <title>{`Orientation key ${i + 1} at ${formatNumber(shownTimes[i] ?? 0, 3)} s (frame ${formatNumber((shownTimes[i] ?? 0) * fps, 1)})`}</title>
+                </path>
+              ))}
+            </svg>
+          )}
+          {key && selected !== null && (
+            <RotationKeyInspector store={store} index={selected} timeSec={key.timeSec} q={key.q} fps={fps} eulerOrder={eulerOrder} onEulerOrder={onEulerOrder}
+              movable={keyedInTime}
+              onDelete={() => { store.apply(`Delete orientation key ${selected + 1}`, (p) => removeRotationKey(p, selected)); onSelect(null); }} />
+          )}
+          {width > 0 && count >= 2 ? (
+            <AngularSpeedPlot samples={samples} method={rotation.method} durationSec={durationSec} keyTimesSec={shownTimes} timeSec={timeSec} width={width} margin={TIME_MARGIN} />
+          ) : (
+            <p className="muted hint panel-hint">The angular speed shows once there are two keys.</p>
+          )}
+        </div>
+        <div className="rotation-sphere">
+          <SphereView samples={samples} method={rotation.method} keyForwards={keyForwards} currentForward={currentForward}
+            selectedKey={selected} tickEvery={Math.max(1, Math.round(SAMPLES / 24))} size={SPHERE_SIZE} />
+          <p className="muted hint">Where the nose points; ticks at equal time (bunched: slow turning). Ghosts: the other methods on the same keys.</p>
         </div>
       </div>
     </section>
   );
 }
 
-function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEulerOrder, onDelete }: {
-  store: ProjectStore; index: number; timeSec: number; q: Quat; fps: number;
+function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEulerOrder, onDelete, movable }: {
+  store: ProjectStore; index: number; timeSec: number; q: Quat; fps: number; movable: boolean;
   eulerOrder: EulerOrder; onEulerOrder: (order: EulerOrder) => void; onDelete: () => void;
 }) {
   const n = index + 1;
-  const euler = eulerFromQuat(new Float64Array(3), q, eulerOrder);
+  // the three angles as typed: a rotation has many Euler triples, and typing one angle must
+  // combine with the other two as shown, not with the ones derived afresh from the key
+  const typed = useRef<{ q: Quat; order: EulerOrder; degrees: number[] } | null>(null);
+  const showTyped = typed.current && typed.current.q === q && typed.current.order === eulerOrder;
+  const degrees = showTyped ? typed.current!.degrees : Array.from(eulerFromQuat(new Float64Array(3), q, eulerOrder), (r) => (r * 180) / Math.PI);
   const axis = new Float64Array(3);
   const angle = axisAngleFromQuat(axis, q);
-  const setQuat = (label: string, next: Float64Array) => store.apply(label, (p) => setRotationKeyQuat(p, index, Array.from(next) as Quat));
-  const setEuler = (d: number, degrees: number) => {
-    const angles = Array.from(euler);
-    angles[d] = (degrees * Math.PI) / 180;
-    setQuat(`Set ${'xyz'[d]} angle of orientation key ${n}`, quatFromEuler(new Float64Array(4), angles, eulerOrder));
+  const setQuat = (label: string, next: Float64Array): Quat => {
+    const value = Array.from(next) as Quat;
+    store.apply(label, (p) => setRotationKeyQuat(p, index, value));
+    return store.project.rotation.keys[index]!.q;
+  };
+  const setEuler = (d: number, value: number) => {
+    const next = degrees.slice();
+    next[d] = value;
+    const stored = setQuat(`Set ${'xyz'[d]} angle of orientation key ${n}`, quatFromEuler(new Float64Array(4), next.map((x) => (x * Math.PI) / 180), eulerOrder));
+    typed.current = { q: stored, order: eulerOrder, degrees: next };
   };
   const setAxisAngle = (nextAxis: Float64Array, nextAngleRad: number) => {
     if (Math.hypot(...nextAxis) === 0) return;
@@ -195,8 +224,8 @@ function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEul
     <div className="inspector rotation-inspector" data-testid="rotation-key-inspector">
       <div className="inspector-row">
         <strong>Orientation key {n}</strong>
-        <NumberField label="time" unit="s" value={timeSec} min={0} max={1e4} step={1 / fps} testId="rotation-key-time"
-          onChange={(v) => store.apply(`Move orientation key ${n} in time`, (p) => moveRotationKeyTime(p, index, v))} />
+        <NumberField label="time" unit="s" value={timeSec} min={0} max={1e4} step={1 / fps} testId="rotation-key-time" disabled={!movable}
+          onChange={(v) => store.apply(`Move orientation key ${n} in time`, (p) => moveRotationKeyTime(p, index, v, 1 / fps))} />
         <label>
           Euler{' '}
           <select value={eulerOrder} aria-label="Euler order" data-testid="euler-order" onChange={(e) => onEulerOrder(e.target.value as EulerOrder)}>
@@ -204,7 +233,7 @@ function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEul
           </select>
         </label>
         {[0, 1, 2].map((d) => (
-          <NumberField key={d} label={'xyz'[d]!} unit="°" value={(euler[d]! * 180) / Math.PI} step={1} digits={2} min={-360} max={360}
+          <NumberField key={d} label={'xyz'[d]!} unit="°" value={degrees[d]!} step={1} digits={2} min={-36000} max={36000}
             testId={`euler-${'xyz'[d]}`} onChange={(v) => setEuler(d, v)} />
         ))}
         <button type="button" onClick={onDelete} title="Delete this key (Delete)">Delete</button>
@@ -215,8 +244,9 @@ function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEul
           <NumberField key={d} label={`a${'xyz'[d]}`} value={axis[d]!} step={0.05} digits={3} min={-1} max={1} testId={`axis-${'xyz'[d]}`}
             onChange={(v) => { const next = axis.slice(); next[d] = v; setAxisAngle(next, angle); }} />
         ))}
-        <NumberField label="angle" unit="°" value={(angle * 180) / Math.PI} step={1} digits={2} min={-360} max={360} testId="axis-angle"
+        <NumberField label="angle" unit="°" value={(angle * 180) / Math.PI} step={1} digits={2} min={-36000} max={36000} testId="axis-angle"
           onChange={(v) => setAxisAngle(axis, (v * Math.PI) / 180)} />
+        <span className="muted">A key is an orientation: between keys the plane turns the shorter way (under half a turn).</span>
       </div>
     </div>
   );

@@ -19,6 +19,8 @@ export interface SphereViewProps {
   currentForward: Float64Array | null;
   /** Every how many samples a tick is drawn on the chosen method's path. */
   tickEvery: number;
+  /** The key selected on the time line, ringed in the accent colour. */
+  selectedKey?: number | null;
   size?: number;
 }
 
@@ -27,10 +29,10 @@ export interface SphereViewProps {
  * chosen method (ticks at equal time, so bunching shows slow turning), the other methods
  * ghosted beside it, the keys as rings. Drag to turn the sphere; the far side is dashed.
  */
-export function SphereView({ samples, method, keyForwards, currentForward, tickEvery, size = 240 }: SphereViewProps) {
+export function SphereView({ samples, method, keyForwards, currentForward, tickEvery, selectedKey = null, size = 240 }: SphereViewProps) {
   const [view, setView] = useState(() => facing(keyForwards));
   const drag = useRef<{ x: number; y: number; yaw: number; pitch: number } | null>(null);
-  const r = size / 2 - 14, cx = size / 2, cy = size / 2;
+  const r = size / 2 - 20, cx = size / 2, cy = size / 2;
 
   const project = useMemo(() => {
     const cyaw = Math.cos(view.yaw), syaw = Math.sin(view.yaw), cp = Math.cos(view.pitch), sp = Math.sin(view.pitch);
@@ -121,7 +123,7 @@ export function SphereView({ samples, method, keyForwards, currentForward, tickE
       {Array.from({ length: keyForwards.length / 3 }, (_, k) => {
         const [x, y, depth] = project(keyForwards[k * 3]!, keyForwards[k * 3 + 1]!, keyForwards[k * 3 + 2]!);
         return (
-          <g key={k} className={`sphere-key${depth < 0 ? ' back' : ''}`}>
+          <g key={k} className={`sphere-key${depth < 0 ? ' back' : ''}${k === selectedKey ? ' selected' : ''}`}>
             <circle cx={x} cy={y} r={5} />
             <text x={x + 7} y={y - 6}>{k + 1}</text>
           </g>

@@ -8,6 +8,7 @@ const phantom = new Float64Array(4);
 const level1 = new Float64Array(12);
 const level2 = new Float64Array(8);
 const flipped = new Float64Array(4);
+const tangentPoint = new Float64Array(4);
 
 /**
  * Shoemake's Bezier curve on the sphere through the keys (Shoemake 1985; the chapter's
@@ -24,7 +25,11 @@ export class BezierSphere {
   /** Per segment, for the arcs q_n -> a_n, a_n -> b_{n+1}, b_{n+1} -> q_{n+1}: start (4), tangent (4), angle (1). */
   private readonly arcs: Float64Array;
 
-  constructor(private readonly keys: Float64Array) {
+  /**
+   * `spacing`: per key the scales of its outgoing and incoming tangents (see
+   * createQuaternionSpline's keyTimesSec), or null for evenly spaced keys.
+   */
+  constructor(private readonly keys: Float64Array, spacing: Float64Array | null = null) {
     const count = keys.length / 4;
     this.segmentCount = count - 1;
     const outgoing = new Float64Array(count * 4);
@@ -33,10 +38,11 @@ export class BezierSphere {
       const q = keyAt(keys, n);
       const before = n > 0 ? keyAt(keys, n - 1) : double(phantom, keyAt(keys, 1), q);
       const after = n < count - 1 ? keyAt(keys, n + 1) : double(new Float64Array(4), keyAt(keys, count - 2), q);
-      const a = outgoing.subarray(n * 4, n * 4 + 4);
-      bisect(a, double(scratch, before, q), after);
-      slerp(a, q, a, 1 / 3);
-      double(incoming.subarray(n * 4, n * 4 + 4), a, q);
+      // the tangent point, then a_n a third of the way to it and b_n as far the other way
+      // (b_n = double(a_n, q_n) when both tangents have the same length)
+      bisect(tangentPoint, double(scratch, before, q), after);
+      slerp(outgoing.subarray(n * 4, n * 4 + 4), q, tangentPoint, (spacing ? spacing[n * 2]! : 1) / 3);
+      slerp(incoming.subarray(n * 4, n * 4 + 4), q, double(scratch, tangentPoint, q), (spacing ? spacing[n * 2 + 1]! : 1) / 3);
     }
     this.arcs = new Float64Array(this.segmentCount * 27);
     for (let n = 0; n < this.segmentCount; n++) {

@@ -29,14 +29,24 @@ interface SegmentEvaluator {
  * per segment, with corners at the keys), 'bezier' (Shoemake's Bezier on the sphere, C1),
  * 'squad' (Shoemake's spherical quadrangle, C1) or 'c2' (Kim, Kim and Shin's cumulative
  * B-spline fitted through the keys, C2). Default 'bezier'.
+ *
+ * With `keyTimesSec` (when key i is reached at time t_i, as createKeyedRotation plays it),
+ * Bezier and squad scale each key's outgoing and incoming tangent by 2 dt_out / (dt_in + dt_out)
+ * and 2 dt_in / (dt_in + dt_out) (Kochanek and Bartels' adjustment for unequal key spacing),
+ * so that angular velocity is continuous in time, not only in u; evenly spaced keys give the
+ * plain construction. C2 stays uniform in u: with uneven key times it is C2 in u only.
  */
-export function createQuaternionSpline(keys: ReadonlyArray<QuatLike>, options: { method?: QuaternionMethod } = {}): QuaternionSpline {
+export function createQuaternionSpline(
+  keys: ReadonlyArray<QuatLike>,
+  options: { method?: QuaternionMethod; keyTimesSec?: ReadonlyArray<number> } = {},
+): QuaternionSpline {
   const method = options.method ?? 'bezier';
   if (!QUATERNION_METHODS.includes(method)) {
     throw new InvalidInputError('method', `must be one of ${QUATERNION_METHODS.join(', ')}, got ${String(method)}`);
   }
   const flat = prepareKeys(keys, 2);
   const segmentCount = flat.length / 4 - 1;
+  const spacing = tangentScales(options.keyTimesSec, segmentCount + 1);
   let evaluator: SegmentEvaluator;
   switch (method) {
     case 'lerp':
@@ -46,10 +56,10 @@ export function createQuaternionSpline(keys: ReadonlyArray<QuatLike>, options: {
       evaluator = { at: (i, v, out) => slerpFlat(out, 0, flat, i * 4, flat, i * 4 + 4, v, true) };
       break;
     case 'bezier':
-      evaluator = new BezierSphere(flat);
+      evaluator = new BezierSphere(flat, spacing);
       break;
     case 'squad':
-      evaluator = new Squad(flat);
+      evaluator = new Squad(flat, spacing);
       break;
     case 'c2':
       evaluator = new CumulativeBSpline(flat);
@@ -73,4 +83,28 @@ export function createQuaternionSpline(keys: ReadonlyArray<QuatLike>, options: {
       return evaluator.at(i, x - i, out);
     },
   };
+}
+
+/**
+ * Per key, the outgoing and incoming tangent scales for keys reached at `keyTimesSec`
+ * (2 numbers a key), or null for evenly spaced keys.
+ */
+function tangentScales(keyTimesSec: ReadonlyArray<number> | undefined, count: number): Float64Array | null {
+  if (keyTimesSec === undefined) return null;
+  if (!Array.isArray(keyTimesSec) || keyTimesSec.length !== count) {
+    throw new InvalidInputError('keyTimesSec', `needs one time per key (${count}), got ${Array.isArray(keyTimesSec) ? keyTimesSec.length : String(keyTimesSec)}`);
+  }
+  for (let i = 0; i < count; i++) {
+    if (!Number.isFinite(keyTimesSec[i])) throw new InvalidInputError(`keyTimesSec[${i}]`, `must be a finite number, got ${String(keyTimesSec[i])}`);
+    if (i > 0 && !(keyTimesSec[i]! > keyTimesSec[i - 1]!)) {
+      throw new InvalidInputError(`keyTimesSec[${i}]`, `must be later than the key before (${keyTimesSec[i - 1]}), got ${keyTimesSec[i]}`);
+    }
+  }
+  const scales = new Float64Array(count * 2).fill(1);
+  for (let n = 1; n < count - 1; n++) {
+    const before = keyTimesSec[n]! - keyTimesSec[n - 1]!, after = keyTimesSec[n + 1]! - keyTimesSec[n]!;
+    scales[n * 2] = (2 * after) / (before + after);
+    scales[n * 2 + 1] = (2 * before) / (before + after);
+  }
+  return scales;
 }

@@ -17,35 +17,48 @@ const along = new Float64Array(4), inner = new Float64Array(4);
  */
 export class Squad {
   readonly segmentCount: number;
+  /** Per key the inner point of its outgoing segment, then of its incoming one (8 numbers). */
   private readonly inner: Float64Array;
 
-  constructor(private readonly keys: Float64Array) {
+  /**
+   * `spacing`: per key the scales of its outgoing and incoming tangents (see
+   * createQuaternionSpline's keyTimesSec), or null for evenly spaced keys. Squad's tangent
+   * at q_n leaving is L+ + 2 log(q_n^-1 s_n) and arriving -L- - 2 log(q_n^-1 s_n), with
+   * L+- = log(q_n^-1 q_{n+-1}); for the tangents f_out T and f_in T, T = (L+ - L-) / 2:
+   * s_n(out) = q_n exp((f_out T - L+) / 2), s_n(in) = q_n exp(-(L- + f_in T) / 2), both
+   * Shoemake's s_n when f = 1.
+   */
+  constructor(private readonly keys: Float64Array, spacing: Float64Array | null = null) {
     const count = keys.length / 4;
     this.segmentCount = count - 1;
-    this.inner = new Float64Array(count * 4);
+    this.inner = new Float64Array(count * 8);
     for (let n = 0; n < count; n++) {
-      const s = this.inner.subarray(n * 4, n * 4 + 4);
       const q = keyAt(keys, n);
+      const out = this.inner.subarray(n * 8, n * 8 + 4), into = this.inner.subarray(n * 8 + 4, n * 8 + 8);
       if (n === 0 || n === count - 1) {
-        s.set(q);
+        out.set(q);
+        into.set(q);
         continue;
       }
       conjugate(inverse, q);
       log(logNext, multiply(relative, inverse, keyAt(keys, n + 1)));
       log(logPrevious, multiply(relative, inverse, keyAt(keys, n - 1)));
-      for (let i = 0; i < 3; i++) tangent[i] = -(logNext[i]! + logPrevious[i]!) / 4;
-      multiply(s, q, exp(relative, tangent));
+      const fOut = spacing ? spacing[n * 2]! : 1, fIn = spacing ? spacing[n * 2 + 1]! : 1;
+      for (let i = 0; i < 3; i++) tangent[i] = (fOut * (logNext[i]! - logPrevious[i]!) / 2 - logNext[i]!) / 2;
+      multiply(out, q, exp(relative, tangent));
+      for (let i = 0; i < 3; i++) tangent[i] = -(logPrevious[i]! + fIn * (logNext[i]! - logPrevious[i]!) / 2) / 2;
+      multiply(into, q, exp(relative, tangent));
     }
   }
 
-  /** The inner point s_n of key n. */
+  /** The inner point s_n of key n, on its outgoing side (the only one for evenly spaced keys). */
   innerPoint(n: number): Float64Array {
-    return this.inner.slice(n * 4, n * 4 + 4);
+    return this.inner.slice(n * 8, n * 8 + 4);
   }
 
   at(segment: number, v: number, out: Float64Array): Float64Array {
     slerpFlat(along, 0, this.keys, segment * 4, this.keys, segment * 4 + 4, v, true);
-    slerpFlat(inner, 0, this.inner, segment * 4, this.inner, segment * 4 + 4, v, false);
+    slerpFlat(inner, 0, this.inner, segment * 8, this.inner, segment * 8 + 12, v, false);
     return slerpAsGiven(out, along, inner, 2 * v * (1 - v));
   }
 }
