@@ -48,3 +48,14 @@ export {
   EULER_ORDERS, quatFromEuler, eulerFromQuat, quatFromAxisAngle, axisAngleFromQuat, mat3FromQuat, quatFromMat3, quatFromForwardUp,
 } from './rotation/conversions';
 export type { EulerOrder } from './rotation/conversions';
+
+// orientation along a path: frames (Frenet, rotation-minimizing, world up, incremental up),
+// center of interest, banking, and the camera's world matrix as gluLookAt builds it
+export { computeFrames, createFrameField, FRAME_METHODS } from './orientation/frames';
+export type { FrameMethod, FrameOptions, Frames, FrameField, FrameFieldOptions } from './orientation/frames';
+export { computeBankAngles } from './orientation/banking';
+export type { BankOptions } from './orientation/banking';
+export { LOOK_AT_KINDS } from './orientation/centerOfInterest';
+export type { LookAt, LookAtKind } from './orientation/centerOfInterest';
+export { createCameraPath } from './orientation/cameraPath';
+export type { CameraPath, CameraPathOptions } from './orientation/cameraPath';
