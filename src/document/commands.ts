@@ -1,6 +1,6 @@
 import { CLOSABLE_KINDS, PARAMETERIZATIONS } from './derive';
 import { pathKey } from './sample';
-import type { EasePreset, PathDoc, PathKey, Project, Quat, RotationDoc, TimingDoc, Vec3 } from './schema';
+import type { CameraDoc, EasePreset, PathDoc, PathKey, Project, Quat, RotationDoc, TimingDoc, Vec3 } from './schema';
 
 /**
  * Edits of the project, each a pure function returning a new project that shares every
@@ -212,4 +212,30 @@ export function moveRotationKeyTime(project: Project, index: number, timeSec: nu
 
 export function removeRotationKey(project: Project, index: number): Project {
   return withRotation(project, (r) => ({ ...r, keys: r.keys.filter((_, i) => i !== index) }));
+}
+
+// the camera flying the path
+
+/** Applies `edit` to the camera settings (each panel field is one such edit). */
+export function updateCamera(project: Project, edit: (camera: CameraDoc) => CameraDoc): Project {
+  return { ...project, camera: edit(project.camera) };
+}
+
+export function setLookAt(project: Project, change: Partial<CameraDoc['lookAt']>): Project {
+  return updateCamera(project, (c) => ({ ...c, lookAt: { ...c.lookAt, ...change } }));
+}
+
+export function setBank(project: Project, change: Partial<CameraDoc['bank']>): Project {
+  return updateCamera(project, (c) => ({ ...c, bank: { ...c.bank, ...change } }));
+}
+
+/** Replaces the path and sets the camera for it: a demo from the camera demo set. */
+export function applyDemo(project: Project, demo: { name: string; path: PathDoc; camera: CameraDoc; durationSec: number }): Project {
+  return {
+    ...project,
+    name: demo.name,
+    path: demo.path,
+    camera: demo.camera,
+    timing: { ...project.timing, durationSec: demo.durationSec },
+  };
 }

@@ -1,9 +1,10 @@
 import {
   createCurve, createKeyedRotation, parameterizeByAngle, createQuaternionSpline, createRotationMotion, distanceTimeCurve, easeConstantAcceleration, easeCubic, easeLinear, easeSine,
   easeSinePiecewise, InvalidInputError, velocityTimeCurve,
-  type Curve, type CurveSpec, type QuaternionSpline, type SpeedCurve,
+  createCameraPath, createPathMotion,
+  type CameraPath, type Curve, type CurveSpec, type LookAt, type PathMotion, type QuaternionSpline, type SpeedCurve,
 } from '../engine/index';
-import type { PathDoc, RotationDoc, TimingDoc, Vec3 } from './schema';
+import type { CameraDoc, PathDoc, RotationDoc, TimingDoc, Vec3 } from './schema';
 
 /** Curve kinds whose keys carry tangents the user can drag. */
 export const TANGENT_KINDS = new Set(['hermite', 'bezier']);
@@ -158,4 +159,34 @@ function invertMonotone(f: (t: number) => number, value: number): number {
     else hi = mid;
   }
   return (lo + hi) / 2;
+}
+
+/**
+ * The camera flying the path: its pose at any time from the path, the speed control and
+ * the camera settings together (the engine's createCameraPath). A target path is flown by
+ * the target in the same time with the same ease. Fails with the engine's reason (a target
+ * path with fewer than two keys, up along the whole path for world-up, ...).
+ */
+export function buildCamera(camera: CameraDoc, path: PathDoc, curve: Curve, motion: PathMotion, ease: SpeedCurve): Built<CameraPath> {
+  return attempt(() => {
+    const { lookAt } = camera;
+    let target: LookAt;
+    switch (lookAt.kind) {
+      case 'point': target = { kind: 'point', point: lookAt.point }; break;
+      case 'ahead': target = { kind: 'ahead', distance: lookAt.distance }; break;
+      case 'path': {
+        const targetCurve = createCurve({ kind: 'catmull-rom', points: lookAt.path, parameterization: 'centripetal' });
+        target = { kind: 'path', motion: createPathMotion(targetCurve, ease, { durationSec: motion.durationSec }) };
+        break;
+      }
+      default: target = { kind: 'along-path' };
+    }
+    return createCameraPath(motion, curve, {
+      orientation: camera.orientation,
+      lookAt: target,
+      up: camera.up,
+      closed: path.closed && CLOSABLE_KINDS.has(path.kind),
+      bank: camera.bank.scale > 0 ? { scale: camera.bank.scale, limit: (camera.bank.limitDeg * Math.PI) / 180, smoothing: camera.bank.smoothing } : undefined,
+    });
+  });
 }

@@ -6,3 +6,5 @@ export * from './commands';
 export * from './derive';
 export * from './sample';
 export * from './autosave';
+export * from './camera';
+export * from './demos';

@@ -1,3 +1,4 @@
+import { defaultCamera } from './camera';
 import { PROJECT_VERSION } from './schema';
 
 /**
@@ -8,6 +9,8 @@ import { PROJECT_VERSION } from './schema';
 const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<string, unknown>> = {
   // 2 added orientation keys; a version-1 project had none (its object faced along the path)
   1: (project) => ({ ...project, rotation: { method: 'bezier', timing: 'keys', keys: [] } }),
+  // 3 added the camera flying the path; a version-2 project gets the default one
+  2: (project) => ({ ...project, camera: defaultCamera() }),
 };
 
 export class MigrationError extends Error {

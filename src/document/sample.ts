@@ -1,4 +1,5 @@
 import { createCurve, createPathMotion, easeSinePiecewise, quatFromAxisAngle, quatFromForwardUp, quatMultiply } from '../engine/index';
+import { defaultCamera } from './camera';
 import { PROJECT_VERSION, type PathKey, type Project, type Quat, type RotationKey, type Vec3 } from './schema';
 
 export function pathKey(position: Vec3): PathKey {
@@ -48,5 +49,6 @@ export function sampleProject(): Project {
       velocityKeys: [[0, 0], [0.25, 1], [0.75, 1], [1, 0]],
     },
     rotation: { method: 'bezier', timing: 'keys', keys: sampleRotationKeys() },
+    camera: defaultCamera(),
   };
 }

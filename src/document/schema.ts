@@ -1,8 +1,8 @@
 import { z } from 'zod';
-import { CURVE_KINDS, QUATERNION_METHODS } from '../engine/index';
+import { CURVE_KINDS, FRAME_METHODS, LOOK_AT_KINDS, QUATERNION_METHODS } from '../engine/index';
 
 /** The version this editor writes. Older files are migrated on load (see migrations.ts). */
-export const PROJECT_VERSION = 2;
+export const PROJECT_VERSION = 3;
 
 const finite = z.number().refine(Number.isFinite, 'must be a finite number');
 /** Scene coordinates stay within a million units: far beyond any shot, far below overflow. */
@@ -94,6 +94,32 @@ export const rotationSchema = z.object({
   });
 });
 
+const nonZero = vec3.refine((v) => Math.hypot(...v) > 0, 'must not be the zero vector');
+
+export const cameraSchema = z.object({
+  /** How the camera's up turns along the path (the engine's frame methods). */
+  orientation: z.enum(FRAME_METHODS as [typeof FRAME_METHODS[number], ...typeof FRAME_METHODS[number][]]),
+  /** Where it looks: along the path, at a point, at a target moving along a second path, or a distance ahead. */
+  lookAt: z.object({
+    kind: z.enum(LOOK_AT_KINDS as [typeof LOOK_AT_KINDS[number], ...typeof LOOK_AT_KINDS[number][]]),
+    point: vec3,
+    /** For 'ahead': how far ahead along the path, in scene units. */
+    distance: finite.refine((d) => d >= 0, 'must not be negative'),
+    /** For 'path': the keys of the path the target travels, in the same time and with the same ease. */
+    path: z.array(vec3),
+  }),
+  /** World up for 'world-up' and 'incremental-up', and where every method starts its up. */
+  up: nonZero,
+  /** Roll into turns: scale times curvature, kept under the limit, smoothed over a distance. */
+  bank: z.object({
+    scale: finite.refine((x) => x >= 0 && x <= 1000, 'must lie in [0, 1000]'),
+    limitDeg: finite.refine((x) => x > 0 && x <= 90, 'must lie in (0, 90]'),
+    smoothing: finite.refine((x) => x >= 0, 'must not be negative'),
+  }),
+  /** Vertical field of view, degrees. */
+  fovDeg: finite.refine((x) => x >= 5 && x <= 150, 'must lie in [5, 150]'),
+});
+
 export const projectSchema = z.object({
   version: z.literal(PROJECT_VERSION),
   name: z.string().max(200),
@@ -102,6 +128,7 @@ export const projectSchema = z.object({
   path: pathSchema,
   timing: timingSchema,
   rotation: rotationSchema,
+  camera: cameraSchema,
 });
 
 export type Vec3 = [number, number, number];
@@ -112,4 +139,5 @@ export type EasePreset = (typeof EASE_PRESETS)[number];
 export type RotationDoc = z.infer<typeof rotationSchema>;
 export type RotationKey = RotationDoc['keys'][number];
 export type Quat = [number, number, number, number];
+export type CameraDoc = z.infer<typeof cameraSchema>;
 export type Project = z.infer<typeof projectSchema>;

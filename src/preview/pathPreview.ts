@@ -1,7 +1,11 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
-import type { Curve, PathMotion, Vec3Like } from '../engine/index';
+import type { CameraPath, Curve, Frames, PathMotion, Vec3Like } from '../engine/index';
+import { CameraRig } from './cameraRig';
+
+/** Where the overview looks from: orbiting in perspective, or straight down an axis in orthographic projection. */
+export type ViewPreset = 'perspective' | 'top' | 'front' | 'side';
 
 const PATH_SAMPLES = 512;
 const MAX_DOTS = 2000;
@@ -24,8 +28,18 @@ const COLORS = {
 export class PathPreview {
   readonly renderer: THREE.WebGLRenderer;
   private readonly scene = new THREE.Scene();
-  private readonly camera = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
+  private readonly perspective = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
+  private readonly orthographic = new THREE.OrthographicCamera(-10, 10, 10, -10, -500, 500);
+  private camera: THREE.PerspectiveCamera | THREE.OrthographicCamera = this.perspective;
+  private preset: ViewPreset = 'perspective';
   private readonly controls: OrbitControls;
+  /** The camera flying the path: its frustum, frames and shot. */
+  readonly rig: CameraRig;
+  private moveGizmo: TransformControls | null = null;
+  private readonly moveTarget = new THREE.Object3D();
+  private moveHandlers: { onStart(): void; onChange(p: Float64Array): void; onEnd(): void } | null = null;
+  private aspect = 1;
+  private planeShown = true;
   private readonly pathLine: THREE.Line;
   private readonly keyGroup = new THREE.Group();
   private frameDots: THREE.InstancedMesh;
@@ -52,16 +66,18 @@ export class PathPreview {
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(4, 10, 6);
     this.scene.add(sun);
-    const grid = new THREE.GridHelper(20, 20, 0x555a66, 0x33363d);
-    this.scene.add(grid, new THREE.AxesHelper(1.5));
+    const grid = new THREE.GridHelper(40, 40, 0x555a66, 0x33363d);
+    this.scene.add(grid, new THREE.AxesHelper(1.5), makeScenery());
+    this.rig = new CameraRig(this.scene);
+    this.scene.add(this.moveTarget);
 
     this.pathLine = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: COLORS.path }));
     this.frameDots = new THREE.InstancedMesh(this.dotGeometry, this.dotMaterial, 0);
     this.object = makePlane();
     this.scene.add(this.pathLine, this.keyGroup, this.frameDots, this.object);
 
-    this.camera.position.set(7, 9, 12);
-    this.controls = new OrbitControls(this.camera, canvas);
+    this.perspective.position.set(7, 9, 12);
+    this.controls = new OrbitControls(this.perspective, canvas);
     this.controls.enableDamping = false;
     this.controls.minDistance = 0.5;
     this.controls.maxDistance = 150;
@@ -121,12 +137,13 @@ export class PathPreview {
    */
   setTime(timeSec: number, orientation: ArrayLike<number> | null = null): void {
     const motion = this.motion, curve = this.curve;
-    this.object.visible = motion !== null && curve !== null;
+    this.object.visible = this.planeShown && motion !== null && curve !== null;
     if (!motion || !curve) return;
     const t = Math.min(motion.durationSec, Math.max(0, timeSec));
     const u = motion.parameterAt(t);
     curve.point(u, this.position);
     this.object.position.set(this.position[0]!, this.position[1]!, this.position[2]!);
+    this.rig.setTime(t);
     if (orientation) {
       this.object.quaternion.set(orientation[0]!, orientation[1]!, orientation[2]!, orientation[3]!);
       return;
@@ -176,33 +193,122 @@ export class PathPreview {
     this.scene.add(this.gizmo.getHelper());
   }
 
-  /** Points the camera at the key points, from above and to the side. */
+  /** Points the overview at the key points: from above and to the side, or down its axis in a preset. */
   frameAll(): void {
     if (this.bounds.isEmpty()) return;
     const center = this.bounds.getCenter(new THREE.Vector3());
     const radius = Math.max(2, this.bounds.getSize(new THREE.Vector3()).length() / 2);
-    const direction = new THREE.Vector3(0.45, 0.55, 0.7).normalize();
-    this.camera.position.copy(center).addScaledVector(direction, radius * 2.6);
+    if (this.preset === 'perspective') {
+      const direction = new THREE.Vector3(0.45, 0.55, 0.7).normalize();
+      this.perspective.position.copy(center).addScaledVector(direction, radius * 2.6);
+    } else {
+      const half = radius * 1.2;
+      this.orthographic.left = -half * this.aspect;
+      this.orthographic.right = half * this.aspect;
+      this.orthographic.top = half;
+      this.orthographic.bottom = -half;
+      this.orthographic.zoom = 1;
+      this.orthographic.updateProjectionMatrix();
+      const along = PRESET_DIRECTIONS[this.preset];
+      this.orthographic.position.copy(center).addScaledVector(along, radius * 4);
+      if (this.preset === 'top') this.orthographic.up.set(0, 0, -1);
+      else this.orthographic.up.set(0, 1, 0);
+    }
     this.controls.target.copy(center);
     this.controls.update();
     this.render();
   }
 
+  /**
+   * Perspective (orbit freely) or an orthographic view down an axis: top (looking down -y),
+   * front (down -z) or side (down -x); in those the overview pans and zooms but does not turn.
+   */
+  setViewPreset(preset: ViewPreset): void {
+    this.preset = preset;
+    this.camera = preset === 'perspective' ? this.perspective : this.orthographic;
+    this.controls.object = this.camera;
+    this.controls.enableRotate = preset === 'perspective';
+    for (const gizmo of [this.gizmo, this.moveGizmo]) if (gizmo) gizmo.camera = this.camera;
+    this.frameAll();
+  }
+
+  /**
+   * Shows a move gizmo (three.js TransformControls, translate) at `position`, the selected
+   * path key, or hides it with null; dragging reports the new position.
+   */
+  setMoveGizmo(position: ArrayLike<number> | null, handlers: { onStart(): void; onChange(p: Float64Array): void; onEnd(): void } | null): void {
+    this.moveHandlers = handlers;
+    if (!position || !handlers) {
+      if (this.moveGizmo) {
+        this.moveGizmo.detach();
+        this.scene.remove(this.moveGizmo.getHelper());
+      }
+      return;
+    }
+    if (!this.moveGizmo) {
+      const gizmo = new TransformControls(this.camera, this.renderer.domElement);
+      gizmo.setMode('translate');
+      gizmo.size = 0.8;
+      gizmo.addEventListener('dragging-changed', (event) => {
+        this.controls.enabled = !event.value;
+        if (event.value) this.moveHandlers?.onStart();
+        else this.moveHandlers?.onEnd();
+      });
+      gizmo.addEventListener('objectChange', () => {
+        const p = this.moveTarget.position;
+        this.moveHandlers?.onChange(Float64Array.of(p.x, p.y, p.z));
+      });
+      gizmo.addEventListener('change', () => this.render());
+      this.moveGizmo = gizmo;
+    }
+    if (!this.moveGizmo.dragging) this.moveTarget.position.set(position[0]!, position[1]!, position[2]!);
+    this.moveGizmo.attach(this.moveTarget);
+    this.scene.add(this.moveGizmo.getHelper());
+  }
+
+  /** The camera flying the path, with its frames (see CameraRig.setPath); null hides it. */
+  setCameraPath(path: CameraPath | null, fovDeg: number, frames: Frames | null, framePositions: Float64Array | null, targetPoints: Float64Array | null): void {
+    // the frustum and triads are drawn at a size that reads at the scene's scale
+    const size = this.bounds.isEmpty() ? 10 : this.bounds.getSize(new THREE.Vector3()).length();
+    this.rig.setPath(path, fovDeg, frames, framePositions, targetPoints, Math.max(1, size / 12));
+  }
+
   resize(width: number, height: number): void {
     if (width <= 0 || height <= 0) return;
     this.renderer.setSize(width, height, false);
-    this.camera.aspect = width / height;
-    this.camera.updateProjectionMatrix();
+    const aspect = width / height;
+    this.orthographic.left *= aspect / this.aspect;
+    this.orthographic.right *= aspect / this.aspect;
+    this.orthographic.updateProjectionMatrix();
+    this.aspect = aspect;
+    this.perspective.aspect = aspect;
+    this.perspective.updateProjectionMatrix();
     this.render();
   }
 
+  /** Draws the overview, and the view through the path camera when it has a canvas. */
   render(): void {
     this.renderer.render(this.scene, this.camera);
+    // the camera rides the path: its own dots, keys and the plane would fill its view
+    const hidden: THREE.Object3D[] = [this.object, this.frameDots, this.keyGroup];
+    for (const gizmo of [this.gizmo, this.moveGizmo]) if (gizmo) hidden.push(gizmo.getHelper());
+    this.rig.renderShot(this.scene, hidden);
+  }
+
+  /**
+   * With the camera flying the path, the plane (which flies the same path) steps aside in
+   * the overview, so the camera's frustum and frames are what is seen there.
+   */
+  setPlaneShown(shown: boolean): void {
+    this.planeShown = shown;
+    this.object.visible = shown && this.motion !== null && this.curve !== null;
   }
 
   dispose(): void {
     this.controls.dispose();
     this.gizmo?.dispose();
+    this.moveGizmo?.dispose();
+    this.rig.dispose();
     this.renderer.dispose();
     this.keyGeometry.dispose();
     this.dotGeometry.dispose();
@@ -239,5 +345,31 @@ function makePlane(): THREE.Group {
   belly.position.set(0, -0.06, 0);
   group.add(fuselage, nose, wings, tailplane, rudder, canopy, belly);
   group.scale.setScalar(2);
+  return group;
+}
+
+const PRESET_DIRECTIONS: Record<Exclude<ViewPreset, 'perspective'>, THREE.Vector3> = {
+  top: new THREE.Vector3(0, 1, 0),
+  front: new THREE.Vector3(0, 0, 1),
+  side: new THREE.Vector3(1, 0, 0),
+};
+
+/**
+ * A ring of pillars and a few blocks on the ground: something for the path camera to see,
+ * so that its turning, banking and flips read in the shot.
+ */
+function makeScenery(): THREE.Group {
+  const group = new THREE.Group();
+  const colours = [0x4f6d7a, 0x6d597a, 0x7a6d4f, 0x4f7a5c];
+  for (let i = 0; i < 12; i++) {
+    const a = (i / 12) * Math.PI * 2;
+    const height = 1.5 + 2.5 * ((i * 7) % 5) / 4;
+    const pillar = new THREE.Mesh(new THREE.BoxGeometry(0.8, height, 0.8), new THREE.MeshStandardMaterial({ color: colours[i % 4] }));
+    pillar.position.set(13 * Math.cos(a), height / 2, 13 * Math.sin(a));
+    group.add(pillar);
+  }
+  const block = new THREE.Mesh(new THREE.BoxGeometry(1.2, 0.6, 1.2), new THREE.MeshStandardMaterial({ color: 0x8a8f99 }));
+  block.position.set(0, 0.3, 0);
+  group.add(block);
   return group;
 }

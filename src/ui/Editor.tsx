@@ -1,6 +1,6 @@
 import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import {
-  parseProject, removeKey, removeRotationKey, removeTimingKey, replaceProject, sampleProject, serializeProject, setName,
+  moveKey, parseProject, removeKey, removeRotationKey, removeTimingKey, replaceProject, sampleProject, serializeProject, setName,
   setRotationKeyAt, setRotationKeyQuat,
   type ProjectStore, type Quat, type SaveState,
 } from '../document/index';
@@ -11,6 +11,8 @@ import { PathPanel } from './PathPanel';
 import { useCurveModel, useMotionModel } from './pathModel';
 import { PreviewPanel } from './PreviewPanel';
 import { RotationPanel } from './RotationPanel';
+import { CameraPanel } from './CameraPanel';
+import { useCameraModel } from './cameraModel';
 import { useRotationModel } from './rotationModel';
 import { formatNumber } from './viewMath';
 import { loadViewState, saveViewState, type ViewState } from './viewState';
@@ -76,6 +78,9 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
   const [viewState, setViewState] = useState<ViewState>(loadViewState);
   const viewStateRef = useRef(viewState);
   viewStateRef.current = viewState;
+  // bumped when a whole new path comes in (a file, the sample, a demo): the views frame it
+  const [frameRequest, setFrameRequest] = useState(0);
+  const reframe = useCallback(() => setFrameRequest((n) => n + 1), []);
   const [notice, setNotice] = useState<{ kind: 'error' | 'info'; text: string } | null>(initialNotice ? { kind: 'error', text: initialNotice } : null);
   const fileInput = useRef<HTMLInputElement>(null);
   // information fades after a while; a refusal stays until it is dismissed
@@ -151,13 +156,14 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
 
   const objectPosition = useMemo(() => (motion.motion ? motion.motion.positionAt(Math.min(motion.motion.durationSec, clampedTime)) : null), [motion, clampedTime]);
   const rotationModel = useRotationModel(project.rotation, duration, motion.ease);
+  const cameraModel = useCameraModel(project.camera, project.path, curve, motion);
   // the keyed orientation now, else the plane's own along the path (what keying would capture)
   const keyedOrientation = useMemo(() => (rotationModel.build ? rotationModel.build.orientationAt(clampedTime, new Float64Array(4)) : null), [rotationModel, clampedTime]);
   const orientation = useMemo(() => keyedOrientation ?? facingAlongPath(curve.curve, motion.motion, clampedTime), [keyedOrientation, curve, motion, clampedTime]);
 
   // the gizmo keys the orientation at the playhead: it edits the key there, or makes one
   const gizmoKey = useRef<number>(-1);
-  const gizmo = viewState.gizmo && orientation ? {
+  const gizmo = viewState.gizmo === 'rotate' && orientation ? {
     onStart: () => {
       store.beginGesture(`Rotate orientation at ${formatNumber(clampedTime, 2)} s`);
       const current = store.project;
@@ -174,6 +180,15 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
       store.endGesture();
       gizmoKey.current = -1;
     },
+  } : null;
+
+  // the move gizmo drags the selected path key in 3D: one drag, one undo step
+  const moveGizmo = viewState.gizmo === 'move' && selection?.type === 'path' ? {
+    onStart: () => store.beginGesture(`Move key ${selection.index + 1}`),
+    onChange: (p: Float64Array) => {
+      if (store.inGesture) store.updateGesture((project) => moveKey(project, selection.index, [p[0]!, p[1]!, p[2]!]));
+    },
+    onEnd: () => store.endGesture(),
   } : null;
 
   const keyOrientationNow = useCallback(() => {
@@ -214,7 +229,11 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
       } else if (!mod && key === 'i') {
         keyOrientationNow();
       } else if (!mod && key === 'r') {
-        updateViewState({ gizmo: !viewStateRef.current.gizmo });
+        updateViewState({ gizmo: viewStateRef.current.gizmo === 'rotate' ? 'none' : 'rotate' });
+      } else if (!mod && key === 'g') {
+        updateViewState({ gizmo: viewStateRef.current.gizmo === 'move' ? 'none' : 'move' });
+      } else if (!mod && key === 'c') {
+        updateViewState({ shot: !viewStateRef.current.shot });
       }
     };
     window.addEventListener('keydown', onKey);
@@ -239,6 +258,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
     }
     store.apply(`Open ${file.name}`, (p) => replaceProject(p, result.project));
     setSelection(null);
+    reframe();
     setNotice({ kind: 'info', text: `Opened ${file.name}. Undo (Ctrl+Z) brings back the project you had.` });
   };
 
@@ -257,7 +277,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
         <button type="button" data-testid="undo" disabled={!store.canUndo} onClick={() => store.undo()} title={`Undo ${store.undoLabel ?? ''} (Ctrl+Z)`}>Undo</button>
         <button type="button" data-testid="redo" disabled={!store.canRedo} onClick={() => store.redo()} title={`Redo ${store.redoLabel ?? ''} (Ctrl+Shift+Z)`}>Redo</button>
         <span className="spacer" />
-        <button type="button" onClick={() => store.apply('New project from sample', (p) => replaceProject(p, sampleProject()))} title="Replace the project with the sample (undoable)">Sample</button>
+        <button type="button" onClick={() => { store.apply('New project from sample', (p) => replaceProject(p, sampleProject())); reframe(); }} title="Replace the project with the sample (undoable)">Sample</button>
         <button type="button" data-testid="open" onClick={() => fileInput.current?.click()}>Open…</button>
         <input
           ref={fileInput} type="file" accept=".json,application/json" hidden data-testid="open-file"
@@ -287,20 +307,25 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
         <PathPanel
           store={store} path={project.path} model={curve} objectPosition={objectPosition}
           selected={pathSelected} onSelect={(index) => setSelection(index === null ? null : { type: 'path', index })}
-          viewState={viewState} onViewState={updateViewState}
+          viewState={viewState} onViewState={updateViewState} frameRequest={frameRequest}
         />
         <PreviewPanel
           path={project.path} curve={curve} motion={motion} fps={fps} durationSec={duration} timeSec={clampedTime}
           playing={playing} loop={viewState.loop} selected={pathSelected}
           onTime={goTo} onTogglePlay={togglePlay} onLoop={(loop) => updateViewState({ loop })}
-          orientation={keyedOrientation} gizmo={gizmo} onToggleGizmo={() => updateViewState({ gizmo: !viewState.gizmo })}
+          orientation={keyedOrientation} gizmo={gizmo} moveGizmo={moveGizmo}
+          gizmoMode={viewState.gizmo} onGizmoMode={(mode) => updateViewState({ gizmo: mode })}
+          camera={cameraModel} fovDeg={project.camera.fovDeg}
+          shot={viewState.shot} onShot={(shot) => updateViewState({ shot })}
+          viewPreset={viewState.viewPreset} onViewPreset={(viewPreset) => updateViewState({ viewPreset })}
+          frameRequest={frameRequest}
         />
         <div className="bottom-area">
           <div className="tabs" role="tablist">
-            {(['speed', 'rotation'] as const).map((tab) => (
+            {(['speed', 'rotation', 'camera'] as const).map((tab) => (
               <button key={tab} type="button" role="tab" aria-selected={viewState.bottomTab === tab} data-testid={`tab-${tab}`}
                 className={viewState.bottomTab === tab ? 'active' : ''} onClick={() => updateViewState({ bottomTab: tab })}>
-                {tab === 'speed' ? 'Speed along the path' : `Rotation (${project.rotation.keys.length} ${project.rotation.keys.length === 1 ? 'key' : 'keys'})`}
+                {tab === 'speed' ? 'Speed along the path' : tab === 'camera' ? 'Camera' : `Rotation (${project.rotation.keys.length} ${project.rotation.keys.length === 1 ? 'key' : 'keys'})`}
               </button>
             ))}
           </div>
@@ -310,6 +335,8 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
               length={curve.arcLength?.length ?? null} timeSec={clampedTime} onScrub={goTo}
               selected={timingSelected} onSelect={(s) => setSelection(s ? { type: 'timing', ...s } : null)}
             />
+          ) : viewState.bottomTab === 'camera' ? (
+            <CameraPanel store={store} camera={project.camera} model={cameraModel} fps={fps} timeSec={clampedTime} name={project.name} onDemo={reframe} />
           ) : (
             <RotationPanel
               store={store} rotation={project.rotation} durationSec={duration} fps={fps} ease={motion.ease} model={rotationModel}

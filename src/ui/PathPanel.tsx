@@ -21,6 +21,8 @@ export interface PathPanelProps {
   onSelect: (index: number | null) => void;
   viewState: ViewState;
   onViewState: (change: Partial<ViewState>) => void;
+  /** Changing this frames both views on the path again (a new project came in). */
+  frameRequest: number;
 }
 
 /**
@@ -30,7 +32,8 @@ export interface PathPanelProps {
  */
 export function PathPanel(props: PathPanelProps) {
   const { store, path, model, selected, onSelect, viewState, onViewState, objectPosition } = props;
-  const [frameRequest, setFrameRequest] = useState(0);
+  const [framePresses, setFrameRequest] = useState(0);
+  const frameRequest = framePresses + props.frameRequest;
   const ticks = useMemo(() => computeTicks(model, viewState.tickCount, viewState.showEqualU), [model, viewState.tickCount, viewState.showEqualU]);
   const parameterizations = PARAMETERIZATIONS[path.kind];
   const info = CURVE_INFO[path.kind];

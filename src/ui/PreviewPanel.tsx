@@ -1,6 +1,7 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
 import type { PathDoc } from '../document/index';
-import { PathPreview } from '../preview/pathPreview';
+import { PathPreview, type ViewPreset } from '../preview/pathPreview';
+import type { CameraModel } from './cameraModel';
 import { releaseFocus } from './focus';
 import { NumberField } from './NumberField';
 import type { CurveModel, MotionModel } from './pathModel';
@@ -22,9 +23,28 @@ export interface PreviewPanelProps {
   orientation: Float64Array | null;
   /** The rotation gizmo: shown with handlers, hidden with null. */
   gizmo: { onStart(): void; onChange(q: Float64Array): void; onEnd(): void } | null;
-  onToggleGizmo: () => void;
+  /** The move gizmo on the selected path key: shown with handlers, hidden with null. */
+  moveGizmo: { onStart(): void; onChange(p: Float64Array): void; onEnd(): void } | null;
+  gizmoMode: 'none' | 'rotate' | 'move';
+  onGizmoMode: (mode: 'none' | 'rotate' | 'move') => void;
   onLoop: (loop: boolean) => void;
+  camera: CameraModel;
+  fovDeg: number;
+  /** Show the view through the path camera beside the overview. */
+  shot: boolean;
+  onShot: (shot: boolean) => void;
+  viewPreset: ViewPreset;
+  onViewPreset: (preset: ViewPreset) => void;
+  /** Changing this frames the overview on the path again. */
+  frameRequest: number;
 }
+
+const PRESETS: { preset: ViewPreset; label: string; title: string }[] = [
+  { preset: 'perspective', label: 'Persp', title: 'Orbit freely in perspective' },
+  { preset: 'top', label: 'Top', title: 'Orthographic, looking down (x right, z down)' },
+  { preset: 'front', label: 'Front', title: 'Orthographic, looking along -z (x right, y up)' },
+  { preset: 'side', label: 'Side', title: 'Orthographic, looking along -x (z left, y up)' },
+];
 
 /**
  * The three.js preview and the transport: play and pause (Space), loop, a scrubber,
@@ -32,9 +52,14 @@ export interface PreviewPanelProps {
  * given, so playback, scrubbing and tests all drive it the same way.
  */
 export function PreviewPanel(props: PreviewPanelProps) {
-  const { path, curve, motion, fps, durationSec, timeSec, playing, loop, selected, onTime, onTogglePlay, onLoop, orientation, gizmo, onToggleGizmo } = props;
+  const {
+    path, curve, motion, fps, durationSec, timeSec, playing, loop, selected, onTime, onTogglePlay, onLoop, orientation,
+    gizmo, moveGizmo, gizmoMode, onGizmoMode, camera, fovDeg, shot, onShot, viewPreset, onViewPreset, frameRequest,
+  } = props;
   const canvas = useRef<HTMLCanvasElement>(null);
+  const shotCanvas = useRef<HTMLCanvasElement>(null);
   const holder = useRef<HTMLDivElement>(null);
+  const shotHolder = useRef<HTMLDivElement>(null);
   const preview = useRef<PathPreview | null>(null);
   const [failure, setFailure] = useState<string | null>(null);
 
@@ -54,6 +79,31 @@ export function PreviewPanel(props: PreviewPanelProps) {
     };
   }, []);
 
+  // the shot: a second canvas, drawn by the camera rig's own renderer
+  useLayoutEffect(() => {
+    const p = preview.current;
+    if (!p || !shot || !shotCanvas.current) return;
+    p.rig.attachShotCanvas(shotCanvas.current);
+    const observer = new ResizeObserver(([entry]) => {
+      p.rig.resizeShot(Math.round(entry!.contentRect.width), Math.round(entry!.contentRect.height));
+      p.render();
+    });
+    observer.observe(shotHolder.current!);
+    return () => {
+      observer.disconnect();
+      p.rig.attachShotCanvas(null);
+    };
+  }, [shot]);
+  useEffect(() => {
+    preview.current?.setViewPreset(viewPreset);
+  }, [viewPreset]);
+  useEffect(() => {
+    preview.current?.setPlaneShown(!shot);
+  }, [shot]);
+  useEffect(() => {
+    preview.current?.setCameraPath(camera.path, fovDeg, camera.frames, camera.framePositions, camera.targetPoints);
+  }, [camera, fovDeg]);
+
   // geometry is rebuilt only when what it shows changes; playback only moves the object
   useEffect(() => {
     preview.current?.setPath(curve.curve, path.keys.map((k) => k.position), selected);
@@ -72,12 +122,28 @@ export function PreviewPanel(props: PreviewPanelProps) {
     } : null);
     preview.current?.render();
   }, [gizmo !== null]);
+  const moveHandlers = useRef(moveGizmo);
+  moveHandlers.current = moveGizmo;
+  const movePosition = moveGizmo && selected !== null ? path.keys[selected]?.position ?? null : null;
+  useEffect(() => {
+    preview.current?.setMoveGizmo(movePosition, movePosition ? {
+      onStart: () => moveHandlers.current?.onStart(),
+      onChange: (p) => moveHandlers.current?.onChange(p),
+      onEnd: () => moveHandlers.current?.onEnd(),
+    } : null);
+    preview.current?.render();
+  }, [movePosition?.[0], movePosition?.[1], movePosition?.[2], movePosition !== null]);
   useEffect(() => {
     const p = preview.current;
     if (!p) return;
     p.setTime(timeSec, orientation);
     p.render();
-  }, [path.keys, curve, motion, fps, selected, timeSec, orientation]);
+  }, [path.keys, curve, motion, fps, selected, timeSec, orientation, camera, shot, viewPreset]);
+
+  // a new project (a file, a demo, the sample) is framed in the overview, once its path is in
+  useEffect(() => {
+    if (frameRequest > 0) preview.current?.frameAll();
+  }, [frameRequest]);
 
   const frames = Math.max(1, Math.round(durationSec * fps));
   const frame = Math.round(timeSec * fps);
@@ -85,16 +151,37 @@ export function PreviewPanel(props: PreviewPanelProps) {
     <section className="panel preview-panel" aria-label="Preview">
       <header className="panel-header">
         <h2>Preview</h2>
-        <span className="muted">drag: orbit · wheel: zoom · green dots: the plane on every frame</span>
+        <div className="segmented" role="group" aria-label="Overview">
+          {PRESETS.map(({ preset, label, title }) => (
+            <button key={preset} type="button" title={title} className={viewPreset === preset ? 'active' : ''} data-testid={`view-${preset}`}
+              aria-pressed={viewPreset === preset} onClick={() => onViewPreset(preset)}>{label}</button>
+          ))}
+        </div>
         <span className="spacer" />
-        <button type="button" data-testid="gizmo-toggle" className={gizmo ? 'active' : ''} aria-pressed={gizmo !== null} onClick={onToggleGizmo}
+        <button type="button" data-testid="shot-toggle" className={shot ? 'active' : ''} aria-pressed={shot} onClick={() => onShot(!shot)}
+          title="Show the view through the camera flying the path (C)">Camera view</button>
+        <button type="button" data-testid="move-toggle" className={gizmoMode === 'move' ? 'active' : ''} aria-pressed={gizmoMode === 'move'}
+          onClick={() => onGizmoMode(gizmoMode === 'move' ? 'none' : 'move')} title="Move the selected path key in 3D with a gizmo (G)">Move key</button>
+        <button type="button" data-testid="gizmo-toggle" className={gizmoMode === 'rotate' ? 'active' : ''} aria-pressed={gizmoMode === 'rotate'}
+          onClick={() => onGizmoMode(gizmoMode === 'rotate' ? 'none' : 'rotate')}
           title="Turn the plane with a rotation gizmo; each turn keys the orientation at the playhead (R)">Rotate</button>
         <button type="button" onClick={() => preview.current?.frameAll()}>Frame</button>
       </header>
-      <div className="preview-canvas" ref={holder}>
-        <canvas ref={canvas} data-testid="preview-canvas" onPointerDown={releaseFocus} />
-        {failure && <p className="error overlay">{failure}</p>}
-        {!motion.motion && !failure && <p className="overlay muted">Nothing moves: {curve.curveError ?? motion.easeError ?? 'no path'}</p>}
+      <div className={`preview-views${shot ? ' split' : ''}`}>
+        {shot && (
+          <div className="preview-canvas shot" ref={shotHolder}>
+            <canvas ref={shotCanvas} data-testid="shot-canvas" />
+            <p className="overlay view-label">Through the camera</p>
+            {camera.error && <p className="overlay error shot-error">{camera.error}</p>}
+          </div>
+        )}
+        <div className="preview-canvas" ref={holder}>
+          <canvas ref={canvas} data-testid="preview-canvas" onPointerDown={releaseFocus} />
+          {shot && <p className="overlay view-label">Overview: the camera's frustum and its frames (red right, green up, blue along the path)</p>}
+          {!shot && <p className="overlay view-label muted">drag: orbit · wheel: zoom · green dots: the plane on every frame</p>}
+          {failure && <p className="error overlay">{failure}</p>}
+          {!motion.motion && !failure && <p className="overlay muted nothing">Nothing moves: {curve.curveError ?? motion.easeError ?? 'no path'}</p>}
+        </div>
       </div>
       <div className="transport">
         <button type="button" onClick={() => onTime(0)} title="Go to start (Home)" aria-label="Go to start"><Icon shape="start" /></button>

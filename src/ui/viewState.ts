@@ -11,14 +11,18 @@ export interface ViewState {
   showEqualU: boolean;
   loop: boolean;
   /** Which editor fills the bottom of the window. */
-  bottomTab: 'speed' | 'rotation';
+  bottomTab: 'speed' | 'rotation' | 'camera';
   /** The Euler order orientation keys are typed in (degrees). */
   eulerOrder: EulerOrder;
-  /** The rotation gizmo on the plane in the preview. */
-  gizmo: boolean;
+  /** The gizmo in the preview: turn the plane (keys its orientation) or move the selected path key. */
+  gizmo: 'none' | 'rotate' | 'move';
+  /** Show the view through the path camera beside the overview. */
+  shot: boolean;
+  /** Where the overview looks from. */
+  viewPreset: 'perspective' | 'top' | 'front' | 'side';
 }
 
-export const DEFAULT_VIEW_STATE: ViewState = { tickCount: 20, showEqualU: true, loop: true, bottomTab: 'speed', eulerOrder: 'YXZ', gizmo: false };
+export const DEFAULT_VIEW_STATE: ViewState = { tickCount: 20, showEqualU: true, loop: true, bottomTab: 'speed', eulerOrder: 'YXZ', gizmo: 'none', shot: false, viewPreset: 'perspective' };
 const STORAGE_KEY = 'inbetween.view';
 
 export function loadViewState(): ViewState {
@@ -29,9 +33,11 @@ export function loadViewState(): ViewState {
       tickCount: Number.isInteger(raw.tickCount) && raw.tickCount! >= 0 && raw.tickCount! <= 200 ? raw.tickCount! : DEFAULT_VIEW_STATE.tickCount,
       showEqualU: typeof raw.showEqualU === 'boolean' ? raw.showEqualU : DEFAULT_VIEW_STATE.showEqualU,
       loop: typeof raw.loop === 'boolean' ? raw.loop : DEFAULT_VIEW_STATE.loop,
-      bottomTab: raw.bottomTab === 'rotation' || raw.bottomTab === 'speed' ? raw.bottomTab : DEFAULT_VIEW_STATE.bottomTab,
+      bottomTab: raw.bottomTab === 'rotation' || raw.bottomTab === 'speed' || raw.bottomTab === 'camera' ? raw.bottomTab : DEFAULT_VIEW_STATE.bottomTab,
       eulerOrder: (EULER_ORDERS as readonly string[]).includes(raw.eulerOrder as string) ? raw.eulerOrder! : DEFAULT_VIEW_STATE.eulerOrder,
-      gizmo: typeof raw.gizmo === 'boolean' ? raw.gizmo : DEFAULT_VIEW_STATE.gizmo,
+      gizmo: raw.gizmo === 'rotate' || raw.gizmo === 'move' ? raw.gizmo : 'none',
+      shot: typeof raw.shot === 'boolean' ? raw.shot : DEFAULT_VIEW_STATE.shot,
+      viewPreset: (['perspective', 'top', 'front', 'side'] as const).includes(raw.viewPreset as never) ? raw.viewPreset! : DEFAULT_VIEW_STATE.viewPreset,
     };
   } catch {
     return DEFAULT_VIEW_STATE;

@@ -28,7 +28,7 @@ export interface PathSamples {
   readonly straight: Uint8Array;
   /** Distance from u = 0 along the chords between samples (count + 1). */
   readonly distances: Float64Array;
-  /** distances[count]: the chord length of the sampled path. */
+  /** distances[count]: the length of the sampled path (2-point Gauss on each step). */
   readonly length: number;
   /** The largest |P'| over the samples: the scale "standing still" is measured against. */
   readonly maxSpeed: number;
@@ -43,7 +43,7 @@ export function requireCurve(curve: Curve, field = 'curve'): Curve {
   return curve;
 }
 
-const p = new Float64Array(3), d = new Float64Array(3), dd = new Float64Array(3);
+const p = new Float64Array(3), d = new Float64Array(3), dd = new Float64Array(3), q = new Float64Array(3);
 
 /**
  * Unit tangent and curvature vector from P' = d and P'' = dd, written at offset o. Returns
@@ -86,6 +86,23 @@ export function stationaryTangent(tangent: Float64Array, o: number, dd: ArrayLik
   return true;
 }
 
+const GAUSS_2 = 0.5 / Math.sqrt(3);
+
+/**
+ * Arc length from u0 to u1 by the 2-point Gauss-Legendre rule on |P'|: error O(h^5) a
+ * step, so distances (and what is shared out by distance: the closing twist, the Frenet
+ * remedy's turn) stay fourth-order accurate like the frames, where chords are second order.
+ */
+function stepLength(curve: Curve, u0: number, u1: number): number {
+  const mid = (u0 + u1) / 2, half = (u1 - u0) * GAUSS_2;
+  let sum = 0;
+  for (const u of [mid - half, mid + half]) {
+    curve.derivative(u, q);
+    sum += Math.sqrt(q[0]! * q[0]! + q[1]! * q[1]! + q[2]! * q[2]!);
+  }
+  return (sum * (u1 - u0)) / 2;
+}
+
 /** The sample parameter u_i = i / count, exactly 1 at the end. */
 export function sampleParameter(i: number, count: number): number {
   return i === count ? 1 : i / count;
@@ -118,12 +135,9 @@ export function samplePath(curve: Curve, count: number): PathSamples {
       tangents[3 * i + k] = d[k]!;
       second[3 * i + k] = dd[k]!;
     }
-    speeds[i] = Math.hypot(d[0]!, d[1]!, d[2]!);
+    speeds[i] = Math.sqrt(d[0]! * d[0]! + d[1]! * d[1]! + d[2]! * d[2]!);
     if (speeds[i]! > maxSpeed) maxSpeed = speeds[i]!;
-    if (i > 0) {
-      const o = 3 * i;
-      distances[i] = distances[i - 1]! + Math.hypot(points[o]! - points[o - 3]!, points[o + 1]! - points[o - 2]!, points[o + 2]! - points[o - 1]!);
-    }
+    if (i > 0) distances[i] = distances[i - 1]! + stepLength(curve, sampleParameter(i - 1, count), u);
   }
   const length = distances[count]!;
   if (!(maxSpeed > 0) || !(length > 0) || !Number.isFinite(length)) {

@@ -75,7 +75,7 @@ describe('orientation/banking', () => {
       }
       expect(checked).toBeGreaterThan(100);
       // nearer the turn the smoothing anticipates it: the bank starts on the straight, before the curve
-      const start = Math.round(count * (2.4 / 15)); // about x = -8 (the keys sit at u = k/15)
+      const start = Math.round(count * (2.5 / 15)); // about x = -7.5, 2.5 widths from the turn (the keys sit at u = k/15)
       expect(raw[start]).toBe(0);
       expect(smooth[start]!).not.toBe(0);
     });

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { computeFrames, createCurve } from '../../../src/engine/index';
+import { parameterizeByArcLength } from '../../../src/engine/index';
 import type { Point3 } from '../../helpers/seeded';
 import { DEMO_CURVES, dot, helix, orthonormalityError, vec, type Helix } from './paths';
 
@@ -115,15 +116,14 @@ describe('orientation/rotationMinimizing', () => {
       // closed: the first and last frames agree (measured 3e-16)
       expect(maxDiff(vec(closed.normals, 0), vec(closed.normals, count))).toBeLessThan(1e-12);
       expect(maxDiff(vec(closed.binormals, 0), vec(closed.binormals, count))).toBeLessThan(1e-12);
-      // the correction at sample i is -phi d_i / L, d_i the distance covered (by chords)
-      const d = [0];
-      for (let i = 1; i <= count; i++) {
-        const a = trefoil.point((i - 1) / count), b = trefoil.point(i / count);
-        d.push(d[i - 1]! + Math.hypot(b[0]! - a[0]!, b[1]! - a[1]!, b[2]! - a[2]!));
-      }
+      // the correction at sample i is -phi s_i / L, s_i the arc length covered: measured here
+      // independently, by the engine's arc-length map (adaptive Gauss to 1e-12); the frames
+      // measure each step by 2-point Gauss, fourth order, ~1e-11 off at 600 steps
+      const byLength = parameterizeByArcLength(trefoil);
       for (const i of [0, 100, 250, 599, 600]) {
         const correction = angleAbout(vec(open.normals, i), vec(closed.normals, i), vec(open.tangents, i));
-        expect(Math.abs(correction + (phi * d[i]!) / d[count]!), `sample ${i}`).toBeLessThan(1e-12);
+        const share = byLength.distanceAt(i / count) / byLength.length;
+        expect(Math.abs(correction + phi * share), `sample ${i}`).toBeLessThan(1e-9);
       }
     });
 

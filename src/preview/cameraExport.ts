@@ -1,0 +1,83 @@
+import * as THREE from 'three';
+import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import type { CameraPath } from '../engine/index';
+
+/** The camera's node name in exported files. */
+export const CAMERA_NODE = 'PathCamera';
+
+/**
+ * The camera move as a three.js AnimationClip: its position and orientation sampled on
+ * every frame (frame f at f / fps, the last at the end), as tracks on the node CAMERA_NODE.
+ */
+export function cameraClip(path: CameraPath, fps: number, name = 'camera move'): THREE.AnimationClip {
+  const frames = Math.max(1, Math.round(path.durationSec * fps));
+  const times = new Float32Array(frames + 1);
+  const positions = new Float32Array((frames + 1) * 3);
+  const rotations = new Float32Array((frames + 1) * 4);
+  const p = new Float64Array(3), q = new Float64Array(4);
+  for (let f = 0; f <= frames; f++) {
+    const t = f === frames ? path.durationSec : f / fps;
+    times[f] = t;
+    positions.set(path.positionAt(t, p), f * 3);
+    rotations.set(path.orientationAt(t, q), f * 4);
+  }
+  return new THREE.AnimationClip(name, path.durationSec, [
+    new THREE.VectorKeyframeTrack(`${CAMERA_NODE}.position`, times, positions),
+    new THREE.QuaternionKeyframeTrack(`${CAMERA_NODE}.quaternion`, times, rotations),
+  ]);
+}
+
+/** The clip as three.js's JSON (AnimationClip.toJSON), to load with AnimationClip.parse. */
+export function cameraClipJson(path: CameraPath, fps: number, fovDeg: number): string {
+  const clip = cameraClip(path, fps);
+  clip.userData = { node: CAMERA_NODE, fovDeg, fps };
+  return JSON.stringify(THREE.AnimationClip.toJSON(clip), null, 1);
+}
+
+/** A glTF 2.0 file (JSON, buffers embedded) with a perspective camera and its animation. */
+export async function cameraGltf(path: CameraPath, fps: number, fovDeg: number): Promise<string> {
+  const scene = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera(fovDeg, 16 / 9, 0.05, 400);
+  camera.name = CAMERA_NODE;
+  const p = path.positionAt(0), q = path.orientationAt(0);
+  camera.position.set(p[0]!, p[1]!, p[2]!);
+  camera.quaternion.set(q[0]!, q[1]!, q[2]!, q[3]!);
+  scene.add(camera);
+  const result = await new GLTFExporter().parseAsync(scene, { animations: [cameraClip(path, fps)], binary: false });
+  return JSON.stringify(result);
+}
+
+export interface LoadedCameraMove {
+  readonly frames: number;
+  readonly durationSec: number;
+  readonly first: { position: number[]; quaternion: number[] };
+  readonly last: { position: number[]; quaternion: number[] };
+}
+
+/** Reads an exported glTF back with three's GLTFLoader: what a three.js app will get. */
+export async function loadCameraGltf(text: string): Promise<LoadedCameraMove> {
+  const gltf = await new GLTFLoader().parseAsync(text, '');
+  const clip = gltf.animations[0];
+  if (!clip) throw new Error('the file has no animation');
+  return summarize(clip);
+}
+
+/** Reads an exported AnimationClip JSON back with AnimationClip.parse. */
+export function loadCameraClipJson(text: string): LoadedCameraMove {
+  return summarize(THREE.AnimationClip.parse(JSON.parse(text)));
+}
+
+function summarize(clip: THREE.AnimationClip): LoadedCameraMove {
+  const position = clip.tracks.find((t) => t.name.endsWith('.position'));
+  const quaternion = clip.tracks.find((t) => t.name.endsWith('.quaternion'));
+  if (!position || !quaternion) throw new Error('the animation has no position and quaternion tracks');
+  const n = position.times.length;
+  const at = (track: THREE.KeyframeTrack, i: number, size: number) => Array.from(track.values.slice(i * size, i * size + size));
+  return {
+    frames: n,
+    durationSec: clip.duration,
+    first: { position: at(position, 0, 3), quaternion: at(quaternion, 0, 4) },
+    last: { position: at(position, n - 1, 3), quaternion: at(quaternion, n - 1, 4) },
+  };
+}

@@ -1,0 +1,135 @@
+import * as THREE from 'three';
+import type { CameraPath, Frames } from '../engine/index';
+
+const TRIAD_LENGTH = 0.45;
+const FRUSTUM_FAR = 1.6;
+
+/**
+ * The camera flying the path, as the overview shows it and as it sees: a three.js camera
+ * placed by the engine's pose (its world matrix, as gluLookAt builds it), a small frustum
+ * drawn where it is, its target, the target's path, and the path's frames as axis triads
+ * (red: right, green: up, blue: along the path), so a flip shows at a glance. A second
+ * renderer draws the view through the camera into its own canvas.
+ */
+export class CameraRig {
+  /** What the shot is rendered with. */
+  readonly shotCamera = new THREE.PerspectiveCamera(50, 16 / 9, 0.05, 400);
+  private readonly frustumCamera = new THREE.PerspectiveCamera(50, 16 / 9, 0.15, FRUSTUM_FAR);
+  private readonly frustum: THREE.CameraHelper;
+  private readonly triads: THREE.LineSegments;
+  private readonly target: THREE.Mesh;
+  private readonly targetLine: THREE.Line;
+  private readonly group = new THREE.Group();
+  private path: CameraPath | null = null;
+  private shotRenderer: THREE.WebGLRenderer | null = null;
+  private readonly pose = new Float64Array(16);
+  private readonly at = new Float64Array(3);
+  private readonly matrix = new THREE.Matrix4();
+
+  constructor(scene: THREE.Scene) {
+    this.frustum = new THREE.CameraHelper(this.frustumCamera);
+    this.triads = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ vertexColors: true }));
+    this.target = new THREE.Mesh(new THREE.OctahedronGeometry(0.18), new THREE.MeshStandardMaterial({ color: 0x5ec8ff, emissive: 0x0b3a55 }));
+    this.targetLine = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineDashedMaterial({ color: 0x5ec8ff, dashSize: 0.25, gapSize: 0.15 }));
+    this.frustumCamera.matrixAutoUpdate = false;
+    this.shotCamera.matrixAutoUpdate = false;
+    this.group.add(this.frustum, this.triads, this.target, this.targetLine);
+    this.group.visible = false;
+    scene.add(this.group);
+  }
+
+  /** The view through the camera goes to `canvas` (null: no shot view). */
+  attachShotCanvas(canvas: HTMLCanvasElement | null): void {
+    this.shotRenderer?.dispose();
+    this.shotRenderer = canvas ? new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true }) : null;
+    this.shotRenderer?.setPixelRatio(Math.min(2, globalThis.devicePixelRatio ?? 1));
+  }
+
+  resizeShot(width: number, height: number): void {
+    if (!this.shotRenderer || width <= 0 || height <= 0) return;
+    this.shotRenderer.setSize(width, height, false);
+    this.shotCamera.aspect = this.frustumCamera.aspect = width / height;
+    this.shotCamera.updateProjectionMatrix();
+    this.frustumCamera.updateProjectionMatrix();
+  }
+
+  /**
+   * Shows the camera path (or hides the rig with null): frames as triads at `frames`, the
+   * target path as a dashed line through `targetPoints` (flat, stride 3) when it has one.
+   */
+  setPath(path: CameraPath | null, fovDeg: number, frames: Frames | null, framePositions: Float64Array | null, targetPoints: Float64Array | null, scale = 1): void {
+    this.path = path;
+    this.group.visible = path !== null;
+    this.shotCamera.fov = this.frustumCamera.fov = fovDeg;
+    this.frustumCamera.far = FRUSTUM_FAR * scale;
+    this.frustumCamera.near = 0.1 * scale;
+    this.shotCamera.updateProjectionMatrix();
+    this.frustumCamera.updateProjectionMatrix();
+    this.frustum.update();
+    const triadLength = TRIAD_LENGTH * scale;
+
+    const triads = this.triads.geometry;
+    if (frames && framePositions) {
+      const count = framePositions.length / 3;
+      const positions = new Float32Array(count * 18), colours = new Float32Array(count * 18);
+      const axes: [Float64Array, number, number][] = [[frames.binormals, 1, 0.35], [frames.normals, 0.3, 1], [frames.tangents, 0.35, 0.55]];
+      for (let i = 0; i < count; i++) {
+        axes.forEach(([axis], k) => {
+          const o = (i * 6 + k * 2) * 3;
+          for (let d = 0; d < 3; d++) {
+            positions[o + d] = framePositions[i * 3 + d]!;
+            positions[o + 3 + d] = framePositions[i * 3 + d]! + triadLength * axis[i * 3 + d]!;
+          }
+          const colour = k === 0 ? [1, 0.3, 0.3] : k === 1 ? [0.3, 1, 0.4] : [0.35, 0.55, 1];
+          colours.set([...colour, ...colour], o);
+        });
+      }
+      triads.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+      triads.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+    } else {
+      triads.setAttribute('position', new THREE.BufferAttribute(new Float32Array(0), 3));
+    }
+    triads.computeBoundingSphere();
+
+    const line = this.targetLine.geometry;
+    line.setAttribute('position', new THREE.BufferAttribute(targetPoints ? Float32Array.from(targetPoints) : new Float32Array(0), 3));
+    line.computeBoundingSphere();
+    this.targetLine.computeLineDistances();
+    this.targetLine.visible = targetPoints !== null;
+  }
+
+  /** Places the camera, its frustum and its target at timeSec. */
+  setTime(timeSec: number): void {
+    const path = this.path;
+    if (!path) return;
+    const t = Math.min(path.durationSec, Math.max(0, timeSec));
+    path.poseAt(t, this.pose);
+    this.matrix.fromArray(this.pose);
+    for (const camera of [this.shotCamera, this.frustumCamera]) {
+      camera.matrix.copy(this.matrix);
+      camera.matrixWorld.copy(this.matrix);
+      camera.matrixWorldInverse.copy(this.matrix).invert();
+    }
+    this.frustum.update();
+    path.targetAt(t, this.at);
+    this.target.position.set(this.at[0]!, this.at[1]!, this.at[2]!);
+  }
+
+  /** Draws the view through the camera, with the rig itself and `hidden` (the plane at the camera) out of the picture. */
+  renderShot(scene: THREE.Scene, hidden: THREE.Object3D[]): void {
+    if (!this.shotRenderer || !this.path) return;
+    const wasVisible = hidden.map((o) => o.visible);
+    this.frustum.visible = false;
+    this.triads.visible = false;
+    hidden.forEach((o) => (o.visible = false));
+    this.shotRenderer.render(scene, this.shotCamera);
+    hidden.forEach((o, i) => (o.visible = wasVisible[i]!));
+    this.frustum.visible = true;
+    this.triads.visible = true;
+  }
+
+  dispose(): void {
+    this.shotRenderer?.dispose();
+    this.frustum.dispose();
+  }
+}
