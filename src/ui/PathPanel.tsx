@@ -89,7 +89,7 @@ export function PathPanel(props: PathPanelProps) {
       <div className="path-views">
         {(['xz', 'xy'] as const).map((axes) => (
           <PathView
-            key={axes} axes={axes} title={axes === 'xz' ? 'Top' : 'Side'} store={store} path={path} model={model}
+            key={axes} axes={axes} title={axes === 'xz' ? 'Top' : 'Front'} store={store} path={path} model={model}
             ticks={ticks} selected={selected} onSelect={onSelect} frameRequest={frameRequest} objectPosition={objectPosition}
           />
         ))}

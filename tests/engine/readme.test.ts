@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 // the package's own name, as README.md shows it
 import {
-  arcLength, createCurve, createKeyedRotation, createPathMotion, createQuaternionSpline, easeSinePiecewise,
+  arcLength, createCameraPath, createCurve, createKeyedRotation, easeSine, createPathMotion, createQuaternionSpline, easeSinePiecewise,
   parameterizeByArcLength, quatFromEuler, rotationAngle,
 } from 'inbetween/engine';
 
@@ -37,6 +37,17 @@ describe('engine (README example)', () => {
       expect(Math.hypot(...q)).toBeCloseTo(1, 14);
       // at 1.5 s the track is exactly at the second key
       expect(rotationAngle(track.orientationAt(1.5), keys[1]!)).toBeLessThan(1e-14);
+    });
+  });
+
+  describe('camera', () => {
+    it('runs the README camera example as written', () => {
+      const road = createCurve({ kind: 'catmull-rom', points: [[-10, 0, 0], [0, 0, 0], [5, 0, -5], [0, 0, -10]] });
+      const motion = createPathMotion(road, easeSine(), { durationSec: 6 });
+      const camera = createCameraPath(motion, road, { lookAt: { kind: 'ahead', distance: 3 }, bank: { scale: 2 } });
+      const worldMatrix = camera.poseAt(2.5, new Float64Array(16));
+      // the translation column is where the camera is
+      expect(Array.from(worldMatrix.subarray(12, 15))).toEqual(Array.from(motion.positionAt(2.5)).map((x) => expect.closeTo(x, 12)));
     });
   });
 });
