@@ -1,6 +1,6 @@
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { openEditor, shoot } from './helpers';
+import { openEditor, redPixel, shoot } from './helpers';
 
 async function shotImage(page: Page): Promise<string> {
   return page.getByTestId('shot-canvas').evaluate((canvas: HTMLCanvasElement) => canvas.toDataURL('image/png'));
@@ -17,25 +17,6 @@ async function goToFrame(page: Page, frame: number): Promise<void> {
   await page.getByTestId('frame').press('Enter');
 }
 
-/** A pixel of a gizmo's pure red (its x handle) on the overview canvas, in page coordinates. */
-async function redGizmoPoint(page: Page): Promise<{ x: number; y: number } | null> {
-  const canvas = page.getByTestId('preview-canvas');
-  const box = (await canvas.boundingBox())!;
-  const found = await canvas.evaluate((element: HTMLCanvasElement) => {
-    const copy = document.createElement('canvas');
-    copy.width = element.clientWidth;
-    copy.height = element.clientHeight;
-    const context = copy.getContext('2d')!;
-    context.drawImage(element, 0, 0, copy.width, copy.height);
-    const { data, width, height } = context.getImageData(0, 0, copy.width, copy.height);
-    for (let y = 0; y < height; y += 2) for (let x = 0; x < width; x += 2) {
-      const i = (y * width + x) * 4;
-      if (data[i]! > 200 && data[i + 1]! < 50 && data[i + 2]! < 50) return { x, y };
-    }
-    return null;
-  });
-  return found ? { x: box.x + found.x, y: box.y + found.y } : null;
-}
 
 test.describe('camera', () => {
   test('orientation modes change the view through the camera; Frenet turns over at the S-curve\'s inflection, the others stay head up', async ({ page }) => {
@@ -75,8 +56,8 @@ test.describe('camera', () => {
     const before = await page.getByTestId('key-xz-2').locator('title').textContent();
     await page.getByTestId('move-toggle').click();
     await page.getByTestId('view-front').click();
-    await expect.poll(() => redGizmoPoint(page)).not.toBeNull();
-    const arrow = (await redGizmoPoint(page))!;
+    await expect.poll(() => redPixel(page, 'preview-canvas')).not.toBeNull();
+    const arrow = (await redPixel(page, 'preview-canvas'))!;
     await page.mouse.move(arrow.x, arrow.y);
     await page.mouse.down();
     await page.mouse.move(arrow.x + 40, arrow.y, { steps: 8 });

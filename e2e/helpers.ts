@@ -82,3 +82,28 @@ export async function pathSignature(page: Page): Promise<string> {
   const length = (await page.getByTestId('path-length').textContent()) ?? '';
   return `${keys.join(' ')} | ${length}`;
 }
+
+/**
+ * A pixel of pure red on a canvas, in page coordinates: a three.js gizmo's x handle (its
+ * ring when rotating, its arrow when moving), to start a drag on. The plane is a softer red.
+ */
+export async function redPixel(page: Page, testId: string): Promise<{ x: number; y: number } | null> {
+  const canvas = page.getByTestId(testId);
+  const box = (await canvas.boundingBox())!;
+  const found = await canvas.evaluate((element: HTMLCanvasElement) => {
+    const copy = document.createElement('canvas');
+    copy.width = element.clientWidth;
+    copy.height = element.clientHeight;
+    const context = copy.getContext('2d')!;
+    context.drawImage(element, 0, 0, copy.width, copy.height);
+    const { data, width, height } = context.getImageData(0, 0, copy.width, copy.height);
+    for (let y = 0; y < height; y += 2) {
+      for (let x = 0; x < width; x += 2) {
+        const i = (y * width + x) * 4;
+        if (data[i]! > 200 && data[i + 1]! < 50 && data[i + 2]! < 50) return { x, y };
+      }
+    }
+    return null;
+  });
+  return found ? { x: box.x + found.x, y: box.y + found.y } : null;
+}

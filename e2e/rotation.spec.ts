@@ -1,34 +1,13 @@
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { canvasImage, centerOf, openEditor, shoot, waitForSave } from './helpers';
+import { canvasImage, centerOf, openEditor, redPixel, shoot, waitForSave } from './helpers';
 
 
-/** A pixel of the gizmo's red (x-axis) ring on the preview canvas, in page coordinates. */
-async function redRingPoint(page: Page): Promise<{ x: number; y: number } | null> {
-  const canvas = page.getByTestId('preview-canvas');
-  const box = (await canvas.boundingBox())!;
-  const found = await canvas.evaluate((element: HTMLCanvasElement) => {
-    const copy = document.createElement('canvas');
-    copy.width = element.clientWidth;
-    copy.height = element.clientHeight;
-    const context = copy.getContext('2d')!;
-    context.drawImage(element, 0, 0, copy.width, copy.height);
-    const { data, width, height } = context.getImageData(0, 0, copy.width, copy.height);
-    for (let y = 0; y < height; y += 2) {
-      for (let x = 0; x < width; x += 2) {
-        const i = (y * width + x) * 4;
-        if (data[i]! > 200 && data[i + 1]! < 50 && data[i + 2]! < 50) return { x, y };
-      }
-    }
-    return null;
-  });
-  return found ? { x: box.x + found.x, y: box.y + found.y } : null;
-}
 
 /** Turns the plane with the gizmo: a drag that starts on its red ring. */
 async function dragGizmoRing(page: Page): Promise<void> {
-  await expect.poll(() => redRingPoint(page)).not.toBeNull();
-  const ring = (await redRingPoint(page))!;
+  await expect.poll(() => redPixel(page, 'preview-canvas')).not.toBeNull();
+  const ring = (await redPixel(page, 'preview-canvas'))!;
   await page.mouse.move(ring.x, ring.y);
   await page.mouse.down();
   await page.mouse.move(ring.x + 28, ring.y + 30, { steps: 8 });

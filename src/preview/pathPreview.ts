@@ -173,20 +173,9 @@ export class PathPreview {
       return;
     }
     if (!this.gizmo) {
-      const gizmo = new TransformControls(this.camera, this.renderer.domElement);
-      gizmo.setMode('rotate');
+      const q = this.object.quaternion;
+      const gizmo = this.makeGizmo('rotate', () => this.gizmoHandlers, () => Float64Array.of(q.x, q.y, q.z, q.w));
       gizmo.setSpace('local');
-      gizmo.size = 0.8;
-      gizmo.addEventListener('dragging-changed', (event) => {
-        this.controls.enabled = !event.value;
-        if (event.value) this.gizmoHandlers?.onStart();
-        else this.gizmoHandlers?.onEnd();
-      });
-      gizmo.addEventListener('objectChange', () => {
-        const q = this.object.quaternion;
-        this.gizmoHandlers?.onChange(Float64Array.of(q.x, q.y, q.z, q.w));
-      });
-      gizmo.addEventListener('change', () => this.render());
       this.gizmo = gizmo;
     }
     this.gizmo.attach(this.object);
@@ -246,24 +235,36 @@ export class PathPreview {
       return;
     }
     if (!this.moveGizmo) {
-      const gizmo = new TransformControls(this.camera, this.renderer.domElement);
-      gizmo.setMode('translate');
-      gizmo.size = 0.8;
-      gizmo.addEventListener('dragging-changed', (event) => {
-        this.controls.enabled = !event.value;
-        if (event.value) this.moveHandlers?.onStart();
-        else this.moveHandlers?.onEnd();
-      });
-      gizmo.addEventListener('objectChange', () => {
-        const p = this.moveTarget.position;
-        this.moveHandlers?.onChange(Float64Array.of(p.x, p.y, p.z));
-      });
-      gizmo.addEventListener('change', () => this.render());
+      const p = this.moveTarget.position;
+      const gizmo = this.makeGizmo('translate', () => this.moveHandlers, () => Float64Array.of(p.x, p.y, p.z));
       this.moveGizmo = gizmo;
     }
     if (!this.moveGizmo.dragging) this.moveTarget.position.set(position[0]!, position[1]!, position[2]!);
     this.moveGizmo.attach(this.moveTarget);
     this.scene.add(this.moveGizmo.getHelper());
+  }
+
+  /**
+   * A TransformControls gizmo that pauses orbiting while it is dragged and reports the
+   * drag to whatever handlers are current: its start, each change (as `read` gives it) and
+   * its end.
+   */
+  private makeGizmo(
+    mode: 'rotate' | 'translate',
+    handlers: () => { onStart(): void; onChange(value: Float64Array): void; onEnd(): void } | null,
+    read: () => Float64Array,
+  ): TransformControls {
+    const gizmo = new TransformControls(this.camera, this.renderer.domElement);
+    gizmo.setMode(mode);
+    gizmo.size = 0.8;
+    gizmo.addEventListener('dragging-changed', (event) => {
+      this.controls.enabled = !event.value;
+      if (event.value) handlers()?.onStart();
+      else handlers()?.onEnd();
+    });
+    gizmo.addEventListener('objectChange', () => handlers()?.onChange(read()));
+    gizmo.addEventListener('change', () => this.render());
+    return gizmo;
   }
 
   /** The camera flying the path, with its frames (see CameraRig.setPath); null hides it. */
