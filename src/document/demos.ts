@@ -45,13 +45,13 @@ export function cameraDemos(): Demo[] {
   return [
     {
       id: 'helix', name: 'Demo: helix', durationSec: 8,
-      about: 'The camera climbs a helix looking at its axis. Frenet keeps its normal on the axis; rotation-minimizing frames twist against it by the torsion.',
+      about: 'The camera climbs a helix looking at its axis. Switch Up turns to Frenet: its up points at the axis, until the end segments bend the other way and it turns over.',
       path: catmullRom(HELIX),
       camera: { ...camera, orientation: 'rotation-minimizing', lookAt: { ...camera.lookAt, kind: 'point', point: [0, 3.8, 0] } },
     },
     {
       id: 's-curve', name: 'Demo: S-curve', durationSec: 6,
-      about: 'A flat S: at each inflection the bend changes side and the Frenet frame turns over; the other frames stay head up.',
+      about: 'A flat S, opened in Frenet: the shot lies on its side (up is the bend) and turns over at each inflection. Switch Up turns to rotation-minimizing to see it stay level.',
       path: catmullRom(S_CURVE),
       camera: { ...camera, orientation: 'frenet', lookAt: { ...camera.lookAt, kind: 'along-path' } },
     },

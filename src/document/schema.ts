@@ -104,7 +104,7 @@ export const cameraSchema = z.object({
     kind: z.enum(LOOK_AT_KINDS as [typeof LOOK_AT_KINDS[number], ...typeof LOOK_AT_KINDS[number][]]),
     point: vec3,
     /** For 'ahead': how far ahead along the path, in scene units. */
-    distance: finite.refine((d) => d >= 0, 'must not be negative'),
+    distance: finite.refine((d) => d > 0, 'must be a positive distance'),
     /** For 'path': the keys of the path the target travels, in the same time and with the same ease. */
     path: z.array(vec3),
   }),

@@ -2,6 +2,7 @@ import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import type { CameraPath } from '../engine/index';
+import { SHOT_ASPECT } from './cameraRig';
 
 /** The camera's node name in exported files. */
 export const CAMERA_NODE = 'PathCamera';
@@ -20,7 +21,13 @@ export function cameraClip(path: CameraPath, fps: number, name = 'camera move'):
     const t = f === frames ? path.durationSec : f / fps;
     times[f] = t;
     positions.set(path.positionAt(t, p), f * 3);
-    rotations.set(path.orientationAt(t, q), f * 4);
+    path.orientationAt(t, q);
+    // q and -q are the same turn; keep each frame's sign nearer the last, so importers that
+    // blend the numbers (rather than slerp the shorter way) do not swing the camera round
+    if (f > 0 && q[0]! * rotations[f * 4 - 4]! + q[1]! * rotations[f * 4 - 3]! + q[2]! * rotations[f * 4 - 2]! + q[3]! * rotations[f * 4 - 1]! < 0) {
+      for (let i = 0; i < 4; i++) q[i] = -q[i]!;
+    }
+    rotations.set(q, f * 4);
   }
   return new THREE.AnimationClip(name, path.durationSec, [
     new THREE.VectorKeyframeTrack(`${CAMERA_NODE}.position`, times, positions),
@@ -38,7 +45,7 @@ export function cameraClipJson(path: CameraPath, fps: number, fovDeg: number): s
 /** A glTF 2.0 file (JSON, buffers embedded) with a perspective camera and its animation. */
 export async function cameraGltf(path: CameraPath, fps: number, fovDeg: number): Promise<string> {
   const scene = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(fovDeg, 16 / 9, 0.05, 400);
+  const camera = new THREE.PerspectiveCamera(fovDeg, SHOT_ASPECT, 0.05, 400);
   camera.name = CAMERA_NODE;
   const p = path.positionAt(0), q = path.orientationAt(0);
   camera.position.set(p[0]!, p[1]!, p[2]!);

@@ -2,6 +2,8 @@ import * as THREE from 'three';
 import type { CameraPath, Frames } from '../engine/index';
 
 const TRIAD_LENGTH = 0.45;
+/** The shot's frame, 16:9 as the exported camera's. */
+export const SHOT_ASPECT = 16 / 9;
 const FRUSTUM_FAR = 1.6;
 
 /**
@@ -19,7 +21,10 @@ export class CameraRig {
   private readonly triads: THREE.LineSegments;
   private readonly target: THREE.Mesh;
   private readonly targetLine: THREE.Line;
+  /** From the camera to what it looks at, in the overview. */
+  private readonly sight: THREE.Line;
   private readonly group = new THREE.Group();
+  private shotSize: [number, number] = [0, 0];
   private path: CameraPath | null = null;
   private shotRenderer: THREE.WebGLRenderer | null = null;
   private readonly pose = new Float64Array(16);
@@ -31,9 +36,12 @@ export class CameraRig {
     this.triads = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ vertexColors: true }));
     this.target = new THREE.Mesh(new THREE.OctahedronGeometry(0.18), new THREE.MeshStandardMaterial({ color: 0x5ec8ff, emissive: 0x0b3a55 }));
     this.targetLine = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineDashedMaterial({ color: 0x5ec8ff, dashSize: 0.25, gapSize: 0.15 }));
+    this.sight = new THREE.Line(new THREE.BufferGeometry().setAttribute('position', new THREE.BufferAttribute(new Float32Array(6), 3)),
+      new THREE.LineBasicMaterial({ color: 0x5ec8ff, transparent: true, opacity: 0.6 }));
+    this.sight.frustumCulled = false;
     this.frustumCamera.matrixAutoUpdate = false;
     this.shotCamera.matrixAutoUpdate = false;
-    this.group.add(this.frustum, this.triads, this.target, this.targetLine);
+    this.group.add(this.frustum, this.triads, this.target, this.targetLine, this.sight);
     this.group.visible = false;
     scene.add(this.group);
   }
@@ -45,10 +53,12 @@ export class CameraRig {
     this.shotRenderer?.setPixelRatio(Math.min(2, globalThis.devicePixelRatio ?? 1));
   }
 
+  /** The shot's canvas size; the picture is letterboxed to SHOT_ASPECT inside it, the frame that is exported. */
   resizeShot(width: number, height: number): void {
     if (!this.shotRenderer || width <= 0 || height <= 0) return;
     this.shotRenderer.setSize(width, height, false);
-    this.shotCamera.aspect = this.frustumCamera.aspect = width / height;
+    this.shotSize = [width, height];
+    this.shotCamera.aspect = this.frustumCamera.aspect = SHOT_ASPECT;
     this.shotCamera.updateProjectionMatrix();
     this.frustumCamera.updateProjectionMatrix();
   }
@@ -80,7 +90,7 @@ export class CameraRig {
             positions[o + d] = framePositions[i * 3 + d]!;
             positions[o + 3 + d] = framePositions[i * 3 + d]! + triadLength * axis[i * 3 + d]!;
           }
-          const colour = k === 0 ? [1, 0.3, 0.3] : k === 1 ? [0.3, 1, 0.4] : [0.35, 0.55, 1];
+          const colour = k === 0 ? [1, 0.3, 0.3] : k === 1 ? [0.3, 1, 0.4] : [0.45, 0.75, 1];
           colours.set([...colour, ...colour], o);
         });
       }
@@ -113,19 +123,32 @@ export class CameraRig {
     this.frustum.update();
     path.targetAt(t, this.at);
     this.target.position.set(this.at[0]!, this.at[1]!, this.at[2]!);
+    const sight = this.sight.geometry.getAttribute('position') as THREE.BufferAttribute;
+    sight.setXYZ(0, this.pose[12]!, this.pose[13]!, this.pose[14]!);
+    sight.setXYZ(1, this.at[0]!, this.at[1]!, this.at[2]!);
+    sight.needsUpdate = true;
   }
 
   /** Draws the view through the camera, with the rig itself and `hidden` (the plane at the camera) out of the picture. */
   renderShot(scene: THREE.Scene, hidden: THREE.Object3D[]): void {
-    if (!this.shotRenderer || !this.path) return;
-    const wasVisible = hidden.map((o) => o.visible);
-    this.frustum.visible = false;
-    this.triads.visible = false;
-    hidden.forEach((o) => (o.visible = false));
-    this.shotRenderer.render(scene, this.shotCamera);
-    hidden.forEach((o, i) => (o.visible = wasVisible[i]!));
-    this.frustum.visible = true;
-    this.triads.visible = true;
+    const renderer = this.shotRenderer;
+    if (!renderer || !this.path) return;
+    // the rig's own marks stay out of its picture
+    const out = [...hidden, this.frustum, this.triads, this.target, this.targetLine, this.sight];
+    const wasVisible = out.map((o) => o.visible);
+    out.forEach((o) => (o.visible = false));
+    // letterbox: black bars round a SHOT_ASPECT picture
+    const [width, height] = this.shotSize;
+    const w = Math.min(width, height * SHOT_ASPECT), h = w / SHOT_ASPECT;
+    renderer.setScissorTest(false);
+    renderer.setClearColor(0x000000, 1);
+    renderer.clear();
+    renderer.setViewport((width - w) / 2, (height - h) / 2, w, h);
+    renderer.setScissor((width - w) / 2, (height - h) / 2, w, h);
+    renderer.setScissorTest(true);
+    renderer.render(scene, this.shotCamera);
+    renderer.setScissorTest(false);
+    out.forEach((o, i) => (o.visible = wasVisible[i]!));
   }
 
   dispose(): void {

@@ -1,6 +1,6 @@
-import { useState } from 'react';
+import { useEffect, useState } from 'react';
 import {
-  applyDemo, cameraDemos, setBank, setLookAt, updateCamera,
+  applyDemo, cameraDemos, setLookAt, updateCamera,
   type CameraDoc, type ProjectStore, type Vec3,
 } from '../document/index';
 import { FRAME_METHODS, LOOK_AT_KINDS, rotationAngle, type FrameMethod, type LookAtKind } from '../engine/index';
@@ -49,6 +49,8 @@ type Check = { kind: 'ok' | 'error'; text: string } | null;
  */
 export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }: CameraPanelProps) {
   const [check, setCheck] = useState<Check>(null);
+  // a check speaks of the move it read back: a changed move makes it stale
+  useEffect(() => setCheck(null), [model.path]);
   const [demoAbout, setDemoAbout] = useState<string | null>(null);
   const edit = (label: string, change: (c: CameraDoc) => CameraDoc) => {
     if (store.inGesture) store.updateGesture((p) => updateCamera(p, change));
@@ -146,21 +148,21 @@ export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }
             <><span className="row-label">Look at</span>{vector('', look.point, (v) => edit('Move the look-at point', (c) => ({ ...c, lookAt: { ...c.lookAt, point: v } })), 'look-point')}</>
           )}
           {look.kind === 'ahead' && (
-            <NumberField label="Look ahead" unit="units" value={look.distance} min={0} max={1e4} step={0.1} testId="look-ahead"
+            <NumberField label="Look ahead" unit="units" value={look.distance} min={0.1} max={1e4} step={0.1} testId="look-ahead"
               onChange={(v) => edit('Set the look-ahead distance', (c) => ({ ...c, lookAt: { ...c.lookAt, distance: v } }))} {...scrub} />
           )}
           {look.kind === 'path' && <TargetPathKeys store={store} keys={look.path} />}
           {look.kind === 'along-path' && <span className="muted">The camera looks where the path goes (its tangent).</span>}
         </div>
         <div className="inspector-row">
-          <span className="row-label">Up</span>
+          <span className="row-label" title="The world up: head-up and incremental start from it; rotation-minimizing starts its up from it">Up</span>
           {vector('', camera.up, (v) => { if (Math.hypot(...v) > 0) edit('Set the up vector', (c) => ({ ...c, up: v })); }, 'camera-up', -1, 1)}
           <NumberField label="Bank" value={camera.bank.scale} min={0} max={1000} step={0.1} testId="bank-scale"
-            onChange={(v) => store.apply('Set banking', (p) => setBank(p, { scale: v }))} {...scrub} />
+            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set banking', (c) => ({ ...c, bank: { ...c.bank, scale: v } }))} {...scrub} />
           <NumberField label="limit" unit="°" value={camera.bank.limitDeg} min={0.5} max={90} step={1} testId="bank-limit"
-            onChange={(v) => store.apply('Set the bank limit', (p) => setBank(p, { limitDeg: v }))} {...scrub} />
-          <NumberField label="smoothing" value={camera.bank.smoothing} min={0} max={1e3} step={0.1} testId="bank-smoothing"
-            onChange={(v) => store.apply('Set bank smoothing', (p) => setBank(p, { smoothing: v }))} {...scrub} />
+            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set the bank limit', (c) => ({ ...c, bank: { ...c.bank, limitDeg: v } }))} {...scrub} />
+          <NumberField label="smoothing" unit="units" value={camera.bank.smoothing} min={0} max={1e3} step={0.1} testId="bank-smoothing"
+            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set bank smoothing', (c) => ({ ...c, bank: { ...c.bank, smoothing: v } }))} {...scrub} />
           <NumberField label="FOV" unit="°" value={camera.fovDeg} min={5} max={150} step={1} testId="camera-fov"
             onChange={(v) => edit('Set the field of view', (c) => ({ ...c, fovDeg: v }))} {...scrub} />
         </div>
@@ -168,8 +170,8 @@ export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }
           <div className="inspector-row muted" data-testid="camera-readout">
             At {formatNumber(t, 2)} s: position ({Array.from(model.path.positionAt(t), (x) => formatNumber(x, 2)).join(', ')}),
             looking ({Array.from(model.path.forwardAt(t), (x) => formatNumber(x, 2)).join(', ')}),
-            up ({Array.from(model.path.upAt(t), (x) => formatNumber(x, 2)).join(', ')}),
-            bank {formatNumber((model.path.bankAt(t) * 180) / Math.PI, 1)}°
+            up ({Array.from(model.path.upAt(t), (x) => formatNumber(x, 2)).join(', ')}),{' '}
+            {camera.orientation === 'frenet' ? 'no extra bank (Frenet already leans into every turn)' : `bank roll ${formatNumber((model.path.bankAt(t) * 180) / Math.PI, 1)}°`}
           </div>
         )}
       </div>
@@ -179,7 +181,11 @@ export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }
 
 /** The keys of the target's path, typed: x, y, z each, add and remove. */
 function TargetPathKeys({ store, keys }: { store: ProjectStore; keys: Vec3[] }) {
-  const set = (label: string, next: Vec3[]) => store.apply(label, (p) => setLookAt(p, { path: next }));
+  const set = (label: string, next: Vec3[]) => {
+    if (store.inGesture) store.updateGesture((p) => setLookAt(p, { path: next }));
+    else store.apply(label, (p) => setLookAt(p, { path: next }));
+  };
+  const scrub = { onScrubStart: () => store.beginGesture('Drag target key'), onScrubEnd: () => store.endGesture() };
   return (
     <div className="target-keys" data-testid="target-path">
       <span className="row-label">Target path</span>
@@ -187,7 +193,7 @@ function TargetPathKeys({ store, keys }: { store: ProjectStore; keys: Vec3[] }) 
         <span key={i} className="target-key">
           {i + 1}:
           {[0, 1, 2].map((d) => (
-            <NumberField key={d} label={'xyz'[d]!} value={key[d]!} min={-1e6} max={1e6} step={0.1}
+            <NumberField key={d} label={'xyz'[d]!} value={key[d]!} min={-1e6} max={1e6} step={0.1} {...scrub}
               onChange={(v) => set(`Move target key ${i + 1}`, keys.map((k, j) => (j === i ? (k.map((x, e) => (e === d ? v : x)) as Vec3) : k)))} />
           ))}
           <button type="button" disabled={keys.length <= 2} title="Remove this key (the path needs two)"

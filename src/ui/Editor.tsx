@@ -274,8 +274,8 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
           onBlur={(e) => e.target.value !== project.name && store.apply('Rename project', (p) => setName(p, e.target.value))}
           onKeyDown={(e) => e.key === 'Enter' && (e.target as HTMLInputElement).blur()}
         />
-        <button type="button" data-testid="undo" disabled={!store.canUndo} onClick={() => store.undo()} title={`Undo ${store.undoLabel ?? ''} (Ctrl+Z)`}>Undo</button>
-        <button type="button" data-testid="redo" disabled={!store.canRedo} onClick={() => store.redo()} title={`Redo ${store.redoLabel ?? ''} (Ctrl+Shift+Z)`}>Redo</button>
+        <button type="button" data-testid="undo" disabled={!store.canUndo} onClick={() => store.undo()} title={store.undoLabel ? `Undo ${store.undoLabel} (Ctrl+Z)` : 'Nothing to undo'}>Undo</button>
+        <button type="button" data-testid="redo" disabled={!store.canRedo} onClick={() => store.redo()} title={store.redoLabel ? `Redo ${store.redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo'}>Redo</button>
         <span className="spacer" />
         <button type="button" onClick={() => { store.apply('New project from sample', (p) => replaceProject(p, sampleProject())); reframe(); }} title="Replace the project with the sample (undoable)">Sample</button>
         <button type="button" data-testid="open" onClick={() => fileInput.current?.click()}>Open…</button>

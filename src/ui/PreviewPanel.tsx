@@ -99,6 +99,8 @@ export function PreviewPanel(props: PreviewPanelProps) {
   }, [viewPreset]);
   useEffect(() => {
     preview.current?.setPlaneShown(!shot);
+    // the overview just changed size: frame it again so the camera stays in view
+    preview.current?.frameAll();
   }, [shot]);
   useEffect(() => {
     preview.current?.setCameraPath(camera.path, fovDeg, camera.frames, camera.framePositions, camera.targetPoints);
@@ -159,9 +161,9 @@ export function PreviewPanel(props: PreviewPanelProps) {
         </div>
         <span className="spacer" />
         <button type="button" data-testid="shot-toggle" className={shot ? 'active' : ''} aria-pressed={shot} onClick={() => onShot(!shot)}
-          title="Show the view through the camera flying the path (C)">Camera view</button>
+          title="Show the view through the camera flying the path (C)">Camera</button>
         <button type="button" data-testid="move-toggle" className={gizmoMode === 'move' ? 'active' : ''} aria-pressed={gizmoMode === 'move'}
-          onClick={() => onGizmoMode(gizmoMode === 'move' ? 'none' : 'move')} title="Move the selected path key in 3D with a gizmo (G)">Move key</button>
+          onClick={() => onGizmoMode(gizmoMode === 'move' ? 'none' : 'move')} title="Move the selected path key in 3D with a gizmo (G)">Move</button>
         <button type="button" data-testid="gizmo-toggle" className={gizmoMode === 'rotate' ? 'active' : ''} aria-pressed={gizmoMode === 'rotate'}
           onClick={() => onGizmoMode(gizmoMode === 'rotate' ? 'none' : 'rotate')}
           title="Turn the plane with a rotation gizmo; each turn keys the orientation at the playhead (R)">Rotate</button>
@@ -171,13 +173,13 @@ export function PreviewPanel(props: PreviewPanelProps) {
         {shot && (
           <div className="preview-canvas shot" ref={shotHolder}>
             <canvas ref={shotCanvas} data-testid="shot-canvas" />
-            <p className="overlay view-label">Through the camera</p>
+            <p className="overlay view-label">Through the camera (16:9)</p>
             {camera.error && <p className="overlay error shot-error">{camera.error}</p>}
           </div>
         )}
         <div className="preview-canvas" ref={holder}>
           <canvas ref={canvas} data-testid="preview-canvas" onPointerDown={releaseFocus} />
-          {shot && <p className="overlay view-label">Overview: the camera's frustum and its frames (red right, green up, blue along the path)</p>}
+          {shot && <p className="overlay view-label">Overview · frames: red right, green up, blue along</p>}
           {!shot && <p className="overlay view-label muted">drag: orbit · wheel: zoom · green dots: the plane on every frame</p>}
           {failure && <p className="error overlay">{failure}</p>}
           {!motion.motion && !failure && <p className="overlay muted nothing">Nothing moves: {curve.curveError ?? motion.easeError ?? 'no path'}</p>}

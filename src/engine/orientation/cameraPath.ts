@@ -57,7 +57,8 @@ export interface CameraPath {
 }
 
 const frame = new Float64Array(9), eye = new Float64Array(3), target = new Float64Array(3), hint = new Float64Array(3);
-const curvature = new Float64Array(3), pose = new Float64Array(16), rotation = new Float64Array(9);
+const curvature = new Float64Array(3), pose = new Float64Array(16), rotation = new Float64Array(9), view = new Float64Array(3);
+const VIEW_UP_SAMPLES = 2048;
 const state = { timeSec: 0, distance: 0, position: eye, tangent: frame.subarray(0, 3) };
 
 function requireOut(out: Float64Array, size: number): Float64Array {
@@ -140,8 +141,11 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
     return (1 - w) * banks[k]! + w * banks[k + 1]!;
   };
 
-  const poseAt = (timeSec: number, out: Float64Array = new Float64Array(16)): Float64Array => {
-    requireOut(out, 16);
+  /**
+   * Eye, target and view direction at timeSec into eye, target and `view` (unit); the
+   * frame at the camera's u into `frame`. Returns u.
+   */
+  const aim = (timeSec: number): number => {
     const u = motion.parameterAt(timeSec);
     field.frameAt(u, frame);
     curve.point(u, eye);
@@ -155,21 +159,41 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
       dx = frame[0]!; dy = frame[1]!; dz = frame[2]!; dn = 1;
       target[0] = eye[0]! + dx; target[1] = eye[1]! + dy; target[2] = eye[2]! + dz;
     }
-    const d = hint; // scratch: the view direction, then the up hint
-    d[0] = dx; d[1] = dy; d[2] = dz;
-    // the up hint: world up itself for 'world-up' ("head up" about the view direction), else the frame's N
+    view[0] = dx / dn; view[1] = dy / dn; view[2] = dz / dn;
+    return u;
+  };
+
+  /** The up hint from the path frame (already in `frame`) for the view in `view`, into `hint`. */
+  const frameHint = (): void => {
+    // world up itself for 'world-up' ("head up" about the view direction), else the frame's N
     const source = worldUp ? up : frame, at = worldUp ? 0 : 3;
-    const sine = sineTo(source, at, d, dn);
-    const along = (source[at]! * dx + source[at + 1]! * dy + source[at + 2]! * dz) / dn;
+    const sine = sineTo(source, at, view, 1);
+    const along = source[at]! * view[0]! + source[at + 1]! * view[1]! + source[at + 2]! * view[2]!;
     if (sine > PARALLEL_SINE) {
       hint[0] = source[at]!; hint[1] = source[at + 1]!; hint[2] = source[at + 2]!;
-    } else if (sineTo(frame, 0, d, dn) > PARALLEL_SINE) {
+    } else if (sineTo(frame, 0, view, 1) > PARALLEL_SINE) {
       // looking along the hint: pitch, as the limit does (up -T looking up the hint, +T down it)
       const sign = along > 0 ? -1 : 1;
       hint[0] = sign * frame[0]!; hint[1] = sign * frame[1]!; hint[2] = sign * frame[2]!;
     } else {
       hint[0] = frame[3]!; hint[1] = frame[4]!; hint[2] = frame[5]!;
     }
+  };
+
+  // Looking anywhere but along the path, the path's frames say nothing about the view
+  // direction: an up taken from them tilts towards the view and flips when it gets there.
+  // The two methods that promise no flips carry their up along the view direction itself,
+  // sampled densely over the motion: rotation-minimizing by the smallest rotation from one
+  // view direction to the next, incremental-up by the chapter's u = w x v_old, v = u x w.
+  const viewUps = interest.kind !== 'along-path' && (method === 'rotation-minimizing' || method === 'incremental-up')
+    ? carryUpAlongView(motion.durationSec, method, (t) => { aim(t); frameHint(); }, sampled.closed)
+    : null;
+
+  const poseAt = (timeSec: number, out: Float64Array = new Float64Array(16)): Float64Array => {
+    requireOut(out, 16);
+    const u = aim(timeSec);
+    if (viewUps) viewUpAt(viewUps, timeSec / motion.durationSec, hint);
+    else frameHint();
     mat4.targetTo(out as unknown as mat4, eye as unknown as ReadonlyVec3, target as unknown as ReadonlyVec3, hint as unknown as ReadonlyVec3);
     roll(out, bankAtParameter(u));
     return out;
@@ -211,4 +235,76 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
       return quat.normalize(out as unknown as quat, out as unknown as quat) as unknown as Float64Array;
     },
   };
+}
+
+/**
+ * The up vector carried along the view direction over the motion, at VIEW_UP_SAMPLES + 1
+ * equal times (3 numbers each). `sample(t)` leaves the view direction in `view` and the
+ * frame's up hint in `hint`; the carried up starts as that hint made perpendicular to the
+ * view. rotation-minimizing: v' = v + 2 (w . v) w' - ((w + w') . v) / (1 + w . w') (w + w'),
+ * the smallest rotation taking w to w'; incremental-up: x = w' x v, v' = x x w' (the
+ * chapter's update), normalized. Where two view directions are opposite (a half turn in one
+ * sample), the up is kept and made perpendicular again. On a closed path, where the camera
+ * ends as it starts, the up carried once round comes back turned about the view: that turn
+ * is spread evenly over the time, so the last pose is the first.
+ */
+function carryUpAlongView(durationSec: number, method: FrameMethod, sample: (timeSec: number) => void, closed: boolean): Float64Array {
+  const n = VIEW_UP_SAMPLES;
+  const ups = new Float64Array(3 * (n + 1));
+  let wx = 0, wy = 0, wz = 0, vx = 0, vy = 0, vz = 0;
+  for (let i = 0; i <= n; i++) {
+    sample((durationSec * i) / n);
+    const ax = view[0]!, ay = view[1]!, az = view[2]!;
+    if (i === 0) {
+      vx = hint[0]!; vy = hint[1]!; vz = hint[2]!;
+    } else if (method === 'rotation-minimizing') {
+      const c = 1 + wx * ax + wy * ay + wz * az;
+      if (c > 1e-12) {
+        const sx = wx + ax, sy = wy + ay, sz = wz + az;
+        const wv = wx * vx + wy * vy + wz * vz, sv = (sx * vx + sy * vy + sz * vz) / c;
+        vx += 2 * wv * ax - sv * sx; vy += 2 * wv * ay - sv * sy; vz += 2 * wv * az - sv * sz;
+      }
+    } else {
+      const xx = ay * vz - az * vy, xy = az * vx - ax * vz, xz = ax * vy - ay * vx;
+      if (Math.hypot(xx, xy, xz) > 1e-12) {
+        vx = xy * az - xz * ay; vy = xz * ax - xx * az; vz = xx * ay - xy * ax;
+      }
+    }
+    // keep v unit and perpendicular to the view (rounding, and the cases skipped above)
+    const along = vx * ax + vy * ay + vz * az;
+    vx -= along * ax; vy -= along * ay; vz -= along * az;
+    const norm = Math.hypot(vx, vy, vz);
+    if (norm > 1e-12) { vx /= norm; vy /= norm; vz /= norm; }
+    ups[3 * i] = vx; ups[3 * i + 1] = vy; ups[3 * i + 2] = vz;
+    wx = ax; wy = ay; wz = az;
+  }
+  if (closed) {
+    // the turn from the carried end up to the start's up, about the (shared) view direction
+    const sx = ups[0]!, sy = ups[1]!, sz = ups[2]!;
+    const cross = (vy * sz - vz * sy) * wx + (vz * sx - vx * sz) * wy + (vx * sy - vy * sx) * wz;
+    const phi = Math.atan2(cross, vx * sx + vy * sy + vz * sz);
+    for (let i = 1; i <= n; i++) {
+      sample((durationSec * i) / n);
+      rotateAboutView(ups, 3 * i, (phi * i) / n);
+    }
+  }
+  return ups;
+}
+
+/** Turns the unit vector at ups[o] by `angle` about the unit view direction in `view` (Rodrigues; v is perpendicular to it). */
+function rotateAboutView(ups: Float64Array, o: number, angle: number): void {
+  const c = Math.cos(angle), s = Math.sin(angle);
+  const x = ups[o]!, y = ups[o + 1]!, z = ups[o + 2]!;
+  const ax = view[0]!, ay = view[1]!, az = view[2]!;
+  ups[o] = c * x + s * (ay * z - az * y);
+  ups[o + 1] = c * y + s * (az * x - ax * z);
+  ups[o + 2] = c * z + s * (ax * y - ay * x);
+}
+
+/** The carried up at normalized time t in [0, 1], between its two samples, into out. */
+function viewUpAt(ups: Float64Array, t: number, out: Float64Array): void {
+  const n = ups.length / 3 - 1;
+  const x = Math.min(n, Math.max(0, t * n));
+  const k = Math.min(n - 1, Math.floor(x)), f = x - k;
+  for (let d = 0; d < 3; d++) out[d] = (1 - f) * ups[3 * k + d]! + f * ups[3 * k + 3 + d]!;
 }

@@ -8,7 +8,7 @@ import {
 } from '../../../src/engine/index';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { seeded } from '../../helpers/seeded';
-import { DEMO_CURVES, dot, groundCircle, unitTangent } from './paths';
+import { angleBetween, DEMO_CURVES, dot, groundCircle, unitTangent } from './paths';
 
 const DURATION = 4;
 const time = fc.double({ min: 0, max: DURATION, noNaN: true });
@@ -195,13 +195,34 @@ describe('orientation/cameraPath', () => {
       const u = motion.parameterAt(1.5), eye = Array.from(road.point(u));
       const camera = createCameraPath(motion, road, { lookAt: { kind: 'point', point: eye } });
       expect(maxDiff(camera.forwardAt(1.5), unitTangent(road, u))).toBeLessThan(1e-12);
-      // the target straight along the frame's up N: the camera pitches up, its up becomes -T
-      const frame = createCameraPath(motion, road).field.frameAt(u);
+      // the target straight along the frame's up N (a method whose up comes from the path's
+      // frame at that instant: Frenet): the camera pitches up, its up becomes -T
+      const frame = createCameraPath(motion, road, { orientation: 'frenet' }).field.frameAt(u);
       const above = [0, 1, 2].map((k) => eye[k]! + 3 * frame[3 + k]!);
-      const pitched = createCameraPath(motion, road, { lookAt: { kind: 'point', point: above } });
+      const pitched = createCameraPath(motion, road, { orientation: 'frenet', lookAt: { kind: 'point', point: above } });
       expect(maxDiff(pitched.forwardAt(1.5), frame.subarray(3, 6))).toBeLessThan(1e-12);
       expect(maxDiff(pitched.upAt(1.5), Array.from(frame.subarray(0, 3), (x) => -x))).toBeLessThan(1e-12);
       expect(poseError(pitched.poseAt(1.5))).toBeLessThan(1e-14);
+    });
+
+    it('never flips looking at a point it passes under, in the two methods that promise it', () => {
+      // a flat S on the ground and a point 10 above its middle: the view sweeps through
+      // straight up; an up taken from the path's frame would flip there, a carried one turns
+      const s = createCurve({ kind: 'catmull-rom', points: Array.from({ length: 9 }, (_, k) => [-8 + 2 * k, 0, 3 * Math.sin((k * Math.PI) / 4)]) });
+      const motion = createPathMotion(s, easeLinear(), { durationSec: DURATION });
+      for (const orientation of ['rotation-minimizing', 'incremental-up'] as const) {
+        const camera = createCameraPath(motion, s, { orientation, lookAt: { kind: 'point', point: [0, 10, 0] } });
+        let worstUp = 0, worstView = 0;
+        const frames = 400;
+        for (let f = 1; f <= frames; f++) {
+          const a = (f - 1) * DURATION / frames, b = f * DURATION / frames;
+          worstUp = Math.max(worstUp, angleBetween(camera.upAt(a), camera.upAt(b)));
+          worstView = Math.max(worstView, angleBetween(camera.forwardAt(a), camera.forwardAt(b)));
+          expect(poseError(camera.poseAt(b))).toBeLessThan(1e-12);
+        }
+        // the up turns no more between frames than the view does, with a little room for rounding
+        expect(worstUp, orientation).toBeLessThan(1.5 * worstView + 1e-9);
+      }
     });
 
     it('refuses bad input, naming the field', () => {
