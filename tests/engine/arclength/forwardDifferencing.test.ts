@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { arcLength, parameterizeByArcLength } from '../../../src/engine/index';
 import { expectInvalidInput } from '../../helpers/invalid';
 import {
-  catmullRom, gentleParabola, helix, lagrangeQuartic, nearCusp, relativeError, straightCubic, straightPolyline,
+  catmullRom, gentleParabola, helix, lagrangeQuartic, nearCusp, expectSecondOrder, relativeError, straightCubic, straightPolyline,
   tightLoop, type Shape,
 } from './shapes';
 
@@ -39,21 +39,11 @@ describe('arclength/forwardDifferencing', () => {
     });
 
     it('converges as h^2: doubling the samples cuts the error by 4 (cubics and the quartic)', () => {
-      for (const shape of [gentleParabola, tightLoop, catmullRom, lagrangeQuartic]) {
-        for (const n of [250, 1000, 4000, 16000]) {
-          const ratio = error(shape, n) / error(shape, 2 * n);
-          expect(ratio, `${shape.name}, ${n} -> ${2 * n}`).toBeGreaterThan(3.9);
-          expect(ratio, `${shape.name}, ${n} -> ${2 * n}`).toBeLessThan(4.1);
-        }
-      }
+      expectSecondOrder(error, [gentleParabola, tightLoop, catmullRom, lagrangeQuartic], [250, 1000, 4000, 16000]);
     });
 
     it('converges as h^2 on the near-cusp once h is below the scale of the cusp (eps = 1e-3)', () => {
-      for (const n of [16000, 32000]) {
-        const ratio = error(nearCusp, n) / error(nearCusp, 2 * n);
-        expect(ratio).toBeGreaterThan(3.9);
-        expect(ratio).toBeLessThan(4.1);
-      }
+      expectSecondOrder(error, [nearCusp], [16000, 32000]);
     });
 
     it("refuses a curve without polynomial segments, pointing to 'supersampling'", () => {

@@ -2,6 +2,7 @@
  * The test curves every arc-length test measures, each with its length from the
  * independent reference in tests/reference (or a closed form).
  */
+import { expect } from 'vitest';
 import { createCurve, type Curve } from '../../../src/engine/index';
 import {
   arcLengthReference, bezierSpeed, segmentJoins, type Point3, type Speed,
@@ -167,6 +168,22 @@ export const ALL_SHAPES: readonly Shape[] = [...CORE_SHAPES, straightCubic, phCu
 /** Relative difference. */
 export function relativeError(value: number, exact: number): number {
   return Math.abs(value - exact) / Math.abs(exact);
+}
+
+/**
+ * Asserts second-order convergence: for each shape and each n, error(n) / error(2n) lies in
+ * (3.9, 4.1), the 4 of an h^2 leading term. `error` is the signed relative error at n samples.
+ */
+export function expectSecondOrder(
+  error: (shape: Shape, samples: number) => number, shapes: readonly Shape[], sampleCounts: readonly number[],
+): void {
+  for (const shape of shapes) {
+    for (const n of sampleCounts) {
+      const ratio = error(shape, n) / error(shape, 2 * n);
+      expect(ratio, `${shape.name}, ${n} -> ${2 * n}`).toBeGreaterThan(3.9);
+      expect(ratio, `${shape.name}, ${n} -> ${2 * n}`).toBeLessThan(4.1);
+    }
+  }
 }
 
 /** Bezier control points moved by a rotation about (1, 2, 2)/3 by 0.7 rad, scaled by `scale`, then shifted. */

@@ -3,7 +3,7 @@ import { arcLength, parameterizeByArcLength } from '../../../src/engine/index';
 import { bezierPoint, type Point3 } from '../../reference/arcLengthReference';
 import { expectInvalidInput } from '../../helpers/invalid';
 import {
-  catmullRom, gentleParabola, helix, lagrangeQuartic, nearCusp, relativeError, straightCubic,
+  catmullRom, gentleParabola, helix, lagrangeQuartic, nearCusp, expectSecondOrder, relativeError, straightCubic,
   straightPolyline, tightLoop, type Shape,
 } from './shapes';
 
@@ -55,21 +55,11 @@ describe('arclength/supersampling', () => {
     });
 
     it('converges as h^2: doubling the samples cuts the error by 4 on smooth shapes', () => {
-      for (const shape of [gentleParabola, tightLoop, catmullRom, lagrangeQuartic, helix]) {
-        for (const n of [250, 500, 1000, 2000]) {
-          const ratio = error(shape, n) / error(shape, 2 * n);
-          expect(ratio, `${shape.name}, ${n} -> ${2 * n}`).toBeGreaterThan(3.9);
-          expect(ratio, `${shape.name}, ${n} -> ${2 * n}`).toBeLessThan(4.1);
-        }
-      }
+      expectSecondOrder(error, [gentleParabola, tightLoop, catmullRom, lagrangeQuartic, helix], [250, 500, 1000, 2000]);
     });
 
     it('converges as h^2 on the near-cusp once h is below the scale of the cusp (eps = 1e-3)', () => {
-      for (const n of [16000, 32000]) {
-        const ratio = error(nearCusp, n) / error(nearCusp, 2 * n);
-        expect(ratio).toBeGreaterThan(3.9);
-        expect(ratio).toBeLessThan(4.1);
-      }
+      expectSecondOrder(error, [nearCusp], [16000, 32000]);
     });
 
     it('has the leading error h^2 / 24 * integral(kappa^2 |P\'|^3) = h^2 / (6 sqrt 5) on the parabola', () => {
