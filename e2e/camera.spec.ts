@@ -127,4 +127,55 @@ test.describe('camera', () => {
     await shoot(page, '19-camera-target-path');
     await expect(page.getByTestId('camera-error')).toHaveCount(0);
   });
+
+  test('what a new user tries: a dragged label leaves the keyboard to the editor, bad values are refused, the shot warns when upside down', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-camera').click();
+    const fov = page.getByTestId('camera-fov');
+    await expect(fov).toHaveValue('50');
+    // scrub FOV by its label: one undo step, and Ctrl+Z goes to the editor, not to the field
+    const label = (await page.locator('label.number-field', { has: fov }).locator('.number-label').boundingBox())!;
+    await page.mouse.move(label.x + label.width / 2, label.y + label.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(label.x + label.width / 2 + 20, label.y + label.height / 2, { steps: 5 });
+    await page.mouse.move(label.x + label.width / 2 + 40, label.y + label.height / 2, { steps: 5 });
+    await page.mouse.up();
+    await expect(fov).toHaveValue('70');
+    expect(await fov.evaluate((input) => document.activeElement === input)).toBe(false);
+    await page.keyboard.press('Control+z');
+    await expect(fov).toHaveValue('50');
+
+    // "0x20" is not a decimal number, however JavaScript reads it
+    await fov.fill('0x20');
+    await fov.press('Enter');
+    await expect(page.getByRole('alert').filter({ hasText: '"0x20" is not a number; kept 50' })).toBeVisible();
+    await expect(fov).toHaveValue('50');
+    // an up vector of zero length is refused with a message
+    await page.getByTestId('camera-up-y').fill('0');
+    await page.getByTestId('camera-up-y').press('Enter');
+    await expect(page.getByTestId('camera-refusal')).toContainText('cannot be (0, 0, 0)');
+    await expect(page.getByTestId('camera-up-y')).toHaveValue('1');
+
+    // a demo's text stays while its path is open, and goes with an undo
+    await page.getByTestId('camera-demo').selectOption('helix');
+    await expect(page.getByTestId('demo-about')).toContainText('helix');
+    await expect(page.getByTestId('camera-orientation')).toHaveValue('world-up');
+    await goToFrame(page, 52);
+    await expect(page.getByTestId('horizon-tilt')).toHaveText('horizon tilted 0°');
+    // rotation-minimizing carries the up along the view: by 2 s round the helix it has turned it over
+    await page.getByTestId('camera-orientation').selectOption('rotation-minimizing');
+    await expect(page.getByTestId('carried-up-note')).toBeVisible();
+    await expect(page.getByTestId('upside-down')).toBeVisible();
+    await page.getByTestId('shot-toggle').click();
+    await shoot(page, '20-camera-upside-down-warning');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('upside-down')).toHaveCount(0);
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('demo-about')).toHaveCount(0);
+
+    // a path the engine cannot build: the Camera panel says why there is nothing to export
+    await page.getByTestId('curve-kind').selectOption('four-point');
+    await expect(page.getByTestId('camera-error')).toContainText('No camera move until the path works');
+    await expect(page.getByTestId('export-gltf')).toBeDisabled();
+  });
 });

@@ -45,9 +45,9 @@ export function cameraDemos(): Demo[] {
   return [
     {
       id: 'helix', name: 'Demo: helix', durationSec: 8,
-      about: 'The camera climbs a helix looking at its axis. Switch Up turns to Frenet: its up points at the axis, until the end segments bend the other way and it turns over.',
+      about: 'The camera climbs a helix looking at its axis, head up. Switch Up turns to Frenet: up points at the axis, so the shot lies on its side, and it turns over where the end segments bend the other way. Rotation-minimizing never turns suddenly, but rolls as it circles and flies much of the way upside down.',
       path: catmullRom(HELIX),
-      camera: { ...camera, orientation: 'rotation-minimizing', lookAt: { ...camera.lookAt, kind: 'point', point: [0, 3.8, 0] } },
+      camera: { ...camera, orientation: 'world-up', lookAt: { ...camera.lookAt, kind: 'point', point: [0, 3.8, 0] } },
     },
     {
       id: 's-curve', name: 'Demo: S-curve', durationSec: 6,
@@ -57,9 +57,9 @@ export function cameraDemos(): Demo[] {
     },
     {
       id: 'road', name: 'Demo: road', durationSec: 10,
-      about: 'A road with a straight and a loop, the driver looking 4 ahead and banking into the turn. On the straight Frenet has no normal to follow.',
+      about: 'A road with a straight and a loop that climbs over itself, the driver head up, looking 4 ahead and banking into the turn. Switch to Frenet: on the straights it has no bend to follow and turns over. Rotation-minimizing never turns over, but leaves the climbing loop with its horizon tilted.',
       path: catmullRom(ROAD),
-      camera: { ...camera, orientation: 'rotation-minimizing', lookAt: { ...camera.lookAt, kind: 'ahead', distance: 4 }, bank: { scale: 2, limitDeg: 25, smoothing: 2 } },
+      camera: { ...camera, orientation: 'world-up', lookAt: { ...camera.lookAt, kind: 'ahead', distance: 4 }, bank: { scale: 2, limitDeg: 25, smoothing: 2 } },
     },
   ];
 }

@@ -1,5 +1,13 @@
 import * as THREE from 'three';
-import type { CameraPath, Frames } from '../engine/index';
+import type { CameraPath } from '../engine/index';
+
+/** The camera's axes at sampled times, flat xyz each (right, up, view direction) and where it is. */
+export interface CameraAxes {
+  readonly positions: Float64Array;
+  readonly rights: Float64Array;
+  readonly ups: Float64Array;
+  readonly views: Float64Array;
+}
 
 const TRIAD_LENGTH = 0.45;
 /** The shot's frame, 16:9 as the exported camera's. */
@@ -9,8 +17,9 @@ const FRUSTUM_FAR = 1.6;
 /**
  * The camera flying the path, as the overview shows it and as it sees: a three.js camera
  * placed by the engine's pose (its world matrix, as gluLookAt builds it), a small frustum
- * drawn where it is, its target, the target's path, and the path's frames as axis triads
- * (red: right, green: up, blue: along the path), so a flip shows at a glance. A second
+ * drawn where it is, its target, the target's path, and its own axes at equal times as
+ * triads (red: right, green: up, blue: where it looks), the pose that is exported with
+ * banking and target, so a flip or a roll shows at a glance. A second
  * renderer draws the view through the camera into its own canvas.
  */
 export class CameraRig {
@@ -64,10 +73,10 @@ export class CameraRig {
   }
 
   /**
-   * Shows the camera path (or hides the rig with null): frames as triads at `frames`, the
-   * target path as a dashed line through `targetPoints` (flat, stride 3) when it has one.
+   * Shows the camera path (or hides the rig with null): its axes as triads, the target
+   * path as a dashed line through `targetPoints` (flat, stride 3) when it has one.
    */
-  setPath(path: CameraPath | null, fovDeg: number, frames: Frames | null, framePositions: Float64Array | null, targetPoints: Float64Array | null, scale = 1): void {
+  setPath(path: CameraPath | null, fovDeg: number, axes: CameraAxes | null, targetPoints: Float64Array | null, scale = 1): void {
     this.path = path;
     this.group.visible = path !== null;
     this.shotCamera.fov = this.frustumCamera.fov = fovDeg;
@@ -79,19 +88,19 @@ export class CameraRig {
     const triadLength = TRIAD_LENGTH * scale;
 
     const triads = this.triads.geometry;
-    if (frames && framePositions) {
-      const count = framePositions.length / 3;
+    if (axes) {
+      const count = axes.positions.length / 3;
       const positions = new Float32Array(count * 18), colours = new Float32Array(count * 18);
-      const axes: [Float64Array, number, number][] = [[frames.binormals, 1, 0.35], [frames.normals, 0.3, 1], [frames.tangents, 0.35, 0.55]];
+      const lines: [Float64Array, readonly number[]][] = [[axes.rights, [1, 0.3, 0.3]], [axes.ups, [0.3, 1, 0.4]], [axes.views, [0.45, 0.75, 1]]];
       for (let i = 0; i < count; i++) {
-        axes.forEach(([axis], k) => {
+        lines.forEach(([axis, colour], k) => {
           const o = (i * 6 + k * 2) * 3;
           for (let d = 0; d < 3; d++) {
-            positions[o + d] = framePositions[i * 3 + d]!;
-            positions[o + 3 + d] = framePositions[i * 3 + d]! + triadLength * axis[i * 3 + d]!;
+            positions[o + d] = axes.positions[i * 3 + d]!;
+            positions[o + 3 + d] = axes.positions[i * 3 + d]! + triadLength * axis[i * 3 + d]!;
           }
-          const colour = k === 0 ? [1, 0.3, 0.3] : k === 1 ? [0.3, 1, 0.4] : [0.45, 0.75, 1];
-          colours.set([...colour, ...colour], o);
+          colours.set(colour, o);
+          colours.set(colour, o + 3);
         });
       }
       triads.setAttribute('position', new THREE.BufferAttribute(positions, 3));

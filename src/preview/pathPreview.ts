@@ -1,8 +1,8 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
-import type { CameraPath, Curve, Frames, PathMotion, Vec3Like } from '../engine/index';
-import { CameraRig } from './cameraRig';
+import type { CameraPath, Curve, PathMotion, Vec3Like } from '../engine/index';
+import { CameraRig, type CameraAxes } from './cameraRig';
 
 /** Where the overview looks from: orbiting in perspective, or straight down an axis in orthographic projection. */
 export type ViewPreset = 'perspective' | 'top' | 'front' | 'side';
@@ -10,7 +10,8 @@ export type ViewPreset = 'perspective' | 'top' | 'front' | 'side';
 const PATH_SAMPLES = 512;
 const MAX_DOTS = 2000;
 const COLORS = {
-  background: 0x1d2026,
+  background: 0x1a1d24,
+  ground: 0x2b2f37,
   path: 0x7fb2ff,
   key: 0xe8e8e8,
   selected: 0xffa94d,
@@ -66,7 +67,7 @@ export class PathPreview {
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(4, 10, 6);
     this.scene.add(sun);
-    const grid = new THREE.GridHelper(40, 40, 0x555a66, 0x33363d);
+    const grid = new THREE.GridHelper(40, 40, 0x5d6370, 0x3e434e);
     this.scene.add(grid, new THREE.AxesHelper(1.5), makeScenery());
     this.rig = new CameraRig(this.scene);
     this.scene.add(this.moveTarget);
@@ -268,10 +269,10 @@ export class PathPreview {
   }
 
   /** The camera flying the path, with its frames (see CameraRig.setPath); null hides it. */
-  setCameraPath(path: CameraPath | null, fovDeg: number, frames: Frames | null, framePositions: Float64Array | null, targetPoints: Float64Array | null): void {
+  setCameraPath(path: CameraPath | null, fovDeg: number, axes: CameraAxes | null, targetPoints: Float64Array | null): void {
     // the frustum and triads are drawn at a size that reads at the scene's scale
     const size = this.bounds.isEmpty() ? 10 : this.bounds.getSize(new THREE.Vector3()).length();
-    this.rig.setPath(path, fovDeg, frames, framePositions, targetPoints, Math.max(1, size / 12));
+    this.rig.setPath(path, fovDeg, axes, targetPoints, Math.max(1, size / 12));
   }
 
   resize(width: number, height: number): void {
@@ -369,6 +370,12 @@ function makeScenery(): THREE.Group {
     pillar.position.set(13 * Math.cos(a), height / 2, 13 * Math.sin(a));
     group.add(pillar);
   }
+  // a ground lighter than the sky, out to a far edge, so the shot through the camera has a horizon to read roll by
+  const ground = new THREE.Mesh(new THREE.CircleGeometry(150, 96), new THREE.MeshBasicMaterial({
+    color: COLORS.ground, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+  }));
+  ground.rotation.x = -Math.PI / 2;
+  group.add(ground);
   const block = new THREE.Mesh(new THREE.BoxGeometry(1.2, 0.6, 1.2), new THREE.MeshStandardMaterial({ color: 0x8a8f99 }));
   block.position.set(0, 0.3, 0);
   group.add(block);

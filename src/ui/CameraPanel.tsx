@@ -1,7 +1,7 @@
-import { useEffect, useState } from 'react';
+import { useEffect, useMemo, useState } from 'react';
 import {
   applyDemo, cameraDemos, setLookAt, updateCamera,
-  type CameraDoc, type ProjectStore, type Vec3,
+  type CameraDoc, type PathDoc, type ProjectStore, type Vec3,
 } from '../document/index';
 import { FRAME_METHODS, LOOK_AT_KINDS, rotationAngle, type FrameMethod, type LookAtKind } from '../engine/index';
 import { cameraClipJson, cameraGltf, loadCameraClipJson, loadCameraGltf, type LoadedCameraMove } from '../preview/cameraExport';
@@ -15,12 +15,26 @@ const ORIENTATION_LABELS: Record<FrameMethod, string> = {
   'world-up': 'Head up (world up)',
   'incremental-up': 'Keep the last up (incremental)',
 };
-const ORIENTATION_HELP: Record<FrameMethod, string> = {
-  'rotation-minimizing': 'The up vector turns as little as it can along the path (double reflection, Wang et al. 2008): no flips, no spin.',
-  frenet: 'Up is the bend of the path (the Frenet normal): it banks fully into every turn and turns over at an inflection or on a straight.',
-  'world-up': 'Up is the world up, made perpendicular to the view: the head stays up, as the chapter\'s "head up" camera.',
-  'incremental-up': 'Each frame keeps the previous up: u = w x v_old, v = u x w (the chapter\'s update). Drifts a little, never flips.',
+const ORIENTATION_HELP: Record<FrameMethod, { text: string; source: string }> = {
+  'rotation-minimizing': {
+    text: 'The up turns as little as it can from one frame to the next: no flips, no spin.',
+    source: 'Rotation-minimizing frames by double reflection (Wang, Jüttler, Zheng and Liu, 2008)',
+  },
+  frenet: {
+    text: 'Up is the bend of the path (the Frenet normal): it banks fully into every turn and turns over at an inflection or on a straight.',
+    source: 'Frenet frame from the first and second derivative; on straights the frames either side are blended',
+  },
+  'world-up': {
+    text: 'Up is the world up, tilted only as far as the view needs: the horizon stays level. Looking straight up or down, the camera has to swing round quickly.',
+    source: 'The chapter\'s "head up" camera: the up vector perpendicular to the view, from the world up',
+  },
+  'incremental-up': {
+    text: 'Each frame keeps the previous frame\'s up, made perpendicular to the new direction: drifts a little, never flips.',
+    source: 'The chapter\'s update u = w x v_old, v = u x w',
+  },
 };
+/** What carrying the up along the view means once the camera looks at a target. */
+const CARRIED_UP_NOTE = 'Looking at a target, the up is carried along the view: smooth, but as the view circles the target or swings past straight down the shot rolls, and can turn upside down. Head up keeps the horizon level instead.';
 const LOOK_LABELS: Record<LookAtKind, string> = {
   'along-path': 'Along the path',
   point: 'At a point',
@@ -31,6 +45,8 @@ const LOOK_LABELS: Record<LookAtKind, string> = {
 export interface CameraPanelProps {
   store: ProjectStore;
   camera: CameraDoc;
+  /** The project's path: a demo's description shows while it is the demo's path. */
+  path: PathDoc;
   model: CameraModel;
   fps: number;
   timeSec: number;
@@ -47,21 +63,35 @@ type Check = { kind: 'ok' | 'error'; text: string } | null;
  * and export of the move as glTF or a three.js AnimationClip, each read back with three.js
  * to check what a three.js app will see.
  */
-export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }: CameraPanelProps) {
+export function CameraPanel({ store, camera, path, model, fps, timeSec, name, onDemo }: CameraPanelProps) {
   const [check, setCheck] = useState<Check>(null);
   // a check speaks of the move it read back: a changed move makes it stale
   useEffect(() => setCheck(null), [model.path]);
-  const [demoAbout, setDemoAbout] = useState<string | null>(null);
+  const demo = useMemo(() => {
+    const json = JSON.stringify(path);
+    return cameraDemos().find((d) => JSON.stringify(d.path) === json) ?? null;
+  }, [path]);
+  // a refused edit (a zero up vector) is said for a moment
+  const [refusal, setRefusal] = useState<string | null>(null);
+  useEffect(() => {
+    if (!refusal) return;
+    const timer = setTimeout(() => setRefusal(null), 5000);
+    return () => clearTimeout(timer);
+  }, [refusal]);
   const edit = (label: string, change: (c: CameraDoc) => CameraDoc) => {
     if (store.inGesture) store.updateGesture((p) => updateCamera(p, change));
     else store.apply(label, (p) => updateCamera(p, change));
   };
-  const scrub = { onScrubStart: () => store.beginGesture('Drag camera value'), onScrubEnd: () => store.endGesture() };
-  const vector = (label: string, value: Vec3, set: (v: Vec3) => void, testId: string, min = -1e6, max = 1e6) =>
+  const scrub = (what: string) => ({ onScrubStart: () => store.beginGesture(`Drag ${what}`), onScrubEnd: () => store.endGesture() });
+  const vector = (what: string, value: Vec3, set: (v: Vec3) => void, testId: string, min = -1e6, max = 1e6) =>
     [0, 1, 2].map((d) => (
-      <NumberField key={d} label={`${label}${'xyz'[d]}`} value={value[d]!} min={min} max={max} step={0.1} testId={`${testId}-${'xyz'[d]}`}
-        onChange={(v) => { const next = value.slice() as Vec3; next[d] = v; set(next); }} {...scrub} />
+      <NumberField key={d} label={'xyz'[d]!} value={value[d]!} min={min} max={max} step={0.1} testId={`${testId}-${'xyz'[d]}`}
+        onChange={(v) => { const next = value.slice() as Vec3; next[d] = v; set(next); }} {...scrub(what)} />
     ));
+  const setUp = (v: Vec3) => {
+    if (Math.hypot(...v) > 0) edit('Set the up vector', (c) => ({ ...c, up: v }));
+    else setRefusal(`The up vector cannot be (0, 0, 0); kept (${camera.up.map((x) => formatNumber(x, 3)).join(', ')}). Type the new component first, then zero the old one.`);
+  };
 
   const download = (text: string, file: string, type: string) => {
     const url = URL.createObjectURL(new Blob([text], { type }));
@@ -103,6 +133,8 @@ export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }
 
   const look = camera.lookAt;
   const t = model.path ? Math.min(model.path.durationSec, Math.max(0, timeSec)) : 0;
+  const carriesUp = look.kind !== 'along-path' && (camera.orientation === 'rotation-minimizing' || camera.orientation === 'incremental-up');
+  const tiltDeg = model.path ? (model.path.horizonRollAt(t) * 180) / Math.PI : NaN;
   return (
     <section className="panel camera-panel" aria-label="Camera">
       <header className="panel-header">
@@ -128,7 +160,6 @@ export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }
             const demo = cameraDemos().find((d) => d.id === e.target.value);
             if (!demo) return;
             store.apply(`Open ${demo.name}`, (p) => applyDemo(p, demo));
-            setDemoAbout(demo.about);
             onDemo();
           }}>
             <option value="">Open a demo path…</option>
@@ -138,40 +169,46 @@ export function CameraPanel({ store, camera, model, fps, timeSec, name, onDemo }
         <button type="button" data-testid="export-gltf" disabled={!model.path} onClick={() => void exportGltf()} title="Download the camera move as glTF, sampled on every frame">Export glTF</button>
         <button type="button" data-testid="export-clip" disabled={!model.path} onClick={exportClip} title="Download the camera move as a three.js AnimationClip (JSON)">Export clip</button>
       </header>
-      <p className="curve-summary">{ORIENTATION_HELP[camera.orientation]}</p>
-      {demoAbout && <p className="muted hint panel-hint" data-testid="demo-about">{demoAbout}</p>}
+      <p className="curve-summary" title={ORIENTATION_HELP[camera.orientation].source}>
+        {ORIENTATION_HELP[camera.orientation].text}
+        {carriesUp && <>{' '}<span data-testid="carried-up-note">{CARRIED_UP_NOTE}</span></>}
+      </p>
+      {demo && <p className="muted hint panel-hint" data-testid="demo-about">{demo.about}</p>}
       {model.error && <p className="error" role="alert" data-testid="camera-error">{model.error}</p>}
+      {refusal && <p className="error" role="alert" data-testid="camera-refusal">{refusal}</p>}
       {check && <p className={`panel-hint ${check.kind === 'ok' ? 'muted' : 'error'}`} role="status" data-testid="export-check">{check.text}</p>}
       <div className="inspector camera-fields">
         <div className="inspector-row">
           {look.kind === 'point' && (
-            <><span className="row-label">Look at</span>{vector('', look.point, (v) => edit('Move the look-at point', (c) => ({ ...c, lookAt: { ...c.lookAt, point: v } })), 'look-point')}</>
+            <><span className="row-label">Look at</span>{vector('the look-at point', look.point, (v) => edit('Move the look-at point', (c) => ({ ...c, lookAt: { ...c.lookAt, point: v } })), 'look-point')}</>
           )}
           {look.kind === 'ahead' && (
             <NumberField label="Look ahead" unit="units" value={look.distance} min={0.1} max={1e4} step={0.1} testId="look-ahead"
-              onChange={(v) => edit('Set the look-ahead distance', (c) => ({ ...c, lookAt: { ...c.lookAt, distance: v } }))} {...scrub} />
+              onChange={(v) => edit('Set the look-ahead distance', (c) => ({ ...c, lookAt: { ...c.lookAt, distance: v } }))} {...scrub('look-ahead')} />
           )}
           {look.kind === 'path' && <TargetPathKeys store={store} keys={look.path} />}
           {look.kind === 'along-path' && <span className="muted">The camera looks where the path goes (its tangent).</span>}
         </div>
         <div className="inspector-row">
-          <span className="row-label" title="The world up: head-up and incremental start from it; rotation-minimizing starts its up from it">Up</span>
-          {vector('', camera.up, (v) => { if (Math.hypot(...v) > 0) edit('Set the up vector', (c) => ({ ...c, up: v })); }, 'camera-up', -1, 1)}
+          <span className="row-label" title="The world up (any length but zero): head up keeps the camera's up towards it; the others start from it, and Frenet uses it on a path with no bend at all">Up</span>
+          {vector('the up vector', camera.up, setUp, 'camera-up', -1e3, 1e3)}
           <NumberField label="Bank" value={camera.bank.scale} min={0} max={1000} step={0.1} testId="bank-scale"
-            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set banking', (c) => ({ ...c, bank: { ...c.bank, scale: v } }))} {...scrub} />
+            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set banking', (c) => ({ ...c, bank: { ...c.bank, scale: v } }))} {...scrub('bank')} />
           <NumberField label="limit" unit="°" value={camera.bank.limitDeg} min={0.5} max={90} step={1} testId="bank-limit"
-            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set the bank limit', (c) => ({ ...c, bank: { ...c.bank, limitDeg: v } }))} {...scrub} />
+            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set the bank limit', (c) => ({ ...c, bank: { ...c.bank, limitDeg: v } }))} {...scrub('bank limit')} />
           <NumberField label="smoothing" unit="units" value={camera.bank.smoothing} min={0} max={1e3} step={0.1} testId="bank-smoothing"
-            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set bank smoothing', (c) => ({ ...c, bank: { ...c.bank, smoothing: v } }))} {...scrub} />
-          <NumberField label="FOV" unit="°" value={camera.fovDeg} min={5} max={150} step={1} testId="camera-fov"
-            onChange={(v) => edit('Set the field of view', (c) => ({ ...c, fovDeg: v }))} {...scrub} />
+            disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set bank smoothing', (c) => ({ ...c, bank: { ...c.bank, smoothing: v } }))} {...scrub('bank smoothing')} />
+          <NumberField label="FOV" unit="° vertical" value={camera.fovDeg} min={5} max={150} step={1} testId="camera-fov"
+            onChange={(v) => edit('Set the field of view', (c) => ({ ...c, fovDeg: v }))} {...scrub('FOV')} />
         </div>
         {model.path && (
           <div className="inspector-row muted" data-testid="camera-readout">
             At {formatNumber(t, 2)} s: position ({Array.from(model.path.positionAt(t), (x) => formatNumber(x, 2)).join(', ')}),
             looking ({Array.from(model.path.forwardAt(t), (x) => formatNumber(x, 2)).join(', ')}),
-            up ({Array.from(model.path.upAt(t), (x) => formatNumber(x, 2)).join(', ')}),{' '}
-            {camera.orientation === 'frenet' ? 'no extra bank (Frenet already leans into every turn)' : `bank roll ${formatNumber((model.path.bankAt(t) * 180) / Math.PI, 1)}°`}
+            up ({Array.from(model.path.upAt(t), (x) => formatNumber(x, 2)).join(', ')});{' '}
+            <span data-testid="horizon-tilt">{Number.isNaN(tiltDeg) ? 'no horizon (looking straight along up)' : `horizon tilted ${formatNumber(tiltDeg, 1)}°`}</span>{' '}
+            {camera.orientation === 'frenet' ? '(Frenet leans into every turn; no extra bank)' : `(bank ${formatNumber((model.path.bankAt(t) * 180) / Math.PI, 1)}°)`}
+            {Math.abs(tiltDeg) > 90 && <strong className="warning" data-testid="upside-down">{' '}· upside down here</strong>}
           </div>
         )}
       </div>

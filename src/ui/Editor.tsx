@@ -336,7 +336,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
               selected={timingSelected} onSelect={(s) => setSelection(s ? { type: 'timing', ...s } : null)}
             />
           ) : viewState.bottomTab === 'camera' ? (
-            <CameraPanel store={store} camera={project.camera} model={cameraModel} fps={fps} timeSec={clampedTime} name={project.name} onDemo={reframe} />
+            <CameraPanel store={store} camera={project.camera} path={project.path} model={cameraModel} fps={fps} timeSec={clampedTime} name={project.name} onDemo={reframe} />
           ) : (
             <RotationPanel
               store={store} rotation={project.rotation} durationSec={duration} fps={fps} ease={motion.ease} model={rotationModel}

@@ -1,5 +1,9 @@
 import { useEffect, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { releaseFocus } from './focus';
 import { formatNumber } from './viewMath';
+
+/** A plain decimal, as typed: Number() alone would also take "0x20", "0b1" and "Infinity". */
+const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
 
 export interface NumberFieldProps {
   label: string;
@@ -41,6 +45,8 @@ export function NumberField(props: NumberFieldProps) {
   }, [message]);
   const error = message?.kind === 'error' ? message.text : null;
   const scrub = useRef<{ x: number; start: number; moved: boolean } | null>(null);
+  // a drag on the label ends in a click, which would focus the input and keep the keyboard
+  const dragged = useRef(false);
 
   const clamp = (x: number) => Math.min(max, Math.max(min, x));
 
@@ -48,8 +54,9 @@ export function NumberField(props: NumberFieldProps) {
     if (!editing.current) return;
     editing.current = false;
     setDraft(null);
-    const parsed = Number(text.trim());
-    if (text.trim() === '' || !Number.isFinite(parsed)) {
+    const typed = text.trim();
+    const parsed = DECIMAL.test(typed) ? Number(typed) : NaN;
+    if (!Number.isFinite(parsed)) {
       setMessage({ kind: 'error', text: `"${text}" is not a number; kept ${formatNumber(value, digits)}` });
       return;
     }
@@ -80,8 +87,12 @@ export function NumberField(props: NumberFieldProps) {
 
   const onLabelDown = (event: PointerEvent<HTMLSpanElement>) => {
     if (disabled || event.button !== 0) return;
+    // the drag takes the keyboard from whatever field had it (committing it) and keeps it off this one
+    event.preventDefault();
+    releaseFocus();
     (event.target as HTMLElement).setPointerCapture(event.pointerId);
     scrub.current = { x: event.clientX, start: value, moved: false };
+    dragged.current = false;
   };
   const onLabelMove = (event: PointerEvent<HTMLSpanElement>) => {
     const s = scrub.current;
@@ -95,13 +106,17 @@ export function NumberField(props: NumberFieldProps) {
     onChange(clamp(s.start + Math.round(dx / 2) * step * (event.shiftKey ? 10 : 1)));
   };
   const onLabelUp = () => {
-    if (scrub.current?.moved) props.onScrubEnd?.();
+    if (scrub.current?.moved) {
+      props.onScrubEnd?.();
+      dragged.current = true;
+    }
     scrub.current = null;
   };
 
   return (
     <label className={`number-field${error ? ' invalid' : ''}`} title={error ?? `Type a value, use arrow keys, or drag "${label}" sideways`}>
-      <span className="number-label" onPointerDown={onLabelDown} onPointerMove={onLabelMove} onPointerUp={onLabelUp}>
+      <span className="number-label" onPointerDown={onLabelDown} onPointerMove={onLabelMove} onPointerUp={onLabelUp} onPointerCancel={onLabelUp}
+        onClick={(event) => { if (dragged.current) event.preventDefault(); dragged.current = false; }}>
         {label}
       </span>
       <input

@@ -103,7 +103,7 @@ export function PreviewPanel(props: PreviewPanelProps) {
     preview.current?.frameAll();
   }, [shot]);
   useEffect(() => {
-    preview.current?.setCameraPath(camera.path, fovDeg, camera.frames, camera.framePositions, camera.targetPoints);
+    preview.current?.setCameraPath(camera.path, fovDeg, camera.axes, camera.targetPoints);
   }, [camera, fovDeg]);
 
   // geometry is rebuilt only when what it shows changes; playback only moves the object
@@ -166,7 +166,7 @@ export function PreviewPanel(props: PreviewPanelProps) {
           onClick={() => onGizmoMode(gizmoMode === 'move' ? 'none' : 'move')} title="Move the selected path key in 3D with a gizmo (G)">Move</button>
         <button type="button" data-testid="gizmo-toggle" className={gizmoMode === 'rotate' ? 'active' : ''} aria-pressed={gizmoMode === 'rotate'}
           onClick={() => onGizmoMode(gizmoMode === 'rotate' ? 'none' : 'rotate')}
-          title="Turn the plane with a rotation gizmo; each turn keys the orientation at the playhead (R)">Rotate</button>
+          title="Turn the plane (the flying object, not the camera) with a rotation gizmo; each turn keys its orientation at the playhead (R)">Rotate</button>
         <button type="button" onClick={() => preview.current?.frameAll()}>Frame</button>
       </header>
       <div className={`preview-views${shot ? ' split' : ''}`}>
@@ -179,8 +179,9 @@ export function PreviewPanel(props: PreviewPanelProps) {
         )}
         <div className="preview-canvas" ref={holder}>
           <canvas ref={canvas} data-testid="preview-canvas" onPointerDown={releaseFocus} />
-          {shot && <p className="overlay view-label">Overview · frames: red right, green up, blue along</p>}
+          {shot && <p className="overlay view-label">Overview · the camera every 1/48 of the time: red right, green up, blue where it looks</p>}
           {!shot && <p className="overlay view-label muted">drag: orbit · wheel: zoom · green dots: the plane on every frame</p>}
+          {gizmoMode === 'move' && selected === null && <p className="overlay gizmo-hint" data-testid="move-hint">Move: click a key in a Path view to pick it, then drag its arrows here</p>}
           {failure && <p className="error overlay">{failure}</p>}
           {!motion.motion && !failure && <p className="overlay muted nothing">Nothing moves: {curve.curveError ?? motion.easeError ?? 'no path'}</p>}
         </div>

@@ -52,6 +52,13 @@ export interface CameraPath {
   rightAt(timeSec: number, out?: Float64Array): Float64Array;
   /** The roll into the turn in radians, right-handed about the view direction (negative = banked left). */
   bankAt(timeSec: number): number;
+  /**
+   * How far the horizon is tilted: the roll in radians, right-handed about the view
+   * direction, from the "head up" pose for world up (up perpendicular to the view, towards
+   * world up), in (-pi, pi]; beyond pi / 2 either way the shot is upside down. 0 for
+   * 'world-up' without banking (and its bank with it); NaN looking straight along world up.
+   */
+  horizonRollAt(timeSec: number): number;
   /** The pose's rotation as a unit quaternion [x, y, z, w]. */
   orientationAt(timeSec: number, out?: Float64Array): Float64Array;
 }
@@ -227,6 +234,17 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
       field.frameAt(u, frame);
       return bankAtParameter(u);
     },
+    horizonRollAt: (timeSec) => {
+      poseAt(timeSec, pose);
+      // head up h = up - (up . f) f for the view f = -z; its right f x h; the camera's up y
+      const fx = -pose[8]!, fy = -pose[9]!, fz = -pose[10]!;
+      const along = up[0]! * fx + up[1]! * fy + up[2]! * fz;
+      const hx = up[0]! - along * fx, hy = up[1]! - along * fy, hz = up[2]! - along * fz;
+      if (!(Math.hypot(hx, hy, hz) > PARALLEL_SINE * Math.hypot(up[0]!, up[1]!, up[2]!))) return NaN;
+      const rx = fy * hz - fz * hy, ry = fz * hx - fx * hz, rz = fx * hy - fy * hx;
+      // roll() turns y to x0 sin + y0 cos: the angle is atan2(y . x0, y . y0)
+      return Math.atan2(pose[4]! * rx + pose[5]! * ry + pose[6]! * rz, pose[4]! * hx + pose[5]! * hy + pose[6]! * hz);
+    },
     orientationAt: (timeSec, out = new Float64Array(4)) => {
       requireOut(out, 4);
       poseAt(timeSec, pose);
@@ -245,18 +263,20 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
  * the smallest rotation taking w to w'; incremental-up: x = w' x v, v' = x x w' (the
  * chapter's update), normalized. Where two view directions are opposite (a half turn in one
  * sample), the up is kept and made perpendicular again. On a closed path, where the camera
- * ends as it starts, the up carried once round comes back turned about the view: that turn
- * is spread evenly over the time, so the last pose is the first.
+ * ends as it starts (and, looking at a second path, only if that ends looking as it
+ * started), the up carried once round comes back turned about the view: that turn is
+ * spread evenly over the time, so the last pose is the first.
  */
 function carryUpAlongView(durationSec: number, method: FrameMethod, sample: (timeSec: number) => void, closed: boolean): Float64Array {
   const n = VIEW_UP_SAMPLES;
   const ups = new Float64Array(3 * (n + 1));
-  let wx = 0, wy = 0, wz = 0, vx = 0, vy = 0, vz = 0;
+  let wx = 0, wy = 0, wz = 0, vx = 0, vy = 0, vz = 0, startX = 0, startY = 0, startZ = 0;
   for (let i = 0; i <= n; i++) {
     sample((durationSec * i) / n);
     const ax = view[0]!, ay = view[1]!, az = view[2]!;
     if (i === 0) {
       vx = hint[0]!; vy = hint[1]!; vz = hint[2]!;
+      startX = ax; startY = ay; startZ = az;
     } else if (method === 'rotation-minimizing') {
       const c = 1 + wx * ax + wy * ay + wz * az;
       if (c > 1e-12) {
@@ -278,7 +298,8 @@ function carryUpAlongView(durationSec: number, method: FrameMethod, sample: (tim
     ups[3 * i] = vx; ups[3 * i + 1] = vy; ups[3 * i + 2] = vz;
     wx = ax; wy = ay; wz = az;
   }
-  if (closed) {
+  // a target path that does not close leaves the last view elsewhere: nothing to close up
+  if (closed && wx * startX + wy * startY + wz * startZ > 1 - 1e-9) {
     // the turn from the carried end up to the start's up, about the (shared) view direction
     const sx = ups[0]!, sy = ups[1]!, sz = ups[2]!;
     const cross = (vy * sz - vz * sy) * wx + (vz * sx - vx * sz) * wy + (vx * sy - vy * sx) * wz;

@@ -146,6 +146,17 @@ describe('orientation/cameraPath', () => {
       expect(maxDiff(camera.poseAt(DURATION), camera.poseAt(0))).toBeLessThan(1e-9);
     });
 
+    it('closes up a closed path only when the view comes back too: a target on an open path leaves the up as carried', () => {
+      const loop = createCurve({ kind: 'catmull-rom', closed: true, points: [[0, 0, 0], [6, 0, -1], [8, 1, -6], [2, 0, -7], [-2, 0, -3]] });
+      const motion = createPathMotion(loop, easeLinear(), { durationSec: DURATION });
+      const line = createCurve({ kind: 'polyline', points: [[-5, 3, -3], [10, 1, -3]] });
+      const lookAt = { kind: 'path' as const, motion: createPathMotion(line, easeLinear(), { durationSec: DURATION }) };
+      const closed = createCameraPath(motion, loop, { closed: true, lookAt });
+      const open = createCameraPath(motion, loop, { closed: false, lookAt });
+      // the frames of the loop close up, but the view does not, so the carried up is the same
+      for (const t of [0, 1.3, 2.9, DURATION]) expect(maxDiff(closed.upAt(t), open.upAt(t)), `at ${t}`).toBeLessThan(1e-12);
+    });
+
     it('keeps the horizon level in world-up mode whatever it looks at (property)', () => {
       const point = [1, 9, 2];
       for (const lookAt of [{ kind: 'along-path' as const }, { kind: 'point' as const, point }]) {
@@ -223,6 +234,53 @@ describe('orientation/cameraPath', () => {
         // the up turns no more between frames than the view does, with a little room for rounding
         expect(worstUp, orientation).toBeLessThan(1.5 * worstView + 1e-9);
       }
+    });
+
+    it('measures the horizon\'s tilt from head up: zero for world-up, its bank when banked, upside down past a half turn', () => {
+      const motion = createPathMotion(groundCircle(5, 1), easeLinear(), { durationSec: DURATION });
+      const level = createCameraPath(motion, groundCircle(5, 1), { orientation: 'world-up', lookAt: { kind: 'point', point: [1, -2, 3] } });
+      const banked = createCameraPath(motion, groundCircle(5, 1), { orientation: 'world-up', bank: { scale: 2 } });
+      fc.assert(fc.property(time, (t) => {
+        expect(Math.abs(level.horizonRollAt(t))).toBeLessThan(1e-12);
+        // on a flat circle head up is the ground's normal and the bank the only roll
+        expect(Math.abs(banked.horizonRollAt(t) - banked.bankAt(t))).toBeLessThan(1e-12);
+      }), seeded(50));
+      // an up vector of -y: the head-up pose for +y turned by a half turn about the view
+      const flipped = createCameraPath(motion, groundCircle(5, 1), { orientation: 'world-up', up: [0, -1, 0] });
+      const upright = createCameraPath(motion, groundCircle(5, 1), { orientation: 'world-up' });
+      expect(Math.abs(flipped.horizonRollAt(1)) - Math.PI).toBeLessThan(1e-12);
+      expect(Math.abs(upright.horizonRollAt(1))).toBeLessThan(1e-12);
+      // straight up the world's up there is no horizon
+      const line = createCurve({ kind: 'polyline', points: [[0, 0, 0], [10, 0, 0]] });
+      const lineMotion = createPathMotion(line, easeLinear(), { durationSec: 2 });
+      const under = createCameraPath(lineMotion, line, { orientation: 'world-up', lookAt: { kind: 'point', point: [5, 3, 0] } });
+      expect(under.horizonRollAt(1)).toBeNaN();
+      expect(Math.abs(under.horizonRollAt(0.5))).toBeLessThan(1e-12);
+    });
+
+    it('rolls away from head up as rotation-minimizing frames do round a helix: 2 pi sin(pitch) a turn', () => {
+      // the tangent of x = r cos a, y = c a, z = r sin a keeps the angle pitch = atan(c / r)
+      // above the horizontal; carried without rotating about itself once round, the up comes
+      // back turned by 2 pi cos(angle from vertical) = 2 pi sin(pitch) against head up
+      // (positive, right-handed about the view, for this helix turning from +x towards +z)
+      const r = 3, c = 0.4;
+      const helixTurns = createCurve({ kind: 'catmull-rom', points: Array.from({ length: 49 }, (_, k) => {
+        const a = (k * Math.PI) / 16;
+        return [r * Math.cos(a), c * a, r * Math.sin(a)];
+      }) });
+      const motion = createPathMotion(helixTurns, easeLinear(), { durationSec: DURATION });
+      const camera = createCameraPath(motion, helixTurns, {});
+      // keys 8 and 40 are one turn apart, away from the spline's ends: the times they are passed
+      const timeAtKey = (k: number) => {
+        let lo = 0, hi = DURATION;
+        for (let i = 0; i < 80; i++) { const mid = (lo + hi) / 2; if (motion.parameterAt(mid) < k / 48) lo = mid; else hi = mid; }
+        return lo;
+      };
+      const turn = camera.horizonRollAt(timeAtKey(40)) - camera.horizonRollAt(timeAtKey(8));
+      const expected = 2 * Math.PI * Math.sin(Math.atan(c / r));
+      const wrapped = Math.atan2(Math.sin(turn - expected), Math.cos(turn - expected));
+      // 2 pi sin(atan(0.4 / 3)) = 0.830409; measured 0.830454 (the spline is near a helix, not one)
+      expect(Math.abs(wrapped)).toBeLessThan(1e-3);
     });
 
     it('refuses bad input, naming the field', () => {
