@@ -121,8 +121,21 @@ test.describe('camera', () => {
     const norm = Math.hypot(...toTarget);
     // the readout has two decimals: the directions agree to about 0.01
     looking.forEach((x, i) => expect(x).toBeCloseTo(toTarget[i]! / norm, 1));
+
+    // the point is drawn in the Path views and drags there: x moves, y (not in the top view) stays, one undo
+    const diamond = (await page.getByTestId('target-xz-0').boundingBox())!;
+    await page.mouse.move(diamond.x + diamond.width / 2, diamond.y + diamond.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(diamond.x + diamond.width / 2 + 30, diamond.y + diamond.height / 2, { steps: 6 });
+    await page.mouse.up();
+    expect(Number(await page.getByTestId('look-point-x').inputValue())).toBeGreaterThan(0.5);
+    await expect(page.getByTestId('look-point-y')).toHaveValue('0');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('look-point-x')).toHaveValue('0');
+
     await page.getByTestId('camera-look').selectOption('path');
     await expect(page.getByTestId('target-path')).toBeVisible();
+    await expect(page.getByTestId('path-view-xy').locator('[data-testid^=target-xy-]')).toHaveCount(3);
     await page.getByTestId('shot-toggle').click();
     await shoot(page, '19-camera-target-path');
     await expect(page.getByTestId('camera-error')).toHaveCount(0);

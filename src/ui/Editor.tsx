@@ -307,7 +307,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
         <PathPanel
           store={store} path={project.path} model={curve} objectPosition={objectPosition}
           selected={pathSelected} onSelect={(index) => setSelection(index === null ? null : { type: 'path', index })}
-          viewState={viewState} onViewState={updateViewState} frameRequest={frameRequest}
+          viewState={viewState} onViewState={updateViewState} frameRequest={frameRequest} target={cameraModel.target}
         />
         <PreviewPanel
           path={project.path} curve={curve} motion={motion} fps={fps} durationSec={duration} timeSec={clampedTime}

@@ -8,7 +8,7 @@ import { CURVE_INFO } from './curveInfo';
 import { KeyInspector } from './KeyInspector';
 import { NumberField } from './NumberField';
 import type { CurveModel } from './pathModel';
-import { PathView, type PathTicks } from './PathView';
+import { PathView, type CameraTarget, type PathTicks } from './PathView';
 import { formatNumber } from './viewMath';
 import type { ViewState } from './viewState';
 
@@ -23,6 +23,8 @@ export interface PathPanelProps {
   onViewState: (change: Partial<ViewState>) => void;
   /** Changing this frames both views on the path again (a new project came in). */
   frameRequest: number;
+  /** The camera's target, drawn and dragged in both views (null: it looks along the path). */
+  target: CameraTarget | null;
 }
 
 /**
@@ -91,6 +93,7 @@ export function PathPanel(props: PathPanelProps) {
           <PathView
             key={axes} axes={axes} title={axes === 'xz' ? 'Top' : 'Front'} store={store} path={path} model={model}
             ticks={ticks} selected={selected} onSelect={onSelect} frameRequest={frameRequest} objectPosition={objectPosition}
+            target={props.target}
           />
         ))}
       </div>
@@ -98,6 +101,7 @@ export function PathPanel(props: PathPanelProps) {
         <span><i className="swatch curve-swatch" /> path</span>
         {ticks && <span><i className="swatch tick-swatch" /> ticks every 1/{viewState.tickCount} of the length</span>}
         {ticks?.atEqualU && <span><i className="swatch u-swatch" /> equal steps in u: uneven where speed along the curve varies</span>}
+        {props.target && <span><i className="swatch target-swatch" /> {props.target.kind === 'point' ? 'what the camera looks at' : 'the camera\'s target path'} (drag it)</span>}
         {model.arcLength && <span data-testid="path-length">length {formatNumber(model.arcLength.length, 4)}</span>}
       </div>
       <KeyInspector store={store} path={path} selected={selected} onSelect={onSelect} />

@@ -1,7 +1,7 @@
 import { useEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
-  insertKey, keyTangent, moveKey, setKeyTangent, TANGENT_KINDS,
-  type PathDoc, type ProjectStore, type Vec3,
+  insertKey, keyTangent, moveKey, setKeyTangent, setLookAt, TANGENT_KINDS,
+  type PathDoc, type Project, type ProjectStore, type Vec3,
 } from '../document/index';
 import { releaseFocus } from './focus';
 import { useElementSize } from './useElementSize';
@@ -31,10 +31,33 @@ export interface PathViewProps {
   onSelect: (index: number | null) => void;
   /** Changing this number frames the view on the path again. */
   frameRequest: number;
+  /** What the camera looks at, when it looks at a point or a second path: its keys to drag, and that path drawn (flat xyz). */
+  target: CameraTarget | null;
+}
+
+export interface CameraTarget {
+  readonly kind: 'point' | 'path';
+  readonly keys: readonly Vec3[];
+  readonly line: Float64Array | null;
+}
+
+/** The project with target key `index` of the camera moved to `position`. */
+function moveTarget(project: Project, index: number, position: Vec3): Project {
+  const look = project.camera.lookAt;
+  return look.kind === 'point'
+    ? setLookAt(project, { point: position })
+    : setLookAt(project, { path: look.path.map((k, i) => (i === index ? position : k)) });
+}
+
+/** The camera's target keys as they are in the project now (mid-drag, the store's). */
+function targetKeys(project: Project): readonly Vec3[] {
+  const look = project.camera.lookAt;
+  return look.kind === 'point' ? [look.point] : look.path;
 }
 
 type Drag =
   | { kind: 'key'; index: number; offset: [number, number] }
+  | { kind: 'target'; index: number; offset: [number, number] }
   | { kind: 'handle'; index: number; side: 1 | -1 }
   | { kind: 'background'; startPx: [number, number]; startCenter: readonly [number, number]; moved: boolean };
 
@@ -46,10 +69,11 @@ const AXIS_NAMES = ['x', 'y', 'z'];
  * grid with its axes. Click empty space to add a key (on the curve: inserted there; away
  * from it: appended), drag a key to move it, drag a tangent handle (Hermite and Bezier)
  * to shape it and double-click the handle to make it automatic again; drag empty space
- * to pan, wheel to zoom.
+ * to pan, wheel to zoom. The camera's target (a point, or the keys of the path it moves
+ * on) is drawn in cyan and dragged the same way.
  */
 export function PathView(props: PathViewProps) {
-  const { axes, title, store, path, model, ticks, selected, onSelect, frameRequest, objectPosition } = props;
+  const { axes, title, store, path, model, ticks, selected, onSelect, frameRequest, objectPosition, target } = props;
   const [container, size] = useElementSize<HTMLDivElement>();
   const [view, setView] = useState<ViewTransform | null>(null);
   const drag = useRef<Drag | null>(null);
@@ -66,12 +90,13 @@ export function PathView(props: PathViewProps) {
     if (size[0] === 0 || size[1] === 0) return;
     if (framedFor.current !== frameRequest) {
       framedFor.current = frameRequest;
-      const all = model.samples ? Float64Array.from([...keyPoints, ...model.samples]) : keyPoints;
+      // the path and what the camera looks at
+      const all = Float64Array.from([...keyPoints, ...(model.samples ?? []), ...(target?.keys.flat() ?? [])]);
       setView(fitView(axes, all, size[0], size[1]));
     } else {
       setView((v) => (v && (v.widthPx !== size[0] || v.heightPx !== size[1]) ? { ...v, widthPx: size[0], heightPx: size[1] } : v));
     }
-  }, [size, frameRequest, axes, keyPoints, model.samples]);
+  }, [size, frameRequest, axes, keyPoints, model.samples, target]);
 
   const tangents = TANGENT_KINDS.has(path.kind) ? path.keys.map((_, i) => keyTangent(path, i)) : null;
 
@@ -94,6 +119,17 @@ export function PathView(props: PathViewProps) {
     drag.current = { kind: 'key', index, offset: [p[0] - wx, p[a] - wy] };
     onSelect(index);
     store.beginGesture(`Move key ${index + 1}`);
+  };
+
+  const onTargetDown = (event: PointerEvent, index: number) => {
+    releaseFocus();
+    if (event.button !== 0 || !view || !target) return;
+    event.stopPropagation();
+    (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
+    const [wx, wy] = toWorld(event);
+    const p = target.keys[index]!;
+    drag.current = { kind: 'target', index, offset: [p[0] - wx, p[a] - wy] };
+    store.beginGesture(target.kind === 'point' ? 'Move the look-at point' : `Move target key ${index + 1}`);
   };
 
   const onHandleDown = (event: PointerEvent, index: number, side: 1 | -1) => {
@@ -136,6 +172,12 @@ export function PathView(props: PathViewProps) {
       const p = store.project.path.keys[d.index]!.position;
       const position = withViewCoordinates(axes, p, wx + d.offset[0], wy + d.offset[1]);
       store.updateGesture((project) => moveKey(project, d.index, position));
+    } else if (d.kind === 'target') {
+      const [wx, wy] = toWorld(event);
+      const p = targetKeys(store.project)[d.index];
+      if (!p) return;
+      const position = withViewCoordinates(axes, p, wx + d.offset[0], wy + d.offset[1]);
+      store.updateGesture((project) => moveTarget(project, d.index, position));
     } else if (d.kind === 'handle') {
       const [wx, wy] = toWorld(event);
       const current = store.project.path;
@@ -242,6 +284,7 @@ export function PathView(props: PathViewProps) {
           ) : null}
           <path className="curve" d={curveD} data-testid={`curve-${axes}`} />
           {ticks && <Ticks view={view} ticks={ticks} />}
+          {target && <TargetMarks view={view} target={target} axes={axes} onDown={onTargetDown} />}
           {objectPosition && model.curve && (() => {
             const [x, y] = worldToPx(view, objectPosition);
             return <circle className="object-dot" cx={x} cy={y} r={5} />;
@@ -286,6 +329,36 @@ export function PathView(props: PathViewProps) {
         </svg>
       )}
     </div>
+  );
+}
+
+/** The camera's target: its path dashed, its keys as diamonds to drag. */
+function TargetMarks({ view, target, axes, onDown }: {
+  view: ViewTransform; target: CameraTarget; axes: ViewAxes; onDown: (event: PointerEvent, index: number) => void;
+}) {
+  let d = '';
+  if (target.line) {
+    for (let i = 0; i < target.line.length; i += 3) {
+      const [x, y] = worldToPx(view, target.line, i);
+      d += `${i === 0 ? 'M' : 'L'}${x.toFixed(1)},${y.toFixed(1)}`;
+    }
+  }
+  return (
+    <g className="camera-target">
+      {d && <path className="target-line" d={d} />}
+      {target.keys.map((key, i) => {
+        const [x, y] = worldToPx(view, key);
+        const name = target.kind === 'point' ? 'Camera looks at' : `Camera target key ${i + 1}`;
+        return (
+          <g key={i}>
+            <path d={`M${x},${y - 7}L${x + 7},${y}L${x},${y + 7}L${x - 7},${y}Z`} data-testid={`target-${axes}-${i}`} onPointerDown={(e) => onDown(e, i)}>
+              <title>{`${name}: (${key.map((c) => formatNumber(c, 2)).join(', ')}); drag to move`}</title>
+            </path>
+            {target.kind === 'path' && <text x={x + 9} y={y + 14}>{`t${i + 1}`}</text>}
+          </g>
+        );
+      })}
+    </g>
   );
 }
 

@@ -103,7 +103,7 @@ export function PreviewPanel(props: PreviewPanelProps) {
     preview.current?.frameAll();
   }, [shot]);
   useEffect(() => {
-    preview.current?.setCameraPath(camera.path, fovDeg, camera.axes, camera.targetPoints);
+    preview.current?.setCameraPath(camera.path, fovDeg, camera.axes, camera.target?.line ?? null);
   }, [camera, fovDeg]);
 
   // geometry is rebuilt only when what it shows changes; playback only moves the object

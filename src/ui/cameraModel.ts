@@ -3,6 +3,7 @@ import { buildCamera, type CameraDoc, type PathDoc } from '../document/index';
 import { createCurve, type CameraPath } from '../engine/index';
 import type { CameraAxes } from '../preview/cameraRig';
 import type { CurveModel, MotionModel } from './pathModel';
+import type { CameraTarget } from './PathView';
 
 /** How many poses the overview draws as triads along the path. */
 export const TRIAD_COUNT = 48;
@@ -12,11 +13,9 @@ export interface CameraModel {
   readonly error: string | null;
   /** The camera's axes at TRIAD_COUNT + 1 equal steps in time: the exported pose, banking and target included. */
   readonly axes: CameraAxes | null;
-  /** The target path drawn (for 'path' look-at), flat xyz. */
-  readonly targetPoints: Float64Array | null;
+  /** What the camera looks at, for the views to draw and drag: a point, or a second path's keys and the path through them. */
+  readonly target: CameraTarget | null;
 }
-
-const NONE: CameraModel = { path: null, error: null, axes: null, targetPoints: null };
 
 function sampleAxes(path: CameraPath): CameraAxes {
   const n = TRIAD_COUNT + 1;
@@ -34,19 +33,24 @@ function sampleAxes(path: CameraPath): CameraAxes {
   return axes;
 }
 
+function targetOf(camera: CameraDoc): CameraTarget | null {
+  const look = camera.lookAt;
+  if (look.kind === 'point') return { kind: 'point', keys: [look.point], line: null };
+  if (look.kind !== 'path') return null;
+  // the same curve buildCamera moves the target on
+  const curve = createCurve({ kind: 'catmull-rom', points: look.path, parameterization: 'centripetal' });
+  return { kind: 'path', keys: look.path, line: curve.pointsInto(new Float64Array(201).map((_, i) => i / 200), new Float64Array(201 * 3)) };
+}
+
 export function deriveCameraModel(camera: CameraDoc, pathDoc: PathDoc, curve: CurveModel, motion: MotionModel): CameraModel {
+  const target = targetOf(camera);
   if (!curve.curve || !motion.motion || !motion.ease) {
     const why = curve.curveError ?? motion.easeError ?? 'the path cannot be measured';
-    return { ...NONE, error: `No camera move until the path works: ${why}` };
+    return { path: null, error: `No camera move until the path works: ${why}`, axes: null, target };
   }
   const built = buildCamera(camera, pathDoc, curve.curve, motion.motion, motion.ease);
-  if (!built.ok) return { ...NONE, error: built.error.message };
-  let targetPoints: Float64Array | null = null;
-  if (camera.lookAt.kind === 'path') {
-    const target = createCurve({ kind: 'catmull-rom', points: camera.lookAt.path, parameterization: 'centripetal' });
-    targetPoints = target.pointsInto(new Float64Array(201).map((_, i) => i / 200), new Float64Array(201 * 3));
-  }
-  return { path: built.value, error: null, axes: sampleAxes(built.value), targetPoints };
+  if (!built.ok) return { path: null, error: built.error.message, axes: null, target };
+  return { path: built.value, error: null, axes: sampleAxes(built.value), target };
 }
 
 export function useCameraModel(camera: CameraDoc, path: PathDoc, curve: CurveModel, motion: MotionModel): CameraModel {
