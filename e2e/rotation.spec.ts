@@ -15,6 +15,21 @@ async function dragGizmoRing(page: Page): Promise<void> {
 }
 
 test.describe('rotation', () => {
+  test('a shorter duration says which keys it leaves unreached; a fractional frame rate is shown as typed', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('duration').fill('2');
+    await page.getByTestId('duration').press('Enter');
+    await page.getByTestId('fps').fill('23.976');
+    await page.getByTestId('fps').press('Enter');
+    await expect(page.getByTestId('fps')).toHaveValue('23.976');
+    await page.getByTestId('tab-rotation').click();
+    // the sample keys sit at 0, 1.4, 2.7 and 4 s
+    await expect(page.getByTestId('keys-after-end')).toContainText('2 keys lie after the end (2 s) and are not reached');
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('keys-after-end')).toHaveCount(0);
+  });
+
   test('typed Euler and axis-angle values reshape the sphere path and the angular speed', async ({ page }) => {
     await openEditor(page);
     await page.getByTestId('tab-rotation').click();

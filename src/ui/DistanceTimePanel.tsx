@@ -215,7 +215,7 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
         <span className="spacer" />
         <NumberField label="Duration" unit="s" value={duration} min={0.1} max={600} step={0.1} testId="duration"
           onChange={(v) => store.apply('Set duration', (p) => setDuration(p, v))} />
-        <NumberField label="FPS" value={fps} min={1} max={240} step={1} digits={0} testId="fps"
+        <NumberField label="FPS" value={fps} min={1} max={240} step={1} digits={3} testId="fps"
           onChange={(v) => store.apply('Set frame rate', (p) => setFps(p, v))} />
       </header>
       {easeError && <p className="error" role="alert">{easeError}</p>}

@@ -73,6 +73,7 @@ export function RotationPanel(props: RotationPanelProps) {
   const currentForward = useMemo(() => (orientation ? rotateVector(new Float64Array(3), orientation, NOSE) : null), [orientation]);
   // with 'even' or 'path-ease' timing a key is reached where the pace puts it, not at its own time
   const keyedInTime = rotation.timing === 'keys';
+  const late = rotation.keys.filter((k) => k.timeSec > durationSec + 1e-9).length;
   const shownTimes = keyedInTime ? rotation.keys.map((k) => k.timeSec) : (model.build?.keyTimesSec ?? rotation.keys.map((k) => k.timeSec));
 
   const plotWidth = Math.max(50, width - TIME_MARGIN.left - TIME_MARGIN.right);
@@ -147,6 +148,11 @@ export function RotationPanel(props: RotationPanelProps) {
       {model.error && <p className="error" role="alert">{model.error}</p>}
       {count === 0 && (
         <p className="muted hint panel-hint">No orientation keys: the plane faces along the path. Press “Key at playhead” (I), or turn the plane with the rotation gizmo in the preview (Rotate, R), to key it.</p>
+      )}
+      {keyedInTime && late > 0 && (
+        <p className="muted hint panel-hint" data-testid="keys-after-end">
+          {late === 1 ? '1 key lies' : `${late} keys lie`} after the end ({formatNumber(durationSec, 2)} s) and {late === 1 ? 'is' : 'are'} not reached: lengthen the Duration (Speed tab) to play {late === 1 ? 'it' : 'them'}.
+        </p>
       )}
       {count > 0 && !keyedInTime && (
         <p className="muted hint panel-hint">
