@@ -55,11 +55,12 @@ describe('document/demos', () => {
       expect(frenet.largestUpStep).toBeGreaterThan(90 * DEG);
       const rmf = flight(cameraOf(helix, { orientation: 'rotation-minimizing' }));
       expect(rmf.largestUpStep).toBeLessThan(5 * DEG);
-      // "much of the way upside down": measured 11 deg at the start, past 90 deg from 1.3 s to 3.5 s
-      // and from 4.7 s to 6.9 s of the 8, 18 deg at the end
+      // "much of the way upside down": measured level at the start, past 90 deg from about 1.3 s
+      // to 6.7 s of the 8 (two thirds of the frames), 7 deg at the end
       const upsideDown = rmf.tilts.filter((x) => Math.abs(x) > 90 * DEG).length / rmf.tilts.length;
-      expect(upsideDown).toBeGreaterThan(0.4);
-      expect(upsideDown).toBeLessThan(0.7);
+      expect(Math.abs(rmf.tilts[0]!)).toBeLessThan(1e-9);
+      expect(upsideDown).toBeGreaterThan(0.55);
+      expect(upsideDown).toBeLessThan(0.8);
     });
 
     it('S-curve: Frenet lies on its side and turns over; rotation-minimizing stays level', () => {

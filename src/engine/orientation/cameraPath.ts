@@ -193,7 +193,7 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
   // sampled densely over the motion: rotation-minimizing by the smallest rotation from one
   // view direction to the next, incremental-up by the chapter's u = w x v_old, v = u x w.
   const viewUps = interest.kind !== 'along-path' && (method === 'rotation-minimizing' || method === 'incremental-up')
-    ? carryUpAlongView(motion.durationSec, method, (t) => { aim(t); frameHint(); }, sampled.closed)
+    ? carryUpAlongView(motion.durationSec, method, up, (t) => { aim(t); frameHint(); }, sampled.closed)
     : null;
 
   const poseAt = (timeSec: number, out: Float64Array = new Float64Array(16)): Float64Array => {
@@ -258,8 +258,8 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
 /**
  * The up vector carried along the view direction over the motion, at VIEW_UP_SAMPLES + 1
  * equal times (3 numbers each). `sample(t)` leaves the view direction in `view` and the
- * frame's up hint in `hint`; the carried up starts as that hint made perpendicular to the
- * view. rotation-minimizing: v' = v + 2 (w . v) w' - ((w + w') . v) / (1 + w . w') (w + w'),
+ * frame's up hint in `hint`; the carried up starts head up (world `up` made perpendicular
+ * to the first view), or from the hint where the first view is along `up`. rotation-minimizing: v' = v + 2 (w . v) w' - ((w + w') . v) / (1 + w . w') (w + w'),
  * the smallest rotation taking w to w'; incremental-up: x = w' x v, v' = x x w' (the
  * chapter's update), normalized. Where two view directions are opposite (a half turn in one
  * sample), the up is kept and made perpendicular again. On a closed path, where the camera
@@ -267,7 +267,7 @@ export function createCameraPath(motion: PathMotion, curve: Curve, options: Came
  * started), the up carried once round comes back turned about the view: that turn is
  * spread evenly over the time, so the last pose is the first.
  */
-function carryUpAlongView(durationSec: number, method: FrameMethod, sample: (timeSec: number) => void, closed: boolean): Float64Array {
+function carryUpAlongView(durationSec: number, method: FrameMethod, up: Float64Array, sample: (timeSec: number) => void, closed: boolean): Float64Array {
   const n = VIEW_UP_SAMPLES;
   const ups = new Float64Array(3 * (n + 1));
   let wx = 0, wy = 0, wz = 0, vx = 0, vy = 0, vz = 0, startX = 0, startY = 0, startZ = 0;
@@ -275,7 +275,13 @@ function carryUpAlongView(durationSec: number, method: FrameMethod, sample: (tim
     sample((durationSec * i) / n);
     const ax = view[0]!, ay = view[1]!, az = view[2]!;
     if (i === 0) {
-      vx = hint[0]!; vy = hint[1]!; vz = hint[2]!;
+      // head up to begin with; the frame's hint only when the first view is along world up
+      const along = up[0]! * ax + up[1]! * ay + up[2]! * az;
+      if (sineTo(up, 0, view, Math.hypot(up[0]!, up[1]!, up[2]!)) > PARALLEL_SINE) {
+        vx = up[0]! - along * ax; vy = up[1]! - along * ay; vz = up[2]! - along * az;
+      } else {
+        vx = hint[0]!; vy = hint[1]!; vz = hint[2]!;
+      }
       startX = ax; startY = ay; startZ = az;
     } else if (method === 'rotation-minimizing') {
       const c = 1 + wx * ax + wy * ay + wz * az;

@@ -146,6 +146,16 @@ describe('orientation/cameraPath', () => {
       expect(maxDiff(camera.poseAt(DURATION), camera.poseAt(0))).toBeLessThan(1e-9);
     });
 
+    it('starts head up when it carries its up along the view: level at the first frame, whatever it looks at', () => {
+      const motion = motionOf(road);
+      for (const orientation of ['rotation-minimizing', 'incremental-up'] as const) {
+        for (const lookAt of [{ kind: 'point' as const, point: [3, -2, 7] }, { kind: 'ahead' as const, distance: 2 }]) {
+          const camera = createCameraPath(motion, road, { orientation, lookAt, up: [0.1, 1, 0] });
+          expect(Math.abs(camera.horizonRollAt(0)), `${orientation} ${lookAt.kind}`).toBeLessThan(1e-12);
+        }
+      }
+    });
+
     it('closes up a closed path only when the view comes back too: a target on an open path leaves the up as carried', () => {
       const loop = createCurve({ kind: 'catmull-rom', closed: true, points: [[0, 0, 0], [6, 0, -1], [8, 1, -6], [2, 0, -7], [-2, 0, -3]] });
       const motion = createPathMotion(loop, easeLinear(), { durationSec: DURATION });
