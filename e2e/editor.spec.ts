@@ -151,6 +151,10 @@ test.describe('editor', () => {
     expect(await pathSignature(page)).toBe(before);
     await page.getByTestId('open-file').setInputFiles({ name: 'not-json.json', mimeType: 'application/json', buffer: Buffer.from('{ nope') });
     await expect(page.getByTestId('notice')).toContainText('not valid JSON');
+    // JSON that is some other file: said in words
+    await page.getByTestId('open-file').setInputFiles({ name: 'scene.gltf', mimeType: 'application/json', buffer: Buffer.from('{"asset":{"version":"2.0"}}') });
+    await expect(page.getByTestId('notice')).toContainText('this JSON is not an inbetween project');
+    expect(await pathSignature(page)).toBe(before);
     await shoot(page, '07-bad-file-refused');
   });
 
@@ -165,6 +169,33 @@ test.describe('editor', () => {
     await page.getByTestId('open-file').setInputFiles(path);
     await expect.poll(() => pathSignature(page)).toBe(bspline);
     await expect(page.getByTestId('curve-kind')).toHaveValue('b-spline');
+    // the same file again changes nothing, and says so rather than offering an undo
+    await page.getByTestId('open-file').setInputFiles(path);
+    await expect(page.getByTestId('notice')).toContainText('it is the project you already had');
+  });
+
+  test('New starts from nothing: two clicks draw a path, any duration plays, undo brings the old project back', async ({ page }) => {
+    await openEditor(page);
+    const sample = await pathSignature(page);
+    await page.getByTestId('new').click();
+    await expect(page.locator('.project-name')).toHaveValue('Untitled');
+    await expect(page.locator('[data-testid^=key-xz-]')).toHaveCount(0);
+    const view = (await page.getByTestId('path-view-xz').boundingBox())!;
+    await page.mouse.click(view.x + view.width * 0.3, view.y + view.height * 0.5);
+    await page.mouse.click(view.x + view.width * 0.7, view.y + view.height * 0.4);
+    await expect(page.locator('[data-testid^=key-xz-]')).toHaveCount(2);
+    await expect(page.getByTestId('curve-xz')).toHaveAttribute('d', /M.*L/);
+    // durations where duration * i / n rounds an ulp past the end used to blank the editor
+    for (const duration of ['1.6', '2.7', '0.2']) {
+      await page.getByTestId('duration').fill(duration);
+      await page.getByTestId('duration').press('Enter');
+      await page.getByTestId('tab-camera').click();
+      await expect(page.getByTestId('camera-readout')).toBeVisible();
+      await page.getByTestId('tab-speed').click();
+    }
+    for (let i = 0; i < 6; i++) await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    await expect.poll(() => pathSignature(page)).toBe(sample);
   });
 
   test('a curve kind that cannot use the keys says why', async ({ page }) => {

@@ -27,6 +27,9 @@ export function migrate(raw: unknown): unknown {
   }
   let project = raw as Record<string, unknown>;
   const version = project.version;
+  if (version === undefined) {
+    throw new MigrationError('version', 'is missing: this JSON is not an inbetween project (a project file starts with "version", "name" and "path")');
+  }
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) {
     throw new MigrationError('version', `must be a whole number from 1, got ${JSON.stringify(version)}`);
   }

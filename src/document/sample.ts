@@ -52,3 +52,18 @@ export function sampleProject(): Project {
     camera: defaultCamera(),
   };
 }
+
+/**
+ * A blank project to start from: no path keys (click in a view to add them), an ease in and
+ * out over 4 s, no orientation keys, the default camera.
+ */
+export function emptyProject(): Project {
+  const sample = sampleProject();
+  return {
+    ...sample,
+    name: 'Untitled',
+    path: { ...sample.path, keys: [] },
+    timing: { ...sample.timing, mode: 'preset', preset: { ...sample.timing.preset, kind: 'sine' } },
+    rotation: { ...sample.rotation, keys: [] },
+  };
+}

@@ -20,6 +20,19 @@ export function requireInRange(value: number, min: number, max: number, field: s
   return value;
 }
 
+/**
+ * A time in [startSec, endSec], clamped into it; refused (naming `field`) when it is not a
+ * number or lies outside by more than rounding: a time computed as durationSec * i / n
+ * lands an ulp past the end, and that is no mistake (1e-12 of the span, as arc length's s).
+ */
+export function requireTimeIn(timeSec: number, startSec: number, endSec: number, field = 'timeSec', what = `[${startSec}, ${endSec}]`): number {
+  const slack = 1e-12 * Math.max(endSec - startSec, Math.abs(endSec));
+  if (!(timeSec >= startSec - slack && timeSec <= endSec + slack)) {
+    throw new InvalidInputError(field, `must lie in ${what}, got ${String(timeSec)}`);
+  }
+  return Math.min(endSec, Math.max(startSec, timeSec));
+}
+
 /** Throws unless `value` is an integer in [min, max]. */
 export function requireInteger(value: number, min: number, max: number, field: string): number {
   requireInRange(value, min, max, field);

@@ -370,11 +370,14 @@ function makeScenery(): THREE.Group {
     pillar.position.set(13 * Math.cos(a), height / 2, 13 * Math.sin(a));
     group.add(pillar);
   }
-  // a ground lighter than the sky, out to a far edge, so the shot through the camera has a horizon to read roll by
+  // a ground lighter than the sky, out to a far edge, so the shot through the camera has a
+  // horizon to read roll by; drawn first and without depth, a backdrop that never hides a
+  // path dipping just below y = 0
   const ground = new THREE.Mesh(new THREE.CircleGeometry(150, 96), new THREE.MeshBasicMaterial({
-    color: COLORS.ground, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+    color: COLORS.ground, side: THREE.DoubleSide, depthWrite: false,
   }));
   ground.rotation.x = -Math.PI / 2;
+  ground.renderOrder = -1;
   group.add(ground);
   const block = new THREE.Mesh(new THREE.BoxGeometry(1.2, 0.6, 1.2), new THREE.MeshStandardMaterial({ color: 0x8a8f99 }));
   block.position.set(0, 0.3, 0);

@@ -219,9 +219,14 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
           onChange={(v) => store.apply('Set frame rate', (p) => setFps(p, v))} />
       </header>
       {easeError && <p className="error" role="alert">{easeError}</p>}
-      {selected && timing.mode === (selected.list === 'distanceKeys' ? 'distance-time' : 'velocity-time') && timing[selected.list][selected.index] && (
+      {/* the row is always there, so selecting a key never moves the graph under the pointer */}
+      {timing.mode !== 'preset' && (selected && timing.mode === (selected.list === 'distanceKeys' ? 'distance-time' : 'velocity-time') && timing[selected.list][selected.index] ? (
         <TimingKeyInspector store={store} timing={timing} selection={selected} length={length} />
-      )}
+      ) : (
+        <div className="inspector-row timing-inspector muted" data-testid="timing-key-hint">
+          Click the graph to add a key; click a key to type its time and {timing.mode === 'distance-time' ? 'distance' : 'speed'}; Delete removes it.
+        </div>
+      ))}
       <div className="timing-graph" ref={container}>
         {width > 0 && (
           <svg width={width} height={height} data-testid="timing-graph" onPointerDown={onDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp}>

@@ -1,6 +1,6 @@
 import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import {
-  moveKey, parseProject, removeKey, removeRotationKey, removeTimingKey, replaceProject, sampleProject, serializeProject, setName,
+  emptyProject, moveKey, parseProject, removeKey, removeRotationKey, removeTimingKey, replaceProject, sampleProject, serializeProject, setName,
   setRotationKeyAt, setRotationKeyQuat,
   type ProjectStore, type Quat, type SaveState,
 } from '../document/index';
@@ -256,10 +256,14 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
       setNotice({ kind: 'error', text: `Could not open ${file.name}: ${result.error}. Your project was not changed.` });
       return;
     }
+    const version = store.historyVersion;
     store.apply(`Open ${file.name}`, (p) => replaceProject(p, result.project));
     setSelection(null);
     reframe();
-    setNotice({ kind: 'info', text: `Opened ${file.name}. Undo (Ctrl+Z) brings back the project you had.` });
+    setNotice({
+      kind: 'info',
+      text: store.historyVersion === version ? `Opened ${file.name}: it is the project you already had.` : `Opened ${file.name}. Undo (Ctrl+Z) brings back the project you had.`,
+    });
   };
 
   const pathSelected = selection?.type === 'path' ? selection.index : null;
@@ -277,6 +281,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
         <button type="button" data-testid="undo" disabled={!store.canUndo} onClick={() => store.undo()} title={store.undoLabel ? `Undo ${store.undoLabel} (Ctrl+Z)` : 'Nothing to undo'}>Undo</button>
         <button type="button" data-testid="redo" disabled={!store.canRedo} onClick={() => store.redo()} title={store.redoLabel ? `Redo ${store.redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo'}>Redo</button>
         <span className="spacer" />
+        <button type="button" data-testid="new" onClick={() => { store.apply('New project', (p) => replaceProject(p, emptyProject())); setSelection(null); reframe(); }} title="Start from an empty project (undoable)">New</button>
         <button type="button" onClick={() => { store.apply('New project from sample', (p) => replaceProject(p, sampleProject())); reframe(); }} title="Replace the project with the sample (undoable)">Sample</button>
         <button type="button" data-testid="open" onClick={() => fileInput.current?.click()}>Open…</button>
         <input

@@ -1,6 +1,6 @@
 import { useMemo } from 'react';
 import { buildCamera, type CameraDoc, type PathDoc } from '../document/index';
-import { createCurve, type CameraPath } from '../engine/index';
+import { createCurve, InvalidInputError, type CameraPath } from '../engine/index';
 import type { CameraAxes } from '../preview/cameraRig';
 import type { CurveModel, MotionModel } from './pathModel';
 import type { CameraTarget } from './PathView';
@@ -22,7 +22,7 @@ function sampleAxes(path: CameraPath): CameraAxes {
   const axes = { positions: new Float64Array(3 * n), rights: new Float64Array(3 * n), ups: new Float64Array(3 * n), views: new Float64Array(3 * n) };
   const pose = new Float64Array(16);
   for (let i = 0; i < n; i++) {
-    path.poseAt((path.durationSec * i) / TRIAD_COUNT, pose);
+    path.poseAt(Math.min(path.durationSec, (path.durationSec * i) / TRIAD_COUNT), pose);
     for (let d = 0; d < 3; d++) {
       axes.rights[3 * i + d] = pose[d]!;
       axes.ups[3 * i + d] = pose[4 + d]!;
@@ -50,7 +50,12 @@ export function deriveCameraModel(camera: CameraDoc, pathDoc: PathDoc, curve: Cu
   }
   const built = buildCamera(camera, pathDoc, curve.curve, motion.motion, motion.ease);
   if (!built.ok) return { path: null, error: built.error.message, axes: null, target };
-  return { path: built.value, error: null, axes: sampleAxes(built.value), target };
+  try {
+    return { path: built.value, error: null, axes: sampleAxes(built.value), target };
+  } catch (error) {
+    if (!(error instanceof InvalidInputError)) throw error;
+    return { path: null, error: error.message, axes: null, target };
+  }
 }
 
 export function useCameraModel(camera: CameraDoc, path: PathDoc, curve: CurveModel, motion: MotionModel): CameraModel {

@@ -1,10 +1,11 @@
-import { StrictMode, useEffect, useState } from 'react';
+import { StrictMode, useEffect, useState, useSyncExternalStore } from 'react';
 import { createRoot } from 'react-dom/client';
 import {
-  indexedDbStorage, loadAutosaved, ProjectStore, sampleProject, startAutosave,
+  indexedDbStorage, loadAutosaved, ProjectStore, replaceProject, sampleProject, startAutosave,
   type Project, type ProjectStorage, type SaveState,
 } from '../document/index';
 import { Editor } from './Editor';
+import { PanelBoundary } from './PanelBoundary';
 
 export interface MountEditorOptions {
   /** Where the project is kept between sessions; default IndexedDB. */
@@ -63,7 +64,14 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
         reportSaveState = () => {};
       };
     }, []);
-    return <Editor store={store} saveState={options.showSaveState === false ? undefined : saveState} initialNotice={notice} keyboard={options.keyboard ?? 'page'} />;
+    // the editor's own boundary keeps its top bar; this one catches what fails above it
+    const project = useSyncExternalStore(store.subscribe, store.getSnapshot);
+    return (
+      <PanelBoundary resetKey={project} onUndo={() => store.undo()}
+        onSample={() => store.apply('New project from sample', (p) => replaceProject(p, sampleProject()))}>
+        <Editor store={store} saveState={options.showSaveState === false ? undefined : saveState} initialNotice={notice} keyboard={options.keyboard ?? 'page'} />
+      </PanelBoundary>
+    );
   }
   const root = createRoot(element);
   root.render(<StrictMode><Root /></StrictMode>);

@@ -50,6 +50,9 @@ describe('document/io', () => {
       expect(result).toMatchObject({ ok: false, field: 'version' });
       expect(!result.ok && result.error).toMatch(/newer than this editor/);
       expect(validateProject({ name: 'x' })).toMatchObject({ ok: false, field: 'version' });
+      // valid JSON that is some other file says so in words, not in schema terms
+      const other = validateProject({ scenes: [], asset: { generator: 'three' } });
+      expect(!other.ok && other.error).toMatch(/not an inbetween project/);
       expect(validateProject([1, 2])).toMatchObject({ ok: false, field: '(root)' });
     });
   });

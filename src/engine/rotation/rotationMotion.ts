@@ -1,6 +1,6 @@
 import { InvalidInputError } from '../errors';
 import type { Ease } from '../speed/ease';
-import { requireFinite } from '../validate';
+import { requireFinite, requireTimeIn } from '../validate';
 import { parameterizeByAngle, type AngleParameterization } from './angularParameterization';
 import type { QuaternionSpline } from './quaternionSpline';
 
@@ -18,12 +18,6 @@ function requireDuration(durationSec: number): number {
   return durationSec;
 }
 
-function requireTimeIn(timeSec: number, durationSec: number): void {
-  if (!(timeSec >= 0 && timeSec <= durationSec)) {
-    throw new InvalidInputError('timeSec', `must lie in [0, ${durationSec}], got ${String(timeSec)}`);
-  }
-}
-
 /**
  * Turning through the whole curve over `durationSec` at the pace of `ease` measured in
  * angle: at normalized time t the object has turned ease(t) of the total angle. With
@@ -33,8 +27,8 @@ export function createRotationMotion(spline: QuaternionSpline, ease: Ease, optio
   if (typeof ease !== 'function') throw new InvalidInputError('ease', 'must be a function from normalized time to normalized angle');
   const durationSec = requireDuration(options.durationSec ?? 1);
   const byAngle = options.byAngle ?? parameterizeByAngle(spline);
-  const parameterAt = (timeSec: number): number => {
-    requireTimeIn(timeSec, durationSec);
+  const parameterAt = (time: number): number => {
+    const timeSec = requireTimeIn(time, 0, durationSec);
     const fraction = ease(timeSec / durationSec);
     if (!(fraction >= -1e-12 && fraction <= 1 + 1e-12)) {
       throw new InvalidInputError('ease', `must map [0, 1] into [0, 1]; at t = ${timeSec / durationSec} it gave ${String(fraction)}`);
@@ -66,10 +60,8 @@ export function createKeyedRotation(spline: QuaternionSpline, keyTimesSec: Reado
   }
   const start = times[0]!, end = times[count - 1]!;
   let last = 0;
-  const parameterAt = (timeSec: number): number => {
-    if (!(timeSec >= start && timeSec <= end)) {
-      throw new InvalidInputError('timeSec', `must lie between the first and last key, [${start}, ${end}], got ${String(timeSec)}`);
-    }
+  const parameterAt = (time: number): number => {
+    const timeSec = requireTimeIn(time, start, end, 'timeSec', `between the first and last key, [${start}, ${end}]`);
     let i = last;
     if (!(times[i]! <= timeSec && timeSec <= times[i + 1]!)) {
       i = 0;

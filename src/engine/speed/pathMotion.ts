@@ -1,7 +1,7 @@
 import { parameterizeByArcLength, type ArcLengthParameterization, type ParameterizeOptions } from '../arclength/parameterize';
 import type { Curve } from '../curves/curve';
 import { InvalidInputError } from '../errors';
-import { requireFinite } from '../validate';
+import { requireFinite, requireTimeIn } from '../validate';
 import type { Ease } from './ease';
 
 /** Motion along a path over time: p = P(U(S(t))), the chapter's three steps composed. */
@@ -41,10 +41,8 @@ export function createPathMotion(curve: Curve, ease: Ease, options: PathMotionOp
   const parameterization = options.parameterization ?? parameterizeByArcLength(curve, options.arcLength);
   const length = parameterization.length;
 
-  const distanceAt = (timeSec: number): number => {
-    if (!(timeSec >= 0 && timeSec <= durationSec)) {
-      throw new InvalidInputError('timeSec', `must lie in [0, ${durationSec}], got ${String(timeSec)}`);
-    }
+  const distanceAt = (time: number): number => {
+    const timeSec = requireTimeIn(time, 0, durationSec);
     const fraction = ease(timeSec / durationSec);
     if (!(fraction >= -EASE_SLACK && fraction <= 1 + EASE_SLACK)) {
       throw new InvalidInputError('ease', `must map [0, 1] into [0, 1]; at t = ${timeSec / durationSec} it gave ${String(fraction)}`);

@@ -83,6 +83,15 @@ describe('rotation/rotationMotion', () => {
         }
       });
 
+      it('takes a time an ulp past either end as that end (duration * i / n rounding)', () => {
+        const motion = createRotationMotion(spline, easeLinear(), { durationSec: 1.6 });
+        expect((1.6 * 48) / 48).toBeGreaterThan(1.6);
+        expect(motion.parameterAt((1.6 * 48) / 48)).toBe(motion.parameterAt(1.6));
+        const keyed = createKeyedRotation(spline, [0.5, 1.25, 3, 3.1]);
+        expect(keyed.parameterAt(3.1 * (1 + 2 ** -52))).toBe(keyed.parameterAt(3.1));
+        expect(keyed.parameterAt(0.5 * (1 - 2 ** -52))).toBe(keyed.parameterAt(0.5));
+      });
+
       it('refuses an ease that leaves [0, 1]', () => {
         const motion = createRotationMotion(spline, (t) => 1.5 * t, { durationSec: 1 });
         expect(() => motion.parameterAt(0.5)).not.toThrow(); // 0.75: inside

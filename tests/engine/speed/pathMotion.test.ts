@@ -92,6 +92,18 @@ describe('speed/pathMotion', () => {
       }
     });
 
+    it('takes a time an ulp past the end, as duration * i / n can land, as the end itself', () => {
+      // 1.6 * 48 / 48 = 1.6000000000000003 in doubles: the last of 48 equal steps over 1.6 s
+      const motion = createPathMotion(tightLoop.curve, easeLinear(), { durationSec: 1.6 });
+      const last = (1.6 * 48) / 48;
+      expect(last).toBeGreaterThan(1.6);
+      expect(motion.distanceAt(last)).toBe(motion.length);
+      expect(Array.from(motion.positionAt(last))).toEqual(Array.from(motion.positionAt(1.6)));
+      expect(motion.parameterAt(-1e-16)).toBe(0);
+      // and still refuses what is past the end by more than rounding
+      expectInvalidInput(() => motion.distanceAt(1.6 * (1 + 1e-9)), 'timeSec');
+    });
+
     it('refuses an ease that is not a function, and one that leaves [0, 1]', () => {
       expectInvalidInput(() => createPathMotion(tightLoop.curve, 0.5 as unknown as Ease), 'ease');
       expectInvalidInput(() => createPathMotion(tightLoop.curve, undefined as unknown as Ease), 'ease');
