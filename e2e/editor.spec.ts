@@ -98,6 +98,16 @@ test.describe('editor', () => {
     expect(held.y).toBeGreaterThanOrEqual(next.y - 0.5);
   });
 
+  test('keys start from the ease the animator had, in one undoable step', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('timing-mode-distance-time').click();
+    await expect(page.locator('[data-testid^=distance-key-]')).toHaveCount(4);
+    await page.getByTestId('keys-from-ease').click();
+    await expect(page.locator('[data-testid^=distance-key-]')).toHaveCount(9);
+    await page.keyboard.press('Control+z');
+    await expect(page.locator('[data-testid^=distance-key-]')).toHaveCount(4);
+  });
+
   test('velocity keys draw the speed; the distance curve follows', async ({ page }) => {
     await openEditor(page);
     await page.getByTestId('timing-mode-velocity-time').click();

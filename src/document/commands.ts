@@ -1,4 +1,4 @@
-import { CLOSABLE_KINDS, PARAMETERIZATIONS } from './derive';
+import { buildEase, CLOSABLE_KINDS, PARAMETERIZATIONS } from './derive';
 import { pathKey } from './sample';
 import type { CameraDoc, EasePreset, PathDoc, PathKey, Project, Quat, RotationDoc, TimingDoc, Vec3 } from './schema';
 
@@ -238,4 +238,23 @@ export function applyDemo(project: Project, demo: { name: string; path: PathDoc;
     camera: demo.camera,
     timing: { ...project.timing, durationSec: demo.durationSec },
   };
+}
+
+/**
+ * Replaces the keys of `list` by samples of the ease preset at `count` + 1 equal times, so
+ * switching from an ease to keys starts from the motion the animator had rather than from
+ * unrelated keys: distance keys (t, ease(t)), velocity keys (t, ease'(t)). Ends are exact
+ * ((0, 0) and (1, 1) for distance); the preset is left as it was.
+ */
+export function timingKeysFromPreset(project: Project, list: 'distanceKeys' | 'velocityKeys', count = 8): Project {
+  const built = buildEase({ ...project.timing, mode: 'preset' });
+  if (!built.ok) return project;
+  const ease = built.value;
+  const keys = Array.from({ length: count + 1 }, (_, i): [number, number] => {
+    const t = i / count;
+    if (list === 'distanceKeys') return [t, i === 0 ? 0 : i === count ? 1 : Math.min(1, Math.max(0, ease(t)))];
+    return [t, Math.max(0, ease.velocity(t))];
+  });
+  if (list === 'velocityKeys' && keys.every(([, v]) => v === 0)) return project;
+  return withTiming(project, (timing) => ({ ...timing, [list]: keys }));
 }

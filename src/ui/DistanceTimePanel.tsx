@@ -1,6 +1,6 @@
 import { useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
-  EASE_PRESETS, insertTimingKey, moveTimingKey, setDuration, setFps, setPreset, setTimingMode, timingKeyBounds,
+  EASE_PRESETS, insertTimingKey, moveTimingKey, setDuration, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset,
   type EasePreset, type ProjectStore, type TimingDoc, type TimingKeyList,
 } from '../document/index';
 import type { SpeedCurve } from '../engine/index';
@@ -195,6 +195,15 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
             </button>
           ))}
         </div>
+        {timing.mode !== 'preset' && (
+          <button type="button" data-testid="keys-from-ease"
+            title={`Replace these keys by the ease you had (${PRESET_LABELS[preset.kind]}), sampled at 9 equal times, to edit from there`}
+            onClick={() => {
+              const list = timing.mode === 'distance-time' ? 'distanceKeys' : 'velocityKeys';
+              store.apply('Keys from the ease', (p) => timingKeysFromPreset(p, list));
+              onSelect(null);
+            }}>Keys from the ease</button>
+        )}
         {timing.mode === 'preset' && (
           <select value={preset.kind} data-testid="ease-preset" onChange={(e) => presetEdit('Change ease', { kind: e.target.value as EasePreset })}>
             {EASE_PRESETS.map((kind) => <option key={kind} value={kind}>{PRESET_LABELS[kind]}</option>)}

@@ -1,11 +1,39 @@
 import { describe, expect, it } from 'vitest';
 import {
   buildCurve, buildEase, insertTimingKey, keyTangent, moveTimingKey, removeTimingKey, sampleProject, setPathKind,
-  setPreset, timingKeyBounds, validateProject, bezierControlPoints, setKeyTangent,
+  setPreset, timingKeyBounds, timingKeysFromPreset, validateProject, bezierControlPoints, setKeyTangent,
 } from '../../src/document/index';
-import { createCurve } from '../../src/engine/index';
+import { createCurve, easeSine } from '../../src/engine/index';
 
 describe('document/commands', () => {
+  describe('timingKeysFromPreset', () => {
+    it('samples the ease into distance keys whose curve stays close to it', () => {
+      const project = setPreset(sampleProject(), { kind: 'sine' });
+      const keyed = timingKeysFromPreset(project, 'distanceKeys');
+      expect(validateProject(keyed).ok).toBe(true);
+      // (t, (1 - cos(pi t)) / 2) at t = i / 8, ends exact
+      expect(keyed.timing.distanceKeys).toHaveLength(9);
+      expect(keyed.timing.distanceKeys[0]).toEqual([0, 0]);
+      expect(keyed.timing.distanceKeys[8]).toEqual([1, 1]);
+      expect(keyed.timing.distanceKeys[4]![1]).toBeCloseTo(0.5, 15);
+      expect(keyed.timing.distanceKeys[2]![1]).toBeCloseTo((1 - Math.cos(Math.PI / 4)) / 2, 15);
+      // the monotone curve through nine samples of the sine ease is within 1% of it
+      const built = buildEase({ ...keyed.timing, mode: 'distance-time' });
+      expect(built.ok).toBe(true);
+      const sine = easeSine();
+      for (let i = 0; i <= 100; i++) expect(Math.abs(built.ok ? built.value(i / 100) - sine(i / 100) : 1)).toBeLessThan(0.01);
+      // the preset and the mode are left alone
+      expect(keyed.timing.preset).toEqual(project.timing.preset);
+      expect(keyed.timing.mode).toBe(project.timing.mode);
+    });
+
+    it('samples the ease\'s velocity into velocity keys: (pi / 2) sin(pi t) for the sine', () => {
+      const keyed = timingKeysFromPreset(setPreset(sampleProject(), { kind: 'sine' }), 'velocityKeys');
+      expect(validateProject(keyed).ok).toBe(true);
+      keyed.timing.velocityKeys.forEach(([t, v]) => expect(v).toBeCloseTo((Math.PI / 2) * Math.sin(Math.PI * t), 12));
+    });
+  });
+
   describe('moveTimingKey', () => {
     it('stops a distance key at its neighbours, so distance never goes back', () => {
       const project = sampleProject();
