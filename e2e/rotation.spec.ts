@@ -30,6 +30,22 @@ test.describe('rotation', () => {
     await expect(page.getByTestId('keys-after-end')).toHaveCount(0);
   });
 
+  test('a key\'s time is kept a frame from its neighbours and says so; a zero axis is refused with a message', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-rotation').click();
+    await page.getByTestId('rotation-key-1').click();
+    // key 2 of 0, 1.4, 2.7, 4 s at 24 fps: between 0.042 and 2.658 s
+    await page.getByTestId('rotation-key-time').fill('-1');
+    await page.getByTestId('rotation-key-time').press('Enter');
+    await expect(page.getByRole('status').filter({ hasText: 'kept within 0.042 to 2.658' })).toBeVisible();
+    await expect(page.getByTestId('rotation-key-time')).toHaveValue('0.042');
+    for (const d of ['x', 'y', 'z']) {
+      await page.getByTestId(`axis-${d}`).fill('0');
+      await page.getByTestId(`axis-${d}`).press('Enter');
+    }
+    await expect(page.getByTestId('axis-refusal')).toContainText('cannot be (0, 0, 0)');
+  });
+
   test('typed Euler and axis-angle values reshape the sphere path and the angular speed', async ({ page }) => {
     await openEditor(page);
     await page.getByTestId('tab-rotation').click();

@@ -1,4 +1,4 @@
-import { useMemo, useRef, type PointerEvent } from 'react';
+import { useEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
   moveRotationKeyTime, removeRotationKey, ROTATION_TIMINGS, setRotationKeyAt, setRotationKeyQuat, setRotationMethod, setRotationTiming,
   type ProjectStore, type Quat, type RotationDoc,
@@ -222,15 +222,28 @@ function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEul
     const stored = setQuat(`Set ${'xyz'[d]} angle of orientation key ${n}`, quatFromEuler(new Float64Array(4), next.map((x) => (x * Math.PI) / 180), eulerOrder));
     typed.current = { q: stored, order: eulerOrder, degrees: next };
   };
+  const [refusal, setRefusal] = useState<string | null>(null);
+  useEffect(() => {
+    if (!refusal) return;
+    const timer = setTimeout(() => setRefusal(null), 5000);
+    return () => clearTimeout(timer);
+  }, [refusal]);
+  // a key stays a frame from its neighbours: the time field says so by its range
+  const keys = store.project.rotation.keys;
+  const earliest = index > 0 ? keys[index - 1]!.timeSec + 1 / fps : 0;
+  const latest = index < keys.length - 1 ? keys[index + 1]!.timeSec - 1 / fps : 1e4;
   const setAxisAngle = (nextAxis: Float64Array, nextAngleRad: number) => {
-    if (Math.hypot(...nextAxis) === 0) return;
+    if (Math.hypot(...nextAxis) === 0) {
+      setRefusal('The axis cannot be (0, 0, 0); kept the key as it was. Type the new component first, then zero the old one.');
+      return;
+    }
     setQuat(`Set axis and angle of orientation key ${n}`, quatFromAxisAngle(new Float64Array(4), nextAxis, nextAngleRad));
   };
   return (
     <div className="inspector rotation-inspector" data-testid="rotation-key-inspector">
       <div className="inspector-row">
         <strong>Orientation key {n}</strong>
-        <NumberField label="time" unit="s" value={timeSec} min={0} max={1e4} step={1 / fps} testId="rotation-key-time" disabled={!movable}
+        <NumberField label="time" unit="s" value={timeSec} min={earliest} max={Math.max(earliest, latest)} step={1 / fps} testId="rotation-key-time" disabled={!movable}
           onChange={(v) => store.apply(`Move orientation key ${n} in time`, (p) => moveRotationKeyTime(p, index, v, 1 / fps))} />
         <label>
           Euler{' '}
@@ -253,6 +266,7 @@ function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEul
         <NumberField label="angle" unit="°" value={(angle * 180) / Math.PI} step={1} digits={2} min={-36000} max={36000} testId="axis-angle"
           onChange={(v) => setAxisAngle(axis, (v * Math.PI) / 180)} />
         <span className="muted">A key is an orientation: between keys the plane turns the shorter way (under half a turn).</span>
+        {refusal && <span className="error" role="alert" data-testid="axis-refusal">{refusal}</span>}
       </div>
     </div>
   );
