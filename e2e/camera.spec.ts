@@ -35,9 +35,14 @@ test.describe('camera', () => {
     const after = await upNow(page);
     expect(Math.abs(before[1]!)).toBeLessThan(0.05);
     expect(before[0]! * after[0]! + before[2]! * after[2]!).toBeLessThan(-0.5);
+    // the panel lists the frames where it turns over, and goes there on a click
+    await expect(page.getByTestId('camera-flips')).toContainText('The shot turns over between two frames');
+    await page.getByTestId('camera-flips').getByRole('button', { name: /frame 16 / }).click();
+    await expect(page.getByTestId('frame')).toHaveValue('16');
     await shoot(page, '15-camera-frenet-s-curve');
 
     await page.getByTestId('camera-orientation').selectOption('rotation-minimizing');
+    await expect(page.getByTestId('camera-flips')).toHaveCount(0);
     await goToFrame(page, 60);
     expect((await upNow(page))[1]).toBeGreaterThan(0.99);
     await expect.poll(() => shotImage(page)).not.toBe(frenetShot);

@@ -50,6 +50,8 @@ export interface CameraPanelProps {
   model: CameraModel;
   fps: number;
   timeSec: number;
+  /** Moves the playhead (to a flip, from the list of them). */
+  onTime: (timeSec: number) => void;
   name: string;
   /** A demo replaced the path. */
   onDemo: () => void;
@@ -63,7 +65,7 @@ type Check = { kind: 'ok' | 'error'; text: string } | null;
  * and export of the move as glTF or a three.js AnimationClip, each read back with three.js
  * to check what a three.js app will see.
  */
-export function CameraPanel({ store, camera, path, model, fps, timeSec, name, onDemo }: CameraPanelProps) {
+export function CameraPanel({ store, camera, path, model, fps, timeSec, onTime, name, onDemo }: CameraPanelProps) {
   const [check, setCheck] = useState<Check>(null);
   // a check speaks of the move it read back: a changed move makes it stale
   useEffect(() => setCheck(null), [model.path]);
@@ -176,6 +178,17 @@ export function CameraPanel({ store, camera, path, model, fps, timeSec, name, on
       {demo && <p className="muted hint panel-hint" data-testid="demo-about">{demo.about}</p>}
       {model.error && <p className="error" role="alert" data-testid="camera-error">{model.error}</p>}
       {refusal && <p className="error" role="alert" data-testid="camera-refusal">{refusal}</p>}
+      {model.flipsSec.length > 0 && (
+        <p className="panel-hint flips" data-testid="camera-flips">
+          <strong className="warning">The shot turns over between two frames</strong> at{' '}
+          {model.flipsSec.slice(0, 8).map((t) => (
+            <button key={t} type="button" className="link" title="Go to this frame" onClick={() => onTime(t)}>
+              frame {Math.round(t * fps)} ({formatNumber(t, 2)} s)
+            </button>
+          ))}
+          {model.flipsSec.length > 8 && ` and ${model.flipsSec.length - 8} more`}
+        </p>
+      )}
       {check && <p className={`panel-hint ${check.kind === 'ok' ? 'muted' : 'error'}`} role="status" data-testid="export-check">{check.text}</p>}
       <div className="inspector camera-fields">
         <div className="inspector-row">

@@ -156,7 +156,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
 
   const objectPosition = useMemo(() => (motion.motion ? motion.motion.positionAt(Math.min(motion.motion.durationSec, clampedTime)) : null), [motion, clampedTime]);
   const rotationModel = useRotationModel(project.rotation, duration, motion.ease);
-  const cameraModel = useCameraModel(project.camera, project.path, curve, motion);
+  const cameraModel = useCameraModel(project.camera, project.path, curve, motion, fps);
   // the keyed orientation now, else the plane's own along the path (what keying would capture)
   const keyedOrientation = useMemo(() => (rotationModel.build ? rotationModel.build.orientationAt(clampedTime, new Float64Array(4)) : null), [rotationModel, clampedTime]);
   const orientation = useMemo(() => keyedOrientation ?? facingAlongPath(curve.curve, motion.motion, clampedTime), [keyedOrientation, curve, motion, clampedTime]);
@@ -341,7 +341,7 @@ export function Editor({ store, saveState, initialNotice = null, keyboard = 'pag
               selected={timingSelected} onSelect={(s) => setSelection(s ? { type: 'timing', ...s } : null)}
             />
           ) : viewState.bottomTab === 'camera' ? (
-            <CameraPanel store={store} camera={project.camera} path={project.path} model={cameraModel} fps={fps} timeSec={clampedTime} name={project.name} onDemo={reframe} />
+            <CameraPanel store={store} camera={project.camera} path={project.path} model={cameraModel} fps={fps} timeSec={clampedTime} onTime={goTo} name={project.name} onDemo={reframe} />
           ) : (
             <RotationPanel
               store={store} rotation={project.rotation} durationSec={duration} fps={fps} ease={motion.ease} model={rotationModel}

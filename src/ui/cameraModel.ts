@@ -7,6 +7,10 @@ import type { CameraTarget } from './PathView';
 
 /** How many poses the overview draws as triads along the path. */
 export const TRIAD_COUNT = 48;
+/** Frames checked for a flip at most (beyond, equal steps this many). */
+const FLIP_SAMPLES = 2400;
+/** A flip: the up turns this much from one frame to the next, and far more than the view does. */
+const FLIP_ANGLE = Math.PI / 4;
 
 export interface CameraModel {
   readonly path: CameraPath | null;
@@ -15,6 +19,8 @@ export interface CameraModel {
   readonly axes: CameraAxes | null;
   /** What the camera looks at, for the views to draw and drag: a point, or a second path's keys and the path through them. */
   readonly target: CameraTarget | null;
+  /** Times (s) of the frames where the up turns over from the frame before: a flip the animator will see. */
+  readonly flipsSec: readonly number[];
 }
 
 function sampleAxes(path: CameraPath): CameraAxes {
@@ -33,6 +39,29 @@ function sampleAxes(path: CameraPath): CameraAxes {
   return axes;
 }
 
+/**
+ * The frames where the camera's up turns by more than FLIP_ANGLE from the frame before
+ * while its view turns less than a quarter of that: the shot turns over between two frames.
+ */
+function findFlips(path: CameraPath, fps: number): number[] {
+  const steps = Math.max(1, Math.min(FLIP_SAMPLES, Math.round(path.durationSec * fps)));
+  const flips: number[] = [];
+  const up = new Float64Array(3), view = new Float64Array(3), lastUp = new Float64Array(3), lastView = new Float64Array(3);
+  const angle = (a: Float64Array, b: Float64Array) => Math.acos(Math.min(1, Math.max(-1, a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]!)));
+  for (let i = 0; i <= steps; i++) {
+    const t = Math.min(path.durationSec, (path.durationSec * i) / steps);
+    path.upAt(t, up);
+    path.forwardAt(t, view);
+    if (i > 0) {
+      const upTurn = angle(up, lastUp);
+      if (upTurn > FLIP_ANGLE && angle(view, lastView) < upTurn / 4) flips.push(t);
+    }
+    lastUp.set(up);
+    lastView.set(view);
+  }
+  return flips;
+}
+
 function targetOf(camera: CameraDoc): CameraTarget | null {
   const look = camera.lookAt;
   if (look.kind === 'point') return { kind: 'point', keys: [look.point], line: null };
@@ -42,22 +71,22 @@ function targetOf(camera: CameraDoc): CameraTarget | null {
   return { kind: 'path', keys: look.path, line: curve.pointsInto(new Float64Array(201).map((_, i) => i / 200), new Float64Array(201 * 3)) };
 }
 
-export function deriveCameraModel(camera: CameraDoc, pathDoc: PathDoc, curve: CurveModel, motion: MotionModel): CameraModel {
+export function deriveCameraModel(camera: CameraDoc, pathDoc: PathDoc, curve: CurveModel, motion: MotionModel, fps: number): CameraModel {
   const target = targetOf(camera);
   if (!curve.curve || !motion.motion || !motion.ease) {
     const why = curve.curveError ?? motion.easeError ?? 'the path cannot be measured';
-    return { path: null, error: `No camera move until the path works: ${why}`, axes: null, target };
+    return { path: null, error: `No camera move until the path works: ${why}`, axes: null, target, flipsSec: [] };
   }
   const built = buildCamera(camera, pathDoc, curve.curve, motion.motion, motion.ease);
-  if (!built.ok) return { path: null, error: built.error.message, axes: null, target };
+  if (!built.ok) return { path: null, error: built.error.message, axes: null, target, flipsSec: [] };
   try {
-    return { path: built.value, error: null, axes: sampleAxes(built.value), target };
+    return { path: built.value, error: null, axes: sampleAxes(built.value), target, flipsSec: findFlips(built.value, fps) };
   } catch (error) {
     if (!(error instanceof InvalidInputError)) throw error;
-    return { path: null, error: error.message, axes: null, target };
+    return { path: null, error: error.message, axes: null, target, flipsSec: [] };
   }
 }
 
-export function useCameraModel(camera: CameraDoc, path: PathDoc, curve: CurveModel, motion: MotionModel): CameraModel {
-  return useMemo(() => deriveCameraModel(camera, path, curve, motion), [camera, path, curve, motion]);
+export function useCameraModel(camera: CameraDoc, path: PathDoc, curve: CurveModel, motion: MotionModel, fps: number): CameraModel {
+  return useMemo(() => deriveCameraModel(camera, path, curve, motion, fps), [camera, path, curve, motion, fps]);
 }

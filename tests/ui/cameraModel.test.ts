@@ -5,7 +5,7 @@ import { deriveCurveModel, deriveMotionModel } from '../../src/ui/pathModel';
 
 function modelOf(project: Project) {
   const curve = deriveCurveModel(project.path);
-  return deriveCameraModel(project.camera, project.path, curve, deriveMotionModel(curve, project.timing));
+  return deriveCameraModel(project.camera, project.path, curve, deriveMotionModel(curve, project.timing), project.fps);
 }
 
 describe('ui/cameraModel', () => {
@@ -43,5 +43,22 @@ describe('ui/cameraModel', () => {
         expect(model.error, demo.id).toBeNull();
       }
     });
+  });
+});
+
+describe('ui/cameraModel flips', () => {
+  it('finds the frames where Frenet turns the S-curve demo over, and none in the modes that do not flip', () => {
+    const demo = cameraDemos().find((d) => d.id === 's-curve')!;
+    const project: Project = { ...sampleProject(), path: demo.path, camera: demo.camera, timing: { ...sampleProject().timing, durationSec: demo.durationSec } };
+    const curve = deriveCurveModel(project.path), motion = deriveMotionModel(curve, project.timing);
+    const frenet = deriveCameraModel(project.camera, project.path, curve, motion, 24);
+    // measured 0.667, 2.792, 3.042, 3.250, 5.375 s: the inflection in the middle (at 3 s, where
+    // the S crosses its axis) and the spline's end segments, which bend the other way
+    expect(frenet.flipsSec.some((t) => t > 2.5 && t < 3.5)).toBe(true);
+    expect(frenet.flipsSec.some((t) => t < 1)).toBe(true);
+    expect(frenet.flipsSec.some((t) => t > 5)).toBe(true);
+    for (const orientation of ['rotation-minimizing', 'world-up', 'incremental-up'] as const) {
+      expect(deriveCameraModel({ ...project.camera, orientation }, project.path, curve, motion, 24).flipsSec, orientation).toEqual([]);
+    }
   });
 });
