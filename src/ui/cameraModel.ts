@@ -46,18 +46,20 @@ function sampleAxes(path: CameraPath): CameraAxes {
 function findFlips(path: CameraPath, fps: number): number[] {
   const steps = Math.max(1, Math.min(FLIP_SAMPLES, Math.round(path.durationSec * fps)));
   const flips: number[] = [];
-  const up = new Float64Array(3), view = new Float64Array(3), lastUp = new Float64Array(3), lastView = new Float64Array(3);
-  const angle = (a: Float64Array, b: Float64Array) => Math.acos(Math.min(1, Math.max(-1, a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]!)));
+  // one pose a frame: up is its column 1, the view its column 2 (negated, which no angle minds)
+  const pose = new Float64Array(16), last = new Float64Array(16);
+  const angle = (column: number) => {
+    const o = 4 * column;
+    return Math.acos(Math.min(1, Math.max(-1, pose[o]! * last[o]! + pose[o + 1]! * last[o + 1]! + pose[o + 2]! * last[o + 2]!)));
+  };
   for (let i = 0; i <= steps; i++) {
     const t = Math.min(path.durationSec, (path.durationSec * i) / steps);
-    path.upAt(t, up);
-    path.forwardAt(t, view);
+    path.poseAt(t, pose);
     if (i > 0) {
-      const upTurn = angle(up, lastUp);
-      if (upTurn > FLIP_ANGLE && angle(view, lastView) < upTurn / 4) flips.push(t);
+      const upTurn = angle(1);
+      if (upTurn > FLIP_ANGLE && angle(2) < upTurn / 4) flips.push(t);
     }
-    lastUp.set(up);
-    lastView.set(view);
+    last.set(pose);
   }
   return flips;
 }
