@@ -64,6 +64,11 @@ export class TableParameterization implements ArcLengthParameterization {
   private readonly rule: GaussLegendreRule;
   private lastByU = 0;
   private lastByS = 0;
+  /**
+   * For random lookups by s: bucket b of leafCount equal spans of s starts in leaf
+   * bySBucket[b], so a lookup scans a leaf or two from there instead of searching them all.
+   */
+  private readonly bySBucket: Int32Array;
 
   constructor(private readonly leaves: LengthTable, tolerance: number, curve: Curve | null = null) {
     this.method = leaves.method;
@@ -86,6 +91,12 @@ export class TableParameterization implements ArcLengthParameterization {
     }
     this.absoluteTolerance = tolerance * this.length;
     this.rule = gaussLegendre(Math.max(1, leaves.order));
+    this.bySBucket = new Int32Array(count + 1);
+    for (let b = 0, k = 0; b <= count; b++) {
+      const sAt = (this.length * b) / count;
+      while (k < count - 1 && leaves.s[k + 1]! < sAt) k++;
+      this.bySBucket[b] = k;
+    }
   }
 
   distanceAt(u: number): number {
@@ -167,7 +178,16 @@ export class TableParameterization implements ArcLengthParameterization {
   }
 
   private leafByS(s: number): number {
-    return (this.lastByS = findLeaf(this.leaves.s, s, this.leaves.leafCount - 1, this.lastByS));
+    const x = this.leaves.s, last = this.leaves.leafCount - 1, hint = this.lastByS;
+    if (x[hint]! <= s && s <= x[hint + 1]!) return hint;
+    if (hint < last && x[hint + 1]! <= s && s <= x[hint + 2]!) return (this.lastByS = hint + 1);
+    // from the leaf where s's bucket starts, the last leaf k with x[k] <= s, as upperBound
+    // finds it (past any leaves of zero length at a stop); back a leaf if rounding put the
+    // bucket a hair past s
+    let k = this.bySBucket[Math.min(last + 1, Math.floor((s / this.length) * (last + 1)))]!;
+    while (k > 0 && x[k]! > s) k--;
+    while (k < last && x[k + 1]! <= s) k++;
+    return (this.lastByS = k);
   }
 }
 

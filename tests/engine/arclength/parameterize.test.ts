@@ -99,6 +99,26 @@ describe('arclength/parameterize', () => {
       for (const i of shuffled) expect(fresh.parameterAt(ss[i]!)).toBe(inOrder[i]);
     });
 
+    it('answers a random lookup at leaf boundaries and over a stop as playback does, to the tolerance', () => {
+      // the leaf boundaries themselves (where two leaves hold s), and a polyline that stops
+      // (a piece of zero length, where a span of u has one s)
+      const stop = createCurve({ kind: 'polyline', points: [[0, 0, 0], [3, 4, 0], [3, 4, 0], [3, 4, 12], [9, 4, 12]] });
+      for (const [name, curve] of [['near-cusp', nearCusp.curve], ['tight loop', tightLoop.curve], ['stop', stop]] as const) {
+        const p = parameterizeByArcLength(curve);
+        const ss = [...Array.from(p.table().s, (x) => Math.min(p.length, x * p.length)), ...Array.from({ length: 300 }, (_, i) => (p.length * i) / 299)]
+          .sort((a, b) => a - b);
+        const playback = parameterizeByArcLength(curve), scattered = parameterizeByArcLength(curve);
+        const inOrder = ss.map((s) => playback.parameterAt(s));
+        for (let n = 0; n < ss.length; n++) {
+          const i = (n * 97) % ss.length;
+          const u = scattered.parameterAt(ss[i]!);
+          // the same point of the curve (at a stop, u may be either end of the span: one point)
+          const a = curve.point(u), b = curve.point(inOrder[i]!);
+          expect(Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!), `${name} s = ${ss[i]}`).toBeLessThan(1e-9 * p.length);
+        }
+      }
+    });
+
     it('finds u across an exact cusp, where the speed is 0 and Newton has no slope', () => {
       // B = (0,0), (1,1), (0,1), (1,0): speed 3|w| sqrt(1 + w^2), w = 1 - 2u, symmetric, so u(L/2) = 1/2
       const points: Point3[] = [[0, 0, 0], [1, 1, 0], [0, 1, 0], [1, 0, 0]];
