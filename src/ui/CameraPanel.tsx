@@ -8,6 +8,7 @@ import { cameraClipJson, cameraGltf, loadCameraClipJson, loadCameraGltf, type Lo
 import type { CameraModel } from './cameraModel';
 import { NumberField } from './NumberField';
 import { formatNumber } from './viewMath';
+import { useFleeting } from './useFleeting';
 
 const ORIENTATION_LABELS: Record<FrameMethod, string> = {
   'rotation-minimizing': 'Rotation-minimizing (never flips)',
@@ -74,12 +75,7 @@ export function CameraPanel({ store, camera, path, model, fps, timeSec, onTime, 
     return cameraDemos().find((d) => JSON.stringify(d.path) === json) ?? null;
   }, [path]);
   // a refused edit (a zero up vector) is said for a moment
-  const [refusal, setRefusal] = useState<string | null>(null);
-  useEffect(() => {
-    if (!refusal) return;
-    const timer = setTimeout(() => setRefusal(null), 5000);
-    return () => clearTimeout(timer);
-  }, [refusal]);
+  const [refusal, setRefusal] = useFleeting<string>(5000);
   const edit = (label: string, change: (c: CameraDoc) => CameraDoc) => {
     if (store.inGesture) store.updateGesture((p) => updateCamera(p, change));
     else store.apply(label, (p) => updateCamera(p, change));

@@ -1,6 +1,7 @@
-import { useEffect, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import { releaseFocus } from './focus';
 import { formatNumber } from './viewMath';
+import { useFleeting } from './useFleeting';
 
 /** A plain decimal, as typed: Number() alone would also take "0x20", "0b1" and "Infinity". */
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
@@ -33,16 +34,10 @@ export function NumberField(props: NumberFieldProps) {
   // what the user is typing; null when the field shows the value itself
   const [draft, setDraft] = useState<string | null>(null);
   const text = draft ?? formatNumber(value, digits);
-  const [message, setMessage] = useState<{ kind: 'error' | 'note'; text: string } | null>(null);
+  // a refusal or a clamp is said for a moment, then the field is quiet again
+  const [message, setMessage] = useFleeting<{ kind: 'error' | 'note'; text: string }>(4000);
   const editing = useRef(false);
   const input = useRef<HTMLInputElement>(null);
-
-  // a refusal or a clamp is said for a moment, then the field is quiet again
-  useEffect(() => {
-    if (!message) return;
-    const timer = setTimeout(() => setMessage(null), 4000);
-    return () => clearTimeout(timer);
-  }, [message]);
   const error = message?.kind === 'error' ? message.text : null;
   const scrub = useRef<{ x: number; start: number; moved: boolean } | null>(null);
   // a drag on the label ends in a click, which would focus the input and keep the keyboard

@@ -1,4 +1,4 @@
-import { useEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
+import { useMemo, useRef, type PointerEvent } from 'react';
 import {
   moveRotationKeyTime, removeRotationKey, ROTATION_TIMINGS, setRotationKeyAt, setRotationKeyQuat, setRotationMethod, setRotationTiming,
   type ProjectStore, type Quat, type RotationDoc,
@@ -14,6 +14,7 @@ import { NumberField } from './NumberField';
 import { useMethodSamples, type RotationModel } from './rotationModel';
 import { METHOD_COLORS, SphereView } from './SphereView';
 import { formatNumber, gridStep } from './viewMath';
+import { useFleeting } from './useFleeting';
 
 export const METHOD_LABELS: Record<QuaternionMethod, string> = {
   lerp: 'Lerp (normalized)',
@@ -222,12 +223,7 @@ function RotationKeyInspector({ store, index, timeSec, q, fps, eulerOrder, onEul
     const stored = setQuat(`Set ${'xyz'[d]} angle of orientation key ${n}`, quatFromEuler(new Float64Array(4), next.map((x) => (x * Math.PI) / 180), eulerOrder));
     typed.current = { q: stored, order: eulerOrder, degrees: next };
   };
-  const [refusal, setRefusal] = useState<string | null>(null);
-  useEffect(() => {
-    if (!refusal) return;
-    const timer = setTimeout(() => setRefusal(null), 5000);
-    return () => clearTimeout(timer);
-  }, [refusal]);
+  const [refusal, setRefusal] = useFleeting<string>(5000);
   // a key stays a frame from its neighbours: the time field says so by its range
   const keys = store.project.rotation.keys;
   const earliest = index > 0 ? keys[index - 1]!.timeSec + 1 / fps : 0;
