@@ -120,6 +120,24 @@ test.describe('editor', () => {
     await shoot(page, '05-velocity-keys');
   });
 
+  test('a key moves by the pointer\'s motion, not to the pointer; Shift keeps it on one axis', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('timing-mode-velocity-time').click();
+    const title = page.getByTestId('velocity-key-1').locator('title');
+    await expect(title).toHaveText('t 1 s, relative speed 1');
+    // grabbed 3 px off its centre and dragged straight up: its time stays, its speed rises
+    const key = await centerOf(page.getByTestId('velocity-key-1'));
+    await drag(page, { x: key.x + 3, y: key.y }, { x: key.x + 3, y: key.y - 30 });
+    await expect(title).toContainText('t 1 s,');
+    await expect(title).not.toHaveText('t 1 s, relative speed 1');
+    // with Shift, a drag that wobbles sideways keeps the time too
+    const moved = await centerOf(page.getByTestId('velocity-key-1'));
+    await page.keyboard.down('Shift');
+    await drag(page, moved, { x: moved.x + 6, y: moved.y + 25 });
+    await page.keyboard.up('Shift');
+    await expect(title).toContainText('t 1 s,');
+  });
+
   test('the preview shows any frame it is given, and plays', async ({ page }) => {
     await openEditor(page);
     const first = await canvasImage(page);

@@ -43,7 +43,8 @@ const DISTANCE_HEIGHT = 150;
 const VELOCITY_HEIGHT = 80;
 const SAMPLES = 300;
 
-interface Drag { list: TimingKeyList; index: number; velocityScale: number }
+/** A key being dragged: where the pointer and the key started, so the key moves by the pointer's motion, not to it. */
+interface Drag { list: TimingKeyList; index: number; velocityScale: number; startPx: [number, number]; startKey: [number, number] }
 
 /**
  * Speed control: the distance-time graph s(t), and under it the velocity v(t) = ds/dt,
@@ -99,7 +100,8 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
     if (event.button !== 0) return;
     event.stopPropagation();
     (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
-    drag.current = { list, index, velocityScale: relativeMax };
+    const key = timing[list][index]!;
+    drag.current = { list, index, velocityScale: relativeMax, startPx: local(event), startKey: [key[0], key[1]] };
     onSelect({ list, index });
     store.beginGesture(list === 'distanceKeys' ? `Move distance key ${index + 1}` : `Move velocity key ${index + 1}`);
   };
@@ -145,8 +147,14 @@ export function DistanceTimePanel(props: DistanceTimePanelProps) {
       setBlocked(null);
       return;
     }
-    const t = tOf(x);
-    const value = d.list === 'distanceKeys' ? sOf(y) : (1 - (y - velocityTop) / VELOCITY_HEIGHT) * d.velocityScale;
+    // Shift keeps the key on the axis the pointer has moved along most (time or value)
+    let dx = x - d.startPx[0], dy = y - d.startPx[1];
+    if (event.shiftKey) {
+      if (Math.abs(dx) > Math.abs(dy)) dy = 0;
+      else dx = 0;
+    }
+    const t = d.startKey[0] + dx / plotWidth;
+    const value = d.startKey[1] - (dy / (d.list === 'distanceKeys' ? DISTANCE_HEIGHT : VELOCITY_HEIGHT)) * (d.list === 'distanceKeys' ? 1 : d.velocityScale);
     const bounds = timingKeyBounds(store.project.timing, d.list, d.index);
     if (value < bounds.yMin - 1e-9 || value > bounds.yMax + 1e-9) {
       setBlocked({
