@@ -4,9 +4,12 @@
  * control along a path: p = P(U(S(t))).
  */
 export { InvalidInputError } from './errors';
+export type { InvalidInputCode, InvalidInputDetails } from './errors';
 export type { Vec3Like } from './validate';
 
 export { createCurve, CURVE_KINDS } from './curves/index';
+export { CURVE_DESCRIPTORS, curveDescriptor } from './curves/descriptors';
+export type { CurveDescriptor } from './curves/descriptors';
 export type {
   Curve, CurveKind, CurveSpec, CatmullRomParameterization,
   PolylineSpec, LagrangeSpec, HermiteSpec, CatmullRomSpec, BlendedParabolasSpec,

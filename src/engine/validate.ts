@@ -6,7 +6,7 @@ export type Vec3Like = ArrayLike<number>;
 /** Throws unless `value` is a finite number. */
 export function requireFinite(value: number, field: string): number {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new InvalidInputError(field, `must be a finite number, got ${String(value)}`);
+    throw new InvalidInputError(field, `must be a finite number, got ${String(value)}`, 'not-finite', { value: String(value) });
   }
   return value;
 }
@@ -15,7 +15,7 @@ export function requireFinite(value: number, field: string): number {
 export function requireInRange(value: number, min: number, max: number, field: string): number {
   requireFinite(value, field);
   if (value < min || value > max) {
-    throw new InvalidInputError(field, `must lie in [${min}, ${max}], got ${value}`);
+    throw new InvalidInputError(field, `must lie in [${min}, ${max}], got ${value}`, 'out-of-range', { min, max, value });
   }
   return value;
 }
@@ -36,7 +36,7 @@ export function requireTimeIn(timeSec: number, startSec: number, endSec: number,
 /** Throws unless `value` is an integer in [min, max]. */
 export function requireInteger(value: number, min: number, max: number, field: string): number {
   requireInRange(value, min, max, field);
-  if (!Number.isInteger(value)) throw new InvalidInputError(field, `must be a whole number, got ${value}`);
+  if (!Number.isInteger(value)) throw new InvalidInputError(field, `must be a whole number, got ${value}`, 'not-integer', { value });
   return value;
 }
 
@@ -49,7 +49,7 @@ export function flattenPoints(points: ReadonlyArray<Vec3Like> | undefined, minCo
     throw new InvalidInputError(field, 'must be an array of [x, y, z] points');
   }
   if (points.length < minCount) {
-    throw new InvalidInputError(field, `needs at least ${minCount} points, got ${points.length}`);
+    throw new InvalidInputError(field, `needs at least ${minCount} points, got ${points.length}`, 'too-few-points', { needed: minCount, got: points.length });
   }
   const flat = new Float64Array(points.length * 3);
   for (let i = 0; i < points.length; i++) {
@@ -60,7 +60,7 @@ export function flattenPoints(points: ReadonlyArray<Vec3Like> | undefined, minCo
     for (let d = 0; d < 3; d++) {
       const value = p[d] as number;
       if (typeof value !== 'number' || !Number.isFinite(value)) {
-        throw new InvalidInputError(`${field}[${i}]`, `coordinate ${'xyz'[d]} must be a finite number, got ${String(value)}`);
+        throw new InvalidInputError(`${field}[${i}]`, `coordinate ${'xyz'[d]} must be a finite number, got ${String(value)}`, 'not-finite', { index: i, value: String(value) });
       }
       flat[i * 3 + d] = value;
     }

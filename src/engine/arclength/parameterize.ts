@@ -39,7 +39,7 @@ export function parameterizeByArcLength(curve: Curve, options: ParameterizeOptio
     throw new InvalidInputError('curve', 'is too large to measure: its length overflows a double (coordinates near 1e308?)');
   }
   if (!(length > 0)) {
-    throw new InvalidInputError('curve', 'has zero length: every point coincides, so distance along it cannot pick a position');
+    throw new InvalidInputError('curve', 'has zero length: every point coincides, so distance along it cannot pick a position', 'zero-length');
   }
   return new TableParameterization(table, options.tolerance ?? defaultTolerance(table.method), curve);
 }

@@ -18,7 +18,7 @@ export function createBezier(spec: BezierSpec): PiecewiseCubicCurve {
   const p = flattenPoints(spec.points, 4, 'points');
   const count = p.length / 3;
   if ((count - 1) % 3 !== 0) {
-    throw new InvalidInputError('points', `a piecewise cubic Bezier needs 3n + 1 control points (4, 7, 10, ...), got ${count}`);
+    throw new InvalidInputError('points', `a piecewise cubic Bezier needs 3n + 1 control points (4, 7, 10, ...), got ${count}`, 'point-count', { rule: '3n+1', got: count });
   }
   const n = (count - 1) / 3;
   const c = new Float64Array(n * 12);

@@ -75,7 +75,7 @@ function knotsFor(p: Float64Array, parameterization: 'uniform' | 'chordal'): Flo
     const dx = p[i * 3]! - p[i * 3 - 3]!, dy = p[i * 3 + 1]! - p[i * 3 - 2]!, dz = p[i * 3 + 2]! - p[i * 3 - 1]!;
     const chord = Math.sqrt(dx * dx + dy * dy + dz * dz);
     if (chord === 0) {
-      throw new InvalidInputError(`points[${i}]`, `coincides with points[${i - 1}]; chordal knots need distinct consecutive points`);
+      throw new InvalidInputError(`points[${i}]`, `coincides with points[${i - 1}]; chordal knots need distinct consecutive points`, 'coincident-points', { index: i, previous: i - 1 });
     }
     knots[i] = knots[i - 1]! + chord;
   }

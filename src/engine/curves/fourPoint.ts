@@ -19,7 +19,7 @@ export function createFourPoint(spec: FourPointSpec): PiecewiseCubicCurve {
   const p = flattenPoints(spec.points, 4, 'points');
   const count = p.length / 3;
   if ((count - 1) % 3 !== 0) {
-    throw new InvalidInputError('points', `the 4-point form needs 3n + 1 points (4, 7, 10, ...), got ${count}`);
+    throw new InvalidInputError('points', `the 4-point form needs 3n + 1 points (4, 7, 10, ...), got ${count}`, 'point-count', { rule: '3n+1', got: count });
   }
   const n = (count - 1) / 3;
   const c = new Float64Array(n * 12);

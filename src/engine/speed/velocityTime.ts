@@ -16,7 +16,7 @@ export function velocityTimeCurve(pairs: ReadonlyArray<readonly [t: number, v: n
   }
   const cubic = new MonotoneCubic(t, v);
   const area = cubic.totalIntegral;
-  if (!(area > 0)) throw new InvalidInputError('pairs', 'have zero speed everywhere, so the object never moves');
+  if (!(area > 0)) throw new InvalidInputError('pairs', 'have zero speed everywhere, so the object never moves', 'zero-speed');
   return speedCurve(
     (time) => cubic.integral(requireTime(time)) / area,
     (time) => cubic.value(requireTime(time)) / area,
