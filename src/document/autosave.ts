@@ -6,10 +6,22 @@ import type { Project } from './schema';
 export interface ProjectStorage {
   load(key: string): Promise<unknown>;
   save(key: string, value: unknown): Promise<void>;
+  /**
+   * Optional: reads the value under `key` and writes what `change` returns, as one step that
+   * no other writer (another tab) can come between. `change` runs synchronously (inside the
+   * IndexedDB transaction) and returns `undefined` to leave the value as it is. Autosave's
+   * revision check relies on it; a storage without it gets load-then-save, which leaves a
+   * small window in which two tabs can both pass the check.
+   */
+  update?(key: string, change: (current: unknown) => unknown): Promise<void>;
 }
 
 export const AUTOSAVE_KEY = 'open-project';
 const REJECTED_KEY = 'rejected-project';
+/** Where kept copies live: one array, so keeping a copy is one atomic update. */
+export const KEPT_COPIES_KEY = 'kept-copies';
+/** How many kept copies are kept; keeping one more drops the oldest. */
+export const MAX_KEPT_COPIES = 20;
 
 /** A key-value store on IndexedDB (one object store, structured-clone values). */
 export function indexedDbStorage(databaseName = 'inbetween'): ProjectStorage {
@@ -34,6 +46,26 @@ export function indexedDbStorage(databaseName = 'inbetween'): ProjectStorage {
   return {
     load: (key) => run('readonly', (store) => store.get(key)),
     save: (key, value) => run('readwrite', (store) => store.put(value, key)).then(() => undefined),
+    // the read and the conditional put share one readwrite transaction: IndexedDB runs
+    // readwrite transactions on the same store one after another, also across tabs
+    update: (key, change) => open().then((db) => new Promise<void>((resolve, reject) => {
+      const transaction = db.transaction('projects', 'readwrite');
+      const store = transaction.objectStore('projects');
+      let failure: unknown = null;
+      const read = store.get(key);
+      read.onsuccess = () => {
+        try {
+          const next = change(read.result);
+          if (next !== undefined) store.put(next, key);
+        } catch (error) {
+          failure = error;
+          transaction.abort();
+        }
+      };
+      transaction.oncomplete = () => resolve();
+      transaction.onerror = () => reject(failure ?? transaction.error);
+      transaction.onabort = () => reject(failure ?? transaction.error);
+    })),
   };
 }
 
@@ -44,59 +76,424 @@ export function memoryStorage(): ProjectStorage & { readonly data: Map<string, u
     data,
     load: async (key) => structuredClone(data.get(key)),
     save: async (key, value) => void data.set(key, structuredClone(value)),
+    // synchronous between the read and the write, so atomic like the IndexedDB one
+    update: async (key, change) => {
+      const next = change(structuredClone(data.get(key)));
+      if (next !== undefined) data.set(key, structuredClone(next));
+    },
   };
 }
 
-/**
- * Loads the autosaved project. A saved project that no longer passes the schema is kept
- * aside under another key (not overwritten by the next save) and reported.
- */
-export async function loadAutosaved(storage: ProjectStorage): Promise<ParseResult | null> {
-  const raw = await storage.load(AUTOSAVE_KEY);
-  if (raw === undefined || raw === null) return null;
-  const result = validateProject(raw);
-  if (!result.ok) await storage.save(REJECTED_KEY, raw);
-  return result;
+/** `storage.update` when it has one, else load then save (not atomic). */
+async function updateIn(storage: ProjectStorage, key: string, change: (current: unknown) => unknown): Promise<void> {
+  if (storage.update) return storage.update(key, change);
+  const next = change(await storage.load(key));
+  if (next !== undefined) await storage.save(key, next);
 }
 
-export type SaveState = 'saved' | 'saving' | 'error';
+/**
+ * What autosave stores under AUTOSAVE_KEY. `revision` goes up by one with every write;
+ * a writer writes only over the revision it last loaded or wrote, which is how a tab
+ * finds out that another tab saved in between. Earlier versions stored the bare project;
+ * such a record reads as revision 0 by an unknown writer.
+ */
+export interface AutosaveRecord {
+  readonly revision: number;
+  /** Which autosaver (tab) wrote it: random per startAutosave. */
+  readonly writer: string;
+  /** Date.now() of the write. */
+  readonly savedAt: number;
+  readonly project: Project;
+}
+
+/** A stored record as read back: its project not yet checked by the schema. */
+type StoredRecord = Omit<AutosaveRecord, 'project'> & { readonly project: unknown };
+
+function isObject(value: unknown): value is Record<string, unknown> {
+  return typeof value === 'object' && value !== null && !Array.isArray(value);
+}
+
+function readRecord(raw: unknown): StoredRecord | null {
+  if (raw === undefined || raw === null) return null;
+  if (isObject(raw) && Number.isInteger(raw.revision) && typeof raw.writer === 'string' && 'project' in raw) {
+    return { revision: raw.revision as number, writer: raw.writer, savedAt: typeof raw.savedAt === 'number' ? raw.savedAt : 0, project: raw.project };
+  }
+  return { revision: 0, writer: '', savedAt: 0, project: raw };
+}
+
+/** The autosaved project as loadAutosaved gives it: pass `revision` on to startAutosave. */
+export type LoadedAutosave = ParseResult & { readonly revision: number };
+
+/**
+ * Loads the autosaved project, with the revision it was saved as (0 for records saved
+ * before revisions existed). A saved project that no longer passes the schema is kept
+ * aside under another key (not overwritten by the next save) and reported.
+ */
+export async function loadAutosaved(storage: ProjectStorage): Promise<LoadedAutosave | null> {
+  const record = readRecord(await storage.load(AUTOSAVE_KEY));
+  if (!record) return null;
+  const result = validateProject(record.project);
+  if (!result.ok) await storage.save(REJECTED_KEY, record.project);
+  return { ...result, revision: record.revision };
+}
+
+// kept copies
+
+/** A project kept aside so that resolving a conflict loses nothing; listCopies shows these. */
+export interface KeptCopy {
+  readonly id: string;
+  /** The project's name (empty when the kept value has none). */
+  readonly name: string;
+  /** Date.now() when it was kept. */
+  readonly savedAt: number;
+  /** Why it was kept, in words for the user (e.g. COPY_REASON_OTHER_TAB). */
+  readonly reason: string;
+}
+type StoredCopy = KeptCopy & { readonly project: unknown };
+
+/** Reason of the copy keepMine makes of the other tab's version. */
+export const COPY_REASON_OTHER_TAB = 'Saved in another tab, then replaced by this tab\'s version';
+/** Reason of the copy takeTheirs makes of this tab's unsaved version. */
+export const COPY_REASON_THIS_TAB = 'Unsaved changes of a tab that opened another tab\'s version instead';
+/** Reason of the copy a flush makes when the tab is hidden with unsaved changes during a conflict. */
+export const COPY_REASON_HIDDEN = 'Unsaved changes of a tab closed or hidden while another tab had saved';
+
+function readCopies(raw: unknown): StoredCopy[] {
+  if (!Array.isArray(raw)) return [];
+  return raw.filter((c): c is StoredCopy => isObject(c) && typeof c.id === 'string' && 'project' in c);
+}
+
+function newId(): string {
+  return `${Date.now().toString(36)}-${Math.random().toString(36).slice(2, 10)}`;
+}
+
+/**
+ * Keeps `project` aside with a reason for the user. It is stored as given, not checked by
+ * the schema, so that even a version this editor cannot read (a newer one) is not lost;
+ * loadCopy checks it. At most MAX_KEPT_COPIES are kept: the oldest beyond that is dropped.
+ */
+export async function keepCopy(storage: ProjectStorage, project: unknown, reason: string): Promise<KeptCopy> {
+  const name = isObject(project) && typeof project.name === 'string' ? project.name : '';
+  const copy: StoredCopy = { id: newId(), name, savedAt: Date.now(), reason, project };
+  await updateIn(storage, KEPT_COPIES_KEY, (current) => [copy, ...readCopies(current)].slice(0, MAX_KEPT_COPIES));
+  return { id: copy.id, name, savedAt: copy.savedAt, reason };
+}
+
+/** The kept copies, newest first, without their projects (loadCopy reads one). */
+export async function listCopies(storage: ProjectStorage): Promise<KeptCopy[]> {
+  return readCopies(await storage.load(KEPT_COPIES_KEY)).map(({ id, name, savedAt, reason }) => ({ id, name, savedAt, reason }));
+}
+
+/**
+ * A kept copy's project, migrated and checked like an opened file (validateProject);
+ * null when there is no copy with that id.
+ */
+export async function loadCopy(storage: ProjectStorage, id: string): Promise<ParseResult | null> {
+  const copy = readCopies(await storage.load(KEPT_COPIES_KEY)).find((c) => c.id === id);
+  return copy ? validateProject(copy.project) : null;
+}
+
+/** Deletes a kept copy; false when there was none with that id. */
+export async function deleteCopy(storage: ProjectStorage, id: string): Promise<boolean> {
+  let found = false;
+  await updateIn(storage, KEPT_COPIES_KEY, (current) => {
+    const copies = readCopies(current);
+    const rest = copies.filter((c) => c.id !== id);
+    found = rest.length < copies.length;
+    return found ? rest : undefined;
+  });
+  return found;
+}
+
+// autosave
+
+/**
+ * 'conflict': another tab saved over the revision this tab had; this tab writes nothing
+ * until takeTheirs or keepMine is called.
+ */
+export type SaveState = 'saved' | 'saving' | 'error' | 'conflict';
+
+/** What another tab saved, as reported to the tab that did not save it. */
+export interface AutosaveConflict {
+  /** The other tab's project, migrated and checked; null when it fails the schema (see error). */
+  readonly theirs: Project | null;
+  /** Why theirs is null (e.g. saved by a newer version of the editor); then only keepMine can resolve. */
+  readonly error?: string;
+  readonly revision: number;
+  readonly writer: string;
+  readonly savedAt: number;
+}
+
+/** What autosavers tell each other after a write. Only a hint: the receiver reads the storage to check. */
+export interface AutosaveMessage {
+  readonly type: 'saved';
+  readonly revision: number;
+  readonly writer: string;
+}
+
+/** The part of BroadcastChannel autosave uses, so tests can pass an in-memory one. */
+export interface AutosaveChannel {
+  postMessage(message: AutosaveMessage): void;
+  addEventListener(type: 'message', listener: (event: { data: unknown }) => void): void;
+  removeEventListener(type: 'message', listener: (event: { data: unknown }) => void): void;
+  close?(): void;
+}
+
+export const AUTOSAVE_CHANNEL = 'inbetween-autosave';
+
+export interface AutosaveOptions {
+  delayMs?: number;
+  onState?: (state: SaveState, error?: unknown) => void;
+  /**
+   * Called when another tab has saved over the revision this tab had: at this tab's next
+   * save (also the flush on page hide), or at once when the channel says another tab saved.
+   * Called again if the other tab saves again before this tab resolves.
+   */
+  onConflict?: (conflict: AutosaveConflict) => void;
+  /**
+   * The revision the store's project was loaded from (LoadedAutosave.revision; 0 when
+   * nothing was saved). If the storage holds another revision already, that is a conflict.
+   * Omitted: the autosaver takes whatever revision is stored when it starts, which is
+   * right only if nobody can have saved since the project was loaded.
+   */
+  revision?: number;
+  /** Default a BroadcastChannel named AUTOSAVE_CHANNEL where there is one; null for none. */
+  channel?: AutosaveChannel | null;
+  /** This autosaver's id in the records it writes; default random. */
+  writer?: string;
+}
+
+export interface Autosave {
+  /** Saves now if there are unsaved changes (on page hide), with the same revision check. */
+  flush(): Promise<void>;
+  stop(): void;
+  readonly state: SaveState;
+  /** The open conflict, or null. */
+  readonly conflict: AutosaveConflict | null;
+  /** Whether the store holds changes that are not in the storage. */
+  readonly unsaved: boolean;
+  /** The revision this autosaver last loaded, wrote or took. */
+  readonly revision: number;
+  /**
+   * Resolves a conflict for the other tab's version: keeps this tab's unsaved changes as a
+   * kept copy (none when there are none), then gives back the stored project, which the
+   * caller must load into the store at once (before any other edit); the autosaver goes on
+   * from that revision. Rejects, leaving the conflict open, when the stored project fails
+   * the schema or nothing is stored.
+   */
+  takeTheirs(): Promise<Project>;
+  /**
+   * Resolves a conflict for this tab's version: keeps the stored (other tab's) version as a
+   * kept copy, then writes this tab's project as the next revision. Resolves to false if yet
+   * another save came in between; that is reported as a new conflict and nothing was written.
+   */
+  keepMine(): Promise<boolean>;
+}
+
+function defaultChannel(): AutosaveChannel | null {
+  return typeof BroadcastChannel === 'function' ? (new BroadcastChannel(AUTOSAVE_CHANNEL) as unknown as AutosaveChannel) : null;
+}
+
+function isMessage(data: unknown): data is AutosaveMessage {
+  return isObject(data) && data.type === 'saved' && typeof data.writer === 'string';
+}
 
 /**
  * Saves the store's project shortly after every change (debounced), and at once when
  * flush() is called (on page hide). Reports its state for the editor's status line.
+ *
+ * Several tabs share one storage: each write goes over the revision this autosaver last
+ * loaded or wrote, checked and written in one storage update. When another tab saved in
+ * between, nothing is written: state 'conflict', onConflict, until takeTheirs or keepMine.
  */
-export function startAutosave(
-  store: ProjectStore, storage: ProjectStorage,
-  options: { delayMs?: number; onState?: (state: SaveState, error?: unknown) => void } = {},
-): { flush(): Promise<void>; stop(): void } {
+export function startAutosave(store: ProjectStore, storage: ProjectStorage, options: AutosaveOptions = {}): Autosave {
   const delayMs = options.delayMs ?? 200;
+  const writer = options.writer ?? newId();
+  const ownsChannel = options.channel === undefined;
+  const channel = ownsChannel ? defaultChannel() : options.channel ?? null;
   let timer: ReturnType<typeof setTimeout> | null = null;
   let saved: Project = store.project;
-  const save = async (): Promise<void> => {
-    timer = null;
-    const project = store.project;
-    if (project === saved) return;
-    try {
-      await storage.save(AUTOSAVE_KEY, project);
-      saved = project;
-      options.onState?.(store.project === saved ? 'saved' : 'saving');
-    } catch (error) {
-      options.onState?.('error', error);
-    }
+  let base = options.revision ?? 0;
+  let conflict: AutosaveConflict | null = null;
+  let state: SaveState = 'saved';
+  // the last project kept as a copy, so hiding the tab twice does not keep it twice
+  let kept: Project | null = null;
+
+  // one storage operation at a time, so a check never reads between this tab's own steps
+  let queue: Promise<unknown> = Promise.resolve();
+  const enqueue = <T>(operation: () => Promise<T>): Promise<T> => {
+    const run = queue.then(operation);
+    queue = run.catch(() => undefined);
+    return run;
   };
-  const unsubscribe = store.subscribe(() => {
-    options.onState?.('saving');
+  const setState = (next: SaveState, error?: unknown): void => {
+    state = next;
+    options.onState?.(next, error);
+  };
+  const cancelTimer = (): void => {
     if (timer) clearTimeout(timer);
-    timer = setTimeout(save, delayMs);
+    timer = null;
+  };
+
+  const report = (record: StoredRecord): void => {
+    if (conflict?.revision === record.revision && conflict.writer === record.writer) return;
+    const parsed = validateProject(record.project);
+    conflict = {
+      theirs: parsed.ok ? parsed.project : null,
+      ...(parsed.ok ? {} : { error: parsed.error }),
+      revision: record.revision, writer: record.writer, savedAt: record.savedAt,
+    };
+    cancelTimer();
+    setState('conflict');
+    options.onConflict?.(conflict);
+  };
+
+  /** Writes the store's project over revision `base`, or reports who wrote instead. */
+  const save = async (force: boolean): Promise<void> => {
+    if (conflict) return;
+    const project = store.project;
+    if (project === saved && !force) {
+      if (state === 'saving') setState('saved');
+      return;
+    }
+    // set inside the update (the assertions keep TypeScript from narrowing them to null)
+    let theirs = null as StoredRecord | null;
+    let written = null as number | null;
+    try {
+      await updateIn(storage, AUTOSAVE_KEY, (current) => {
+        const record = readRecord(current);
+        // nothing stored (cleared): nothing to lose, write
+        if (record && record.revision !== base) {
+          theirs = record;
+          return undefined;
+        }
+        written = base + 1;
+        const next: AutosaveRecord = { revision: written, writer, savedAt: Date.now(), project };
+        return next;
+      });
+    } catch (error) {
+      setState('error', error);
+      return;
+    }
+    if (theirs) return report(theirs);
+    if (written === null) return;
+    base = written;
+    saved = project;
+    try {
+      channel?.postMessage({ type: 'saved', revision: written, writer });
+    } catch {
+      // a closed channel: the other tabs still find out at their next save
+    }
+    setState(store.project === saved ? 'saved' : 'saving');
+  };
+
+  /** Reads the stored revision and reports a conflict if another tab wrote it. */
+  const check = async (): Promise<void> => {
+    let record: StoredRecord | null;
+    try {
+      record = readRecord(await storage.load(AUTOSAVE_KEY));
+    } catch {
+      return; // the next save reports the storage's error
+    }
+    if (record && record.revision !== base) report(record);
+  };
+
+  const keepUnsaved = async (reason: string): Promise<void> => {
+    const mine = store.project;
+    if (mine === saved || mine === kept) return;
+    await keepCopy(storage, mine, reason);
+    kept = mine;
+  };
+
+  const onMessage = (event: { data: unknown }): void => {
+    if (isMessage(event.data) && event.data.writer !== writer) void enqueue(check);
+  };
+  channel?.addEventListener('message', onMessage);
+
+  if (options.revision === undefined) {
+    void enqueue(async () => {
+      try {
+        base = readRecord(await storage.load(AUTOSAVE_KEY))?.revision ?? 0;
+      } catch {
+        // unreadable storage: the first save reports it
+      }
+    });
+  } else {
+    void enqueue(check);
+  }
+
+  const unsubscribe = store.subscribe(() => {
+    if (conflict) return; // nothing is written until the user decides
+    setState('saving');
+    cancelTimer();
+    timer = setTimeout(() => {
+      timer = null;
+      void enqueue(() => save(false));
+    }, delayMs);
   });
+
   return {
     flush: () => {
-      if (timer) clearTimeout(timer);
-      return save();
+      cancelTimer();
+      return enqueue(async () => {
+        await save(false);
+        // the tab may be closing with the user's decision still open: keep its changes
+        if (conflict) {
+          await keepUnsaved(COPY_REASON_HIDDEN).catch((error) => {
+            // said, but the conflict stays the state: it is still what the user must decide
+            setState('error', error);
+            setState('conflict');
+          });
+        }
+      });
     },
     stop: () => {
       unsubscribe();
-      if (timer) clearTimeout(timer);
+      cancelTimer();
+      channel?.removeEventListener('message', onMessage);
+      if (ownsChannel) channel?.close?.();
+    },
+    get state() {
+      return state;
+    },
+    get conflict() {
+      return conflict;
+    },
+    get unsaved() {
+      return store.project !== saved;
+    },
+    get revision() {
+      return base;
+    },
+    takeTheirs: () => {
+      cancelTimer();
+      return enqueue(async () => {
+        const record = readRecord(await storage.load(AUTOSAVE_KEY));
+        if (!record) throw new Error('Nothing is saved to open.');
+        const parsed = validateProject(record.project);
+        if (!parsed.ok) throw new Error(`The saved project could not be opened (${parsed.error}).`);
+        await keepUnsaved(COPY_REASON_THIS_TAB);
+        base = record.revision;
+        saved = parsed.project;
+        conflict = null;
+        setState('saved');
+        return parsed.project;
+      });
+    },
+    keepMine: () => {
+      cancelTimer();
+      return enqueue(async () => {
+        const record = readRecord(await storage.load(AUTOSAVE_KEY));
+        if (record && record.revision !== base) {
+          await keepCopy(storage, record.project, COPY_REASON_OTHER_TAB);
+          // write over exactly the version just kept; a newer one is a new conflict
+          base = record.revision;
+        }
+        conflict = null;
+        const before = base;
+        await save(true);
+        return base !== before;
+      });
     },
   };
 }
