@@ -1,19 +1,18 @@
-import { defaultCamera } from './camera';
-import { pathKey } from './sample';
-import type { CameraDoc, PathDoc, Vec3 } from './schema';
+import { flightProject, pathKeys } from './sample';
+import type { Project, Vec3 } from './schema/index';
+import { defaultCamera } from './sample';
 
 export interface Demo {
   readonly id: 'helix' | 's-curve' | 'road';
   readonly name: string;
   /** What to look for. */
   readonly about: string;
-  readonly path: PathDoc;
-  readonly camera: CameraDoc;
-  readonly durationSec: number;
+  /** The whole project the demo opens: path, timing, camera, and no orientation keys of another project. */
+  project(): Project;
 }
 
-function catmullRom(points: Vec3[]): PathDoc {
-  return { kind: 'catmull-rom', parameterization: 'centripetal', closed: false, keys: points.map(pathKey) };
+function catmullRom(points: Vec3[]) {
+  return { kind: 'catmull-rom' as const, parameterization: 'centripetal' as const, closed: false, keys: pathKeys(points) };
 }
 
 /** A helix about the y axis: radius 3, rising 0.4 a radian, three turns, 8 keys a turn. */
@@ -38,28 +37,34 @@ const ROAD: Vec3[] = [
 /**
  * The camera demo set: paths where the Frenet frame flips (its normal follows the bend,
  * which reverses at an inflection and is undefined on a straight) and rotation-minimizing
- * frames do not. Switch the orientation in the Camera panel to compare.
+ * frames do not. Switch the orientation in the Camera panel to compare. Each opens whole.
  */
 export function cameraDemos(): Demo[] {
-  const camera = defaultCamera();
+  const look = defaultCamera().lookAt;
   return [
     {
-      id: 'helix', name: 'Demo: helix', durationSec: 8,
+      id: 'helix', name: 'Demo: helix',
       about: 'The camera climbs a helix looking at its axis, head up. Switch Up turns to Frenet: up points at the axis, so the shot lies on its side, and it turns over where the end segments bend the other way. Rotation-minimizing never turns suddenly, but rolls as it circles and flies much of the way upside down.',
-      path: catmullRom(HELIX),
-      camera: { ...camera, orientation: 'world-up', lookAt: { ...camera.lookAt, kind: 'point', point: [0, 3.8, 0] } },
+      project: () => flightProject({
+        name: 'Demo: helix', durationSec: 8, path: catmullRom(HELIX),
+        camera: { orientation: 'world-up', lookAt: { ...look, kind: 'point', point: [0, 3.8, 0] } },
+      }),
     },
     {
-      id: 's-curve', name: 'Demo: S-curve', durationSec: 6,
+      id: 's-curve', name: 'Demo: S-curve',
       about: 'A flat S, opened in Frenet: the shot lies on its side (up is the bend) and turns over at each inflection. Switch Up turns to rotation-minimizing to see it stay level.',
-      path: catmullRom(S_CURVE),
-      camera: { ...camera, orientation: 'frenet', lookAt: { ...camera.lookAt, kind: 'along-path' } },
+      project: () => flightProject({
+        name: 'Demo: S-curve', durationSec: 6, path: catmullRom(S_CURVE),
+        camera: { orientation: 'frenet', lookAt: { ...look, kind: 'along-path' } },
+      }),
     },
     {
-      id: 'road', name: 'Demo: road', durationSec: 10,
+      id: 'road', name: 'Demo: road',
       about: 'A road with a straight and a loop that climbs over itself, the driver head up, looking 4 ahead and banking into the turn. Switch to Frenet: on the straights it has no bend to follow and turns over. Rotation-minimizing never turns over, but leaves the climbing loop with its horizon tilted.',
-      path: catmullRom(ROAD),
-      camera: { ...camera, orientation: 'world-up', lookAt: { ...camera.lookAt, kind: 'ahead', distance: 4 }, bank: { scale: 2, limitDeg: 25, smoothing: 2 } },
+      project: () => flightProject({
+        name: 'Demo: road', durationSec: 10, path: catmullRom(ROAD),
+        camera: { orientation: 'world-up', lookAt: { ...look, kind: 'ahead', distance: 4 }, bank: { scale: 2, limitDeg: 25, smoothing: 2 } },
+      }),
     },
   ];
 }

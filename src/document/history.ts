@@ -1,4 +1,4 @@
-import type { Project } from './schema';
+import type { Project } from './schema/index';
 
 type Key = string | number;
 /** One changed place in the project: what was there before the edit and after it. */
@@ -58,7 +58,8 @@ export function applyChanges(project: Project, changes: readonly Change[], side:
 
 /**
  * The open project and its undo history. Every edit is one step, stored as the diff it
- * made; a gesture (one drag) collects many live updates into one step. Listeners hear
+ * made; a gesture (one drag) collects many live updates into one step, or is cancelled
+ * and leaves nothing behind. Listeners hear
  * every change of the project, whether by edit, gesture, undo or redo.
  */
 export class ProjectStore {
@@ -131,6 +132,22 @@ export class ProjectStore {
     if (!gesture) return;
     this.gesture = null;
     this.record(gesture.label, gesture.base, this.current);
+  }
+
+  /**
+   * Ends the gesture by putting back the project it started from, with no undo step (Escape
+   * during a drag, as in Blender). Listeners hear the change back.
+   */
+  cancelGesture(): void {
+    const gesture = this.gesture;
+    if (!gesture) return;
+    this.gesture = null;
+    this.set(gesture.base);
+  }
+
+  /** The label of the gesture under way, or null. */
+  get gestureLabel(): string | null {
+    return this.gesture?.label ?? null;
   }
 
   get inGesture(): boolean {

@@ -1,5 +1,5 @@
-import { migrate, MigrationError } from './migrations';
-import { projectSchema, type Project } from './schema';
+import { migrate, MigrationError } from './migrations/index';
+import { projectSchema, type Project } from './schema/index';
 
 export type ParseResult = { ok: true; project: Project } | { ok: false; error: string; field: string };
 

@@ -1,21 +1,17 @@
 import { describe, expect, it } from 'vitest';
-import {
-  applyDemo, buildCamera, buildCurve, buildEase, cameraDemos, sampleProject, validateProject,
-  type CameraDoc, type Demo,
-} from '../../src/document/index';
-import { createPathMotion, type CameraPath } from '../../src/engine/index';
+import { cameraDemos, evaluateProject, validateProject, type CameraDoc, type Demo } from '../../src/document/index';
+import type { CameraPath } from '../../src/engine/index';
+import { C, O } from './helpers';
 
 const FRAMES = 480;
 const DEG = Math.PI / 180;
 
 function cameraOf(demo: Demo, change: Partial<CameraDoc> = {}): CameraPath {
-  const project = applyDemo(sampleProject(), demo);
-  const curve = buildCurve(project.path), ease = buildEase(project.timing);
-  if (!curve.ok || !ease.ok) throw new Error(`${demo.id}: the demo's path or timing does not build`);
-  const motion = createPathMotion(curve.value, ease.value, { durationSec: project.timing.durationSec });
-  const camera = buildCamera({ ...project.camera, ...change }, project.path, curve.value, motion, ease.value);
-  if (!camera.ok) throw new Error(`${demo.id}: ${camera.error.message}`);
-  return camera.value;
+  const project = demo.project();
+  const changed = { ...project, cameras: { ...project.cameras, [C]: { ...project.cameras[C]!, ...change } } };
+  const camera = evaluateProject(changed).cameras[C]!;
+  if (!camera.path) throw new Error(`${demo.id}: ${camera.problem?.error?.message}`);
+  return camera.path;
 }
 
 /** Horizon tilt (radians) at FRAMES + 1 equal times, and the largest turn of up between two of them. */
@@ -37,22 +33,23 @@ const largest = (values: number[]) => Math.max(...values.map(Math.abs));
 
 describe('document/demos', () => {
   describe('cameraDemos', () => {
-    it('gives valid projects whose camera moves build', () => {
+    it('gives whole valid projects whose camera moves build, with no orientation keys of another project', () => {
       expect(cameraDemos().map((d) => d.id)).toEqual(['helix', 's-curve', 'road']);
       for (const d of cameraDemos()) {
-        expect(validateProject(applyDemo(sampleProject(), d)).ok, d.id).toBe(true);
-        expect(cameraOf(d).durationSec).toBe(d.durationSec);
+        const project = d.project();
+        expect(validateProject(project).ok, d.id).toBe(true);
+        expect(project.objects[O]!.rotation.keys, d.id).toEqual([]);
+        expect(cameraOf(d).durationSec).toBe(project.durationSec);
       }
     });
 
     // each demo's text says what the animator will see; these check it says the truth
     it('helix: level head up; Frenet turns over; rotation-minimizing rolls, much of the way upside down', () => {
       const helix = demo('helix');
-      expect(helix.camera.orientation).toBe('world-up');
+      expect(helix.project().cameras[C]!.orientation).toBe('world-up');
       expect(largest(flight(cameraOf(helix)).tilts)).toBeLessThan(1e-9);
       // Frenet's up points at the axis: the horizon stands on end (near 90 deg), and flips
-      const frenet = flight(cameraOf(helix, { orientation: 'frenet' }));
-      expect(frenet.largestUpStep).toBeGreaterThan(90 * DEG);
+      expect(flight(cameraOf(helix, { orientation: 'frenet' })).largestUpStep).toBeGreaterThan(90 * DEG);
       const rmf = flight(cameraOf(helix, { orientation: 'rotation-minimizing' }));
       expect(rmf.largestUpStep).toBeLessThan(5 * DEG);
       // "much of the way upside down": measured level at the start, past 90 deg from about 1.3 s
@@ -65,7 +62,7 @@ describe('document/demos', () => {
 
     it('S-curve: Frenet lies on its side and turns over; rotation-minimizing stays level', () => {
       const s = demo('s-curve');
-      expect(s.camera.orientation).toBe('frenet');
+      expect(s.project().cameras[C]!.orientation).toBe('frenet');
       const frenet = flight(cameraOf(s));
       expect(Math.min(...frenet.tilts.map((x) => Math.abs(Math.abs(x) - Math.PI / 2)))).toBeLessThan(1e-9);
       expect(frenet.largestUpStep).toBeGreaterThan(90 * DEG);
@@ -74,7 +71,7 @@ describe('document/demos', () => {
 
     it('road: head up banks within its limit and comes out level; Frenet turns over; rotation-minimizing leaves the loop tilted', () => {
       const road = demo('road');
-      expect(road.camera.orientation).toBe('world-up');
+      expect(road.project().cameras[C]!.orientation).toBe('world-up');
       const level = flight(cameraOf(road));
       expect(largest(level.tilts)).toBeLessThanOrEqual(25 * DEG + 1e-12);
       expect(largest(level.tilts)).toBeGreaterThan(10 * DEG);

@@ -1,5 +1,9 @@
-import { defaultCamera } from './camera';
-import { PROJECT_VERSION } from './schema';
+import { PROJECT_VERSION } from '../schema/project';
+import { v1ToV2 } from './v1ToV2';
+import { v2ToV3 } from './v2ToV3';
+import { v3ToV4 } from './v3ToV4';
+
+export { V3_IDS } from './v3ToV4';
 
 /**
  * One step per version: MIGRATIONS[v] turns a version-v project into version v + 1. A
@@ -7,10 +11,9 @@ import { PROJECT_VERSION } from './schema';
  * opening.
  */
 const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<string, unknown>> = {
-  // 2 added orientation keys; a version-1 project had none (its object faced along the path)
-  1: (project) => ({ ...project, rotation: { method: 'bezier', timing: 'keys', keys: [] } }),
-  // 3 added the camera flying the path; a version-2 project gets the default one
-  2: (project) => ({ ...project, camera: defaultCamera() }),
+  1: v1ToV2,
+  2: v2ToV3,
+  3: v3ToV4,
 };
 
 export class MigrationError extends Error {
@@ -28,7 +31,7 @@ export function migrate(raw: unknown): unknown {
   let project = raw as Record<string, unknown>;
   const version = project.version;
   if (version === undefined) {
-    throw new MigrationError('version', 'is missing: this JSON is not an inbetween project (a project file starts with "version", "name" and "path")');
+    throw new MigrationError('version', 'is missing: this JSON is not an inbetween project (a project file starts with "version" and "name")');
   }
   if (typeof version !== 'number' || !Number.isInteger(version) || version < 1) {
     throw new MigrationError('version', `must be a whole number from 1, got ${JSON.stringify(version)}`);

@@ -1,0 +1,67 @@
+import { curveDescriptor, type CurveKind } from '../../engine/index';
+import { nextId, type Id } from '../ids';
+import { pathKey } from '../sample';
+import type { PathDoc, PathKey, Project, Vec3 } from '../schema/index';
+import { updateItem, updateRecord } from './records';
+
+function withPath(project: Project, pathId: Id, edit: (path: PathDoc) => PathDoc): Project {
+  return updateRecord(project, 'paths', pathId, edit);
+}
+function withKey(project: Project, pathId: Id, keyId: Id, edit: (key: PathKey) => PathKey): Project {
+  return withPath(project, pathId, (path) => {
+    const keys = updateItem(path.keys, keyId, edit);
+    return keys === path.keys ? path : { ...path, keys };
+  });
+}
+
+/** Inserts a key at `index` along the path (clamped to the ends); returns its new id too. */
+export function insertPathKey(project: Project, pathId: Id, index: number, position: Vec3): { project: Project; keyId: Id | null } {
+  const path = project.paths[pathId];
+  if (!path) return { project, keyId: null };
+  const keyId = nextId('k', path.keys);
+  const keys = path.keys.slice();
+  keys.splice(Math.max(0, Math.min(index, keys.length)), 0, pathKey(keyId, position));
+  return { project: withPath(project, pathId, (p) => ({ ...p, keys })), keyId };
+}
+
+export function movePathKey(project: Project, pathId: Id, keyId: Id, position: Vec3): Project {
+  return withKey(project, pathId, keyId, (key) => ({ ...key, position }));
+}
+
+export function removePathKey(project: Project, pathId: Id, keyId: Id): Project {
+  return withPath(project, pathId, (path) => {
+    const keys = path.keys.filter((k) => k.id !== keyId);
+    return keys.length === path.keys.length ? path : { ...path, keys };
+  });
+}
+
+/** Sets a key's tangent; null returns it to automatic. */
+export function setPathKeyTangent(project: Project, pathId: Id, keyId: Id, tangent: Vec3 | null): Project {
+  return withKey(project, pathId, keyId, (key) => ({ ...key, tangent }));
+}
+
+export function setPathKeyShape(project: Project, pathId: Id, keyId: Id, shape: Partial<Pick<PathKey, 'tension' | 'continuity' | 'bias'>>): Project {
+  return withKey(project, pathId, keyId, (key) => ({ ...key, ...shape }));
+}
+
+/**
+ * Changes the curve kind; where the new kind cannot use the current knot spacing
+ * (blended parabolas have no centripetal form), the nearest one it has is chosen, and a
+ * kind that cannot close opens the path.
+ */
+export function setPathKind(project: Project, pathId: Id, kind: CurveKind): Project {
+  return withPath(project, pathId, (path) => {
+    const d = curveDescriptor(kind);
+    const allowed = d.parameterizations;
+    const parameterization = allowed && !allowed.includes(path.parameterization) ? 'chordal' : path.parameterization;
+    return { ...path, kind, parameterization, closed: d.closable ? path.closed : false };
+  });
+}
+
+export function setParameterization(project: Project, pathId: Id, parameterization: PathDoc['parameterization']): Project {
+  return withPath(project, pathId, (path) => ({ ...path, parameterization }));
+}
+
+export function setClosed(project: Project, pathId: Id, closed: boolean): Project {
+  return withPath(project, pathId, (path) => ({ ...path, closed: curveDescriptor(path.kind).closable && closed }));
+}

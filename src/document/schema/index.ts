@@ -1,0 +1,7 @@
+export * from './common';
+export * from './path';
+export * from './timing';
+export * from './rotation';
+export * from './camera';
+export * from './object';
+export * from './project';
