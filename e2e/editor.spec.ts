@@ -1,3 +1,4 @@
+import { readFileSync } from 'node:fs';
 import { expect, test } from '@playwright/test';
 import { canvasColourCount, canvasImage, centerOf, drag, keyCount, openEditor, pathSignature, shoot, waitForSave } from './helpers';
 
@@ -172,9 +173,10 @@ test.describe('editor', () => {
     const before = await pathSignature(page);
     await page.getByTestId('open-file').setInputFiles({
       name: 'broken.json', mimeType: 'application/json',
-      buffer: Buffer.from(JSON.stringify({ version: 1, name: 'x', fps: 24, path: { kind: 'catmull-rom', parameterization: 'uniform', closed: false, keys: [{ position: [0, 'a', 0] }] } })),
+      // a version-1 file (tests/fixtures) with one coordinate that is not a number
+      buffer: Buffer.from(readFileSync(new URL('../tests/fixtures/projects/v1-sample.json', import.meta.url), 'utf8').replace('-1.5', '"a"')),
     });
-    await expect(page.getByTestId('notice')).toContainText('Could not open broken.json: path.keys[0].position[1]');
+    await expect(page.getByTestId('notice')).toContainText('Could not open broken.json: paths.path.keys[1].position[2]');
     await expect(page.getByTestId('notice')).toContainText('Your project was not changed');
     expect(await pathSignature(page)).toBe(before);
     await page.getByTestId('open-file').setInputFiles({ name: 'not-json.json', mimeType: 'application/json', buffer: Buffer.from('{ nope') });

@@ -13,7 +13,7 @@ export async function shoot(page: Page, name: string): Promise<void> {
 export async function openEditor(page: Page): Promise<void> {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/');
+  await page.goto('/#/path');
   await expect(page.getByTestId('curve-xz')).toHaveAttribute('d', /M.*L/);
   await expect(page.getByTestId('preview-canvas')).toBeVisible();
   await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement).width > 100);

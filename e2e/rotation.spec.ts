@@ -134,12 +134,9 @@ test.describe('rotation', () => {
 test.describe('rotation from scratch', () => {
   test('an old project without orientation keys: two typed keys and one from the gizmo, methods, undo, reload', async ({ page }) => {
     await openEditor(page);
-    // a version-1 file: from before orientation keys, so the plane faces along its path
-    const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('download').click()]);
-    const current = JSON.parse(await readFile((await download.path())!, 'utf8'));
-    delete current.rotation;
-    current.version = 1;
-    await page.getByTestId('open-file').setInputFiles({ name: 'old.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(current)) });
+    // a version-1 file (written by the first editor): from before orientation keys, so the plane faces along its path
+    const old = await readFile(new URL('../tests/fixtures/projects/v1-sample.json', import.meta.url), 'utf8');
+    await page.getByTestId('open-file').setInputFiles({ name: 'old.json', mimeType: 'application/json', buffer: Buffer.from(old) });
     await expect(page.getByTestId('notice')).toContainText('Opened old.json');
     await page.getByTestId('tab-rotation').click();
     await expect(page.getByText('No orientation keys')).toBeVisible();

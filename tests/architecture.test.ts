@@ -12,7 +12,7 @@ type Layer = (typeof LAYERS)[number];
 const ALLOWED_LAYERS: Record<Layer, readonly Layer[]> = {
   engine: ['engine'],
   document: ['document', 'engine'],
-  preview: ['preview', 'engine'],
+  preview: ['preview', 'document', 'engine'],
   ui: ['ui', 'preview', 'document', 'engine'],
   widget: ['widget', 'ui', 'preview', 'document', 'engine'],
   app: ['app', 'ui', 'preview', 'document', 'engine'],
@@ -58,6 +58,32 @@ function layerOf(file: string): Layer | null {
   return (LAYERS as readonly string[]).includes(first!) ? (first as Layer) : null;
 }
 
+/**
+ * Within ui/: the shell knows the registry, not the families; a technique folder imports
+ * no other technique folder and not the shell; the kit, shared by all, imports neither.
+ * Within document/: evaluate/ derives from the schema with the engine, and needs no history,
+ * session, autosave or files.
+ */
+export function innerViolation(file: string, specifier: string): string | null {
+  if (!specifier.startsWith('.')) return null;
+  const parts = (path: string) => relative(SRC, path).replace(/\.(tsx?|css)$/, '').split(sep);
+  const from = parts(file);
+  const to = parts(resolve(dirname(file), specifier));
+  if (from[0] === 'ui') {
+    const part = from[1], target = to[0] === 'ui' ? to[1] : null;
+    if (part === 'techniques' && target === 'techniques' && to[2] !== from[2]) return `technique ${from[2]} imports technique ${to[2]}`;
+    if (part === 'techniques' && target === 'shell') return `technique ${from[2]} imports the shell`;
+    if (part === 'techniques' && target === 'registry') return `technique ${from[2]} imports the registry`;
+    if (part === 'shell' && target === 'techniques') return `the shell imports technique ${to[2]} (it should know the registry only)`;
+    if (part === 'kit' && (target === 'techniques' || target === 'shell' || target === 'registry')) return `the kit imports ${target}`;
+  }
+  if (from[0] === 'document' && from[1] === 'evaluate' && to[0] === 'document') {
+    const allowed = ['evaluate', 'schema', 'ids'];
+    if (!allowed.includes(to[1]!)) return `document/evaluate imports document/${to[1]} (it derives from the schema alone)`;
+  }
+  return null;
+}
+
 /** The rule broken by `specifier` imported from `file`, or null. */
 export function violation(file: string, specifier: string): string | null {
   const layer = layerOf(file);
@@ -86,6 +112,19 @@ describe('architecture', () => {
       expect(violation(join(SRC, 'widget/a.ts'), '../app/main')).toMatch(/widget imports app/);
     });
 
+    it('refuses imports across technique folders, and from the shell or the kit into them', () => {
+      const technique = join(SRC, 'ui/techniques/path/PathView.tsx');
+      expect(innerViolation(technique, '../camera/TargetOverlay')).toMatch(/technique path imports technique camera/);
+      expect(innerViolation(technique, '../../shell/Editor')).toMatch(/imports the shell/);
+      expect(innerViolation(technique, '../../kit/format')).toBeNull();
+      expect(innerViolation(technique, './KeyInspector')).toBeNull();
+      expect(innerViolation(join(SRC, 'ui/shell/Editor.tsx'), '../techniques/path/index')).toMatch(/the shell imports technique path/);
+      expect(innerViolation(join(SRC, 'ui/shell/Editor.tsx'), '../registry')).toBeNull();
+      expect(innerViolation(join(SRC, 'ui/kit/x.ts'), '../registry')).toMatch(/the kit imports registry/);
+      expect(innerViolation(join(SRC, 'document/evaluate/path.ts'), '../history')).toMatch(/evaluate imports document\/history/);
+      expect(innerViolation(join(SRC, 'document/evaluate/path.ts'), '../schema/index')).toBeNull();
+    });
+
     it('finds static, re-exported, side-effect and dynamic imports', () => {
       expect(importsOf(`import a from 'x';\nexport { b } from "./y";\nimport './z.css';\nconst m = import('w');`).sort())
         .toEqual(['./y', './z.css', 'w', 'x']);
@@ -103,6 +142,21 @@ describe('architecture', () => {
       const broken = files.flatMap((file) =>
         importsOf(readFileSync(file, 'utf8')).map((s) => violation(file, s)).filter(Boolean).map((v) => `${relative(SRC, file)}: ${v}`));
       expect(broken).toEqual([]);
+    });
+
+    it('keeps technique folders apart, the shell family-free and evaluate/ on the schema alone', () => {
+      const broken = files.flatMap((file) =>
+        importsOf(readFileSync(file, 'utf8')).map((s) => innerViolation(file, s)).filter(Boolean).map((v) => `${relative(SRC, file)}: ${v}`));
+      expect(broken).toEqual([]);
+    });
+
+    it('has one registry entry a technique folder, each exporting its family from index.ts', () => {
+      const techniques = readdirSync(join(SRC, 'ui/techniques')).filter((name) => statSync(join(SRC, 'ui/techniques', name)).isDirectory());
+      const registry = readFileSync(join(SRC, 'ui/registry.ts'), 'utf8');
+      for (const name of techniques) {
+        expect(statSync(join(SRC, 'ui/techniques', name, 'index.ts')).isFile(), name).toBe(true);
+        expect(registry, name).toContain(`./techniques/${name}/index`);
+      }
     });
 
     it('keeps the engine free of clocks, randomness and the DOM', () => {

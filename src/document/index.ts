@@ -9,3 +9,4 @@ export * from './sample';
 export * from './autosave';
 export * from './demos';
 export * from './session';
+export * from './focus';

@@ -32,6 +32,8 @@ export interface SessionState {
   /** The tool in hand in the preview (a family's gizmo: 'rotate', 'move'), or 'none'. */
   readonly tool: string;
   readonly view: Readonly<Record<string, unknown>>;
+  /** Counts requests to frame every view on the project (a whole new project came in). */
+  readonly frameRequest: number;
 }
 
 export class EditorSession {
@@ -45,6 +47,7 @@ export class EditorSession {
       playback: initial.playback ?? { timeSec: 0, playing: false, loop: true },
       tool: initial.tool ?? 'none',
       view: initial.view ?? {},
+      frameRequest: 0,
     };
   }
 
@@ -89,6 +92,11 @@ export class EditorSession {
 
   setTool(tool: string): void {
     if (tool !== this.state.tool) this.set({ ...this.state, tool });
+  }
+
+  /** Asks every view to frame the project again. */
+  requestFrame(): void {
+    this.set({ ...this.state, frameRequest: this.state.frameRequest + 1 });
   }
 
   /** Changes view settings; `onView` hears the result. */

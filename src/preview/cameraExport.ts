@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import type { CameraPath } from '../engine/index';
-import { SHOT_ASPECT } from './cameraRig';
+import { SHOT_ASPECT } from './layers/cameraRig';
 
 /** The camera's node name in exported files. */
 export const CAMERA_NODE = 'PathCamera';

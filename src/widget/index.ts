@@ -1,5 +1,6 @@
-import { memoryStorage, validateProject, type Project, type ProjectStorage, type ProjectStore } from '../document/index';
-import { mountEditor } from '../ui/mountEditor';
+import { memoryStorage, validateProject, type EditorSession, type Project, type ProjectStorage, type ProjectStore } from '../document/index';
+import { mountEditor } from '../ui/shell/mountEditor';
+import { WORKSPACES } from '../ui/workspaces';
 
 export interface MountOptions {
   /** The project to open (checked by the schema); default the sample. */
@@ -14,6 +15,7 @@ export interface MountOptions {
 
 export interface EditorHandle {
   readonly store: ProjectStore;
+  readonly session: EditorSession;
   getProject(): Project;
   /** Replaces the project (one undoable step); a project that fails the schema is refused. */
   setProject(project: unknown): void;
@@ -30,6 +32,7 @@ export async function mount(element: HTMLElement, options: MountOptions = {}): P
   }
   const storage = options.storage === 'browser' ? undefined : options.storage === 'memory' || !options.storage ? memoryStorage() : options.storage;
   const mounted = await mountEditor(element, {
+    workspace: WORKSPACES.path,
     storage, initialProject, onChange: options.onChange, onInput: options.onInput,
     // embedded: the host owns saving unless it asked for the browser's storage, and the
     // editor takes the keyboard only once it was clicked
@@ -38,6 +41,7 @@ export async function mount(element: HTMLElement, options: MountOptions = {}): P
   });
   return {
     store: mounted.store,
+    session: mounted.session,
     getProject: () => mounted.store.project,
     setProject: (project) => {
       const checked = validateProject(project);
@@ -52,7 +56,7 @@ export async function mount(element: HTMLElement, options: MountOptions = {}): P
  * `<inbetween-editor>`: the editor as a custom element. It fills its own box (give it a
  * height), keeps its project in memory (attribute storage="browser" for IndexedDB), and
  * dispatches `change` (project as `detail`) after every finished change and `input` on every
- * live update of a drag, as form controls do.
+ * live update of a drag, as form controls do; the editor's own controls' events stay inside.
  */
 export class InbetweenEditorElement extends HTMLElement {
   private handle: Promise<EditorHandle> | null = null;

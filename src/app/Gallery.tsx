@@ -1,0 +1,114 @@
+import { createCurve, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
+import { GALLERY, type GalleryCard } from './routes';
+
+const W = 220, H = 120;
+const KEYS: [number, number, number][] = [[20, 90, 0], [70, 30, 0], [120, 80, 0], [165, 25, 0], [200, 70, 0]];
+
+/** SVG path data through flat points (stride 3, x and y used). */
+function d(points: Float64Array): string {
+  let out = '';
+  for (let i = 0; i < points.length; i += 3) out += `${i === 0 ? 'M' : 'L'}${points[i]!.toFixed(1)},${points[i + 1]!.toFixed(1)}`;
+  return out;
+}
+const us = (n: number) => Float64Array.from({ length: n + 1 }, (_, i) => i / n);
+
+/** Each card's picture, drawn by the engine it shows (not an image file). */
+function Picture({ kind }: { kind: GalleryCard['picture'] }) {
+  switch (kind) {
+    case 'curves': {
+      const cr = createCurve({ kind: 'catmull-rom', points: KEYS, parameterization: 'centripetal' });
+      const bs = createCurve({ kind: 'b-spline', points: KEYS });
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <path d={d(bs.pointsInto(us(100), new Float64Array(303)))} className="pic-ghost" />
+          <path d={d(cr.pointsInto(us(100), new Float64Array(303)))} className="pic-curve" />
+          {KEYS.map(([x, y], i) => <circle key={i} cx={x} cy={y} r={4} className="pic-key" />)}
+        </svg>
+      );
+    }
+    case 'arc-length': {
+      const curve = createCurve({ kind: 'catmull-rom', points: [[15, 95, 0], [40, 20, 0], [60, 25, 0], [205, 60, 0]], parameterization: 'uniform' });
+      const byLength = parameterizeByArcLength(curve);
+      const n = 16;
+      const atU = curve.pointsInto(us(n), new Float64Array(3 * (n + 1)));
+      const atS = Float64Array.from({ length: n + 1 }, (_, i) => byLength.parameterAt((byLength.length * i) / n));
+      const ticks = curve.pointsInto(atS, new Float64Array(3 * (n + 1)));
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <path d={d(curve.pointsInto(us(120), new Float64Array(363)))} className="pic-curve" />
+          {Array.from({ length: n + 1 }, (_, i) => <circle key={`u${i}`} cx={atU[3 * i]} cy={atU[3 * i + 1]} r={2.5} className="pic-u" />)}
+          {Array.from({ length: n + 1 }, (_, i) => <rect key={`s${i}`} x={ticks[3 * i]! - 1.5} y={ticks[3 * i + 1]! + 5} width={3} height={7} className="pic-tick" />)}
+        </svg>
+      );
+    }
+    case 'speed': {
+      const ease = easeSinePiecewise(0.2, 0.8);
+      // distance s(t) over the card, and under it the speed v(t), at 101 equal times
+      const s = new Float64Array(303), v = new Float64Array(303);
+      for (let i = 0; i <= 100; i++) {
+        s.set([15 + 1.9 * i, 105 - 90 * ease(i / 100), 0], 3 * i);
+        v.set([15 + 1.9 * i, 105 - 40 * ease.velocity(i / 100), 0], 3 * i);
+      }
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <path d={d(s)} className="pic-curve" />
+          <path d={d(v)} className="pic-velocity" />
+        </svg>
+      );
+    }
+    case 'rotation': {
+      const keys = [0, 1.2, 2.4, 3.3].map((a, i) => quatFromAxisAngle(new Float64Array(4), [Math.sin(i), 1, 0.3 * i], a));
+      const spline = createQuaternionSpline(keys, { method: 'bezier' });
+      const nose = new Float64Array(3), q = new Float64Array(4);
+      const points = new Float64Array(3 * 121);
+      for (let i = 0; i <= 120; i++) {
+        rotateVector(nose, spline.at(i / 120, q), [0, 0, 1]);
+        points.set([110 + 48 * nose[0]!, 60 - 48 * nose[1]!, 0], 3 * i);
+      }
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <circle cx={110} cy={60} r={48} className="pic-sphere" />
+          <path d={d(points)} className="pic-curve" />
+        </svg>
+      );
+    }
+    case 'camera': {
+      const helix = createCurve({ kind: 'catmull-rom', points: Array.from({ length: 17 }, (_, k) => [110 + 80 * Math.cos(k / 2), 100 - 5 * k, 30 * Math.sin(k / 2)] as [number, number, number]) });
+      const at = helix.pointsInto(us(8), new Float64Array(27));
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <path d={d(helix.pointsInto(us(160), new Float64Array(483)))} className="pic-curve" />
+          {Array.from({ length: 9 }, (_, i) => (
+            <g key={i}>
+              <line x1={at[3 * i]} y1={at[3 * i + 1]} x2={at[3 * i]! + 10} y2={at[3 * i + 1]} className="pic-right" />
+              <line x1={at[3 * i]} y1={at[3 * i + 1]} x2={at[3 * i]} y2={at[3 * i + 1]! - 10} className="pic-up" />
+            </g>
+          ))}
+        </svg>
+      );
+    }
+  }
+}
+
+/** `#/`: one card per technique, each with a picture and a sentence, opening its demo. */
+export function Gallery() {
+  return (
+    <div className="gallery">
+      <header>
+        <h1>inbetween</h1>
+        <p>The frames between an animator's keys: every technique of the interpolation chapter, to see and to shape. Pick one to open its demo.</p>
+      </header>
+      <ul className="cards">
+        {GALLERY.map((card) => (
+          <li key={card.id}>
+            <a className="card" href={card.href} data-testid={`card-${card.id}`}>
+              <Picture kind={card.picture} />
+              <strong>{card.title}</strong>
+              <span>{card.sentence}</span>
+            </a>
+          </li>
+        ))}
+      </ul>
+    </div>
+  );
+}

@@ -1,0 +1,46 @@
+import type { Workspace } from '../ui/shell/workspace';
+import { WORKSPACES } from '../ui/workspaces';
+
+/** Each route a workspace of ui/workspaces.ts, by its id (`#/path`); `#/` is the gallery. */
+const ROUTED: Readonly<Record<string, Workspace>> = WORKSPACES;
+
+/** A route: the gallery, or a workspace with an optional panel to open and demo to load. */
+export type Route =
+  | { kind: 'gallery' }
+  | { kind: 'workspace'; workspace: Workspace; tab: string | null; demo: string | null }
+  | { kind: 'unknown'; hash: string };
+
+/** Reads `#/path?tab=camera&demo=helix` and the like. */
+export function parseRoute(hash: string): Route {
+  const [pathPart, query = ''] = hash.replace(/^#/, '').split('?');
+  const name = (pathPart ?? '').replace(/^\/+|\/+$/g, '');
+  if (name === '') return { kind: 'gallery' };
+  const workspace = ROUTED[name];
+  if (!workspace) return { kind: 'unknown', hash };
+  const params = new URLSearchParams(query);
+  return { kind: 'workspace', workspace, tab: params.get('tab'), demo: params.get('demo') };
+}
+
+/** One card of the gallery: a technique of the chapter, what it is, and where its demo opens. */
+export interface GalleryCard {
+  readonly id: string;
+  readonly title: string;
+  readonly sentence: string;
+  /** The route it opens. */
+  readonly href: string;
+  /** Which picture to draw (drawn in code from the engine: see Gallery.tsx). */
+  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera';
+}
+
+export const GALLERY: readonly GalleryCard[] = [
+  { id: 'curves', title: 'Curves through keys', picture: 'curves', href: '#/path?tab=speed',
+    sentence: 'Nine formulations from Lagrange to Kochanek-Bartels: drag keys in a top and a front view and switch the curve through them.' },
+  { id: 'arc-length', title: 'Arc length', picture: 'arc-length', href: '#/path?tab=speed',
+    sentence: 'Ticks at equal distance against equal steps in u, and the chapter\'s six ways of measuring length side by side.' },
+  { id: 'speed', title: 'Ease in, ease out', picture: 'speed', href: '#/path?tab=speed',
+    sentence: 'Eases, distance-time keys and a velocity curve you draw: how fast the plane travels its path.' },
+  { id: 'rotation', title: 'Orientation keys', picture: 'rotation', href: '#/path?tab=rotation',
+    sentence: 'Quaternion keys turned by slerp, Bezier on the sphere, squad or a C2 spline, with the nose drawn on a sphere.' },
+  { id: 'camera', title: 'A camera on a path', picture: 'camera', href: '#/path?tab=camera&demo=helix',
+    sentence: 'Frenet frames flip; rotation-minimizing frames, head up and a center of interest do not. Fly the helix and see.' },
+];

@@ -1,0 +1,43 @@
+import type * as THREE from 'three';
+import type { EditorSession, EvaluatedProject, ProjectStore, SessionState } from '../document/index';
+import type { PreviewScene } from './scene';
+
+/** What a layer is given: the scene to draw in, and the stores its gizmos edit. */
+export interface LayerContext {
+  readonly scene: PreviewScene;
+  readonly store: ProjectStore;
+  readonly session: EditorSession;
+  /** What every layer keeps out of the shot through the camera (see PreviewLayer.hiddenInShot). */
+  hiddenInShot(): readonly THREE.Object3D[];
+}
+
+/**
+ * A second view a layer draws into a canvas of its own, beside the overview (the shot
+ * through the camera): shown while `shown(state)`, its message when it cannot draw.
+ */
+export interface ExtraView {
+  readonly id: string;
+  readonly label: string;
+  shown(state: SessionState): boolean;
+  attach(canvas: HTMLCanvasElement | null): void;
+  resize(widthPx: number, heightPx: number): void;
+  message(evaluated: EvaluatedProject): string | null;
+}
+
+/**
+ * One family's part of the 3D preview: it adds its objects to the scene when made, redraws
+ * them from the evaluated project and the session when either changes (update), places
+ * what moves at a time (setTime), and takes everything away again (dispose).
+ */
+export interface PreviewLayer {
+  update(evaluated: EvaluatedProject, state: SessionState): void;
+  setTime(timeSec: number): void;
+  /** Grows `box` by what this layer shows, for Frame. */
+  expandBounds?(box: THREE.Box3): void;
+  /** What must not be seen through the camera flying the path (it rides there). */
+  hiddenInShot?(): readonly THREE.Object3D[];
+  readonly extraView?: ExtraView;
+  dispose(): void;
+}
+
+export type LayerFactory = (context: LayerContext) => PreviewLayer;

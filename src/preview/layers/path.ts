@@ -1,0 +1,97 @@
+import * as THREE from 'three';
+import { focusOf, movePathKey, type EvaluatedProject, type Id, type SessionState } from '../../document/index';
+import type { LayerContext, PreviewLayer } from '../layer';
+import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
+
+const PATH_SAMPLES = 512;
+
+/**
+ * The path family in 3D: the curve as a line, its keys as balls (the selected one larger,
+ * in the accent colour), and with the Move tool a translate gizmo on the selected key that
+ * drags it (one drag, one undo step; Escape puts it back).
+ */
+export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
+  const line = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.path }));
+  const keys = new THREE.Group();
+  const keyGeometry = new THREE.SphereGeometry(0.12, 16, 12);
+  const keyMaterial = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.key });
+  const selectedMaterial = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.selected, emissive: 0x442200 });
+  const bounds = new THREE.Box3();
+  const moveTarget = new THREE.Object3D();
+  scene.scene.add(line, keys, moveTarget);
+  let shownPath: EvaluatedProject['paths'][string] | null = null;
+  let drag: { pathId: Id; keyId: Id } | null = null;
+  let handlers: GizmoHandlers<Float64Array> | null = null;
+  const gizmo = scene.makeGizmo('translate', () => handlers, () => Float64Array.of(moveTarget.position.x, moveTarget.position.y, moveTarget.position.z));
+  const onEscape = (event: KeyboardEvent) => {
+    if (event.key !== 'Escape' || !drag || !store.inGesture) return;
+    event.stopImmediatePropagation();
+    store.cancelGesture();
+    drag = null;
+  };
+  window.addEventListener('keydown', onEscape, true);
+
+  return {
+    update(evaluated: EvaluatedProject, state: SessionState) {
+      const { pathId } = focusOf(evaluated.project);
+      const path = pathId ? evaluated.paths[pathId] ?? null : null;
+      if (path !== shownPath) {
+        shownPath = path;
+        const geometry = line.geometry;
+        if (path?.curve) {
+          const us = new Float64Array(PATH_SAMPLES + 1).map((_, i) => i / PATH_SAMPLES);
+          geometry.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(path.curve.pointsInto(us, new Float64Array(us.length * 3))), 3));
+        } else {
+          geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(0), 3));
+        }
+        geometry.computeBoundingSphere();
+      }
+      const selection = state.selection;
+      const selectedKey = selection?.family === 'path' && selection.recordId === pathId ? selection.keyId : null;
+      keys.clear();
+      bounds.makeEmpty();
+      for (const key of path?.path.keys ?? []) {
+        const selected = key.id === selectedKey;
+        const mesh = new THREE.Mesh(keyGeometry, selected ? selectedMaterial : keyMaterial);
+        mesh.position.set(...key.position);
+        if (selected) mesh.scale.setScalar(1.4);
+        keys.add(mesh);
+        bounds.expandByPoint(mesh.position);
+      }
+      const key = path?.path.keys.find((k) => k.id === selectedKey);
+      if (state.tool === 'move' && key && pathId) {
+        const keyId = key.id;
+        handlers = {
+          onStart: () => {
+            drag = { pathId, keyId };
+            store.beginGesture(`Move key ${path!.path.keys.findIndex((k) => k.id === keyId) + 1}`);
+          },
+          onChange: (p) => {
+            if (drag && store.inGesture) store.updateGesture((project) => movePathKey(project, drag!.pathId, drag!.keyId, [p[0]!, p[1]!, p[2]!]));
+          },
+          onEnd: () => {
+            if (drag && store.inGesture) store.endGesture();
+            drag = null;
+          },
+        };
+        if (!gizmo.dragging) moveTarget.position.set(...key.position);
+        scene.showGizmo(gizmo, moveTarget);
+      } else {
+        handlers = null;
+        scene.showGizmo(gizmo, null);
+      }
+    },
+    setTime() {},
+    expandBounds(box) {
+      box.union(bounds);
+    },
+    hiddenInShot: () => [keys],
+    dispose() {
+      window.removeEventListener('keydown', onEscape, true);
+      scene.showGizmo(gizmo, null);
+      scene.scene.remove(line, keys, moveTarget);
+      line.geometry.dispose();
+      keyGeometry.dispose();
+    },
+  };
+}

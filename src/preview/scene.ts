@@ -1,0 +1,208 @@
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
+
+/** Where the overview looks from: orbiting in perspective, or straight down an axis in orthographic projection. */
+export type ViewPreset = 'perspective' | 'top' | 'front' | 'side';
+
+export const PREVIEW_COLORS = {
+  background: 0x1a1d24,
+  ground: 0x2b2f37,
+  path: 0x7fb2ff,
+  key: 0xe8e8e8,
+  selected: 0xffa94d,
+  object: 0xff6b6b,
+  frames: 0xb7e07a,
+};
+
+const PRESET_DIRECTIONS: Record<Exclude<ViewPreset, 'perspective'>, THREE.Vector3> = {
+  top: new THREE.Vector3(0, 1, 0),
+  front: new THREE.Vector3(0, 0, 1),
+  side: new THREE.Vector3(1, 0, 0),
+};
+
+export interface GizmoHandlers<T> {
+  onStart(): void;
+  onChange(value: T): void;
+  onEnd(): void;
+}
+
+/**
+ * The 3D preview's stage: the renderer, the overview's perspective and orthographic
+ * cameras with orbit controls, lights, grid, ground and scenery. Layers add what they
+ * show; the scene knows no family. Renders only when asked.
+ */
+export class PreviewScene {
+  readonly renderer: THREE.WebGLRenderer;
+  readonly scene = new THREE.Scene();
+  private readonly perspective = new THREE.PerspectiveCamera(45, 1, 0.05, 500);
+  private readonly orthographic = new THREE.OrthographicCamera(-10, 10, 10, -10, -500, 500);
+  private activeCamera: THREE.PerspectiveCamera | THREE.OrthographicCamera = this.perspective;
+  private preset: ViewPreset = 'perspective';
+  private readonly controls: OrbitControls;
+  private aspect = 1;
+  private readonly gizmos = new Set<TransformControls>();
+  private readonly afterRender = new Set<() => void>();
+
+  constructor(canvas: HTMLCanvasElement) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(Math.min(2, globalThis.devicePixelRatio ?? 1));
+    this.scene.background = new THREE.Color(PREVIEW_COLORS.background);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x303040, 1.6));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(4, 10, 6);
+    this.scene.add(sun);
+    this.scene.add(new THREE.GridHelper(40, 40, 0x5d6370, 0x3e434e), new THREE.AxesHelper(1.5), makeScenery());
+    this.perspective.position.set(7, 9, 12);
+    this.controls = new OrbitControls(this.perspective, canvas);
+    this.controls.enableDamping = false;
+    this.controls.minDistance = 0.5;
+    this.controls.addEventListener('change', () => this.render());
+  }
+
+  get camera(): THREE.Camera {
+    return this.activeCamera;
+  }
+
+  /** Calls `draw` after every render of the overview (a second view: the shot); returns its removal. */
+  onRender(draw: () => void): () => void {
+    this.afterRender.add(draw);
+    return () => this.afterRender.delete(draw);
+  }
+
+  /**
+   * Points the overview at `box`: from above and to the side, or down its axis in a preset.
+   * The distances scale with the box, so any path the project allows (to 1e6) fits.
+   */
+  frame(box: THREE.Box3): void {
+    if (box.isEmpty()) return;
+    const center = box.getCenter(new THREE.Vector3());
+    const radius = Math.max(2, box.getSize(new THREE.Vector3()).length() / 2);
+    // far enough to hold the whole box, near enough for depth precision
+    this.perspective.near = Math.max(0.05, radius / 2000);
+    this.perspective.far = Math.max(500, radius * 40);
+    this.perspective.updateProjectionMatrix();
+    this.controls.maxDistance = Math.max(150, radius * 20);
+    if (this.preset === 'perspective') {
+      const direction = new THREE.Vector3(0.45, 0.55, 0.7).normalize();
+      this.perspective.position.copy(center).addScaledVector(direction, radius * 2.6);
+    } else {
+      const half = radius * 1.2;
+      this.orthographic.left = -half * this.aspect;
+      this.orthographic.right = half * this.aspect;
+      this.orthographic.top = half;
+      this.orthographic.bottom = -half;
+      this.orthographic.near = -radius * 20;
+      this.orthographic.far = radius * 20;
+      this.orthographic.zoom = 1;
+      this.orthographic.updateProjectionMatrix();
+      this.orthographic.position.copy(center).addScaledVector(PRESET_DIRECTIONS[this.preset], radius * 4);
+      if (this.preset === 'top') this.orthographic.up.set(0, 0, -1);
+      else this.orthographic.up.set(0, 1, 0);
+    }
+    this.controls.target.copy(center);
+    this.controls.update();
+    this.render();
+  }
+
+  /**
+   * Perspective (orbit freely) or an orthographic view down an axis: top (looking down -y),
+   * front (down -z) or side (down -x); in those the overview pans and zooms but does not turn.
+   */
+  setViewPreset(preset: ViewPreset, box: THREE.Box3): void {
+    this.preset = preset;
+    this.activeCamera = preset === 'perspective' ? this.perspective : this.orthographic;
+    this.controls.object = this.activeCamera;
+    this.controls.enableRotate = preset === 'perspective';
+    for (const gizmo of this.gizmos) gizmo.camera = this.activeCamera;
+    this.frame(box);
+  }
+
+  /**
+   * A TransformControls gizmo that pauses orbiting while it is dragged and reports the
+   * drag to whatever handlers are current: its start, each change (as `read` gives it) and
+   * its end. Added to the scene by attach, taken away by detach.
+   */
+  makeGizmo<T>(mode: 'rotate' | 'translate', handlers: () => GizmoHandlers<T> | null, read: () => T): TransformControls {
+    const gizmo = new TransformControls(this.activeCamera, this.renderer.domElement);
+    gizmo.setMode(mode);
+    gizmo.size = 0.8;
+    gizmo.addEventListener('dragging-changed', (event) => {
+      this.controls.enabled = !event.value;
+      if (event.value) handlers()?.onStart();
+      else handlers()?.onEnd();
+    });
+    gizmo.addEventListener('objectChange', () => handlers()?.onChange(read()));
+    gizmo.addEventListener('change', () => this.render());
+    this.gizmos.add(gizmo);
+    return gizmo;
+  }
+
+  showGizmo(gizmo: TransformControls, on: THREE.Object3D | null): void {
+    if (on) {
+      gizmo.attach(on);
+      this.scene.add(gizmo.getHelper());
+    } else {
+      gizmo.detach();
+      this.scene.remove(gizmo.getHelper());
+    }
+  }
+
+  /** The gizmos' helpers: never part of the shot through the camera. */
+  gizmoHelpers(): THREE.Object3D[] {
+    return [...this.gizmos].map((g) => g.getHelper());
+  }
+
+  resize(width: number, height: number): void {
+    if (width <= 0 || height <= 0) return;
+    this.renderer.setSize(width, height, false);
+    const aspect = width / height;
+    this.orthographic.left *= aspect / this.aspect;
+    this.orthographic.right *= aspect / this.aspect;
+    this.orthographic.updateProjectionMatrix();
+    this.aspect = aspect;
+    this.perspective.aspect = aspect;
+    this.perspective.updateProjectionMatrix();
+    this.render();
+  }
+
+  render(): void {
+    this.renderer.render(this.scene, this.activeCamera);
+    for (const draw of this.afterRender) draw();
+  }
+
+  dispose(): void {
+    this.controls.dispose();
+    for (const gizmo of this.gizmos) gizmo.dispose();
+    this.renderer.dispose();
+  }
+}
+
+/**
+ * A ring of pillars and a few blocks on the ground: something for the path camera to see,
+ * so that its turning, banking and flips read in the shot.
+ */
+function makeScenery(): THREE.Group {
+  const group = new THREE.Group();
+  const colours = [0x4f6d7a, 0x6d597a, 0x7a6d4f, 0x4f7a5c];
+  for (let i = 0; i < 12; i++) {
+    const a = (i / 12) * Math.PI * 2;
+    const height = 1.5 + 2.5 * ((i * 7) % 5) / 4;
+    const pillar = new THREE.Mesh(new THREE.BoxGeometry(0.8, height, 0.8), new THREE.MeshStandardMaterial({ color: colours[i % 4] }));
+    pillar.position.set(13 * Math.cos(a), height / 2, 13 * Math.sin(a));
+    group.add(pillar);
+  }
+  // a ground lighter than the sky, out to a far edge, so the shot through the camera has a
+  // horizon to read roll by; drawn first and without depth, a backdrop that never hides a
+  // path dipping just below y = 0
+  const ground = new THREE.Mesh(new THREE.CircleGeometry(150, 96), new THREE.MeshBasicMaterial({
+    color: PREVIEW_COLORS.ground, side: THREE.DoubleSide, depthWrite: false,
+  }));
+  ground.rotation.x = -Math.PI / 2;
+  ground.renderOrder = -1;
+  group.add(ground);
+  const block = new THREE.Mesh(new THREE.BoxGeometry(1.2, 0.6, 1.2), new THREE.MeshStandardMaterial({ color: 0x8a8f99 }));
+  block.position.set(0, 0.3, 0);
+  group.add(block);
+  return group;
+}

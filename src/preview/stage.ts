@@ -1,0 +1,89 @@
+import * as THREE from 'three';
+import { evaluateProject, focusOf, type EditorSession, type EvaluatedProject, type ProjectStore, type SessionState } from '../document/index';
+import type { ExtraView, LayerFactory, PreviewLayer } from './layer';
+import { PreviewScene, type ViewPreset } from './scene';
+
+/**
+ * The preview as a whole: the scene and one layer from each factory, redrawn from the
+ * project store and the session directly (outside React), the picture drawn once an
+ * animation frame at most. Layers get update() when the project, the selection, the tool
+ * or the view changed, setTime() when only the playhead moved.
+ */
+export class PreviewStage {
+  readonly scene: PreviewScene;
+  readonly layers: readonly PreviewLayer[];
+  /** The second views the layers draw (the shot through the camera). */
+  readonly extraViews: readonly ExtraView[];
+  private shown: { evaluated: EvaluatedProject | null; state: SessionState | null } = { evaluated: null, state: null };
+  private framed = false;
+  private pending = 0;
+  private readonly stops: (() => void)[];
+
+  /** `framePoints` adds what families want in view beyond the layers' own bounds (flat xyz). */
+  constructor(canvas: HTMLCanvasElement, factories: readonly LayerFactory[], private readonly store: ProjectStore,
+    private readonly session: EditorSession, private readonly framePoints: () => ArrayLike<number>) {
+    this.scene = new PreviewScene(canvas);
+    const layers: PreviewLayer[] = [];
+    const context = { scene: this.scene, store, session, hiddenInShot: () => layers.flatMap((l) => l.hiddenInShot?.() ?? []) };
+    for (const make of factories) layers.push(make(context));
+    this.layers = layers;
+    this.extraViews = layers.flatMap((l) => (l.extraView ? [l.extraView] : []));
+    const schedule = () => {
+      if (!this.pending) this.pending = requestAnimationFrame(() => this.refresh());
+    };
+    this.stops = [store.subscribe(schedule), session.subscribe(schedule)];
+    this.refresh();
+  }
+
+  /** Brings every layer up to the project and the session now, and draws. */
+  refresh(): void {
+    this.pending = 0;
+    const evaluated = evaluateProject(this.store.project);
+    const state = this.session.getSnapshot();
+    const last = this.shown.state;
+    if (evaluated !== this.shown.evaluated || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view) {
+      for (const layer of this.layers) layer.update(evaluated, state);
+    } else if (last.playback.timeSec !== state.playback.timeSec) {
+      for (const layer of this.layers) layer.setTime(state.playback.timeSec);
+    }
+    this.shown = { evaluated, state };
+    // the first time there is a path to see, the overview frames it
+    if (!this.framed) {
+      const { pathId } = focusOf(this.store.project);
+      if (pathId && (this.store.project.paths[pathId]?.keys.length ?? 0) > 1) {
+        this.framed = true;
+        this.frame();
+        return;
+      }
+    }
+    this.scene.render();
+  }
+
+  private bounds(): THREE.Box3 {
+    const box = new THREE.Box3();
+    for (const layer of this.layers) layer.expandBounds?.(box);
+    const extra = this.framePoints();
+    for (let i = 0; i + 2 < extra.length; i += 3) box.expandByPoint(new THREE.Vector3(extra[i], extra[i + 1], extra[i + 2]));
+    return box;
+  }
+
+  /** Frames the overview on everything the layers show. */
+  frame(): void {
+    this.scene.frame(this.bounds());
+  }
+
+  setViewPreset(preset: ViewPreset): void {
+    this.scene.setViewPreset(preset, this.bounds());
+  }
+
+  resize(widthPx: number, heightPx: number): void {
+    this.scene.resize(widthPx, heightPx);
+  }
+
+  dispose(): void {
+    for (const stop of this.stops) stop();
+    cancelAnimationFrame(this.pending);
+    for (const layer of this.layers) layer.dispose();
+    this.scene.dispose();
+  }
+}

@@ -1,0 +1,86 @@
+import { createContext, useCallback, useContext, useSyncExternalStore } from 'react';
+import {
+  evaluateProject, focusOf,
+  type EditorSession, type EvaluatedProject, type Focus, type Project, type ProjectStore, type SessionState,
+} from '../../document/index';
+import type { OrthoOverlay } from './orthoOverlay';
+
+export interface Notice {
+  readonly kind: 'error' | 'info';
+  readonly text: string;
+}
+
+/**
+ * What every panel works with, outside React: the project store (with undo), the session
+ * (selection, playback, tool, view), and the shell's ways to speak and to frame the views.
+ * React only reads these and sends commands (tldraw's split of editor and components).
+ */
+export interface EditorContextValue {
+  readonly store: ProjectStore;
+  readonly session: EditorSession;
+  /** Says something in the shell's notice line. */
+  notify(notice: Notice | null): void;
+  /** Frames every view on the project (after a whole new project came in). */
+  reframe(): void;
+  /** Counts reframe() calls: views frame again when it changes. */
+  readonly frameRequest: number;
+  /** What other families draw in orthographic 2D views (the camera's target in the path's views). */
+  readonly orthoOverlays: readonly OrthoOverlay[];
+  /** Points every family wants a framed view to include (flat xyz). */
+  framePoints(evaluated: EvaluatedProject): number[];
+}
+
+export const EditorContext = createContext<EditorContextValue | null>(null);
+
+export function useEditor(): EditorContextValue {
+  const value = useContext(EditorContext);
+  if (!value) throw new Error('useEditor outside an EditorContext');
+  return value;
+}
+
+/** The project now; re-renders when it changes. */
+export function useProject(): Project {
+  const { store } = useEditor();
+  return useSyncExternalStore(store.subscribe, store.getSnapshot);
+}
+
+/** The project evaluated (memoized, so this is cheap when nothing changed). */
+export function useEvaluated(): EvaluatedProject {
+  return evaluateProject(useProject());
+}
+
+export function useSession(): SessionState {
+  const { session } = useEditor();
+  return useSyncExternalStore(session.subscribe, session.getSnapshot);
+}
+
+/** The records this workspace edits. */
+export function useFocus(): Focus {
+  return focusOf(useProject());
+}
+
+/** The playhead, kept within the scene. */
+export function usePlayhead(): number {
+  const duration = useProject().durationSec;
+  return Math.min(duration, Math.max(0, useSession().playback.timeSec));
+}
+
+/**
+ * A view setting of the session (not the project, not undone): its value (or `fallback`
+ * when unset or of another type) and a setter.
+ */
+type Widen<T> = T extends boolean ? boolean : T extends number ? number : T;
+
+export function useViewSetting<T extends string | number | boolean>(name: string, fallback: T): [Widen<T>, (value: Widen<T>) => void] {
+  const { session } = useEditor();
+  const raw = useSession().view[name];
+  const value = (typeof raw === typeof fallback ? raw : fallback) as Widen<T>;
+  const set = useCallback((next: Widen<T>) => session.setView({ [name]: next }), [session, name]);
+  return [value, set];
+}
+
+/** Goes to a time, on a frame, as a frame-based tool's scrubbing does; stops playback. */
+export function goToTime(store: ProjectStore, session: EditorSession, timeSec: number): void {
+  const { durationSec, fps } = store.project;
+  session.setPlayback({ playing: false, timeSec: Math.min(durationSec, Math.max(0, Math.round(timeSec * fps) / fps)) });
+}

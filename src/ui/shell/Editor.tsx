@@ -1,0 +1,217 @@
+import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
+import {
+  emptyProject, parseProject, replaceProject, serializeProject, setName,
+  type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type ProjectStore, type SaveState,
+} from '../../document/index';
+import { EditorContext, useEditor, useProject, useSession, type EditorContextValue, type Notice } from '../kit/editorContext';
+import type { TechniqueFamily } from '../kit/family';
+import { PanelBoundary } from './PanelBoundary';
+import { PreviewPanel } from './PreviewPanel';
+import { useShortcuts } from './shortcuts';
+import { usePlayback } from './usePlayback';
+import type { Workspace } from './workspace';
+import './styles.css';
+
+/** What the shell shows of the autosave, and the two ways out of a conflict with another tab. */
+export interface AutosaveStatus {
+  readonly state: SaveState;
+  readonly conflict: AutosaveConflict | null;
+  readonly copies: readonly KeptCopy[];
+  takeTheirs(): void;
+  keepMine(): void;
+  openCopy(id: string): void;
+}
+
+export interface EditorProps {
+  store: ProjectStore;
+  session: EditorSession;
+  workspace: Workspace;
+  families: readonly TechniqueFamily[];
+  /** The autosave's state, for the status line; undefined: the host keeps the project. */
+  autosave?: AutosaveStatus;
+  /** A message to show once (e.g. why an autosaved project could not be opened). */
+  initialNotice?: string | null;
+  /** 'page': shortcuts work anywhere (the editor is the page); 'focus': only once the editor was clicked (embedded). */
+  keyboard?: 'page' | 'focus';
+}
+
+/** What a file that is not a project is, in words, without its raw bytes. */
+function describeUnreadable(name: string, text: string): string | null {
+  if (text.startsWith('\u0089PNG')) return `${name} is a PNG image, not an inbetween project (a .inbetween.json file).`;
+  if (text.startsWith('\u00ff\u00d8\u00ff') || text.startsWith('\ufffd\ufffd\ufffd')) return `${name} looks like an image or other binary file, not an inbetween project (a .inbetween.json file).`;
+  // control characters other than tabs and line breaks: binary, whatever its name says
+  if (/[\u0000-\u0008\u000e-\u001f]/.test(text.slice(0, 4096))) return `${name} is a binary file, not an inbetween project (a .inbetween.json file).`;
+  return null;
+}
+
+/**
+ * The editor's frame: top bar (name, undo, files, save state), the workspace's main panels
+ * beside the preview, and its tab panels below; the shortcuts and playback. It knows the
+ * families it is given, never a family by name.
+ */
+export function Editor({ store, session, workspace, families, autosave, initialNotice = null, keyboard = 'page' }: EditorProps) {
+  const root = useRef<HTMLDivElement>(null);
+  // embedded in a host page, the editor takes shortcuts only after a click inside it
+  const active = useRef(keyboard === 'page');
+  useEffect(() => {
+    if (keyboard === 'page') return;
+    const onPointer = (event: PointerEvent) => {
+      active.current = root.current?.contains(event.target as Node) ?? false;
+    };
+    window.addEventListener('pointerdown', onPointer, true);
+    return () => window.removeEventListener('pointerdown', onPointer, true);
+  }, [keyboard]);
+  const [notice, setNotice] = useState<Notice | null>(initialNotice ? { kind: 'error', text: initialNotice } : null);
+  // information fades after a while; a refusal stays until it is dismissed
+  useEffect(() => {
+    if (notice?.kind !== 'info') return;
+    const timer = setTimeout(() => setNotice(null), 6000);
+    return () => clearTimeout(timer);
+  }, [notice]);
+  const frameRequest = useSyncExternalStore(session.subscribe, () => session.getSnapshot().frameRequest);
+  const reframe = useCallback(() => session.requestFrame(), [session]);
+  const orthoOverlays = useMemo(() => families.flatMap((f) => f.viewOverlays ?? []), [families]);
+  const framePoints = useCallback((evaluated: EvaluatedProject) => families.flatMap((f) => Array.from(f.framePoints?.(evaluated) ?? [])), [families]);
+  const editor: EditorContextValue = useMemo(() => ({
+    store, session, notify: setNotice, reframe, frameRequest, orthoOverlays, framePoints,
+  }), [store, session, reframe, frameRequest, orthoOverlays, framePoints]);
+  useShortcuts(editor, families, active);
+
+  return (
+    <EditorContext.Provider value={editor}>
+      <div className="editor" ref={root}>
+        <TopBar workspace={workspace} autosave={autosave} onNotice={setNotice} />
+        {notice && (
+          <div className={`notice ${notice.kind}`} role={notice.kind === 'error' ? 'alert' : 'status'} data-testid="notice">
+            <span>{notice.text}</span>
+            <button type="button" onClick={() => setNotice(null)} aria-label="Dismiss">×</button>
+          </div>
+        )}
+        {autosave?.conflict && <ConflictBanner autosave={autosave} />}
+        <Body families={families} workspace={workspace} />
+      </div>
+    </EditorContext.Provider>
+  );
+}
+
+function Body({ families, workspace }: { families: readonly TechniqueFamily[]; workspace: Workspace }) {
+  const { store, session } = useEditor();
+  const project = useProject();
+  const state = useSession();
+  usePlayback(store, session, state.playback.playing);
+  const main = families.flatMap((f) => f.panels.filter((p) => p.slot === 'main'));
+  const tabs = families.flatMap((f) => f.panels.filter((p) => p.slot === 'tab'));
+  const requested = state.view['shell.tab'];
+  const tab = tabs.find((t) => t.id === requested) ?? tabs.find((t) => t.id === workspace.defaultTab) ?? tabs[0];
+  return (
+    <PanelBoundary resetKey={project} onUndo={() => store.undo()}
+      onSample={() => store.apply('New project from sample', (p) => replaceProject(p, workspace.sampleProject()))}>
+      <main className="workspace">
+        <div className="main-panels">{main.map(({ id, component: Panel }) => <Panel key={id} />)}</div>
+        <PreviewPanel families={families} />
+        {tab && (
+          <div className="bottom-area">
+            <div className="tabs" role="tablist">
+              {tabs.map((t) => (
+                <button key={t.id} type="button" role="tab" aria-selected={t === tab} data-testid={`tab-${t.id}`}
+                  className={t === tab ? 'active' : ''} onClick={() => session.setView({ 'shell.tab': t.id })}>
+                  {t.title(project)}
+                </button>
+              ))}
+            </div>
+            <tab.component />
+          </div>
+        )}
+      </main>
+    </PanelBoundary>
+  );
+}
+
+function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autosave?: AutosaveStatus; onNotice: (notice: Notice | null) => void }) {
+  const { store, session, reframe } = useEditor();
+  const project = useProject();
+  // re-render when the history changes without the project changing (the end of a drag)
+  useSyncExternalStore(store.subscribeCommits, () => store.historyVersion);
+  const fileInput = useRef<HTMLInputElement>(null);
+
+  const replace = (label: string, next: typeof project) => {
+    store.apply(label, (p) => replaceProject(p, next));
+    session.select(null);
+    reframe();
+  };
+  const download = () => {
+    const blob = new Blob([serializeProject(store.project)], { type: 'application/json' });
+    const url = URL.createObjectURL(blob);
+    const link = document.createElement('a');
+    link.href = url;
+    link.download = `${(store.project.name || 'project').replace(/[^\w.-]+/g, '_')}.inbetween.json`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(url), 1000);
+  };
+  const open = async (file: File) => {
+    const text = await file.text();
+    const unreadable = describeUnreadable(file.name, text);
+    if (unreadable) {
+      onNotice({ kind: 'error', text: `Could not open it: ${unreadable} Your project was not changed.` });
+      return;
+    }
+    const result = parseProject(text);
+    if (!result.ok) {
+      onNotice({ kind: 'error', text: `Could not open ${file.name}: ${result.error}. Your project was not changed.` });
+      return;
+    }
+    const version = store.historyVersion;
+    replace(`Open ${file.name}`, result.project);
+    onNotice({
+      kind: 'info',
+      text: store.historyVersion === version ? `Opened ${file.name}: it is the project you already had.` : `Opened ${file.name}. Undo (Ctrl+Z) brings back the project you had.`,
+    });
+  };
+  const saveState = autosave?.state;
+  return (
+    <header className="topbar">
+      <a className="brand" href="#/" title="All techniques">inbetween</a>
+      <span className="muted workspace-name">{workspace.label}</span>
+      <input className="project-name" aria-label="Project name" defaultValue={project.name} key={project.name}
+        onBlur={(e) => e.target.value !== project.name && store.apply('Rename project', (p) => setName(p, e.target.value))}
+        onKeyDown={(e) => e.key === 'Enter' && (e.target as HTMLInputElement).blur()} />
+      <button type="button" data-testid="undo" disabled={!store.canUndo} onClick={() => store.undo()} title={store.undoLabel ? `Undo ${store.undoLabel} (Ctrl+Z)` : 'Nothing to undo'}>Undo</button>
+      <button type="button" data-testid="redo" disabled={!store.canRedo} onClick={() => store.redo()} title={store.redoLabel ? `Redo ${store.redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo'}>Redo</button>
+      <span className="spacer" />
+      <button type="button" data-testid="new" onClick={() => replace('New project', emptyProject())} title="Start from an empty project (undoable)">New</button>
+      <button type="button" data-testid="sample" onClick={() => replace('New project from sample', workspace.sampleProject())} title="Replace the project with the sample (undoable)">Sample</button>
+      <button type="button" data-testid="open" onClick={() => fileInput.current?.click()}>Open…</button>
+      <input ref={fileInput} type="file" accept=".json,application/json" hidden data-testid="open-file"
+        onChange={(e) => {
+          const file = e.target.files?.[0];
+          e.target.value = '';
+          if (file) void open(file);
+        }} />
+      <button type="button" data-testid="download" onClick={download}>Download</button>
+      {autosave && autosave.copies.length > 0 && (
+        <select value="" data-testid="kept-copies" aria-label="Kept copies" title="Versions kept when two tabs edited this project"
+          onChange={(e) => e.target.value && autosave.openCopy(e.target.value)}>
+          <option value="">Kept copies ({autosave.copies.length})…</option>
+          {autosave.copies.map((c) => <option key={c.id} value={c.id}>{c.name || 'Untitled'} · {new Date(c.savedAt).toLocaleString()}</option>)}
+        </select>
+      )}
+      <span className={`save-state ${saveState ?? ''}`} data-testid="save-state">
+        {saveState === 'saving' ? 'Saving…' : saveState === 'error' ? 'Not saved!' : saveState === 'saved' ? 'Saved' : saveState === 'conflict' ? 'Not saved: see above' : ''}
+      </span>
+    </header>
+  );
+}
+
+function ConflictBanner({ autosave }: { autosave: AutosaveStatus }) {
+  const conflict = autosave.conflict!;
+  return (
+    <div className="conflict" role="alert" data-testid="conflict">
+      <span>
+        <strong>This project was changed in another tab</strong> ({new Date(conflict.savedAt).toLocaleTimeString()}). This tab stopped saving so neither is lost.
+        {conflict.theirs ? ' Open the other tab\'s version (yours is kept as a copy), or keep this tab\'s (theirs is kept as a copy).' : ` The other tab's version cannot be opened here (${conflict.error}); keeping this tab's keeps it as a copy.`}
+      </span>
+      {conflict.theirs && <button type="button" data-testid="conflict-theirs" onClick={autosave.takeTheirs}>Open the other tab's version</button>}
+      <button type="button" data-testid="conflict-mine" onClick={autosave.keepMine}>Keep this tab's version</button>
+    </div>
+  );
+}

@@ -1,0 +1,146 @@
+import { StrictMode, useSyncExternalStore } from 'react';
+import { createRoot } from 'react-dom/client';
+import {
+  EditorSession, indexedDbStorage, listCopies, loadAutosaved, loadCopy, ProjectStore, replaceProject, startAutosave,
+  type Autosave, type AutosaveConflict, type KeptCopy, type Project, type ProjectStorage, type SaveState,
+} from '../../document/index';
+import { familiesOf } from '../registry';
+import { Editor, type AutosaveStatus } from './Editor';
+import { PanelBoundary } from './PanelBoundary';
+import { loadView, saveView } from './viewState';
+import type { Workspace } from './workspace';
+
+export interface MountEditorOptions {
+  workspace: Workspace;
+  /** Where the project is kept between sessions; default IndexedDB. */
+  storage?: ProjectStorage;
+  /** The project to open when nothing was saved; default the workspace's sample. */
+  initialProject?: Project;
+  /** Called after every finished change of the project (an edit, a whole drag, undo, redo, open). */
+  onChange?: (project: Project) => void;
+  /** Live updates too: every step of a drag. */
+  onInput?: (project: Project) => void;
+  /** Whether the status line says "Saved" (not for hosts that keep the project themselves). */
+  showSaveState?: boolean;
+  /** 'page': shortcuts work anywhere on the page (the editor is the page); 'focus': only after the editor was clicked. */
+  keyboard?: 'page' | 'focus';
+  /** Remember view settings in localStorage (default true; a host's widget may not want to). */
+  rememberView?: boolean;
+}
+
+export interface MountedEditor {
+  readonly store: ProjectStore;
+  readonly session: EditorSession;
+  unmount(): void;
+}
+
+/**
+ * Opens the editor in `element`: the autosaved project if there is one (else the given
+ * or sample project), saved again on every change and when the page is hidden, with a
+ * check that another tab has not saved in between. The editor's own DOM events (a
+ * checkbox's change, a field's input) stay inside it: a host hears only onChange/onInput.
+ */
+export async function mountEditor(element: HTMLElement, options: MountEditorOptions): Promise<MountedEditor> {
+  const { workspace } = options;
+  const families = familiesOf(workspace.families);
+  const storage = options.storage ?? indexedDbStorage();
+  let notice: string | null = null;
+  let project = options.initialProject ?? workspace.sampleProject();
+  let revision: number | undefined = 0;
+  try {
+    const saved = await loadAutosaved(storage);
+    if (saved?.ok) project = saved.project;
+    else if (saved) notice = `The autosaved project could not be opened (${saved.error}); it was kept aside and ${options.initialProject ? 'the given project' : 'the sample'} opened instead.`;
+    revision = saved?.revision ?? 0;
+  } catch (error) {
+    revision = undefined;
+    notice = `The browser's storage could not be read (${(error as Error).message}); changes may not be saved.`;
+  }
+  const store = new ProjectStore(project);
+  const remembered = options.rememberView === false ? { view: {}, loop: true, tool: 'none' } : loadView();
+  const session = new EditorSession({ view: remembered.view, tool: remembered.tool, playback: { timeSec: 0, playing: false, loop: remembered.loop } });
+  const stopRemembering = options.rememberView === false ? () => {} : session.subscribe(() => {
+    saveView({ view: session.view as Record<string, string | number | boolean>, loop: session.playback.loop, tool: session.tool });
+  });
+
+  // the autosave's state for the shell, as a small store of its own
+  type Status = { state: SaveState; conflict: AutosaveConflict | null; copies: readonly KeptCopy[] };
+  let status: Status = { state: 'saved', conflict: null, copies: [] };
+  const statusListeners = new Set<() => void>();
+  const setStatus = (change: Partial<Status>) => {
+    status = { ...status, ...change };
+    for (const listener of statusListeners) listener();
+  };
+  const refreshCopies = () => void listCopies(storage).then((copies) => setStatus({ copies }), () => {});
+  const autosave: Autosave = startAutosave(store, storage, {
+    revision,
+    onState: (state) => setStatus({ state, conflict: state === 'conflict' ? autosave?.conflict ?? status.conflict : null }),
+    onConflict: (conflict) => setStatus({ state: 'conflict', conflict }),
+  });
+  refreshCopies();
+  const actions = {
+    takeTheirs: () => void autosave.takeTheirs().then((theirs) => {
+      store.apply('Open the other tab\'s version', (p) => replaceProject(p, theirs));
+      setStatus({ state: 'saved', conflict: null });
+      refreshCopies();
+    }, (error: Error) => setStatus({ conflict: status.conflict && { ...status.conflict, error: error.message } })),
+    keepMine: () => void autosave.keepMine().then(() => {
+      setStatus({ state: autosave.state, conflict: autosave.conflict });
+      refreshCopies();
+    }),
+    openCopy: (id: string) => void loadCopy(storage, id).then((result) => {
+      if (result?.ok) store.apply('Open a kept copy', (p) => replaceProject(p, result.project));
+    }),
+  };
+
+  const stopChange = options.onChange ? store.subscribeCommits(() => options.onChange!(store.project)) : () => {};
+  const stopInput = options.onInput ? store.subscribe(() => options.onInput!(store.project)) : () => {};
+  const flush = () => void autosave.flush();
+  const onVisibility = () => document.visibilityState === 'hidden' && flush();
+  window.addEventListener('pagehide', flush);
+  document.addEventListener('visibilitychange', onVisibility);
+
+  // the editor's native change and input events end here, not in the host's handlers
+  const container = document.createElement('div');
+  container.className = 'inbetween-root';
+  container.style.height = '100%';
+  element.append(container);
+  const keepInside = (event: Event) => event.stopPropagation();
+  container.addEventListener('change', keepInside);
+  container.addEventListener('input', keepInside);
+
+  const showSaveState = options.showSaveState !== false;
+  function Root() {
+    const current = useSyncExternalStore((l) => {
+      statusListeners.add(l);
+      return () => statusListeners.delete(l);
+    }, () => status);
+    const autosaveStatus: AutosaveStatus | undefined = showSaveState || current.conflict ? { ...current, ...actions } : undefined;
+    const projectNow = useSyncExternalStore(store.subscribe, store.getSnapshot);
+    // the editor's own boundary keeps its top bar; this one catches what fails above it
+    return (
+      <PanelBoundary resetKey={projectNow} onUndo={() => store.undo()}
+        onSample={() => store.apply('New project from sample', (p) => replaceProject(p, workspace.sampleProject()))}>
+        <Editor store={store} session={session} workspace={workspace} families={families} autosave={autosaveStatus}
+          initialNotice={notice} keyboard={options.keyboard ?? 'page'} />
+      </PanelBoundary>
+    );
+  }
+  const root = createRoot(container);
+  root.render(<StrictMode><Root /></StrictMode>);
+  return {
+    store,
+    session,
+    unmount: () => {
+      void autosave.flush();
+      autosave.stop();
+      stopChange();
+      stopInput();
+      stopRemembering();
+      window.removeEventListener('pagehide', flush);
+      document.removeEventListener('visibilitychange', onVisibility);
+      root.unmount();
+      container.remove();
+    },
+  };
+}

@@ -1,0 +1,171 @@
+import { useMemo, useRef, useState } from 'react';
+import {
+  setClosed, setParameterization, setPathKind,
+  type EvaluatedPath, type Id, type PathDoc,
+} from '../../../document/index';
+import { arcLength, ARC_LENGTH_METHODS, CURVE_KINDS, curveDescriptor, InvalidInputError, type ArcLengthMethod, type Curve, type CurveKind } from '../../../engine/index';
+import { useEditor, useEvaluated, useFocus, useSession, useViewSetting } from '../../kit/editorContext';
+import { formatNumber } from '../../kit/format';
+import { describeCurveProblem } from '../../kit/messages';
+import { NumberField } from '../../kit/NumberField';
+import { CURVE_INFO } from './curveInfo';
+import { KeyInspector } from './KeyInspector';
+import { PathView, type PathTicks } from './PathView';
+
+/**
+ * The path editor: the curve kind and its options, the path in a top and a front view
+ * with ticks at equal arc length (and at equal u, to compare), the length, and the
+ * selected key's values.
+ */
+export function PathPanel() {
+  const { pathId } = useFocus();
+  const evaluated = useEvaluated();
+  const path = pathId ? evaluated.paths[pathId] : undefined;
+  if (!pathId || !path) {
+    return <section className="panel path-panel" aria-label="Path"><p className="muted hint panel-hint">This project has no path to edit.</p></section>;
+  }
+  return <PathEditor pathId={pathId} evaluated={path} />;
+}
+
+function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPath }) {
+  const editor = useEditor();
+  const { store, session } = editor;
+  const path = evaluated.path;
+  const selection = useSession().selection;
+  const selectedKey = selection?.family === 'path' && selection.recordId === pathId ? selection.keyId : null;
+  const onSelect = (keyId: Id | null) => session.select(keyId === null ? null : { family: 'path', recordId: pathId, keyId });
+  const [tickCount, setTickCount] = useViewSetting('path.ticks', 20);
+  const [showEqualU, setShowEqualU] = useViewSetting('path.equalU', true);
+  const [framePresses, setFramePresses] = useState(0);
+  const frameRequest = framePresses + editor.frameRequest;
+  const ticks = useMemo(() => computeTicks(evaluated, tickCount, showEqualU), [evaluated, tickCount, showEqualU]);
+  const descriptor = curveDescriptor(path.kind);
+  const parameterizations = descriptor.parameterizations;
+  const info = CURVE_INFO[path.kind];
+  const problem = evaluated.error ? describeCurveProblem(path, evaluated.error) : null;
+
+  return (
+    <section className="panel path-panel" aria-label="Path">
+      <header className="panel-header">
+        <h2>Path</h2>
+        <label>
+          Curve{' '}
+          <select value={path.kind} data-testid="curve-kind" onChange={(e) => store.apply('Change curve kind', (p) => setPathKind(p, pathId, e.target.value as CurveKind))}>
+            {CURVE_KINDS.map((kind) => <option key={kind} value={kind}>{CURVE_INFO[kind].label}</option>)}
+          </select>
+        </label>
+        <label title={parameterizations ? 'How knots are spaced along the curve' : 'Only Catmull-Rom and blended parabolas have a knot spacing'}>
+          Spacing{' '}
+          <select value={parameterizations ? path.parameterization : ''} disabled={!parameterizations} data-testid="parameterization"
+            onChange={(e) => store.apply('Change knot spacing', (p) => setParameterization(p, pathId, e.target.value as PathDoc['parameterization']))}>
+            {!parameterizations && <option value="">—</option>}
+            {parameterizations?.map((kind) => <option key={kind} value={kind}>{kind}</option>)}
+          </select>
+        </label>
+        <label title={descriptor.closable ? 'Join the last key back to the first' : 'Only Catmull-Rom and Kochanek-Bartels paths close'}>
+          <input type="checkbox" checked={path.closed} disabled={!descriptor.closable} data-testid="closed"
+            onChange={(e) => store.apply(e.target.checked ? 'Close path' : 'Open path', (p) => setClosed(p, pathId, e.target.checked))} />{' '}
+          Closed
+        </label>
+        <span className="spacer" />
+        <NumberField label="Ticks" value={tickCount} step={1} min={0} max={200} digits={0} testId="tick-count" onChange={(v) => setTickCount(Math.round(v))} />
+        <label>
+          <input type="checkbox" checked={showEqualU} onChange={(e) => setShowEqualU(e.target.checked)} /> equal-u dots
+        </label>
+        <button type="button" data-testid="path-frame" onClick={() => setFramePresses((n) => n + 1)} title="Frame the whole path in both views">Frame</button>
+      </header>
+      <p className="curve-summary">
+        <strong>{info.label}.</strong> {info.summary}
+      </p>
+      {/* the line is always there, so a message coming or going never moves the views */}
+      <p className={problem ? 'error status-line' : 'status-line'} role={problem ? 'alert' : undefined} data-testid={problem ? 'curve-error' : undefined}>{problem ?? '\u00a0'}</p>
+      <div className="path-views">
+        {(['xz', 'xy'] as const).map((axes) => (
+          <PathView key={axes} axes={axes} title={axes === 'xz' ? 'Top' : 'Front'} path={evaluated} ticks={ticks}
+            selectedKey={selectedKey} onSelect={onSelect} frameRequest={frameRequest} />
+        ))}
+      </div>
+      <div className="legend">
+        <span><i className="swatch curve-swatch" /> path</span>
+        {ticks && <span><i className="swatch tick-swatch" /> ticks every 1/{tickCount} of the length</span>}
+        {ticks?.atEqualU && <span><i className="swatch u-swatch" /> equal steps in u: uneven where speed along the curve varies</span>}
+        {editor.orthoOverlays.map(({ id, legend: Legend }) => (Legend ? <Legend key={id} /> : null))}
+        {evaluated.arcLength && <span data-testid="path-length">length {formatNumber(evaluated.arcLength.length, 4)}</span>}
+      </div>
+      <KeyInspector pathId={pathId} path={path} selectedKey={selectedKey} onSelect={onSelect} />
+      {evaluated.curve && <ArcLengthMethods curve={evaluated.curve} busy={store.inGesture} />}
+    </section>
+  );
+}
+
+function computeTicks(evaluated: EvaluatedPath, count: number, showEqualU: boolean): PathTicks | null {
+  const { curve, arcLength: byLength } = evaluated;
+  if (!curve || !byLength || count <= 0) return null;
+  const atEqualDistance = new Float64Array((count + 1) * 3);
+  const tangents = new Float64Array((count + 1) * 3);
+  const tangent = new Float64Array(3);
+  for (let i = 0; i <= count; i++) {
+    const u = byLength.parameterAt((byLength.length * i) / count);
+    curve.point(u, atEqualDistance.subarray(i * 3, i * 3 + 3));
+    curve.derivative(u, tangent);
+    tangents.set(tangent, i * 3);
+  }
+  const atEqualU = showEqualU ? curve.pointsInto(new Float64Array(count + 1).map((_, i) => i / count), new Float64Array((count + 1) * 3)) : null;
+  return { atEqualDistance, tangentsAtEqualDistance: tangents, atEqualU };
+}
+
+const METHOD_LABELS: Record<ArcLengthMethod, string> = {
+  analytic: 'Analytic',
+  'forward-differencing': 'Forward differencing (1000 steps: the supersampling points, by additions)',
+  supersampling: 'Supersampling (1000 samples)',
+  adaptive: 'Adaptive subdivision (chords)',
+  gauss: 'Gauss-Legendre (16 points per segment)',
+  'adaptive-gauss': 'Adaptive Gauss (default)',
+};
+
+/** The chapter's six arc-length methods on this path, side by side, with their error. */
+function ArcLengthMethods({ curve: live, busy }: { curve: Curve; busy: boolean }) {
+  const [open, setOpen] = useState(false);
+  // measured again when a drag ends, not on every step of it
+  const settled = useRef(live);
+  if (!busy) settled.current = live;
+  const curve = settled.current;
+  const rows = useMemo(() => {
+    if (!open) return [];
+    const reference = arcLength(curve);
+    return ARC_LENGTH_METHODS.map((method) => {
+      const started = performance.now();
+      try {
+        const value = arcLength(curve, { method });
+        return { method, value, error: Math.abs(value - reference) / reference, ms: performance.now() - started, note: null };
+      } catch (error) {
+        if (!(error instanceof InvalidInputError)) throw error;
+        return { method, value: NaN, error: NaN, ms: 0, note: method === 'analytic' ? 'only for straight segments (a polyline)' : error.message };
+      }
+    });
+  }, [curve, open]);
+  return (
+    <details className="methods" onToggle={(e) => setOpen((e.target as HTMLDetailsElement).open)}>
+      <summary>Arc length by each method</summary>
+      {open && (
+        <table>
+          <thead><tr><th>method</th><th>length</th><th>relative error</th><th>time</th></tr></thead>
+          <tbody>
+            {rows.map((row) => (
+              <tr key={row.method}>
+                <td>{METHOD_LABELS[row.method]}</td>
+                {row.note ? <td colSpan={3} className="muted">{row.note}</td> : (
+                  <>
+                    <td>{row.value.toFixed(9)}</td>
+                    <td>{row.method === 'adaptive-gauss' ? 'reference' : row.error.toExponential(1)}</td>
+                    <td>{row.ms >= 0.1 ? `${row.ms.toFixed(1)} ms` : '< 0.1 ms'}</td>
+                  </>
+                )}
+              </tr>
+            ))}
+          </tbody>
+        </table>
+      )}
+    </details>
+  );
+}

@@ -1,0 +1,26 @@
+import { removePathKey } from '../../../document/index';
+import { pathLayer } from '../../../preview/layers/path';
+import type { TechniqueFamily } from '../../kit/family';
+import { PathPanel } from './PathPanel';
+import { MoveHint, MoveTool } from './MoveTool';
+
+/** Curves through or near key points: the path, its keys, its kind; the Move gizmo in 3D. */
+export const pathFamily: TechniqueFamily = {
+  id: 'path',
+  label: 'Path',
+  panels: [{ id: 'path', slot: 'main', title: () => 'Path', component: PathPanel }],
+  previewLayers: [pathLayer],
+  previewTools: MoveTool,
+  previewHint: MoveHint,
+  selectionParts: ['keys'],
+  shortcuts: [
+    { key: 'g', description: 'Move gizmo on the selected path key', run: ({ session }) => session.setTool(session.tool === 'move' ? 'none' : 'move') },
+  ],
+  deleteSelection({ store }, selection) {
+    const path = store.project.paths[selection.recordId];
+    const index = path?.keys.findIndex((k) => k.id === selection.keyId) ?? -1;
+    if (!path || index < 0) return false;
+    store.apply(`Delete key ${index + 1}`, (p) => removePathKey(p, path.id, selection.keyId!));
+    return true;
+  },
+};

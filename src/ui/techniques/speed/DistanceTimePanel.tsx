@@ -1,0 +1,341 @@
+import { useMemo, useRef, useState, type PointerEvent } from 'react';
+import {
+  EASE_PRESETS, insertTimingKey, moveTimingKey, setDuration, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset, timingKeyValue,
+  type EasePreset, type EvaluatedObject, type Id, type Project, type TimingDoc, type TimingKeyList,
+} from '../../../document/index';
+import type { SpeedCurve } from '../../../engine/index';
+import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
+import { formatNumber } from '../../kit/format';
+import { describeTimingProblem } from '../../kit/messages';
+import { NumberField, RangeField } from '../../kit/NumberField';
+import { svgPolyline } from '../../kit/svgPath';
+import { TIME_MARGIN, timeAxis } from '../../kit/timeAxis';
+import { useElementSize } from '../../kit/useElementSize';
+import { useGestureDrag } from '../../kit/useGestureDrag';
+
+const PRESET_LABELS: Record<EasePreset, string> = {
+  linear: 'Linear (constant speed)',
+  sine: 'Sine ease-in/ease-out',
+  'sine-piecewise': 'Sine with constant-speed middle',
+  cubic: 'Single cubic',
+  'constant-acceleration': 'Constant acceleration',
+};
+const MODES: { mode: TimingDoc['mode']; label: string; hint: string }[] = [
+  { mode: 'preset', label: 'Ease', hint: 'One of the chapter\'s eases, shaped by its parameters' },
+  { mode: 'distance-time', label: 'Distance keys', hint: 'Drag (t, s) keys; click the graph to add one; the curve through them never runs backwards' },
+  { mode: 'velocity-time', label: 'Velocity keys', hint: 'Draw the speed over time; it is scaled so the whole path is covered in the duration' },
+];
+
+const MARGIN = { ...TIME_MARGIN, top: 22, gap: 26 };
+const DISTANCE_HEIGHT = 150;
+const VELOCITY_HEIGHT = 80;
+const SAMPLES = 300;
+
+type Blocked = { list: TimingKeyList; keyId: Id; message: string };
+
+/**
+ * Speed control: the distance-time graph s(t), and under it the velocity v(t) = ds/dt,
+ * both over the motion's duration. An ease preset with its parameters, (t, s) keys to
+ * drag, or (t, v) keys to draw speed directly. Where a drag asks for distance to go back
+ * or speed below zero, the key stops and the graph marks the interval in red.
+ */
+export function DistanceTimePanel() {
+  const { objectId } = useFocus();
+  const evaluated = useEvaluated();
+  const object = objectId ? evaluated.objects[objectId] : undefined;
+  if (!objectId || !object) return <section className="panel timing-panel" aria-label="Speed control"><p className="muted hint panel-hint">Nothing in this project moves along a path.</p></section>;
+  return <SpeedEditor objectId={objectId} object={object} />;
+}
+
+function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObject }) {
+  const { store, session } = useEditor();
+  const project = useProject();
+  const timeSec = usePlayhead();
+  const selection = useSession().selection;
+  const [units] = useViewSetting<'frames' | 'seconds'>('time.units', 'frames');
+  const timing = object.object.timing;
+  const { ease, easeError } = object.motion;
+  const length = object.path?.arcLength?.length ?? null;
+  const selected = selection?.family === 'speed' && selection.recordId === objectId ? selection : null;
+  const onSelect = (list: TimingKeyList, keyId: Id | null) => session.select(keyId === null ? null : { family: 'speed', recordId: objectId, part: list, keyId });
+  const [container, [width]] = useElementSize<HTMLDivElement>();
+  const drag = useGestureDrag(store);
+  const frozenScale = useRef<number | null>(null);
+  const [blocked, setBlocked] = useState<Blocked | null>(null);
+  const fps = project.fps;
+  const duration = project.durationSec;
+  const distanceScale = length ?? 1;
+  const plotWidth = Math.max(50, width - MARGIN.left - MARGIN.right);
+  const velocityTop = MARGIN.top + DISTANCE_HEIGHT + MARGIN.gap;
+  const height = velocityTop + VELOCITY_HEIGHT + 22;
+  const axis = timeAxis(duration, fps, MARGIN.left, plotWidth, units);
+
+  const curve = useMemo(() => {
+    if (!ease) return null;
+    const s = new Float64Array(SAMPLES + 1), v = new Float64Array(SAMPLES + 1);
+    for (let i = 0; i <= SAMPLES; i++) {
+      s[i] = ease(i / SAMPLES);
+      v[i] = ease.velocity(i / SAMPLES);
+    }
+    return { s, v, vMax: Math.max(...v) };
+  }, [ease]);
+
+  // In velocity mode the strip shows the drawn (relative) speed, so a key stays under the pointer
+  const velocityMode = timing.mode === 'velocity-time';
+  const relativeMax = Math.max(1e-6, ...timing.velocityKeys.map((k) => k.v)) * 1.25;
+  const actualMax = curve ? Math.max(1e-9, curve.vMax) * 1.15 : 1;
+  const velocityAxisMax = velocityMode ? (frozenScale.current ?? relativeMax) : actualMax;
+
+  const xOf = (t: number) => MARGIN.left + t * plotWidth;
+  const tOf = (x: number) => (x - MARGIN.left) / plotWidth;
+  const sY = (s: number) => MARGIN.top + (1 - s) * DISTANCE_HEIGHT;
+  const sOf = (y: number) => 1 - (y - MARGIN.top) / DISTANCE_HEIGHT;
+  const vY = (v: number) => velocityTop + (1 - v / velocityAxisMax) * VELOCITY_HEIGHT;
+  const vOf = (y: number) => (1 - (y - velocityTop) / VELOCITY_HEIGHT) * velocityAxisMax;
+
+  const local = (event: PointerEvent): [number, number] => {
+    const box = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
+    return [event.clientX - box.left, event.clientY - box.top];
+  };
+  const scrubTo = (x: number) => goToTime(store, session, Math.min(1, Math.max(0, tOf(x))) * duration);
+
+  const onKeyDown = (event: PointerEvent, list: TimingKeyList, keyId: Id, index: number) => {
+    if (event.button !== 0) return;
+    event.stopPropagation();
+    const key = timing[list].find((k) => k.id === keyId)!;
+    const startPx = local(event);
+    const startKey = [key.t, timingKeyValue(key)] as const;
+    const velocityScale = relativeMax;
+    frozenScale.current = list === 'velocityKeys' ? velocityScale : null;
+    onSelect(list, keyId);
+    drag.start(event, list === 'distanceKeys' ? `Move distance key ${index + 1}` : `Move velocity key ${index + 1}`, (move) => {
+      const [x, y] = local(move);
+      // Shift keeps the key on the axis the pointer has moved along most (time or value)
+      let dx = x - startPx[0], dy = y - startPx[1];
+      if (move.shiftKey) {
+        if (Math.abs(dx) > Math.abs(dy)) dy = 0;
+        else dx = 0;
+      }
+      const t = startKey[0] + dx / plotWidth;
+      const value = startKey[1] - (dy / (list === 'distanceKeys' ? DISTANCE_HEIGHT : VELOCITY_HEIGHT)) * (list === 'distanceKeys' ? 1 : velocityScale);
+      const current = store.project.objects[objectId]?.timing;
+      const bounds = current ? timingKeyBounds(current, list, keyId) : null;
+      if (!bounds) return;
+      setBlocked(value < bounds.yMin - 1e-9 || value > bounds.yMax + 1e-9 ? {
+        list, keyId,
+        message: list === 'distanceKeys' ? 'Distance cannot go back here: that would need negative speed' : 'Speed cannot go below zero',
+      } : null);
+      store.updateGesture((p) => moveTimingKey(p, objectId, list, keyId, t, value));
+    }, () => {
+      frozenScale.current = null;
+      setBlocked(null);
+    });
+  };
+
+  const onDown = (event: PointerEvent<SVGSVGElement>) => {
+    if (event.button !== 0) return;
+    const [x, y] = local(event);
+    const t = tOf(x);
+    if (y < MARGIN.top || t < 0 || t > 1 || timing.mode === 'preset') {
+      // the ruler (and the whole graph in preset mode) scrubs time
+      drag.start(event, null, (move) => scrubTo(local(move)[0]));
+      scrubTo(x);
+      return;
+    }
+    const list: TimingKeyList = timing.mode === 'distance-time' ? 'distanceKeys' : 'velocityKeys';
+    const inDistance = y <= MARGIN.top + DISTANCE_HEIGHT;
+    if ((list === 'distanceKeys') !== inDistance) return;
+    const value = list === 'distanceKeys' ? sOf(y) : vOf(y);
+    const result = insertTimingKey(store.project, objectId, list, t, value);
+    if (!result.keyId) return;
+    store.apply(list === 'distanceKeys' ? 'Add distance key' : 'Add velocity key', () => result.project);
+    onSelect(list, result.keyId);
+    const added = result.project.objects[objectId]!.timing[list].find((k) => k.id === result.keyId)!;
+    if (timingKeyValue(added) !== value) {
+      // the key went in at the nearest value that keeps the speed non-negative: say so
+      setBlocked({ list, keyId: result.keyId, message: list === 'distanceKeys' ? 'Placed at the limit: distance cannot go back, that would need negative speed' : 'Speed cannot go below zero' });
+      window.setTimeout(() => setBlocked(null), 1500);
+    }
+  };
+
+  const distancePath = curve ? svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => sY(curve.s[i]!)) : '';
+  const velocityPath = curve && !velocityMode ? svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => vY(curve.v[i]!)) : '';
+  const relativePath = velocityMode ? relativeVelocityPath(timing, ease, xOf, vY) : '';
+  const t = duration > 0 ? timeSec / duration : 0;
+  const preset = timing.preset;
+  const scrub = { onScrubStart: () => store.beginGesture('Drag ease parameter'), onScrubEnd: () => store.endGesture() };
+  const presetEdit = (label: string, change: Parameters<typeof setPreset>[2]) => {
+    if (store.inGesture) store.updateGesture((p) => setPreset(p, objectId, change));
+    else store.apply(label, (p) => setPreset(p, objectId, change));
+  };
+  const selectedList = selected?.part as TimingKeyList | undefined;
+  const showingSelected = selected && selectedList && timing.mode === (selectedList === 'distanceKeys' ? 'distance-time' : 'velocity-time')
+    && timing[selectedList].some((k) => k.id === selected.keyId);
+
+  return (
+    <section className="panel timing-panel" aria-label="Speed control">
+      <header className="panel-header">
+        <h2>Speed</h2>
+        <div className="segmented" role="tablist">
+          {MODES.map(({ mode, label, hint }) => (
+            <button key={mode} type="button" role="tab" title={hint} aria-selected={timing.mode === mode}
+              className={timing.mode === mode ? 'active' : ''} data-testid={`timing-mode-${mode}`}
+              onClick={() => store.apply('Change speed control', (p) => setTimingMode(p, objectId, mode))}>
+              {label}
+            </button>
+          ))}
+        </div>
+        {timing.mode !== 'preset' && (
+          <button type="button" data-testid="keys-from-ease"
+            title={`Replace these keys by the ease you had (${PRESET_LABELS[preset.kind]}), to edit from there`}
+            onClick={() => {
+              const list = timing.mode === 'distance-time' ? 'distanceKeys' : 'velocityKeys';
+              store.apply('Keys from the ease', (p) => timingKeysFromPreset(p, objectId, list));
+              session.select(null);
+            }}>Keys from the ease</button>
+        )}
+        {timing.mode === 'preset' && (
+          <select value={preset.kind} data-testid="ease-preset" onChange={(e) => presetEdit('Change ease', { kind: e.target.value as EasePreset })}>
+            {EASE_PRESETS.map((kind) => <option key={kind} value={kind}>{PRESET_LABELS[kind]}</option>)}
+          </select>
+        )}
+        {timing.mode === 'preset' && preset.kind === 'sine-piecewise' && (
+          <>
+            <RangeField label="k1" testId="ease-k1" value={preset.k1} onChange={(v) => presetEdit('Set k1', { k1: v })} scrub={scrub} />
+            <RangeField label="k2" testId="ease-k2" value={preset.k2} onChange={(v) => presetEdit('Set k2', { k2: v })} scrub={scrub} />
+          </>
+        )}
+        {timing.mode === 'preset' && preset.kind === 'constant-acceleration' && (
+          <>
+            <RangeField label="t1" testId="ease-t1" value={preset.t1} onChange={(v) => presetEdit('Set t1', { t1: v })} scrub={scrub} />
+            <RangeField label="t2" testId="ease-t2" value={preset.t2} onChange={(v) => presetEdit('Set t2', { t2: v })} scrub={scrub} />
+          </>
+        )}
+        <span className="spacer" />
+        <NumberField label="Duration" unit="s" value={duration} min={0.1} max={600} step={0.1} testId="duration"
+          onChange={(v) => store.apply('Set duration', (p) => setDuration(p, v))} />
+        <NumberField label="FPS" value={fps} min={1} max={240} step={1} digits={3} testId="fps"
+          onChange={(v) => store.apply('Set frame rate', (p) => setFps(p, v))} />
+      </header>
+      {/* the rows are always there, so a message or a selection never moves the graph under the pointer */}
+      <p className={easeError ? 'error status-line' : 'status-line'} role={easeError ? 'alert' : undefined}>{easeError ? describeTimingProblem(easeError) : '\u00a0'}</p>
+      {showingSelected ? (
+        <TimingKeyInspector objectId={objectId} project={project} list={selectedList!} keyId={selected!.keyId!} length={length} />
+      ) : (
+        <div className="inspector-row timing-inspector muted" data-testid="timing-key-hint">
+          {timing.mode === 'preset'
+            ? 'Choose an ease and shape it with its parameters, or switch to distance or velocity keys to draw the motion yourself. Drag the graph to scrub.'
+            : `Click the graph to add a key; click a key to type its time and ${timing.mode === 'distance-time' ? 'distance' : 'speed'}; Delete removes it.`}
+        </div>
+      )}
+      <div className="timing-graph" ref={container}>
+        {width > 0 && (
+          <svg width={width} height={height} data-testid="timing-graph" onPointerDown={onDown} {...drag.handlers}>
+            <rect className="ruler" x={MARGIN.left} y={0} width={plotWidth} height={MARGIN.top - 4}><title>Drag to scrub time</title></rect>
+            {axis.ticks.map((tick) => {
+              const nearEnd = tick.xInPx > MARGIN.left + plotWidth - 30;
+              return (
+                <g key={tick.label}>
+                  <line className="grid" x1={tick.xInPx} x2={tick.xInPx} y1={MARGIN.top} y2={velocityTop + VELOCITY_HEIGHT} />
+                  <text className="grid-label" x={nearEnd ? tick.xInPx - 2 : tick.xInPx + 2} y={12} textAnchor={nearEnd ? 'end' : 'start'}>{tick.label}</text>
+                </g>
+              );
+            })}
+            {[0, 0.25, 0.5, 0.75, 1].map((s) => (
+              <g key={s}>
+                <line className={s === 0 ? 'axis' : 'grid'} x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={sY(s)} y2={sY(s)} />
+                <text className="grid-label" x={4} y={sY(s) + 4}>{formatNumber(s * distanceScale, 2)}</text>
+              </g>
+            ))}
+            <text className="axis-title" x={4} y={MARGIN.top - 8}>{length ? 'distance' : 'fraction'}</text>
+            <line className="axis" x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={velocityTop + VELOCITY_HEIGHT} y2={velocityTop + VELOCITY_HEIGHT} />
+            <text className="axis-title" x={4} y={velocityTop - 8}>{velocityMode ? 'drawn speed (relative)' : length ? 'speed (units/s)' : 'speed'}</text>
+            <text className="grid-label" x={4} y={velocityTop + 10}>
+              {formatNumber(velocityMode ? velocityAxisMax : (velocityAxisMax * distanceScale) / duration, 2)}
+            </text>
+            {blocked && <BlockedMark blocked={blocked} timing={timing} xOf={xOf} top={blocked.list === 'distanceKeys' ? MARGIN.top : velocityTop}
+              height={blocked.list === 'distanceKeys' ? DISTANCE_HEIGHT : VELOCITY_HEIGHT} />}
+            <path className="ease-curve" d={distancePath} data-testid="distance-curve" />
+            <path className="velocity-curve" d={velocityMode ? relativePath : velocityPath} data-testid="velocity-curve" />
+            {/* the playhead under the keys: a key under it can still be grabbed */}
+            {t >= 0 && t <= 1 && (
+              <g className="playhead">
+                <line x1={xOf(t)} x2={xOf(t)} y1={0} y2={velocityTop + VELOCITY_HEIGHT} />
+                {curve && <circle cx={xOf(t)} cy={sY(ease!(t))} r={4} />}
+              </g>
+            )}
+            {timing.mode === 'distance-time' && timing.distanceKeys.map((key, i) => (
+              <circle key={key.id} className={`timing-key${selected?.keyId === key.id && selectedList === 'distanceKeys' ? ' selected' : ''}`}
+                cx={xOf(key.t)} cy={sY(key.s)} r={6} data-testid={`distance-key-${i}`} onPointerDown={(e) => onKeyDown(e, 'distanceKeys', key.id, i)}>
+                <title>{`t ${formatNumber(key.t * duration, 2)} s, s ${formatNumber(key.s * distanceScale, 2)}`}</title>
+              </circle>
+            ))}
+            {velocityMode && timing.velocityKeys.map((key, i) => (
+              <circle key={key.id} className={`timing-key${selected?.keyId === key.id && selectedList === 'velocityKeys' ? ' selected' : ''}`}
+                cx={xOf(key.t)} cy={vY(key.v)} r={6} data-testid={`velocity-key-${i}`} onPointerDown={(e) => onKeyDown(e, 'velocityKeys', key.id, i)}>
+                <title>{`t ${formatNumber(key.t * duration, 2)} s, relative speed ${formatNumber(key.v, 2)}`}</title>
+              </circle>
+            ))}
+            {blocked && <text className="blocked-text" x={MARGIN.left + 8} y={(blocked.list === 'distanceKeys' ? MARGIN.top : velocityTop) + 16}>{blocked.message}</text>}
+          </svg>
+        )}
+      </div>
+      <p className="muted status-line">
+        {velocityMode && ease && length !== null && curve
+          ? `Scaled to cover ${formatNumber(length, 2)} units in ${formatNumber(duration, 2)} s: average ${formatNumber(length / duration, 2)} units/s, peak ${formatNumber((curve.vMax * length) / duration, 2)} units/s.`
+          : '\u00a0'}
+      </p>
+    </section>
+  );
+}
+
+/** Typed values for the selected speed key: its time in seconds, its distance (or relative speed). */
+function TimingKeyInspector({ objectId, project, list, keyId, length }: {
+  objectId: Id; project: Project; list: TimingKeyList; keyId: Id; length: number | null;
+}) {
+  const { store } = useEditor();
+  const timing = project.objects[objectId]!.timing;
+  const index = timing[list].findIndex((k) => k.id === keyId);
+  const key = timing[list][index]!;
+  const bounds = timingKeyBounds(timing, list, keyId)!;
+  const duration = project.durationSec;
+  const y = timingKeyValue(key);
+  const scale = list === 'distanceKeys' ? (length ?? 1) : 1;
+  const label = list === 'distanceKeys' ? 'distance key' : 'velocity key';
+  const set = (nextT: number, nextY: number) => store.apply(`Set ${label} ${index + 1}`, (p) => moveTimingKey(p, objectId, list, keyId, nextT, nextY));
+  const fixedTime = bounds.tMin === bounds.tMax;
+  return (
+    <div className="inspector-row timing-inspector" data-testid="timing-key-inspector">
+      <strong>{list === 'distanceKeys' ? 'Distance' : 'Velocity'} key {index + 1}</strong>
+      <NumberField label="t" unit="s" value={key.t * duration} disabled={fixedTime} testId="timing-key-t"
+        min={bounds.tMin * duration} max={bounds.tMax * duration} step={1 / project.fps}
+        onChange={(v) => set(v / duration, y)} />
+      <NumberField label={list === 'distanceKeys' ? 's' : 'speed'} value={y * scale} disabled={bounds.yMin === bounds.yMax} testId="timing-key-value"
+        min={bounds.yMin * scale} max={Number.isFinite(bounds.yMax) ? bounds.yMax * scale : 1e6} step={list === 'distanceKeys' ? 0.1 : 0.05}
+        onChange={(v) => set(key.t, v / scale)} />
+      {fixedTime && <span className="muted">{list === 'distanceKeys' ? 'The first and last keys pin the start and the end.' : 'End keys stay at the start and the end in time.'}</span>}
+    </div>
+  );
+}
+
+function BlockedMark({ blocked, timing, xOf, top, height }: {
+  blocked: Blocked; timing: TimingDoc; xOf: (t: number) => number; top: number; height: number;
+}) {
+  const keys = timing[blocked.list];
+  const index = Math.max(0, keys.findIndex((k) => k.id === blocked.keyId));
+  const from = keys[Math.max(0, index - 1)]!.t;
+  const to = keys[Math.min(keys.length - 1, index + 1)]!.t;
+  return <rect className="blocked" x={xOf(from)} y={top} width={xOf(to) - xOf(from)} height={height} data-testid="negative-speed-mark" />;
+}
+
+/**
+ * The drawn speed shape, as the engine interpolates it: its velocity ease is v(t) / area,
+ * and at any key v(t_k) = v_k, so area = v_k / velocity(t_k) (taken at the fastest key).
+ */
+function relativeVelocityPath(timing: TimingDoc, ease: SpeedCurve | null, xOf: (t: number) => number, vY: (v: number) => number): string {
+  if (!ease) return '';
+  const fastest = timing.velocityKeys.reduce((a, b) => (b.v > a.v ? b : a));
+  const area = fastest.v / ease.velocity(fastest.t);
+  if (!Number.isFinite(area)) return '';
+  return svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => vY(ease.velocity(i / SAMPLES) * area));
+}

@@ -1,0 +1,16 @@
+import { sampleProject } from '../document/index';
+import type { Workspace } from './shell/workspace';
+
+/**
+ * The editor's workspaces: each a set of technique families with its sample project. The
+ * app's routes open them (`#/path`); the widget embeds one. Each family issue adds its own.
+ */
+export const WORKSPACES = {
+  path: {
+    id: 'path',
+    label: 'Paths, speed, rotation and camera',
+    families: ['path', 'speed', 'rotation', 'camera'],
+    sampleProject,
+    defaultTab: 'speed',
+  },
+} as const satisfies Record<string, Workspace>;
