@@ -29,6 +29,10 @@ export {
 } from './speed/ease';
 export type { Ease, SpeedCurve } from './speed/ease';
 export { distanceTimeCurve } from './speed/distanceTime';
+export type { DistanceTimeOptions } from './speed/distanceTime';
+export type { InteriorSlopes } from './speed/monotoneCubic';
+export { distanceKeysFromEase } from './speed/keysFromEase';
+export type { EaseDistanceKeys, KeysFromEaseOptions } from './speed/keysFromEase';
 export { velocityTimeCurve } from './speed/velocityTime';
 export { createPathMotion } from './speed/pathMotion';
 export type { PathMotion, PathMotionOptions } from './speed/pathMotion';

@@ -116,3 +116,100 @@ describe('speed/distanceTime (scaled times)', () => {
     });
   });
 });
+
+describe('speed/distanceTime (end slopes and interior slopes)', () => {
+  describe('distanceTimeCurve', () => {
+    it('takes end slopes 0 and 0 through two pairs as the Hermite cubic 3t^2 - 2t^3', () => {
+      const e = distanceTimeCurve([[0, 0], [1, 1]], { startSlope: 0, endSlope: 0 });
+      // t = 1/4: 3/16 - 2/64 = 0.15625, speed 6 t (1 - t) = 1.125; t = 1/2: 0.5, speed 1.5
+      expect(Math.abs(e(0.25) - 0.15625)).toBeLessThan(1e-16);
+      expect(Math.abs(e.velocity(0.25) - 1.125)).toBeLessThan(1e-15);
+      expect(Math.abs(e(0.5) - 0.5)).toBeLessThan(1e-16);
+      expect(Math.abs(e.velocity(0.5) - 1.5)).toBeLessThan(1e-15);
+      expect([e.velocity(0), e.velocity(1)]).toEqual([0, 0]);
+    });
+
+    it('reads the slopes in normalized units: (2 s, 10 m) .. (6 s, 50 m) with slopes 0 is the same cubic', () => {
+      const e = distanceTimeCurve([[2, 10], [6, 50]], { startSlope: 0, endSlope: 0 });
+      for (const t of [0, 0.1, 0.25, 0.5, 0.9, 1]) expect(Math.abs(e(t) - t * t * (3 - 2 * t))).toBeLessThan(2e-16);
+    });
+
+    it('takes start slope 3, end slope 0 as 1 - (1 - t)^3, and limits a larger start slope to 3 (3 times the secant)', () => {
+      // Hermite: 3 (t - 2t^2 + t^3) + (3t^2 - 2t^3) = 3t - 3t^2 + t^3 = 1 - (1 - t)^3, speed 3 (1 - t)^2
+      for (const startSlope of [3, 5, 1e6]) {
+        const e = distanceTimeCurve([[0, 0], [1, 1]], { startSlope, endSlope: 0 });
+        expect(e.velocity(0)).toBe(3);
+        for (const t of [0.2, 0.5, 0.7]) {
+          expect(Math.abs(e(t) - (1 - (1 - t) ** 3))).toBeLessThan(1e-15);
+          expect(Math.abs(e.velocity(t) - 3 * (1 - t) ** 2)).toBeLessThan(1e-15);
+        }
+      }
+    });
+
+    it('keeps a start slope on a hold at zero: the object holds still', () => {
+      const e = distanceTimeCurve([[0, 0], [1, 0], [2, 1]], { startSlope: 2 });
+      for (const t of [0, 0.1, 0.3, 0.5]) {
+        expect(e(t)).toBe(0);
+        expect(e.velocity(t)).toBe(0);
+      }
+    });
+
+    it('changes nothing when the options are left out: the same numbers as without options', () => {
+      const plain = distanceTimeCurve(DISTANCE_PAIRS);
+      for (const options of [{}, { startSlope: undefined, endSlope: undefined, interiorSlopes: undefined }, { interiorSlopes: 'harmonic' as const }]) {
+        const e = distanceTimeCurve(DISTANCE_PAIRS, options);
+        for (let i = 0; i <= 200; i++) {
+          expect(e(i / 200)).toBe(plain(i / 200));
+          expect(e.velocity(i / 200)).toBe(plain.velocity(i / 200));
+        }
+      }
+    });
+
+    it("reproduces s = t^2 through (0, 0), (1/2, 1/4), (1, 1) with the parabolic slopes, where pchip's harmonic mean gets 3/4 of the speed", () => {
+      // secants 1/2 and 3/2; parabolic slope at 1/2: (h1 a + h0 b) / (h0 + h1) = (1/4 + 3/4) / 1 = 1 = 2 t,
+      // within 3 min(a, b) = 3/2; harmonic: 2 a b / (a + b) = (3/2) / 2 = 3/4
+      const pairs: [number, number][] = [[0, 0], [0.5, 0.25], [1, 1]];
+      const parabolic = distanceTimeCurve(pairs, { startSlope: 0, endSlope: 2, interiorSlopes: 'parabolic' });
+      for (const t of [0, 0.1, 0.3, 0.5, 0.6, 0.9, 1]) {
+        expect(Math.abs(parabolic(t) - t * t)).toBeLessThan(2e-16);
+        expect(Math.abs(parabolic.velocity(t) - 2 * t)).toBeLessThan(1e-15);
+      }
+      const harmonic = distanceTimeCurve(pairs, { startSlope: 0, endSlope: 2 });
+      expect(Math.abs(harmonic.velocity(0.5) - 0.75)).toBeLessThan(1e-15);
+    });
+
+    it('passes through its pairs, never goes back, and starts and ends at the given slopes where the end pieces allow (property)', () => {
+      const slope = fc.oneof(fc.constant(0), fc.double({ min: 0, max: 10, noNaN: true }));
+      const rule = fc.constantFrom('harmonic' as const, 'parabolic' as const);
+      fc.assert(fc.property(forwardPairs, slope, slope, rule, (pairs, startSlope, endSlope, interiorSlopes) => {
+        const e = distanceTimeCurve(pairs, { startSlope, endSlope, interiorSlopes });
+        const unit = normalized(pairs);
+        for (const [t, s] of unit) expect(Math.abs(e(t) - s)).toBeLessThan(1e-15);
+        let previous = 0, backwards = 0;
+        for (let i = 0; i <= 2000; i++) {
+          const s = e(i / 2000);
+          if (s < previous || s > 1 || !(e.velocity(i / 2000) >= 0)) backwards++;
+          previous = s;
+        }
+        expect(backwards).toBe(0);
+        // an end slope is kept unless it is over 3 times its piece's secant (then 3 times the secant) or the piece holds
+        const first = (unit[1]![1] - unit[0]![1]) / (unit[1]![0] - unit[0]![0]);
+        const n = unit.length;
+        const last = (unit[n - 1]![1] - unit[n - 2]![1]) / (unit[n - 1]![0] - unit[n - 2]![0]);
+        expect(Math.abs(e.velocity(0) - (first > 0 ? Math.min(startSlope, 3 * first) : 0))).toBeLessThan(1e-9 * (1 + startSlope));
+        expect(Math.abs(e.velocity(1) - (last > 0 ? Math.min(endSlope, 3 * last) : 0))).toBeLessThan(1e-9 * (1 + endSlope));
+      }), { seed: 42, numRuns: 100 });
+    });
+
+    it("refuses end slopes that are negative or not finite, naming 'startSlope' or 'endSlope'", () => {
+      expectInvalidInput(() => distanceTimeCurve([[0, 0], [1, 1]], { startSlope: -0.1 }), 'startSlope');
+      expectInvalidInput(() => distanceTimeCurve([[0, 0], [1, 1]], { startSlope: Number.NaN }), 'startSlope');
+      expectInvalidInput(() => distanceTimeCurve([[0, 0], [1, 1]], { endSlope: Number.POSITIVE_INFINITY }), 'endSlope');
+      expectInvalidInput(() => distanceTimeCurve([[0, 0], [1, 1]], { endSlope: -1 }), 'endSlope');
+    });
+
+    it("refuses an unknown interior slope rule, naming 'interiorSlopes'", () => {
+      expectInvalidInput(() => distanceTimeCurve([[0, 0], [1, 1]], { interiorSlopes: 'akima' as 'harmonic' }), 'interiorSlopes');
+    });
+  });
+});

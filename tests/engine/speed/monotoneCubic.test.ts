@@ -75,3 +75,46 @@ describe('speed/monotoneCubic', () => {
     });
   });
 });
+
+describe('speed/monotoneCubic (parabolic interior slopes)', () => {
+  describe('MonotoneCubic', () => {
+    it('interpolates its keys and never leaves the range of a piece\'s end values (property)', () => {
+      fc.assert(fc.property(keys, ({ xs, ys }) => {
+        const c = new MonotoneCubic(xs, ys, { interior: 'parabolic' });
+        let outside = 0;
+        for (let k = 0; k + 1 < xs.length; k++) {
+          expect(Math.abs(c.value(xs[k]!) - ys[k]!)).toBeLessThan(1e-14);
+          const lo = Math.min(ys[k]!, ys[k + 1]!), hi = Math.max(ys[k]!, ys[k + 1]!);
+          const rising = ys[k + 1]! >= ys[k]!;
+          let previous = ys[k]!;
+          for (let j = 0; j <= 50; j++) {
+            const y = c.value(xs[k]! + ((xs[k + 1]! - xs[k]!) * j) / 50);
+            if (y < lo || y > hi || (rising ? y < previous : y > previous)) outside++;
+            previous = y;
+          }
+        }
+        expect(outside).toBe(0);
+      }), { seed: 42, numRuns: 100 });
+    });
+
+    it('is exact on a rising parabola at uneven keys, slopes and all', () => {
+      // y = x^2 at x = 0.5, 0.7, 1.2, 2, 3: the parabolic slope is the parabola's own, 2 x,
+      // under 3 times either secant (x_k-1 + x_k and x_k + x_k+1); the three-point end
+      // formula is exact on a parabola too
+      const xs = new Float64Array([0.5, 0.7, 1.2, 2, 3]), ys = xs.map((x) => x * x);
+      const c = new MonotoneCubic(xs, ys, { interior: 'parabolic' });
+      for (const x of [0.5, 0.6, 0.9, 1.2, 1.7, 2.5, 3]) {
+        expect(Math.abs(c.value(x) - x * x)).toBeLessThan(1e-14);
+        expect(Math.abs(c.slope(x) - 2 * x)).toBeLessThan(1e-13);
+      }
+    });
+
+    it('limits a steep parabolic slope to 3 times the smaller secant, and is zero where the data holds: y = 0, 0, 1, 1.01 at x = 0, 1, 1.01, 1.02', () => {
+      // secants 0 and 100: the key at x = 1 turns (a flat piece), so its slope is 0
+      const c = new MonotoneCubic(new Float64Array([0, 1, 1.01, 1.02]), new Float64Array([0, 0, 1, 1.01]), { interior: 'parabolic' });
+      for (let j = 0; j <= 100; j++) expect(c.value(j / 100)).toBe(0);
+      // secants 100 and 1 at x = 1.01: parabolic (0.01 * 100 + 0.01 * 1) / 0.02 = 50.5, cut to 3
+      expect(Math.abs(c.slope(1.01) - 3)).toBeLessThan(1e-12);
+    });
+  });
+});
