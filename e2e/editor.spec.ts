@@ -104,7 +104,7 @@ test.describe('editor', () => {
     await page.getByTestId('timing-mode-distance-time').click();
     await expect(page.locator('[data-testid^=distance-key-]')).toHaveCount(4);
     await page.getByTestId('keys-from-ease').click();
-    await expect(page.locator('[data-testid^=distance-key-]')).toHaveCount(9);
+    await expect.poll(() => page.locator('[data-testid^=distance-key-]').count()).toBeGreaterThan(4);
     await page.keyboard.press('Control+z');
     await expect(page.locator('[data-testid^=distance-key-]')).toHaveCount(4);
   });

@@ -44,6 +44,7 @@ export function defaultTiming(): TimingDoc {
     mode: 'preset',
     preset: { kind: 'sine-piecewise', k1: 0.2, k2: 0.8, t1: 0.25, t2: 0.75 },
     distanceKeys: [{ id: 'd1', t: 0, s: 0 }, { id: 'd2', t: 0.3, s: 0.15 }, { id: 'd3', t: 0.7, s: 0.85 }, { id: 'd4', t: 1, s: 1 }],
+    distanceSlopes: { interior: 'harmonic', start: null, end: null },
     velocityKeys: [{ id: 'v1', t: 0, v: 0 }, { id: 'v2', t: 0.25, v: 1 }, { id: 'v3', t: 0.75, v: 1 }, { id: 'v4', t: 1, v: 0 }],
   };
 }

@@ -5,29 +5,56 @@ import {
   removePathKey, removeRotationKey, removeTimingKey, sampleProject, setPathKeyTangent, setPathKind, setPreset, setRotationKeyAt, timingKeyBounds,
   timingKeysFromPreset, validateProject, moveCameraTarget, appendCameraTargetKey, removeCameraTargetKey, setLookAt,
 } from '../../src/document/index';
-import { createCurve, easeSine } from '../../src/engine/index';
+import { createCurve, easeSinePiecewise } from '../../src/engine/index';
 import { C, keyIdAt, O, P, pathOf, planeOf, timingOf, withPath, withTiming } from './helpers';
 
 describe('document/commands/timing', () => {
   describe('timingKeysFromPreset', () => {
-    it('samples the ease into distance keys whose curve stays close to it', () => {
-      const project = setPreset(sampleProject(), O, { kind: 'sine' });
+    // issue 16: distance keys made from an ease must give back the same motion to the eye
+    it.each([
+      ['sine', {}], ['sine-piecewise', { k1: 0.2, k2: 0.8 }], ['constant-acceleration', { t1: 0.3, t2: 0.6 }], ['cubic', {}],
+    ] as const)('gives back the %s ease: at rest at the ends, peak speed within 1 %%, no step in speed, keys a frame apart', (kind, params) => {
+      const project = setPreset(sampleProject(), O, { kind, ...params });
       const keyed = timingKeysFromPreset(project, O, 'distanceKeys');
       expect(validateProject(keyed).ok).toBe(true);
       const keys = timingOf(keyed).distanceKeys;
-      // (t, (1 - cos(pi t)) / 2) at t = i / 8, ends exact
-      expect(keys).toHaveLength(9);
-      expect(keys[0]).toEqual({ id: 'd1', t: 0, s: 0 });
-      expect(keys[8]).toEqual({ id: 'd9', t: 1, s: 1 });
-      expect(keys[4]!.s).toBeCloseTo(0.5, 15);
-      expect(keys[2]!.s).toBeCloseTo((1 - Math.cos(Math.PI / 4)) / 2, 15);
-      const built = buildEase({ ...timingOf(keyed), mode: 'distance-time' });
-      expect(built.ok).toBe(true);
-      const sine = easeSine();
-      for (let i = 0; i <= 100; i++) expect(Math.abs(built.ok ? built.value(i / 100) - sine(i / 100) : 1)).toBeLessThan(0.01);
+      expect(keys[0]).toMatchObject({ t: 0, s: 0 });
+      expect(keys[keys.length - 1]).toMatchObject({ t: 1, s: 1 });
+      expect(keys.length).toBeLessThanOrEqual(16);
+      // 4 s at 24 fps: a frame is 1/96 of the motion
+      for (let i = 1; i < keys.length; i++) expect(keys[i]!.t - keys[i - 1]!.t).toBeGreaterThanOrEqual(1 / 96 - 1e-12);
+      const ease = buildEase(timingOf(project));
+      const fromKeys = buildEase({ ...timingOf(keyed), mode: 'distance-time' });
+      if (!ease.ok || !fromKeys.ok) throw new Error('does not build');
+      let peak = 0, peakKeys = 0, worst = 0;
+      for (let i = 0; i <= 2000; i++) {
+        const t = i / 2000;
+        peak = Math.max(peak, ease.value.velocity(t));
+        peakKeys = Math.max(peakKeys, fromKeys.value.velocity(t));
+        worst = Math.max(worst, Math.abs(fromKeys.value.velocity(t) - ease.value.velocity(t)));
+      }
+      expect(Math.abs(fromKeys.value.velocity(0) - ease.value.velocity(0))).toBeLessThan(1e-9);
+      expect(Math.abs(fromKeys.value.velocity(1) - ease.value.velocity(1))).toBeLessThan(1e-9);
+      expect(Math.abs(peakKeys - peak) / peak).toBeLessThan(0.01);
+      // a speed everywhere within 1 % of the peak of the ease's: under a pixel on the speed plot
+      expect(worst / peak).toBeLessThan(0.01);
       // the preset and the mode are left alone
       expect(timingOf(keyed).preset).toEqual(timingOf(project).preset);
       expect(timingOf(keyed).mode).toBe(timingOf(project).mode);
+    });
+
+    it('from the sample ease, no longer speeds up 8 % or leaves the start moving, as nine equal samples did', () => {
+      // the defect: nine samples (t, ease(t)) through the monotone curve rose 8 % at the peak
+      const project = sampleProject();
+      const samples = withTiming(project, (t) => ({
+        ...t, mode: 'distance-time',
+        distanceKeys: Array.from({ length: 9 }, (_, i) => ({ id: `d${i + 1}`, t: i / 8, s: i === 0 ? 0 : i === 8 ? 1 : easeSinePiecewise(0.2, 0.8)(i / 8) })),
+      }));
+      const before = buildEase(timingOf(samples));
+      const after = buildEase({ ...timingOf(timingKeysFromPreset(project, O, 'distanceKeys')), mode: 'distance-time' });
+      if (!before.ok || !after.ok) throw new Error('does not build');
+      expect(before.value.velocity(0)).toBeGreaterThan(0.2);
+      expect(after.value.velocity(0)).toBeLessThan(1e-9);
     });
 
     it('samples the ease\'s velocity into velocity keys: (pi / 2) sin(pi t) for the sine', () => {

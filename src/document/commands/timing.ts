@@ -1,3 +1,4 @@
+import { distanceKeysFromEase } from '../../engine/index';
 import { nextId, type Id } from '../ids';
 import { buildEase } from '../evaluate/timing';
 import type { DistanceKey, EasePreset, Project, TimingDoc, TimingKeyList, VelocityKey } from '../schema/index';
@@ -110,10 +111,11 @@ export function removeTimingKey(project: Project, objectId: Id, list: TimingKeyL
 }
 
 /**
- * Replaces the keys of `list` by samples of the ease preset at `count` + 1 equal times, so
- * switching from an ease to keys starts from the motion the animator had rather than from
- * unrelated keys: distance keys (t, ease(t)), velocity keys (t, ease'(t)). Ends are exact
- * ((0, 0) and (1, 1) for distance); the preset is left as it was.
+ * Replaces the keys of `list` by keys that give back the ease preset, so switching from an
+ * ease to keys starts from the motion the animator had: distance keys placed where the
+ * ease needs them (the engine's distanceKeysFromEase: speed within 1 % of the ease's,
+ * its end speeds, the parabolic slope rule, keys at least a frame apart), velocity keys
+ * (t, ease'(t)) at `count` + 1 equal times. The preset is left as it was.
  */
 export function timingKeysFromPreset(project: Project, objectId: Id, list: TimingKeyList, count = 8): Project {
   const timing = project.objects[objectId]?.timing;
@@ -121,12 +123,20 @@ export function timingKeysFromPreset(project: Project, objectId: Id, list: Timin
   const built = buildEase({ ...timing, mode: 'preset' });
   if (!built.ok) return project;
   const ease = built.value;
-  const prefix = list === 'distanceKeys' ? 'd' : 'v';
-  const keys = Array.from({ length: count + 1 }, (_, i) => {
-    const t = i / count;
-    const value = list === 'distanceKeys' ? (i === 0 ? 0 : i === count ? 1 : Math.min(1, Math.max(0, ease(t)))) : Math.max(0, ease.velocity(t));
-    return withValue(list, `${prefix}${i + 1}`, t, value);
-  });
-  if (list === 'velocityKeys' && keys.every((k) => timingKeyValue(k) === 0)) return project;
-  return withTiming(project, objectId, (tm) => ({ ...tm, [list]: keys }));
+  if (list === 'distanceKeys') {
+    const keys = distanceKeysFromEase(ease, { minGap: Math.max(1 / 64, 1 / Math.max(1, project.fps * project.durationSec)) });
+    return withTiming(project, objectId, (tm) => ({
+      ...tm,
+      distanceKeys: keys.pairs.map(([t, s], i) => ({ id: `d${i + 1}`, t, s })),
+      distanceSlopes: { interior: keys.interiorSlopes, start: keys.startSlope, end: keys.endSlope },
+    }));
+  }
+  const keys = Array.from({ length: count + 1 }, (_, i) => ({ id: `v${i + 1}`, t: i / count, v: Math.max(0, ease.velocity(i / count)) }));
+  if (keys.every((k) => k.v === 0)) return project;
+  return withTiming(project, objectId, (tm) => ({ ...tm, velocityKeys: keys }));
+}
+
+/** Sets how the distance curve is sloped at its keys (see TimingDoc.distanceSlopes). */
+export function setDistanceSlopes(project: Project, objectId: Id, change: Partial<TimingDoc['distanceSlopes']>): Project {
+  return withTiming(project, objectId, (timing) => ({ ...timing, distanceSlopes: { ...timing.distanceSlopes, ...change } }));
 }

@@ -12,7 +12,11 @@ export const buildEase = memoize((timing: TimingDoc): Built<SpeedCurve> => attem
   const { preset } = timing;
   switch (timing.mode) {
     case 'distance-time':
-      return distanceTimeCurve(timing.distanceKeys.map((k) => [k.t, k.s] as const));
+      return distanceTimeCurve(timing.distanceKeys.map((k) => [k.t, k.s] as const), {
+        interiorSlopes: timing.distanceSlopes.interior,
+        startSlope: timing.distanceSlopes.start ?? undefined,
+        endSlope: timing.distanceSlopes.end ?? undefined,
+      });
     case 'velocity-time':
       return velocityTimeCurve(timing.velocityKeys.map((k) => [k.t, k.v] as const));
     case 'preset':

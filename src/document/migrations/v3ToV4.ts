@@ -14,7 +14,7 @@ function withIds<T>(list: unknown, make: (item: unknown, i: number) => T): unkno
  * timing and orientation keys) and the camera that rides the plane become records of
  * `paths`, `objects` and `cameras`; every key gets an id (k1.. path keys, d1.. distance keys,
  * v1.. velocity keys, r1.. orientation keys, t1.. the camera target's path); the duration
- * moves from the timing to the project. Malformed parts are carried over as they are, so the
+ * moves from the timing to the project; the distance curve keeps its version-3 slopes. Malformed parts are carried over as they are, so the
  * schema names what is wrong in the new layout.
  */
 export function v3ToV4(project: Raw): Raw {
@@ -44,7 +44,13 @@ export function v3ToV4(project: Raw): Raw {
       [V3_IDS.object]: {
         id: V3_IDS.object, name: 'Plane', kind: 'plane', pathId: V3_IDS.path,
         timing: isRecord(timing)
-          ? { ...timingRest, distanceKeys: withIds(distanceKeys, pair(['t', 's'], 'd')), velocityKeys: withIds(velocityKeys, pair(['t', 'v'], 'v')) }
+          ? {
+            ...timingRest,
+            distanceKeys: withIds(distanceKeys, pair(['t', 's'], 'd')),
+            // version 3 drew its distance curve with the monotone rule and its own end slopes
+            distanceSlopes: { interior: 'harmonic', start: null, end: null },
+            velocityKeys: withIds(velocityKeys, pair(['t', 'v'], 'v')),
+          }
           : timing,
         rotation: rotationRecord,
       },

@@ -20,6 +20,17 @@ export const timingSchema = z.object({
   }),
   /** Normalized (t, s) keys of the distance-time curve, from (0, 0) to (1, 1). */
   distanceKeys: z.array(distanceKey).min(2),
+  /**
+   * How the distance curve is sloped at its keys: 'harmonic' (Fritsch-Carlson / Butland,
+   * the monotone default) or 'parabolic' (the parabola through each key and its neighbours,
+   * limited as Hyman 1983 does, exact on an ease from rest); the speeds at t = 0 and t = 1
+   * (ds/dt, normalized) or null for the rule's own.
+   */
+  distanceSlopes: z.object({
+    interior: z.enum(['harmonic', 'parabolic']),
+    start: finite.refine((x) => x >= 0, 'must not be negative').nullable(),
+    end: finite.refine((x) => x >= 0, 'must not be negative').nullable(),
+  }),
   /** Normalized (t, v) keys of the velocity-time curve; v is a relative speed. */
   velocityKeys: z.array(velocityKey).min(2),
 }).superRefine((timing, ctx) => {

@@ -35,12 +35,22 @@ export interface EditorProps {
   keyboard?: 'page' | 'focus';
 }
 
-/** What a file that is not a project is, in words, without its raw bytes. */
-function describeUnreadable(name: string, text: string): string | null {
-  if (text.startsWith('\u0089PNG')) return `${name} is a PNG image, not an inbetween project (a .inbetween.json file).`;
-  if (text.startsWith('\u00ff\u00d8\u00ff') || text.startsWith('\ufffd\ufffd\ufffd')) return `${name} looks like an image or other binary file, not an inbetween project (a .inbetween.json file).`;
-  // control characters other than tabs and line breaks: binary, whatever its name says
-  if (/[\u0000-\u0008\u000e-\u001f]/.test(text.slice(0, 4096))) return `${name} is a binary file, not an inbetween project (a .inbetween.json file).`;
+/** File kinds people open by mistake, by their first bytes (their magic numbers). */
+const SIGNATURES: { bytes: number[]; what: string }[] = [
+  { bytes: [0x89, 0x50, 0x4e, 0x47], what: 'a PNG image' },
+  { bytes: [0xff, 0xd8, 0xff], what: 'a JPEG image' },
+  { bytes: [0x47, 0x49, 0x46, 0x38], what: 'a GIF image' },
+  { bytes: [0x25, 0x50, 0x44, 0x46], what: 'a PDF document' },
+  { bytes: [0x50, 0x4b, 0x03, 0x04], what: 'a zip archive' },
+  { bytes: [0x67, 0x6c, 0x54, 0x46], what: 'a binary glTF (.glb) model' },
+];
+
+/** What a file that is not a project is, in words, without its raw bytes; null for text. */
+export function describeUnreadable(name: string, head: Uint8Array): string | null {
+  const known = SIGNATURES.find((s) => s.bytes.every((b, i) => head[i] === b));
+  if (known) return `${name} is ${known.what}, not an inbetween project (a .inbetween.json file).`;
+  // control bytes other than tabs and line breaks: binary, whatever its name says
+  if (head.some((b) => b < 0x09 || (b > 0x0d && b < 0x20))) return `${name} is a binary file, not an inbetween project (a .inbetween.json file).`;
   return null;
 }
 
@@ -149,13 +159,12 @@ function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autos
     setTimeout(() => URL.revokeObjectURL(url), 1000);
   };
   const open = async (file: File) => {
-    const text = await file.text();
-    const unreadable = describeUnreadable(file.name, text);
+    const unreadable = describeUnreadable(file.name, new Uint8Array(await file.slice(0, 4096).arrayBuffer()));
     if (unreadable) {
       onNotice({ kind: 'error', text: `Could not open it: ${unreadable} Your project was not changed.` });
       return;
     }
-    const result = parseProject(text);
+    const result = parseProject(await file.text());
     if (!result.ok) {
       onNotice({ kind: 'error', text: `Could not open ${file.name}: ${result.error}. Your project was not changed.` });
       return;

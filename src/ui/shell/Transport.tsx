@@ -47,10 +47,10 @@ export function Transport() {
       <NumberField label="frame" value={frame} min={0} max={frames} step={1} digits={0} testId="frame"
         onChange={(v) => go(Math.min(durationSec, Math.round(v) / fps))} />
       <span className="muted frame-total">/ {frames}</span>
-      <select value={units} aria-label="Time rulers in" data-testid="time-units" title="What the time rulers count" onChange={(e) => setUnits(e.target.value as 'frames' | 'seconds')}>
-        <option value="frames">frames</option>
-        <option value="seconds">seconds</option>
-      </select>
+      <button type="button" className="units" data-testid="time-units" aria-label={`Time rulers count ${units}; switch`}
+        title="What the time rulers count: frames or seconds (click to switch)" onClick={() => setUnits(units === 'frames' ? 'seconds' : 'frames')}>
+        {units === 'frames' ? 'frames' : 'sec'}
+      </button>
     </div>
   );
 }

@@ -68,10 +68,6 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
           Closed
         </label>
         <span className="spacer" />
-        <NumberField label="Ticks" value={tickCount} step={1} min={0} max={200} digits={0} testId="tick-count" onChange={(v) => setTickCount(Math.round(v))} />
-        <label>
-          <input type="checkbox" checked={showEqualU} onChange={(e) => setShowEqualU(e.target.checked)} /> equal-u dots
-        </label>
         <button type="button" data-testid="path-frame" onClick={() => setFramePresses((n) => n + 1)} title="Frame the whole path in both views">Frame</button>
       </header>
       <p className="curve-summary">
@@ -87,13 +83,20 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
       </div>
       <div className="legend">
         <span><i className="swatch curve-swatch" /> path</span>
-        {ticks && <span><i className="swatch tick-swatch" /> ticks every 1/{tickCount} of the length</span>}
-        {ticks?.atEqualU && <span><i className="swatch u-swatch" /> equal steps in u: uneven where speed along the curve varies</span>}
+        <span><i className="swatch tick-swatch" />{' '}
+          <NumberField label="Ticks" value={tickCount} step={1} min={0} max={200} digits={0} testId="tick-count" onChange={(v) => setTickCount(Math.round(v))} />
+          {' '}at equal arc length</span>
+        <label title="Dots at equal steps in the curve parameter u: uneven where the speed along the curve varies, which is why motion is reparameterized by arc length">
+          <input type="checkbox" checked={showEqualU} onChange={(e) => setShowEqualU(e.target.checked)} /> <i className="swatch u-swatch" /> equal steps in u
+        </label>
         {editor.orthoOverlays.map(({ id, legend: Legend }) => (Legend ? <Legend key={id} /> : null))}
         {evaluated.arcLength && <span data-testid="path-length">length {formatNumber(evaluated.arcLength.length, 4)}</span>}
       </div>
       <KeyInspector pathId={pathId} path={path} selectedKey={selectedKey} onSelect={onSelect} />
-      {evaluated.curve && <ArcLengthMethods curve={evaluated.curve} busy={store.inGesture} />}
+      {/* always there, so the views keep their size when the path starts or stops working */}
+      {evaluated.curve ? <ArcLengthMethods curve={evaluated.curve} busy={store.inGesture} /> : (
+        <details className="methods" aria-disabled="true"><summary>Arc length by each method</summary><p className="muted">Once the path works, its length by each of the six methods shows here.</p></details>
+      )}
     </section>
   );
 }

@@ -1,6 +1,6 @@
 import { useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
-  EASE_PRESETS, insertTimingKey, moveTimingKey, setDuration, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset, timingKeyValue,
+  EASE_PRESETS, insertTimingKey, moveTimingKey, setDistanceSlopes, setDuration, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset, timingKeyValue,
   type EasePreset, type EvaluatedObject, type Id, type Project, type TimingDoc, type TimingKeyList,
 } from '../../../document/index';
 import type { SpeedCurve } from '../../../engine/index';
@@ -26,10 +26,15 @@ const MODES: { mode: TimingDoc['mode']; label: string; hint: string }[] = [
   { mode: 'velocity-time', label: 'Velocity keys', hint: 'Draw the speed over time; it is scaled so the whole path is covered in the duration' },
 ];
 
-const MARGIN = { ...TIME_MARGIN, top: 22, gap: 26 };
-const DISTANCE_HEIGHT = 150;
-const VELOCITY_HEIGHT = 80;
+const MARGIN = { ...TIME_MARGIN, top: 22, gap: 26, bottom: 10 };
 const SAMPLES = 300;
+
+/** The distance plot and the speed strip share the graph's height, about 2 : 1, at least 80 and 44 px. */
+function plotHeights(graphHeightPx: number): { distance: number; velocity: number } {
+  const free = Math.max(124, graphHeightPx - MARGIN.top - MARGIN.gap - MARGIN.bottom);
+  const velocity = Math.max(44, Math.round(free * 0.36));
+  return { distance: Math.max(80, free - velocity), velocity };
+}
 
 type Blocked = { list: TimingKeyList; keyId: Id; message: string };
 
@@ -58,7 +63,8 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const length = object.path?.arcLength?.length ?? null;
   const selected = selection?.family === 'speed' && selection.recordId === objectId ? selection : null;
   const onSelect = (list: TimingKeyList, keyId: Id | null) => session.select(keyId === null ? null : { family: 'speed', recordId: objectId, part: list, keyId });
-  const [container, [width]] = useElementSize<HTMLDivElement>();
+  const [container, [width, graphHeight]] = useElementSize<HTMLDivElement>();
+  const { distance: DISTANCE_HEIGHT, velocity: VELOCITY_HEIGHT } = plotHeights(graphHeight);
   const drag = useGestureDrag(store);
   const frozenScale = useRef<number | null>(null);
   const [blocked, setBlocked] = useState<Blocked | null>(null);
@@ -67,7 +73,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const distanceScale = length ?? 1;
   const plotWidth = Math.max(50, width - MARGIN.left - MARGIN.right);
   const velocityTop = MARGIN.top + DISTANCE_HEIGHT + MARGIN.gap;
-  const height = velocityTop + VELOCITY_HEIGHT + 22;
+  const height = velocityTop + VELOCITY_HEIGHT + MARGIN.bottom;
   const axis = timeAxis(duration, fps, MARGIN.left, plotWidth, units);
 
   const curve = useMemo(() => {
@@ -194,6 +200,14 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
               session.select(null);
             }}>Keys from the ease</button>
         )}
+        {timing.mode === 'distance-time' && (
+          <select value={timing.distanceSlopes.interior} data-testid="distance-slopes" aria-label="Slopes at the keys"
+            title="How the curve is sloped at each key: monotone (Fritsch-Carlson) never overshoots; parabolic follows the parabola through each key and its neighbours (limited as Hyman does), and gives back an ease from rest exactly"
+            onChange={(e) => store.apply('Change the slopes at the keys', (p) => setDistanceSlopes(p, objectId, { interior: e.target.value as 'harmonic' | 'parabolic' }))}>
+            <option value="harmonic">Monotone slopes</option>
+            <option value="parabolic">Parabolic slopes</option>
+          </select>
+        )}
         {timing.mode === 'preset' && (
           <select value={preset.kind} data-testid="ease-preset" onChange={(e) => presetEdit('Change ease', { kind: e.target.value as EasePreset })}>
             {EASE_PRESETS.map((kind) => <option key={kind} value={kind}>{PRESET_LABELS[kind]}</option>)}
@@ -218,9 +232,14 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
           onChange={(v) => store.apply('Set frame rate', (p) => setFps(p, v))} />
       </header>
       {/* the rows are always there, so a message or a selection never moves the graph under the pointer */}
-      <p className={easeError ? 'error status-line' : 'status-line'} role={easeError ? 'alert' : undefined}>{easeError ? describeTimingProblem(easeError) : '\u00a0'}</p>
+      <p className={easeError ? 'error status-line' : 'muted status-line'} role={easeError ? 'alert' : undefined}>
+        {easeError ? describeTimingProblem(easeError)
+          : velocityMode && ease && length !== null && curve
+            ? `Scaled to cover ${formatNumber(length, 2)} units in ${formatNumber(duration, 2)} s: average ${formatNumber(length / duration, 2)} units/s, peak ${formatNumber((curve.vMax * length) / duration, 2)} units/s.`
+            : '\u00a0'}
+      </p>
       {showingSelected ? (
-        <TimingKeyInspector objectId={objectId} project={project} list={selectedList!} keyId={selected!.keyId!} length={length} />
+        <TimingKeyInspector objectId={objectId} project={project} list={selectedList!} keyId={selected!.keyId!} length={length} ease={ease} />
       ) : (
         <div className="inspector-row timing-inspector muted" data-testid="timing-key-hint">
           {timing.mode === 'preset'
@@ -280,18 +299,13 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
           </svg>
         )}
       </div>
-      <p className="muted status-line">
-        {velocityMode && ease && length !== null && curve
-          ? `Scaled to cover ${formatNumber(length, 2)} units in ${formatNumber(duration, 2)} s: average ${formatNumber(length / duration, 2)} units/s, peak ${formatNumber((curve.vMax * length) / duration, 2)} units/s.`
-          : '\u00a0'}
-      </p>
     </section>
   );
 }
 
 /** Typed values for the selected speed key: its time in seconds, its distance (or relative speed). */
-function TimingKeyInspector({ objectId, project, list, keyId, length }: {
-  objectId: Id; project: Project; list: TimingKeyList; keyId: Id; length: number | null;
+function TimingKeyInspector({ objectId, project, list, keyId, length, ease }: {
+  objectId: Id; project: Project; list: TimingKeyList; keyId: Id; length: number | null; ease: SpeedCurve | null;
 }) {
   const { store } = useEditor();
   const timing = project.objects[objectId]!.timing;
@@ -313,8 +327,32 @@ function TimingKeyInspector({ objectId, project, list, keyId, length }: {
       <NumberField label={list === 'distanceKeys' ? 's' : 'speed'} value={y * scale} disabled={bounds.yMin === bounds.yMax} testId="timing-key-value"
         min={bounds.yMin * scale} max={Number.isFinite(bounds.yMax) ? bounds.yMax * scale : 1e6} step={list === 'distanceKeys' ? 0.1 : 0.05}
         onChange={(v) => set(key.t, v / scale)} />
+      {fixedTime && list === 'distanceKeys' && <EndSpeedField objectId={objectId} project={project} end={index === 0 ? 'start' : 'end'} length={length} ease={ease} />}
       {fixedTime && <span className="muted">{list === 'distanceKeys' ? 'The first and last keys pin the start and the end.' : 'End keys stay at the start and the end in time.'}</span>}
     </div>
+  );
+}
+
+/**
+ * The speed the distance curve starts or ends with, in scene units a second: typed (0 starts
+ * from rest), or Auto (the slope rule's own, shown as it comes out).
+ */
+function EndSpeedField({ objectId, project, end, length, ease }: {
+  objectId: Id; project: Project; end: 'start' | 'end'; length: number | null; ease: SpeedCurve | null;
+}) {
+  const { store } = useEditor();
+  const slopes = project.objects[objectId]!.timing.distanceSlopes;
+  const set = slopes[end];
+  // normalized ds/dt to units a second: times the path's length, over the duration
+  const scale = (length ?? 1) / project.durationSec;
+  const shown = (set ?? ease?.velocity(end === 'start' ? 0 : 1) ?? 0) * scale;
+  return (
+    <>
+      <NumberField label={end === 'start' ? 'start speed' : 'end speed'} unit={length ? 'units/s' : undefined} value={shown} min={0} max={1e6} step={0.1}
+        testId={`distance-${end}-speed`} onChange={(v) => store.apply(`Set the ${end} speed`, (p) => setDistanceSlopes(p, objectId, { [end]: v / scale }))} />
+      <button type="button" disabled={set === null} data-testid={`distance-${end}-auto`} title="Let the slope rule choose this speed"
+        onClick={() => store.apply(`Automatic ${end} speed`, (p) => setDistanceSlopes(p, objectId, { [end]: null }))}>{set === null ? 'auto' : 'Auto'}</button>
+    </>
   );
 }
 
