@@ -156,6 +156,35 @@ test.describe('review', () => {
     await shoot(page, '43-binary-file-refused');
   });
 
+  test('keys with times: "be at key 3 on frame 40", and the speed graph marks the path keys', async ({ page }) => {
+    await openEditor(page);
+    await goToFrame(page, 40);
+    await page.getByTestId('key-xz-2').click();
+    await page.getByTestId('key-time-pin').click();
+    await expect(page.getByTestId('key-time-frame')).toHaveValue('40');
+    await expect(page.getByTestId('timing-mode-key-times')).toHaveAttribute('aria-selected', 'true');
+    await expect(page.getByTestId('timed-key-2')).toBeVisible();
+    // at frame 40 the plane (the red dot in the Top view) is on key 3
+    await goToFrame(page, 39);
+    await goToFrame(page, 40);
+    const dot = await centerOf(page.locator('[data-testid=path-view-xz] .object-dot'));
+    const key = await centerOf(page.getByTestId('key-xz-2'));
+    expect(Math.hypot(dot.x - key.x, dot.y - key.y)).toBeLessThan(1.5);
+    await expect(page.locator('.path-key-mark')).toHaveCount(6);
+    // typed: key 5 at frame 70; dragged: key 3 later in time, one undo step
+    await page.getByTestId('key-xz-4').click();
+    await page.getByTestId('key-time-pin').click();
+    await page.getByTestId('key-time-frame').fill('70');
+    await page.getByTestId('key-time-frame').press('Enter');
+    await expect(page.getByTestId('key-time-frame')).toHaveValue('70');
+    const timed = await centerOf(page.getByTestId('timed-key-2'));
+    await drag(page, timed, { x: timed.x + 60, y: timed.y });
+    await expect(page.getByTestId('timed-key-2').locator('title')).not.toContainText('frame 40 ');
+    await shoot(page, '45-key-times');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('timed-key-2').locator('title')).toContainText('frame 40 ');
+  });
+
   for (const [width, height] of [[1280, 720], [1366, 768]] as const) {
     test(`9: at ${width} x ${height} every control is on screen, the speed plot included`, async ({ page }) => {
       await page.setViewportSize({ width, height });

@@ -7,7 +7,7 @@ import { PROJECT_VERSION } from './schema/index';
 export const SAMPLE_IDS = { object: 'plane', path: 'path', camera: 'camera' } as const;
 
 export function pathKey(id: Id, position: Vec3): PathKey {
-  return { id, position, tangent: null, tension: 0, continuity: 0, bias: 0 };
+  return { id, position, tangent: null, tension: 0, continuity: 0, bias: 0, timeSec: null };
 }
 
 /** Path keys k1.. through `points`. */

@@ -65,3 +65,24 @@ export function setParameterization(project: Project, pathId: Id, parameterizati
 export function setClosed(project: Project, pathId: Id, closed: boolean): Project {
   return withPath(project, pathId, (path) => ({ ...path, closed: curveDescriptor(path.kind).closable && closed }));
 }
+
+/** Smallest time between two timed keys of a path. */
+export const MIN_KEY_TIME_GAP_SEC = 1e-3;
+
+/**
+ * Times key `keyId` (null: no time), kept after the timed key before it and before the
+ * timed key after it (timed keys are reached in path order), at least `minGapSec` (a frame,
+ * from the editor) from each and not before 0.
+ */
+export function setPathKeyTime(project: Project, pathId: Id, keyId: Id, timeSec: number | null, minGapSec = MIN_KEY_TIME_GAP_SEC): Project {
+  const path = project.paths[pathId];
+  const index = path?.keys.findIndex((k) => k.id === keyId) ?? -1;
+  if (!path || index < 0) return project;
+  if (timeSec === null) return withKey(project, pathId, keyId, (key) => ({ ...key, timeSec: null }));
+  const before = path.keys.slice(0, index).reverse().find((k) => k.timeSec !== null)?.timeSec ?? null;
+  const after = path.keys.slice(index + 1).find((k) => k.timeSec !== null)?.timeSec ?? null;
+  const low = before === null ? 0 : before + minGapSec, high = after === null ? Infinity : after - minGapSec;
+  // neighbours closer than two gaps: the key keeps its time (or cannot be timed between them)
+  if (low > high) return project;
+  return withKey(project, pathId, keyId, (key) => ({ ...key, timeSec: Math.min(high, Math.max(low, timeSec)) }));
+}

@@ -13,7 +13,8 @@ function withIds<T>(list: unknown, make: (item: unknown, i: number) => T): unkno
  * 4 keys every record by a stable id: the one path, the plane that flies it (with its
  * timing and orientation keys) and the camera that rides the plane become records of
  * `paths`, `objects` and `cameras`; every key gets an id (k1.. path keys, d1.. distance keys,
- * v1.. velocity keys, r1.. orientation keys, t1.. the camera target's path); the duration
+ * v1.. velocity keys, r1.. orientation keys, t1.. the camera target's path; path keys get no
+ * time); the duration
  * moves from the timing to the project; the distance curve keeps its version-3 slopes. Malformed parts are carried over as they are, so the
  * schema names what is wrong in the new layout.
  */
@@ -22,7 +23,7 @@ export function v3ToV4(project: Raw): Raw {
   const timingRaw = isRecord(timing) ? timing : {};
   const { durationSec, distanceKeys, velocityKeys, ...timingRest } = timingRaw;
   const pathRecord = isRecord(path)
-    ? { id: V3_IDS.path, name: 'Path', ...path, keys: withIds(path.keys, (key, i) => (isRecord(key) ? { id: `k${i + 1}`, ...key } : key)) }
+    ? { id: V3_IDS.path, name: 'Path', ...path, keys: withIds(path.keys, (key, i) => (isRecord(key) ? { id: `k${i + 1}`, ...key, timeSec: null } : key)) }
     : path;
   const rotationRecord = isRecord(rotation)
     ? { ...rotation, keys: withIds(rotation.keys, (key, i) => (isRecord(key) ? { id: `r${i + 1}`, ...key } : key)) }

@@ -14,6 +14,11 @@ export const pathKeySchema = z.object({
   tension: shape,
   continuity: shape,
   bias: shape,
+  /**
+   * When the object is at this key, or null: with the timing's 'key-times' mode the motion's
+   * distance-time curve runs through (time, arc length at the key) for every timed key.
+   */
+  timeSec: finite.refine((t) => t >= 0, 'must not be negative').nullable(),
 });
 
 /** A motion path: its keys in order along it, and the curve kind through them. */
@@ -26,7 +31,16 @@ export const pathSchema = z.object({
   /** Closes Catmull-Rom and Kochanek-Bartels paths into a loop. */
   closed: z.boolean(),
   keys: z.array(pathKeySchema),
-}).superRefine((path, ctx) => refineUniqueIds(path.keys, ctx, ['keys']));
+}).superRefine((path, ctx) => {
+  refineUniqueIds(path.keys, ctx, ['keys']);
+  // timed keys are reached in path order: a later key is never timed earlier
+  let last = -Infinity;
+  path.keys.forEach((key, i) => {
+    if (key.timeSec === null) return;
+    if (!(key.timeSec > last)) ctx.addIssue({ code: 'custom', path: ['keys', i, 'timeSec'], message: 'must be later than the timed key before it' });
+    last = key.timeSec;
+  });
+});
 
 export type PathKey = z.infer<typeof pathKeySchema>;
 export type PathDoc = z.infer<typeof pathSchema>;

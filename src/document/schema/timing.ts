@@ -12,8 +12,11 @@ const velocityKey = z.object({ id: idSchema, t: finite, v: finite });
  * all in normalized time over the project's duration.
  */
 export const timingSchema = z.object({
-  /** Which of the three ways of controlling speed drives the motion. */
-  mode: z.enum(['preset', 'distance-time', 'velocity-time']),
+  /**
+   * Which way of controlling speed drives the motion: an ease, distance keys, velocity keys,
+   * or the times on the path's own keys (as position keys with times in Blender or After Effects).
+   */
+  mode: z.enum(['preset', 'distance-time', 'velocity-time', 'key-times']),
   preset: z.object({
     kind: z.enum(EASE_PRESETS),
     k1: unit, k2: unit, t1: unit, t2: unit,

@@ -1,9 +1,10 @@
 import {
-  keyTangent, MAX_COORDINATE, movePathKey, removePathKey, setPathKeyShape, setPathKeyTangent,
+  focusOf, keyTangent, MAX_COORDINATE, movePathKey, removePathKey, setPathKeyShape, setPathKeyTangent, setPathKeyTime, setTimingMode,
   type Id, type PathDoc, type Project, type Vec3,
 } from '../../../document/index';
 import { curveDescriptor } from '../../../engine/index';
-import { useEditor } from '../../kit/editorContext';
+import { useEditor, usePlayhead, useProject } from '../../kit/editorContext';
+import { formatNumber } from '../../kit/format';
 import { NumberField, RangeField } from '../../kit/NumberField';
 
 /** Typed values for the selected key: position, and its tangent or tension/continuity/bias. */
@@ -11,6 +12,8 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
   pathId: Id; path: PathDoc; selectedKey: Id | null; onSelect: (keyId: Id | null) => void;
 }) {
   const { store } = useEditor();
+  const project = useProject();
+  const playhead = usePlayhead();
   const index = path.keys.findIndex((k) => k.id === selectedKey);
   if (selectedKey === null || index < 0) {
     return (
@@ -62,6 +65,8 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
         <button type="button" title="Delete this key (Delete)"
           onClick={() => { store.apply(`Delete key ${n}`, (p) => removePathKey(p, pathId, keyId)); onSelect(null); }}>Delete</button>
       </div>
+      <KeyTime pathId={pathId} keyId={keyId} n={n} timeSec={key.timeSec} fps={project.fps} playhead={playhead}
+        keyTimes={focusOf(project).objectId !== null && project.objects[focusOf(project).objectId!]?.timing.mode === 'key-times'} />
       {tangent && (
         <div className="inspector-row">
           <span className="row-label">Tangent {key.tangent ? '' : '(auto)'}</span>
@@ -82,6 +87,42 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
       )}
       {path.kind === 'kochanek-bartels' && key.tension === 1 && (
         <p className="muted hint">Tension 1 shrinks both tangents at this key to zero, so continuity and bias have nothing left to shape.</p>
+      )}
+    </div>
+  );
+}
+
+/**
+ * When the object is at this key: pinned to a frame (the speed then follows the key times,
+ * as position keys with times do in Blender and After Effects), or free.
+ */
+function KeyTime({ pathId, keyId, n, timeSec, fps, playhead, keyTimes }: {
+  pathId: Id; keyId: Id; n: number; timeSec: number | null; fps: number; playhead: number; keyTimes: boolean;
+}) {
+  const { store } = useEditor();
+  // timing a key makes the motion follow the key times, in the same undo step
+  const pin = (label: string, t: number) => store.apply(label, (p) => {
+    const { objectId } = focusOf(p);
+    const timed = setPathKeyTime(p, pathId, keyId, t, 1 / p.fps);
+    return objectId && timed.objects[objectId]?.timing.mode !== 'key-times' ? setTimingMode(timed, objectId, 'key-times') : timed;
+  });
+  return (
+    <div className="inspector-row" data-testid="key-time">
+      <span className="row-label">Time</span>
+      {timeSec === null ? (
+        <>
+          <button type="button" data-testid="key-time-pin" onClick={() => pin(`Time key ${n}`, playhead)}
+            title="Be at this key at the playhead's frame; the speed then follows the times of the keys">Pin to frame {Math.round(playhead * fps)}</button>
+          <span className="muted">free: the speed control decides when the object passes it</span>
+        </>
+      ) : (
+        <>
+          <NumberField label="frame" value={Math.round(timeSec * fps * 1000) / 1000} step={1} digits={2} min={0} max={1e6} testId="key-time-frame"
+            onChange={(v) => pin(`Time key ${n}`, v / fps)} />
+          <span className="muted">{formatNumber(timeSec, 3)} s</span>
+          <button type="button" data-testid="key-time-clear" onClick={() => store.apply(`Free key ${n} in time`, (p) => setPathKeyTime(p, pathId, keyId, null))}>Free</button>
+          {!keyTimes && <span className="warning">the speed control is not following key times (Speed: Key times)</span>}
+        </>
       )}
     </div>
   );

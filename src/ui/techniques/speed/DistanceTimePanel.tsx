@@ -1,6 +1,6 @@
 import { useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
-  EASE_PRESETS, insertTimingKey, moveTimingKey, setDistanceSlopes, setDuration, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset, timingKeyValue,
+  EASE_PRESETS, insertTimingKey, keyDistances, moveTimingKey, setDistanceSlopes, setDuration, setPathKeyTime, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset, timingKeyValue,
   type EasePreset, type EvaluatedObject, type Id, type Project, type TimingDoc, type TimingKeyList,
 } from '../../../document/index';
 import type { SpeedCurve } from '../../../engine/index';
@@ -24,6 +24,7 @@ const MODES: { mode: TimingDoc['mode']; label: string; hint: string }[] = [
   { mode: 'preset', label: 'Ease', hint: 'One of the chapter\'s eases, shaped by its parameters' },
   { mode: 'distance-time', label: 'Distance keys', hint: 'Drag (t, s) keys; click the graph to add one; the curve through them never runs backwards' },
   { mode: 'velocity-time', label: 'Velocity keys', hint: 'Draw the speed over time; it is scaled so the whole path is covered in the duration' },
+  { mode: 'key-times', label: 'Key times', hint: 'Pin path keys to frames (select a key in the Path panel): the motion passes each timed key at its time' },
 ];
 
 const MARGIN = { ...TIME_MARGIN, top: 22, gap: 26, bottom: 10 };
@@ -61,6 +62,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const timing = object.object.timing;
   const { ease, easeError } = object.motion;
   const length = object.path?.arcLength?.length ?? null;
+  const pathKeysAlong = object.path ? keyDistances(object.path) : null;
   const selected = selection?.family === 'speed' && selection.recordId === objectId ? selection : null;
   const onSelect = (list: TimingKeyList, keyId: Id | null) => session.select(keyId === null ? null : { family: 'speed', recordId: objectId, part: list, keyId });
   const [container, [width, graphHeight]] = useElementSize<HTMLDivElement>();
@@ -138,11 +140,25 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
     });
   };
 
+  /** A timed path key dragged in time (its distance is the path's: only its time moves). */
+  const onPathKeyDown = (event: PointerEvent, keyId: Id, index: number) => {
+    const pathId = object.object.pathId;
+    const key = object.path?.path.keys.find((k) => k.id === keyId);
+    if (event.button !== 0 || !pathId || key?.timeSec == null) return;
+    event.stopPropagation();
+    session.select({ family: 'path', recordId: pathId, keyId });
+    const startPx = local(event)[0], startSec = key.timeSec;
+    drag.start(event, `Move key ${index + 1} in time`, (move) => {
+      const timeSec = Math.round((startSec + ((local(move)[0] - startPx) / plotWidth) * duration) * fps) / fps;
+      store.updateGesture((p) => setPathKeyTime(p, pathId, keyId, Math.min(duration, Math.max(0, timeSec)), 1 / fps));
+    });
+  };
+
   const onDown = (event: PointerEvent<SVGSVGElement>) => {
     if (event.button !== 0) return;
     const [x, y] = local(event);
     const t = tOf(x);
-    if (y < MARGIN.top || t < 0 || t > 1 || timing.mode === 'preset') {
+    if (y < MARGIN.top || t < 0 || t > 1 || timing.mode === 'preset' || timing.mode === 'key-times') {
       // the ruler (and the whole graph in preset mode) scrubs time
       drag.start(event, null, (move) => scrubTo(local(move)[0]));
       scrubTo(x);
@@ -191,7 +207,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
             </button>
           ))}
         </div>
-        {timing.mode !== 'preset' && (
+        {(timing.mode === 'distance-time' || timing.mode === 'velocity-time') && (
           <button type="button" data-testid="keys-from-ease"
             title={`Replace these keys by the ease you had (${PRESET_LABELS[preset.kind]}), to edit from there`}
             onClick={() => {
@@ -244,6 +260,10 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
         <div className="inspector-row timing-inspector muted" data-testid="timing-key-hint">
           {timing.mode === 'preset'
             ? 'Choose an ease and shape it with its parameters, or switch to distance or velocity keys to draw the motion yourself. Drag the graph to scrub.'
+            : timing.mode === 'key-times'
+              ? (object.path?.path.keys.some((k) => k.timeSec !== null)
+                ? 'The motion passes each timed path key (diamonds) at its time; drag one sideways to retime it. Select a key in the Path panel to pin or free it.'
+                : 'No path key has a time yet: select a key in the Path panel and pin it to a frame. Untimed, the motion runs at constant speed.')
             : `Click the graph to add a key; click a key to type its time and ${timing.mode === 'distance-time' ? 'distance' : 'speed'}; Delete removes it.`}
         </div>
       )}
@@ -276,6 +296,19 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
               height={blocked.list === 'distanceKeys' ? DISTANCE_HEIGHT : VELOCITY_HEIGHT} />}
             <path className="ease-curve" d={distancePath} data-testid="distance-curve" />
             <path className="velocity-curve" d={velocityMode ? relativePath : velocityPath} data-testid="velocity-curve" />
+            {/* where the path's keys fall along the distance (every mode): a dashed line and the key's number */}
+            {pathKeysAlong && pathKeysAlong.length <= 60 && pathKeysAlong.map((s, i) => (
+              <g key={`k${i}`} className="path-key-mark">
+                <line x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={sY(s)} y2={sY(s)} />
+                <text x={MARGIN.left + plotWidth + 2} y={sY(s) + 3}>{i + 1}</text>
+              </g>
+            ))}
+            {timing.mode === 'key-times' && pathKeysAlong && object.path!.path.keys.map((key, i) => key.timeSec === null ? null : (
+              <path key={key.id} className="timed-key" data-testid={`timed-key-${i}`} onPointerDown={(e) => onPathKeyDown(e, key.id, i)}
+                d={`M${xOf(key.timeSec / duration)},${sY(pathKeysAlong[i]!) - 7}l7,7l-7,7l-7,-7z`}>
+                <title>{`Key ${i + 1} at frame ${formatNumber(key.timeSec * fps, 2)} (${formatNumber(key.timeSec, 3)} s); drag to retime`}</title>
+              </path>
+            ))}
             {/* the playhead under the keys: a key under it can still be grabbed */}
             {t >= 0 && t <= 1 && (
               <g className="playhead">
