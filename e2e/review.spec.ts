@@ -185,6 +185,28 @@ test.describe('review', () => {
     await expect(page.getByTestId('timed-key-2').locator('title')).toContainText('frame 40 ');
   });
 
+  test('spins past half a turn: Euler channels turn 0 to 360 degrees once, as typed', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-rotation').click();
+    await page.getByTestId('rotation-method').selectOption('euler');
+    await page.getByTestId('rotation-key-1').click();
+    const y = Number(await page.getByTestId('euler-y').inputValue());
+    const speed = await page.getByTestId('angular-speed').getAttribute('d');
+    const peak = async () => Number(await page.getByTestId('angular-speed-plot').getAttribute('data-peak-deg-per-sec'));
+    const before = await peak();
+    await page.getByTestId('euler-y').fill(String(y + 360));
+    await page.getByTestId('euler-y').press('Enter');
+    // the typed angle stays as typed, and the plane now turns a whole extra turn on the way
+    await expect(page.getByTestId('euler-y')).toHaveValue(String(Math.round((y + 360) * 100) / 100));
+    await expect(page.getByTestId('angular-speed')).not.toHaveAttribute('d', speed!);
+    // key 2 (1.4 s) a turn further on: a turn more from key 1 (0 s), and a turn back to key 3
+    // (2.7 s): on average 360 / 1.4 = 257 deg/s faster on the way there
+    expect(await peak()).toBeGreaterThan(before + 100);
+    await shoot(page, '46-euler-spin');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('angular-speed')).toHaveAttribute('d', speed!);
+  });
+
   for (const [width, height] of [[1280, 720], [1366, 768]] as const) {
     test(`9: at ${width} x ${height} every control is on screen, the speed plot included`, async ({ page }) => {
       await page.setViewportSize({ width, height });

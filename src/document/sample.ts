@@ -29,7 +29,7 @@ function sampleRotationKeys(): RotationKey[] {
     curve.derivative(motion.parameterAt(timeSec), tangent);
     quatFromForwardUp(aim, tangent, [0, 1, 0]);
     quatMultiply(q, aim, quatFromAxisAngle(roll, [0, 0, 1], (bankDeg * Math.PI) / 180));
-    return { id: `r${i + 1}`, timeSec, q: normalized(Array.from(q, (x) => Math.round(x * 1e9) / 1e9) as Quat) };
+    return { id: `r${i + 1}`, timeSec, q: normalized(Array.from(q, (x) => Math.round(x * 1e9) / 1e9) as Quat), euler: null };
   });
 }
 
@@ -77,7 +77,7 @@ export function flightProject(options: { name: string; path: Omit<PathDoc, 'id' 
   const object: ObjectDoc = {
     id: objectId, name: 'Plane', kind: 'plane', pathId,
     timing: options.timing ?? defaultTiming(),
-    rotation: { method: 'bezier', timing: 'keys', keys: options.rotationKeys ?? [] },
+    rotation: { method: 'bezier', eulerOrder: 'YXZ', timing: 'keys', keys: options.rotationKeys ?? [] },
   };
   return {
     version: PROJECT_VERSION,

@@ -113,7 +113,7 @@ describe('document/migrations', () => {
 
     it('opens a version-1 file (before orientation keys) with an empty rotation track', () => {
       const project = open('v1-sample.json');
-      expect(project.objects[O]!.rotation).toEqual({ method: 'bezier', timing: 'keys', keys: [] });
+      expect(project.objects[O]!.rotation).toEqual({ method: 'bezier', eulerOrder: 'YXZ', timing: 'keys', keys: [] });
       expect(project.paths[P]).toEqual(current.paths[P]);
     });
 

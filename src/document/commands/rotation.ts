@@ -1,5 +1,6 @@
+import { eulerNear, quatFromEuler, type EulerOrder } from '../../engine/index';
 import { nextId, type Id } from '../ids';
-import type { Project, Quat, RotationDoc } from '../schema/index';
+import type { Project, Quat, RotationDoc, Vec3 } from '../schema/index';
 import { indexOfId, updateItem, updateRecord } from './records';
 
 function withRotation(project: Project, objectId: Id, edit: (rotation: RotationDoc) => RotationDoc): Project {
@@ -29,15 +30,46 @@ export function setRotationKeyAt(project: Project, objectId: Id, timeSec: number
   if (existing) return { project: setRotationKeyQuat(project, objectId, existing.id, q), keyId: existing.id };
   const keyId = nextId('r', keys);
   const next = keys.slice();
-  next.splice(keys.filter((k) => k.timeSec < t).length, 0, { id: keyId, timeSec: t, q });
+  next.splice(keys.filter((k) => k.timeSec < t).length, 0, { id: keyId, timeSec: t, q, euler: null });
   return { project: withRotation(project, objectId, (r) => ({ ...r, keys: next })), keyId };
 }
 
+const DEG = Math.PI / 180;
+
+/**
+ * Sets a key's orientation (a gizmo, typed axis and angle). Typed Euler angles it had are
+ * kept as the nearest angles of the new orientation, so a spin the key carried carries on.
+ */
 export function setRotationKeyQuat(project: Project, objectId: Id, keyId: Id, q: Quat): Project {
   return withRotation(project, objectId, (r) => {
-    const keys = updateItem(r.keys, keyId, (k) => ({ ...k, q }));
+    const keys = updateItem(r.keys, keyId, (k) => {
+      if (!k.euler) return { ...k, q };
+      const near = eulerNear(new Float64Array(3), q, r.eulerOrder, k.euler.map((x) => x * DEG));
+      return { ...k, q, euler: Array.from(near, (x) => Math.round((x / DEG) * 1e9) / 1e9) as Vec3 };
+    });
     return keys === r.keys ? r : { ...r, keys };
   });
+}
+
+/** Sets a key's Euler angles (degrees, in the track's order) and the orientation they give: 0 to 360 is a spin. */
+export function setRotationKeyEuler(project: Project, objectId: Id, keyId: Id, degrees: Vec3): Project {
+  return withRotation(project, objectId, (r) => {
+    const q = Array.from(quatFromEuler(new Float64Array(4), degrees.map((x) => x * DEG), r.eulerOrder)) as Quat;
+    const keys = updateItem(r.keys, keyId, (k) => ({ ...k, q, euler: degrees }));
+    return keys === r.keys ? r : { ...r, keys };
+  });
+}
+
+/**
+ * The order the track's Euler angles are in. Typed angles stay as typed and the
+ * orientations they give follow the new order (as changing an Euler mode reinterprets the
+ * channels); keys without typed angles keep their orientation.
+ */
+export function setRotationEulerOrder(project: Project, objectId: Id, eulerOrder: EulerOrder): Project {
+  return withRotation(project, objectId, (r) => ({
+    ...r, eulerOrder,
+    keys: r.keys.map((k) => (k.euler ? { ...k, q: Array.from(quatFromEuler(new Float64Array(4), k.euler.map((x) => x * DEG), eulerOrder)) as Quat } : k)),
+  }));
 }
 
 /**

@@ -1,15 +1,16 @@
 import {
-  createKeyedRotation, createQuaternionSpline, createRotationMotion, easeLinear, parameterizeByAngle, QUATERNION_METHODS, rotateVector, rotationAngle,
-  type InvalidInputError, type QuaternionMethod, type QuaternionSpline, type SpeedCurve,
+  createEulerSpline, createKeyedRotation, createQuaternionSpline, createRotationMotion, easeLinear, eulerFromQuat, eulerNear, parameterizeByAngle,
+  rotateVector, rotationAngle,
+  type InvalidInputError, type OrientationCurve, type SpeedCurve,
 } from '../../engine/index';
-import type { RotationDoc } from '../schema/index';
+import { ROTATION_METHODS, type RotationDoc, type RotationMethod } from '../schema/index';
 import { attempt, type Built } from './built';
 import { memoize } from './memo';
 
 /** The orientation track as the engine sees it: the curve through the keys and orientation over time. */
 export interface RotationBuild {
   /** null with fewer than two keys. */
-  readonly spline: QuaternionSpline | null;
+  readonly spline: OrientationCurve | null;
   /** When the motion reaches each key: the keys' own times, or where the pace puts them. */
   readonly keyTimesSec: readonly number[];
   /** Orientation at any time of the motion: held before the first key and after the last. */
@@ -25,6 +26,30 @@ function invertMonotone(f: (t: number) => number, value: number): number {
     else hi = mid;
   }
   return (lo + hi) / 2;
+}
+
+const DEG = Math.PI / 180;
+
+/**
+ * Each key's Euler angles, radians, in the track's order: the typed ones, or for a key
+ * without, the angles of its orientation nearest the key before (so channels run on
+ * rather than jump back a turn).
+ */
+export function keyEulerAngles(rotation: RotationDoc): [number, number, number][] {
+  const out: [number, number, number][] = [];
+  const scratch = new Float64Array(3);
+  for (const key of rotation.keys) {
+    if (key.euler) out.push([key.euler[0] * DEG, key.euler[1] * DEG, key.euler[2] * DEG]);
+    else if (out.length === 0) out.push(Array.from(eulerFromQuat(scratch, key.q, rotation.eulerOrder)) as [number, number, number]);
+    else out.push(Array.from(eulerNear(scratch, key.q, rotation.eulerOrder, out[out.length - 1]!)) as [number, number, number]);
+  }
+  return out;
+}
+
+/** The curve through the keys for the track's method; key times scale the tangents when given. */
+function curveOf(rotation: RotationDoc, keyTimesSec?: number[]): OrientationCurve {
+  if (rotation.method === 'euler') return createEulerSpline(keyEulerAngles(rotation), { order: rotation.eulerOrder, keyTimesSec });
+  return createQuaternionSpline(rotation.keys.map((k) => k.q), { method: rotation.method, keyTimesSec });
 }
 
 /**
@@ -44,12 +69,12 @@ export function buildRotation(rotation: RotationDoc, durationSec: number, ease: 
     const times = keys.map((k) => k.timeSec);
     if (rotation.timing === 'keys') {
       // tangents scaled by the key spacing: smooth in time, not only from key to key
-      const spline = createQuaternionSpline(keys.map((k) => k.q), { method: rotation.method, keyTimesSec: times });
+      const spline = curveOf(rotation, times);
       const keyed = createKeyedRotation(spline, times);
       const first = times[0]!, last = times[times.length - 1]!;
       return { spline, keyTimesSec: times, orientationAt: (t: number, out: Float64Array) => keyed.orientationAt(Math.min(last, Math.max(first, t)), out) };
     }
-    const spline = createQuaternionSpline(keys.map((k) => k.q), { method: rotation.method });
+    const spline = curveOf(rotation);
     const byAngle = parameterizeByAngle(spline);
     const paced = createRotationMotion(spline, rotation.timing === 'even' || !ease ? easeLinear() : ease, { durationSec, byAngle });
     // when each key is reached: where the angle turned so far equals the key's share of the whole
@@ -73,7 +98,7 @@ export const evaluateRotation = memoize((rotation: RotationDoc, durationSec: num
 
 /** One method's orientation sampled at equal times, what the sphere view and the speed plot draw. */
 export interface MethodSamples {
-  readonly method: QuaternionMethod;
+  readonly method: RotationMethod;
   /** The local +z (the nose) turned by each sample, 3 numbers each. */
   readonly forward: Float64Array;
   /** Angular speed between successive samples, in degrees per second (samples - 1 values). */
@@ -87,7 +112,7 @@ export const sampleMethods = memoize((rotation: RotationDoc, durationSec: number
   if (rotation.keys.length < 2) return [];
   const q = new Float64Array(4), previous = new Float64Array(4);
   const out: MethodSamples[] = [];
-  for (const method of QUATERNION_METHODS) {
+  for (const method of ROTATION_METHODS) {
     const built = buildRotation({ ...rotation, method }, durationSec, ease);
     if (!built.ok || !built.value) continue;
     const forward = new Float64Array((count + 1) * 3);

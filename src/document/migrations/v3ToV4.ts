@@ -25,8 +25,9 @@ export function v3ToV4(project: Raw): Raw {
   const pathRecord = isRecord(path)
     ? { id: V3_IDS.path, name: 'Path', ...path, keys: withIds(path.keys, (key, i) => (isRecord(key) ? { id: `k${i + 1}`, ...key, timeSec: null } : key)) }
     : path;
+  // orientation keys had no typed angles: they read their angles from their orientation
   const rotationRecord = isRecord(rotation)
-    ? { ...rotation, keys: withIds(rotation.keys, (key, i) => (isRecord(key) ? { id: `r${i + 1}`, ...key } : key)) }
+    ? { ...rotation, eulerOrder: 'YXZ', keys: withIds(rotation.keys, (key, i) => (isRecord(key) ? { id: `r${i + 1}`, ...key, euler: null } : key)) }
     : rotation;
   const pair = (names: [string, string], prefix: string) => (key: unknown, i: number) =>
     Array.isArray(key) ? { id: `${prefix}${i + 1}`, [names[0]]: key[0], [names[1]]: key[1] } : key;

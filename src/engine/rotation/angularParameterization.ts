@@ -3,7 +3,7 @@ import type { LengthTable } from '../arclength/lengthTable';
 import { InvalidInputError } from '../errors';
 import { requireFinite } from '../validate';
 import { rotationAngle } from './quaternion';
-import type { QuaternionSpline } from './quaternionSpline';
+import type { OrientationCurve } from './orientationCurve';
 
 /** The map between a rotation curve's parameter u and the angle turned since its start. */
 export interface AngleParameterization {
@@ -32,7 +32,7 @@ const a = new Float64Array(4), m = new Float64Array(4), b = new Float64Array(4);
  * wide leaf, as lerp's does along one great arc). Stepping equal angles then
  * turns at constant speed, whatever the curve's own pace (lerp turns fastest mid-arc).
  */
-export function parameterizeByAngle(spline: QuaternionSpline, options: { tolerance?: number } = {}): AngleParameterization {
+export function parameterizeByAngle(spline: OrientationCurve, options: { tolerance?: number } = {}): AngleParameterization {
   const tolerance = requireFinite(options.tolerance ?? 1e-10, 'tolerance');
   if (!(tolerance > 0 && tolerance < 1)) throw new InvalidInputError('tolerance', `must lie in (0, 1), got ${tolerance}`);
   const n = spline.segmentCount;

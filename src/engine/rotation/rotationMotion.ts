@@ -2,7 +2,7 @@ import { InvalidInputError } from '../errors';
 import type { Ease } from '../speed/ease';
 import { requireFinite, requireTimeIn } from '../validate';
 import { parameterizeByAngle, type AngleParameterization } from './angularParameterization';
-import type { QuaternionSpline } from './quaternionSpline';
+import type { OrientationCurve } from './orientationCurve';
 
 /** Orientation over time. */
 export interface RotationMotion {
@@ -23,7 +23,7 @@ function requireDuration(durationSec: number): number {
  * angle: at normalized time t the object has turned ease(t) of the total angle. With
  * easeLinear the angular speed is constant, whatever the curve's own pace between keys.
  */
-export function createRotationMotion(spline: QuaternionSpline, ease: Ease, options: { durationSec?: number; byAngle?: AngleParameterization } = {}): RotationMotion & { readonly totalAngle: number } {
+export function createRotationMotion(spline: OrientationCurve, ease: Ease, options: { durationSec?: number; byAngle?: AngleParameterization } = {}): RotationMotion & { readonly totalAngle: number } {
   if (typeof ease !== 'function') throw new InvalidInputError('ease', 'must be a function from normalized time to normalized angle');
   const durationSec = requireDuration(options.durationSec ?? 1);
   const byAngle = options.byAngle ?? parameterizeByAngle(spline);
@@ -47,7 +47,7 @@ export function createRotationMotion(spline: QuaternionSpline, ease: Ease, optio
  * Reaching key i at keyTimesSec[i] (increasing), as keyframes do: between two keys the
  * curve parameter advances linearly in time, so each segment keeps the curve's own pace.
  */
-export function createKeyedRotation(spline: QuaternionSpline, keyTimesSec: ReadonlyArray<number>): RotationMotion {
+export function createKeyedRotation(spline: OrientationCurve, keyTimesSec: ReadonlyArray<number>): RotationMotion {
   const count = spline.segmentCount + 1;
   if (!Array.isArray(keyTimesSec) || keyTimesSec.length !== count) {
     throw new InvalidInputError('keyTimesSec', `needs one time per key (${count}), got ${Array.isArray(keyTimesSec) ? keyTimesSec.length : String(keyTimesSec)}`);

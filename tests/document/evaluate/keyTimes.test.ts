@@ -64,3 +64,35 @@ describe('document/commands/path', () => {
     });
   });
 });
+
+describe('document/evaluate/rotation', () => {
+  describe('buildRotation with Euler channels', () => {
+    it('spins once from 0 to 360 degrees typed on y, and twice to 720, where the quaternion methods do not turn', async () => {
+      const { setRotationKeyEuler, setRotationMethod, setRotationKeyAt } = await import('../../../src/document/index');
+      const { rotationAngle } = await import('../../../src/engine/index');
+      let project = sampleProject();
+      // two keys, at 0 and 4 s, both typed
+      project = { ...project, objects: { ...project.objects, [O]: { ...project.objects[O]!, rotation: { ...project.objects[O]!.rotation, keys: [] } } } };
+      project = setRotationKeyAt(project, O, 0, [0, 0, 0, 1]).project;
+      project = setRotationKeyAt(project, O, 4, [0, 0, 0, 1]).project;
+      project = setRotationKeyEuler(project, O, 'r2', [0, 360, 0]);
+      expect(validateProject(project).ok).toBe(true);
+      const turned = (p: Project) => {
+        const plane = evaluateProject(p).objects[O]!;
+        let total = 0;
+        let last = plane.orientationAt(0)!;
+        for (let i = 1; i <= 400; i++) {
+          const q = plane.orientationAt((4 * i) / 400)!;
+          total += rotationAngle(last, q);
+          last = q;
+        }
+        return total;
+      };
+      // both keys are the same orientation: a quaternion spline does not turn at all
+      expect(turned(project)).toBeLessThan(1e-9);
+      const euler = setRotationMethod(project, O, 'euler');
+      expect(turned(euler)).toBeCloseTo(2 * Math.PI, 6);
+      expect(turned(setRotationKeyEuler(euler, O, 'r2', [0, 720, 0]))).toBeCloseTo(4 * Math.PI, 6);
+    });
+  });
+});

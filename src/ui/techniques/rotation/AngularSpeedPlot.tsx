@@ -1,12 +1,11 @@
-import type { MethodSamples } from '../../../document/index';
-import type { QuaternionMethod } from '../../../engine/index';
+import type { MethodSamples, RotationMethod } from '../../../document/index';
 import { formatNumber, gridStep } from '../../kit/format';
 import type { TimeAxis } from '../../kit/timeAxis';
 import { METHOD_COLORS } from './SphereView';
 
 export interface AngularSpeedPlotProps {
   samples: MethodSamples[];
-  method: QuaternionMethod;
+  method: RotationMethod;
   /** The time axis shared with the key time line above. */
   axis: TimeAxis;
   keyTimesSec: readonly number[];
@@ -41,7 +40,7 @@ export function AngularSpeedPlot({ samples, method, axis, keyTimesSec, timeSec, 
   };
   const vStep = gridStep(plotHeight / max, 28);
   return (
-    <svg width={width} height={height} className="speed-plot" data-testid="angular-speed-plot">
+    <svg width={width} height={height} className="speed-plot" data-testid="angular-speed-plot" data-peak-deg-per-sec={(max / 1.15).toFixed(1)}>
       <defs>
         <clipPath id="speed-plot-area"><rect x={MARGIN.left} y={MARGIN.top - 2} width={plotWidth} height={plotHeight + 2} /></clipPath>
       </defs>

@@ -1,13 +1,10 @@
-import { useMemo, useRef, type PointerEvent } from 'react';
+import { useMemo, type PointerEvent } from 'react';
 import {
-  moveRotationKeyTime, removeRotationKey, ROTATION_TIMINGS, rotationKeyTimeRange, sampleMethods, setRotationKeyAt, setRotationKeyQuat, setRotationMethod,
-  setRotationTiming,
-  type EvaluatedObject, type Id, type Quat, type RotationDoc,
+  keyEulerAngles, moveRotationKeyTime, removeRotationKey, ROTATION_METHODS, ROTATION_TIMINGS, rotationKeyTimeRange, sampleMethods, setRotationEulerOrder,
+  setRotationKeyAt, setRotationKeyEuler, setRotationKeyQuat, setRotationMethod, setRotationTiming,
+  type EvaluatedObject, type Id, type Quat, type RotationDoc, type RotationMethod, type Vec3,
 } from '../../../document/index';
-import {
-  axisAngleFromQuat, EULER_ORDERS, eulerFromQuat, QUATERNION_METHODS, quatFromAxisAngle, quatFromEuler, rotateVector,
-  type EulerOrder, type QuaternionMethod,
-} from '../../../engine/index';
+import { axisAngleFromQuat, EULER_ORDERS, quatFromAxisAngle, rotateVector, type EulerOrder } from '../../../engine/index';
 import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
 import { formatNumber } from '../../kit/format';
 import { NumberField } from '../../kit/NumberField';
@@ -18,12 +15,13 @@ import { useGestureDrag } from '../../kit/useGestureDrag';
 import { AngularSpeedPlot } from './AngularSpeedPlot';
 import { METHOD_COLORS, SphereView } from './SphereView';
 
-export const METHOD_LABELS: Record<QuaternionMethod, string> = {
+export const METHOD_LABELS: Record<RotationMethod, string> = {
   lerp: 'Lerp (normalized)',
   slerp: 'Slerp (great arcs)',
   bezier: 'Bezier on the sphere',
   squad: 'Squad',
   c2: 'C2 (cumulative B-spline)',
+  euler: 'Euler channels (spins past half a turn)',
 };
 const TIMING_LABELS: Record<RotationDoc['timing'], string> = {
   keys: 'Reach each key at its time',
@@ -68,7 +66,6 @@ function RotationEditor({ objectId, object }: { objectId: Id; object: EvaluatedO
   const project = useProject();
   const timeSec = usePlayhead();
   const selection = useSession().selection;
-  const [eulerOrder, setEulerOrder] = useViewSetting<EulerOrder>('rotation.euler', 'YXZ');
   const [units] = useViewSetting<'frames' | 'seconds'>('time.units', 'frames');
   const rotation = object.object.rotation;
   const durationSec = project.durationSec, fps = project.fps;
@@ -122,8 +119,8 @@ function RotationEditor({ objectId, object }: { objectId: Id; object: EvaluatedO
         <h2>Rotation</h2>
         <label>
           Method{' '}
-          <select value={rotation.method} data-testid="rotation-method" onChange={(e) => store.apply('Change rotation method', (p) => setRotationMethod(p, objectId, e.target.value as QuaternionMethod))}>
-            {QUATERNION_METHODS.map((m) => <option key={m} value={m}>{METHOD_LABELS[m]}</option>)}
+          <select value={rotation.method} data-testid="rotation-method" onChange={(e) => store.apply('Change rotation method', (p) => setRotationMethod(p, objectId, e.target.value as RotationMethod))}>
+            {ROTATION_METHODS.map((m) => <option key={m} value={m}>{METHOD_LABELS[m]}</option>)}
           </select>
         </label>
         <label>
@@ -136,7 +133,7 @@ function RotationEditor({ objectId, object }: { objectId: Id; object: EvaluatedO
           title="Key the orientation at the playhead (I)">Key at playhead</button>
         <span className="spacer" />
         <span className="method-legend">
-          {QUATERNION_METHODS.map((m) => <span key={m}><i className="swatch" style={{ background: METHOD_COLORS[m] }} /> {m}</span>)}
+          {ROTATION_METHODS.map((m) => <span key={m}><i className="swatch" style={{ background: METHOD_COLORS[m] }} /> {m}</span>)}
         </span>
       </header>
       {model.error && <p className="error" role="alert">{model.error.message}</p>}
@@ -172,8 +169,7 @@ function RotationEditor({ objectId, object }: { objectId: Id; object: EvaluatedO
             </svg>
           )}
           {key && (
-            <RotationKeyInspector objectId={objectId} rotation={rotation} index={selectedIndex} fps={fps} eulerOrder={eulerOrder} onEulerOrder={setEulerOrder}
-              movable={keyedInTime}
+            <RotationKeyInspector objectId={objectId} rotation={rotation} index={selectedIndex} fps={fps} movable={keyedInTime}
               onDelete={() => { store.apply(`Delete orientation key ${selectedIndex + 1}`, (p) => removeRotationKey(p, objectId, key.id)); onSelect(null); }} />
           )}
           {width > 0 && count >= 2 ? (
@@ -192,30 +188,25 @@ function RotationEditor({ objectId, object }: { objectId: Id; object: EvaluatedO
   );
 }
 
-function RotationKeyInspector({ objectId, rotation, index, fps, eulerOrder, onEulerOrder, onDelete, movable }: {
-  objectId: Id; rotation: RotationDoc; index: number; fps: number; movable: boolean;
-  eulerOrder: EulerOrder; onEulerOrder: (order: EulerOrder) => void; onDelete: () => void;
+function RotationKeyInspector({ objectId, rotation, index, fps, onDelete, movable }: {
+  objectId: Id; rotation: RotationDoc; index: number; fps: number; movable: boolean; onDelete: () => void;
 }) {
   const { store } = useEditor();
   const { id: keyId, timeSec, q } = rotation.keys[index]!;
   const n = index + 1;
-  // the three angles as typed: a rotation has many Euler triples, and typing one angle must
-  // combine with the other two as shown, not with the ones derived afresh from the key
-  const typed = useRef<{ q: Quat; order: EulerOrder; degrees: number[] } | null>(null);
-  const showTyped = typed.current && typed.current.q === q && typed.current.order === eulerOrder;
-  const degrees = showTyped ? typed.current!.degrees : Array.from(eulerFromQuat(new Float64Array(3), q, eulerOrder), (r) => (r * 180) / Math.PI);
+  const eulerOrder = rotation.eulerOrder;
+  // the angles as typed (kept with the key), or read from its orientation nearest the key before
+  const degrees = useMemo(() => keyEulerAngles(rotation)[index]!.map((r) => (r * 180) / Math.PI), [rotation, index]);
   const axis = new Float64Array(3);
   const angle = axisAngleFromQuat(axis, q);
-  const setQuat = (label: string, next: Float64Array): Quat | null => {
+  const setEuler = (d: number, value: number) => {
+    const next = degrees.slice() as Vec3;
+    next[d] = value;
+    store.apply(`Set ${'xyz'[d]} angle of orientation key ${n}`, (p) => setRotationKeyEuler(p, objectId, keyId, next));
+  };
+  const setQuat = (label: string, next: Float64Array) => {
     const value = Array.from(next) as Quat;
     store.apply(label, (p) => setRotationKeyQuat(p, objectId, keyId, value));
-    return store.project.objects[objectId]?.rotation.keys.find((k) => k.id === keyId)?.q ?? null;
-  };
-  const setEuler = (d: number, value: number) => {
-    const next = degrees.slice();
-    next[d] = value;
-    const stored = setQuat(`Set ${'xyz'[d]} angle of orientation key ${n}`, quatFromEuler(new Float64Array(4), next.map((x) => (x * Math.PI) / 180), eulerOrder));
-    typed.current = stored ? { q: stored, order: eulerOrder, degrees: next } : null;
   };
   const [refusal, setRefusal] = useFleeting<string>(5000);
   // a key stays a frame from its neighbours: the time field says so by its range
@@ -236,7 +227,8 @@ function RotationKeyInspector({ objectId, rotation, index, fps, eulerOrder, onEu
           onChange={(v) => store.apply(`Move orientation key ${n} in time`, (p) => moveRotationKeyTime(p, objectId, keyId, v, 1 / fps))} />
         <label>
           Euler{' '}
-          <select value={eulerOrder} aria-label="Euler order" data-testid="euler-order" onChange={(e) => onEulerOrder(e.target.value as EulerOrder)}>
+          <select value={eulerOrder} aria-label="Euler order" data-testid="euler-order" title="The order of this track's Euler angles: how they are typed, and what the Euler-channels method interpolates"
+            onChange={(e) => store.apply('Change the Euler order', (p) => setRotationEulerOrder(p, objectId, e.target.value as EulerOrder))}>
             {EULER_ORDERS.map((o) => <option key={o} value={o}>{o}</option>)}
           </select>
         </label>
@@ -254,7 +246,9 @@ function RotationKeyInspector({ objectId, rotation, index, fps, eulerOrder, onEu
         ))}
         <NumberField label="angle" unit="°" value={(angle * 180) / Math.PI} step={1} digits={2} min={-36000} max={36000} testId="axis-angle"
           onChange={(v) => setAxisAngle(axis, (v * Math.PI) / 180)} />
-        <span className="muted">A key is an orientation: between keys the plane turns the shorter way (under half a turn).</span>
+        <span className="muted">{rotation.method === 'euler'
+          ? 'Euler channels: each angle runs from key to key as typed, so 0° to 360° spins a whole turn.'
+          : 'A key is an orientation: between keys the plane turns the shorter way (under half a turn); Euler channels spin further.'}</span>
         {refusal && <span className="error" role="alert" data-testid="axis-refusal">{refusal}</span>}
       </div>
     </div>

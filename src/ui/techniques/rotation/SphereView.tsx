@@ -1,19 +1,19 @@
 import { useMemo, useRef, useState, type PointerEvent } from 'react';
-import type { MethodSamples } from '../../../document/index';
-import type { QuaternionMethod } from '../../../engine/index';
+import type { MethodSamples, RotationMethod } from '../../../document/index';
 import { releaseFocus } from '../../kit/focus';
 
-export const METHOD_COLORS: Record<QuaternionMethod, string> = {
+export const METHOD_COLORS: Record<RotationMethod, string> = {
   lerp: '#c792ea',
   slerp: '#f78c6c',
   bezier: '#7fb2ff',
   squad: '#b7e07a',
   c2: '#ffd166',
+  euler: '#5ec8ff',
 };
 
 export interface SphereViewProps {
   samples: MethodSamples[];
-  method: QuaternionMethod;
+  method: RotationMethod;
   /** Nose direction at each key (3 numbers each) and now. */
   keyForwards: Float64Array;
   currentForward: Float64Array | null;
