@@ -50,6 +50,9 @@ export type { QuaternionMethod, QuaternionSpline } from './rotation/quaternionSp
 export { parameterizeByAngle } from './rotation/angularParameterization';
 export type { AngleParameterization } from './rotation/angularParameterization';
 export { createRotationMotion, createKeyedRotation } from './rotation/rotationMotion';
+export { createEulerSpline, eulerNear } from './rotation/eulerSpline';
+export type { EulerSpline } from './rotation/eulerSpline';
+export type { OrientationCurve } from './rotation/orientationCurve';
 export type { RotationMotion } from './rotation/rotationMotion';
 export {
   EULER_ORDERS, quatFromEuler, eulerFromQuat, quatFromAxisAngle, axisAngleFromQuat, mat3FromQuat, quatFromMat3, quatFromForwardUp,
