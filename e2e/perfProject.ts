@@ -7,6 +7,8 @@ import { readFileSync } from 'node:fs';
  */
 export function projectWithKeys(count: number): string {
   const sample = JSON.parse(readFileSync(new URL('../public/samples/sample-flight.inbetween.json', import.meta.url), 'utf8'));
+  // each key is the sample's first key with its id and position changed, so fields the schema adds later carry over
+  const template = sample.paths.path.keys[0];
   const keys = [];
   for (let i = 0; i < count; i++) {
     const f = i / (count - 1);
@@ -14,9 +16,10 @@ export function projectWithKeys(count: number): string {
     const radius = 2 + 6 * f;
     const round = (x: number) => Math.round(x * 1000) / 1000;
     keys.push({
+      ...template,
       id: `k${i + 1}`,
       position: [round(radius * Math.cos(angle)), round(1.5 + Math.sin(5 * angle) * 0.8), round(radius * Math.sin(angle))],
-      tangent: null, tension: 0, continuity: 0, bias: 0,
+      ...('timeSec' in template ? { timeSec: null } : {}),
     });
   }
   sample.name = `Perf ${count} keys`;

@@ -92,6 +92,8 @@ test.describe('performance', () => {
       test.setTimeout(90_000);
       await openEditor(page);
       await page.getByTestId('open-file').setInputFiles({ name: `perf-${count}.inbetween.json`, mimeType: 'application/json', buffer: Buffer.from(projectWithKeys(count)) });
+      // opened, or the refusal says why
+      await expect(page.getByTestId('notice')).toContainText(`Opened perf-${count}`);
       await expect(page.locator('[data-testid^="key-xz-"]')).toHaveCount(count);
       await expect(page.getByTestId('key-xz-0')).toHaveAttribute('data-key-id', 'k1');
       await expect(page.getByTestId(`key-xz-${count - 1}`)).toHaveAttribute('data-key-id', `k${count}`);
