@@ -185,6 +185,33 @@ test.describe('review', () => {
     await expect(page.getByTestId('timed-key-2').locator('title')).toContainText('frame 40 ');
   });
 
+  test('the speed graph zooms and pans in time; keys still drag where they are drawn', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('timing-mode-distance-time').click();
+    const graph = page.getByTestId('timing-graph');
+    await expect(graph).toHaveAttribute('data-window', '0 4');
+    const key = await centerOf(page.getByTestId('distance-key-1'));
+    await page.mouse.move(key.x, key.y);
+    for (let i = 0; i < 5; i++) await page.mouse.wheel(0, -200);
+    await expect(graph).not.toHaveAttribute('data-window', '0 4');
+    const [start, end] = (await graph.getAttribute('data-window'))!.split(' ').map(Number);
+    expect(end! - start!).toBeLessThan(2);
+    // zoomed about the pointer: the key under it stays (nearly) under it, and drags from there
+    const zoomed = await centerOf(page.getByTestId('distance-key-1'));
+    expect(Math.abs(zoomed.x - key.x)).toBeLessThan(3);
+    const before = await page.getByTestId('distance-key-1').locator('title').textContent();
+    await drag(page, zoomed, { x: zoomed.x + 40, y: zoomed.y });
+    await expect(page.getByTestId('distance-key-1').locator('title')).not.toHaveText(before!);
+    // Shift+wheel pans; Whole time shows it all again
+    await page.keyboard.down('Shift');
+    await page.mouse.wheel(0, 300);
+    await page.keyboard.up('Shift');
+    await expect(graph).not.toHaveAttribute('data-window', `${start} ${end}`);
+    await shoot(page, '47-speed-graph-zoomed');
+    await page.getByTestId('speed-fit').click();
+    await expect(graph).toHaveAttribute('data-window', '0 4');
+  });
+
   test('spins past half a turn: Euler channels turn 0 to 360 degrees once, as typed', async ({ page }) => {
     await openEditor(page);
     await page.getByTestId('tab-rotation').click();

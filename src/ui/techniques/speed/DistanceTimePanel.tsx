@@ -1,4 +1,4 @@
-import { useMemo, useRef, useState, type PointerEvent } from 'react';
+import { useEffect, useId, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
   EASE_PRESETS, insertTimingKey, keyDistances, moveTimingKey, setDistanceSlopes, setDuration, setPathKeyTime, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset, timingKeyValue,
   type EasePreset, type EvaluatedObject, type Id, type Project, type TimingDoc, type TimingKeyList,
@@ -9,7 +9,7 @@ import { formatNumber } from '../../kit/format';
 import { describeTimingProblem } from '../../kit/messages';
 import { NumberField, RangeField } from '../../kit/NumberField';
 import { svgPolyline } from '../../kit/svgPath';
-import { TIME_MARGIN, timeAxis } from '../../kit/timeAxis';
+import { TIME_MARGIN, timeAxis, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { useGestureDrag } from '../../kit/useGestureDrag';
 
@@ -76,7 +76,30 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const plotWidth = Math.max(50, width - MARGIN.left - MARGIN.right);
   const velocityTop = MARGIN.top + DISTANCE_HEIGHT + MARGIN.gap;
   const height = velocityTop + VELOCITY_HEIGHT + MARGIN.bottom;
-  const axis = timeAxis(duration, fps, MARGIN.left, plotWidth, units);
+  // the graph zooms and pans in time (wheel, Shift+wheel); a view of this panel, not of the project
+  const [zoom, setZoom] = useState<[number, number] | null>(null);
+  const shown: [number, number] = zoom && zoom[1] <= duration + 1e-9 ? zoom : [0, duration];
+  const axis = timeAxis(duration, fps, MARGIN.left, plotWidth, units, shown);
+  const svg = useRef<SVGSVGElement>(null);
+  const clipId = useId();
+  const windowRef = useRef(shown);
+  windowRef.current = shown;
+  useEffect(() => {
+    const element = svg.current;
+    if (!element) return;
+    const onWheel = (event: WheelEvent) => {
+      event.preventDefault();
+      const current = windowRef.current;
+      const secPerPx = (current[1] - current[0]) / plotWidth;
+      const anchor = current[0] + (event.clientX - element.getBoundingClientRect().left - MARGIN.left) * secPerPx;
+      const pan = event.shiftKey ? event.deltaY : event.deltaX;
+      const factor = event.shiftKey ? 1 : Math.min(1.25, Math.max(0.8, Math.exp(event.deltaY * 0.0015)));
+      const next = zoomWindow(current, duration, factor, Math.min(duration, Math.max(0, anchor)), pan * secPerPx, Math.max(2 / fps, 0.02));
+      setZoom(next[0] <= 1e-9 && next[1] >= duration - 1e-9 ? null : next);
+    };
+    element.addEventListener('wheel', onWheel, { passive: false });
+    return () => element.removeEventListener('wheel', onWheel);
+  }, [plotWidth, duration, fps, width > 0]);
 
   const curve = useMemo(() => {
     if (!ease) return null;
@@ -94,8 +117,9 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const actualMax = curve ? Math.max(1e-9, curve.vMax) * 1.15 : 1;
   const velocityAxisMax = velocityMode ? (frozenScale.current ?? relativeMax) : actualMax;
 
-  const xOf = (t: number) => MARGIN.left + t * plotWidth;
-  const tOf = (x: number) => (x - MARGIN.left) / plotWidth;
+  // normalized time t to px and back, through the zoomed window (unclamped: the margins lie outside [0, 1])
+  const xOf = (t: number) => axis.xOf(t * duration);
+  const tOf = (x: number) => (shown[0] + ((x - MARGIN.left) / plotWidth) * (shown[1] - shown[0])) / duration;
   const sY = (s: number) => MARGIN.top + (1 - s) * DISTANCE_HEIGHT;
   const sOf = (y: number) => 1 - (y - MARGIN.top) / DISTANCE_HEIGHT;
   const vY = (v: number) => velocityTop + (1 - v / velocityAxisMax) * VELOCITY_HEIGHT;
@@ -124,7 +148,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
         if (Math.abs(dx) > Math.abs(dy)) dy = 0;
         else dx = 0;
       }
-      const t = startKey[0] + dx / plotWidth;
+      const t = startKey[0] + ((dx / plotWidth) * (shown[1] - shown[0])) / duration;
       const value = startKey[1] - (dy / (list === 'distanceKeys' ? DISTANCE_HEIGHT : VELOCITY_HEIGHT)) * (list === 'distanceKeys' ? 1 : velocityScale);
       const current = store.project.objects[objectId]?.timing;
       const bounds = current ? timingKeyBounds(current, list, keyId) : null;
@@ -149,7 +173,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
     session.select({ family: 'path', recordId: pathId, keyId });
     const startPx = local(event)[0], startSec = key.timeSec;
     drag.start(event, `Move key ${index + 1} in time`, (move) => {
-      const timeSec = Math.round((startSec + ((local(move)[0] - startPx) / plotWidth) * duration) * fps) / fps;
+      const timeSec = Math.round((startSec + ((local(move)[0] - startPx) / plotWidth) * (shown[1] - shown[0])) * fps) / fps;
       store.updateGesture((p) => setPathKeyTime(p, pathId, keyId, Math.min(duration, Math.max(0, timeSec)), 1 / fps));
     });
   };
@@ -242,6 +266,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
           </>
         )}
         <span className="spacer" />
+        {zoom && <button type="button" data-testid="speed-fit" onClick={() => setZoom(null)} title="Show the whole time again (the wheel zooms, Shift+wheel pans)">Whole time</button>}
         <NumberField label="Duration" unit="s" value={duration} min={0.1} max={600} step={0.1} testId="duration"
           onChange={(v) => store.apply('Set duration', (p) => setDuration(p, v))} />
         <NumberField label="FPS" value={fps} min={1} max={240} step={1} digits={3} testId="fps"
@@ -269,7 +294,8 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
       )}
       <div className="timing-graph" ref={container}>
         {width > 0 && (
-          <svg width={width} height={height} data-testid="timing-graph" onPointerDown={onDown} {...drag.handlers}>
+          <svg ref={svg} width={width} height={height} data-testid="timing-graph" data-window={shown.map((x) => formatNumber(x, 4)).join(' ')} onPointerDown={onDown} {...drag.handlers}>
+            <defs><clipPath id={clipId}><rect x={MARGIN.left - 7} y={0} width={plotWidth + 7 + MARGIN.right} height={height} /></clipPath></defs>
             <rect className="ruler" x={MARGIN.left} y={0} width={plotWidth} height={MARGIN.top - 4}><title>Drag to scrub time</title></rect>
             {axis.ticks.map((tick) => {
               const nearEnd = tick.xInPx > MARGIN.left + plotWidth - 30;
@@ -294,6 +320,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
             </text>
             {blocked && <BlockedMark blocked={blocked} timing={timing} xOf={xOf} top={blocked.list === 'distanceKeys' ? MARGIN.top : velocityTop}
               height={blocked.list === 'distanceKeys' ? DISTANCE_HEIGHT : VELOCITY_HEIGHT} />}
+            <g clipPath={`url(#${clipId})`}>
             <path className="ease-curve" d={distancePath} data-testid="distance-curve" />
             <path className="velocity-curve" d={velocityMode ? relativePath : velocityPath} data-testid="velocity-curve" />
             {/* where the path's keys fall along the distance (every mode): a dashed line and the key's number */}
@@ -328,6 +355,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
                 <title>{`t ${formatNumber(key.t * duration, 2)} s, relative speed ${formatNumber(key.v, 2)}`}</title>
               </circle>
             ))}
+            </g>
             {blocked && <text className="blocked-text" x={MARGIN.left + 8} y={(blocked.list === 'distanceKeys' ? MARGIN.top : velocityTop) + 16}>{blocked.message}</text>}
           </svg>
         )}
