@@ -422,15 +422,24 @@ export function startAutosave(store: ProjectStore, storage: ProjectStorage, opti
     void enqueue(check);
   }
 
-  const unsubscribe = store.subscribe(() => {
+  const schedule = () => {
     if (conflict) return; // nothing is written until the user decides
     setState('saving');
     cancelTimer();
+    // mid-drag nothing is written (each step would be cloned into storage): the end of the
+    // drag is a commit, and schedules the save
+    if (store.inGesture) return;
     timer = setTimeout(() => {
       timer = null;
       void enqueue(() => save(false));
     }, delayMs);
-  });
+  };
+  const stopChanges = store.subscribe(schedule);
+  const stopCommits = store.subscribeCommits(schedule);
+  const unsubscribe = () => {
+    stopChanges();
+    stopCommits();
+  };
 
   return {
     flush: () => {

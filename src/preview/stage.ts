@@ -14,7 +14,7 @@ export class PreviewStage {
   readonly layers: readonly PreviewLayer[];
   /** The second views the layers draw (the shot through the camera). */
   readonly extraViews: readonly ExtraView[];
-  private shown: { evaluated: EvaluatedProject | null; state: SessionState | null } = { evaluated: null, state: null };
+  private shown: { evaluated: EvaluatedProject | null; state: SessionState | null; version: number } = { evaluated: null, state: null, version: -1 };
   private framed = false;
   private pending = 0;
   private readonly stops: (() => void)[];
@@ -31,7 +31,8 @@ export class PreviewStage {
     const schedule = () => {
       if (!this.pending) this.pending = requestAnimationFrame(() => this.refresh());
     };
-    this.stops = [store.subscribe(schedule), session.subscribe(schedule)];
+    // commits too: the end of a drag changes no project, but layers that waited for it redraw
+    this.stops = [store.subscribe(schedule), store.subscribeCommits(schedule), session.subscribe(schedule)];
     this.refresh();
   }
 
@@ -41,12 +42,13 @@ export class PreviewStage {
     const evaluated = evaluateProject(this.store.project);
     const state = this.session.getSnapshot();
     const last = this.shown.state;
-    if (evaluated !== this.shown.evaluated || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view) {
+    const version = this.store.historyVersion;
+    if (evaluated !== this.shown.evaluated || version !== this.shown.version || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view) {
       for (const layer of this.layers) layer.update(evaluated, state);
     } else if (last.playback.timeSec !== state.playback.timeSec) {
       for (const layer of this.layers) layer.setTime(state.playback.timeSec);
     }
-    this.shown = { evaluated, state };
+    this.shown = { evaluated, state, version };
     // the first time there is a path to see, the overview frames it
     if (!this.framed) {
       const { pathId } = focusOf(this.store.project);

@@ -372,3 +372,32 @@ describe('document/autosave', () => {
     });
   });
 });
+
+describe('document/autosave (drags)', () => {
+  describe('startAutosave', () => {
+    it('writes nothing during a drag, and the whole drag once it ends', async () => {
+      const { vi } = await import('vitest');
+      const { ProjectStore } = await import('../../src/document/history');
+      const { sampleProject } = await import('../../src/document/sample');
+      const { memoryStorage, startAutosave, AUTOSAVE_KEY } = await import('../../src/document/autosave');
+      vi.useFakeTimers();
+      const storage = memoryStorage();
+      let writes = 0;
+      const counted = { ...storage, save: async (key: string, value: unknown) => { writes++; await storage.save(key, value); }, update: undefined };
+      const store = new ProjectStore(sampleProject());
+      const autosave = startAutosave(store, counted, { delayMs: 50, channel: null, revision: 0 });
+      store.beginGesture('Drag');
+      for (let i = 1; i <= 10; i++) {
+        store.updateGesture((p) => ({ ...p, fps: 24 + i }));
+        await vi.advanceTimersByTimeAsync(100);
+      }
+      expect(writes).toBe(0);
+      store.endGesture();
+      await vi.advanceTimersByTimeAsync(100);
+      expect(writes).toBe(1);
+      expect((storage.data.get(AUTOSAVE_KEY) as { project: { fps: number } }).project.fps).toBe(34);
+      autosave.stop();
+      vi.useRealTimers();
+    });
+  });
+});

@@ -130,25 +130,36 @@ export interface EvaluatedCamera {
   flipsSec(): readonly number[];
 }
 
-/** A camera of the project evaluated; memoized on its record, what it rides and the frame rate. */
+/**
+ * A camera of the project evaluated; memoized on its record, what it rides and the frame
+ * rate. The move itself (its frames along the whole path) is built when first read, so an
+ * edit that nobody looks at the camera through costs nothing.
+ */
 export const evaluateCamera = memoize((camera: CameraDoc, rides: EvaluatedObject | null, fps: number): EvaluatedCamera => {
   const target = targetOf(camera.lookAt);
-  const none = { axes: () => null, flipsSec: () => [] };
-  if (!rides) return { camera, path: null, problem: { kind: 'rides', error: null }, target, ...none };
-  const built = buildCamera(camera, rides);
-  if (!built) return { camera, path: null, problem: { kind: 'rides', error: rides.path?.error ?? rides.motion.easeError }, target, ...none };
-  if (!built.ok) return { camera, path: null, problem: { kind: 'camera', error: built.error }, target, ...none };
-  const path = built.value;
-  // the pose can still be refused at a sampled time: the readouts then say so instead of throwing
+  const built = lazy((): { path: CameraPath | null; problem: CameraProblem | null } => {
+    if (!rides) return { path: null, problem: { kind: 'rides', error: null } };
+    const made = buildCamera(camera, rides);
+    if (!made) return { path: null, problem: { kind: 'rides', error: rides.path?.error ?? rides.motion.easeError } };
+    if (!made.ok) return { path: null, problem: { kind: 'camera', error: made.error } };
+    // the pose can still be refused at the ends: the move then says so instead of throwing
+    const probe = attempt(() => made.value.poseAt(0, new Float64Array(16)) && made.value.poseAt(made.value.durationSec, new Float64Array(16)));
+    return probe.ok ? { path: made.value, problem: null } : { path: null, problem: { kind: 'camera', error: probe.error } };
+  });
   const axes = lazy(() => {
-    const sampled = attempt(() => sampleAxes(path));
-    return sampled.ok ? sampled.value : null;
+    const path = built().path;
+    const sampled = path ? attempt(() => sampleAxes(path)) : null;
+    return sampled?.ok ? sampled.value : null;
   });
   const flips = lazy(() => {
-    const found = attempt(() => findFlips(path, fps));
-    return found.ok ? found.value : [];
+    const path = built().path;
+    const found = path ? attempt(() => findFlips(path, fps)) : null;
+    return found?.ok ? found.value : [];
   });
-  const probe = attempt(() => path.poseAt(0, new Float64Array(16)) && path.poseAt(path.durationSec, new Float64Array(16)));
-  if (!probe.ok) return { camera, path: null, problem: { kind: 'camera', error: probe.error }, target, ...none };
-  return { camera, path, problem: null, target, axes, flipsSec: flips };
+  return {
+    camera, target,
+    get path() { return built().path; },
+    get problem() { return built().problem; },
+    axes, flipsSec: flips,
+  };
 });

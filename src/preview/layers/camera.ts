@@ -9,7 +9,7 @@ import { SHOT_VIEW } from './object';
  * target, sight line, its axes every 1/48 of the time) and, in a second canvas, the shot
  * through it, without what rides the path with it (the layers' hiddenInShot).
  */
-export function cameraLayer({ scene, hiddenInShot }: LayerContext): PreviewLayer {
+export function cameraLayer({ scene, store, hiddenInShot }: LayerContext): PreviewLayer {
   const rig = new CameraRig(scene.scene);
   let shown: EvaluatedCamera | null = null;
   let shotAttached = false;
@@ -19,6 +19,13 @@ export function cameraLayer({ scene, hiddenInShot }: LayerContext): PreviewLayer
     update(evaluated: EvaluatedProject, state: SessionState) {
       const { cameraId } = focusOf(evaluated.project);
       const camera = cameraId ? evaluated.cameras[cameraId] ?? null : null;
+      // mid-drag, with nobody looking through it, the camera steps out of the overview and its
+      // move (frames along the whole path) is built once the drag ends, not at every step
+      if (camera !== shown && store.inGesture && state.view[SHOT_VIEW] !== true) {
+        rig.setPath(null, 50, null, null);
+        shown = null;
+        return;
+      }
       if (camera !== shown) {
         shown = camera;
         // the frustum and triads are drawn at a size that reads at the scene's scale

@@ -3,8 +3,6 @@ import { focusOf, movePathKey, type EvaluatedProject, type Id, type SessionState
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 
-const PATH_SAMPLES = 512;
-
 /**
  * The path family in 3D: the curve as a line, its keys as balls (the selected one larger,
  * in the accent colour), and with the Move tool a translate gizmo on the selected key that
@@ -38,9 +36,15 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
       if (path !== shownPath) {
         shownPath = path;
         const geometry = line.geometry;
-        if (path?.curve) {
-          const us = new Float64Array(PATH_SAMPLES + 1).map((_, i) => i / PATH_SAMPLES);
-          geometry.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(path.curve.pointsInto(us, new Float64Array(us.length * 3))), 3));
+        if (path?.samples) {
+          // the samples the path was evaluated with (CURVE_SAMPLES + 1 at equal u): no second sampling
+          const attribute = geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
+          if (attribute && attribute.array.length === path.samples.length) {
+            (attribute.array as Float32Array).set(path.samples);
+            attribute.needsUpdate = true;
+          } else {
+            geometry.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(path.samples), 3));
+          }
         } else {
           geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(0), 3));
         }
@@ -48,16 +52,19 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
       }
       const selection = state.selection;
       const selectedKey = selection?.family === 'path' && selection.recordId === pathId ? selection.keyId : null;
-      keys.clear();
+      // one ball a key, kept from update to update: a drag moves them, it does not make new ones
+      const list = path?.path.keys ?? [];
+      while (keys.children.length > list.length) keys.remove(keys.children[keys.children.length - 1]!);
+      while (keys.children.length < list.length) keys.add(new THREE.Mesh(keyGeometry, keyMaterial));
       bounds.makeEmpty();
-      for (const key of path?.path.keys ?? []) {
+      list.forEach((key, i) => {
         const selected = key.id === selectedKey;
-        const mesh = new THREE.Mesh(keyGeometry, selected ? selectedMaterial : keyMaterial);
+        const mesh = keys.children[i] as THREE.Mesh;
+        mesh.material = selected ? selectedMaterial : keyMaterial;
         mesh.position.set(...key.position);
-        if (selected) mesh.scale.setScalar(1.4);
-        keys.add(mesh);
+        mesh.scale.setScalar(selected ? 1.4 : 1);
         bounds.expandByPoint(mesh.position);
-      }
+      });
       const key = path?.path.keys.find((k) => k.id === selectedKey);
       if (state.tool === 'move' && key && pathId) {
         const keyId = key.id;

@@ -1,10 +1,10 @@
-import { useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
+import { memo, useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import {
   emptyProject, parseProject, replaceProject, serializeProject, setName,
   type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type ProjectStore, type SaveState,
 } from '../../document/index';
-import { EditorContext, useEditor, useProject, useSession, type EditorContextValue, type Notice } from '../kit/editorContext';
-import type { TechniqueFamily } from '../kit/family';
+import { EditorContext, useEditor, useProject, type EditorContextValue, type Notice } from '../kit/editorContext';
+import type { PanelEntry, TechniqueFamily } from '../kit/family';
 import { PanelBoundary } from './PanelBoundary';
 import { PreviewPanel } from './PreviewPanel';
 import { useShortcuts } from './shortcuts';
@@ -104,36 +104,50 @@ export function Editor({ store, session, workspace, families, autosave, initialN
   );
 }
 
-function Body({ families, workspace }: { families: readonly TechniqueFamily[]; workspace: Workspace }) {
+/**
+ * The workspace: main panels, preview, tabs. It is drawn again only when the tab or the
+ * playback state changes; each panel subscribes to what it shows, so a drag redraws the
+ * panels that show the dragged thing, not the frame around them.
+ */
+const Body = memo(function Body({ families, workspace }: { families: readonly TechniqueFamily[]; workspace: Workspace }) {
   const { store, session } = useEditor();
-  const project = useProject();
-  const state = useSession();
-  usePlayback(store, session, state.playback.playing);
+  const playing = useSyncExternalStore(session.subscribe, () => session.playback.playing);
+  const requested = useSyncExternalStore(session.subscribe, () => session.view['shell.tab']);
+  // a new try after each finished change: an error in one step of a drag waits for its end
+  const version = useSyncExternalStore(store.subscribeCommits, () => store.historyVersion);
+  usePlayback(store, session, playing);
   const main = families.flatMap((f) => f.panels.filter((p) => p.slot === 'main'));
   const tabs = families.flatMap((f) => f.panels.filter((p) => p.slot === 'tab'));
-  const requested = state.view['shell.tab'];
   const tab = tabs.find((t) => t.id === requested) ?? tabs.find((t) => t.id === workspace.defaultTab) ?? tabs[0];
   return (
-    <PanelBoundary resetKey={project} onUndo={() => store.undo()}
+    <PanelBoundary resetKey={version} onUndo={() => store.undo()}
       onSample={() => store.apply('New project from sample', (p) => replaceProject(p, workspace.sampleProject()))}>
       <main className="workspace">
         <div className="main-panels">{main.map(({ id, component: Panel }) => <Panel key={id} />)}</div>
         <PreviewPanel families={families} />
         {tab && (
           <div className="bottom-area">
-            <div className="tabs" role="tablist">
-              {tabs.map((t) => (
-                <button key={t.id} type="button" role="tab" aria-selected={t === tab} data-testid={`tab-${t.id}`}
-                  className={t === tab ? 'active' : ''} onClick={() => session.setView({ 'shell.tab': t.id })}>
-                  {t.title(project)}
-                </button>
-              ))}
-            </div>
+            <TabBar tabs={tabs} active={tab} />
             <tab.component />
           </div>
         )}
       </main>
     </PanelBoundary>
+  );
+});
+
+function TabBar({ tabs, active }: { tabs: readonly PanelEntry[]; active: PanelEntry }) {
+  const { session } = useEditor();
+  const project = useProject();
+  return (
+    <div className="tabs" role="tablist">
+      {tabs.map((t) => (
+        <button key={t.id} type="button" role="tab" aria-selected={t === active} data-testid={`tab-${t.id}`}
+          className={t === active ? 'active' : ''} onClick={() => session.setView({ 'shell.tab': t.id })}>
+          {t.title(project)}
+        </button>
+      ))}
+    </div>
   );
 }
 

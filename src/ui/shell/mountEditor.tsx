@@ -1,4 +1,4 @@
-import { StrictMode, useSyncExternalStore } from 'react';
+import { StrictMode, useMemo, useSyncExternalStore } from 'react';
 import { createRoot } from 'react-dom/client';
 import {
   EditorSession, indexedDbStorage, listCopies, loadAutosaved, loadCopy, ProjectStore, replaceProject, startAutosave,
@@ -115,11 +115,14 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
       statusListeners.add(l);
       return () => statusListeners.delete(l);
     }, () => status);
-    const autosaveStatus: AutosaveStatus | undefined = showSaveState || current.conflict ? { ...current, ...actions } : undefined;
-    const projectNow = useSyncExternalStore(store.subscribe, store.getSnapshot);
+    // the same object until the autosave's state changes, so the editor is not drawn again for nothing
+    const autosaveStatus: AutosaveStatus | undefined = useMemo(
+      () => (showSaveState || current.conflict ? { ...current, ...actions } : undefined), [current]);
+    // a new try after each finished change (not each step of a drag, which would redraw everything)
+    const version = useSyncExternalStore(store.subscribeCommits, () => store.historyVersion);
     // the editor's own boundary keeps its top bar; this one catches what fails above it
     return (
-      <PanelBoundary resetKey={projectNow} onUndo={() => store.undo()}
+      <PanelBoundary resetKey={version} onUndo={() => store.undo()}
         onSample={() => store.apply('New project from sample', (p) => replaceProject(p, workspace.sampleProject()))}>
         <Editor store={store} session={session} workspace={workspace} families={families} autosave={autosaveStatus}
           initialNotice={notice} keyboard={options.keyboard ?? 'page'} />

@@ -1,4 +1,4 @@
-import { useEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
+import { memo, useCallback, useEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
   insertPathKey, keyParameter, keyTangent, movePathKey, setPathKeyTangent,
   type EvaluatedPath, type Id, type PathDoc, type Vec3,
@@ -103,6 +103,11 @@ export function PathView(props: PathViewProps) {
       store.updateGesture((project) => movePathKey(project, path.id, keyId, position));
     });
   };
+
+  // one handler for every key, the same across renders, so a drag redraws only the key it moves
+  const keyDownNow = useRef(onKeyDown);
+  keyDownNow.current = onKeyDown;
+  const stableKeyDown = useCallback((event: PointerEvent, keyId: Id, index: number) => keyDownNow.current(event, keyId, index), []);
 
   const onHandleDown = (event: PointerEvent, keyId: Id, index: number, side: 1 | -1) => {
     if (event.button !== 0 || !view) return;
@@ -239,21 +244,28 @@ export function PathView(props: PathViewProps) {
           })}
           {path.keys.map((key, i) => {
             const [x, y] = worldToPx(view, key.position);
-            const selected = key.id === selectedKey;
-            return (
-              <g key={key.id} className={`key${selected ? ' selected' : ''}`}>
-                <circle cx={x} cy={y} r={selected ? 7 : 6} data-testid={`key-${axes}-${i}`} data-key-id={key.id} onPointerDown={(e) => onKeyDown(e, key.id, i)}>
-                  <title>{`Key ${i + 1}: (${key.position.map((c) => formatNumber(c, 2)).join(', ')})`}</title>
-                </circle>
-                <text x={x + 9} y={y - 8}>{i + 1}</text>
-              </g>
-            );
+            return <KeyMark key={key.id} x={x} y={y} index={i} keyId={key.id} position={key.position} axes={axes} selected={key.id === selectedKey} onDown={stableKeyDown} />;
           })}
         </svg>
       )}
     </div>
   );
 }
+
+/** One key in a view: its dot, its number and its coordinates as a tooltip; drawn again only when it changes. */
+const KeyMark = memo(function KeyMark({ x, y, index, keyId, position, axes, selected, onDown }: {
+  x: number; y: number; index: number; keyId: Id; position: Vec3; axes: ViewAxes; selected: boolean;
+  onDown: (event: PointerEvent, keyId: Id, index: number) => void;
+}) {
+  return (
+    <g className={`key${selected ? ' selected' : ''}`}>
+      <circle cx={x} cy={y} r={selected ? 7 : 6} data-testid={`key-${axes}-${index}`} data-key-id={keyId} onPointerDown={(e) => onDown(e, keyId, index)}>
+        <title>{`Key ${index + 1}: (${position.map((c) => formatNumber(c, 2)).join(', ')})`}</title>
+      </circle>
+      <text x={x + 9} y={y - 8}>{index + 1}</text>
+    </g>
+  );
+});
 
 /** The sample of the drawn curve nearest (x, y) in the view: its u, distance and 3D point. */
 function nearestOnCurve(view: ViewTransform, samples: Float64Array | null, x: number, y: number): { u: number; distancePx: number; point: Vec3 } | null {
@@ -282,7 +294,7 @@ function keysBefore(path: PathDoc, u: number): number {
   return Math.max(1, index);
 }
 
-function Grid({ view }: { view: ViewTransform }) {
+const Grid = memo(function Grid({ view }: { view: ViewTransform }) {
   const step = gridStep(view.pxPerUnit);
   const [left, top] = pxToWorld(view, 0, 0);
   const [right, bottom] = pxToWorld(view, view.widthPx, view.heightPx);
@@ -306,7 +318,7 @@ function Grid({ view }: { view: ViewTransform }) {
     if (py < view.heightPx - 18 && py > 26) lines.push(<text key={`ty${k}`} className="grid-label" x={3} y={py - 3}>{formatNumber(y, digits)}</text>);
   }
   return <g>{lines}</g>;
-}
+});
 
 function Ticks({ view, ticks }: { view: ViewTransform; ticks: PathTicks }) {
   const a = verticalAxis(view.axes);

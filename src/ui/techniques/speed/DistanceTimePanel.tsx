@@ -204,8 +204,10 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
     }
   };
 
-  const distancePath = curve ? svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => sY(curve.s[i]!)) : '';
-  const velocityPath = curve && !velocityMode ? svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => vY(curve.v[i]!)) : '';
+  // the curves' path data, drawn again only when the curve or the graph's frame changes (not when the path is dragged)
+  const frameKey = `${plotWidth} ${DISTANCE_HEIGHT} ${VELOCITY_HEIGHT} ${shown[0]} ${shown[1]} ${velocityAxisMax}`;
+  const distancePath = useMemo(() => (curve ? svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => sY(curve.s[i]!)) : ''), [curve, frameKey]);
+  const velocityPath = useMemo(() => (curve && !velocityMode ? svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => vY(curve.v[i]!)) : ''), [curve, frameKey, velocityMode]);
   const relativePath = velocityMode ? relativeVelocityPath(timing, ease, xOf, vY) : '';
   const t = duration > 0 ? timeSec / duration : 0;
   const preset = timing.preset;
