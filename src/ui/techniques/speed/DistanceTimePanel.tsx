@@ -22,8 +22,8 @@ const PRESET_LABELS: Record<EasePreset, string> = {
 };
 const MODES: { mode: TimingDoc['mode']; label: string; hint: string }[] = [
   { mode: 'preset', label: 'Ease', hint: 'One of the chapter\'s eases, shaped by its parameters' },
-  { mode: 'distance-time', label: 'Distance keys', hint: 'Drag (t, s) keys; click the graph to add one; the curve through them never runs backwards' },
-  { mode: 'velocity-time', label: 'Velocity keys', hint: 'Draw the speed over time; it is scaled so the whole path is covered in the duration' },
+  { mode: 'distance-time', label: 'Distance', hint: 'Drag (t, s) keys; click the graph to add one; the curve through them never runs backwards' },
+  { mode: 'velocity-time', label: 'Velocity', hint: 'Draw the speed over time; it is scaled so the whole path is covered in the duration' },
   { mode: 'key-times', label: 'Key times', hint: 'Pin path keys to frames (select a key in the Path panel): the motion passes each timed key at its time' },
 ];
 
