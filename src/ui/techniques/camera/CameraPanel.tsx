@@ -6,6 +6,7 @@ import {
 import { FRAME_METHODS, LOOK_AT_KINDS, rotationAngle, type FrameMethod, type LookAtKind } from '../../../engine/index';
 import { cameraClipJson, cameraGltf, loadCameraClipJson, loadCameraGltf, type LoadedCameraMove } from '../../../preview/cameraExport';
 import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject } from '../../kit/editorContext';
+import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { describeCurveProblem, describeTimingProblem } from '../../kit/messages';
 import { NumberField } from '../../kit/NumberField';
@@ -56,7 +57,7 @@ export function CameraPanel() {
   const { cameraId } = useFocus();
   const evaluated = useEvaluated();
   const model = cameraId ? evaluated.cameras[cameraId] : undefined;
-  if (!cameraId || !model) return <section className="panel camera-panel" aria-label="Camera"><p className="muted hint panel-hint">This project has no camera.</p></section>;
+  if (!cameraId || !model) return <EmptyPanel className="camera-panel" label="Camera" text="This project has no camera." />;
   const rides = evaluated.objects[model.camera.rides];
   return <CameraEditor cameraId={cameraId} model={model} path={rides?.path?.path ?? null} />;
 }

@@ -5,6 +5,7 @@ import {
 } from '../../../document/index';
 import { arcLength, ARC_LENGTH_METHODS, CURVE_KINDS, curveDescriptor, InvalidInputError, type ArcLengthMethod, type Curve, type CurveKind } from '../../../engine/index';
 import { useEditor, useEvaluated, useFocus, useSession, useViewSetting } from '../../kit/editorContext';
+import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { describeCurveProblem } from '../../kit/messages';
 import { NumberField } from '../../kit/NumberField';
@@ -22,7 +23,7 @@ export function PathPanel() {
   const evaluated = useEvaluated();
   const path = pathId ? evaluated.paths[pathId] : undefined;
   if (!pathId || !path) {
-    return <section className="panel path-panel" aria-label="Path"><p className="muted hint panel-hint">This project has no path to edit.</p></section>;
+    return <EmptyPanel className="path-panel" label="Path" text="This project has no path to edit." />;
   }
   return <PathEditor pathId={pathId} evaluated={path} />;
 }

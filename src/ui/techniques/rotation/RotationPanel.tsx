@@ -6,6 +6,7 @@ import {
 } from '../../../document/index';
 import { axisAngleFromQuat, EULER_ORDERS, quatFromAxisAngle, rotateVector, type EulerOrder } from '../../../engine/index';
 import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
+import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { NumberField } from '../../kit/NumberField';
 import { TIME_MARGIN, timeAxis } from '../../kit/timeAxis';
@@ -56,7 +57,7 @@ export function RotationPanel() {
   const { objectId } = useFocus();
   const evaluated = useEvaluated();
   const object = objectId ? evaluated.objects[objectId] : undefined;
-  if (!objectId || !object) return <section className="panel rotation-panel" aria-label="Rotation"><p className="muted hint panel-hint">Nothing in this project turns.</p></section>;
+  if (!objectId || !object) return <EmptyPanel className="rotation-panel" label="Rotation" text="Nothing in this project turns." />;
   return <RotationEditor objectId={objectId} object={object} />;
 }
 

@@ -5,6 +5,7 @@ import {
 } from '../../../document/index';
 import type { SpeedCurve } from '../../../engine/index';
 import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
+import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { describeTimingProblem } from '../../kit/messages';
 import { NumberField, RangeField } from '../../kit/NumberField';
@@ -49,7 +50,7 @@ export function DistanceTimePanel() {
   const { objectId } = useFocus();
   const evaluated = useEvaluated();
   const object = objectId ? evaluated.objects[objectId] : undefined;
-  if (!objectId || !object) return <section className="panel timing-panel" aria-label="Speed control"><p className="muted hint panel-hint">Nothing in this project moves along a path.</p></section>;
+  if (!objectId || !object) return <EmptyPanel className="timing-panel" label="Speed control" text="Nothing in this project moves along a path." />;
   return <SpeedEditor objectId={objectId} object={object} />;
 }
 
