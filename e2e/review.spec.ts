@@ -212,6 +212,21 @@ test.describe('review', () => {
     await expect(graph).toHaveAttribute('data-window', '0 4');
   });
 
+  test('the view through the camera leaves the transport in view and working', async ({ page }) => {
+    await openEditor(page);
+    await page.keyboard.press('c');
+    await expect(page.getByTestId('shot-canvas')).toBeVisible();
+    for (const id of ['play', 'scrubber', 'frame']) await expect(page.getByTestId(id)).toBeInViewport({ ratio: 1 });
+    // the overview ends above the transport: the play button takes the click, not the canvas
+    const overview = (await page.getByTestId('preview-canvas').boundingBox())!;
+    const play = (await page.getByTestId('play').boundingBox())!;
+    expect(overview.y + overview.height).toBeLessThanOrEqual(play.y);
+    await page.getByTestId('play').click();
+    await expect.poll(() => page.getByTestId('time-readout').textContent()).not.toBe('0 s');
+    await page.keyboard.press('Space');
+    await shoot(page, '48-camera-view-and-transport');
+  });
+
   test('spins past half a turn: Euler channels turn 0 to 360 degrees once, as typed', async ({ page }) => {
     await openEditor(page);
     await page.getByTestId('tab-rotation').click();

@@ -67,6 +67,11 @@ test.describe('shell', () => {
     await page.keyboard.press('Control+z');
     await expect.poll(() => keyCount(page)).toBe(6);
     await page.getByRole('link', { name: 'inbetween' }).click();
+    await page.getByTestId('card-arc-length').click();
+    // the arc-length card opens the six methods side by side
+    await expect(page.getByTestId('arc-length-methods')).toHaveAttribute('open', '');
+    await expect(page.getByTestId('arc-length-methods').locator('tbody tr')).toHaveCount(6);
+    await page.getByRole('link', { name: 'inbetween' }).click();
     await page.getByTestId('card-speed').click();
     await expect(page.getByTestId('tab-speed')).toHaveAttribute('aria-selected', 'true');
     await expect(page.getByTestId('distance-curve')).toHaveAttribute('d', /M.*L/);

@@ -34,12 +34,15 @@ async function show(): Promise<void> {
   }
   const { store, session } = await editor.mounted;
   if (route.tab) session.setView({ 'shell.tab': route.tab });
+  for (const name of route.show) session.setView({ [name]: true });
   const demo = route.demo ? cameraDemos().find((d) => d.id === route.demo) : undefined;
   if (demo) {
     store.apply(`Open ${demo.name}`, (p) => replaceProject(p, demo.project()));
     session.select(null);
     session.requestFrame();
     // the demo is loaded once: a reload keeps what the animator did with it
+    history.replaceState(null, '', `#/${route.workspace.id}${route.tab ? `?tab=${route.tab}` : ''}`);
+  } else if (route.show.length) {
     history.replaceState(null, '', `#/${route.workspace.id}${route.tab ? `?tab=${route.tab}` : ''}`);
   }
 }

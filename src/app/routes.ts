@@ -7,10 +7,10 @@ const ROUTED: Readonly<Record<string, Workspace>> = WORKSPACES;
 /** A route: the gallery, or a workspace with an optional panel to open and demo to load. */
 export type Route =
   | { kind: 'gallery' }
-  | { kind: 'workspace'; workspace: Workspace; tab: string | null; demo: string | null }
+  | { kind: 'workspace'; workspace: Workspace; tab: string | null; demo: string | null; show: readonly string[] }
   | { kind: 'unknown'; hash: string };
 
-/** Reads `#/path?tab=camera&demo=helix` and the like. */
+/** Reads `#/path?tab=camera&demo=helix` and the like; `show=name` turns a view setting on (`path.methods`). */
 export function parseRoute(hash: string): Route {
   const [pathPart, query = ''] = hash.replace(/^#/, '').split('?');
   const name = (pathPart ?? '').replace(/^\/+|\/+$/g, '');
@@ -18,7 +18,7 @@ export function parseRoute(hash: string): Route {
   const workspace = ROUTED[name];
   if (!workspace) return { kind: 'unknown', hash };
   const params = new URLSearchParams(query);
-  return { kind: 'workspace', workspace, tab: params.get('tab'), demo: params.get('demo') };
+  return { kind: 'workspace', workspace, tab: params.get('tab'), demo: params.get('demo'), show: params.getAll('show') };
 }
 
 /** One card of the gallery: a technique of the chapter, what it is, and where its demo opens. */
@@ -33,9 +33,9 @@ export interface GalleryCard {
 }
 
 export const GALLERY: readonly GalleryCard[] = [
-  { id: 'curves', title: 'Curves through keys', picture: 'curves', href: '#/path?tab=speed',
+  { id: 'curves', title: 'Curves through keys', picture: 'curves', href: '#/path',
     sentence: 'Nine formulations from Lagrange to Kochanek-Bartels: drag keys in a top and a front view and switch the curve through them.' },
-  { id: 'arc-length', title: 'Arc length', picture: 'arc-length', href: '#/path?tab=speed',
+  { id: 'arc-length', title: 'Arc length', picture: 'arc-length', href: '#/path?tab=speed&show=path.methods',
     sentence: 'Ticks at equal distance against equal steps in u, and the chapter\'s six ways of measuring length side by side.' },
   { id: 'speed', title: 'Ease in, ease out', picture: 'speed', href: '#/path?tab=speed',
     sentence: 'Eases, distance-time keys and a velocity curve you draw: how fast the plane travels its path.' },

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  bezierControlPoints, buildCurve, buildEase, insertPathKey, insertTimingKey, keyTangent, movePathKey, moveRotationKeyTime, moveTimingKey,
+  bezierControlPoints, buildCurve, buildEase, effectiveParameterization, isClosed, insertPathKey, insertTimingKey, keyTangent, movePathKey, moveRotationKeyTime, moveTimingKey,
   removePathKey, removeRotationKey, removeTimingKey, sampleProject, setPathKeyTangent, setPathKind, setPreset, setRotationKeyAt, timingKeyBounds,
   timingKeysFromPreset, validateProject, moveCameraTarget, appendCameraTargetKey, removeCameraTargetKey, setLookAt,
 } from '../../src/document/index';
@@ -125,16 +125,19 @@ describe('document/commands/timing', () => {
 
 describe('document/commands/path', () => {
   describe('setPathKind', () => {
-    it('moves a centripetal path to chordal knots for blended parabolas, which have no centripetal form', () => {
+    it('gives blended parabolas, which have no centripetal form, chordal knots, and the same curve back on return', () => {
       const project = setPathKind(sampleProject(), P, 'blended-parabolas');
-      expect(pathOf(project).parameterization).toBe('chordal');
+      expect(effectiveParameterization(pathOf(project))).toBe('chordal');
       expect(buildCurve(pathOf(project)).ok).toBe(true);
+      // there and back: the stored spacing was kept, so Catmull-Rom is centripetal again
+      const back = setPathKind(project, P, 'catmull-rom');
+      expect(pathOf(back)).toEqual(pathOf(sampleProject()));
     });
 
-    it('opens a closed path for a kind that cannot close', () => {
+    it('draws a closed path open in a kind that cannot close, and closed again on return', () => {
       const closed = withPath(sampleProject(), (p) => ({ ...p, closed: true }));
-      expect(pathOf(setPathKind(closed, P, 'b-spline')).closed).toBe(false);
-      expect(pathOf(setPathKind(closed, P, 'kochanek-bartels')).closed).toBe(true);
+      expect(isClosed(pathOf(setPathKind(closed, P, 'b-spline')))).toBe(false);
+      expect(isClosed(pathOf(setPathKind(setPathKind(closed, P, 'b-spline'), P, 'kochanek-bartels')))).toBe(true);
     });
   });
 

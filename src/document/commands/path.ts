@@ -45,17 +45,12 @@ export function setPathKeyShape(project: Project, pathId: Id, keyId: Id, shape: 
 }
 
 /**
- * Changes the curve kind; where the new kind cannot use the current knot spacing
- * (blended parabolas have no centripetal form), the nearest one it has is chosen, and a
- * kind that cannot close opens the path.
+ * Changes the curve kind. The knot spacing and Closed are kept as they were, so switching
+ * to another kind and back gives the same curve; a kind uses the nearest spacing it has
+ * (effectiveParameterization) and closes only if it can.
  */
 export function setPathKind(project: Project, pathId: Id, kind: CurveKind): Project {
-  return withPath(project, pathId, (path) => {
-    const d = curveDescriptor(kind);
-    const allowed = d.parameterizations;
-    const parameterization = allowed && !allowed.includes(path.parameterization) ? 'chordal' : path.parameterization;
-    return { ...path, kind, parameterization, closed: d.closable ? path.closed : false };
-  });
+  return withPath(project, pathId, (path) => ({ ...path, kind }));
 }
 
 export function setParameterization(project: Project, pathId: Id, parameterization: PathDoc['parameterization']): Project {
@@ -72,7 +67,7 @@ export const MIN_KEY_TIME_GAP_SEC = 1e-3;
 /**
  * Times key `keyId` (null: no time), kept after the timed key before it and before the
  * timed key after it (timed keys are reached in path order), at least `minGapSec` (a frame,
- * from the editor) from each and not before 0.
+ * from the editor) from each, and within [0, durationSec].
  */
 export function setPathKeyTime(project: Project, pathId: Id, keyId: Id, timeSec: number | null, minGapSec = MIN_KEY_TIME_GAP_SEC): Project {
   const path = project.paths[pathId];
@@ -81,7 +76,8 @@ export function setPathKeyTime(project: Project, pathId: Id, keyId: Id, timeSec:
   if (timeSec === null) return withKey(project, pathId, keyId, (key) => ({ ...key, timeSec: null }));
   const before = path.keys.slice(0, index).reverse().find((k) => k.timeSec !== null)?.timeSec ?? null;
   const after = path.keys.slice(index + 1).find((k) => k.timeSec !== null)?.timeSec ?? null;
-  const low = before === null ? 0 : before + minGapSec, high = after === null ? Infinity : after - minGapSec;
+  // and within the scene: a key timed after the end could never be reached
+  const low = before === null ? 0 : before + minGapSec, high = Math.min(project.durationSec, after === null ? Infinity : after - minGapSec);
   // neighbours closer than two gaps: the key keeps its time (or cannot be timed between them)
   if (low > high) return project;
   return withKey(project, pathId, keyId, (key) => ({ ...key, timeSec: Math.min(high, Math.max(low, timeSec)) }));

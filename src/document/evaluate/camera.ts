@@ -1,11 +1,12 @@
 import {
-  createCameraPath, createCurve, createPathMotion, curveDescriptor,
+  createCameraPath, createCurve, createPathMotion,
   type CameraPath, type InvalidInputError, type LookAt,
 } from '../../engine/index';
 import type { Id } from '../ids';
 import type { CameraDoc, Vec3 } from '../schema/index';
 import { attempt, type Built } from './built';
 import { lazy, memoize } from './memo';
+import { isClosed } from './path';
 import type { EvaluatedObject } from './object';
 
 /** How many poses the overview draws as triads along the path. */
@@ -59,7 +60,7 @@ export function buildCamera(camera: CameraDoc, rides: EvaluatedObject): Built<Ca
       orientation: camera.orientation,
       lookAt: target,
       up: camera.up,
-      closed: pathDoc.closed && curveDescriptor(pathDoc.kind).closable,
+      closed: isClosed(pathDoc),
       bank: camera.bank.scale > 0 ? { scale: camera.bank.scale, limit: (camera.bank.limitDeg * Math.PI) / 180, smoothing: camera.bank.smoothing } : undefined,
     });
   });

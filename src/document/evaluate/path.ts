@@ -42,6 +42,22 @@ export function bezierControlPoints(path: PathDoc): Vec3[] {
   return out;
 }
 
+/**
+ * The knot spacing a path's kind uses: the stored one when the kind has it, else the
+ * nearest it has (blended parabolas have no centripetal form: chordal); null for a kind
+ * without knot spacing.
+ */
+export function effectiveParameterization(path: PathDoc): PathDoc['parameterization'] | null {
+  const allowed = curveDescriptor(path.kind).parameterizations;
+  if (!allowed) return null;
+  return allowed.includes(path.parameterization) ? path.parameterization : 'chordal';
+}
+
+/** Whether the path is closed as drawn: closed and of a kind that can close. */
+export function isClosed(path: PathDoc): boolean {
+  return path.closed && curveDescriptor(path.kind).closable;
+}
+
 /** The engine spec for the document's path. */
 export function curveSpecFromPath(path: PathDoc): CurveSpec {
   const points = path.keys.map((key) => key.position);
@@ -49,7 +65,7 @@ export function curveSpecFromPath(path: PathDoc): CurveSpec {
     case 'catmull-rom':
       return { kind: 'catmull-rom', points, parameterization: path.parameterization, closed: path.closed };
     case 'blended-parabolas':
-      return { kind: 'blended-parabolas', points, parameterization: path.parameterization === 'chordal' ? 'chordal' : 'uniform' };
+      return { kind: 'blended-parabolas', points, parameterization: effectiveParameterization(path) === 'uniform' ? 'uniform' : 'chordal' };
     case 'kochanek-bartels':
       return {
         kind: 'kochanek-bartels', points, closed: path.closed,
@@ -83,7 +99,7 @@ export function minimumKeys(kind: PathDoc['kind'], closed: boolean): number {
 export function keyParameter(path: PathDoc, index: number): number {
   // Bezier keys are every third control point
   if (path.kind === 'bezier') return index / Math.max(1, path.keys.length - 1);
-  return curveDescriptor(path.kind).keyParameter(index, path.keys.length, path.closed && curveDescriptor(path.kind).closable);
+  return curveDescriptor(path.kind).keyParameter(index, path.keys.length, isClosed(path));
 }
 
 /** The path as the engine sees it, derived from the document (never stored). */

@@ -1,6 +1,7 @@
 import type { PathDoc } from '../../document/index';
 import type { InvalidInputError } from '../../engine/index';
 import { CURVE_LABELS } from './curveNames';
+import { formatNumber } from './format';
 
 /**
  * The engine's refusal of a path in the editor's words, from its code and details: keys
@@ -34,5 +35,14 @@ export function describeCurveProblem(path: PathDoc, error: InvalidInputError): s
 /** The speed control's refusal in the editor's words. */
 export function describeTimingProblem(error: InvalidInputError): string {
   if (error.code === 'zero-speed') return 'The drawn speed is zero everywhere, so the object never moves: raise a velocity key.';
+  // a path key's time (the key-times mode): said as the key, with what to do
+  const keyTime = /^keys\[(\d+)\]\.timeSec$/.exec(error.field);
+  if (keyTime) {
+    const n = Number(keyTime[1]) + 1;
+    if (error.code === 'out-of-range') {
+      return `Key ${n} is timed at ${formatNumber(Number(error.details.value), 2)} s, after the end (${formatNumber(Number(error.details.max), 2)} s): lengthen the Duration, or give the key an earlier frame.`;
+    }
+    return `${error.message.slice(error.field.length + 2).replace(/^k/, 'K')}: free the key in time, or give it a later frame.`;
+  }
   return error.message.replace(/\bpairs\b/g, 'keys');
 }

@@ -1,6 +1,6 @@
 import { memo, useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import {
-  emptyProject, parseProject, replaceProject, serializeProject, setName,
+  COPY_REASON_HIDDEN, COPY_REASON_OTHER_TAB, COPY_REASON_THIS_TAB, emptyProject, parseProject, replaceProject, serializeProject, setName,
   type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type ProjectStore, type SaveState,
 } from '../../document/index';
 import { EditorContext, useEditor, useProject, type EditorContextValue, type Notice } from '../kit/editorContext';
@@ -72,6 +72,8 @@ export function Editor({ store, session, workspace, families, autosave, initialN
     return () => window.removeEventListener('pointerdown', onPointer, true);
   }, [keyboard]);
   const [notice, setNotice] = useState<Notice | null>(initialNotice ? { kind: 'error', text: initialNotice } : null);
+  // what a notice says holds until the next change: an "Undo brings back ..." after a later edit would mislead
+  useEffect(() => store.subscribeCommits(() => setNotice((n) => (n?.kind === 'info' ? null : n))), [store]);
   // information fades after a while; a refusal stays until it is dismissed
   useEffect(() => {
     if (notice?.kind !== 'info') return;
@@ -211,11 +213,14 @@ function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autos
           if (file) void open(file);
         }} />
       <button type="button" data-testid="download" onClick={download}>Download</button>
-      {autosave && autosave.copies.length > 0 && (
-        <select value="" data-testid="kept-copies" aria-label="Kept copies" title="Versions kept when two tabs edited this project"
+      {autosave && (
+        <select value="" data-testid="kept-copies" aria-label="Kept copies" disabled={autosave.copies.length === 0}
+          title={autosave.copies.length ? 'Versions kept when two tabs edited this project: open one (undoable)' : 'Versions are kept here when two tabs edit this project'}
           onChange={(e) => e.target.value && autosave.openCopy(e.target.value)}>
           <option value="">Kept copies ({autosave.copies.length})…</option>
-          {autosave.copies.map((c) => <option key={c.id} value={c.id}>{c.name || 'Untitled'} · {new Date(c.savedAt).toLocaleString()}</option>)}
+          {autosave.copies.map((c) => (
+            <option key={c.id} value={c.id} title={c.reason}>{c.name || 'Untitled'} · {copyOrigin(c.reason)} · {new Date(c.savedAt).toLocaleString()}</option>
+          ))}
         </select>
       )}
       <span className={`save-state ${saveState ?? ''}`} data-testid="save-state">
@@ -223,6 +228,14 @@ function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autos
       </span>
     </header>
   );
+}
+
+/** Which version a kept copy is, in two or three words. */
+function copyOrigin(reason: string): string {
+  if (reason === COPY_REASON_OTHER_TAB) return 'the other tab\'s';
+  if (reason === COPY_REASON_THIS_TAB) return 'this tab\'s, unsaved';
+  if (reason === COPY_REASON_HIDDEN) return 'unsaved at closing';
+  return reason;
 }
 
 function ConflictBanner({ autosave }: { autosave: AutosaveStatus }) {

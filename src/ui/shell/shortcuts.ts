@@ -34,8 +34,11 @@ export function useShortcuts(editor: EditorContextValue, families: readonly Tech
         event.preventDefault();
         togglePlay(store, session);
       } else if (event.key === 'Home') {
+        // the playhead's, not the page's: an embedding page must not scroll too
+        event.preventDefault();
         goToTime(store, session, 0);
       } else if (event.key === 'End') {
+        event.preventDefault();
         goToTime(store, session, durationSec);
       } else if (event.key === 'ArrowRight' || event.key === 'ArrowLeft') {
         event.preventDefault();

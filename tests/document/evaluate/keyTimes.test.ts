@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { evaluateProject, sampleProject, setPathKeyTime, setTimingMode, validateProject, type Project } from '../../../src/document/index';
+import { evaluateProject, sampleProject, setDuration, setPathKeyTime, setTimingMode, validateProject, type Project } from '../../../src/document/index';
 import { O, P, pathOf } from '../helpers';
 
 /** The sample with keys k3 and k5 pinned to frames 40 and 70 (24 fps), timed by key times. */
@@ -39,10 +39,13 @@ describe('document/evaluate/timing', () => {
     });
 
     it('refuses a key timed after the end, and one timed at the start that is not the first, in words', () => {
-      const late = setPathKeyTime(setTimingMode(sampleProject(), O, 'key-times'), P, 'k3', 9);
+      // timed at 3 s, then the scene shortened to 2 s (a time past the end cannot be typed)
+      const late = setDuration(setPathKeyTime(setTimingMode(sampleProject(), O, 'key-times'), P, 'k3', 3), 2);
       const error = evaluateProject(late).objects[O]!.motion.easeError!;
       expect(error.field).toBe('keys[2].timeSec');
-      expect(error.message).toMatch(/key 3 is timed at 9 s, after the end \(4 s\)/);
+      expect(error.code).toBe('out-of-range');
+      expect(error.message).toMatch(/key 3 is timed at 3 s, after the end \(2 s\)/);
+      expect(pathOf(setPathKeyTime(sampleProject(), P, 'k3', 9)).keys[2]!.timeSec).toBe(4);
       const early = setPathKeyTime(setTimingMode(sampleProject(), O, 'key-times'), P, 'k3', 0);
       expect(evaluateProject(early).objects[O]!.motion.easeError!.message).toMatch(/motion starts at key 1/);
     });

@@ -99,13 +99,26 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
 function KeyTime({ pathId, keyId, n, timeSec, fps, playhead, keyTimes }: {
   pathId: Id; keyId: Id; n: number; timeSec: number | null; fps: number; playhead: number; keyTimes: boolean;
 }) {
-  const { store } = useEditor();
+  const { store, notify } = useEditor();
   // timing a key makes the motion follow the key times, in the same undo step
-  const pin = (label: string, t: number) => store.apply(label, (p) => {
-    const { objectId } = focusOf(p);
-    const timed = setPathKeyTime(p, pathId, keyId, t, 1 / p.fps);
-    return objectId && timed.objects[objectId]?.timing.mode !== 'key-times' ? setTimingMode(timed, objectId, 'key-times') : timed;
-  });
+  const pin = (label: string, t: number) => {
+    store.apply(label, (p) => {
+      const { objectId } = focusOf(p);
+      const timed = setPathKeyTime(p, pathId, keyId, t, 1 / p.fps);
+      return objectId && timed.objects[objectId]?.timing.mode !== 'key-times' ? setTimingMode(timed, objectId, 'key-times') : timed;
+    });
+    // kept in path order and within the scene: say where the key went when it is not where asked
+    const path = store.project.paths[pathId];
+    const got = path?.keys.find((k) => k.id === keyId)?.timeSec ?? null;
+    if (got === null) {
+      notify({ kind: 'info', text: `Key ${n} could not be timed there: the timed keys either side of it are a frame apart or less.` });
+    } else if (Math.abs(got - t) > 1e-9) {
+      const frame = formatNumber(got * fps, 2);
+      notify({ kind: 'info', text: got < t && Math.abs(got - store.project.durationSec) < 1e-9
+        ? `Key ${n} was timed at the end (frame ${frame}): a key after the end would never be reached.`
+        : `Key ${n} was timed at frame ${frame}, not ${formatNumber(t * fps, 2)}: timed keys are reached in their order along the path, a frame apart at least.` });
+    }
+  };
   return (
     <div className="inspector-row" data-testid="key-time">
       <span className="row-label">Time</span>

@@ -1,6 +1,6 @@
 import { useMemo, useRef, useState } from 'react';
 import {
-  setClosed, setParameterization, setPathKind,
+  effectiveParameterization, isClosed, setClosed, setParameterization, setPathKind,
   type EvaluatedPath, type Id, type PathDoc,
 } from '../../../document/index';
 import { arcLength, ARC_LENGTH_METHODS, CURVE_KINDS, curveDescriptor, InvalidInputError, type ArcLengthMethod, type Curve, type CurveKind } from '../../../engine/index';
@@ -57,14 +57,14 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
         </label>
         <label title={parameterizations ? 'How knots are spaced along the curve' : 'Only Catmull-Rom and blended parabolas have a knot spacing'}>
           Spacing{' '}
-          <select value={parameterizations ? path.parameterization : ''} disabled={!parameterizations} data-testid="parameterization"
+          <select value={effectiveParameterization(path) ?? ''} disabled={!parameterizations} data-testid="parameterization"
             onChange={(e) => store.apply('Change knot spacing', (p) => setParameterization(p, pathId, e.target.value as PathDoc['parameterization']))}>
             {!parameterizations && <option value="">—</option>}
             {parameterizations?.map((kind) => <option key={kind} value={kind}>{kind}</option>)}
           </select>
         </label>
         <label title={descriptor.closable ? 'Join the last key back to the first' : 'Only Catmull-Rom and Kochanek-Bartels paths close'}>
-          <input type="checkbox" checked={path.closed} disabled={!descriptor.closable} data-testid="closed"
+          <input type="checkbox" checked={isClosed(path)} disabled={!descriptor.closable} data-testid="closed"
             onChange={(e) => store.apply(e.target.checked ? 'Close path' : 'Open path', (p) => setClosed(p, pathId, e.target.checked))} />{' '}
           Closed
         </label>
@@ -75,7 +75,7 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
         <strong>{info.label}.</strong> {info.summary}
       </p>
       {/* the line is always there, so a message coming or going never moves the views */}
-      <p className={problem ? 'error status-line' : 'status-line'} role={problem ? 'alert' : undefined} data-testid={problem ? 'curve-error' : undefined}>{problem ?? '\u00a0'}</p>
+      <p className={problem ? 'error status-line' : 'status-line'} role={problem ? 'alert' : undefined} title={problem ?? undefined} data-testid={problem ? 'curve-error' : undefined}>{problem ?? '\u00a0'}</p>
       <div className="path-views">
         {(['xz', 'xy'] as const).map((axes) => (
           <PathView key={axes} axes={axes} title={axes === 'xz' ? 'Top' : 'Front'} path={evaluated} ticks={ticks}
@@ -129,7 +129,8 @@ const METHOD_LABELS: Record<ArcLengthMethod, string> = {
 
 /** The chapter's six arc-length methods on this path, side by side, with their error. */
 function ArcLengthMethods({ curve: live, busy }: { curve: Curve; busy: boolean }) {
-  const [open, setOpen] = useState(false);
+  // open or shut is a view setting: remembered, and the gallery's arc-length card opens it
+  const [open, setOpen] = useViewSetting('path.methods', false);
   // measured again when a drag ends, not on every step of it
   const settled = useRef(live);
   if (!busy) settled.current = live;
@@ -149,7 +150,10 @@ function ArcLengthMethods({ curve: live, busy }: { curve: Curve; busy: boolean }
     });
   }, [curve, open]);
   return (
-    <details className="methods" onToggle={(e) => setOpen((e.target as HTMLDetailsElement).open)}>
+    <details className="methods" open={open} data-testid="arc-length-methods" onToggle={(e) => {
+      const now = (e.target as HTMLDetailsElement).open;
+      if (now !== open) setOpen(now);
+    }}>
       <summary>Arc length by each method</summary>
       {open && (
         <table>

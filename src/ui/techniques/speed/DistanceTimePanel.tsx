@@ -298,7 +298,10 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
       <div className="timing-graph" ref={container}>
         {width > 0 && (
           <svg ref={svg} width={width} height={height} data-testid="timing-graph" data-window={shown.map((x) => formatNumber(x, 4)).join(' ')} onPointerDown={onDown} {...drag.handlers}>
-            <defs><clipPath id={clipId}><rect x={MARGIN.left - 7} y={0} width={plotWidth + 7 + MARGIN.right} height={height} /></clipPath></defs>
+            <defs>
+              <clipPath id={clipId}><rect x={MARGIN.left - 7} y={0} width={plotWidth + 7 + MARGIN.right} height={height} /></clipPath>
+              <clipPath id={`${clipId}-plot`}><rect x={MARGIN.left} y={0} width={plotWidth} height={height} /></clipPath>
+            </defs>
             <rect className="ruler" x={MARGIN.left} y={0} width={plotWidth} height={MARGIN.top - 4}><title>Drag to scrub time</title></rect>
             {axis.ticks.map((tick) => {
               const nearEnd = tick.xInPx > MARGIN.left + plotWidth - 30;
@@ -318,14 +321,21 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
             <text className="axis-title" x={4} y={MARGIN.top - 8}>{length ? 'distance' : 'fraction'}</text>
             <line className="axis" x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={velocityTop + VELOCITY_HEIGHT} y2={velocityTop + VELOCITY_HEIGHT} />
             <text className="axis-title" x={4} y={velocityTop - 8}>{velocityMode ? 'drawn speed (relative)' : length ? 'speed (units/s)' : 'speed'}</text>
-            <text className="grid-label" x={4} y={velocityTop + 10}>
-              {formatNumber(velocityMode ? velocityAxisMax : (velocityAxisMax * distanceScale) / duration, 2)}
-            </text>
+            {/* the peak speed, where it is: the strip's top is a little above it */}
+            {curve && !velocityMode && (
+              <g className="peak-speed" data-testid="peak-speed">
+                <line x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={vY(curve.vMax)} y2={vY(curve.vMax)} />
+                <text className="grid-label" x={4} y={vY(curve.vMax) + 4}>{formatNumber((curve.vMax * distanceScale) / duration, 2)}</text>
+              </g>
+            )}
+            {velocityMode && <text className="grid-label" x={4} y={velocityTop + 10}>{formatNumber(velocityAxisMax, 2)}</text>}
             {blocked && <BlockedMark blocked={blocked} timing={timing} xOf={xOf} top={blocked.list === 'distanceKeys' ? MARGIN.top : velocityTop}
               height={blocked.list === 'distanceKeys' ? DISTANCE_HEIGHT : VELOCITY_HEIGHT} />}
             <g clipPath={`url(#${clipId})`}>
-            <path className="ease-curve" d={distancePath} data-testid="distance-curve" />
-            <path className="velocity-curve" d={velocityMode ? relativePath : velocityPath} data-testid="velocity-curve" />
+            <g clipPath={`url(#${clipId}-plot)`}>
+              <path className="ease-curve" d={distancePath} data-testid="distance-curve" />
+              <path className="velocity-curve" d={velocityMode ? relativePath : velocityPath} data-testid="velocity-curve" />
+            </g>
             {/* where the path's keys fall along the distance (every mode): a dashed line and the key's number */}
             {pathKeysAlong && pathKeysAlong.length <= 60 && pathKeysAlong.map((s, i) => (
               <g key={`k${i}`} className="path-key-mark">
@@ -388,7 +398,7 @@ function TimingKeyInspector({ objectId, project, list, keyId, length, ease }: {
       <NumberField label="t" unit="s" value={key.t * duration} disabled={fixedTime} testId="timing-key-t"
         min={bounds.tMin * duration} max={bounds.tMax * duration} step={1 / project.fps}
         onChange={(v) => set(v / duration, y)} />
-      <NumberField label={list === 'distanceKeys' ? 's' : 'speed'} value={y * scale} disabled={bounds.yMin === bounds.yMax} testId="timing-key-value"
+      <NumberField label={list === 'distanceKeys' ? 'distance' : 'speed'} value={y * scale} disabled={bounds.yMin === bounds.yMax} testId="timing-key-value"
         min={bounds.yMin * scale} max={Number.isFinite(bounds.yMax) ? bounds.yMax * scale : 1e6} step={list === 'distanceKeys' ? 0.1 : 0.05}
         onChange={(v) => set(key.t, v / scale)} />
       {fixedTime && list === 'distanceKeys' && <EndSpeedField objectId={objectId} project={project} end={index === 0 ? 'start' : 'end'} length={length} ease={ease} />}
