@@ -146,8 +146,8 @@ test.describe('editor', () => {
     await frame.fill('48');
     await frame.press('Enter');
     await expect(page.getByTestId('time-readout')).toHaveText('2 s');
-    const middle = await canvasImage(page);
-    expect(middle).not.toBe(first);
+    // the preview draws on the next animation frame
+    await expect.poll(() => canvasImage(page)).not.toBe(first);
     await shoot(page, '06-frame-48');
     await page.getByTestId('play').click();
     await expect.poll(() => page.getByTestId('time-readout').textContent(), { timeout: 5000 }).not.toBe('2 s');
