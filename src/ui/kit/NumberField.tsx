@@ -61,7 +61,9 @@ export function NumberField(props: NumberFieldProps) {
     setDraft(null);
     const parsed = parseTypedNumber(text);
     if (!Number.isFinite(parsed)) {
-      setMessage({ kind: 'error', text: `"${text}" is not a number; kept ${formatNumber(value, digits)}` });
+      // a number too large for a double (1e999) is a number, just not one that can be kept
+      const what = Number.isNaN(parsed) ? 'is not a number' : 'is too large';
+      setMessage({ kind: 'error', text: `"${text}" ${what}; kept ${formatNumber(value, digits)}` });
       return;
     }
     const next = clamp(parsed);
