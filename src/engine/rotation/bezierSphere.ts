@@ -1,12 +1,16 @@
 import { bisect, double } from './operators';
 import { dot, sphereAngle } from './quaternion';
 import { keyAt } from './keys';
-import { slerp, slerpFlat } from './slerp';
+import { slerp, slerpUnchecked } from './slerp';
+import { PIO2_1, PIO2_1T, QUARTER_PI } from './trig';
 
 const scratch = new Float64Array(4);
 const phantom = new Float64Array(4);
+// de Casteljau's levels, as views made once (a sample makes no array)
 const level1 = new Float64Array(12);
 const level2 = new Float64Array(8);
+const p01 = level1.subarray(0, 4), p12 = level1.subarray(4, 8), p23 = level1.subarray(8, 12);
+const p012 = level2.subarray(0, 4), p123 = level2.subarray(4, 8);
 const flipped = new Float64Array(4);
 const tangentPoint = new Float64Array(4);
 
@@ -18,11 +22,15 @@ const tangentPoint = new Float64Array(4);
  * and q_N = double(q_{N-2}, q_{N-1}). Segment n is the cubic q_n, a_n, b_{n+1}, q_{n+1},
  * evaluated by de Casteljau's construction with slerp at every step. The first level's
  * three arcs have fixed ends per segment, so each is kept as p cos(v w) + t sin(v w)
- * (slerp rearranged about the unit tangent t) and costs one sine and one cosine.
+ * (slerp rearranged about the unit tangent t) and costs one sine and one cosine, by the
+ * inline polynomials of trig.ts (w <= pi/2: each arc is the shorter one).
  */
 export class BezierSphere {
   readonly segmentCount: number;
-  /** Per segment, for the arcs q_n -> a_n, a_n -> b_{n+1}, b_{n+1} -> q_{n+1}: start (4), tangent (4), angle (1). */
+  /**
+   * Per segment, for the arcs q_n -> a_n, a_n -> b_{n+1}, b_{n+1} -> q_{n+1}: start p (4),
+   * tangent t (4), angle w (1); the arc's point at v is p cos(v w) + t sin(v w), v w in [0, pi/2].
+   */
   private readonly arcs: Float64Array;
 
   /**
@@ -62,13 +70,39 @@ export class BezierSphere {
     // de Casteljau's construction starts and ends at the keys: return them exactly
     if (v === 0) return copy(out, this.keys, segment * 4);
     if (v === 1) return copy(out, this.keys, segment * 4 + 4);
-    const o = segment * 27;
-    arcPoint(level1, 0, this.arcs, o, v);
-    arcPoint(level1, 4, this.arcs, o + 9, v);
-    arcPoint(level1, 8, this.arcs, o + 18, v);
-    slerpFlat(level2, 0, level1, 0, level1, 4, v, true);
-    slerpFlat(level2, 4, level1, 4, level1, 8, v, true);
-    return slerpFlat(out, 0, level2, 0, level2, 4, v, true);
+    // the first level: on each arc p cos(v w) + t sin(v w), v w in [0, pi/2]. The sine and
+    // cosine are trig.ts's (fdlibm's kernels on [0, pi/4], on pi/2 - v w in two parts above
+    // it), written out here: called, V8 would inline them into at() and at() into the spline's
+    // sampler, past its inlining budget, and leave the kernels out of line with boxed doubles
+    const arcs = this.arcs;
+    for (let k = 0, o = segment * 27; k < 12; k += 4, o += 9) {
+      const w = arcs[o + 8]! * v;
+      // sin and cos of x + y: x + y = w, or pi/2 - w with the two swapped
+      const upper = w > QUARTER_PI;
+      let x = w, y = 0;
+      if (upper) {
+        const t = PIO2_1 - w;
+        x = t + PIO2_1T;
+        y = (t - x) + PIO2_1T;
+      }
+      const z = x * x, z3 = z * x, z4 = z * z;
+      const rs = (8.33333333332248946124e-03 + z * -1.98412698298579493134e-04)
+        + z4 * ((2.75573137070700676789e-06 + z * -2.50507602534068634195e-08) + z4 * 1.58969099521155010221e-10);
+      const sin = x - ((z * (0.5 * y - z3 * rs) - y) - z3 * -1.66666666666666324348e-01);
+      const rc = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
+        + z4 * z4 * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+      const hz = 0.5 * z, h = 1 - hz;
+      const cos = h + (((1 - h) - hz) + (z * rc - x * y));
+      const c = upper ? sin : cos, s = upper ? cos : sin;
+      level1[k] = c * arcs[o]! + s * arcs[o + 4]!;
+      level1[k + 1] = c * arcs[o + 1]! + s * arcs[o + 5]!;
+      level1[k + 2] = c * arcs[o + 2]! + s * arcs[o + 6]!;
+      level1[k + 3] = c * arcs[o + 3]! + s * arcs[o + 7]!;
+    }
+    // the level-1 points are unit by construction: slerp's checks would only cost time
+    slerpUnchecked(p012, p01, p12, v);
+    slerpUnchecked(p123, p12, p23, v);
+    return slerpUnchecked(out, p012, p123, v);
   }
 }
 
@@ -86,12 +120,6 @@ function writeArc(arcs: Float64Array, o: number, p: Float64Array, q: Float64Arra
     arcs[o + 4 + i] = s > 1e-300 ? (flipped[i]! - c * p[i]!) / s : 0;
   }
   arcs[o + 8] = w;
-}
-
-function arcPoint(out: Float64Array, at: number, arcs: Float64Array, o: number, v: number): void {
-  const w = arcs[o + 8]! * v;
-  const c = Math.cos(w), s = Math.sin(w);
-  for (let i = 0; i < 4; i++) out[at + i] = c * arcs[o + i]! + s * arcs[o + 4 + i]!;
 }
 
 function copy(out: Float64Array, q: Float64Array, o: number): Float64Array {

@@ -3,7 +3,7 @@ import { BezierSphere } from './bezierSphere';
 import { CumulativeBSpline } from './cumulativeBSpline';
 import { keyAt, prepareKeys } from './keys';
 import type { QuatLike } from './quaternion';
-import { nlerp, slerpFlat } from './slerp';
+import { nlerp, slerp } from './slerp';
 import { Squad } from './squad';
 
 export type QuaternionMethod = 'lerp' | 'slerp' | 'bezier' | 'squad' | 'c2';
@@ -52,9 +52,12 @@ export function createQuaternionSpline(
     case 'lerp':
       evaluator = { at: (i, v, out) => nlerp(out, keyAt(flat, i), keyAt(flat, i + 1), v) };
       break;
-    case 'slerp':
-      evaluator = { at: (i, v, out) => slerpFlat(out, 0, flat, i * 4, flat, i * 4 + 4, v, true) };
+    case 'slerp': {
+      // the keys as views made once, so that a sample makes none
+      const views = Array.from({ length: segmentCount + 1 }, (_, i) => keyAt(flat, i));
+      evaluator = { at: (i, v, out) => slerp(out, views[i]!, views[i + 1]!, v) };
       break;
+    }
     case 'bezier':
       evaluator = new BezierSphere(flat, spacing);
       break;

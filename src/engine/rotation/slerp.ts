@@ -1,69 +1,218 @@
 import { InvalidInputError } from '../errors';
 import { UNIT_TOLERANCE, type QuatLike } from './quaternion';
+import { atanKernel, sinQuadrant } from './trig';
 
 /** How far |q|^2 may be from 1 (|q| within UNIT_TOLERANCE of 1), as requireUnitQuat. */
 const UNIT_SQUARED = 2 * UNIT_TOLERANCE;
 
 /**
+ * Below SERIES_LIMIT in |a - b|^2 (a 4D angle of 0.25 rad, a rotation of 0.5 rad) slerp takes
+ * the series, nine terms (2.6e-7 x^10 < 3e-19 left at the limit); fewer terms below the
+ * others: six (1.9e-5 x^7 < 4e-20) below 2^-7, four (3.6e-4 x^5 < 4e-19) below 2^-10.
+ */
+const SERIES_LIMIT = 2 ** -4;
+const SERIES_LIMIT_6 = 2 ** -7;
+const SERIES_LIMIT_4 = 2 ** -10;
+
+/**
  * Spherical linear interpolation along the shorter arc (Shoemake 1985):
  * slerp(a, b, u) = (sin((1 - u) w) a + sin(u w) b) / sin w, with w the angle between a and
  * b on the 4D sphere, b negated first when a . b < 0 (the dual representation: q and -q are
- * the same rotation). w = 2 atan2(|a - b|, |a + b|) and sin w = |a - b| |a + b| / 2 are
- * accurate at every angle, so no small-angle cut-off is needed: three.js switches to
- * linear interpolation below its cut-off (1e-6 rad of error there) and gl-matrix does not
- * renormalize its linear fallback (2e-7 off unit length). a and b must be unit quaternions.
+ * the same rotation). a and b must be unit quaternions.
+ *
+ * The angle comes from d = |a - b| and s = |a + b| (b with the sign taken), accurate at every
+ * angle where acos(a . b) loses half the digits near 0: tan(w / 2) = d / s,
+ * sin w = 2 d s / (d^2 + s^2) and tan(w / 4) = d / (s + 2) (the half-angle formula with
+ * 2 = |a| + |b|, written 1 + (d^2 + s^2) / 4 so that it follows |a|^2 + |b|^2 to first order).
+ * On the shorter arc tan(w / 4) <= tan(pi / 8), inside fdlibm's plain atan polynomial, and
+ * both sines have arguments in [0, pi / 2]: one atan and two sines (three.js: one acos and
+ * three sines), by the inline polynomials of trig.ts (Math's, without the calls into C).
+ *
+ * Below SERIES_LIMIT the two ratios are a polynomial instead: with x = d^2 = 4 sin^2(w / 2),
+ *   sin(v w) / (v sin w) = sum_k x^k prod_{j=1..k} (j^2 - v^2) / (2k + 1)!
+ * (the Taylor series of sin(v w) / sin w in sin(w / 2): each term is the one before times
+ * (k^2 - v^2) x / (2k (2k + 1)) < x / 4, and the k-th coefficient is at most
+ * (k!)^2 / (2k + 1)!, at v = 0). Nine terms leave under 3e-19 at the limit, fewer do below it
+ * (see SERIES_LIMIT), and the sum is 1 + O(x / 6), so its rounding stays in its last place.
+ * The series costs less than the angle, its atan and its sines, so shorter arcs (such as a
+ * Bezier's inner de Casteljau steps) cost less. Either way there is no linear cut-off, where
+ * three.js interpolates linearly (1e-6 rad of error) and gl-matrix does not renormalize
+ * (2e-7 off unit length).
  */
 export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
-  return slerpFlat(out, 0, a, 0, b, 0, u, true);
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short b),
+  // and u in [0, 1] (u (1 - u) >= 0 exactly there); NaN fails both. One test, then the
+  // throw names the field.
+  const na = ax * ax + ay * ay + az * az + aw * aw, nb = bx * bx + by * by + bz * bz + bw * bw;
+  if (!(Math.max(Math.abs(na - 1), Math.abs(nb - 1)) <= UNIT_SQUARED && u * (1 - u) >= 0)) throwBadSlerp(a, b, u);
+  // |a - b|^2 and |a + b|^2, summed in pairs (a shorter chain than left to right)
+  const e2 = ((ax - bx) * (ax - bx) + (ay - by) * (ay - by)) + ((az - bz) * (az - bz) + (aw - bw) * (aw - bw));
+  const f2 = ((ax + bx) * (ax + bx) + (ay + by) * (ay + by)) + ((az + bz) * (az + bz) + (aw + bw) * (aw + bw));
+  // -b when it is nearer: then d^2 = |a + b|^2 and s^2 = |a - b|^2
+  const flip = f2 < e2;
+  // the ends exactly: at u = 0 the first key, at u = 1 the second (with the sign it took)
+  if (u === 1) {
+    const k = flip ? -1 : 1;
+    out[0] = k * bx; out[1] = k * by; out[2] = k * bz; out[3] = k * bw;
+    return out;
+  }
+  const d2 = Math.min(e2, f2);
+  if (d2 === 0 || u === 0) {
+    out[0] = ax; out[1] = ay; out[2] = az; out[3] = aw;
+    return out;
+  }
+  let ka: number, kb: number;
+  if (d2 <= SERIES_LIMIT) {
+    // the series, nested, to as many terms as x needs (written out here, not called: V8
+    // inlines calls only up to a budget of bytecode per function, which the kernels below
+    // need). xk = x / (2k (2k + 1)) is term k over term k - 1, but for its (k^2 - v^2).
+    const v = 1 - u, v2 = v * v, u2 = u * u, x = d2;
+    const x1 = x * (1 / 6), x2 = x * (1 / 20), x3 = x * (1 / 42), x4 = x * (1 / 72);
+    if (x <= SERIES_LIMIT_4) {
+      ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4))));
+      kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4))));
+    } else if (x <= SERIES_LIMIT_6) {
+      const x5 = x * (1 / 110), x6 = x * (1 / 156);
+      ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4
+        * (1 + (25 - v2) * x5 * (1 + (36 - v2) * x6))))));
+      kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4
+        * (1 + (25 - u2) * x5 * (1 + (36 - u2) * x6))))));
+    } else {
+      // nine terms: the k-th is the product a1 ... ak of ak = (k^2 - v^2) xk (bk for u),
+      // from prefix products (about half the nested form's chain of dependent operations)
+      // and summed small terms first, so that 1 + (the rest) is the one rounding that counts
+      const x5 = x * (1 / 110), x6 = x * (1 / 156), x7 = x * (1 / 210), x8 = x * (1 / 272), x9 = x * (1 / 342);
+      const a1 = (1 - v2) * x1, a2 = (4 - v2) * x2, a3 = (9 - v2) * x3, a4 = (16 - v2) * x4, a5 = (25 - v2) * x5;
+      const a6 = (36 - v2) * x6, a7 = (49 - v2) * x7, a8 = (64 - v2) * x8, a9 = (81 - v2) * x9;
+      const a12 = a1 * a2, a14 = a12 * (a3 * a4), a56 = a5 * a6, a16 = a14 * a56, a18 = a14 * (a56 * (a7 * a8));
+      ka = v * (1 + ((a1 + a12 + a12 * a3) + ((a14 + a14 * a5) + (a16 + a16 * a7) + (a18 + a18 * a9))));
+      const b1 = (1 - u2) * x1, b2 = (4 - u2) * x2, b3 = (9 - u2) * x3, b4 = (16 - u2) * x4, b5 = (25 - u2) * x5;
+      const b6 = (36 - u2) * x6, b7 = (49 - u2) * x7, b8 = (64 - u2) * x8, b9 = (81 - u2) * x9;
+      const b12 = b1 * b2, b14 = b12 * (b3 * b4), b56 = b5 * b6, b16 = b14 * b56, b18 = b14 * (b56 * (b7 * b8));
+      kb = u * (1 + ((b1 + b12 + b12 * b3) + ((b14 + b14 * b5) + (b16 + b16 * b7) + (b18 + b18 * b9))));
+    }
+  } else {
+    const s2 = Math.max(e2, f2);
+    const d = Math.sqrt(d2), s = Math.sqrt(s2), n2 = d2 + s2;
+    const quarter = atanKernel(d / (s + (1 + 0.25 * n2))); // w / 4
+    const k = n2 / (2 * d * s); // 1 / sin w
+    ka = sinQuadrant(4 * (1 - u) * quarter) * k;
+    kb = sinQuadrant(4 * u * quarter) * k;
+  }
+  if (flip) kb = -kb;
+  out[0] = ka * ax + kb * bx;
+  out[1] = ka * ay + kb * by;
+  out[2] = ka * az + kb * bz;
+  out[3] = ka * aw + kb * bw;
+  return out;
+}
+
+/**
+ * slerp without its checks of a, b and u, for the splines' inner steps, whose ends are unit
+ * quaternions by construction (the Bezier's de Casteljau points): there the checks cost about
+ * a tenth of a sample. The same code as slerp's after them, line for line (a test holds
+ * the two to the same bits); a separate copy rather than a flag, because V8 compiles a
+ * flag-dependent slerp more slowly, and a call from one to the other would cost more than
+ * the checks. Not exported from the engine: callers outside must use slerp.
+ */
+export function slerpUnchecked(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  // |a - b|^2 and |a + b|^2, summed in pairs (a shorter chain than left to right)
+  const e2 = ((ax - bx) * (ax - bx) + (ay - by) * (ay - by)) + ((az - bz) * (az - bz) + (aw - bw) * (aw - bw));
+  const f2 = ((ax + bx) * (ax + bx) + (ay + by) * (ay + by)) + ((az + bz) * (az + bz) + (aw + bw) * (aw + bw));
+  // -b when it is nearer: then d^2 = |a + b|^2 and s^2 = |a - b|^2
+  const flip = f2 < e2;
+  // the ends exactly: at u = 0 the first key, at u = 1 the second (with the sign it took)
+  if (u === 1) {
+    const k = flip ? -1 : 1;
+    out[0] = k * bx; out[1] = k * by; out[2] = k * bz; out[3] = k * bw;
+    return out;
+  }
+  const d2 = Math.min(e2, f2);
+  if (d2 === 0 || u === 0) {
+    out[0] = ax; out[1] = ay; out[2] = az; out[3] = aw;
+    return out;
+  }
+  let ka: number, kb: number;
+  if (d2 <= SERIES_LIMIT) {
+    // the series, nested, to as many terms as x needs (written out here, not called: V8
+    // inlines calls only up to a budget of bytecode per function, which the kernels below
+    // need). xk = x / (2k (2k + 1)) is term k over term k - 1, but for its (k^2 - v^2).
+    const v = 1 - u, v2 = v * v, u2 = u * u, x = d2;
+    const x1 = x * (1 / 6), x2 = x * (1 / 20), x3 = x * (1 / 42), x4 = x * (1 / 72);
+    if (x <= SERIES_LIMIT_4) {
+      ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4))));
+      kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4))));
+    } else if (x <= SERIES_LIMIT_6) {
+      const x5 = x * (1 / 110), x6 = x * (1 / 156);
+      ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4
+        * (1 + (25 - v2) * x5 * (1 + (36 - v2) * x6))))));
+      kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4
+        * (1 + (25 - u2) * x5 * (1 + (36 - u2) * x6))))));
+    } else {
+      // nine terms: the k-th is the product a1 ... ak of ak = (k^2 - v^2) xk (bk for u),
+      // from prefix products (about half the nested form's chain of dependent operations)
+      // and summed small terms first, so that 1 + (the rest) is the one rounding that counts
+      const x5 = x * (1 / 110), x6 = x * (1 / 156), x7 = x * (1 / 210), x8 = x * (1 / 272), x9 = x * (1 / 342);
+      const a1 = (1 - v2) * x1, a2 = (4 - v2) * x2, a3 = (9 - v2) * x3, a4 = (16 - v2) * x4, a5 = (25 - v2) * x5;
+      const a6 = (36 - v2) * x6, a7 = (49 - v2) * x7, a8 = (64 - v2) * x8, a9 = (81 - v2) * x9;
+      const a12 = a1 * a2, a14 = a12 * (a3 * a4), a56 = a5 * a6, a16 = a14 * a56, a18 = a14 * (a56 * (a7 * a8));
+      ka = v * (1 + ((a1 + a12 + a12 * a3) + ((a14 + a14 * a5) + (a16 + a16 * a7) + (a18 + a18 * a9))));
+      const b1 = (1 - u2) * x1, b2 = (4 - u2) * x2, b3 = (9 - u2) * x3, b4 = (16 - u2) * x4, b5 = (25 - u2) * x5;
+      const b6 = (36 - u2) * x6, b7 = (49 - u2) * x7, b8 = (64 - u2) * x8, b9 = (81 - u2) * x9;
+      const b12 = b1 * b2, b14 = b12 * (b3 * b4), b56 = b5 * b6, b16 = b14 * b56, b18 = b14 * (b56 * (b7 * b8));
+      kb = u * (1 + ((b1 + b12 + b12 * b3) + ((b14 + b14 * b5) + (b16 + b16 * b7) + (b18 + b18 * b9))));
+    }
+  } else {
+    const s2 = Math.max(e2, f2);
+    const d = Math.sqrt(d2), s = Math.sqrt(s2), n2 = d2 + s2;
+    const quarter = atanKernel(d / (s + (1 + 0.25 * n2))); // w / 4
+    const k = n2 / (2 * d * s); // 1 / sin w
+    ka = sinQuadrant(4 * (1 - u) * quarter) * k;
+    kb = sinQuadrant(4 * u * quarter) * k;
+  }
+  if (flip) kb = -kb;
+  out[0] = ka * ax + kb * bx;
+  out[1] = ka * ay + kb * by;
+  out[2] = ka * az + kb * bz;
+  out[3] = ka * aw + kb * bw;
+  return out;
 }
 
 /**
  * slerp without choosing the shorter arc: from a towards b as given. Squad needs it for its
- * outer blend, whose ends may lie on opposite hemispheres; flipping there would jump.
+ * inner and outer blends, whose ends may lie on opposite hemispheres; flipping there would jump.
+ * Where the given arc is the shorter one this is slerp (the same |a - b|^2 < |a + b|^2 test,
+ * so slerp keeps b); the longer arc (w in (pi/2, pi)) is past slerp's polynomials, and takes
+ * Math's atan2 and sin: w = 2 atan2(|a - b|, |a + b|), sin w = |a - b| |a + b| / 2.
  */
 export function slerpAsGiven(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
-  return slerpFlat(out, 0, a, 0, b, 0, u, false);
-}
-
-/**
- * slerp on quaternions stored at offsets in flat arrays (as three.js's slerpFlat): what the
- * splines call, so a sample makes no array views. `shortest` chooses the shorter arc.
- */
-export function slerpFlat(
-  out: Float64Array, o: number, a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number, u: number, shortest: boolean,
-): Float64Array {
-  const ax = a[ao]!, ay = a[ao + 1]!, az = a[ao + 2]!, aw = a[ao + 3]!;
-  let bx = b[bo]!, by = b[bo + 1]!, bz = b[bo + 2]!, bw = b[bo + 3]!;
-  // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short b); NaN fails too
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  // slerp's own |a - b|^2 and |a + b|^2, bit for bit, so that the two agree on which arc is shorter
+  const e2 = ((ax - bx) * (ax - bx) + (ay - by) * (ay - by)) + ((az - bz) * (az - bz) + (aw - bw) * (aw - bw));
+  const f2 = ((ax + bx) * (ax + bx) + (ay + by) * (ay + by)) + ((az + bz) * (az + bz) + (aw + bw) * (aw + bw));
+  if (!(f2 < e2)) return slerp(out, a, b, u);
   const na = ax * ax + ay * ay + az * az + aw * aw, nb = bx * bx + by * by + bz * bz + bw * bw;
-  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) {
-    throwBadSlerp(Array.prototype.slice.call(a, ao, ao + 4), Array.prototype.slice.call(b, bo, bo + 4), u);
-  }
-  let d2 = (ax - bx) * (ax - bx) + (ay - by) * (ay - by) + (az - bz) * (az - bz) + (aw - bw) * (aw - bw);
-  let s2 = (ax + bx) * (ax + bx) + (ay + by) * (ay + by) + (az + bz) * (az + bz) + (aw + bw) * (aw + bw);
-  if (shortest && s2 < d2) {
-    bx = -bx; by = -by; bz = -bz; bw = -bw;
-    const t = d2; d2 = s2; s2 = t;
-  }
-  // the ends exactly: at u = 0 the first key, at u = 1 the second (with the sign it took)
-  if (u === 1) {
-    out[o] = bx; out[o + 1] = by; out[o + 2] = bz; out[o + 3] = bw;
-    return out;
-  }
-  const d = Math.sqrt(d2), s = Math.sqrt(s2);
+  if (!(Math.abs(na - 1) <= UNIT_SQUARED && Math.abs(nb - 1) <= UNIT_SQUARED) || !(u >= 0 && u <= 1)) throwBadSlerp(a, b, u);
+  const d = Math.sqrt(e2), s = Math.sqrt(f2);
   const sinW = (d * s) / 2;
-  if (d2 === 0 || u === 0 || !(sinW > 0)) {
-    out[o] = ax; out[o + 1] = ay; out[o + 2] = az; out[o + 3] = aw;
+  // the ends exactly; and b = -a exactly, where no one arc joins them: a
+  if (u === 1) {
+    for (let i = 0; i < 4; i++) out[i] = b[i]!;
     return out;
   }
-  // atan(d / s) is atan2(d, s) for s >= 0 (s = 0 gives atan(Infinity) = pi/2), and cheaper
-  const w = 2 * Math.atan(d / s);
+  if (u === 0 || !(sinW > 0)) {
+    for (let i = 0; i < 4; i++) out[i] = a[i]!;
+    return out;
+  }
+  const w = 2 * Math.atan2(d, s);
   const ka = Math.sin((1 - u) * w) / sinW;
   const kb = Math.sin(u * w) / sinW;
-  out[o] = ka * ax + kb * bx;
-  out[o + 1] = ka * ay + kb * by;
-  out[o + 2] = ka * az + kb * bz;
-  out[o + 3] = ka * aw + kb * bw;
+  for (let i = 0; i < 4; i++) out[i] = ka * a[i]! + kb * b[i]!;
   return out;
 }
 

@@ -1,6 +1,6 @@
 import { keyAt } from './keys';
 import { conjugate, exp, log, multiply } from './quaternion';
-import { slerpAsGiven, slerpFlat } from './slerp';
+import { slerp, slerpAsGiven } from './slerp';
 
 const inverse = new Float64Array(4), relative = new Float64Array(4);
 const logNext = new Float64Array(3), logPrevious = new Float64Array(3), tangent = new Float64Array(3);
@@ -19,6 +19,9 @@ export class Squad {
   readonly segmentCount: number;
   /** Per key the inner point of its outgoing segment, then of its incoming one (8 numbers). */
   private readonly inner: Float64Array;
+  /** Views made once, so that a sample makes none: the keys, and per segment its two inner points. */
+  private readonly keyViews: Float64Array[];
+  private readonly innerViews: Float64Array[];
 
   /**
    * `spacing`: per key the scales of its outgoing and incoming tangents (see
@@ -28,7 +31,7 @@ export class Squad {
    * s_n(out) = q_n exp((f_out T - L+) / 2), s_n(in) = q_n exp(-(L- + f_in T) / 2), both
    * Shoemake's s_n when f = 1.
    */
-  constructor(private readonly keys: Float64Array, spacing: Float64Array | null = null) {
+  constructor(keys: Float64Array, spacing: Float64Array | null = null) {
     const count = keys.length / 4;
     this.segmentCount = count - 1;
     this.inner = new Float64Array(count * 8);
@@ -49,6 +52,10 @@ export class Squad {
       for (let i = 0; i < 3; i++) tangent[i] = -(logPrevious[i]! + fIn * (logNext[i]! - logPrevious[i]!) / 2) / 2;
       multiply(into, q, exp(relative, tangent));
     }
+    this.keyViews = Array.from({ length: count }, (_, n) => keyAt(keys, n));
+    // segment n: s_n on its outgoing side, s_{n+1} on its incoming side
+    this.innerViews = Array.from({ length: this.segmentCount * 2 }, (_, i) =>
+      this.inner.subarray((i >> 1) * 8 + (i & 1) * 12, (i >> 1) * 8 + (i & 1) * 12 + 4));
   }
 
   /** The inner point s_n of key n, on its outgoing side (the only one for evenly spaced keys). */
@@ -57,8 +64,8 @@ export class Squad {
   }
 
   at(segment: number, v: number, out: Float64Array): Float64Array {
-    slerpFlat(along, 0, this.keys, segment * 4, this.keys, segment * 4 + 4, v, true);
-    slerpFlat(inner, 0, this.inner, segment * 8, this.inner, segment * 8 + 12, v, false);
+    slerp(along, this.keyViews[segment]!, this.keyViews[segment + 1]!, v);
+    slerpAsGiven(inner, this.innerViews[segment * 2]!, this.innerViews[segment * 2 + 1]!, v);
     return slerpAsGiven(out, along, inner, 2 * v * (1 - v));
   }
 }

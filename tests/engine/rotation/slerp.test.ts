@@ -3,6 +3,7 @@ import { quat } from 'gl-matrix';
 import { Quaternion } from 'three';
 import { describe, expect, it } from 'vitest';
 import { nlerp, slerp } from '../../../src/engine/index';
+import { slerpAsGiven, slerpUnchecked } from '../../../src/engine/rotation/slerp';
 import { maxDifference } from '../../helpers/numeric';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { parameter, seeded } from '../../helpers/seeded';
@@ -155,11 +156,84 @@ describe('rotation/slerp', () => {
       }), seeded());
     });
 
+    describe('below a rotation of 0.5 rad, where the ratios sin(u w) / sin w come from their series in |a - b|^2', () => {
+      // |a - b|^2 = 4 sin^2(w / 4) for a rotation of w: the series takes four terms below
+      // 2^-10, six below 2^-7 and nine below 2^-4, the angle and its sines above
+      const rotationAt = (x: number) => 4 * Math.asin(Math.sqrt(x) / 2);
+      const edges = [2 ** -10, 2 ** -7, 2 ** -4].flatMap((x) => [rotationAt(x) * (1 - 1e-6), rotationAt(x) * (1 + 1e-6)]);
+
+      it('is as accurate on both sides of each change in the number of terms: 6e-16 rad, 1e-15 of unit length', () => {
+        for (const angle of edges) {
+          fc.assert(fc.property(pairAt(angle, angle), ({ a, b, u }) => {
+            const e = slerpError(a, b, u);
+            expect(e.angle).toBeLessThanOrEqual(6e-16);
+            expect(e.unit).toBeLessThanOrEqual(1e-15);
+          }), seeded(100));
+        }
+      });
+
+      it('turns evenly across them: the angle from a is u of the whole, to 1e-15 rad (property)', () => {
+        fc.assert(fc.property(pairAt(1e-4, 0.6), ({ a, b, u }) => {
+          const total = rotationAngleDD(a, b);
+          expect(Math.abs(rotationAngleDD(a, slerp(out(), a, b, u)) - u * total)).toBeLessThan(1e-15);
+        }), seeded());
+      });
+
+      it('has no step where the series hands over to the angle: u = 1/3 of nearly the same pair either side', () => {
+        const a = qnormalize([0.2, -0.4, 0.1, 0.9]);
+        for (const angle of edges) {
+          const q = slerp(out(), a, turned(a, [1, -2, 0.5], angle), 1 / 3);
+          const reference = referenceSlerp(a, turned(a, [1, -2, 0.5], angle), 1 / 3);
+          expect(rotationAngleDD(q, reference)).toBeLessThan(6e-16);
+        }
+      });
+    });
+
     it('writes into out and returns it', () => {
       const o = out();
       expect(slerp(o, [0, 0, 0, 1], [1, 0, 0, 0], 0.5)).toBe(o);
       // halfway to 180 degrees about x is 90 degrees about x: [sin 45, 0, 0, cos 45]
       expect(maxDifference(o, [Math.SQRT1_2, 0, 0, Math.SQRT1_2])).toBeLessThan(4e-16);
+    });
+  });
+
+  describe('slerpUnchecked (the splines\' inner steps)', () => {
+    it('is slerp to the bit for unit quaternions, at every angle and u (property)', () => {
+      const pairs = fc.oneof(pairAt(0, Math.PI - 1e-9), pairAt(1e-9, 0.6), fc.tuple(unitQuat, unitQuat, parameter).map(([a, b, u]) => ({ a, b, u })));
+      fc.assert(fc.property(pairs, ({ a, b, u }) => {
+        expect(Array.from(slerpUnchecked(out(), a, b, u))).toEqual(Array.from(slerp(out(), a, b, u)));
+      }), seeded(500));
+      const a = qnormalize([0.3, 0.1, -0.2, 0.9]);
+      for (const u of [0, 1]) expect(Array.from(slerpUnchecked(out(), a, qneg(a), u))).toEqual(Array.from(slerp(out(), a, qneg(a), u)));
+    });
+  });
+
+  describe('slerpAsGiven (squad\'s blends)', () => {
+    it('is slerp to the bit where b is on the shorter arc already', () => {
+      fc.assert(fc.property(unitQuat, unitQuat, parameter, (a, b, u) => {
+        const given = qdot(a, b) < 0 ? qneg(b) : b;
+        expect(Array.from(slerpAsGiven(out(), a, given, u))).toEqual(Array.from(slerp(out(), a, given, u)));
+      }), seeded());
+    });
+
+    it('takes the longer arc when b is across it: u of the 4D angle from a, the ends exactly', () => {
+      const angle4 = (p: ArrayLike<number>, q: ArrayLike<number>) => 2 * Math.atan2(
+        Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!, p[2]! - q[2]!, p[3]! - q[3]!),
+        Math.hypot(p[0]! + q[0]!, p[1]! + q[1]!, p[2]! + q[2]!, p[3]! + q[3]!));
+      fc.assert(fc.property(unitQuat, unitQuat, parameter, (a, b, u) => {
+        // (not for a and b nearly opposite on the 4D sphere, where no one great circle joins them)
+        fc.pre(Math.abs(qdot(a, b)) > 1e-3 && Math.abs(qdot(a, b)) < 0.999);
+        const far = qdot(a, b) < 0 ? b : qneg(b); // a . far < 0: the arc from a to far is past a quarter turn
+        const q = slerpAsGiven(out(), a, far, u);
+        const whole = angle4(a, far);
+        expect(whole).toBeGreaterThan(Math.PI / 2);
+        expect(Math.abs(angle4(a, q) - u * whole)).toBeLessThan(4e-15);
+        expect(Math.abs(angle4(q, far) - (1 - u) * whole)).toBeLessThan(4e-15);
+        // a longer arc divides by sin w < 1 of a w nearer pi: the error grows as 1 / sin w
+        expect(unitError(q)).toBeLessThan(4e-15);
+        expect(Array.from(slerpAsGiven(out(), a, far, 0))).toEqual(Array.from(a));
+        expect(Array.from(slerpAsGiven(out(), a, far, 1))).toEqual(Array.from(far));
+      }), seeded());
     });
   });
 

@@ -1,0 +1,80 @@
+/**
+ * sin and atan on the ranges slerp needs, and the kernels the Bezier arcs write out, as
+ * inline polynomials instead of calls to Math.sin and Math.atan, which V8 compiles to calls
+ * into C (fdlibm's own code): inline they are scheduled with the rest of the slerp, which
+ * then makes no call at all. The polynomials and their coefficients are fdlibm's, the
+ * library behind V8's Math, so the accuracy is Math's: under one unit in the last place on
+ * these ranges (tests/engine/rotation/trig.test.ts).
+ *
+ *   atanKernel: fdlibm s_atan.c, its polynomial for |x| < 7/16 (no argument reduction
+ *     needed: slerp's argument is at most tan(pi/8)), evaluated by Estrin's scheme rather
+ *     than fdlibm's Horner: the same terms, a shorter chain of dependent operations.
+ *   sinQuadrant: 0 <= x <= pi/2 by fdlibm's k_sin.c on [0, pi/4] (its polynomial by
+ *     Estrin's scheme too) and, above, FreeBSD msun's k_cos.c (Bruce Evans' 2005 rewrite of
+ *     fdlibm's, the same coefficients) on pi/2 - x in two parts (Cody and Waite; fdlibm
+ *     e_rem_pio2.c's first step).
+ *
+ * fdlibm's notice (its files name SunPro or SunSoft as the business):
+ * ====================================================
+ * Copyright (C) 1993 by Sun Microsystems, Inc. All rights reserved.
+ *
+ * Developed at SunPro, a Sun Microsystems, Inc. business.
+ * Permission to use, copy, modify, and distribute this
+ * software is freely granted, provided that this notice
+ * is preserved.
+ * ====================================================
+ *
+ * The coefficients are written as literals inside the expressions (not named constants):
+ * V8 then folds them into the code, where module constants are loads.
+ */
+
+/** pi/4 as a double (0x3FE921FB54442D18, just below it): where fdlibm leaves its kernels. */
+export const QUARTER_PI = 0.7853981633974483;
+/** pi/2 in two parts: the first 33 bits (PIO2_1) and the rest (PIO2_1T), fdlibm's pio2_1, pio2_1t. */
+export const PIO2_1 = 1.57079632673412561417e+00;
+export const PIO2_1T = 6.07710050650619224932e-11;
+
+/** atan(x) for |x| <= 7/16 (fdlibm s_atan.c's polynomial, by Estrin's scheme). */
+export function atanKernel(x: number): number {
+  // atan(x) = x - x^3 P(z), z = x^2, P with fdlibm's aT[0..10]
+  const z = x * x, w = z * z, w2 = w * w, x3 = z * x;
+  const p0 = 3.33333333333329318027e-01 + z * -1.99999999998764832476e-01;
+  const p1 = 1.42857142725034663711e-01 + z * -1.11111104054623557880e-01;
+  const p2 = 9.09088713343650656196e-02 + z * -7.69187620504482999495e-02;
+  const p3 = 6.66107313738753120669e-02 + z * -5.83357013379057348645e-02;
+  const p4 = 4.97687799461593236017e-02 + z * -3.65315727442169155270e-02;
+  const p = (p0 + w * p1) + w2 * ((p2 + w * p3) + w2 * (p4 + w * 1.62858201153657823623e-02));
+  return x - x3 * p;
+}
+
+/*
+ * The two fdlibm kernels, each on |x| <= pi/4 with a tail y of an argument x + y:
+ *   sin: k_sin.c, x + v (S1 + z r), or with a tail x - ((z (y/2 - v r) - y) - v S1),
+ *        z = x^2, v = z x, r = S2 + z S3 + z^2 S4 + z^3 S5 + z^4 S6 (Horner in k_sin.c,
+ *        Estrin's scheme here);
+ *   cos: FreeBSD k_cos.c, c + (((1 - c) - z/2) + (z r - x y)), c = 1 - z/2 rounded,
+ *        r = z (C1 + z (C2 + z C3)) + z^4 (C4 + z (C5 + z C6)).
+ * Each is written out where it is used rather than called: V8 inlines calls up to a budget
+ * of bytecode per compiled function, and counts a callee's own inlined callees again, so
+ * that nested calls would leave slerp with an out-of-line kernel (and its doubles boxed).
+ */
+
+/** sin(x) for 0 <= x <= pi/2 (and a rounding beyond): within one ulp, as Math.sin. */
+export function sinQuadrant(x: number): number {
+  if (x <= QUARTER_PI) {
+    // k_sin.c's x + v (S1 + z r), r by Estrin's scheme
+    const z = x * x, w = z * z, v = z * x;
+    const r = (8.33333333332248946124e-03 + z * -1.98412698298579493134e-04)
+      + w * ((2.75573137070700676789e-06 + z * -2.50507602534068634195e-08) + w * 1.58969099521155010221e-10);
+    return x + v * (-1.66666666666666324348e-01 + z * r);
+  }
+  // sin x = cos(y), y = pi/2 - x in two parts; PIO2_1 - x is exact (Sterbenz: x is within a
+  // factor 2 of PIO2_1), so y0 + y1 is pi/2 - x to 2^-86, ample where cos is flat
+  const t = PIO2_1 - x;
+  const y0 = t + PIO2_1T, y1 = (t - y0) + PIO2_1T;
+  const z = y0 * y0, w = z * z;
+  const r = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
+    + w * w * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+  const hz = 0.5 * z, c = 1 - hz;
+  return c + (((1 - c) - hz) + (z * r - y0 * y1));
+}
