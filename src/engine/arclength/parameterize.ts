@@ -1,4 +1,4 @@
-import type { Curve } from '../curves/curve';
+import { hasPolynomialSegments, type Curve } from '../curves/curve';
 import { InvalidInputError } from '../errors';
 import { requireFinite } from '../validate';
 import { gaussLegendre, type GaussLegendreRule } from './gaussLegendre';
@@ -27,9 +27,9 @@ const MAX_NEWTON_STEPS = 60;
  * Reparameterization by arc length, u = U(s) (the chapter's step 2). The table of the
  * chosen method brackets s; inside a leaf, the chord-summing methods interpolate their
  * table linearly (as the chapter does), and the Gauss methods solve s(u) = s by Newton's
- * method on s(u) = s_k + integral_{u_k}^{u} |P'|, started from a cubic Hermite guess of
- * u(s) (du/ds = 1/|P'| at both ends of the leaf) and falling back to bisection when a
- * step leaves the bracket. The default (adaptive Gauss, 1e-12) is accurate to 1e-10
+ * method on s(u) = s_k + integral_{u_k}^{u} |P'|, started from a quintic Hermite guess of
+ * u(s) (du/ds = 1/|P'| and its derivative at both ends of the leaf) and falling back to
+ * bisection when a step leaves the bracket. The default (adaptive Gauss, 1e-12) is accurate to 1e-10
  * relative. Lookups in order reuse the last leaf, so playback is O(1) per sample.
  */
 export function parameterizeByArcLength(curve: Curve, options: ParameterizeOptions = {}): ArcLengthParameterization {
@@ -59,6 +59,9 @@ export class TableParameterization implements ArcLengthParameterization {
   private readonly u: Float64Array;
   private readonly speedStart: Float64Array;
   private readonly speedEnd: Float64Array;
+  /** d|dP/dv|/dv at each end of every leaf (for the quintic first guess of hermiteGuess). */
+  private readonly slopeStart: Float64Array;
+  private readonly slopeEnd: Float64Array;
   private readonly absoluteTolerance: number;
   /** The Gauss rule of the table's leaves, when distances inside a leaf come from quadrature. */
   private readonly rule: GaussLegendreRule;
@@ -69,6 +72,11 @@ export class TableParameterization implements ArcLengthParameterization {
    * bySBucket[b], so a lookup scans a leaf or two from there instead of searching them all.
    */
   private readonly bySBucket: Int32Array;
+  /**
+   * The curve's monomial coefficients (12 a segment) when it is a piecewise cubic: then the
+   * inverse is solved with |dP/dv| written out on them (solveInCubicLeaf), not called.
+   */
+  private readonly cubic: Float64Array | null;
 
   constructor(private readonly leaves: LengthTable, tolerance: number, curve: Curve | null = null) {
     this.method = leaves.method;
@@ -76,6 +84,7 @@ export class TableParameterization implements ArcLengthParameterization {
     this.n = leaves.segmentCount;
     if (leaves.interior === 'quadrature' && !curve) throw new InvalidInputError('curve', 'is needed to measure inside quadrature leaves');
     this.speed = curve ? segmentSpeed(curve) : () => NaN;
+    this.cubic = curve && hasPolynomialSegments(curve) && curve.degree === 3 ? curve.coefficients : null;
     this.speedSlope = curve ? segmentSpeedSlope(curve) : () => NaN;
     const count = leaves.leafCount;
     this.u = new Float64Array(count + 1);
@@ -83,10 +92,38 @@ export class TableParameterization implements ArcLengthParameterization {
     this.u[count] = 1;
     this.speedStart = new Float64Array(count);
     this.speedEnd = new Float64Array(count);
-    if (leaves.interior === 'quadrature') {
+    this.slopeStart = new Float64Array(count);
+    this.slopeEnd = new Float64Array(count);
+    if (leaves.interior === 'quadrature' && this.cubic) {
+      // the same values as the closures give (segmentSpeed, segmentSpeedSlope), from the
+      // coefficients in one pass: a table is rebuilt on every edit of the points
+      const c = this.cubic;
+      for (let k = 0; k < count; k++) {
+        const o = leaves.segment[k]! * 12;
+        const c1x = c[o + 3]!, c1y = c[o + 4]!, c1z = c[o + 5]!;
+        const c2x = 2 * c[o + 6]!, c2y = 2 * c[o + 7]!, c2z = 2 * c[o + 8]!;
+        const c3x = c[o + 9]!, c3y = c[o + 10]!, c3z = c[o + 11]!;
+        for (let end = 0; end < 2; end++) {
+          const v = end === 0 ? leaves.v0[k]! : leaves.v1[k]!;
+          const dx = c1x + v * (c2x + 3 * v * c3x), dy = c1y + v * (c2y + 3 * v * c3y), dz = c1z + v * (c2z + 3 * v * c3z);
+          const dot = dx * (c2x + 6 * v * c3x) + dy * (c2y + 6 * v * c3y) + dz * (c2z + 6 * v * c3z);
+          const squared = dx * dx + dy * dy + dz * dz, speed = Math.sqrt(squared);
+          const slope = squared > 0 ? dot / speed : 0;
+          if (end === 0) {
+            this.speedStart[k] = speed;
+            this.slopeStart[k] = slope;
+          } else {
+            this.speedEnd[k] = speed;
+            this.slopeEnd[k] = slope;
+          }
+        }
+      }
+    } else if (leaves.interior === 'quadrature') {
       for (let k = 0; k < count; k++) {
         this.speedStart[k] = this.speed(leaves.segment[k]!, leaves.v0[k]!);
         this.speedEnd[k] = this.speed(leaves.segment[k]!, leaves.v1[k]!);
+        this.slopeStart[k] = this.speedSlope(leaves.segment[k]!, leaves.v0[k]!);
+        this.slopeEnd[k] = this.speedSlope(leaves.segment[k]!, leaves.v1[k]!);
       }
     }
     this.absoluteTolerance = tolerance * this.length;
@@ -122,7 +159,7 @@ export class TableParameterization implements ArcLengthParameterization {
     const v0 = t.v0[k]!, v1 = t.v1[k]!;
     if (s1 <= s0) return (segment + v0) / this.n;
     if (t.interior === 'linear') return (segment + v0 + ((v1 - v0) * (s - s0)) / (s1 - s0)) / this.n;
-    return (segment + this.solveInLeaf(k, s)) / this.n;
+    return (segment + (this.cubic ? this.solveInCubicLeaf(k, s) : this.solveInLeaf(k, s))) / this.n;
   }
 
   table(): { u: Float64Array; s: Float64Array } {
@@ -148,7 +185,7 @@ export class TableParameterization implements ArcLengthParameterization {
     const segment = t.segment[k]!;
     let lo = t.v0[k]!, hi = t.v1[k]!;
     const s0 = t.s[k]!, s1 = t.s[k + 1]!;
-    let v = hermiteGuess(s, s0, s1, lo, hi, this.speedStart[k]!, this.speedEnd[k]!);
+    let v = hermiteGuess(s, s0, s1, lo, hi, this.speedStart[k]!, this.speedEnd[k]!, this.slopeStart[k]!, this.slopeEnd[k]!);
     const start = lo;
     for (let step = 0; step < MAX_NEWTON_STEPS; step++) {
       const f = s0 + gaussSegmentLength(this.speed, segment, start, v, this.rule) - s;
@@ -167,6 +204,59 @@ export class TableParameterization implements ArcLengthParameterization {
       const dv = next - v;
       if (Math.abs(dv) <= 1e-4 && 0.5 * Math.abs(this.speedSlope(segment, v)) * dv * dv <= 0.1 * this.absoluteTolerance) {
         return next;
+      }
+      v = next;
+    }
+    return v;
+  }
+
+  /**
+   * solveInLeaf for a piecewise cubic: the same Newton steps, bisection fallback and stopping
+   * rule, with |dP/dv| = |c1 + v (2 c2 + 3 v c3)| and its slope written out on the segment's
+   * coefficients (the same expressions as segmentSpeed and segmentSpeedSlope, so the same
+   * values). Through the speed closures V8 inlines only some of the calls a lookup makes
+   * before its inlining budget runs out, and boxes the doubles passed to the rest; written
+   * out, a lookup is arithmetic with no calls, about half the time.
+   */
+  private solveInCubicLeaf(k: number, s: number): number {
+    const t = this.leaves, c = this.cubic!;
+    const o = t.segment[k]! * 12;
+    const c1x = c[o + 3]!, c1y = c[o + 4]!, c1z = c[o + 5]!;
+    const c2x = 2 * c[o + 6]!, c2y = 2 * c[o + 7]!, c2z = 2 * c[o + 8]!;
+    const c3x = c[o + 9]!, c3y = c[o + 10]!, c3z = c[o + 11]!;
+    const { nodes, weights } = this.rule;
+    const order = nodes.length, tolerance = this.absoluteTolerance;
+    let lo = t.v0[k]!, hi = t.v1[k]!;
+    const start = lo, s0 = t.s[k]!;
+    let v = hermiteGuess(s, s0, t.s[k + 1]!, lo, hi, this.speedStart[k]!, this.speedEnd[k]!, this.slopeStart[k]!, this.slopeEnd[k]!);
+    for (let step = 0; step < MAX_NEWTON_STEPS; step++) {
+      // s(v) - s, the Gauss rule over [start, v] (gaussSegmentLength)
+      const half = (v - start) / 2, mid = (start + v) / 2;
+      let sum = 0;
+      for (let i = 0; i < order; i++) {
+        const x = mid + half * nodes[i]!;
+        const dx = c1x + x * (c2x + 3 * x * c3x), dy = c1y + x * (c2y + 3 * x * c3y), dz = c1z + x * (c2z + 3 * x * c3z);
+        sum += weights[i]! * Math.sqrt(dx * dx + dy * dy + dz * dz);
+      }
+      const f = s0 + sum * half - s;
+      if (Math.abs(f) <= tolerance) return v;
+      if (f > 0) hi = v;
+      else lo = v;
+      const dx = c1x + v * (c2x + 3 * v * c3x), dy = c1y + v * (c2y + 3 * v * c3y), dz = c1z + v * (c2z + 3 * v * c3z);
+      const squared = dx * dx + dy * dy + dz * dz;
+      const speed = Math.sqrt(squared);
+      const next = speed > 0 ? v - f / speed : NaN;
+      if (!(next > lo && next < hi)) {
+        v = 0.5 * (lo + hi);
+        if (hi - lo <= 4 * Number.EPSILON) return v;
+        continue;
+      }
+      // the residual after the step, about s''(v) dv^2 / 2 (solveInLeaf), with
+      // s'' = dP/dv . d2P/dv2 / |dP/dv| and d2P/dv2 = 2 c2 + 6 v c3
+      const dv = next - v;
+      if (Math.abs(dv) <= 1e-4) {
+        const dot = dx * (c2x + 6 * v * c3x) + dy * (c2y + 6 * v * c3y) + dz * (c2z + 6 * v * c3z);
+        if (0.5 * Math.abs(dot / speed) * dv * dv <= 0.1 * tolerance) return next;
       }
       v = next;
     }
@@ -213,16 +303,26 @@ function upperBound(x: Float64Array, value: number, last: number): number {
 }
 
 /**
- * The cubic Hermite estimate of v(s) across a leaf, from its end values and slopes
- * dv/ds = 1 / |dP/dv|; linear where a slope is unbounded (zero speed at a cusp).
+ * The quintic Hermite estimate of v(s) across a leaf, from its end values, slopes
+ * dv/ds = 1 / |dP/dv| and second derivatives d2v/ds2 = -(d|dP/dv|/dv) / |dP/dv|^3 (the
+ * inverse function's derivatives): error O(h^6) against the cubic's O(h^4), so that the
+ * Newton step after it is nearly always the last. Linear where a slope is unbounded (zero
+ * speed at a cusp), and linear too if the quintic leaves the leaf.
  */
-function hermiteGuess(s: number, s0: number, s1: number, v0: number, v1: number, speed0: number, speed1: number): number {
+function hermiteGuess(
+  s: number, s0: number, s1: number, v0: number, v1: number, speed0: number, speed1: number, slope0: number, slope1: number,
+): number {
   const h = s1 - s0;
   const x = (s - s0) / h;
   const linear = v0 + (v1 - v0) * x;
   if (!(speed0 > 0 && speed1 > 0)) return linear;
+  // derivatives in x: h dv/ds and h^2 d2v/ds2 at both ends
   const m0 = h / speed0, m1 = h / speed1;
-  const x2 = x * x, x3 = x2 * x;
-  const guess = (2 * x3 - 3 * x2 + 1) * v0 + (x3 - 2 * x2 + x) * m0 + (-2 * x3 + 3 * x2) * v1 + (x3 - x2) * m1;
+  const a0 = (-h * h * slope0) / (speed0 * speed0 * speed0), a1 = (-h * h * slope1) / (speed1 * speed1 * speed1);
+  const x2 = x * x, x3 = x2 * x, y = 1 - x, y2 = y * y, y3 = y2 * y;
+  // the quintic Hermite basis, written from both ends: H0 = y^3 (1 + 3x + 6x^2),
+  // H1 = x y^3 (1 + 3x), H2 = x^2 y^3 / 2, and their mirror images in 1 - x
+  const guess = y3 * ((1 + 3 * x + 6 * x2) * v0 + x * (1 + 3 * x) * m0 + 0.5 * x2 * a0)
+    + x3 * ((1 + 3 * y + 6 * y2) * v1 - y * (1 + 3 * y) * m1 + 0.5 * y2 * a1);
   return guess > v0 && guess < v1 ? guess : linear;
 }

@@ -140,20 +140,25 @@ export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
     requireParameter(u);
     requireVectorOut(out);
     const n = this.segmentCount;
-    const i = u >= 1 ? n - 1 : Math.floor(u * n);
-    located.v = u * n - i;
+    const x = u * n;
+    const i = Math.min(n - 1, x | 0); // floor, as in pointsInto
+    located.v = x - i;
     return i * 12;
   }
 
   pointsInto(us: ArrayLike<number>, out: Float64Array): Float64Array {
     requireBatchOut(us, out);
-    const n = this.segmentCount;
+    const n = this.segmentCount, last = n - 1;
     const c = this.coefficients;
     for (let k = 0, j = 0; k < us.length; k++, j += 3) {
       const u = us[k]!;
       if (!(u >= 0 && u <= 1)) requireParameter(u, `us[${k}]`);
-      const i = u >= 1 ? n - 1 : Math.floor(u * n);
-      const v = u * n - i;
+      // the segment floor(u n), u = 1 in the last one. x | 0 is that floor for 0 <= x < 2^31
+      // (2^31 segments would not fit in memory) and stays an integer for V8, where
+      // Math.floor gives a double that each index below would convert and check again
+      const x = u * n;
+      const i = Math.min(last, x | 0);
+      const v = x - i;
       const o = i * 12;
       out[j] = c[o]! + v * (c[o + 3]! + v * (c[o + 6]! + v * c[o + 9]!));
       out[j + 1] = c[o + 1]! + v * (c[o + 4]! + v * (c[o + 7]! + v * c[o + 10]!));

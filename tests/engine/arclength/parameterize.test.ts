@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { createCurve, parameterizeByArcLength } from '../../../src/engine/index';
+import { createCurve, parameterizeByArcLength, type Curve } from '../../../src/engine/index';
 import { arcLengthReference, bezierSpeed, type Point3 } from '../../reference/arcLengthReference';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { CORE_SHAPES, catmullRom, helix, nearCusp, referenceLength, tightLoop } from './shapes';
@@ -116,6 +116,24 @@ describe('arclength/parameterize', () => {
           const a = curve.point(u), b = curve.point(inOrder[i]!);
           expect(Math.hypot(a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!), `${name} s = ${ss[i]}`).toBeLessThan(1e-9 * p.length);
         }
+      }
+    });
+
+    it('solves a piecewise cubic on its coefficients as it solves any curve through its derivative, to the tolerance', () => {
+      // the same curves with their coefficients hidden take the general lookup (speed from
+      // curve.derivative); on a piecewise cubic the lookup writes |dP/dv| out on the coefficients
+      for (const shape of [catmullRom, tightLoop, nearCusp]) {
+        const c = shape.curve;
+        const general: Curve = {
+          kind: c.kind, segmentCount: c.segmentCount, interpolating: c.interpolating,
+          point: (u, out) => c.point(u, out), derivative: (u, out) => c.derivative(u, out),
+          secondDerivative: (u, out) => c.secondDerivative(u, out), pointsInto: (us, out) => c.pointsInto(us, out),
+        };
+        const fast = parameterizeByArcLength(c), slow = parameterizeByArcLength(general);
+        fc.assert(fc.property(fc.double({ min: 0, max: 1, noNaN: true }), (fraction) => {
+          const a = fast.parameterAt(fraction * fast.length), b = slow.parameterAt(fraction * slow.length);
+          expect(referenceLength(shape, Math.min(a, b), Math.max(a, b)) / shape.length, shape.name).toBeLessThan(4e-12);
+        }), { seed: 42, numRuns: 200 });
       }
     });
 

@@ -375,6 +375,15 @@ describe('curves', () => {
         expectInvalidInput(() => curve.point(undefined as unknown as number), 'u');
       });
 
+      it('puts every join and u = 1 in the segment point() does, to the bit, in any order', () => {
+        const curve = createCurve(c.sample);
+        const n = curve.segmentCount;
+        // each join i/n, a hair either side of it, and the ends, in an order that is not sorted
+        const us = Array.from({ length: n + 1 }, (_, i) => i / n).flatMap((u) => [u, Math.max(0, u - 1e-15), Math.min(1, u + 1e-15)]).reverse();
+        const batch = curve.pointsInto(Float64Array.from(us), new Float64Array(us.length * 3));
+        us.forEach((u, k) => expect(Array.from(batch.subarray(3 * k, 3 * k + 3)), `u = ${u}`).toEqual(Array.from(curve.point(u))));
+      });
+
       it('refuses a bad u in pointsInto, naming its index', () => {
         const curve = createCurve(c.sample);
         const out = new Float64Array(9);
