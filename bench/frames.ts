@@ -312,7 +312,7 @@ export function framesBench(): void {
     `err N=${COUNT} (rad)`, `err N=${2 * COUNT}`, 'ratio', 'order', `time <= ${TIME_GOAL}x three`, 'no flip', `order >= ${ORDER_GOAL}`,
   ], rows, [
     `the same curve both ways: createCurve({ kind: 'catmull-rom', points, parameterization, closed }) and CatmullRomCurve3(points, closed, type).`,
-    `time: median of ${TIMING.rounds} interleaved rounds after warm-up (harness.compareMany), all five in the same rounds; three/this = three ns / ours ns`,
+    `time: median of ${TIMING.rounds} interleaved rounds of process CPU time after warm-up (harness.compareMany), all five in the same rounds; three/this = three ns / ours ns`,
     "  (above 1: ours faster). three's curve keeps its 200-chord arc-length table between calls (built in warm-up);",
     '  ours samples the curve afresh (point, P\', P\'\') in every call. three samples at arc-length fractions u (getTangentAt), ours at parameter u.',
     `steps: angle between successive normals (tangents) over the ${COUNT + 1} frames of each; "at u": the step's first sample.`,

@@ -1,8 +1,12 @@
 /**
- * Timing and printing for the bench. Times come from performance.now(); every comparison
- * warms both sides up, calibrates how many calls make a round, then runs the rounds of the
- * two sides interleaved (A B B A ...) so drift on a shared machine hits both alike, and
- * reports the median round.
+ * Timing and printing for the bench. Times are the CPU time of this process (user + system,
+ * process.cpuUsage, in microseconds; its helper threads count too, so a side's garbage
+ * collection is charged to it), not the wall clock: on a shared machine the wall clock also
+ * counts the time other processes hold the core, which falls on whichever side happens to be
+ * running then. Every comparison warms both sides up, calibrates how many calls make a
+ * round, then runs the rounds of the sides interleaved (A B B A ...) so that what remains of
+ * drift (caches and clocks shared with the other processes) hits them alike, and reports the
+ * median round of each side.
  */
 
 /** One side of a timing: `run` does `ops` operations and returns something to keep. */
@@ -20,23 +24,29 @@ export interface TimingOptions {
 /** Keeps results alive so the JIT cannot drop the work. */
 export let sink = 0;
 
+/** CPU time of this process in ms (see the file's comment), the clock of every timing here. */
+export function cpuNow(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1000;
+}
+
 function calibrate(t: Timed, warmupMs: number, roundMs: number): number {
   let calls = 0;
-  const start = performance.now();
+  const start = cpuNow();
   let now = start;
   while (now - start < warmupMs || calls < 3) {
     sink += t.run();
     calls++;
-    now = performance.now();
+    now = cpuNow();
   }
   const perCall = (now - start) / calls;
   return Math.max(1, Math.round(roundMs / Math.max(perCall, 1e-6)));
 }
 
 function round(t: Timed, reps: number): number {
-  const start = performance.now();
+  const start = cpuNow();
   for (let r = 0; r < reps; r++) sink += t.run();
-  const elapsed = performance.now() - start;
+  const elapsed = cpuNow() - start;
   return (elapsed * 1e6) / (reps * t.ops);
 }
 

@@ -315,7 +315,7 @@ function sampleTable(cases: readonly Prepared[]): void {
     );
   }
   printTable('3. ns per arc-length sample, s -> position: parameterAt(s) + point(u, out) vs getPointAt(u, target)', rows, [
-    'median of 9 interleaved rounds after warm-up; ratio = three ns / inbetween ns (above 1: inbetween faster).',
+    'median of 9 interleaved rounds of process CPU time after warm-up (bench/harness.ts); ratio = three ns / inbetween ns (above 1: inbetween faster).',
     `in order: s = 0 .. length in ${PASS_STEPS} equal steps, repeated (playback); random: ${RANDOM_SAMPLES} seeded fractions.`,
     'createPathMotion row: linear ease, positionAt(timeSec) (adds ease call and argument checks) vs the same three loop.',
   ]);

@@ -232,7 +232,7 @@ function slerpTimeTable(random: Random): number {
     'pairs', 'inbetween slerp', 'three slerpFlat', 'three slerpQuaternions', 'gl-matrix quat.slerp',
     'slerpFlat/ours', 'slerpQuat./ours', 'gl-matrix/ours', 'goal', 'met? (slerpFlat)', 'met? (slerpQuat.)',
   ], rows, [
-    `${TIMING_PAIRS} seeded pairs per case, half with b negated, random u; median of ${TIMING.rounds} interleaved rounds after warm-up.`,
+    `${TIMING_PAIRS} seeded pairs per case, half with b negated, random u; median of ${TIMING.rounds} interleaved rounds of process CPU time after warm-up (harness.ts).`,
     'inbetween and gl-matrix: a Float64Array(4) per quaternion; slerpFlat: offsets into flat Float64Arrays (as three\'s',
     '  QuaternionLinearInterpolant calls it); slerpQuaternions: three Quaternion objects. ratio = theirs / ours (above 1: ours faster);',
     `  goal: ours at most ${TIME_GOAL} x three's time, i.e. ratio >= ${times(1 / TIME_GOAL)}, judged against each of three's two calls.`,
