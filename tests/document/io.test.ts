@@ -134,3 +134,16 @@ describe('document/migrations', () => {
     });
   });
 });
+
+describe('document/io (words)', () => {
+  describe('validateProject', () => {
+    it('says what a field must be and what it is, in words', () => {
+      const bad = raw();
+      bad.fps = 'fast';
+      expect(validateProject(bad)).toMatchObject({ ok: false, field: 'fps', error: 'fps: must be a number, not text' });
+      const missing = raw();
+      delete missing.name;
+      expect(validateProject(missing)).toMatchObject({ ok: false, field: 'name', error: 'name: is missing (it must be text)' });
+    });
+  });
+});
