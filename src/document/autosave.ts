@@ -1,95 +1,15 @@
 import type { ProjectStore } from './history';
 import { validateProject, type ParseResult } from './io';
+import { COPY_REASON_HIDDEN, COPY_REASON_OTHER_TAB, COPY_REASON_THIS_TAB, keepCopy } from './keptCopies';
 import type { Project } from './schema';
+import { isObject, randomId, updateIn, type ProjectStorage } from './storage';
 
-/** Where the open project lives between sessions. */
-export interface ProjectStorage {
-  load(key: string): Promise<unknown>;
-  save(key: string, value: unknown): Promise<void>;
-  /**
-   * Optional: reads the value under `key` and writes what `change` returns, as one step that
-   * no other writer (another tab) can come between. `change` runs synchronously (inside the
-   * IndexedDB transaction) and returns `undefined` to leave the value as it is. Autosave's
-   * revision check relies on it; a storage without it gets load-then-save, which leaves a
-   * small window in which two tabs can both pass the check.
-   */
-  update?(key: string, change: (current: unknown) => unknown): Promise<void>;
-}
+// the storage and the kept copies, where autosave's callers have found them so far
+export * from './storage';
+export * from './keptCopies';
 
 export const AUTOSAVE_KEY = 'open-project';
 const REJECTED_KEY = 'rejected-project';
-/** Where kept copies live: one array, so keeping a copy is one atomic update. */
-export const KEPT_COPIES_KEY = 'kept-copies';
-/** How many kept copies are kept; keeping one more drops the oldest. */
-export const MAX_KEPT_COPIES = 20;
-
-/** A key-value store on IndexedDB (one object store, structured-clone values). */
-export function indexedDbStorage(databaseName = 'inbetween'): ProjectStorage {
-  let opening: Promise<IDBDatabase> | null = null;
-  const open = (): Promise<IDBDatabase> => {
-    opening ??= new Promise((resolve, reject) => {
-      const request = indexedDB.open(databaseName, 1);
-      request.onupgradeneeded = () => request.result.createObjectStore('projects');
-      request.onsuccess = () => resolve(request.result);
-      request.onerror = () => reject(request.error);
-    });
-    return opening;
-  };
-  const run = <T>(mode: IDBTransactionMode, action: (store: IDBObjectStore) => IDBRequest<T>): Promise<T> =>
-    open().then((db) => new Promise<T>((resolve, reject) => {
-      const transaction = db.transaction('projects', mode);
-      const request = action(transaction.objectStore('projects'));
-      transaction.oncomplete = () => resolve(request.result);
-      transaction.onerror = () => reject(transaction.error);
-      transaction.onabort = () => reject(transaction.error);
-    }));
-  return {
-    load: (key) => run('readonly', (store) => store.get(key)),
-    save: (key, value) => run('readwrite', (store) => store.put(value, key)).then(() => undefined),
-    // the read and the conditional put share one readwrite transaction: IndexedDB runs
-    // readwrite transactions on the same store one after another, also across tabs
-    update: (key, change) => open().then((db) => new Promise<void>((resolve, reject) => {
-      const transaction = db.transaction('projects', 'readwrite');
-      const store = transaction.objectStore('projects');
-      let failure: unknown = null;
-      const read = store.get(key);
-      read.onsuccess = () => {
-        try {
-          const next = change(read.result);
-          if (next !== undefined) store.put(next, key);
-        } catch (error) {
-          failure = error;
-          transaction.abort();
-        }
-      };
-      transaction.oncomplete = () => resolve();
-      transaction.onerror = () => reject(failure ?? transaction.error);
-      transaction.onabort = () => reject(failure ?? transaction.error);
-    })),
-  };
-}
-
-/** An in-memory storage, for tests and for hosts that keep projects themselves. */
-export function memoryStorage(): ProjectStorage & { readonly data: Map<string, unknown> } {
-  const data = new Map<string, unknown>();
-  return {
-    data,
-    load: async (key) => structuredClone(data.get(key)),
-    save: async (key, value) => void data.set(key, structuredClone(value)),
-    // synchronous between the read and the write, so atomic like the IndexedDB one
-    update: async (key, change) => {
-      const next = change(structuredClone(data.get(key)));
-      if (next !== undefined) data.set(key, structuredClone(next));
-    },
-  };
-}
-
-/** `storage.update` when it has one, else load then save (not atomic). */
-async function updateIn(storage: ProjectStorage, key: string, change: (current: unknown) => unknown): Promise<void> {
-  if (storage.update) return storage.update(key, change);
-  const next = change(await storage.load(key));
-  if (next !== undefined) await storage.save(key, next);
-}
 
 /**
  * What autosave stores under AUTOSAVE_KEY. `revision` goes up by one with every write;
@@ -109,9 +29,6 @@ export interface AutosaveRecord {
 /** A stored record as read back: its project not yet checked by the schema. */
 type StoredRecord = Omit<AutosaveRecord, 'project'> & { readonly project: unknown };
 
-function isObject(value: unknown): value is Record<string, unknown> {
-  return typeof value === 'object' && value !== null && !Array.isArray(value);
-}
 
 function readRecord(raw: unknown): StoredRecord | null {
   if (raw === undefined || raw === null) return null;
@@ -138,72 +55,6 @@ export async function loadAutosaved(storage: ProjectStorage): Promise<LoadedAuto
 }
 
 // kept copies
-
-/** A project kept aside so that resolving a conflict loses nothing; listCopies shows these. */
-export interface KeptCopy {
-  readonly id: string;
-  /** The project's name (empty when the kept value has none). */
-  readonly name: string;
-  /** Date.now() when it was kept. */
-  readonly savedAt: number;
-  /** Why it was kept, in words for the user (e.g. COPY_REASON_OTHER_TAB). */
-  readonly reason: string;
-}
-type StoredCopy = KeptCopy & { readonly project: unknown };
-
-/** Reason of the copy keepMine makes of the other tab's version. */
-export const COPY_REASON_OTHER_TAB = 'Saved in another tab, then replaced by this tab\'s version';
-/** Reason of the copy takeTheirs makes of this tab's unsaved version. */
-export const COPY_REASON_THIS_TAB = 'Unsaved changes of a tab that opened another tab\'s version instead';
-/** Reason of the copy a flush makes when the tab is hidden with unsaved changes during a conflict. */
-export const COPY_REASON_HIDDEN = 'Unsaved changes of a tab closed or hidden while another tab had saved';
-
-function readCopies(raw: unknown): StoredCopy[] {
-  if (!Array.isArray(raw)) return [];
-  return raw.filter((c): c is StoredCopy => isObject(c) && typeof c.id === 'string' && 'project' in c);
-}
-
-function newId(): string {
-  return `${Date.now().toString(36)}-${Math.random().toString(36).slice(2, 10)}`;
-}
-
-/**
- * Keeps `project` aside with a reason for the user. It is stored as given, not checked by
- * the schema, so that even a version this editor cannot read (a newer one) is not lost;
- * loadCopy checks it. At most MAX_KEPT_COPIES are kept: the oldest beyond that is dropped.
- */
-export async function keepCopy(storage: ProjectStorage, project: unknown, reason: string): Promise<KeptCopy> {
-  const name = isObject(project) && typeof project.name === 'string' ? project.name : '';
-  const copy: StoredCopy = { id: newId(), name, savedAt: Date.now(), reason, project };
-  await updateIn(storage, KEPT_COPIES_KEY, (current) => [copy, ...readCopies(current)].slice(0, MAX_KEPT_COPIES));
-  return { id: copy.id, name, savedAt: copy.savedAt, reason };
-}
-
-/** The kept copies, newest first, without their projects (loadCopy reads one). */
-export async function listCopies(storage: ProjectStorage): Promise<KeptCopy[]> {
-  return readCopies(await storage.load(KEPT_COPIES_KEY)).map(({ id, name, savedAt, reason }) => ({ id, name, savedAt, reason }));
-}
-
-/**
- * A kept copy's project, migrated and checked like an opened file (validateProject);
- * null when there is no copy with that id.
- */
-export async function loadCopy(storage: ProjectStorage, id: string): Promise<ParseResult | null> {
-  const copy = readCopies(await storage.load(KEPT_COPIES_KEY)).find((c) => c.id === id);
-  return copy ? validateProject(copy.project) : null;
-}
-
-/** Deletes a kept copy; false when there was none with that id. */
-export async function deleteCopy(storage: ProjectStorage, id: string): Promise<boolean> {
-  let found = false;
-  await updateIn(storage, KEPT_COPIES_KEY, (current) => {
-    const copies = readCopies(current);
-    const rest = copies.filter((c) => c.id !== id);
-    found = rest.length < copies.length;
-    return found ? rest : undefined;
-  });
-  return found;
-}
 
 // autosave
 
@@ -308,7 +159,7 @@ function isMessage(data: unknown): data is AutosaveMessage {
  */
 export function startAutosave(store: ProjectStore, storage: ProjectStorage, options: AutosaveOptions = {}): Autosave {
   const delayMs = options.delayMs ?? 200;
-  const writer = options.writer ?? newId();
+  const writer = options.writer ?? randomId();
   const ownsChannel = options.channel === undefined;
   const channel = ownsChannel ? defaultChannel() : options.channel ?? null;
   let timer: ReturnType<typeof setTimeout> | null = null;

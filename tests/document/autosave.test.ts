@@ -46,6 +46,15 @@ async function openTab(storage: ProjectStorage, channel: AutosaveChannel | null)
   return { store, autosave, conflicts, states };
 }
 
+/** Two tabs on one storage; A has changed the project (fps 30, standing for "add a key") and saved it. */
+async function twoTabsAfterASave(storage: ProjectStorage, channel: AutosaveChannel | null) {
+  const a = await openTab(storage, channel);
+  const b = await openTab(storage, channel);
+  a.store.apply('Fps', (p) => ({ ...p, fps: 30 }));
+  await vi.advanceTimersByTimeAsync(250);
+  return { a, b };
+}
+
 const stored = (storage: ReturnType<typeof memoryStorage>) => storage.data.get(AUTOSAVE_KEY) as AutosaveRecord;
 const savedProject = async (storage: ProjectStorage): Promise<Project> => {
   const loaded = await loadAutosaved(storage);
@@ -120,10 +129,7 @@ describe('document/autosave', () => {
   describe('two tabs on one storage (issue 16, defect 1)', () => {
     /** The defect's steps, without a channel: A saves a change, then B saves another. */
     async function defectSteps(storage = memoryStorage()) {
-      const a = await openTab(storage, null);
-      const b = await openTab(storage, null);
-      a.store.apply('Fps', (p) => ({ ...p, fps: 30 })); // stands for "add a key"
-      await vi.advanceTimersByTimeAsync(250);
+      const { a, b } = await twoTabsAfterASave(storage, null);
       expect(a.autosave.state).toBe('saved');
       b.store.apply('Rename', (p) => ({ ...p, name: 'B' }));
       await vi.advanceTimersByTimeAsync(250);
@@ -151,10 +157,7 @@ describe('document/autosave', () => {
 
     it('the flush on page hide does not overwrite either, and keeps the unsaved changes as a copy', async () => {
       const storage = memoryStorage();
-      const a = await openTab(storage, null);
-      const b = await openTab(storage, null);
-      a.store.apply('Fps', (p) => ({ ...p, fps: 30 }));
-      await vi.advanceTimersByTimeAsync(250);
+      const { a, b } = await twoTabsAfterASave(storage, null);
       b.store.apply('Rename', (p) => ({ ...p, name: 'B' }));
       await b.autosave.flush(); // page hide before the debounce
       expect(b.autosave.state).toBe('conflict');
@@ -267,10 +270,7 @@ describe('document/autosave', () => {
 
     it('keepMine reports a new conflict instead of writing when yet another save came in between', async () => {
       const storage = memoryStorage();
-      const a = await openTab(storage, null);
-      const b = await openTab(storage, null);
-      a.store.apply('Fps', (p) => ({ ...p, fps: 30 }));
-      await vi.advanceTimersByTimeAsync(250);
+      const { a, b } = await twoTabsAfterASave(storage, null);
       b.store.apply('Rename', (p) => ({ ...p, name: 'B' }));
       await vi.advanceTimersByTimeAsync(250);
       // A's save lands while B is keeping the copy of revision 1
