@@ -134,10 +134,21 @@ test.describe('review', () => {
     await page.getByTestId('new').click();
     const view = (await page.getByTestId('path-view-xz').boundingBox())!;
     await page.mouse.click(view.x + view.width * 0.3, view.y + view.height * 0.5);
-    const oneKey = await size();
+    await expect(page.getByTestId('curve-error')).toHaveCount(1);
+    // once layout has settled (two reads agree): a frame mid-render may round a pixel differently
+    const settled = async () => {
+      for (let last = '', i = 0; i < 20; i++) {
+        const now = await size();
+        if (now === last) return now;
+        last = now;
+        await page.waitForTimeout(100);
+      }
+      throw new Error('the view kept changing size');
+    };
+    const oneKey = await settled();
     await page.mouse.click(view.x + view.width * 0.7, view.y + view.height * 0.4);
     await expect(page.getByTestId('curve-error')).toHaveCount(0);
-    expect(await size()).toBe(oneKey);
+    expect(await settled()).toBe(oneKey);
   });
 
   test('8: a binary file is refused in words, and the message covers no toolbar', async ({ page }) => {
