@@ -181,7 +181,7 @@ test.describe('review', () => {
     const dot = await centerOf(page.locator('[data-testid=path-view-xz] .object-dot'));
     const key = await centerOf(page.getByTestId('key-xz-2'));
     expect(Math.hypot(dot.x - key.x, dot.y - key.y)).toBeLessThan(1.5);
-    await expect(page.locator('.path-key-mark')).toHaveCount(6);
+    await expect(page.getByTestId('path-key-marks')).toHaveAttribute('data-count', '6');
     // typed: key 5 at frame 70; dragged: key 3 later in time, one undo step
     await page.getByTestId('key-xz-4').click();
     await page.getByTestId('key-time-pin').click();

@@ -44,6 +44,16 @@ export function useProject(): Project {
   return useSyncExternalStore(store.subscribe, store.getSnapshot);
 }
 
+/**
+ * One value read from the project; re-renders only when that value changes (compared with
+ * Object.is, so `select` should return a number, a string or a record the project keeps):
+ * what the transport and the top bar use, so a drag that moves a key does not redraw them.
+ */
+export function useProjectValue<T>(select: (project: Project) => T): T {
+  const { store } = useEditor();
+  return useSyncExternalStore(store.subscribe, () => select(store.getSnapshot()));
+}
+
 /** The project evaluated (memoized, so this is cheap when nothing changed). */
 export function useEvaluated(): EvaluatedProject {
   return evaluateProject(useProject());
@@ -61,9 +71,11 @@ export function useFocus(): Focus {
 
 /** The playhead, kept within the scene. */
 export function usePlayhead(): number {
-  const duration = useProject().durationSec;
+  const duration = useProjectValue(durationOf);
   return Math.min(duration, Math.max(0, useSession().playback.timeSec));
 }
+
+const durationOf = (project: Project): number => project.durationSec;
 
 /**
  * A view setting of the session (not the project, not undone): its value (or `fallback`

@@ -1,9 +1,9 @@
 import { memo, useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import {
   COPY_REASON_HIDDEN, COPY_REASON_OTHER_TAB, COPY_REASON_THIS_TAB, emptyProject, parseProject, replaceProject, serializeProject, setName,
-  type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type ProjectStore, type SaveState,
+  type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type Project, type ProjectStore, type SaveState,
 } from '../../document/index';
-import { EditorContext, useEditor, useProject, type EditorContextValue, type Notice } from '../kit/editorContext';
+import { EditorContext, useEditor, useProjectValue, type EditorContextValue, type Notice } from '../kit/editorContext';
 import type { PanelEntry, TechniqueFamily } from '../kit/family';
 import { PanelBoundary } from './PanelBoundary';
 import { PreviewPanel } from './PreviewPanel';
@@ -140,13 +140,14 @@ const Body = memo(function Body({ families, workspace }: { families: readonly Te
 
 function TabBar({ tabs, active }: { tabs: readonly PanelEntry[]; active: PanelEntry }) {
   const { session } = useEditor();
-  const project = useProject();
+  // the titles as one string, so a tab bar whose titles stay the same is not redrawn
+  const titles = useProjectValue((project) => tabs.map((t) => t.title(project)).join('\u0000')).split('\u0000');
   return (
     <div className="tabs" role="tablist">
-      {tabs.map((t) => (
+      {tabs.map((t, i) => (
         <button key={t.id} type="button" role="tab" aria-selected={t === active} data-testid={`tab-${t.id}`}
           className={t === active ? 'active' : ''} onClick={() => session.setView({ 'shell.tab': t.id })}>
-          {t.title(project)}
+          {titles[i]}
         </button>
       ))}
     </div>
@@ -155,12 +156,12 @@ function TabBar({ tabs, active }: { tabs: readonly PanelEntry[]; active: PanelEn
 
 function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autosave?: AutosaveStatus; onNotice: (notice: Notice | null) => void }) {
   const { store, session, reframe } = useEditor();
-  const project = useProject();
+  const name = useProjectValue((p) => p.name);
   // re-render when the history changes without the project changing (the end of a drag)
   useSyncExternalStore(store.subscribeCommits, () => store.historyVersion);
   const fileInput = useRef<HTMLInputElement>(null);
 
-  const replace = (label: string, next: typeof project) => {
+  const replace = (label: string, next: Project) => {
     store.apply(label, (p) => replaceProject(p, next));
     session.select(null);
     reframe();
@@ -197,8 +198,8 @@ function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autos
     <header className="topbar">
       <a className="brand" href="#/" title="All techniques">inbetween</a>
       <span className="muted workspace-name">{workspace.label}</span>
-      <input className="project-name" aria-label="Project name" defaultValue={project.name} key={project.name}
-        onBlur={(e) => e.target.value !== project.name && store.apply('Rename project', (p) => setName(p, e.target.value))}
+      <input className="project-name" aria-label="Project name" defaultValue={name} key={name}
+        onBlur={(e) => e.target.value !== name && store.apply('Rename project', (p) => setName(p, e.target.value))}
         onKeyDown={(e) => e.key === 'Enter' && (e.target as HTMLInputElement).blur()} />
       <button type="button" data-testid="undo" disabled={!store.canUndo} onClick={() => store.undo()} title={store.undoLabel ? `Undo ${store.undoLabel} (Ctrl+Z)` : 'Nothing to undo'}>Undo</button>
       <button type="button" data-testid="redo" disabled={!store.canRedo} onClick={() => store.redo()} title={store.redoLabel ? `Redo ${store.redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo'}>Redo</button>

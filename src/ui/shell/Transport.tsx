@@ -1,4 +1,5 @@
-import { goToTime, useEditor, usePlayhead, useProject, useSession, useViewSetting } from '../kit/editorContext';
+import { memo } from 'react';
+import { goToTime, useEditor, usePlayhead, useProjectValue, useSession, useViewSetting } from '../kit/editorContext';
 import { formatNumber } from '../kit/format';
 import { NumberField } from '../kit/NumberField';
 import { togglePlay } from './usePlayback';
@@ -22,9 +23,10 @@ function Icon({ shape }: { shape: keyof typeof ICONS }) {
  * Play and pause (Space), go to start and end (Home, End), loop, a scrubber, the time and
  * the frame, a frame number to type, and whether time rulers count frames or seconds.
  */
-export function Transport() {
+export const Transport = memo(function Transport() {
   const { store, session } = useEditor();
-  const { durationSec, fps } = useProject();
+  const durationSec = useProjectValue((p) => p.durationSec);
+  const fps = useProjectValue((p) => p.fps);
   const { playing, loop } = useSession().playback;
   const timeSec = usePlayhead();
   const [units, setUnits] = useViewSetting<'frames' | 'seconds'>('time.units', 'frames');
@@ -53,4 +55,4 @@ export function Transport() {
       </button>
     </div>
   );
-}
+});

@@ -68,6 +68,8 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
   let status: Status = { state: 'saved', conflict: null, copies: [] };
   const statusListeners = new Set<() => void>();
   const setStatus = (change: Partial<Status>) => {
+    // the same state told again (each step of a drag says "unsaved") draws nothing again
+    if ((Object.keys(change) as Array<keyof Status>).every((k) => Object.is(change[k], status[k]))) return;
     status = { ...status, ...change };
     for (const listener of statusListeners) listener();
   };

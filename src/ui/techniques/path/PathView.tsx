@@ -320,23 +320,33 @@ const Grid = memo(function Grid({ view }: { view: ViewTransform }) {
   return <g>{lines}</g>;
 });
 
+/**
+ * The frame ticks: one path of short cross lines at equal distance and one of small rings at
+ * equal u, so a drag that moves every tick sets two attributes, not four per tick.
+ */
 function Ticks({ view, ticks }: { view: ViewTransform; ticks: PathTicks }) {
   const a = verticalAxis(view.axes);
   const sign = view.axes === 'xz' ? 1 : -1;
-  const marks = [];
   const p = ticks.atEqualDistance, t = ticks.tangentsAtEqualDistance;
+  let across = '';
   for (let i = 0; i < p.length; i += 3) {
     const [x, y] = worldToPx(view, p, i);
     const tx = t[i]!, ty = sign * t[i + a]!;
     const norm = Math.hypot(tx, ty) || 1;
     const nx = (-ty / norm) * 7, ny = (tx / norm) * 7;
-    marks.push(<line key={`s${i}`} className="tick-distance" x1={x - nx} y1={y - ny} x2={x + nx} y2={y + ny} />);
+    across += `M${(x - nx).toFixed(1)} ${(y - ny).toFixed(1)}L${(x + nx).toFixed(1)} ${(y + ny).toFixed(1)}`;
   }
+  let rings = '';
   if (ticks.atEqualU) {
     for (let i = 0; i < ticks.atEqualU.length; i += 3) {
       const [x, y] = worldToPx(view, ticks.atEqualU, i);
-      marks.push(<circle key={`u${i}`} className="tick-u" cx={x} cy={y} r={3} />);
+      rings += `M${(x - 3).toFixed(1)} ${y.toFixed(1)}a3 3 0 1 0 6 0a3 3 0 1 0 -6 0`;
     }
   }
-  return <g data-testid={`ticks-${view.axes}`}>{marks}</g>;
+  return (
+    <g data-testid={`ticks-${view.axes}`} data-distance-ticks={p.length / 3} data-u-ticks={ticks.atEqualU ? ticks.atEqualU.length / 3 : 0}>
+      <path className="tick-distance" d={across} />
+      {rings && <path className="tick-u" d={rings} />}
+    </g>
+  );
 }

@@ -13,6 +13,7 @@ import { svgPolyline } from '../../kit/svgPath';
 import { TIME_MARGIN, timeAxis, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { BlockedMark, TimingKeyInspector, type Blocked } from './TimingKeyInspector';
+import { PathKeyMarks } from './PathKeyMarks';
 import { useGestureDrag } from '../../kit/useGestureDrag';
 
 const PRESET_LABELS: Record<EasePreset, string> = {
@@ -337,12 +338,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
               <path className="velocity-curve" d={velocityMode ? relativePath : velocityPath} data-testid="velocity-curve" />
             </g>
             {/* where the path's keys fall along the distance (every mode): a dashed line and the key's number */}
-            {pathKeysAlong && pathKeysAlong.length <= 60 && pathKeysAlong.map((s, i) => (
-              <g key={`k${i}`} className="path-key-mark">
-                <line x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={sY(s)} y2={sY(s)} />
-                <text x={MARGIN.left + plotWidth + 2} y={sY(s) + 3}>{i + 1}</text>
-              </g>
-            ))}
+            {pathKeysAlong && pathKeysAlong.length <= 60 && <PathKeyMarks along={pathKeysAlong} yOf={sY} left={MARGIN.left} width={plotWidth} />}
             {timing.mode === 'key-times' && pathKeysAlong && object.path!.path.keys.map((key, i) => key.timeSec === null ? null : (
               <path key={key.id} className="timed-key" data-testid={`timed-key-${i}`} onPointerDown={(e) => onPathKeyDown(e, key.id, i)}
                 d={`M${xOf(key.timeSec / duration)},${sY(pathKeysAlong[i]!) - 7}l7,7l-7,7l-7,-7z`}>
