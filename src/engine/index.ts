@@ -1,7 +1,7 @@
 /**
  * inbetween/engine: the interpolation engine, pure TypeScript (gl-matrix only).
  * Curves through or near key points, arc length by the chapter's six methods, and speed
- * control along a path: p = P(U(S(t))).
+ * control along a path: p = P(U(S(t))); orientation and rotation; deformers.
  */
 export { InvalidInputError } from './errors';
 export type { InvalidInputCode, InvalidInputDetails } from './errors';
@@ -69,3 +69,8 @@ export { LOOK_AT_KINDS } from './orientation/centerOfInterest';
 export type { LookAt, LookAtKind } from './orientation/centerOfInterest';
 export { createCameraPath } from './orientation/cameraPath';
 export type { CameraPath, CameraPathOptions } from './orientation/cameraPath';
+
+// deform: warp, 2D grid, polyline (skeleton) bending, global deformations (Barr), one
+// Deformer interface over all of them; meshes in three.js BufferGeometry's layout
+export { requireMesh, vertexNormals } from './mesh';
+export type { TriangleMesh } from './mesh';
