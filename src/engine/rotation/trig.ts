@@ -1,5 +1,6 @@
 /**
- * sin and atan on the ranges slerp needs, and the kernels the Bezier arcs write out, as
+ * sin and atan on the ranges slerp needs, the kernels the Bezier arcs write out, and a sine
+ * and cosine of any angle together for the deformers' loops (sinCos, at the end), as
  * inline polynomials instead of calls to Math.sin and Math.atan, which V8 compiles to calls
  * into C (fdlibm's own code): inline they are scheduled with the rest of the slerp, which
  * then makes no call at all. The polynomials and their coefficients are fdlibm's, the
@@ -77,4 +78,54 @@ export function sinQuadrant(x: number): number {
     + w * w * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
   const hz = 0.5 * z, c = 1 - hz;
   return c + (((1 - c) - hz) + (z * r - y0 * y1));
+}
+
+/** 2 / pi, for the quadrant of an argument. */
+const TWO_OVER_PI = 0.6366197723675814;
+/** 1.5 2^52: adding and subtracting it rounds a double below 2^51 to the nearest whole number. */
+const ROUNDER = 6755399441055744;
+/** Up to this |x| sinCos reduces by pi/2 in two parts (k PIO2_1 exact for |k| < 2^20); beyond, Math's. */
+const SIN_COS_REDUCED = 1e6;
+/** cos and sin of q pi/2, q = 0..3: the quadrant turns the kernels' pair without a branch. */
+const QUADRANT_COS = Float64Array.of(1, 0, -1, 0);
+const QUADRANT_SIN = Float64Array.of(0, 1, 0, -1);
+
+/**
+ * sin(x) into out[0], cos(x) into out[1] and 1 - cos(x) into out[2], together: one reduction x = k pi/2 + r,
+ * |r| <= pi/4 (Cody and Waite in two parts, fdlibm e_rem_pio2.c's first step; k rounded by
+ * adding and subtracting 1.5 2^52: two additions, measured several times faster here than
+ * Math.round), then both kernels above on r (k_sin.c's and k_cos.c's polynomials without their
+ * tails), turned into place by the quadrant: sin x = sin r cos(k pi/2) + cos r sin(k pi/2),
+ * cos x = cos r cos(k pi/2) - sin r sin(k pi/2), products by 0 and +-1 and so exact; in the
+ * quadrant of 0 (k = 0 mod 4), 1 - cos x = 1 - cos r is taken from the kernel before its 1
+ * is added (no cancellation for small x), elsewhere it is 1 - cos x as it stands. The
+ * reduced r is good to about 1e-16 absolute, so the result is too: within an ulp of 1
+ * (2.2e-16) of Math.sin and Math.cos for |x| up to 1e6 (tests/engine/rotation/trig.test.ts),
+ * though not to an ulp of a sine near 0 at a multiple of pi; beyond 1e6, it calls them. For loops that
+ * need both of one angle a vertex (the twist and bend of deform/global.ts). out: 3 numbers.
+ */
+export function sinCos(x: number, out: Float64Array): void {
+  if (!(x <= SIN_COS_REDUCED && x >= -SIN_COS_REDUCED)) {
+    const c = Math.cos(x);
+    out[0] = Math.sin(x);
+    out[1] = c;
+    out[2] = 1 - c;
+    return;
+  }
+  const k = (x * TWO_OVER_PI + ROUNDER) - ROUNDER;
+  const r = (x - k * PIO2_1) - k * PIO2_1T;
+  const z = r * r, w = z * z;
+  const rs = (8.33333333332248946124e-03 + z * -1.98412698298579493134e-04)
+    + w * ((2.75573137070700676789e-06 + z * -2.50507602534068634195e-08) + w * 1.58969099521155010221e-10);
+  const s = r + z * r * (-1.66666666666666324348e-01 + z * rs);
+  const rc = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
+    + w * w * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
+  const hz = 0.5 * z, one = 1 - hz;
+  const c = one + (((1 - one) - hz) + z * rc);
+  const q = k & 3;
+  const qc = QUADRANT_COS[q]!, qs = QUADRANT_SIN[q]!;
+  const cx = c * qc - s * qs;
+  out[0] = s * qc + c * qs;
+  out[1] = cx;
+  out[2] = q === 0 ? hz - z * rc : 1 - cx;
 }
