@@ -74,3 +74,5 @@ export type { CameraPath, CameraPathOptions } from './orientation/cameraPath';
 // Deformer interface over all of them; meshes in three.js BufferGeometry's layout
 export { requireMesh, vertexNormals } from './mesh';
 export type { TriangleMesh } from './mesh';
+export { attenuation, edgeDistances, warpVertices, createWarp } from './deform/warp';
+export type { Warp, WarpOptions } from './deform/warp';
