@@ -76,3 +76,5 @@ export { requireMesh, vertexNormals } from './mesh';
 export type { TriangleMesh } from './mesh';
 export { attenuation, edgeDistances, warpVertices, createWarp } from './deform/warp';
 export type { Warp, WarpOptions } from './deform/warp';
+export { createGrid2D, deformByGrid2D } from './deform/grid2D';
+export type { Grid2D, Grid2DOptions } from './deform/grid2D';
