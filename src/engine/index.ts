@@ -78,3 +78,5 @@ export { attenuation, edgeDistances, warpVertices, createWarp } from './deform/w
 export type { Warp, WarpOptions } from './deform/warp';
 export { createGrid2D, deformByGrid2D } from './deform/grid2D';
 export type { Grid2D, Grid2DOptions } from './deform/grid2D';
+export { bindToPolyline, deformByPolyline } from './deform/polyline';
+export type { PolylineBinding } from './deform/polyline';
