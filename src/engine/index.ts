@@ -80,3 +80,5 @@ export { createGrid2D, deformByGrid2D } from './deform/grid2D';
 export type { Grid2D, Grid2DOptions } from './deform/grid2D';
 export { bindToPolyline, deformByPolyline } from './deform/polyline';
 export type { PolylineBinding } from './deform/polyline';
+export { applyStack, grid2DDeformer, polylineDeformer, warpDeformer } from './deform/deformer';
+export type { Deformer } from './deform/deformer';
