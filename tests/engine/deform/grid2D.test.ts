@@ -4,13 +4,14 @@ import { createGrid2D, deformByGrid2D, type Grid2D } from '../../../src/engine/i
 import { expectVecClose, maxDifference } from '../../helpers/numeric';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { seeded } from '../../helpers/seeded';
+import { uniform } from './meshes';
 
-const coordinate = (bound: number) => fc.double({ min: -bound, max: bound, noNaN: true });
+const coordinate = (bound: number) => uniform(-bound, bound);
 
 /** A random grid: origin in [-5, 5]^2, sizes 0.5..8, 1..6 cells a side. */
 const gridArb = fc.record({
   origin: fc.tuple(coordinate(5), coordinate(5)),
-  size: fc.tuple(fc.double({ min: 0.5, max: 8, noNaN: true }), fc.double({ min: 0.5, max: 8, noNaN: true })),
+  size: fc.tuple(uniform(0.5, 8), uniform(0.5, 8)),
   divisions: fc.tuple(fc.integer({ min: 1, max: 6 }), fc.integer({ min: 1, max: 6 })),
 }).map((o) => createGrid2D(o));
 
@@ -23,7 +24,7 @@ function pointsIn(grid: Grid2D, fractions: Array<[number, number]>): Float64Arra
   });
   return out;
 }
-const fractions = fc.array(fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true })), { minLength: 1, maxLength: 20 });
+const fractions = fc.array(fc.tuple(uniform(0, 1), uniform(0, 1)), { minLength: 1, maxLength: 20 });
 
 describe('deform/grid2D', () => {
   describe('createGrid2D', () => {
@@ -99,7 +100,7 @@ describe('deform/grid2D', () => {
     });
 
     it('is continuous across cell edges, where each side is linear between the two shared grid points (seeded)', () => {
-      fc.assert(fc.property(gridArb.filter((g) => g.divisions[0] > 1), fc.double({ min: 0, max: 1, noNaN: true }),
+      fc.assert(fc.property(gridArb.filter((g) => g.divisions[0] > 1), uniform(0, 1),
         fc.array(coordinate(0.4), { minLength: 50, maxLength: 50 }), (g, t, jitter) => {
           const moved = g.restPoints.map((v, k) => v + jitter[k % 50]!);
           const [nx] = g.divisions;

@@ -67,3 +67,16 @@ export function randomMesh(maxVertices = 16): fc.Arbitrary<TriangleMesh> {
 }
 
 export const dot = (a: ArrayLike<number>, b: ArrayLike<number>): number => a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]!;
+
+/**
+ * A double spread evenly over [min, max] (fast-check's fc.double leans hard towards 0 and
+ * tiny magnitudes, which would leave most bends unbent and most turns straight), with the
+ * ends themselves now and then.
+ */
+export function uniform(min: number, max: number): fc.Arbitrary<number> {
+  const steps = 1 << 30;
+  return fc.oneof(
+    { weight: 20, arbitrary: fc.integer({ min: 0, max: steps }).map((k) => min + ((max - min) * k) / steps) },
+    { weight: 1, arbitrary: fc.constantFrom(min, max) },
+  );
+}

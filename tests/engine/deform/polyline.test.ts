@@ -4,14 +4,15 @@ import { bindToPolyline, deformByPolyline } from '../../../src/engine/index';
 import { expectVecClose, maxDifference } from '../../helpers/numeric';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { seeded } from '../../helpers/seeded';
+import { uniform } from './meshes';
 
 const poly = (...xy: number[]): Float64Array => Float64Array.from(xy);
 
 /** A 2D polyline of 2..6 points: steps 0.5..4 long, each turning at most 150 degrees from the last. */
 const polylineArb = fc.record({
-  start: fc.tuple(fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -3, max: 3, noNaN: true })),
-  heading: fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
-  steps: fc.array(fc.tuple(fc.double({ min: 0.5, max: 4, noNaN: true }), fc.double({ min: -2.6, max: 2.6, noNaN: true })), { minLength: 1, maxLength: 5 }),
+  start: fc.tuple(uniform(-3, 3), uniform(-3, 3)),
+  heading: uniform(-Math.PI, Math.PI),
+  steps: fc.array(fc.tuple(uniform(0.5, 4), uniform(-2.6, 2.6)), { minLength: 1, maxLength: 5 }),
 }).map(({ start, heading, steps }) => {
   const out = [start[0], start[1]];
   let [x, y] = start, a = heading;
@@ -29,7 +30,7 @@ function pointsAround(p: Float64Array): fc.Arbitrary<Float64Array> {
   for (let k = 0; k < p.length; k += 2) {
     x0 = Math.min(x0, p[k]!); x1 = Math.max(x1, p[k]!); y0 = Math.min(y0, p[k + 1]!); y1 = Math.max(y1, p[k + 1]!);
   }
-  const pt = fc.tuple(fc.double({ min: x0 - 3, max: x1 + 3, noNaN: true }), fc.double({ min: y0 - 3, max: y1 + 3, noNaN: true }));
+  const pt = fc.tuple(uniform(x0 - 3, x1 + 3), uniform(y0 - 3, y1 + 3));
   return fc.array(pt, { minLength: 1, maxLength: 30 }).map((ps) => Float64Array.from(ps.flat()));
 }
 
@@ -129,8 +130,8 @@ describe('deform/polyline', () => {
     });
 
     it('moves bound points rigidly with a rigid motion of the polyline (seeded)', () => {
-      const motion = fc.tuple(fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }), fc.double({ min: -10, max: 10, noNaN: true }),
-        fc.double({ min: -10, max: 10, noNaN: true }));
+      const motion = fc.tuple(uniform(-Math.PI, Math.PI), uniform(-10, 10),
+        uniform(-10, 10));
       const arb = polylineArb.chain((p) => fc.tuple(fc.constant(p), pointsAround(p), motion));
       fc.assert(fc.property(arb, ([p, pts, [angle, tx, ty]]) => {
         const out = deformByPolyline(bindToPolyline(p, pts), rigid(p, angle, tx, ty), new Float64Array(pts.length));
@@ -140,10 +141,10 @@ describe('deform/polyline', () => {
 
     it('is continuous across a bisector: the two sides of it land together on the moved polyline (seeded)', () => {
       const arb = fc.record({
-        lengths: fc.tuple(fc.double({ min: 1, max: 4, noNaN: true }), fc.double({ min: 1, max: 4, noNaN: true })),
-        turn: fc.double({ min: -2, max: 2, noNaN: true }),
-        along: fc.double({ min: -0.25, max: 0.25, noNaN: true }),
-        jitter: fc.array(fc.double({ min: -0.4, max: 0.4, noNaN: true }), { minLength: 6, maxLength: 6 }),
+        lengths: fc.tuple(uniform(1, 4), uniform(1, 4)),
+        turn: uniform(-2, 2),
+        along: uniform(-0.25, 0.25),
+        jitter: fc.array(uniform(-0.4, 0.4), { minLength: 6, maxLength: 6 }),
       });
       fc.assert(fc.property(arb, ({ lengths: [l0, l1], turn, along, jitter }) => {
         const p = poly(-l0, 0, 0, 0, l1 * Math.cos(turn), l1 * Math.sin(turn));
