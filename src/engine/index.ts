@@ -82,3 +82,5 @@ export { bindToPolyline, deformByPolyline } from './deform/polyline';
 export type { PolylineBinding } from './deform/polyline';
 export { applyStack, grid2DDeformer, polylineDeformer, warpDeformer } from './deform/deformer';
 export type { Deformer } from './deform/deformer';
+export { createGlobalDeformation, GLOBAL_DEFORMATION_KINDS } from './deform/global';
+export type { GlobalDeformation, GlobalDeformer } from './deform/global';
