@@ -84,3 +84,9 @@ export { createGlobalDeformation, GLOBAL_DEFORMATION_KINDS } from './deform/glob
 export type { GlobalDeformation, GlobalDeformer } from './deform/global';
 export { applyStack, grid2DDeformer, polylineDeformer, warpDeformer } from './deform/deformer';
 export type { Deformer } from './deform/deformer';
+
+// keyframes: avars, a value keyed over time with Blender's F-curve conventions
+export { createTrack } from './keyframes/track';
+export type { Track } from './keyframes/track';
+export { KEY_INTERPOLATIONS, HANDLE_TYPES } from './keyframes/keys';
+export type { KeyInterpolation, HandleType, ScalarKey, ResolvedKey, Handle } from './keyframes/keys';

@@ -1,0 +1,161 @@
+import { InvalidInputError } from '../errors';
+import {
+  C0, C1, C2, C3, D, E, endSlope, F, HI, LO, SOLVE, solveTime, SPAN, STRIDE, timeSlope, U1, U2, writeSegment,
+} from './bezierSegment';
+import { handleAt, resolveHandles } from './handles';
+import { checkKeys, type ResolvedKey, type ScalarKey } from './keys';
+
+/**
+ * A track: one articulation variable (the chapter's avar) keyed over time, Blender's F-curve
+ * read with its conventions (DESIGN.md, keyframes/).
+ */
+export interface Track {
+  /** The keys with every field filled in and the handles resolved (before an overlong pair is scaled into its segment). */
+  readonly keys: ReadonlyArray<ResolvedKey>;
+  readonly startTime: number;
+  readonly endTime: number;
+  /** The value at `time`; the first / last key's value before / after the keys. */
+  evaluate(time: number): number;
+  /**
+   * dvalue/dtime at `time`: on [t_k, t_k+1) that of the segment from key k, at endTime the
+   * last segment's (a left limit), 0 outside the keys and on a track of one key. Finite
+   * everywhere except exactly at a key whose handle has dt 0 and dv != 0, where the curve is
+   * vertical and the value is +-Infinity (bezierSegment.ts, endSlope).
+   */
+  derivative(time: number): number;
+  /** evaluate at every time of `times`, into out[0 .. times.length - 1]; returns out. */
+  sampleInto(times: ArrayLike<number>, out: Float64Array): Float64Array;
+}
+
+/**
+ * A track through `keys` (sorted by time, times strictly increasing, at least one; one key
+ * makes a constant). Each segment is constant (the first key's value held until the next
+ * key), linear, or the 2D Bezier of the first key's out handle and the second key's in
+ * handle, solved for its time (bezierSegment.ts); handles are resolved by their types as
+ * handles.ts describes.
+ */
+export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
+  const checked = checkKeys(keys);
+  const { times, values, interpolation, handleType } = checked;
+  const { inHandle, outHandle } = resolveHandles(checked);
+  const n = times.length;
+  const segments = new Float64Array(Math.max(0, n - 1) * STRIDE);
+  for (let k = 0; k + 1 < n; k++) {
+    const ok = writeSegment(segments, k, interpolation[k]!, times[k]!, times[k + 1]!, values[k]!, values[k + 1]!,
+      outHandle[2 * k]!, outHandle[2 * k + 1]!, inHandle[2 * k + 2]!, inHandle[2 * k + 3]!);
+    if (!ok) {
+      throw new InvalidInputError(`keys[${k}]`, 'and the key after it make a segment whose numbers overflow a double (keep values and handles well below 1e300)');
+    }
+  }
+  const resolved = Array.from({ length: n }, (_, i): ResolvedKey => Object.freeze({
+    time: times[i]!, value: values[i]!, interpolation: interpolation[i]!, handleType: handleType[i]!,
+    inHandle: handleAt(inHandle, i), outHandle: handleAt(outHandle, i),
+  }));
+  return new KeyframeTrack(Object.freeze(resolved), times, values, segments);
+}
+
+function refuseTime(time: number, field: string): never {
+  throw new InvalidInputError(field, `must be a number, got ${String(time)}`);
+}
+
+class KeyframeTrack implements Track {
+  readonly startTime: number;
+  readonly endTime: number;
+  private readonly firstValue: number;
+  private readonly lastValue: number;
+  private readonly lastSegment: number;
+  /** The segment found last: playback samples in order, so the next time is in it or the one after. */
+  private last = 0;
+
+  constructor(
+    readonly keys: ReadonlyArray<ResolvedKey>,
+    private readonly times: Float64Array,
+    values: Float64Array,
+    private readonly segments: Float64Array,
+  ) {
+    const n = times.length;
+    this.startTime = times[0]!;
+    this.endTime = times[n - 1]!;
+    this.firstValue = values[0]!;
+    this.lastValue = values[n - 1]!;
+    this.lastSegment = Math.max(0, n - 2);
+  }
+
+  evaluate(time: number): number {
+    if (!(time >= -Infinity)) refuseTime(time, 'time');
+    return this.valueAt(time);
+  }
+
+  sampleInto(times: ArrayLike<number>, out: Float64Array): Float64Array {
+    if (!times || typeof times.length !== 'number') throw new InvalidInputError('times', 'must be an array of times');
+    if (!(out instanceof Float64Array) || out.length < times.length) {
+      throw new InvalidInputError('out', `must be a Float64Array of at least ${times.length} numbers`);
+    }
+    for (let i = 0; i < times.length; i++) {
+      const time = times[i]!;
+      if (!(time >= -Infinity)) refuseTime(time, `times[${i}]`);
+      out[i] = this.valueAt(time);
+    }
+    return out;
+  }
+
+  derivative(time: number): number {
+    if (!(time >= -Infinity)) refuseTime(time, 'time');
+    if (!(time >= this.startTime && time <= this.endTime) || this.times.length === 1) return 0;
+    const seg = this.segments;
+    let k: number, s: number;
+    if (time === this.endTime) {
+      k = this.lastSegment;
+      s = 1;
+    } else {
+      k = this.locate(time);
+      s = this.localParameter(k, time);
+    }
+    const o = k * STRIDE;
+    const span = seg[o + SPAN]!, u1 = seg[o + U1]!, u2 = seg[o + U2]!;
+    const dv = seg[o + C1]! + s * (2 * seg[o + C2]! + 3 * s * seg[o + C3]!);
+    const dx = seg[o + SOLVE] === 0 ? 1 : timeSlope(s, u1, u2);
+    if (dx > 0) return dv / (span * dx);
+    return endSlope(s < 0.5, u1, u2, seg[o + D]!, seg[o + E]!, seg[o + F]!) / span;
+  }
+
+  private valueAt(time: number): number {
+    if (!(time > this.startTime)) return this.firstValue;
+    if (!(time < this.endTime)) return this.lastValue;
+    const k = this.locate(time);
+    const s = this.localParameter(k, time);
+    const seg = this.segments, o = k * STRIDE;
+    const v = seg[o + C0]! + s * (seg[o + C1]! + s * (seg[o + C2]! + s * seg[o + C3]!));
+    // the Bezier lies in the hull of its control values; rounding must not carry it out
+    const lo = seg[o + LO]!, hi = seg[o + HI]!;
+    return v < lo ? lo : v > hi ? hi : v;
+  }
+
+  /** s of segment k at `time` (in the segment): tau = (time - t_k) / span, solved for s where the handles are not at thirds. */
+  private localParameter(k: number, time: number): number {
+    const seg = this.segments, o = k * STRIDE;
+    const tau = Math.min(1, (time - this.times[k]!) / seg[o + SPAN]!);
+    return seg[o + SOLVE] === 0 ? tau : solveTime(tau, seg[o + U1]!, seg[o + U2]!);
+  }
+
+  /**
+   * The segment k with t_k <= time < t_k+1, for startTime <= time < endTime: the cached one
+   * or the one after it in O(1), else by bisection. (time < endTime = t_n-1 makes t_k+2
+   * exist whenever time >= t_k+1.)
+   */
+  private locate(time: number): number {
+    const t = this.times;
+    const k = this.last;
+    if (time >= t[k]!) {
+      if (time < t[k + 1]!) return k;
+      if (time < t[k + 2]!) return (this.last = k + 1);
+    }
+    let lo = 0, hi = this.lastSegment;
+    while (lo < hi) {
+      const mid = (lo + hi + 1) >> 1;
+      if (t[mid]! <= time) lo = mid;
+      else hi = mid - 1;
+    }
+    return (this.last = lo);
+  }
+}
