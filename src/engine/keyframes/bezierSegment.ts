@@ -111,6 +111,8 @@ const MAX_STEPS = 64;
  */
 export function solveTime(tau: number, u1: number, u2: number): number {
   // X(s) = p1 s + p2 s^2 + p3 s^3
+  if (!(tau > 0)) return 0;
+  if (tau >= 1) return 1;
   const p1 = 3 * u1, p2 = 3 * (u2 - 2 * u1), p3 = 1 + 3 * (u1 - u2);
   let lo = 0, hi = 1, s = tau;
   for (let step = 0; step < MAX_STEPS; step++) {
@@ -119,7 +121,8 @@ export function solveTime(tau: number, u1: number, u2: number): number {
     if (r < 0) lo = s;
     else hi = s;
     let next = s - r / (p1 + s * (2 * p2 + 3 * p3 * s));
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    // on the bracket's ends is in: a converged step lands on s, which is one of them now
+    if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
     if (Math.abs(next - s) <= 1e-15) return next;
     s = next;
   }

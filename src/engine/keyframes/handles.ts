@@ -66,9 +66,10 @@ export function resolveHandles(keys: CheckedKeys): ResolvedHandles {
     if (type === 'aligned' && (inGiven || outGiven)) {
       const outLength = Math.hypot(outDt, outDv);
       if (outLength > 0) {
-        const k = Math.hypot(inDt, inDv) / outLength;
-        inDt = -outDt * k;
-        inDv = -outDv * k;
+        // the unit direction first: |in| / |out| overflows for an out handle of subnormal length
+        const inLength = Math.hypot(inDt, inDv);
+        inDt = -(outDt / outLength) * inLength;
+        inDv = -(outDv / outLength) * inLength;
       }
     }
     set(inHandle, i, inDt, inDv);
