@@ -61,8 +61,8 @@ function layerOf(file: string): Layer | null {
 /**
  * Within ui/: the shell knows the registry, not the families; a technique folder imports
  * no other technique folder and not the shell; the kit, shared by all, imports neither.
- * Within document/: evaluate/ derives from the schema with the engine, and needs no history,
- * session, autosave or files.
+ * Within document/: evaluate/ derives from the schema (and the sample meshes it names) with the
+ * engine, and needs no history, session, autosave, files or commands.
  */
 export function innerViolation(file: string, specifier: string): string | null {
   if (!specifier.startsWith('.')) return null;
@@ -78,7 +78,7 @@ export function innerViolation(file: string, specifier: string): string | null {
     if (part === 'kit' && (target === 'techniques' || target === 'shell' || target === 'registry')) return `the kit imports ${target}`;
   }
   if (from[0] === 'document' && from[1] === 'evaluate' && to[0] === 'document') {
-    const allowed = ['evaluate', 'schema', 'ids'];
+    const allowed = ['evaluate', 'schema', 'ids', 'meshes'];
     if (!allowed.includes(to[1]!)) return `document/evaluate imports document/${to[1]} (it derives from the schema alone)`;
   }
   return null;

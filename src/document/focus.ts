@@ -16,3 +16,8 @@ export function focusOf(project: Project): Focus {
   const camera = object ? Object.values(project.cameras).find((c) => c.rides === object.id) ?? null : null;
   return { objectId: object?.id ?? null, pathId: object?.pathId ?? null, cameraId: camera?.id ?? null };
 }
+
+/** The mesh the deform workspace edits: the first mesh of the project, or null. */
+export function meshFocusOf(project: Project): Id | null {
+  return Object.keys(project.meshes)[0] ?? null;
+}

@@ -10,3 +10,6 @@ export * from './autosave';
 export * from './demos';
 export * from './session';
 export * from './focus';
+export * from './meshes/samples';
+export * from './deformSample';
+export * from './meshes/obj';

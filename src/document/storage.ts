@@ -90,3 +90,19 @@ export function isObject(value: unknown): value is Record<string, unknown> {
 export function randomId(): string {
   return `${Date.now().toString(36)}-${Math.random().toString(36).slice(2, 10)}`;
 }
+
+/**
+ * `storage` with every key under `scope` (`deform:open-project`): each workspace keeps its
+ * own open project and kept copies, so opening the deform workspace does not open the
+ * flight the path workspace was editing. A null scope is the storage as it is (the path
+ * workspace's keys, as earlier versions wrote them).
+ */
+export function scopedStorage(storage: ProjectStorage, scope: string | null): ProjectStorage {
+  if (scope === null) return storage;
+  const key = (name: string) => `${scope}:${name}`;
+  return {
+    load: (name) => storage.load(key(name)),
+    save: (name, value) => storage.save(key(name), value),
+    ...(storage.update ? { update: (name: string, change: (current: unknown) => unknown) => storage.update!(key(name), change) } : {}),
+  };
+}

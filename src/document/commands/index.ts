@@ -4,3 +4,5 @@ export * from './timing';
 export * from './rotation';
 export * from './camera';
 export * from './project';
+export * from './deform';
+export * from './track';

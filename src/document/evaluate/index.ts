@@ -7,3 +7,5 @@ export * from './rotation';
 export * from './object';
 export * from './camera';
 export * from './project';
+export * from './mesh';
+export * from './track';

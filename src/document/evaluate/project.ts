@@ -1,6 +1,7 @@
 import type { Id } from '../ids';
 import type { Project } from '../schema/index';
 import { evaluateCamera, type EvaluatedCamera } from './camera';
+import { evaluateMesh, type EvaluatedMesh } from './mesh';
 import { evaluateObject, type EvaluatedObject } from './object';
 import { evaluatePath, type EvaluatedPath } from './path';
 
@@ -24,6 +25,8 @@ export interface EvaluatedProject {
   readonly paths: Readonly<Record<Id, EvaluatedPath>>;
   readonly objects: Readonly<Record<Id, EvaluatedObject>>;
   readonly cameras: Readonly<Record<Id, EvaluatedCamera>>;
+  /** Every mesh with its deformer stack (deformedAt(timeSec) gives its vertices then). */
+  readonly meshes: Readonly<Record<Id, EvaluatedMesh>>;
   /** Every object and camera at timeSec (clamped to [0, durationSec]), as plain arrays. */
   sampleAt(timeSec: number): { objects: Record<Id, ObjectSample>; cameras: Record<Id, CameraSample> };
 }
@@ -42,8 +45,10 @@ export function evaluateProject(project: Project): EvaluatedProject {
   }
   const cameras: Record<Id, EvaluatedCamera> = {};
   for (const [id, camera] of Object.entries(project.cameras)) cameras[id] = evaluateCamera(camera, objects[camera.rides] ?? null, project.fps);
+  const meshes: Record<Id, EvaluatedMesh> = {};
+  for (const [id, mesh] of Object.entries(project.meshes)) meshes[id] = evaluateMesh(project, mesh);
   const evaluated: EvaluatedProject = {
-    project, paths, objects, cameras,
+    project, paths, objects, cameras, meshes,
     sampleAt(timeSec) {
       const t = Math.min(project.durationSec, Math.max(0, timeSec));
       const objectSamples: Record<Id, ObjectSample> = {};

@@ -2,6 +2,7 @@ import { PROJECT_VERSION } from '../schema/project';
 import { v1ToV2 } from './v1ToV2';
 import { v2ToV3 } from './v2ToV3';
 import { v3ToV4 } from './v3ToV4';
+import { v4ToV5 } from './v4ToV5';
 
 export { V3_IDS } from './v3ToV4';
 
@@ -14,6 +15,7 @@ const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<st
   1: v1ToV2,
   2: v2ToV3,
   3: v3ToV4,
+  4: v4ToV5,
 };
 
 export class MigrationError extends Error {

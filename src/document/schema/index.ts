@@ -4,4 +4,8 @@ export * from './timing';
 export * from './rotation';
 export * from './camera';
 export * from './object';
+export * from './mesh';
+export * from './deformer';
+export * from './track';
+export * from './fields';
 export * from './project';

@@ -1,14 +1,18 @@
 import { z } from 'zod';
 import { cameraSchema } from './camera';
+import { deformerSchema } from './deformer';
+import { meshSchema } from './mesh';
 import { finite, idSchema, recordsOf } from './common';
 import { objectSchema } from './object';
 import { pathSchema } from './path';
+import { trackSchema } from './track';
+import { fieldValue } from './fields';
 
 /** The version this editor writes. Older files are migrated on load (see migrations/). */
-export const PROJECT_VERSION = 4;
+export const PROJECT_VERSION = 5;
 
 /**
- * A family whose records have not landed yet (avars, deformers, lattices, morphs): an empty
+ * A family whose records have not landed yet (lattices, morphs): an empty
  * collection now, so files written today already have the place where they will go.
  */
 const reserved = z.record(idSchema, z.never());
@@ -23,8 +27,9 @@ export const projectSchema = z.object({
   objects: recordsOf(objectSchema),
   paths: recordsOf(pathSchema),
   cameras: recordsOf(cameraSchema),
-  tracks: reserved,
-  deformers: reserved,
+  meshes: recordsOf(meshSchema),
+  deformers: recordsOf(deformerSchema),
+  tracks: recordsOf(trackSchema),
   lattices: reserved,
   morphs: reserved,
 }).superRefine((project, ctx) => {
@@ -35,6 +40,30 @@ export const projectSchema = z.object({
   }
   for (const camera of Object.values(project.cameras)) {
     if (!project.objects[camera.rides]) ctx.addIssue({ code: 'custom', path: ['cameras', camera.id, 'rides'], message: `names no object ("${camera.rides}")` });
+  }
+  // every deformer in exactly one mesh's stack
+  const owner = new Map<string, string>();
+  for (const mesh of Object.values(project.meshes)) {
+    mesh.stack.forEach((id, i) => {
+      if (!project.deformers[id]) ctx.addIssue({ code: 'custom', path: ['meshes', mesh.id, 'stack', i], message: `names no deformer ("${id}")` });
+      else if (owner.has(id)) ctx.addIssue({ code: 'custom', path: ['meshes', mesh.id, 'stack', i], message: `is already in the stack of mesh "${owner.get(id)}"` });
+      owner.set(id, mesh.id);
+    });
+  }
+  for (const id of Object.keys(project.deformers)) {
+    if (!owner.has(id)) ctx.addIssue({ code: 'custom', path: ['deformers', id], message: 'is in no mesh\'s stack' });
+  }
+  // a track animates a number that is there, and no number has two tracks
+  const animated = new Set<string>();
+  for (const track of Object.values(project.tracks)) {
+    const { collection, recordId, field } = track.target;
+    const record = project[collection][recordId];
+    const where = ['tracks', track.id, 'target'];
+    if (!record) ctx.addIssue({ code: 'custom', path: [...where, 'recordId'], message: `names no record of ${collection} ("${recordId}")` });
+    else if (typeof fieldValue(record, field) !== 'number') ctx.addIssue({ code: 'custom', path: [...where, 'field'], message: `names no number of ${collection} "${recordId}" ("${field}")` });
+    const key = `${collection}/${recordId}/${field}`;
+    if (animated.has(key)) ctx.addIssue({ code: 'custom', path: [...where, 'field'], message: `is animated by another track too ("${field}")` });
+    animated.add(key);
   }
 });
 

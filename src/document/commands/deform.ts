@@ -1,0 +1,138 @@
+import { nextId, type Id } from '../ids';
+import { planeAxes, type Bounds, type DeformerDoc, type DeformerKind, type MeshDoc, type MeshSource, type Project } from '../schema/index';
+import { withFieldValue } from '../schema/fields';
+import { updateRecord } from './records';
+import { removeTracksOf, setAnimatedField } from './track';
+
+/** A deformer as added, without its id (the command gives it one). */
+export type NewDeformer = DeformerDoc extends infer D ? (D extends DeformerDoc ? Omit<D, 'id'> : never) : never;
+
+/** Adds a mesh with an empty stack; returns its id (m1, m2, ...). */
+export function addMesh(project: Project, name: string, source: MeshSource): { project: Project; meshId: Id } {
+  const meshId = nextId('m', Object.keys(project.meshes));
+  const mesh: MeshDoc = { id: meshId, name, source, stack: [] };
+  return { project: { ...project, meshes: { ...project.meshes, [meshId]: mesh } }, meshId };
+}
+
+/**
+ * Gives mesh `meshId` other vertices (another sample, an imported file). Its warps name
+ * vertices by index, so they go with the old vertices: removed, with their tracks.
+ */
+export function setMeshSource(project: Project, meshId: Id, name: string, source: MeshSource): Project {
+  const mesh = project.meshes[meshId];
+  if (!mesh) return project;
+  const warps = mesh.stack.filter((id) => project.deformers[id]?.kind === 'warp');
+  let next = project;
+  for (const id of warps) next = removeDeformer(next, id);
+  return updateRecord(next, 'meshes', meshId, (m) => ({ ...m, name, source }));
+}
+
+/** Adds `deformer` at the top of mesh `meshId`'s stack (applied last); returns its id (f1, f2, ...). */
+export function addDeformer(project: Project, meshId: Id, deformer: NewDeformer): { project: Project; deformerId: Id | null } {
+  if (!project.meshes[meshId]) return { project, deformerId: null };
+  const deformerId = nextId('f', Object.keys(project.deformers));
+  const record = { ...deformer, id: deformerId } as DeformerDoc;
+  const next = { ...project, deformers: { ...project.deformers, [deformerId]: record } };
+  return { project: updateRecord(next, 'meshes', meshId, (m) => ({ ...m, stack: [...m.stack, deformerId] })), deformerId };
+}
+
+/** Removes a deformer from the project, its stack and its tracks. */
+export function removeDeformer(project: Project, deformerId: Id): Project {
+  if (!project.deformers[deformerId]) return project;
+  const { [deformerId]: _, ...deformers } = project.deformers;
+  const meshes = Object.fromEntries(Object.entries(project.meshes).map(([id, m]) =>
+    [id, m.stack.includes(deformerId) ? { ...m, stack: m.stack.filter((d) => d !== deformerId) } : m]));
+  return removeTracksOf({ ...project, deformers, meshes }, 'deformers', deformerId);
+}
+
+/** Moves a deformer to `toIndex` of its mesh's stack (0 is applied first), clamped into the stack. */
+export function moveDeformer(project: Project, meshId: Id, deformerId: Id, toIndex: number): Project {
+  return updateRecord(project, 'meshes', meshId, (m) => {
+    const from = m.stack.indexOf(deformerId);
+    if (from < 0) return m;
+    const to = Math.max(0, Math.min(m.stack.length - 1, Math.round(toIndex)));
+    if (to === from) return m;
+    const stack = m.stack.slice();
+    stack.splice(from, 1);
+    stack.splice(to, 0, deformerId);
+    return { ...m, stack };
+  });
+}
+
+export function setDeformerEnabled(project: Project, deformerId: Id, enabled: boolean): Project {
+  return updateRecord(project, 'deformers', deformerId, (d) => (d.enabled === enabled ? d : { ...d, enabled }));
+}
+
+export function renameDeformer(project: Project, deformerId: Id, name: string): Project {
+  return updateRecord(project, 'deformers', deformerId, (d) => (d.name === name ? d : { ...d, name }));
+}
+
+/**
+ * Sets a number of a deformer as the animator types or drags it. An animated number (one
+ * with a track) is keyed at `timeSec` instead, as After Effects does once a property has
+ * keys: the key there changes, or a new key is added there.
+ */
+export function setDeformerNumber(project: Project, deformerId: Id, field: string, value: number, timeSec: number): Project {
+  const record = project.deformers[deformerId];
+  if (!record) return project;
+  const animated = setAnimatedField(project, { collection: 'deformers', recordId: deformerId, field }, value, timeSec);
+  if (animated) return animated;
+  return updateRecord(project, 'deformers', deformerId, (d) => withFieldValue(d, field, value));
+}
+
+/** Changes fields of a deformer that are not animated (its axis, plane, seeds, divisions); the edit returns the record. */
+export function updateDeformer(project: Project, deformerId: Id, edit: (deformer: DeformerDoc) => DeformerDoc): Project {
+  return updateRecord(project, 'deformers', deformerId, edit);
+}
+
+/** Human names of the kinds, for the add menu and the stack. */
+export const DEFORMER_LABELS: Record<DeformerKind, string> = {
+  taper: 'Taper', twist: 'Twist', bend: 'Bend', warp: 'Warp', grid: '2D grid', polyline: 'Polyline (skeleton)',
+};
+
+/**
+ * A new deformer of `kind` fitted to `bounds`, doing something visible at once: a taper to
+ * half at the top, a quarter turn of twist, a bend of a quarter turn over the upper half, a
+ * 3 x 3 grid and a 3-point skeleton over the front view, all along or about y (the samples
+ * stand on the ground); a warp of vertex `seed`.
+ */
+export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): NewDeformer {
+  const axis = 'y' as const;
+  // the samples stand along y: regions run over their height
+  const a = 1;
+  const lo = bounds.min[a], hi = bounds.max[a] > lo ? bounds.max[a] : lo + 1;
+  const name = DEFORMER_LABELS[kind];
+  const enabled = true;
+  switch (kind) {
+    case 'taper': return { kind, name, enabled, axis, zMin: lo, zMax: hi, scaleMin: 1, scaleMax: 0.5 };
+    case 'twist': return { kind, name, enabled, axis, zMin: lo, zMax: hi, angleMinDeg: 0, angleMaxDeg: 90 };
+    case 'bend': {
+      const y0 = (lo + hi) / 2;
+      return { kind, name, enabled, axis, yMin: y0, yMax: hi, y0, rate: Math.PI / 2 / (hi - y0) };
+    }
+    case 'warp': {
+      const size = Math.max(...[0, 1, 2].map((i) => bounds.max[i]! - bounds.min[i]!), 1e-6);
+      return { kind, name, enabled, seeds: [seed], displacement: [0, 0, 0.25 * size], edges: 8, power: 0 };
+    }
+    case 'grid': {
+      const [ax, ay] = planeAxes('xy');
+      const origin: [number, number] = [bounds.min[ax]! - 0.05, bounds.min[ay]! - 0.05];
+      const size: [number, number] = [bounds.max[ax]! - bounds.min[ax]! + 0.1, bounds.max[ay]! - bounds.min[ay]! + 0.1];
+      const divisions: [number, number] = [3, 3];
+      return { kind, name, enabled, plane: 'xy', origin, size, divisions, points: gridRestPoints(origin, size, divisions) };
+    }
+    case 'polyline': {
+      const [, ay] = planeAxes('xy');
+      const x = (bounds.min[0] + bounds.max[0]) / 2;
+      const rest = [x, bounds.min[ay]!, x, (bounds.min[ay]! + bounds.max[ay]!) / 2, x, bounds.max[ay]!];
+      return { kind, name, enabled, plane: 'xy', rest, points: rest.slice() };
+    }
+  }
+}
+
+/** The rest points of a grid (row by row, 2 numbers each), as createGrid2D lays them. */
+export function gridRestPoints(origin: readonly [number, number], size: readonly [number, number], [nx, ny]: readonly [number, number]): number[] {
+  const points: number[] = [];
+  for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) points.push(origin[0] + (size[0] * i) / nx, origin[1] + (size[1] * j) / ny);
+  return points;
+}

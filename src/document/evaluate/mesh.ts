@@ -1,0 +1,236 @@
+import {
+  createGlobalDeformation, createGrid2D, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer, vertexNormals,
+  type Deformer, type GlobalDeformation, type GlobalDeformer, type TriangleMesh, type Warp,
+} from '../../engine/index';
+import { sampleMesh } from '../meshes/samples';
+import { withFieldValue } from '../schema/fields';
+import { planeAxes, type Bounds, type DeformAxis, type DeformerDoc, type DeformPlane, type GlobalDeformerDoc, type MeshDoc, type MeshSource, type Project, type TrackDoc } from '../schema/index';
+import { memoize } from './memo';
+import { trackCurve, tracksOfRecord } from './track';
+
+/** The mesh as its stack leaves it at one time. The arrays are reused by the next deformedAt call of the same mesh. */
+export interface DeformedMesh {
+  readonly timeSec: number;
+  readonly positions: Float64Array;
+  readonly normals: Float64Array;
+  readonly indices: Uint32Array;
+  /** Deformers left out at this time, and why (a value animated out of range, a warp seed past the mesh). */
+  readonly problems: Readonly<Record<string, string>>;
+}
+
+export interface EvaluatedMesh {
+  readonly mesh: MeshDoc;
+  /** The vertices before any deformer. */
+  readonly base: TriangleMesh;
+  readonly vertexCount: number;
+  readonly bounds: Bounds;
+  /** Whether any deformer of the stack has a track (so the shape changes with time). */
+  readonly animated: boolean;
+  /** The stack's deformers as they are at `timeSec` (their tracks applied). */
+  deformersAt(timeSec: number): DeformerDoc[];
+  deformedAt(timeSec: number): DeformedMesh;
+}
+
+/** The source's vertices; a sample is built once per source record (the tube at detail 6 is 55 730 vertices). */
+export const baseMesh = memoize((source: MeshSource): TriangleMesh => (source.kind === 'sample'
+  ? sampleMesh(source.sample, source.detail)
+  : { positions: Float64Array.from(source.positions), indices: Uint32Array.from(source.indices) }));
+
+export function boundsOf(positions: Float64Array): Bounds {
+  const min: [number, number, number] = [Infinity, Infinity, Infinity], max: [number, number, number] = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < positions.length; i += 3) {
+    for (let a = 0; a < 3; a++) {
+      const v = positions[i + a]!;
+      if (v < min[a]!) min[a] = v;
+      if (v > max[a]!) max[a] = v;
+    }
+  }
+  return { min, max };
+}
+
+/** A warp's distances and weights, once per (mesh, seeds, n, k): dragging its displacement costs only p + S(i) d. */
+const warpOf = memoize((mesh: TriangleMesh, seeds: readonly number[], edges: number, power: number): Warp => createWarp(mesh, seeds, { edges, power }));
+
+/** The engine's form of a global deformer (radians; Barr's names). */
+function globalStep(d: GlobalDeformerDoc): GlobalDeformation {
+  switch (d.kind) {
+    case 'taper': return { kind: 'taper', zMin: d.zMin, zMax: d.zMax, scaleMin: d.scaleMin, scaleMax: d.scaleMax };
+    case 'twist': return { kind: 'twist', zMin: d.zMin, zMax: d.zMax, angleMin: (d.angleMinDeg * Math.PI) / 180, angleMax: (d.angleMaxDeg * Math.PI) / 180 };
+    case 'bend': return { kind: 'bend', yMin: d.yMin, yMax: d.yMax, y0: d.y0, rate: d.rate };
+  }
+}
+
+/**
+ * Which mesh coordinate each of Barr's takes (Barr[i] = mesh[P[i]]): taper and twist run
+ * along his z, the bend along his y; the axis the animator picked plays that part, the
+ * others follow cyclically (a rotation of the frame, so normals keep their side).
+ */
+const PERMUTATIONS: Record<'taper' | 'bend', Record<DeformAxis, readonly [number, number, number]>> = {
+  taper: { z: [0, 1, 2], y: [2, 0, 1], x: [1, 2, 0] },
+  bend: { y: [0, 1, 2], z: [1, 2, 0], x: [2, 0, 1] },
+};
+
+/** Barr's coordinates from the mesh's (or, inverse, back); in place allowed. */
+function permute(source: Float64Array, [a, b, c]: readonly [number, number, number], out: Float64Array, inverse: boolean): Float64Array {
+  for (let i = 0; i < source.length; i += 3) {
+    if (inverse) {
+      const x = source[i]!, y = source[i + 1]!, z = source[i + 2]!;
+      out[i + a] = x; out[i + b] = y; out[i + c] = z;
+    } else {
+      const x = source[i + a]!, y = source[i + b]!, z = source[i + c]!;
+      out[i] = x; out[i + 1] = y; out[i + 2] = z;
+    }
+  }
+  return out;
+}
+
+/** The deformer as the engine's Deformer over 3D positions (2D ones on their plane, the third axis kept). */
+function engineDeformer(d: DeformerDoc, base: TriangleMesh): Deformer {
+  switch (d.kind) {
+    case 'warp': {
+      const count = base.positions.length / 3;
+      const bad = d.seeds.find((s) => s >= count);
+      if (bad !== undefined) throw new InvalidInputError('seeds', `names vertex ${bad}, but the mesh has ${count}`);
+      const warp = warpOf(base, d.seeds, d.edges, d.power);
+      return { apply: (positions, out) => warp.applyTo(positions, d.displacement, out) };
+    }
+    case 'grid': {
+      const grid = createGrid2D({ origin: [...d.origin], size: [...d.size], divisions: [...d.divisions] });
+      return onPlane(d.plane, grid2DDeformer(grid, Float64Array.from(d.points)));
+    }
+    case 'polyline':
+      return onPlane(d.plane, polylineDeformer(Float64Array.from(d.rest), Float64Array.from(d.points)));
+    default:
+      throw new Error(`not a local deformer: ${d.kind}`);
+  }
+}
+
+/** A 2D deformer (acting on x, y) acting on the plane's two axes instead. */
+function onPlane(plane: DeformPlane, inner: Deformer): Deformer {
+  const [u, v] = planeAxes(plane);
+  if (u === 0 && v === 1) return inner;
+  const w = 3 - u - v;
+  const p: [number, number, number] = [u, v, w];
+  let scratch = new Float64Array(0);
+  return {
+    apply(positions, out) {
+      if (scratch.length !== positions.length) scratch = new Float64Array(positions.length);
+      permute(positions, p, scratch, false);
+      inner.apply(scratch, scratch);
+      return permute(scratch, p, out, true);
+    },
+  };
+}
+
+/** Normals of the undeformed mesh, once per mesh. */
+const restNormalsOf = memoize((base: TriangleMesh): Float64Array => vertexNormals(base));
+
+/** One step of the stack, ready to run: the engine's deformer, and how it carries normals. */
+type Step =
+  | { readonly kind: 'global'; readonly deformer: GlobalDeformer; readonly permutation: readonly [number, number, number] | null }
+  | { readonly kind: 'local'; readonly deformer: Deformer };
+
+function stepOf(d: DeformerDoc, base: TriangleMesh): Step {
+  if (d.kind === 'taper' || d.kind === 'twist' || d.kind === 'bend') {
+    const p = PERMUTATIONS[d.kind === 'bend' ? 'bend' : 'taper'][d.axis];
+    return { kind: 'global', deformer: createGlobalDeformation([globalStep(d)]), permutation: p[0] === 0 && p[1] === 1 ? null : p };
+  }
+  return { kind: 'local', deformer: engineDeformer(d, base) };
+}
+
+const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers'], tracks: Project['tracks']): EvaluatedMesh => {
+  const base = baseMesh(mesh.source);
+  const stack = mesh.stack.map((id) => deformers[id]).filter((d): d is DeformerDoc => d !== undefined);
+  const trackMaps = stack.map((d) => tracksOfRecord(tracks, 'deformers', d.id));
+  const animated = trackMaps.some((m) => m.size > 0);
+  const n = base.positions.length;
+  // two buffers each for positions and normals: a step writes into the other pair, which becomes
+  // the current one only when the step succeeded (a refusal halfway leaves the shape as it was)
+  let p = new Float64Array(n), q = new Float64Array(n), np = new Float64Array(n), nq = new Float64Array(n);
+  let last: DeformedMesh | null = null;
+
+  const deformersAt = (timeSec: number): DeformerDoc[] => stack.map((d, i) => withTracks(d, trackMaps[i]!, timeSec));
+
+  /** Runs a global step from (p, np) into (q, nq); false when its normals are undefined somewhere (a singular Jacobian). */
+  const runGlobal = (step: Extract<Step, { kind: 'global' }>): boolean => {
+    const perm = step.permutation;
+    if (perm) { permute(p, perm, q, false); permute(np, perm, nq, false); }
+    const from = perm ? q : p, fromNormals = perm ? nq : np;
+    let normalsOk = true;
+    try {
+      step.deformer.applyWithNormals(from, fromNormals, q, nq);
+    } catch (error) {
+      if (!(error instanceof InvalidInputError)) throw error;
+      step.deformer.apply(from, q);
+      normalsOk = false;
+    }
+    if (perm) { permute(q, perm, q, true); permute(nq, perm, nq, true); }
+    return normalsOk;
+  };
+
+  const deformedAt = (timeSec: number): DeformedMesh => {
+    const t = animated ? timeSec : 0;
+    if (last && last.timeSec === t) return last;
+    p.set(base.positions);
+    np.set(restNormalsOf(base));
+    // normals by J^-T through the global deformers; a local deformer (warp, grid, polyline) moves
+    // vertices with no Jacobian of its own, so the normals are made again from the faces after it
+    let normalsValid = true;
+    const problems: Record<string, string> = {};
+    for (const d of deformersAt(t)) {
+      if (!d.enabled) continue;
+      try {
+        const step = stepOf(d, base);
+        if (step.kind === 'global') {
+          if (!normalsValid) np.set(vertexNormals({ positions: p, indices: base.indices }));
+          normalsValid = runGlobal(step);
+        } else {
+          step.deformer.apply(p, q);
+          nq.set(np);
+          normalsValid = false;
+        }
+        for (let i = 0; i < n; i++) if (!Number.isFinite(q[i]!)) throw new InvalidInputError(d.kind, 'would move a vertex to infinity');
+        [p, q, np, nq] = [q, p, nq, np];
+      } catch (error) {
+        if (!(error instanceof InvalidInputError)) throw error;
+        problems[d.id] = error.message;
+      }
+    }
+    if (!normalsValid) np.set(vertexNormals({ positions: p, indices: base.indices }));
+    last = { timeSec: t, positions: p, normals: np, indices: base.indices, problems };
+    return last;
+  };
+
+  return { mesh, base, vertexCount: n / 3, bounds: boundsOf(base.positions), animated, deformersAt, deformedAt };
+});
+
+function withTracks(deformer: DeformerDoc, tracks: ReadonlyMap<string, TrackDoc>, timeSec: number): DeformerDoc {
+  let record = deformer;
+  for (const [field, track] of tracks) record = withFieldValue(record, field, trackCurve(track).evaluate(timeSec));
+  return record;
+}
+
+/** Deformer `deformerId` as it is at `timeSec`: its numbers that have tracks set from them. */
+export function deformerAt(project: Project, deformerId: string, timeSec: number): DeformerDoc | undefined {
+  const deformer = project.deformers[deformerId];
+  return deformer && withTracks(deformer, tracksOfRecord(project.tracks, 'deformers', deformerId), timeSec);
+}
+
+/**
+ * S(i) of a warp at every vertex of the mesh (0 where it does not reach), for drawing its
+ * fall-off; null when a seed is not a vertex of this mesh.
+ */
+export function warpWeights(mesh: EvaluatedMesh, warp: Extract<DeformerDoc, { kind: 'warp' }>): Float64Array | null {
+  if (warp.seeds.some((s) => s >= mesh.vertexCount)) return null;
+  try {
+    return warpOf(mesh.base, warp.seeds, warp.edges, warp.power).weights;
+  } catch (error) {
+    if (error instanceof InvalidInputError) return null;
+    throw error;
+  }
+}
+
+/** Mesh `mesh` of `project` evaluated (memoized on the records it reads). */
+export function evaluateMesh(project: Project, mesh: MeshDoc): EvaluatedMesh {
+  return evaluateMeshRecord(mesh, project.deformers, project.tracks);
+}
