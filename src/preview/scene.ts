@@ -29,7 +29,7 @@ export interface GizmoHandlers<T> {
 
 /**
  * The 3D preview's stage: the renderer, the overview's perspective and orthographic
- * cameras with orbit controls, lights, grid, ground and scenery. Layers add what they
+ * cameras with orbit controls, lights, grid and ground. Layers add what they
  * show; the scene knows no family. Renders only when asked.
  */
 export class PreviewScene {
@@ -52,7 +52,7 @@ export class PreviewScene {
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
     sun.position.set(4, 10, 6);
     this.scene.add(sun);
-    this.scene.add(new THREE.GridHelper(40, 40, 0x5d6370, 0x3e434e), new THREE.AxesHelper(1.5), makeScenery());
+    this.scene.add(new THREE.GridHelper(40, 40, 0x5d6370, 0x3e434e), new THREE.AxesHelper(1.5), makeGround());
     this.perspective.position.set(7, 9, 12);
     this.controls = new OrbitControls(this.perspective, canvas);
     this.controls.enableDamping = false;
@@ -138,6 +138,15 @@ export class PreviewScene {
     return gizmo;
   }
 
+  /** The ray under a pointer at (clientX, clientY) through the overview's camera. */
+  pointerRay(clientX: number, clientY: number): THREE.Raycaster {
+    const box = this.renderer.domElement.getBoundingClientRect();
+    const ndc = new THREE.Vector2(((clientX - box.left) / box.width) * 2 - 1, -((clientY - box.top) / box.height) * 2 + 1);
+    const raycaster = new THREE.Raycaster();
+    raycaster.setFromCamera(ndc, this.activeCamera);
+    return raycaster;
+  }
+
   showGizmo(gizmo: TransformControls, on: THREE.Object3D | null): void {
     if (on) {
       gizmo.attach(on);
@@ -179,30 +188,15 @@ export class PreviewScene {
 }
 
 /**
- * A ring of pillars and a few blocks on the ground: something for the path camera to see,
- * so that its turning, banking and flips read in the shot.
+ * A ground lighter than the sky, out to a far edge, so the shot through a camera has a
+ * horizon to read roll by; drawn first and without depth, a backdrop that never hides a
+ * path dipping just below y = 0.
  */
-function makeScenery(): THREE.Group {
-  const group = new THREE.Group();
-  const colours = [0x4f6d7a, 0x6d597a, 0x7a6d4f, 0x4f7a5c];
-  for (let i = 0; i < 12; i++) {
-    const a = (i / 12) * Math.PI * 2;
-    const height = 1.5 + 2.5 * ((i * 7) % 5) / 4;
-    const pillar = new THREE.Mesh(new THREE.BoxGeometry(0.8, height, 0.8), new THREE.MeshStandardMaterial({ color: colours[i % 4] }));
-    pillar.position.set(13 * Math.cos(a), height / 2, 13 * Math.sin(a));
-    group.add(pillar);
-  }
-  // a ground lighter than the sky, out to a far edge, so the shot through the camera has a
-  // horizon to read roll by; drawn first and without depth, a backdrop that never hides a
-  // path dipping just below y = 0
+function makeGround(): THREE.Mesh {
   const ground = new THREE.Mesh(new THREE.CircleGeometry(150, 96), new THREE.MeshBasicMaterial({
     color: PREVIEW_COLORS.ground, side: THREE.DoubleSide, depthWrite: false,
   }));
   ground.rotation.x = -Math.PI / 2;
   ground.renderOrder = -1;
-  group.add(ground);
-  const block = new THREE.Mesh(new THREE.BoxGeometry(1.2, 0.6, 1.2), new THREE.MeshStandardMaterial({ color: 0x8a8f99 }));
-  block.position.set(0, 0.3, 0);
-  group.add(block);
-  return group;
+  return ground;
 }

@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { evaluateProject, focusOf, type EditorSession, type EvaluatedProject, type ProjectStore, type SessionState } from '../document/index';
+import { evaluateProject, type EditorSession, type EvaluatedProject, type ProjectStore, type SessionState } from '../document/index';
 import type { ExtraView, LayerFactory, PreviewLayer } from './layer';
 import { PreviewScene, type ViewPreset } from './scene';
 
@@ -49,12 +49,12 @@ export class PreviewStage {
       for (const layer of this.layers) layer.setTime(state.playback.timeSec);
     }
     this.shown = { evaluated, state, version };
-    // the first time there is a path to see, the overview frames it
+    // the first time there is something with an extent to see, the overview frames it
     if (!this.framed) {
-      const { pathId } = focusOf(this.store.project);
-      if (pathId && (this.store.project.paths[pathId]?.keys.length ?? 0) > 1) {
+      const box = this.bounds();
+      if (!box.isEmpty() && box.getSize(new THREE.Vector3()).lengthSq() > 0) {
         this.framed = true;
-        this.frame();
+        this.scene.frame(box);
         return;
       }
     }
