@@ -84,13 +84,14 @@ export async function pathSignature(page: Page): Promise<string> {
 }
 
 /**
- * A pixel of pure red on a canvas, in page coordinates: a three.js gizmo's x handle (its
- * ring when rotating, its arrow when moving), to start a drag on. The plane is a softer red.
+ * A pixel of a three.js gizmo's pure colour on a canvas, in page coordinates: its x handle is
+ * pure red (its ring when rotating, its arrow when moving), its y handle pure green. The
+ * plane is a softer red, the scene has no pure green.
  */
-export async function redPixel(page: Page, testId: string): Promise<{ x: number; y: number } | null> {
+export async function gizmoPixel(page: Page, testId: string, colour: 'red' | 'green'): Promise<{ x: number; y: number } | null> {
   const canvas = page.getByTestId(testId);
   const box = (await canvas.boundingBox())!;
-  const found = await canvas.evaluate((element: HTMLCanvasElement) => {
+  const found = await canvas.evaluate((element: HTMLCanvasElement, green: boolean) => {
     const copy = document.createElement('canvas');
     copy.width = element.clientWidth;
     copy.height = element.clientHeight;
@@ -100,10 +101,16 @@ export async function redPixel(page: Page, testId: string): Promise<{ x: number;
     for (let y = 0; y < height; y += 2) {
       for (let x = 0; x < width; x += 2) {
         const i = (y * width + x) * 4;
-        if (data[i]! > 200 && data[i + 1]! < 50 && data[i + 2]! < 50) return { x, y };
+        const [r, g, b] = [data[i]!, data[i + 1]!, data[i + 2]!];
+        if (green ? g > 200 && r < 50 && b < 50 : r > 200 && g < 50 && b < 50) return { x, y };
       }
     }
     return null;
-  });
+  }, colour === 'green');
   return found ? { x: box.x + found.x, y: box.y + found.y } : null;
+}
+
+/** The gizmo's x handle (see gizmoPixel). */
+export function redPixel(page: Page, testId: string): Promise<{ x: number; y: number } | null> {
+  return gizmoPixel(page, testId, 'red');
 }

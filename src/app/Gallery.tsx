@@ -1,4 +1,4 @@
-import { createCurve, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
+import { createCurve, createGlobalDeformation, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
 import { GALLERY, type GalleryCard } from './routes';
 
 const W = 220, H = 120;
@@ -84,6 +84,23 @@ function Picture({ kind }: { kind: GalleryCard['picture'] }) {
               <line x1={at[3 * i]} y1={at[3 * i + 1]} x2={at[3 * i]} y2={at[3 * i + 1]! - 10} className="pic-up" />
             </g>
           ))}
+        </svg>
+      );
+    }
+    case 'deform': {
+      // a strip (Barr's y along it, z across it) bent a quarter turn over its first unit by the engine, drawn side on: z right, y up
+      const bend = createGlobalDeformation([{ kind: 'bend', yMin: 0, yMax: 1, y0: 0, rate: Math.PI / 2 }]);
+      const rows = 12, lines: Float64Array[] = [];
+      for (const z of [-0.12, 0, 0.12]) {
+        const strip = new Float64Array(3 * (rows * 4 + 1));
+        for (let i = 0; i <= rows * 4; i++) strip.set([0, (1.2 * i) / (rows * 4), z], 3 * i);
+        lines.push(bend.apply(strip, strip));
+      }
+      const px = (p: Float64Array) => Float64Array.from({ length: p.length }, (_, i) => (i % 3 === 0 ? 60 + 90 * p[i + 2]! : i % 3 === 1 ? 108 - 90 * p[i]! : 0));
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <line x1={60} y1={108} x2={60} y2={0} className="pic-ghost" />
+          {lines.map((line, i) => <path key={i} d={d(px(line))} className={i === 1 ? 'pic-curve' : 'pic-velocity'} />)}
         </svg>
       );
     }

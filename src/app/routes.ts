@@ -29,7 +29,7 @@ export interface GalleryCard {
   /** The route it opens. */
   readonly href: string;
   /** Which picture to draw (drawn in code from the engine: see Gallery.tsx). */
-  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera';
+  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform';
 }
 
 export const GALLERY: readonly GalleryCard[] = [
@@ -43,4 +43,6 @@ export const GALLERY: readonly GalleryCard[] = [
     sentence: 'Quaternion keys turned by slerp, Bezier on the sphere, squad or a C2 spline, with the nose drawn on a sphere.' },
   { id: 'camera', title: 'A camera on a path', picture: 'camera', href: '#/path?tab=camera&demo=helix',
     sentence: 'Frenet frames flip; rotation-minimizing frames, head up and a center of interest do not. Fly the helix and see.' },
+  { id: 'deform', title: 'Deformers', picture: 'deform', href: '#/deform',
+    sentence: 'Taper, twist and bend a whole mesh along an axis (Barr), pull one vertex and let it fade over its neighbours, stack them and key them over time.' },
 ];

@@ -1,4 +1,4 @@
-import { sampleProject } from '../document/index';
+import { deformSampleProject, meshProject, sampleProject } from '../document/index';
 import type { Workspace } from './shell/workspace';
 
 /**
@@ -12,5 +12,13 @@ export const WORKSPACES = {
     families: ['path', 'speed', 'rotation', 'camera'],
     sampleProject,
     defaultTab: 'speed',
+  },
+  deform: {
+    id: 'deform',
+    label: 'Deformers: warp, taper, twist, bend, 2D grid, polyline',
+    families: ['deform'],
+    sampleProject: deformSampleProject,
+    emptyProject: () => meshProject('Untitled'),
+    defaultTab: 'profiles',
   },
 } as const satisfies Record<string, Workspace>;

@@ -19,8 +19,11 @@ export function parseTypedNumber(text: string): number {
 export interface NumberFieldProps {
   label: string;
   value: number;
-  /** Called with a typed or stepped value; `phase` says whether it is part of a drag. */
-  onChange: (value: number) => void;
+  /**
+   * Called with a typed, stepped or scrubbed value. A string returned is a refusal (the value
+   * would break what it sets): the field says it and keeps the value it had.
+   */
+  onChange: (value: number) => string | void;
   /** A drag on the label scrubs the value; these bracket it so it is one undo step. */
   onScrubStart?: () => void;
   onScrubEnd?: () => void;
@@ -68,7 +71,13 @@ export function NumberField(props: NumberFieldProps) {
     }
     const next = clamp(parsed);
     setMessage(next !== parsed ? { kind: 'note', text: `kept within ${formatNumber(min, digits)} to ${formatNumber(max, digits)}` } : null);
-    if (next !== value) onChange(next);
+    if (next !== value) offer(next);
+  };
+
+  /** Hands a value on; a refusal is said at the field. */
+  const offer = (next: number) => {
+    const refusal = onChange(next);
+    if (typeof refusal === 'string') setMessage({ kind: 'error', text: refusal });
   };
 
   const onKeyDown = (event: KeyboardEvent<HTMLInputElement>) => {
@@ -87,7 +96,7 @@ export function NumberField(props: NumberFieldProps) {
       editing.current = false;
       setDraft(null);
       setMessage(null);
-      onChange(next);
+      offer(next);
     }
   };
 
@@ -109,7 +118,7 @@ export function NumberField(props: NumberFieldProps) {
       s.moved = true;
       props.onScrubStart?.();
     }
-    onChange(clamp(s.start + Math.round(dx / 2) * step * (event.shiftKey ? 10 : 1)));
+    offer(clamp(s.start + Math.round(dx / 2) * step * (event.shiftKey ? 10 : 1)));
   };
   const onLabelUp = () => {
     if (scrub.current?.moved) {

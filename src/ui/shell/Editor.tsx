@@ -4,6 +4,7 @@ import {
   type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type Project, type ProjectStore, type SaveState,
 } from '../../document/index';
 import { EditorContext, useEditor, useProjectValue, type EditorContextValue, type Notice } from '../kit/editorContext';
+import { download, fileBase } from '../kit/download';
 import type { PanelEntry, TechniqueFamily } from '../kit/family';
 import { PanelBoundary } from './PanelBoundary';
 import { PreviewPanel } from './PreviewPanel';
@@ -166,15 +167,7 @@ function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autos
     session.select(null);
     reframe();
   };
-  const download = () => {
-    const blob = new Blob([serializeProject(store.project)], { type: 'application/json' });
-    const url = URL.createObjectURL(blob);
-    const link = document.createElement('a');
-    link.href = url;
-    link.download = `${(store.project.name || 'project').replace(/[^\w.-]+/g, '_')}.inbetween.json`;
-    link.click();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
-  };
+  const downloadProject = () => download(serializeProject(store.project), `${fileBase(store.project.name, 'project')}.inbetween.json`, 'application/json');
   const open = async (file: File) => {
     const unreadable = describeUnreadable(file.name, new Uint8Array(await file.slice(0, 4096).arrayBuffer()));
     if (unreadable) {
@@ -204,7 +197,7 @@ function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autos
       <button type="button" data-testid="undo" disabled={!store.canUndo} onClick={() => store.undo()} title={store.undoLabel ? `Undo ${store.undoLabel} (Ctrl+Z)` : 'Nothing to undo'}>Undo</button>
       <button type="button" data-testid="redo" disabled={!store.canRedo} onClick={() => store.redo()} title={store.redoLabel ? `Redo ${store.redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo'}>Redo</button>
       <span className="spacer" />
-      <button type="button" data-testid="new" onClick={() => replace('New project', emptyProject())} title="Start from an empty project (undoable)">New</button>
+      <button type="button" data-testid="new" onClick={() => replace('New project', workspace.emptyProject?.() ?? emptyProject())} title="Start from an empty project (undoable)">New</button>
       <button type="button" data-testid="sample" onClick={() => replace('New project from sample', workspace.sampleProject())} title="Replace the project with the sample (undoable)">Sample</button>
       <button type="button" data-testid="open" onClick={() => fileInput.current?.click()}>Open…</button>
       <input ref={fileInput} type="file" accept=".json,application/json" hidden data-testid="open-file"
@@ -213,7 +206,7 @@ function TopBar({ workspace, autosave, onNotice }: { workspace: Workspace; autos
           e.target.value = '';
           if (file) void open(file);
         }} />
-      <button type="button" data-testid="download" onClick={download}>Download</button>
+      <button type="button" data-testid="download" onClick={downloadProject}>Download</button>
       {autosave && (
         <select value="" data-testid="kept-copies" aria-label="Kept copies" disabled={autosave.copies.length === 0}
           title={autosave.copies.length ? 'Versions kept when two tabs edited this project: open one (undoable)' : 'Versions are kept here when two tabs edit this project'}

@@ -1,12 +1,11 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
-import { evaluateProject, focusOf, type EvaluatedProject } from '../../document/index';
+import { evaluateProject, type EvaluatedProject } from '../../document/index';
 import type { ExtraView } from '../../preview/layer';
 import type { ViewPreset } from '../../preview/scene';
 import { PreviewStage } from '../../preview/stage';
 import { useEditor, useEvaluated, useSession, useViewSetting } from '../kit/editorContext';
 import type { TechniqueFamily } from '../kit/family';
 import { releaseFocus } from '../kit/focus';
-import { describeCurveProblem, describeTimingProblem } from '../kit/messages';
 import { Transport } from './Transport';
 
 const PRESETS: { preset: ViewPreset; label: string; title: string }[] = [
@@ -72,12 +71,8 @@ export function PreviewPanel({ families }: { families: readonly TechniqueFamily[
     stage.current?.frame();
   }, [shownViews.length]);
 
-  const { objectId } = focusOf(evaluated.project);
-  const object = objectId ? evaluated.objects[objectId] : null;
-  const still = !object?.motion.motion
-    ? object?.path?.error ? describeCurveProblem(object.path.path, object.path.error)
-      : object?.motion.easeError ? describeTimingProblem(object.motion.easeError) : 'no path'
-    : null;
+  const legend = ['drag: orbit', 'wheel: zoom', ...families.flatMap((f) => (f.previewLegend ? [f.previewLegend] : []))].join(' · ');
+  const still = families.map((f) => f.previewStatus?.(evaluated) ?? null).find((s) => s !== null) ?? null;
 
   return (
     <section className="panel preview-panel" aria-label="Preview">
@@ -99,7 +94,7 @@ export function PreviewPanel({ families }: { families: readonly TechniqueFamily[
           <canvas ref={canvas} data-testid="preview-canvas" onPointerDown={releaseFocus} />
           {shownViews.length > 0
             ? <p className="overlay view-label">Overview · the camera every 1/48 of the time: red right, green up, blue where it looks</p>
-            : <p className="overlay view-label muted">drag: orbit · wheel: zoom · green dots: the plane on every frame</p>}
+            : <p className="overlay view-label muted">{legend}</p>}
           {families.map((f) => (f.previewHint ? <f.previewHint key={f.id} /> : null))}
           {failure && <p className="error overlay">{failure}</p>}
           {still && !failure && <p className="overlay muted nothing">Nothing moves: {still}</p>}

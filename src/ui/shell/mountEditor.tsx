@@ -1,7 +1,7 @@
 import { StrictMode, useMemo, useSyncExternalStore } from 'react';
 import { createRoot } from 'react-dom/client';
 import {
-  EditorSession, indexedDbStorage, listCopies, loadAutosaved, loadCopy, ProjectStore, replaceProject, startAutosave,
+  EditorSession, indexedDbStorage, listCopies, loadAutosaved, loadCopy, ProjectStore, replaceProject, scopedStorage, startAutosave,
   type Autosave, type AutosaveConflict, type KeptCopy, type Project, type ProjectStorage, type SaveState,
 } from '../../document/index';
 import { familiesOf } from '../registry';
@@ -43,7 +43,8 @@ export interface MountedEditor {
 export async function mountEditor(element: HTMLElement, options: MountEditorOptions): Promise<MountedEditor> {
   const { workspace } = options;
   const families = familiesOf(workspace.families);
-  const storage = options.storage ?? indexedDbStorage();
+  // each workspace its own saved project; the path workspace under the keys it always had
+  const storage = scopedStorage(options.storage ?? indexedDbStorage(), workspace.id === 'path' ? null : workspace.id);
   let notice: string | null = null;
   let project = options.initialProject ?? workspace.sampleProject();
   let revision: number | undefined = 0;

@@ -10,6 +10,8 @@ export interface Workspace {
   /** Family ids from the registry, in the order they are laid out. */
   readonly families: readonly string[];
   sampleProject(): Project;
+  /** What New opens (a blank project of this workspace's kind); the path workspace's empty flight if not given. */
+  emptyProject?(): Project;
   /** The tab the bottom area opens on, when nothing was remembered. */
   readonly defaultTab?: string;
 }

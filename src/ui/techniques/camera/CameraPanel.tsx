@@ -6,6 +6,7 @@ import {
 import { FRAME_METHODS, LOOK_AT_KINDS, rotationAngle, type FrameMethod, type LookAtKind } from '../../../engine/index';
 import { cameraClipJson, cameraGltf, loadCameraClipJson, loadCameraGltf, type LoadedCameraMove } from '../../../preview/cameraExport';
 import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject } from '../../kit/editorContext';
+import { download, fileBase } from '../../kit/download';
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { describeCurveProblem, describeTimingProblem } from '../../kit/messages';
@@ -108,14 +109,6 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
     else setRefusal(`The up vector cannot be (0, 0, 0); kept (${camera.up.map((x) => formatNumber(x, 3)).join(', ')}). Type the new component first, then zero the old one.`);
   };
 
-  const download = (text: string, file: string, type: string) => {
-    const url = URL.createObjectURL(new Blob([text], { type }));
-    const link = document.createElement('a');
-    link.href = url;
-    link.download = file;
-    link.click();
-    setTimeout(() => URL.revokeObjectURL(url), 1000);
-  };
   const verify = (loaded: LoadedCameraMove, format: string) => {
     const path = model.path!;
     const first = path.orientationAt(0), last = path.orientationAt(path.durationSec);
@@ -126,7 +119,7 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
     );
     setCheck({ kind: off < 1e-5 ? 'ok' : 'error', text: `${format} read back with three.js: ${loaded.frames} frames over ${formatNumber(loaded.durationSec, 3)} s; first and last poses ${off < 1e-5 ? 'match' : 'differ'} (largest difference ${off.toExponential(1)}, float32 in the file).` });
   };
-  const base = (name || 'camera').replace(/[^\w.-]+/g, '_');
+  const base = fileBase(name, 'camera');
   const exportGltf = async () => {
     try {
       const text = await cameraGltf(model.path!, fps, camera.fovDeg);

@@ -1,6 +1,7 @@
 import { focusOf, type EvaluatedProject } from '../../../document/index';
 import { cameraLayer } from '../../../preview/layers/camera';
 import { SHOT_VIEW } from '../../../preview/layers/object';
+import { sceneryLayer } from '../../../preview/layers/scenery';
 import type { TechniqueFamily } from '../../kit/family';
 import { CameraPanel } from './CameraPanel';
 import { ShotTool } from './ShotTool';
@@ -11,7 +12,7 @@ export const cameraFamily: TechniqueFamily = {
   id: 'camera',
   label: 'Camera',
   panels: [{ id: 'camera', slot: 'tab', title: () => 'Camera', component: CameraPanel }],
-  previewLayers: [cameraLayer],
+  previewLayers: [sceneryLayer, cameraLayer],
   previewTools: ShotTool,
   viewOverlays: [{ id: 'camera-target', component: TargetOverlay, legend: TargetLegend }],
   selectionParts: [],

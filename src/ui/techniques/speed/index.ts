@@ -1,6 +1,7 @@
-import { removeTimingKey, type TimingKeyList } from '../../../document/index';
+import { focusOf, removeTimingKey, type TimingKeyList } from '../../../document/index';
 import { frameDotsLayer } from '../../../preview/layers/frameDots';
 import type { TechniqueFamily } from '../../kit/family';
+import { describeCurveProblem, describeTimingProblem } from '../../kit/messages';
 import { DistanceTimePanel } from './DistanceTimePanel';
 
 /** Motion along the path: ease presets, distance-time and velocity-time curves; a dot on every frame in 3D. */
@@ -9,6 +10,14 @@ export const speedFamily: TechniqueFamily = {
   label: 'Speed along the path',
   panels: [{ id: 'speed', slot: 'tab', title: () => 'Speed along the path', component: DistanceTimePanel }],
   previewLayers: [frameDotsLayer],
+  previewLegend: 'green dots: the plane on every frame',
+  previewStatus(evaluated) {
+    const { objectId } = focusOf(evaluated.project);
+    const object = objectId ? evaluated.objects[objectId] : null;
+    if (object?.motion.motion) return null;
+    return object?.path?.error ? describeCurveProblem(object.path.path, object.path.error)
+      : object?.motion.easeError ? describeTimingProblem(object.motion.easeError) : 'no path';
+  },
   selectionParts: ['distanceKeys', 'velocityKeys'],
   deleteSelection({ store, session, notify }, selection) {
     const list = selection.part as TimingKeyList;

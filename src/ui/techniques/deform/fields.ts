@@ -1,0 +1,76 @@
+import {
+  deformerAt, deformerSchema, setDeformerNumber, type DeformerDoc, type DeformerKind, type Id, type Project,
+} from '../../../document/index';
+
+/** One number of a deformer as the inspector shows it. */
+export interface NumberSpec {
+  readonly field: string;
+  readonly label: string;
+  readonly help: string;
+  readonly step: number;
+  readonly digits: number;
+  readonly unit?: string;
+  readonly min?: number;
+  readonly max?: number;
+}
+
+const region = (lo: string, hi: string, what: string): NumberSpec[] => [
+  { field: lo, label: lo, help: `Where the ${what} starts along the axis`, step: 0.05, digits: 3 },
+  { field: hi, label: hi, help: `Where the ${what} ends along the axis; beyond it the shape follows the end rigidly`, step: 0.05, digits: 3 },
+];
+
+/** The numbers of each kind that are typed, scrubbed and keyed (the avars of a deformer). */
+export const NUMBER_SPECS: Record<DeformerKind, readonly NumberSpec[]> = {
+  taper: [
+    ...region('zMin', 'zMax', 'taper'),
+    { field: 'scaleMin', label: 'r(zMin)', help: 'Scale across the axis at zMin', step: 0.01, digits: 3, min: 0.001 },
+    { field: 'scaleMax', label: 'r(zMax)', help: 'Scale across the axis at zMax', step: 0.01, digits: 3, min: 0.001 },
+  ],
+  twist: [
+    ...region('zMin', 'zMax', 'twist'),
+    { field: 'angleMinDeg', label: 'θ(zMin)', help: 'Turn about the axis at zMin', step: 1, digits: 1, unit: '°' },
+    { field: 'angleMaxDeg', label: 'θ(zMax)', help: 'Turn about the axis at zMax', step: 1, digits: 1, unit: '°' },
+  ],
+  bend: [
+    ...region('yMin', 'yMax', 'bend'),
+    { field: 'y0', label: 'y0', help: 'The centre of the bend: where the bend angle is zero', step: 0.05, digits: 3 },
+    { field: 'rate', label: 'rate', help: 'Bend per unit of length (1 / the radius of the bend), in radians', step: 0.01, digits: 3, unit: 'rad/unit' },
+  ],
+  warp: [
+    { field: 'displacement.0', label: 'dx', help: 'How far the seed vertices move in x', step: 0.01, digits: 3 },
+    { field: 'displacement.1', label: 'dy', help: 'How far the seed vertices move in y', step: 0.01, digits: 3 },
+    { field: 'displacement.2', label: 'dz', help: 'How far the seed vertices move in z', step: 0.01, digits: 3 },
+    { field: 'power', label: 'k', help: 'The fall-off S(i): 0 linear, below 0 elastic (a sharp pull), above 0 rigid (a broad one)', step: 0.1, digits: 2, min: -10, max: 10 },
+  ],
+  grid: [],
+  polyline: [],
+};
+
+/** A zod issue path and message as a sentence for the field it names. */
+function refusalOf(issues: ReadonlyArray<{ path: PropertyKey[]; message: string }>): string {
+  const issue = issues[0]!;
+  return `${issue.path.map(String).join('.') || 'value'} ${issue.message}`;
+}
+
+/**
+ * The project with a deformer's number set (keyed at `timeSec` when animated), or the reason
+ * it is refused: a value the deformer cannot take (a region with its end before its start,
+ * a bend past a full turn) is said at the field, and the project keeps the value it had.
+ */
+export function tryDeformerNumber(project: Project, deformerId: Id, field: string, value: number, timeSec: number): { project: Project } | { refusal: string } {
+  if (!Number.isFinite(value)) return { refusal: 'must be a finite number' };
+  const next = setDeformerNumber(project, deformerId, field, value, timeSec);
+  // checked as it will be seen at this time (an animated number was keyed, not set)
+  const record = deformerAt(next, deformerId, timeSec);
+  if (!record) return { project };
+  const checked = deformerSchema.safeParse(record);
+  if (!checked.success) return { refusal: refusalOf(checked.error.issues) };
+  return { project: next };
+}
+
+/** The value of `field` on a deformer record (one the tracks were applied to). */
+export function numberOf(deformer: DeformerDoc, field: string): number {
+  const [name, index] = field.split('.') as [string, string | undefined];
+  const value = (deformer as unknown as Record<string, unknown>)[name];
+  return index === undefined ? (value as number) : (value as number[])[Number(index)]!;
+}

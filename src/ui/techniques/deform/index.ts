@@ -1,0 +1,31 @@
+import { removeDeformer } from '../../../document/index';
+import { meshLayer } from '../../../preview/layers/mesh';
+import type { TechniqueFamily } from '../../kit/family';
+import { DeformPanel } from './DeformPanel';
+import { ProfilePanel } from './ProfilePanel';
+import { WarpHint } from './WarpHint';
+import './deform.css';
+
+/** Deformers on a mesh: the stack, its values and keys; the deformed mesh, regions and the warp's pull in 3D. */
+export const deformFamily: TechniqueFamily = {
+  id: 'deform',
+  label: 'Deform',
+  panels: [
+    { id: 'deform', slot: 'main', title: () => 'Deform', component: DeformPanel },
+    { id: 'profiles', slot: 'tab', title: () => 'Profiles', component: ProfilePanel },
+  ],
+  previewLayers: [meshLayer],
+  previewHint: WarpHint,
+  previewLegend: 'orange planes: the selected deformer\'s region (drag the arrows)',
+  selectionParts: ['deformers'],
+  shortcuts: [
+    { key: 'w', description: 'Warp tool: pick the seed vertex and pull it', run: ({ session }) => session.setTool(session.tool === 'warp' ? 'none' : 'warp') },
+  ],
+  deleteSelection({ store, session }, selection) {
+    const deformer = store.project.deformers[selection.recordId];
+    if (!deformer) return false;
+    store.apply(`Remove ${deformer.name}`, (p) => removeDeformer(p, deformer.id));
+    session.select(null);
+    return true;
+  },
+};
