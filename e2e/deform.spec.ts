@@ -142,6 +142,44 @@ test.describe('deform', () => {
     await expect(page.getByTestId('deformer-displacement.0')).toHaveValue(dxBefore);
   });
 
+  test('a 2D grid and a skeleton: their points dragged in the 2D view move the mesh there and in 3D, one undo step each', async ({ page }) => {
+    await openDeform(page);
+    await page.getByTestId('add-deformer').selectOption('grid');
+    await page.getByTestId('tab-plane').click();
+    await expect(page.getByTestId('plane-view')).toBeVisible();
+    // 3 x 3 cells: 16 points
+    await expect(page.locator('circle[data-testid^=plane-point-]')).toHaveCount(16);
+    const start = await picture(page);
+    const lines = await page.getByTestId('plane-lines').getAttribute('d');
+    // the top-right corner's inner neighbour (point 10 of 0..15), dragged right
+    const handle = page.getByTestId('plane-point-10');
+    const box = (await handle.boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width / 2 + 50, box.y + box.height / 2 - 20, { steps: 6 });
+    await page.mouse.up();
+    await expect(page.getByTestId('plane-lines')).not.toHaveAttribute('d', lines!);
+    await canvasChangedFrom(page, start);
+    await shoot(page, '46-deform-grid-2d');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('plane-lines')).toHaveAttribute('d', lines!);
+
+    await page.getByTestId('add-deformer').selectOption('polyline');
+    await expect(page.locator('circle[data-testid^=plane-point-]')).toHaveCount(3);
+    const skeleton = await page.getByTestId('plane-lines').getAttribute('d');
+    const top = (await page.getByTestId('plane-point-2').boundingBox())!;
+    await page.mouse.move(top.x + top.width / 2, top.y + top.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(top.x + top.width / 2 + 70, top.y + top.height / 2 + 10, { steps: 6 });
+    await page.mouse.up();
+    await expect(page.getByTestId('plane-lines')).not.toHaveAttribute('d', skeleton!);
+    await shoot(page, '47-deform-skeleton-2d');
+    // typed, too
+    await page.getByTestId('plane-point-x').fill('0');
+    await page.getByTestId('plane-point-x').press('Enter');
+    await expect(page.getByTestId('plane-point-x')).toHaveValue('0');
+  });
+
   test('imports an OBJ, refuses what is not a mesh or too large in words, exports glTF and reads it back', async ({ page }) => {
     await openDeform(page);
     const pawn = await readFile('public/samples/meshes/pawn.obj');

@@ -1,6 +1,7 @@
 import { removeDeformer } from '../../../document/index';
 import { meshLayer } from '../../../preview/layers/mesh';
 import type { TechniqueFamily } from '../../kit/family';
+import { Deform2DPanel } from './Deform2DPanel';
 import { DeformPanel } from './DeformPanel';
 import { ProfilePanel } from './ProfilePanel';
 import { WarpHint } from './WarpHint';
@@ -13,6 +14,7 @@ export const deformFamily: TechniqueFamily = {
   panels: [
     { id: 'deform', slot: 'main', title: () => 'Deform', component: DeformPanel },
     { id: 'profiles', slot: 'tab', title: () => 'Profiles', component: ProfilePanel },
+    { id: 'plane', slot: 'tab', title: () => '2D view', component: Deform2DPanel },
   ],
   previewLayers: [meshLayer],
   previewHint: WarpHint,
