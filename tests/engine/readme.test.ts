@@ -2,8 +2,9 @@ import { describe, expect, it } from 'vitest';
 // the package's own name, as README.md shows it
 import {
   arcLength, createCameraPath, createCurve, createKeyedRotation, easeSine, createPathMotion, createQuaternionSpline, easeSinePiecewise,
-  parameterizeByArcLength, quatFromEuler, rotationAngle,
+  parameterizeByArcLength, quatFromEuler, rotationAngle, createGlobalDeformation, vertexNormals,
 } from 'inbetween/engine';
+import { sampleMesh } from 'inbetween/document';
 
 describe('engine (README example)', () => {
   describe('inbetween/engine', () => {
@@ -48,6 +49,22 @@ describe('engine (README example)', () => {
       const worldMatrix = camera.poseAt(2.5, new Float64Array(16));
       // the translation column is where the camera is
       expect(Array.from(worldMatrix.subarray(12, 15))).toEqual(Array.from(motion.positionAt(2.5)).map((x) => expect.closeTo(x, 12)));
+    });
+  });
+
+  describe('deformation', () => {
+    it('runs the README deformation example as written', () => {
+      const mesh = sampleMesh('tube', 2);
+      const stack = createGlobalDeformation([
+        { kind: 'taper', zMin: 0, zMax: 4, scaleMin: 1, scaleMax: 0.5 },
+        { kind: 'twist', zMin: 0, zMax: 4, angleMin: 0, angleMax: Math.PI },
+        { kind: 'bend', yMin: 2, yMax: 4, y0: 2, rate: Math.PI / 4 },
+      ]);
+      const positions = new Float64Array(mesh.positions.length), normals = new Float64Array(positions.length);
+      stack.applyWithNormals(mesh.positions, vertexNormals(mesh), positions, normals);
+      // the same positions as apply alone, and unit normals
+      expect(Array.from(stack.apply(mesh.positions, new Float64Array(positions.length)))).toEqual(Array.from(positions));
+      for (let i = 0; i < normals.length; i += 3) expect(Math.hypot(normals[i]!, normals[i + 1]!, normals[i + 2]!)).toBeCloseTo(1, 12);
     });
   });
 });
