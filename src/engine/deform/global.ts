@@ -174,9 +174,9 @@ let singularStep = -1, singularVertex = -1;
  */
 function run(kinds: Int32Array, params: Float64Array, P: Float64Array, N: Float64Array,
   outP: Float64Array, outN: Float64Array, positions: boolean, normals: boolean): void {
-  const steps = kinds.length;
+  const steps = kinds.length, sc = SC, length3 = P.length;
   singularStep = -1;
-  vertices: for (let v = 0; v < P.length; v += 3) {
+  vertices: for (let v = 0; v < length3; v += 3) {
     let x = P[v]!, y = P[v + 1]!, z = P[v + 2]!;
     let nx = 0, ny = 0, nz = 0, sign = 1;
     if (normals) { nx = N[v]!; ny = N[v + 1]!; nz = N[v + 2]!; }
@@ -201,8 +201,8 @@ function run(kinds: Int32Array, params: Float64Array, P: Float64Array, N: Float6
         else if (z > hi) { c = params[o + 6]!; s = params[o + 7]!; }
         else {
           slope = params[o + 3]!;
-          sinCos(params[o + 2]! + slope * (z - lo), SC);
-          s = SC[0]!; c = SC[1]!;
+          sinCos(params[o + 2]! + slope * (z - lo), sc);
+          s = sc[0]!; c = sc[1]!;
         }
         const tx = c * x - s * y, ty = s * x + c * y;
         x = tx; y = ty;
@@ -212,16 +212,16 @@ function run(kinds: Int32Array, params: Float64Array, P: Float64Array, N: Float6
           nx = mx; ny = my;
         }
       } else {
-        const lo = params[o]!, hi = params[o + 1]!;
+        const lo = params[o]!, hi = params[o + 1]!, y0 = params[o + 2]!;
         let c: number, s: number, sr: number, cr: number, e: number, w = 1;
         if (y < lo) { c = params[o + 4]!; s = params[o + 5]!; sr = params[o + 6]!; cr = params[o + 7]!; e = y - lo; }
         else if (y > hi) { c = params[o + 8]!; s = params[o + 9]!; sr = params[o + 10]!; cr = params[o + 11]!; e = y - hi; }
         else {
           const rate = params[o + 3]!, inverse = params[o + 12]!;
-          sinCos(rate * (y - params[o + 2]!), SC);
-          s = SC[0]!; c = SC[1]!;
+          sinCos(rate * (y - y0), sc);
+          s = sc[0]!; c = sc[1]!;
           sr = s * inverse;
-          cr = SC[2]! * inverse;
+          cr = sc[2]! * inverse;
           e = 0;
           w = 1 - rate * z;
         }
@@ -231,7 +231,7 @@ function run(kinds: Int32Array, params: Float64Array, P: Float64Array, N: Float6
           nx *= w; ny = my; nz = mz;
           if (w < 0) sign = -sign;
         }
-        const by = params[o + 2]! - s * z + sr + c * e;
+        const by = y0 - s * z + sr + c * e;
         z = c * z + cr + s * e;
         y = by;
       }
