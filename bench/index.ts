@@ -2,7 +2,9 @@
  * npm run bench: the engine's Catmull-Rom curves and arc length side by side with three.js
  * CatmullRomCurve3 on the same points, then (bench/rotation.ts) slerp and quaternion splines
  * against three.js and gl-matrix, then (bench/frames.ts) frames along a path against three.js
- * computeFrenetFrames, in one run. Prints plain-text tables of accuracy,
+ * computeFrenetFrames, then (bench/deform.ts) the global deformation stack and the warp
+ * against three.js Matrix4 per vertex and the formulas one step at a time, in one run.
+ * Prints plain-text tables of accuracy,
  * time and the ratio three.js / inbetween (above 1: inbetween is better, i.e. more accurate
  * or faster). Goals are reported, never asserted; the process fails only when the two
  * curves are not the same curve (then no comparison would be fair).
@@ -15,6 +17,7 @@ import {
 import { compare, mulberry32, ns, printTable, sci, times, type Row } from './harness';
 import { CASES, threeCurveType, type BenchCase } from './pointSets';
 import { legendreRule, ourDerivativeLength, ReferenceCurve, ruleSelfCheck } from './reference';
+import { deformBench } from './deform';
 import { framesBench } from './frames';
 import { rotationBench } from './rotation';
 
@@ -435,6 +438,7 @@ function main(): void {
   constructionTable(cases);
   rotationBench();
   framesBench();
+  deformBench();
   console.log(`\nbench done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 
