@@ -37,8 +37,12 @@ export interface PolylineBinding {
   readonly distance: Float64Array;
   /** r: 0 on the boundary line through point L, 1 on the one through point L + 1. */
   readonly ratio: Float64Array;
-  /** Segments of the polyline bound to; deformByPolyline wants a polyline with as many. */
-  readonly segmentCount: number;
+  /**
+   * Segments of the polyline bound to (bindToPolyline sets it); where it is given,
+   * deformByPolyline wants a polyline with as many. A binding made by hand to DESIGN.md's
+   * three arrays may leave it out: then only its segment indices are checked.
+   */
+  readonly segmentCount?: number;
 }
 
 /** Numbers a segment in a frame: start x, y; unit direction x, y; length; a; c. */
@@ -180,7 +184,7 @@ export function bindToPolyline(polyline: Float64Array, points: Float64Array): Po
   return { segment, distance, ratio, segmentCount: frame.length / FRAME };
 }
 
-/** Checks a binding against a polyline frame: equal lengths, segments in range, finite d and r. */
+/** Checks a binding against a polyline of `segments` segments: equal lengths, segments in range, finite d and r. */
 export function requireBinding(binding: PolylineBinding, segments: number): number {
   if (!binding || !(binding.segment instanceof Int32Array) || !(binding.distance instanceof Float64Array)
     || !(binding.ratio instanceof Float64Array)) {
@@ -190,7 +194,7 @@ export function requireBinding(binding: PolylineBinding, segments: number): numb
   if (binding.distance.length !== count || binding.ratio.length !== count) {
     throw new InvalidInputError('binding', 'must have one segment, distance and ratio a point');
   }
-  if (binding.segmentCount !== segments) {
+  if (binding.segmentCount !== undefined && binding.segmentCount !== segments) {
     throw new InvalidInputError('polyline', `must have as many points as the polyline bound to (${binding.segmentCount + 1}), got ${segments + 1}`);
   }
   for (let p = 0; p < count; p++) {

@@ -166,6 +166,11 @@ describe('deform/polyline', () => {
       expectInvalidInput(() => deformByPolyline(b, poly(0, 0, 1, 0), new Float64Array(4)), 'polyline');
       expectInvalidInput(() => deformByPolyline(b, poly(0, 0, 1, 0, 1, 0), new Float64Array(4)), 'polyline');
       expectInvalidInput(() => deformByPolyline(b, poly(0, 0, 1, 0, 2, 1), new Float64Array(2)), 'out');
+      // a binding made by hand to the three arrays alone: its segments are checked against the polyline
+      const byHand = { segment: Int32Array.of(1, 0), distance: Float64Array.of(0.5, 0), ratio: Float64Array.of(0.5, 1) };
+      // segment 1 runs up from (1,0) after a left turn of 90 degrees: s0 = 0.5 tan 45, s1 = 2, s = 0.5 + 0.5 * 1.5
+      expectVecClose(deformByPolyline(byHand, poly(0, 0, 1, 0, 1, 2), new Float64Array(4)), [0.5, 1.25, 1, 0], 1e-15, 'by hand');
+      expectInvalidInput(() => deformByPolyline(byHand, poly(0, 0, 1, 0), new Float64Array(4)), 'binding');
       const broken = { ...b, segment: Int32Array.of(0, 5) };
       expectInvalidInput(() => deformByPolyline(broken, poly(0, 0, 1, 0, 2, 1), new Float64Array(4)), 'binding');
       expectInvalidInput(() => deformByPolyline({ ...b, ratio: Float64Array.of(0, NaN) }, poly(0, 0, 1, 0, 2, 1), new Float64Array(4)), 'binding');
