@@ -247,17 +247,22 @@ function sameSeeds(a: Float64Array, b: ArrayLike<number>): boolean {
  * nearest seed and S the attenuation of the options (`edges` = n, `power` = k); written to
  * `out` (may be mesh.positions). The moved vertices and their weights are kept per index
  * array while the seeds and options stay the same, so calling this again with a new
- * displacement (a drag) costs the mesh check and the sum only; createWarp skips the check too.
+ * displacement (a drag) costs the check of the positions and the sum only (the indices
+ * were checked the first time); createWarp skips the positions check too.
  */
 export function warpVertices(mesh: TriangleMesh, seeds: ArrayLike<number>, displacement: Vec3Like,
   options: WarpOptions, out: Float64Array): Float64Array {
-  const count = requireMesh(mesh);
+  if (!mesh || typeof mesh !== 'object') throw new InvalidInputError('mesh', 'must be a { positions, indices } mesh');
+  // an index array warped before, with as many vertices, was checked then (index arrays are
+  // taken as fixed once seen, as for the adjacency): only the positions are checked again
+  let memo = mesh.indices instanceof Uint32Array ? memos.get(mesh.indices) : undefined;
+  const count = memo && mesh.positions instanceof Float64Array && mesh.positions.length === 3 * memo.vertexCount
+    ? requireFlatPoints(mesh.positions, 3, 'mesh.positions') : requireMesh(mesh);
   requireSeeds(seeds, count);
   requireWarpOptions(options);
   requireOut(out, mesh.positions.length);
   readDisplacement(displacement);
   const { edges, power } = options;
-  let memo = memos.get(mesh.indices);
   if (!memo || memo.vertexCount !== count || memo.edges !== edges || memo.power !== power || !sameSeeds(memo.seeds, seeds)) {
     memo = { vertexCount: count, seeds: Float64Array.from(seeds), edges, power, moved: prepare(mesh, count, seeds, edges, power).moved };
     memos.set(mesh.indices, memo);

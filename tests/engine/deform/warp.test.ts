@@ -192,6 +192,11 @@ describe('deform/warp', () => {
       expectInvalidInput(() => warpVertices(m, [0], [0, 0, 0], { edges: 1, power: NaN }, out), 'options.power');
       expectInvalidInput(() => warpVertices(m, [0], [0, 0, 0], { edges: 1, power: 0 }, new Float64Array(12)), 'out');
       expectInvalidInput(() => warpVertices(m, [7], [0, 0, 0], { edges: 1, power: 0 }, out), 'seeds[0]');
+      expectInvalidInput(() => warpVertices(mesh([0, 0, 0, 1, 0, 0], [0, 1, 2]), [0], [0, 0, 0], { edges: 1, power: 0 }, new Float64Array(6)), 'mesh.indices');
+      // a second call (indices known) still checks the positions
+      warpVertices(m, [0], [0, 0, 1], { edges: 1, power: 0 }, out);
+      m.positions[4] = NaN;
+      expectInvalidInput(() => warpVertices(m, [0], [0, 0, 1], { edges: 1, power: 0 }, out), 'mesh.positions');
     });
   });
 
