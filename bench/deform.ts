@@ -294,7 +294,7 @@ function warpTable(mesh: TriangleMesh): void {
     const ms = (x: number) => `${x.toFixed(3)} ms`;
     rows.push(
       [`n = ${edges} edges (${moved} vertices move): createWarp(...).apply(d, out)`, ms(tApply!), `<= ${WARP_GOAL_MS} ms`, met(tApply! <= WARP_GOAL_MS)],
-      ['  warpVertices(mesh, seeds, d, options, out) (mesh checked each call)', ms(tVertices!), 'info', '-'],
+      ['  warpVertices(mesh, seeds, d, options, out) (positions checked each call)', ms(tVertices!), 'info', '-'],
       ['  createWarp (breadth-first search + weights + rest copy), once a drag', ms(tCreate!), 'info', '-'],
       ['  edgeDistances alone (adjacency kept)', ms(tSearch!), 'info', '-'],
     );
@@ -302,7 +302,8 @@ function warpTable(mesh: TriangleMesh): void {
   printGrid('14. Warp re-evaluated while dragging, 100k-vertex tube, one seed, power 1 (ms a new displacement)', [
     'measure', 'inbetween', 'goal', 'met?',
   ], rows, [
-    'apply: out.set(rest) and p + S(i) d over the moved vertices only (their list and weights made once).',
+    'apply: out.set(rest) and p + S(i) d over the moved vertices only (their list and weights made once);',
+    '  where more than a quarter of the vertices move, one dense pass p + S(i) d instead.',
     `n = 1000 reaches every vertex of the ${RINGS * AROUND}: the worst case. Timed as in section 13.`,
   ]);
 }

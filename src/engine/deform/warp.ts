@@ -156,10 +156,15 @@ function readDisplacement(d: Vec3Like): void {
   dz = requireFinite(d[2]!, 'displacement');
 }
 
-/** The vertices a warp moves (in vertex order, so the writes walk memory forwards) and their S(i). */
+/**
+ * The vertices a warp moves (in vertex order, so the writes walk memory forwards) and their
+ * S(i); or, when more than a quarter of the mesh moves, `all`: S for every vertex, summed in
+ * one dense pass (cheaper than a copy of the rest and a pass of indexed writes).
+ */
 interface Moved {
   readonly vertices: Int32Array;
   readonly weights: Float64Array;
+  readonly all: Float64Array | null;
 }
 
 function prepare(mesh: TriangleMesh, count: number, seeds: ArrayLike<number>, n: number, k: number): { distances: Int32Array; weights: Float64Array; moved: Moved } {
@@ -171,6 +176,9 @@ function prepare(mesh: TriangleMesh, count: number, seeds: ArrayLike<number>, n:
     if (i >= 0) weights[v] = attenuationUnchecked(i, n, k);
     if (weights[v] !== 0) movedCount++;
   }
+  if (4 * movedCount > count) {
+    return { distances, weights, moved: { vertices: new Int32Array(0), weights: new Float64Array(0), all: weights.slice() } };
+  }
   const vertices = new Int32Array(movedCount);
   const movedWeights = new Float64Array(movedCount);
   for (let v = 0, m = 0; v < count; v++) {
@@ -179,11 +187,21 @@ function prepare(mesh: TriangleMesh, count: number, seeds: ArrayLike<number>, n:
       movedWeights[m++] = weights[v]!;
     }
   }
-  return { distances, weights, moved: { vertices, weights: movedWeights } };
+  return { distances, weights, moved: { vertices, weights: movedWeights, all: null } };
 }
 
 /** out = base + S d (base and out may be one array); the displacement already read. */
 function addWeighted(moved: Moved, base: Float64Array, out: Float64Array): Float64Array {
+  const all = moved.all;
+  if (all !== null) {
+    for (let v = 0, o = 0; v < all.length; v++, o += 3) {
+      const s = all[v]!;
+      out[o] = base[o]! + s * dx;
+      out[o + 1] = base[o + 1]! + s * dy;
+      out[o + 2] = base[o + 2]! + s * dz;
+    }
+    return out;
+  }
   if (out !== base) out.set(base);
   const vertices = moved.vertices, weights = moved.weights;
   for (let m = 0; m < vertices.length; m++) {

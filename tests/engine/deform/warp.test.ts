@@ -217,6 +217,23 @@ describe('deform/warp', () => {
       for (let v = 0; v < warp.vertexCount; v++) expect(moved[3 * v + 2]).toBe(warp.weights[v]);
     });
 
+    it('is p + S(i) d whether few vertices move (a list of them) or most do (one dense pass), in place too', () => {
+      for (const [m, seeds, edges] of [[gridMesh(20, 20), [220], 2], [gridMesh(20, 20), [220, 0], 30], [strip(40), [39], 3]] as const) {
+        const warp = createWarp(m, seeds, { edges, power: -1 });
+        const moved = warp.weights.filter((w) => w !== 0).length;
+        const d = [0.5, -1, 2];
+        const out = warp.apply(d, new Float64Array(m.positions.length));
+        for (let v = 0; v < warp.vertexCount; v++) {
+          for (let c = 0; c < 3; c++) expect(Math.abs(out[3 * v + c]! - (m.positions[3 * v + c]! + warp.weights[v]! * d[c]!))).toBe(0);
+        }
+        const inPlace = m.positions.slice();
+        expect(Array.from(warp.applyTo(inPlace, d, inPlace))).toEqual(Array.from(out));
+        // the three cases: 1 + 6 + 12 = 19 of 441 within 2 edges of the triangulated grid (a list),
+        // all 441 (dense), 7 of 40 along the strip (a list)
+        expect(moved).toBe(edges === 2 ? 19 : edges === 30 ? 441 : 7);
+      }
+    });
+
     it('has weights S(i) and 0 where the distance is -1', () => {
       const warp = createWarp(strip(8), [0], { edges: 2, power: 0 });
       // S(i) = 1 - i/3 for k = 0, n = 2
