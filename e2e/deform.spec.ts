@@ -140,6 +140,15 @@ test.describe('deform', () => {
     await shoot(page, '44-deform-warp');
     await page.keyboard.press('Control+z');
     await expect(page.getByTestId('deformer-displacement.0')).toHaveValue(dxBefore);
+    // B and a drag: every vertex inside the box becomes a seed
+    await page.keyboard.press('b');
+    await page.mouse.move(canvas.x + canvas.width / 2 - 40, canvas.y + canvas.height / 2 - 30);
+    await page.mouse.down();
+    await page.mouse.move(canvas.x + canvas.width / 2 + 40, canvas.y + canvas.height / 2 + 30, { steps: 5 });
+    await expect(page.getByTestId('box-select')).toBeVisible();
+    await page.mouse.up();
+    await expect(page.getByTestId('deformer-inspector')).toContainText(/seeds: \d+ vertices/);
+    await shoot(page, '44b-deform-warp-box');
   });
 
   test('a 2D grid and a skeleton: their points dragged in the 2D view move the mesh there and in 3D, one undo step each', async ({ page }) => {

@@ -138,6 +138,18 @@ export class PreviewScene {
     return gizmo;
   }
 
+  /** Pauses orbiting (while a layer's own drag, such as a box selection, has the pointer). */
+  setOrbitEnabled(enabled: boolean): void {
+    this.controls.enabled = enabled;
+  }
+
+  /** Where a world point lands on the canvas, in px from its top left. */
+  toCanvasPx(x: number, y: number, z: number, out: THREE.Vector3 = new THREE.Vector3()): THREE.Vector3 {
+    out.set(x, y, z).project(this.activeCamera);
+    const canvas = this.renderer.domElement;
+    return out.set(((out.x + 1) / 2) * canvas.clientWidth, ((1 - out.y) / 2) * canvas.clientHeight, out.z);
+  }
+
   /** The ray under a pointer at (clientX, clientY) through the overview's camera. */
   pointerRay(clientX: number, clientY: number): THREE.Raycaster {
     const box = this.renderer.domElement.getBoundingClientRect();
