@@ -3,6 +3,7 @@ import {
   deformerAt, meshFocusOf, setDeformerNumber, updateDeformer, warpWeights,
   type DeformerDoc, type DeformedMesh, type EvaluatedMesh, type EvaluatedProject, type Id, type SessionState,
 } from '../../document/index';
+import { cancelDragOnEscape } from '../escape';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 import { regionOf } from './deformRegion';
@@ -55,13 +56,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
   /** Where plane i sits along the region's axis now (the gizmo moves the plane itself). */
   const planeCoordinate = (i: number): number => (region ? planes[i]!.position.getComponent(region.axisIndex) : 0);
 
-  const onEscape = (event: KeyboardEvent) => {
-    if (event.key !== 'Escape' || !drag || !store.inGesture) return;
-    event.stopImmediatePropagation();
-    store.cancelGesture();
-    drag = null;
-  };
-  window.addEventListener('keydown', onEscape, true);
+  const stopEscape = cancelDragOnEscape(store, () => drag !== null, () => { drag = null; });
 
   // a click on the mesh with the Warp tool picks the seed vertex (Shift adds it); a drag orbits;
   // B and then a drag picks every vertex inside the box (Shift adds them), as Blender's box select
@@ -307,7 +302,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
       if (mesh.visible) box.union(bounds);
     },
     dispose() {
-      window.removeEventListener('keydown', onEscape, true);
+      stopEscape();
       window.removeEventListener('keydown', onKey);
       canvas.removeEventListener('pointermove', onBoxMove);
       box?.element.remove();

@@ -3,6 +3,7 @@ import {
   focusOf, setRotationKeyAt, setRotationKeyQuat,
   type EvaluatedObject, type EvaluatedProject, type Id, type Quat, type SessionState,
 } from '../../document/index';
+import { cancelDragOnEscape } from '../escape';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 
@@ -26,13 +27,7 @@ export function objectLayer({ scene, store, session }: LayerContext): PreviewLay
   const q = plane.quaternion;
   const gizmo = scene.makeGizmo('rotate', () => handlers, () => Float64Array.of(q.x, q.y, q.z, q.w));
   gizmo.setSpace('local');
-  const onEscape = (event: KeyboardEvent) => {
-    if (event.key !== 'Escape' || dragKey === null || !store.inGesture) return;
-    event.stopImmediatePropagation();
-    store.cancelGesture();
-    dragKey = null;
-  };
-  window.addEventListener('keydown', onEscape, true);
+  const stopEscape = cancelDragOnEscape(store, () => dragKey !== null, () => { dragKey = null; });
 
   const place = (timeSec: number) => {
     const at = object?.positionAt(timeSec, position) ?? null;
@@ -80,7 +75,7 @@ export function objectLayer({ scene, store, session }: LayerContext): PreviewLay
     setTime: place,
     hiddenInShot: () => [plane],
     dispose() {
-      window.removeEventListener('keydown', onEscape, true);
+      stopEscape();
       scene.showGizmo(gizmo, null);
       scene.scene.remove(plane);
     },

@@ -1,5 +1,6 @@
 import * as THREE from 'three';
 import { focusOf, movePathKey, type EvaluatedProject, type Id, type SessionState } from '../../document/index';
+import { cancelDragOnEscape } from '../escape';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 
@@ -21,13 +22,7 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   let drag: { pathId: Id; keyId: Id } | null = null;
   let handlers: GizmoHandlers<Float64Array> | null = null;
   const gizmo = scene.makeGizmo('translate', () => handlers, () => Float64Array.of(moveTarget.position.x, moveTarget.position.y, moveTarget.position.z));
-  const onEscape = (event: KeyboardEvent) => {
-    if (event.key !== 'Escape' || !drag || !store.inGesture) return;
-    event.stopImmediatePropagation();
-    store.cancelGesture();
-    drag = null;
-  };
-  window.addEventListener('keydown', onEscape, true);
+  const stopEscape = cancelDragOnEscape(store, () => drag !== null, () => { drag = null; });
 
   return {
     update(evaluated: EvaluatedProject, state: SessionState) {
@@ -94,7 +89,7 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
     },
     hiddenInShot: () => [keys],
     dispose() {
-      window.removeEventListener('keydown', onEscape, true);
+      stopEscape();
       scene.showGizmo(gizmo, null);
       scene.scene.remove(line, keys, moveTarget);
       line.geometry.dispose();
