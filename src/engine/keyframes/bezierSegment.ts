@@ -6,13 +6,19 @@ import type { KeyInterpolation } from './keys';
  * s in [0, 1] and in time units of its span, tau = (time - t_a) / span:
  *   X(s) = 3 (1-s)^2 s u1 + 3 (1-s) s^2 u2 + s^3        (time, control points 0, u1, u2, 1)
  *   V(s) = C0 + C1 s + C2 s^2 + C3 s^3                   (value, Bernstein V0..V3 in monomials)
- * SOLVE is 0 when u1 = 1/3 and u2 = 2/3, where X(s) = s and no time solve is needed
+ * INV_SPAN is 1 / span (a product on the sample's path instead of a quotient); SOLVE is 0
+ * when u1 = 1/3 and u2 = 2/3, where X(s) = s and no time solve is needed
  * (constant, linear, and every Bezier between auto, auto-clamped or vector keys); LO, HI
  * bound the control values (the convex hull); D, E, F are V1 - V0, V2 - V1, V3 - V2, for
- * the slope at an end where dX/ds = 0.
+ * the slope at an end where dX/ds = 0; P1..P3 are X in monomials; TABLE holds the inverse
+ * s(tau) and its slope at 17 points, where the solve starts.
  */
-export const SPAN = 0, U1 = 1, U2 = 2, SOLVE = 3, C0 = 4, C1 = 5, C2 = 6, C3 = 7, LO = 8, HI = 9, D = 10, E = 11, F = 12;
-export const STRIDE = 13;
+export const INV_SPAN = 0, U1 = 1, U2 = 2, SOLVE = 3, C0 = 4, C1 = 5, C2 = 6, C3 = 7, LO = 8, HI = 9, D = 10, E = 11, F = 12;
+/** X(s) = P1 s + P2 s^2 + P3 s^3, the time in monomials for the solve. */
+export const P1 = 13, P2 = 14, P3 = 15;
+/** TABLE .. TABLE + 33: s and ds/d(16 tau) at tau = 0, 1/16, .., 1, where the solve starts (segmentParameter). */
+export const TABLE = 16;
+export const STRIDE = 50;
 
 /** Handles whose time lands within this of a third of the span run at s = tau (time error below 1e-15 of the span). */
 const THIRD_SNAP = 1e-15;
@@ -67,7 +73,7 @@ export function writeSegment(
     v1 = ontoRange(va + dvA, lo, hi, slack);
     v2 = ontoRange(vb + dvC, lo, hi, slack);
   }
-  seg[o + SPAN] = span;
+  seg[o + INV_SPAN] = 1 / span;
   seg[o + U1] = u1;
   seg[o + U2] = u2;
   seg[o + SOLVE] = u1 === 1 / 3 && u2 === 2 / 3 ? 0 : 1;
@@ -86,7 +92,11 @@ export function writeSegment(
     seg[o + C1] = vb - va;
     seg[o + C2] = seg[o + C3] = 0;
   }
-  for (let i = o; i < o + STRIDE; i++) if (!Number.isFinite(seg[i]!)) return false;
+  seg[o + P1] = 3 * u1;
+  seg[o + P2] = 3 * (u2 - 2 * u1);
+  seg[o + P3] = 1 + 3 * (u1 - u2);
+  for (let i = o; i < o + TABLE; i++) if (!Number.isFinite(seg[i]!)) return false;
+  writeInverseTable(seg, o);
   return true;
 }
 
@@ -97,36 +107,90 @@ function ontoRange(x: number, lo: number, hi: number, slack: number): number {
 }
 
 const MAX_STEPS = 64;
+/**
+ * The solve stops once |X(s) - tau| <= S_ROUNDING s X'(s): s is then within its own
+ * rounding (half an ulp of s is at most 1.1e-16 s), below which no double does better.
+ */
+const S_ROUNDING = 2.3e-16;
 
 /**
- * The s in [0, 1] with X(s) = tau (X of the segment's u1, u2; see STRIDE), by Newton's
- * method safeguarded by bisection: X is increasing, so the sign of X(s) - tau tells which
- * side of s the root is on, and every step keeps a bracket [lo, hi] around it; a Newton
- * step that leaves the bracket (or X' = 0) is replaced by its midpoint. Starting from
- * s = tau, exact for handles at a third, a few steps reach a step below 1e-15, after which
- * the quadratic convergence leaves an error in s of rounding size: |X(s) - tau| stays
- * within a few ulp, far inside the 1e-12 of the span that was asked for. Where X' -> 0
- * (a handle of dt 0) the root is a square or cube root of tau and Newton still converges;
- * 64 steps bound the worst case (bisection alone gets below 1e-19 in that many).
+ * The s in [0, 1] with X(s) = tau (X of the segment's u1, u2; see STRIDE), from `start`.
+ * Halley's method (cubic convergence: from the table's start, a few 1e-7 off, one step
+ * mostly leaves below 1e-17), safeguarded by bisection: X is increasing, so the sign of
+ * X(s) - tau tells which side of s the root is on, and a bracket [lo, hi] kept around it
+ * takes the midpoint whenever a step would leave it (or its denominator vanishes). The
+ * residual after a step delta comes from the cubic's exact Taylor expansion,
+ * r + X' delta + X''/2 delta^2 + p3 delta^3, instead of a new evaluation of X; the solve
+ * stops once that residual puts s within its own rounding (S_ROUNDING): the time is then
+ * right to about 1e-16 of the span, against the 1e-12 that was asked for, and relative to
+ * tau where s ~ sqrt(tau) near a vertical handle; the value is off by |dv/dt| times that.
+ * Where X' -> 0 (a handle of dt 0) the root is a square or cube root of tau and the
+ * bracket carries the steps there; 64 steps bound the worst case (bisection alone gets
+ * below 1e-19 in that many).
  */
-export function solveTime(tau: number, u1: number, u2: number): number {
-  // X(s) = p1 s + p2 s^2 + p3 s^3
+export function solveTime(tau: number, u1: number, u2: number, start = tau): number {
+  return solveCubic(tau, 3 * u1, 3 * (u2 - 2 * u1), 1 + 3 * (u1 - u2), start);
+}
+
+/** solveTime with X(s) = p1 s + p2 s^2 + p3 s^3 given in monomials (as the segments keep them). */
+function solveCubic(tau: number, p1: number, p2: number, p3: number, start: number): number {
   if (!(tau > 0)) return 0;
   if (tau >= 1) return 1;
-  const p1 = 3 * u1, p2 = 3 * (u2 - 2 * u1), p3 = 1 + 3 * (u1 - u2);
-  let lo = 0, hi = 1, s = tau;
+  let lo = 0, hi = 1, s = start;
+  let r = s * (p1 + s * (p2 + s * p3)) - tau;
   for (let step = 0; step < MAX_STEPS; step++) {
-    const r = s * (p1 + s * (p2 + s * p3)) - tau;
     if (r === 0) return s;
     if (r < 0) lo = s;
     else hi = s;
-    let next = s - r / (p1 + s * (2 * p2 + 3 * p3 * s));
-    // on the bracket's ends is in: a converged step lands on s, which is one of them now
+    const d = p1 + s * (2 * p2 + 3 * p3 * s), h = p2 + 3 * p3 * s; // X' and X''/2
+    let next = s - (r * d) / (d * d - r * h);
     if (!(next >= lo && next <= hi)) next = 0.5 * (lo + hi);
-    if (Math.abs(next - s) <= 1e-15) return next;
+    const delta = next - s;
+    r += delta * (d + delta * (h + delta * p3));
     s = next;
+    if (Math.abs(r) <= S_ROUNDING * s * d || delta === 0) return s;
   }
   return s;
+}
+
+/** The inverse table's intervals: s(tau) and its slope at tau = j / 16, j = 0 .. 16, start the solve. */
+const TABLE_INTERVALS = 16;
+
+/**
+ * Fills segment o's inverse table: at x = 16 tau = j, s_j (solved from tau itself, at
+ * construction) and ds/dx = 1 / (16 X'(s_j)), capped at 3 times the larger neighbouring
+ * secant (Fritsch and Carlson's bound, which keeps each cubic piece monotone; it also
+ * stands in for the infinite slope where a handle of dt 0 makes X' = 0 at an end).
+ */
+function writeInverseTable(seg: Float64Array, o: number): void {
+  if (seg[o + SOLVE] === 0) return; // s = tau: no table needed
+  const u1 = seg[o + U1]!, u2 = seg[o + U2]!;
+  const t = o + TABLE;
+  for (let j = 0; j <= TABLE_INTERVALS; j++) seg[t + 2 * j] = solveTime(j / TABLE_INTERVALS, u1, u2);
+  for (let j = 0; j <= TABLE_INTERVALS; j++) {
+    const before = j > 0 ? seg[t + 2 * j]! - seg[t + 2 * j - 2]! : 0;
+    const after = j < TABLE_INTERVALS ? seg[t + 2 * j + 2]! - seg[t + 2 * j]! : 0;
+    const slope = 1 / (TABLE_INTERVALS * timeSlope(seg[t + 2 * j]!, u1, u2));
+    seg[t + 2 * j + 1] = Math.min(slope, 3 * Math.max(before, after));
+  }
+}
+
+/**
+ * s of the segment at offset o for tau in [0, 1]: tau itself where the handles sit at a
+ * third, else solveTime from the cubic Hermite interpolation of the segment's inverse
+ * table: off by about h^4 / 384 max|d4s/dtau4| with h = 1/16, a few 1e-7 for handles not
+ * close to vertical, so that one Halley step ends nine solves in ten (two the others).
+ */
+export function segmentParameter(seg: Float64Array, o: number, tau: number): number {
+  if (seg[o + SOLVE] === 0) return tau;
+  const x = tau * TABLE_INTERVALS;
+  const j = Math.min(TABLE_INTERVALS - 1, x | 0);
+  const w = x - j, t = o + TABLE + 2 * j;
+  const s0 = seg[t]!, m0 = seg[t + 1]!, s1 = seg[t + 2]!, m1 = seg[t + 3]!;
+  // Hermite on the unit interval: s0 + m0 w + (3 ds - 2 m0 - m1) w^2 + (m0 + m1 - 2 ds) w^3
+  const ds = s1 - s0;
+  const start = s0 + w * (m0 + w * (3 * ds - 2 * m0 - m1 + w * (m0 + m1 - 2 * ds)));
+  return solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, start);
 }
 
 /**

@@ -65,6 +65,10 @@ export function checkKeys(keys: ReadonlyArray<ScalarKey>): CheckedKeys {
     if (i > 0 && !Number.isFinite(time - checked.times[i - 1]!)) {
       throw new InvalidInputError(`${field}.time`, `is too far from the key before (${checked.times[i - 1]}): their distance overflows a double`);
     }
+    if (i > 0 && !Number.isFinite(1 / (time - checked.times[i - 1]!))) {
+      // below 2^-1024 (5.6e-309): a segment keeps 1 / span, which would overflow
+      throw new InvalidInputError(`${field}.time`, `is too close to the key before (${checked.times[i - 1]}): keys must be at least 1e-308 apart`);
+    }
     checked.times[i] = time;
     checked.values[i] = finite(key.value, `${field}.value`);
     checked.interpolation.push(oneOf(key.interpolation, KEY_INTERPOLATIONS, 'bezier', `${field}.interpolation`));

@@ -1,6 +1,6 @@
 import { InvalidInputError } from '../errors';
 import {
-  C0, C1, C2, C3, D, E, endSlope, F, HI, LO, SOLVE, solveTime, SPAN, STRIDE, timeSlope, U1, U2, writeSegment,
+  C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, SOLVE, segmentParameter, STRIDE, timeSlope, U1, U2, writeSegment,
 } from './bezierSegment';
 import { handleAt, resolveHandles } from './handles';
 import { checkKeys, type ResolvedKey, type ScalarKey } from './keys';
@@ -28,8 +28,8 @@ export interface Track {
 }
 
 /**
- * A track through `keys` (sorted by time, times strictly increasing, at least one; one key
- * makes a constant). Each segment is constant (the first key's value held until the next
+ * A track through `keys` (sorted by time, times strictly increasing and at least 1e-308
+ * apart, at least one key; one key makes a constant). Each segment is constant (the first key's value held until the next
  * key), linear, or the 2D Bezier of the first key's out handle and the second key's in
  * handle, solved for its time (bezierSegment.ts); handles are resolved by their types as
  * handles.ts describes.
@@ -112,11 +112,11 @@ class KeyframeTrack implements Track {
       s = this.localParameter(k, time);
     }
     const o = k * STRIDE;
-    const span = seg[o + SPAN]!, u1 = seg[o + U1]!, u2 = seg[o + U2]!;
+    const inverseSpan = seg[o + INV_SPAN]!, u1 = seg[o + U1]!, u2 = seg[o + U2]!;
     const dv = seg[o + C1]! + s * (2 * seg[o + C2]! + 3 * s * seg[o + C3]!);
     const dx = seg[o + SOLVE] === 0 ? 1 : timeSlope(s, u1, u2);
-    if (dx > 0) return dv / (span * dx);
-    return endSlope(s < 0.5, u1, u2, seg[o + D]!, seg[o + E]!, seg[o + F]!) / span;
+    if (dx > 0) return (dv / dx) * inverseSpan;
+    return endSlope(s < 0.5, u1, u2, seg[o + D]!, seg[o + E]!, seg[o + F]!) * inverseSpan;
   }
 
   private valueAt(time: number): number {
@@ -134,8 +134,7 @@ class KeyframeTrack implements Track {
   /** s of segment k at `time` (in the segment): tau = (time - t_k) / span, solved for s where the handles are not at thirds. */
   private localParameter(k: number, time: number): number {
     const seg = this.segments, o = k * STRIDE;
-    const tau = Math.min(1, (time - this.times[k]!) / seg[o + SPAN]!);
-    return seg[o + SOLVE] === 0 ? tau : solveTime(tau, seg[o + U1]!, seg[o + U2]!);
+    return segmentParameter(seg, o, Math.min(1, (time - this.times[k]!) * seg[o + INV_SPAN]!));
   }
 
   /**

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  endSlope, SOLVE, solveTime, STRIDE, timeSlope, U1, U2, writeSegment,
+  endSlope, segmentParameter, SOLVE, solveTime, STRIDE, timeSlope, U1, U2, writeSegment,
 } from '../../../src/engine/keyframes/bezierSegment';
 import { seeded } from '../../helpers/seeded';
 import { bezier, bisectTime } from './reference';
@@ -27,12 +27,13 @@ describe('keyframes/bezierSegment', () => {
         const u1 = seg[U1]!, u2 = seg[U2]!;
         expect(0 <= u1 && u1 <= u2 && u2 <= 1, `u1 ${u1}, u2 ${u2}`).toBe(true);
         // dense X(s) never decreases
-        let previous = 0;
+        let previous = 0, backwards = 0;
         for (let j = 1; j <= 400; j++) {
           const x = timeOf(u1, u2, j / 400);
-          expect(x).toBeGreaterThanOrEqual(previous);
+          if (x < previous) backwards++;
           previous = x;
         }
+        expect(backwards).toBe(0);
       }), seeded());
     });
 
@@ -72,16 +73,22 @@ describe('keyframes/bezierSegment', () => {
       }), seeded(1000));
     });
 
-    it('is increasing in tau on every segment of random overlong handles (property)', () => {
+    it('is increasing in tau on every segment of random overlong handles, from the segment\'s table start (property)', () => {
       fc.assert(fc.property(overlong, ([a, c, dvA, dvC]) => {
         const seg = segmentOf(a, c, dvA, dvC);
-        let previous = -1;
+        const u1 = seg[U1]!, u2 = seg[U2]!;
+        let previous = -1, backwards = 0, residual = 0;
         for (let j = 0; j <= 1000; j++) {
           const tau = j / 1000;
-          const s = seg[SOLVE] === 0 ? tau : solveTime(tau, seg[U1]!, seg[U2]!);
-          expect(s).toBeGreaterThan(previous);
+          // what evaluate uses: s = tau at thirds, else the solve from the inverse table's Hermite start
+          const s = segmentParameter(seg, 0, tau);
+          if (!(s > previous)) backwards++;
+          residual = Math.max(residual, Math.abs(timeOf(u1, u2, s) - tau));
           previous = s;
         }
+        expect(backwards).toBe(0);
+        // a few ulp: de Casteljau's own rounding near tau = 1 is that large
+        expect(residual).toBeLessThanOrEqual(1e-15);
       }), seeded());
     });
 

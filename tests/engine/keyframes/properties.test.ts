@@ -58,6 +58,7 @@ describe('keyframes/track (properties)', () => {
     it('never overshoots a key with auto-clamped keys: every segment within [min(va, vb), max(va, vb)] (property)', () => {
       fc.assert(fc.property(keyList({ minLength: 2, maxLength: 10, handleTypes: ['auto-clamped'], interpolations: ['bezier'] }), (keys) => {
         const track = createTrack(keys);
+        const outside: string[] = [];
         for (let k = 0; k + 1 < keys.length; k++) {
           const a = keys[k]!, b = keys[k + 1]!;
           const lo = Math.min(a.value, b.value), hi = Math.max(a.value, b.value);
@@ -65,9 +66,10 @@ describe('keyframes/track (properties)', () => {
             // min: a + (b - a) may round past b, into the next segment
             const v = track.evaluate(Math.min(b.time, a.time + ((b.time - a.time) * j) / 200));
             // no tolerance: the control values lie within in exact arithmetic and the engine keeps rounding inside
-            expect(v >= lo && v <= hi, `segment ${k}: ${v} outside [${lo}, ${hi}]`).toBe(true);
+            if (!(v >= lo && v <= hi)) outside.push(`segment ${k}: ${v} outside [${lo}, ${hi}]`);
           }
         }
+        expect(outside).toEqual([]);
       }), seeded());
     });
 

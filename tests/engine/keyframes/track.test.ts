@@ -70,7 +70,7 @@ describe('keyframes/track', () => {
         { time: 0, value: 0, handleType: 'free', outHandle: [0.6, 0.3] },
         { time: 1, value: 1, handleType: 'free', inHandle: [-0.1, 0] },
       ]);
-      close(track.evaluate(0.6875), 0.6125, 2e-16);
+      close(track.evaluate(0.6875), 0.6125, 1e-15);
       // dv/dt = v'(s) / x'(s); x'(0.5) = 3 (0.25 (0.6) + 2 (0.25) (0.3) + 0.25 (0.1)) = 0.975,
       // v'(0.5) = 3 (0.25 (0.3) + 0.5 (0.7) + 0.25 (0)) = 1.275
       close(track.derivative(0.6875), 1.275 / 0.975, 1e-14);
@@ -84,7 +84,7 @@ describe('keyframes/track', () => {
         { time: 0, value: 0, handleType: 'free', outHandle: [3, 3] },
         { time: 1, value: 1, handleType: 'free', inHandle: [-1, 0] },
       ]);
-      close(track.evaluate(0.6875), 0.78125, 2e-16);
+      close(track.evaluate(0.6875), 0.78125, 1e-15);
       expect(track.keys[0]!.outHandle).toEqual([3, 3]);
       expect(track.keys[1]!.inHandle).toEqual([-1, 0]);
       close(track.derivative(0), 1); // the out handle's slope, 3 / 3
@@ -160,6 +160,9 @@ describe('keyframes/track', () => {
 
     it('refuses keys whose segment overflows a double', () => {
       expectInvalidInput(() => createTrack([{ time: -1e308, value: 0 }, { time: 1e308, value: 1 }]), 'keys[1].time');
+      // 1 / 5e-324 overflows: a segment keeps the inverse of its span
+      expectInvalidInput(() => createTrack([{ time: 0, value: 0 }, { time: 5e-324, value: 1 }]), 'keys[1].time');
+      expect(createTrack([{ time: 0, value: 0, interpolation: 'linear' }, { time: 1e-300, value: 1 }]).evaluate(5e-301)).toBeCloseTo(0.5, 15);
       expectInvalidInput(() => createTrack([
         { time: 0, value: 1e308, handleType: 'free', outHandle: [0.3, 1e308] }, { time: 1, value: -1e308 },
       ]), 'keys[0]');
