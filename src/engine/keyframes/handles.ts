@@ -103,5 +103,5 @@ function autoSlope(t: Float64Array, v: Float64Array, i: number, clamped: boolean
 
 /** Handle i of a resolved array, as the [dt, dv] pair the track's `keys` report. */
 export function handleAt(handles: Float64Array, i: number): Handle {
-  return Object.freeze([handles[2 * i]!, handles[2 * i + 1]!] as const);
+  return [handles[2 * i]!, handles[2 * i + 1]!];
 }

@@ -56,52 +56,58 @@ export function checkKeys(keys: ReadonlyArray<ScalarKey>): CheckedKeys {
   };
   for (let i = 0; i < n; i++) {
     const key = keys[i] as ScalarKey | undefined;
-    const field = `keys[${i}]`;
-    if (typeof key !== 'object' || key === null) throw new InvalidInputError(field, `must be a key { time, value }, got ${String(key)}`);
-    const time = finite(key.time, `${field}.time`);
-    if (i > 0 && !(time > checked.times[i - 1]!)) {
-      throw new InvalidInputError(`${field}.time`, `must be later than the key before (${checked.times[i - 1]}), got ${time}: keys are sorted by time, no two at one time`);
-    }
-    if (i > 0 && !Number.isFinite(time - checked.times[i - 1]!)) {
-      throw new InvalidInputError(`${field}.time`, `is too far from the key before (${checked.times[i - 1]}): their distance overflows a double`);
-    }
-    if (i > 0 && !Number.isFinite(1 / (time - checked.times[i - 1]!))) {
-      // below 2^-1024 (5.6e-309): a segment keeps 1 / span, which would overflow
-      throw new InvalidInputError(`${field}.time`, `is too close to the key before (${checked.times[i - 1]}): keys must be at least 1e-308 apart`);
+    if (typeof key !== 'object' || key === null) throw new InvalidInputError(`keys[${i}]`, `must be a key { time, value }, got ${String(key)}`);
+    const time = finite(key.time, i, 'time');
+    if (i > 0) {
+      const before = checked.times[i - 1]!, gap = time - before;
+      if (!(gap > 0)) {
+        throw new InvalidInputError(`keys[${i}].time`, `must be later than the key before (${before}), got ${time}: keys are sorted by time, no two at one time`);
+      }
+      if (!Number.isFinite(gap)) {
+        throw new InvalidInputError(`keys[${i}].time`, `is too far from the key before (${before}): their distance overflows a double`);
+      }
+      if (!Number.isFinite(1 / gap)) {
+        // below 2^-1024 (5.6e-309): a segment keeps 1 / span, which would overflow
+        throw new InvalidInputError(`keys[${i}].time`, `is too close to the key before (${before}): keys must be at least 1e-308 apart`);
+      }
     }
     checked.times[i] = time;
-    checked.values[i] = finite(key.value, `${field}.value`);
-    checked.interpolation.push(oneOf(key.interpolation, KEY_INTERPOLATIONS, 'bezier', `${field}.interpolation`));
-    checked.handleType.push(oneOf(key.handleType, HANDLE_TYPES, 'auto-clamped', `${field}.handleType`));
-    checked.inHandle.push(handle(key.inHandle, `${field}.inHandle`));
-    checked.outHandle.push(handle(key.outHandle, `${field}.outHandle`));
+    checked.values[i] = finite(key.value, i, 'value');
+    checked.interpolation.push(oneOf(key.interpolation, KEY_INTERPOLATIONS, 'bezier', i, 'interpolation'));
+    checked.handleType.push(oneOf(key.handleType, HANDLE_TYPES, 'auto-clamped', i, 'handleType'));
+    checked.inHandle.push(handle(key.inHandle, i, 'inHandle'));
+    checked.outHandle.push(handle(key.outHandle, i, 'outHandle'));
   }
   return checked;
 }
 
-function finite(value: unknown, field: string): number {
+// the field names (keys[i].name) are built only for a refusal: a track of 10 000 keys
+// would otherwise make 60 000 strings it never shows
+
+function finite(value: unknown, i: number, name: string): number {
   if (typeof value !== 'number' || !Number.isFinite(value)) {
-    throw new InvalidInputError(field, `must be a finite number, got ${String(value)}`, 'not-finite', { value: String(value) });
+    throw new InvalidInputError(`keys[${i}].${name}`, `must be a finite number, got ${String(value)}`, 'not-finite', { value: String(value) });
   }
   return value;
 }
 
-function oneOf<T extends string>(value: T | undefined, allowed: readonly T[], fallback: T, field: string): T {
+function oneOf<T extends string>(value: T | undefined, allowed: readonly T[], fallback: T, i: number, name: string): T {
   if (value === undefined) return fallback;
-  if (!allowed.includes(value)) throw new InvalidInputError(field, `must be one of ${allowed.join(', ')}, got ${String(value)}`);
+  if (!allowed.includes(value)) throw new InvalidInputError(`keys[${i}].${name}`, `must be one of ${allowed.join(', ')}, got ${String(value)}`);
   return value;
 }
 
-function handle(value: Handle | undefined, field: string): Handle | null {
+function handle(value: Handle | undefined, i: number, name: string): Handle | null {
   if (value === undefined) return null;
   if (!value || typeof value !== 'object' || value.length !== 2) {
-    throw new InvalidInputError(field, `must be an offset [dt, dv] from its key, got ${String(value)}`);
+    throw new InvalidInputError(`keys[${i}].${name}`, `must be an offset [dt, dv] from its key, got ${String(value)}`);
   }
   for (let d = 0; d < 2; d++) {
     const x = value[d];
     if (typeof x !== 'number' || !Number.isFinite(x)) {
-      throw new InvalidInputError(field, `${d === 0 ? 'dt' : 'dv'} must be a finite number, got ${String(x)}`, 'not-finite', { value: String(x) });
+      throw new InvalidInputError(`keys[${i}].${name}`, `${d === 0 ? 'dt' : 'dv'} must be a finite number, got ${String(x)}`, 'not-finite', { value: String(x) });
     }
   }
-  return [value[0], value[1]];
+  // read at once into the resolved handles: no copy needed
+  return value;
 }

@@ -47,11 +47,13 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
       throw new InvalidInputError(`keys[${k}]`, 'and the key after it make a segment whose numbers overflow a double (keep values and handles well below 1e300)');
     }
   }
-  const resolved = Array.from({ length: n }, (_, i): ResolvedKey => Object.freeze({
+  // the reported keys are made when first read: sampling never needs them, and an editor
+  // rebuilding a track of 10 000 keys on every drag should not pay for 10 000 objects
+  const report = (): ResolvedKey[] => Array.from({ length: n }, (_, i) => ({
     time: times[i]!, value: values[i]!, interpolation: interpolation[i]!, handleType: handleType[i]!,
     inHandle: handleAt(inHandle, i), outHandle: handleAt(outHandle, i),
   }));
-  return new KeyframeTrack(Object.freeze(resolved), times, values, segments);
+  return new KeyframeTrack(report, times, values, segments);
 }
 
 function refuseTime(time: number, field: string): never {
@@ -66,9 +68,10 @@ class KeyframeTrack implements Track {
   private readonly lastSegment: number;
   /** The segment found last: playback samples in order, so the next time is in it or the one after. */
   private last = 0;
+  private reported: ReadonlyArray<ResolvedKey> | null = null;
 
   constructor(
-    readonly keys: ReadonlyArray<ResolvedKey>,
+    private readonly report: () => ReadonlyArray<ResolvedKey>,
     private readonly times: Float64Array,
     values: Float64Array,
     private readonly segments: Float64Array,
@@ -79,6 +82,10 @@ class KeyframeTrack implements Track {
     this.firstValue = values[0]!;
     this.lastValue = values[n - 1]!;
     this.lastSegment = Math.max(0, n - 2);
+  }
+
+  get keys(): ReadonlyArray<ResolvedKey> {
+    return (this.reported ??= this.report());
   }
 
   evaluate(time: number): number {
