@@ -90,3 +90,5 @@ export { createTrack } from './keyframes/track';
 export type { Track } from './keyframes/track';
 export { KEY_INTERPOLATIONS, HANDLE_TYPES } from './keyframes/keys';
 export type { KeyInterpolation, HandleType, ScalarKey, ResolvedKey, Handle } from './keyframes/keys';
+export { createVec3Track } from './keyframes/vec3Track';
+export type { Vec3Track, Vec3Key, Vec3Handle } from './keyframes/vec3Track';
