@@ -1,0 +1,235 @@
+/**
+ * The keyframes section of npm run bench: createTrack's Bezier tracks side by side with
+ * three.js AnimationMixer playing the same curves (NumberKeyframeTrack with InterpolateBezier,
+ * three's own 2D Bezier interpolant, given the same control points) on a scene of Object3Ds,
+ * per track and sample. The curves are checked to be the same first (a NO fails the run and
+ * skips the timing); times are medians of interleaved rounds after warm-up
+ * (harness.compareMany). Goals are reported, never asserted.
+ */
+import {
+  AnimationClip, AnimationMixer, InterpolateBezier, NumberKeyframeTrack, Object3D, type Interpolant,
+} from 'three';
+import { createTrack, type ScalarKey, type Track } from '../src/engine/index';
+import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed } from './harness';
+
+const TRACKS = 64;
+const KEYS = 24;              // one a second: the clip lasts 23 s
+const FRAMES = 1000;          // one playback pass
+const RANDOM_SAMPLES = 1000;
+const TIME_GOAL = 2;          // three ns / ours ns per track-sample (ours at most half of three's time)
+const SAME_CURVE = 1e-5;      // of the value range: three keeps times, values and tangents in Float32Array
+const TIMING = { warmupMs: 150, roundMs: 25, rounds: 11 };
+const CONSTRUCTION_KEYS = 9984;  // 416 runs of the 24 seeded keys, end to end
+
+type Random = () => number;
+type KeySet = 'auto-clamped' | 'free';
+
+/**
+ * Seeded keys, one a second, values a random walk; 'free': handles of 0.1 to 0.5 of their
+ * interval in time with random slopes (so every segment needs the time solve, and no pair is
+ * overlong, which three would not scale), 'auto-clamped': the default handles.
+ */
+function keySet(random: Random, kind: KeySet): ScalarKey[] {
+  const keys: ScalarKey[] = [];
+  let v = 0;
+  for (let i = 0; i < KEYS; i++) {
+    v += 4 * random() - 2;
+    const key: ScalarKey = { time: i, value: v, handleType: kind };
+    if (kind === 'free') {
+      const slope = 6 * random() - 3;
+      const a = 0.1 + 0.4 * random(), b = 0.1 + 0.4 * random();
+      key.inHandle = [-a, -a * slope];
+      key.outHandle = [b, b * (6 * random() - 3)];
+    }
+    keys.push(key);
+  }
+  return keys;
+}
+
+/** three's Bezier track of our resolved keys: absolute (time, value) control points per key. */
+function threeTrack(name: string, track: Track): NumberKeyframeTrack {
+  const k = track.keys;
+  const t = new NumberKeyframeTrack(name, k.map((key) => key.time), k.map((key) => key.value), InterpolateBezier);
+  t.settings = {
+    inTangents: Float32Array.from(k.flatMap((key) => [key.time + key.inHandle[0], key.value + key.inHandle[1]])),
+    outTangents: Float32Array.from(k.flatMap((key) => [key.time + key.outHandle[0], key.value + key.outHandle[1]])),
+  };
+  return t;
+}
+
+interface Scene {
+  readonly ours: Track[];
+  readonly mixer: AnimationMixer;
+  readonly objects: Object3D[];
+  readonly interpolants: Interpolant[];
+  readonly duration: number;
+}
+
+/** TRACKS tracks of one key set, and a mixer playing the same curves onto position.x of TRACKS objects. */
+function scene(random: Random, kind: KeySet): Scene {
+  const ours = Array.from({ length: TRACKS }, () => createTrack(keySet(random, kind)));
+  const root = new Object3D();
+  const objects = ours.map((_, i) => {
+    const o = new Object3D();
+    o.name = `o${i}`;
+    root.add(o);
+    return o;
+  });
+  const tracks = ours.map((t, i) => threeTrack(`o${i}.position[x]`, t));
+  const clip = new AnimationClip('bench', -1, tracks);
+  const mixer = new AnimationMixer(root);
+  mixer.clipAction(clip).play();
+  const interpolants = tracks.map((t) => (t as unknown as { createInterpolant(): Interpolant }).createInterpolant());
+  return { ours, mixer, objects, interpolants, duration: clip.duration };
+}
+
+function met(ok: boolean): string {
+  return ok ? 'yes' : 'NO';
+}
+
+// ---------------------------------------------------------------------------------------------
+// 11. The same curves
+
+function sameCurves(scenes: ReadonlyMap<KeySet, Scene>): boolean {
+  const rows: string[][] = [];
+  let allOk = true;
+  for (const [kind, s] of scenes) {
+    let worst = 0, range = 0;
+    for (const t of s.ours) for (const k of t.keys) range = Math.max(range, Math.abs(k.value));
+    for (let f = 0; f < 4 * FRAMES; f++) {
+      const time = (f / (4 * FRAMES)) * s.duration;
+      s.mixer.setTime(time);
+      for (let i = 0; i < TRACKS; i++) worst = Math.max(worst, Math.abs(s.objects[i]!.position.x - s.ours[i]!.evaluate(time)));
+    }
+    const ok = worst <= SAME_CURVE * range;
+    allOk &&= ok;
+    rows.push([`${kind}: max |three - ours| / max |value|`, sci(worst / range), `<= ${sci(SAME_CURVE)}`, met(ok)]);
+  }
+  printGrid('11. Same curves: AnimationMixer (InterpolateBezier) onto position.x vs createTrack(keys).evaluate (correctness; a NO fails the run)', [
+    'keys', 'difference', 'bound', 'met?',
+  ], rows, [
+    `${TRACKS} tracks of ${KEYS} seeded keys, ${4 * FRAMES} times over the clip; three is given our resolved handles as absolute control points.`,
+    "three keeps times, values and tangents in Float32Array and stops its Newton solve at 1e-10: it agrees to float32's 6e-8, not to ours' rounding.",
+  ]);
+  return allOk;
+}
+
+// ---------------------------------------------------------------------------------------------
+// 12. ns per track-sample
+
+function sides(s: Scene, sampleTimes: Float64Array): Timed[] {
+  const n = sampleTimes.length, ops = n * TRACKS;
+  const { ours, mixer, objects, interpolants } = s;
+  return [
+    {
+      ops,
+      run: () => {
+        for (let f = 0; f < n; f++) mixer.setTime(sampleTimes[f]!);
+        return objects[0]!.position.x;
+      },
+    },
+    {
+      ops,
+      run: () => {
+        for (let f = 0; f < n; f++) {
+          const time = sampleTimes[f]!;
+          for (let i = 0; i < TRACKS; i++) objects[i]!.position.x = ours[i]!.evaluate(time);
+        }
+        return objects[0]!.position.x;
+      },
+    },
+    {
+      ops,
+      run: () => {
+        let acc = 0;
+        for (let f = 0; f < n; f++) {
+          const time = sampleTimes[f]!;
+          for (let i = 0; i < TRACKS; i++) acc += ours[i]!.evaluate(time);
+        }
+        return acc;
+      },
+    },
+    {
+      ops,
+      run: () => {
+        let acc = 0;
+        for (let f = 0; f < n; f++) {
+          const time = sampleTimes[f]!;
+          for (let i = 0; i < TRACKS; i++) acc += interpolants[i]!.evaluate(time)[0]!;
+        }
+        return acc;
+      },
+    },
+  ];
+}
+
+function timeTable(scenes: ReadonlyMap<KeySet, Scene>, random: Random): void {
+  const rows: string[][] = [];
+  const orderRows: string[][] = [];
+  for (const [kind, s] of scenes) {
+    const inOrder = Float64Array.from({ length: FRAMES }, (_, f) => (f / FRAMES) * s.duration);
+    const shuffled = Float64Array.from({ length: RANDOM_SAMPLES }, () => random() * s.duration);
+    const results: number[][] = [];
+    for (const [label, ts] of [['in order', inOrder], ['random order', shuffled]] as const) {
+      const [mixer, ours, bare, interpolant] = compareMany(sides(s, ts), TIMING) as [number, number, number, number];
+      results.push([ours, bare]);
+      const ratio = mixer / ours;
+      rows.push([`${kind}, ${label}`, ns(mixer), ns(ours), times(ratio), ns(bare), ns(interpolant), times(interpolant / bare),
+        `>= ${times(TIME_GOAL)}`, met(ratio >= TIME_GOAL)]);
+    }
+    orderRows.push([kind, ns(results[0]![1]!), ns(results[1]![1]!), `${(results[1]![1]! / results[0]![1]!).toFixed(2)}`]);
+  }
+  printGrid('12. ns per track-sample: AnimationMixer.setTime(t) vs each track\'s evaluate(t) written to position.x', [
+    'keys, sample order', 'three mixer', 'ours (+ write)', 'mixer/ours', 'ours evaluate', 'three interpolant', 'interp./evaluate', 'goal', 'met?',
+  ], rows, [
+    `${TRACKS} tracks bound by PropertyBinding to position.x of ${TRACKS} Object3Ds under one root, one clip, one action;`,
+    `  in order: ${FRAMES} frames over the clip (playback); random: ${RANDOM_SAMPLES} seeded times. ns = per track and sample,`,
+    `  median of ${TIMING.rounds} interleaved rounds of process CPU time after warm-up (harness.ts).`,
+    'three mixer: mixer.setTime(t) per sample (interpolate, accumulate by weight, apply through the bindings);',
+    '  ours (+ write): objects[i].position.x = tracks[i].evaluate(t), the same end effect; ours evaluate: the sum of the values;',
+    "  three interpolant: the track's BezierInterpolant.evaluate(t) alone (no mixer), three's cost of the curve itself.",
+    `goal: ours (+ write) at most half of the mixer's time, mixer/ours >= ${TIME_GOAL} (the issue measured the mixer at 152 ns).`,
+    "auto-clamped handles sit at a third of their interval (X(s) = s, no time solve); free ones need our time solve (inverse-table start, Halley steps), as three's Newton solve always runs.",
+  ]);
+  printGrid('12b. ours, in order vs random order (evaluate alone, ns per track-sample; the segment cache vs bisection over 23 segments)', [
+    'keys', 'in order', 'random', 'random / in order',
+  ], orderRows);
+}
+
+// ---------------------------------------------------------------------------------------------
+// 13. Construction
+
+function constructionTable(random: Random): void {
+  const rows: string[][] = [];
+  for (const kind of ['auto-clamped', 'free'] as const) {
+    const keys: ScalarKey[] = [];
+    for (let i = 0; i < CONSTRUCTION_KEYS / KEYS; i++) {
+      for (const k of keySet(random, kind)) keys.push({ ...k, time: k.time + i * KEYS });
+    }
+    const [ours] = compareMany([{ ops: keys.length, run: () => createTrack(keys).endTime }], { warmupMs: 100, roundMs: 40, rounds: 7 });
+    rows.push([kind, String(keys.length), ns(ours!), ns(ours! * keys.length)]);
+  }
+  printGrid(`13. Construction (information): createTrack of ${CONSTRUCTION_KEYS} keys, once per edit`, [
+    'keys', 'count', 'per key', 'whole track',
+  ], rows, [
+    'checks the keys, resolves the handles and writes the segments; a segment whose handles are not at a third also',
+    "  solves its time at 17 points for the inverse table that starts every later solve. three's tracks precompute nothing.",
+  ]);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+export function keyframesBench(): void {
+  const started = performance.now();
+  console.log('\n--- keyframes: createTrack vs three.js AnimationMixer (InterpolateBezier) ---');
+  const random = mulberry32(31);
+  const scenes = new Map<KeySet, Scene>([['auto-clamped', scene(random, 'auto-clamped')], ['free', scene(random, 'free')]]);
+  if (!sameCurves(scenes)) {
+    console.error('\nFAIL: the keyframe tracks and three.js play different curves, so no timing below would be fair.');
+    process.exitCode = 1;
+    return;
+  }
+  timeTable(scenes, mulberry32(32));
+  constructionTable(mulberry32(33));
+  console.log(`\nkeyframes section done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
+}
