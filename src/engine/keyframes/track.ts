@@ -19,8 +19,10 @@ export interface Track {
   /**
    * dvalue/dtime at `time`: on [t_k, t_k+1) that of the segment from key k, at endTime the
    * last segment's (a left limit), 0 outside the keys and on a track of one key. Finite
-   * everywhere except exactly at a key whose handle has dt 0 and dv != 0, where the curve is
-   * vertical and the value is +-Infinity (bezierSegment.ts, endSlope).
+   * everywhere, a handle of dt 0 included (the limit there, bezierSegment.ts endSlope),
+   * except exactly at a key where the curve itself is vertical, +-Infinity there: its handle
+   * has dt 0 and dv != 0 (or length 0 while the other handle reaches back to the key in time
+   * with a value of its own).
    */
   derivative(time: number): number;
   /** evaluate at every time of `times`, into out[0 .. times.length - 1]; returns out. */
@@ -29,10 +31,10 @@ export interface Track {
 
 /**
  * A track through `keys` (sorted by time, times strictly increasing and at least 1e-308
- * apart, at least one key; one key makes a constant). Each segment is constant (the first key's value held until the next
- * key), linear, or the 2D Bezier of the first key's out handle and the second key's in
- * handle, solved for its time (bezierSegment.ts); handles are resolved by their types as
- * handles.ts describes.
+ * apart, at least one key; one key makes a constant). Each segment is constant (the first
+ * key's value held until the next key), linear, or the 2D Bezier of the first key's out
+ * handle and the second key's in handle, solved for its time (bezierSegment.ts); handles
+ * are resolved by their types as handles.ts describes.
  */
 export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
   const checked = checkKeys(keys);
