@@ -85,6 +85,17 @@ export type { GlobalDeformation, GlobalDeformer } from './deform/global';
 export { applyStack, grid2DDeformer, polylineDeformer, warpDeformer } from './deform/deformer';
 export type { Deformer } from './deform/deformer';
 
+// deform/ffd: free-form deformation (Sederberg and Parry): lattices of any degree 1..16 on
+// skew axes, the trivariate Bernstein sum, cylindrical lattices
+export { bernsteinWeights, bernsteinDerivatives, MAX_DEGREE } from './deform/ffd/bernstein';
+export { createLattice, registerPoints, MIN_DIVISIONS, MAX_DIVISIONS } from './deform/ffd/lattice';
+export type { Lattice, LatticeOptions } from './deform/ffd/lattice';
+export { deformPoints, createFfd, ffdJacobian } from './deform/ffd/ffd';
+export type { Ffd } from './deform/ffd/ffd';
+export { createCylindricalLattice, createCylindricalFfd, MIN_ANGULAR, MAX_ANGULAR } from './deform/ffd/cylindrical';
+export type { CylindricalLattice, CylindricalLatticeOptions } from './deform/ffd/cylindrical';
+export { ffdDeformer, cylindricalFfdDeformer } from './deform/ffd/deformers';
+
 // keyframes: avars, a value keyed over time with Blender's F-curve conventions
 export { createTrack } from './keyframes/track';
 export type { Track } from './keyframes/track';

@@ -1,0 +1,42 @@
+/**
+ * The free-form deformations behind the one Deformer interface (deform/deformer.ts), so a
+ * lattice sits in a stack like any other deformer (the chapter's sequential composition:
+ * applyStack runs them in order, each on what the one before left). Each apply registers
+ * the positions it is given (a deformer in a stack must be a function of its input) and
+ * reads the lattice's control points as they are then, in one pass with no stored weights
+ * and no allocation beyond the control points' displacements. To deform the same vertices
+ * frame after frame, createFfd / createCylindricalFfd register once instead.
+ */
+import { requireFlatPoints, requireOut } from '../../mesh';
+import type { Deformer } from '../deformer';
+import { deformCylindricalInto, requireCylindricalLattice, type CylindricalLattice } from './cylindrical';
+import { deformInto, displacements } from './ffd';
+import { requireLattice, type Lattice } from './lattice';
+
+/** The FFD of `lattice` as a Deformer: out = positions deformed by the control points as they are now. */
+export function ffdDeformer(lattice: Lattice): Deformer {
+  requireLattice(lattice);
+  let D: Float64Array = new Float64Array(lattice.restPoints.length);
+  return {
+    apply(positions, out) {
+      requireFlatPoints(positions, 3, 'positions');
+      requireOut(out, positions.length);
+      requireLattice(lattice);
+      D = displacements(lattice, D);
+      return deformInto(lattice, D, positions, out);
+    },
+  };
+}
+
+/** The cylindrical FFD of `lattice` as a Deformer. */
+export function cylindricalFfdDeformer(lattice: CylindricalLattice): Deformer {
+  requireCylindricalLattice(lattice);
+  return {
+    apply(positions, out) {
+      requireFlatPoints(positions, 3, 'positions');
+      requireOut(out, positions.length);
+      requireCylindricalLattice(lattice);
+      return deformCylindricalInto(lattice, positions, out);
+    },
+  };
+}
