@@ -1,4 +1,4 @@
-import { createCurve, createGlobalDeformation, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
+import { createCurve, createFfd, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
 import { GALLERY, type GalleryCard } from './routes';
 
 const W = 220, H = 120;
@@ -101,6 +101,27 @@ function Picture({ kind }: { kind: GalleryCard['picture'] }) {
         <svg width={W} height={H} aria-hidden="true">
           <line x1={60} y1={108} x2={60} y2={0} className="pic-ghost" />
           {lines.map((line, i) => <path key={i} d={d(px(line))} className={i === 1 ? 'pic-curve' : 'pic-velocity'} />)}
+        </svg>
+      );
+    }
+    case 'ffd': {
+      // a flat lattice (2 x 2 cells, quadratic) with its middle point pulled up, and a grid of lines deformed through it
+      const lattice = createLattice({ origin: [20, 20, -1], axes: [[180, 0, 0], [0, 80, 0], [0, 0, 2]], divisions: [2, 2, 1] });
+      const middle = ((1 * 3 + 1) * 2) * 3;
+      for (const k of [0, 3]) lattice.controlPoints[middle + k + 1] = 2;
+      const rows: Float64Array[] = [];
+      for (let r = 0; r <= 6; r++) {
+        const line = new Float64Array(3 * 41);
+        for (let i = 0; i <= 40; i++) line.set([22 + (176 * i) / 40, 22 + (76 * r) / 6, 0], 3 * i);
+        rows.push(createFfd(lattice, line).apply(new Float64Array(line.length)));
+      }
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          {rows.map((row, i) => <path key={i} d={d(row)} className="pic-curve" />)}
+          {[0, 1, 2].flatMap((i) => [0, 1, 2].map((j) => {
+            const p = ((i * 3 + j) * 2) * 3;
+            return <circle key={`${i}${j}`} cx={lattice.controlPoints[p]} cy={lattice.controlPoints[p + 1]} r={3.5} className="pic-key" />;
+          }))}
         </svg>
       );
     }

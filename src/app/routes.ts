@@ -29,7 +29,7 @@ export interface GalleryCard {
   /** The route it opens. */
   readonly href: string;
   /** Which picture to draw (drawn in code from the engine: see Gallery.tsx). */
-  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform';
+  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd';
 }
 
 export const GALLERY: readonly GalleryCard[] = [
@@ -45,4 +45,6 @@ export const GALLERY: readonly GalleryCard[] = [
     sentence: 'Frenet frames flip; rotation-minimizing frames, head up and a center of interest do not. Fly the helix and see.' },
   { id: 'deform', title: 'Deformers', picture: 'deform', href: '#/deform',
     sentence: 'Taper, twist and bend a whole mesh along an axis (Barr), pull one vertex and let it fade over its neighbours, stack them and key them over time.' },
+  { id: 'ffd', title: 'Free-form deformation', picture: 'ffd', href: '#/ffd',
+    sentence: 'Drop a lattice round a mesh and drag its control points: the mesh follows smoothly (Sederberg and Parry). Box-select, mirror, key the lattice.' },
 ];

@@ -1,4 +1,4 @@
-import { addDeformer, addMesh, defaultDeformer } from './commands/deform';
+import { addDeformer, addMesh, defaultDeformer, setDeformerNumbers } from './commands/deform';
 import { keyField } from './commands/track';
 import { baseMesh, boundsOf } from './evaluate/mesh';
 import { PROJECT_VERSION, type MeshSource, type Project } from './schema/index';
@@ -34,5 +34,39 @@ export function deformSampleProject(): Project {
   const rate = bend.kind === 'bend' ? bend.rate : 0;
   for (const [timeSec, value] of [[0, 0], [2, 180]] as const) project = keyField(project, { collection: 'deformers', recordId: twistId, field: 'angleMaxDeg' }, timeSec, value).project;
   for (const [timeSec, value] of [[0, 0], [4, rate]] as const) project = keyField(project, { collection: 'deformers', recordId: bendId, field: 'rate' }, timeSec, value).project;
+  return project;
+}
+
+/**
+ * The FFD workspace's sample, the chapter's sequential example: a lattice bulges the middle
+ * of the tube (its inner points pushed out from the axis, the bulge growing over the first
+ * two seconds), then a bend curls the top: two deformations, one after the other.
+ */
+export function ffdSampleProject(): Project {
+  let project = meshProject('Bulge then bend');
+  const meshId = Object.keys(project.meshes)[0]!;
+  const bounds = boundsOf(baseMesh(project.meshes[meshId]!.source).positions);
+  const lattice = addDeformer(project, meshId, { ...defaultDeformer('lattice', bounds), name: 'Bulge' } as ReturnType<typeof defaultDeformer>);
+  project = lattice.project;
+  const id = lattice.deformerId!;
+  const d = project.deformers[id]!;
+  if (d.kind !== 'lattice') throw new Error('not a lattice');
+  const [l, m, n] = d.divisions;
+  const centre = [(bounds.min[0] + bounds.max[0]) / 2, 0, (bounds.min[2] + bounds.max[2]) / 2];
+  // the points of the two middle layers along y pushed out to 1.8 times their distance from the axis
+  const bulge: Array<readonly [string, number]> = [];
+  for (let i = 0; i <= l; i++) {
+    for (let j = 1; j < m; j++) {
+      for (let k = 0; k <= n; k++) {
+        const index = (i * (m + 1) + j) * (n + 1) + k;
+        for (const c of [0, 2]) bulge.push([`points.${3 * index + c}`, centre[c]! + 1.8 * (d.points[3 * index + c]! - centre[c]!)]);
+      }
+    }
+  }
+  // keyed: at rest at 0 s, bulged at 2 s
+  for (const [field] of bulge) project = keyField(project, { collection: 'deformers', recordId: id, field }, 0, (project.deformers[id] as typeof d).points[Number(field.split('.')[1])]!).project;
+  project = setDeformerNumbers(project, id, bulge, 2);
+  const bend = defaultDeformer('bend', bounds);
+  project = addDeformer(project, meshId, bend).project;
   return project;
 }

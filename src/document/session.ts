@@ -10,6 +10,8 @@ export interface Selection {
   readonly recordId: Id;
   readonly part?: string;
   readonly keyId: Id | null;
+  /** More than one item of `part` at once (a lattice's control points, by index), when the family selects many. */
+  readonly items?: readonly number[];
 }
 
 /** The transport: where the playhead is and whether it runs. */
@@ -113,5 +115,7 @@ export class EditorSession {
 }
 
 function sameSelection(a: Selection, b: Selection): boolean {
-  return a.family === b.family && a.recordId === b.recordId && a.part === b.part && a.keyId === b.keyId;
+  const itemsA = a.items ?? [], itemsB = b.items ?? [];
+  return a.family === b.family && a.recordId === b.recordId && a.part === b.part && a.keyId === b.keyId
+    && itemsA.length === itemsB.length && itemsA.every((x, i) => x === itemsB[i]);
 }

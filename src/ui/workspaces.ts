@@ -1,4 +1,4 @@
-import { deformSampleProject, meshProject, sampleProject } from '../document/index';
+import { deformSampleProject, ffdSampleProject, meshProject, sampleProject } from '../document/index';
 import type { Workspace } from './shell/workspace';
 
 /**
@@ -18,6 +18,14 @@ export const WORKSPACES = {
     label: 'Deformers: warp, taper, twist, bend, 2D grid, polyline',
     families: ['deform'],
     sampleProject: deformSampleProject,
+    emptyProject: () => meshProject('Untitled'),
+    defaultTab: 'profiles',
+  },
+  ffd: {
+    id: 'ffd',
+    label: 'Free-form deformation: lattices',
+    families: ['deform'],
+    sampleProject: ffdSampleProject,
     emptyProject: () => meshProject('Untitled'),
     defaultTab: 'profiles',
   },

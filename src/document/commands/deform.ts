@@ -1,6 +1,6 @@
 import { nextId, type Id } from '../ids';
-import { planeAxes, type Bounds, type DeformerDoc, type DeformerKind, type MeshDoc, type MeshSource, type Project } from '../schema/index';
-import { withFieldValue } from '../schema/fields';
+import { planeAxes, type Bounds, type DeformerDoc, type DeformerKind, type MeshDoc, type MeshSource, type Project, type Vec3 } from '../schema/index';
+import { withFieldValue, withFieldValues } from '../schema/fields';
 import { updateRecord } from './records';
 import { removeTracksOf, setAnimatedField } from './track';
 
@@ -80,6 +80,25 @@ export function setDeformerNumber(project: Project, deformerId: Id, field: strin
   return updateRecord(project, 'deformers', deformerId, (d) => withFieldValue(d, field, value));
 }
 
+/**
+ * Sets many numbers of one deformer at once (a drag of several lattice points): the ones
+ * with tracks are keyed at `timeSec`, the rest written in one new record (one copy of each
+ * list, however many of its numbers change).
+ */
+export function setDeformerNumbers(project: Project, deformerId: Id, changes: ReadonlyArray<readonly [field: string, value: number]>, timeSec: number): Project {
+  const record = project.deformers[deformerId];
+  if (!record) return project;
+  let next = project;
+  const plain: Array<readonly [string, number]> = [];
+  for (const [field, value] of changes) {
+    const keyed = setAnimatedField(next, { collection: 'deformers', recordId: deformerId, field }, value, timeSec);
+    if (keyed) next = keyed;
+    else plain.push([field, value]);
+  }
+  if (plain.length === 0) return next;
+  return updateRecord(next, 'deformers', deformerId, (d) => withFieldValues(d, plain));
+}
+
 /** Changes fields of a deformer that are not animated (its axis, plane, seeds, divisions); the edit returns the record. */
 export function updateDeformer(project: Project, deformerId: Id, edit: (deformer: DeformerDoc) => DeformerDoc): Project {
   return updateRecord(project, 'deformers', deformerId, edit);
@@ -87,7 +106,7 @@ export function updateDeformer(project: Project, deformerId: Id, edit: (deformer
 
 /** Human names of the kinds, for the add menu and the stack. */
 export const DEFORMER_LABELS: Record<DeformerKind, string> = {
-  taper: 'Taper', twist: 'Twist', bend: 'Bend', warp: 'Warp', grid: '2D grid', polyline: 'Polyline (skeleton)',
+  taper: 'Taper', twist: 'Twist', bend: 'Bend', warp: 'Warp', grid: '2D grid', polyline: 'Polyline (skeleton)', lattice: 'Lattice (FFD)',
 };
 
 /**
@@ -121,6 +140,15 @@ export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): N
       const divisions: [number, number] = [3, 3];
       return { kind, name, enabled, plane: 'xy', origin, size, divisions, points: gridRestPoints(origin, size, divisions) };
     }
+    case 'lattice': {
+      // a box a little larger than the mesh, 3 x 3 x 3 cells (4 x 4 x 4 points, cubic Bernstein)
+      const pad = [0, 1, 2].map((i) => 0.05 * Math.max(1e-3, bounds.max[i]! - bounds.min[i]!));
+      const origin: Vec3 = [0, 1, 2].map((i) => bounds.min[i]! - pad[i]!) as Vec3;
+      const size = [0, 1, 2].map((i) => bounds.max[i]! - bounds.min[i]! + 2 * pad[i]!);
+      const axes: [Vec3, Vec3, Vec3] = [[size[0]!, 0, 0], [0, size[1]!, 0], [0, 0, size[2]!]];
+      const divisions: [number, number, number] = [3, 3, 3];
+      return { kind, name, enabled, origin, axes, divisions, points: latticeRestPoints(origin, axes, divisions) };
+    }
     case 'polyline': {
       const [, ay] = planeAxes('xy');
       const x = (bounds.min[0] + bounds.max[0]) / 2;
@@ -130,9 +158,80 @@ export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): N
   }
 }
 
+/** A lattice's rest points P0 + i/l S + j/m T + k/n U, 3 numbers each, in the contract's order (i (m + 1) + j)(n + 1) + k. */
+export function latticeRestPoints(origin: readonly number[], axes: readonly (readonly number[])[], [l, m, n]: readonly [number, number, number]): number[] {
+  const points: number[] = [];
+  for (let i = 0; i <= l; i++) {
+    for (let j = 0; j <= m; j++) {
+      for (let k = 0; k <= n; k++) {
+        for (let c = 0; c < 3; c++) points.push(origin[c]! + (i / l) * axes[0]![c]! + (j / m) * axes[1]![c]! + (k / n) * axes[2]![c]!);
+      }
+    }
+  }
+  return points;
+}
+
 /** The rest points of a grid (row by row, 2 numbers each), as createGrid2D lays them. */
 export function gridRestPoints(origin: readonly [number, number], size: readonly [number, number], [nx, ny]: readonly [number, number]): number[] {
   const points: number[] = [];
   for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) points.push(origin[0] + (size[0] * i) / nx, origin[1] + (size[1] * j) / ny);
   return points;
+}
+
+type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' }>;
+
+/** The session view setting that turns mirror editing of lattice points on. */
+export const LATTICE_MIRROR_VIEW = 'lattice.mirror';
+
+/** Edits a lattice deformer; any other record stays as it is. */
+function updateLattice(project: Project, deformerId: Id, edit: (d: LatticeDoc) => LatticeDoc): Project {
+  return updateRecord(project, 'deformers', deformerId, (d) => (d.kind === 'lattice' ? edit(d) : d));
+}
+
+/**
+ * Binds the lattice anew with l, m, n divisions (its control points back at rest: the
+ * moves of the old lattice have no meaning on the new one), as Blender's lattice resolution.
+ */
+export function setLatticeDivisions(project: Project, deformerId: Id, divisions: readonly [number, number, number]): Project {
+  return updateLattice(project, deformerId, (d) => {
+    const next: [number, number, number] = [divisions[0], divisions[1], divisions[2]];
+    if (next.every((x, i) => x === d.divisions[i])) return d;
+    return { ...d, divisions: next, points: latticeRestPoints(d.origin, d.axes, next) };
+  });
+}
+
+/** Fits the lattice around `bounds` (5 % larger), turned `turnDeg` about the vertical through their centre, its points at rest. */
+export function fitLattice(project: Project, deformerId: Id, bounds: Bounds, turnDeg = 0): Project {
+  return updateLattice(project, deformerId, (d) => {
+    const fitted = defaultDeformer('lattice', bounds) as Omit<LatticeDoc, 'id'>;
+    const a = (turnDeg * Math.PI) / 180, c = Math.cos(a), s = Math.sin(a);
+    const center = [0, 1, 2].map((i) => (bounds.min[i]! + bounds.max[i]!) / 2);
+    // x and z turned about +y (right-handed), about the centre
+    const turn = (v: readonly number[], point: boolean): Vec3 => {
+      const x = v[0]! - (point ? center[0]! : 0), z = v[2]! - (point ? center[2]! : 0);
+      return [c * x + s * z + (point ? center[0]! : 0), v[1]!, -s * x + c * z + (point ? center[2]! : 0)];
+    };
+    const origin = turn(fitted.origin, true);
+    const axes = fitted.axes.map((axis) => turn(axis, false)) as [Vec3, Vec3, Vec3];
+    return { ...d, origin, axes, points: latticeRestPoints(origin, axes, d.divisions) };
+  });
+}
+
+/** The lattice's control points `indices` back at rest (keyed where animated). */
+export function resetLatticePoints(project: Project, deformerId: Id, indices: readonly number[], timeSec: number): Project {
+  const d = project.deformers[deformerId];
+  if (d?.kind !== 'lattice') return project;
+  const rest = latticeRestPoints(d.origin, d.axes, d.divisions);
+  return setDeformerNumbers(project, deformerId, indices.flatMap((i) => [0, 1, 2].map((c) => [`points.${3 * i + c}`, rest[3 * i + c]!] as const)), timeSec);
+}
+
+/**
+ * The control point mirrored across the lattice's middle plane in its first axis (i <-> l - i),
+ * for mirror editing: moving point (i, j, k) by (dx, dy, dz) along the lattice's own frame
+ * moves (l - i, j, k) by (-dx, dy, dz).
+ */
+export function mirroredLatticePoint(divisions: readonly [number, number, number], index: number): number {
+  const [l, m, n] = divisions;
+  const k = index % (n + 1), j = Math.floor(index / (n + 1)) % (m + 1), i = Math.floor(index / ((n + 1) * (m + 1)));
+  return ((l - i) * (m + 1) + j) * (n + 1) + k;
 }

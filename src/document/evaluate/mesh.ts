@@ -1,6 +1,7 @@
 import {
-  createGlobalDeformation, createGrid2D, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer, vertexNormals,
-  type Deformer, type GlobalDeformation, type GlobalDeformer, type TriangleMesh, type Warp,
+  createFfd, createGlobalDeformation, createGrid2D, createLattice, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer,
+  registerPoints, vertexNormals,
+  type Deformer, type GlobalDeformation, type GlobalDeformer, type Lattice, type TriangleMesh, type Warp,
 } from '../../engine/index';
 import { sampleMesh } from '../meshes/samples';
 import { withFieldValue } from '../schema/fields';
@@ -84,6 +85,39 @@ function permute(source: Float64Array, [a, b, c]: readonly [number, number, numb
   return out;
 }
 
+interface BoundLattice {
+  readonly lattice: Lattice;
+  readonly ffd: { apply(out: Float64Array): Float64Array };
+  /** How many of the points bound lie outside the lattice (they keep their place). */
+  readonly outside: number;
+}
+
+function bindLattice(origin: readonly number[], axes: readonly (readonly number[])[], divisions: readonly [number, number, number], positions: Float64Array): BoundLattice {
+  const lattice = createLattice({ origin, axes: [axes[0]!, axes[1]!, axes[2]!], divisions: [...divisions] });
+  const stu = registerPoints(lattice, positions);
+  let outside = 0;
+  for (let i = 0; i < stu.length; i += 3) {
+    const a = stu[i]!, b = stu[i + 1]!, c = stu[i + 2]!;
+    if (a < 0 || a > 1 || b < 0 || b > 1 || c < 0 || c > 1) outside++;
+  }
+  return { lattice, ffd: createFfd(lattice, positions), outside };
+}
+
+/** A lattice bound to the rest mesh, once per (mesh, origin, axes, divisions): dragging its points re-registers nothing. */
+const latticeOnRest = memoize((base: TriangleMesh, origin: readonly number[], axes: readonly (readonly number[])[], divisions: readonly [number, number, number]): BoundLattice =>
+  bindLattice(origin, axes, divisions, base.positions));
+
+/** How many vertices of the mesh, as they reach lattice `d`, lie outside it (for a first-in-stack lattice; null otherwise). */
+export function verticesOutsideLattice(mesh: EvaluatedMesh, d: Extract<DeformerDoc, { kind: 'lattice' }>): number | null {
+  if (mesh.deformersAt(0).find((x) => x.enabled)?.id !== d.id) return null;
+  try {
+    return latticeOnRest(mesh.base, d.origin, d.axes, d.divisions).outside;
+  } catch (error) {
+    if (error instanceof InvalidInputError) return null;
+    throw error;
+  }
+}
+
 /** The deformer as the engine's Deformer over 3D positions (2D ones on their plane, the third axis kept). */
 function engineDeformer(d: DeformerDoc, base: TriangleMesh): Deformer {
   switch (d.kind) {
@@ -100,6 +134,17 @@ function engineDeformer(d: DeformerDoc, base: TriangleMesh): Deformer {
     }
     case 'polyline':
       return onPlane(d.plane, polylineDeformer(Float64Array.from(d.rest), Float64Array.from(d.points)));
+    case 'lattice': {
+      // registered against what reaches it: the rest mesh when it comes first (registration
+      // kept across edits of its points), whatever the deformers before it made otherwise
+      return {
+        apply(positions, out) {
+          const bound = positions === base.positions ? latticeOnRest(base, d.origin, d.axes, d.divisions) : bindLattice(d.origin, d.axes, d.divisions, positions);
+          bound.lattice.controlPoints.set(d.points);
+          return bound.ffd.apply(out);
+        },
+      };
+    }
     default:
       throw new Error(`not a local deformer: ${d.kind}`);
   }
@@ -173,6 +218,8 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
     if (last && last.timeSec === t) return last;
     p.set(base.positions);
     np.set(restNormalsOf(base));
+    // until a deformer has moved them, the positions are the rest mesh's (a lattice first in the stack keeps its registration)
+    let input: Float64Array = base.positions;
     // normals by J^-T through the global deformers; a local deformer (warp, grid, polyline) moves
     // vertices with no Jacobian of its own, so the normals are made again from the faces after it
     let normalsValid = true;
@@ -185,12 +232,13 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
           if (!normalsValid) np.set(vertexNormals({ positions: p, indices: base.indices }));
           normalsValid = runGlobal(step);
         } else {
-          step.deformer.apply(p, q);
+          step.deformer.apply(input, q);
           nq.set(np);
           normalsValid = false;
         }
         for (let i = 0; i < n; i++) if (!Number.isFinite(q[i]!)) throw new InvalidInputError(d.kind, 'would move a vertex to infinity');
         [p, q, np, nq] = [q, p, nq, np];
+        input = p;
       } catch (error) {
         if (!(error instanceof InvalidInputError)) throw error;
         problems[d.id] = error.message;

@@ -80,7 +80,29 @@ const polyline = z.object({
   if (p.points.length !== p.rest.length) ctx.addIssue({ code: 'custom', path: ['points'], message: `must hold as many points as rest (${p.rest.length / 2}), got ${p.points.length / 2}` });
 });
 
-export const deformerSchema = z.discriminatedUnion('kind', [taper, twist, bend, warp, grid, polyline]).superRefine((d, ctx) => {
+/** The most divisions a lattice axis may have (the degree of its Bernstein polynomials). */
+export const MAX_LATTICE_DIVISIONS = 6;
+
+const lattice = z.object({
+  ...base, kind: z.literal('lattice'),
+  /** Sederberg and Parry's P0 and the lattice's three edges S, T, U (not necessarily orthogonal, never coplanar). */
+  origin: vec3, axes: z.tuple([vec3, vec3, vec3]),
+  /** l, m, n: the lattice has (l + 1)(m + 1)(n + 1) control points. */
+  divisions: z.tuple([count(MAX_LATTICE_DIVISIONS), count(MAX_LATTICE_DIVISIONS), count(MAX_LATTICE_DIVISIONS)]),
+  /** The control points as moved, 3 numbers each, point (i, j, k) at index (i (m + 1) + j)(n + 1) + k. */
+  points: z.array(finite),
+}).superRefine((d, ctx) => {
+  const [l, m, n] = d.divisions;
+  const expected = 3 * (l + 1) * (m + 1) * (n + 1);
+  if (d.points.length !== expected) ctx.addIssue({ code: 'custom', path: ['points'], message: `must hold ${expected / 3} points (3 numbers each) for a ${l} x ${m} x ${n} lattice, got ${d.points.length} numbers` });
+  const [s, t, u] = d.axes;
+  // S . (T x U): the volume the axes span, 0 when they are coplanar
+  const volume = s[0] * (t[1] * u[2] - t[2] * u[1]) - s[1] * (t[0] * u[2] - t[2] * u[0]) + s[2] * (t[0] * u[1] - t[1] * u[0]);
+  const scale = Math.hypot(...s) * Math.hypot(...t) * Math.hypot(...u);
+  if (!(Math.abs(volume) > 1e-9 * scale) || scale === 0) ctx.addIssue({ code: 'custom', path: ['axes'], message: 'must not be coplanar (S, T and U must span a volume)' });
+});
+
+export const deformerSchema = z.discriminatedUnion('kind', [taper, twist, bend, warp, grid, polyline, lattice]).superRefine((d, ctx) => {
   if ((d.kind === 'taper' || d.kind === 'twist') && !(d.zMax > d.zMin)) ctx.addIssue({ code: 'custom', path: ['zMax'], message: 'must be greater than zMin' });
   if (d.kind === 'bend') {
     if (!(d.yMax > d.yMin)) ctx.addIssue({ code: 'custom', path: ['yMax'], message: 'must be greater than yMin' });

@@ -22,3 +22,25 @@ export function withFieldValue<T extends object>(record: T, field: string, value
   list[Number(index)] = value;
   return { ...record, [name]: list };
 }
+
+/** `record` with every (field, value) of `changes` set (each list copied once); the same record when none changes. */
+export function withFieldValues<T extends object>(record: T, changes: ReadonlyArray<readonly [string, number]>): T {
+  const source = record as Record<string, unknown>;
+  const copies = new Map<string, unknown[]>();
+  let next: Record<string, unknown> | null = null;
+  for (const [field, value] of changes) {
+    const current = fieldValue(record, field);
+    if (current === undefined || Object.is(current, value)) continue;
+    next ??= { ...source };
+    const [name, index] = field.split('.') as [string, string | undefined];
+    if (index === undefined) {
+      next[name] = value;
+      continue;
+    }
+    let list = copies.get(name);
+    if (!list) copies.set(name, (list = (source[name] as unknown[]).slice()));
+    list[Number(index)] = value;
+    next[name] = list;
+  }
+  return (next ?? record) as T;
+}

@@ -6,6 +6,7 @@ import {
 import { cancelDragOnEscape } from '../escape';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
+import { boxSelect, wasClick } from '../boxSelect';
 import { regionOf } from './deformRegion';
 
 /** The tool that picks warp seeds and drags them (the deform family's). */
@@ -62,72 +63,25 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
   // B and then a drag picks every vertex inside the box (Shift adds them), as Blender's box select
   let pressed: { x: number; y: number } | null = null;
   const canvas = scene.renderer.domElement;
-  let boxArmed = false;
-  let box: { x0: number; y0: number; element: HTMLDivElement } | null = null;
-  const onKey = (event: KeyboardEvent) => {
-    const target = event.target as HTMLElement | null;
-    if (event.key.toLowerCase() !== 'b' || event.ctrlKey || event.metaKey || event.altKey || tool !== WARP_TOOL || selected?.kind !== 'warp') return;
-    if (target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')) return;
-    boxArmed = true;
-    canvas.style.cursor = 'crosshair';
-  };
-  window.addEventListener('keydown', onKey);
-  const localPx = (event: PointerEvent) => {
-    const r = canvas.getBoundingClientRect();
-    return [event.clientX - r.left, event.clientY - r.top] as const;
-  };
-  const onBoxMove = (event: PointerEvent) => {
-    if (!box) return;
-    const [x, y] = localPx(event);
-    Object.assign(box.element.style, {
-      left: `${Math.min(x, box.x0)}px`, top: `${Math.min(y, box.y0)}px`, width: `${Math.abs(x - box.x0)}px`, height: `${Math.abs(y - box.y0)}px`,
-    });
-  };
-  const endBox = (event: PointerEvent) => {
-    if (!box) return;
-    const [x, y] = localPx(event);
-    const [left, right, top, bottom] = [Math.min(x, box.x0), Math.max(x, box.x0), Math.min(y, box.y0), Math.max(y, box.y0)];
-    box.element.remove();
-    box = null;
-    boxArmed = false;
-    canvas.style.cursor = '';
-    scene.setOrbitEnabled(true);
-    canvas.removeEventListener('pointermove', onBoxMove);
+  const stopBox = boxSelect(scene, () => tool === WARP_TOOL && selected?.kind === 'warp', (rect, additive) => {
     const warp = selected;
     const shown = evaluatedMesh?.deformedAt(timeSec);
-    if (warp?.kind !== 'warp' || !shown || right - left < 2 || bottom - top < 2) return;
+    if (warp?.kind !== 'warp' || !shown) return;
     const p = shown.positions, at = new THREE.Vector3();
     const inside: number[] = [];
     for (let v = 0; v < p.length / 3; v++) {
       scene.toCanvasPx(p[3 * v]!, p[3 * v + 1]!, p[3 * v + 2]!, at);
-      if (at.x >= left && at.x <= right && at.y >= top && at.y <= bottom && at.z <= 1) inside.push(v);
+      if (at.x >= rect.left && at.x <= rect.right && at.y >= rect.top && at.y <= rect.bottom && at.z <= 1) inside.push(v);
     }
     if (inside.length === 0) return;
-    const seedsNow = event.shiftKey ? [...new Set([...warp.seeds, ...inside])] : inside;
+    const seedsNow = additive ? [...new Set([...warp.seeds, ...inside])] : inside;
     store.apply(`Seeds of ${warp.name}: ${seedsNow.length} vertices`, (q) => updateDeformer(q, warp.id, (d) => (d.kind === 'warp' ? { ...d, seeds: seedsNow } : d)));
-  };
-  const onPointerDown = (event: PointerEvent) => {
-    pressed = event.button === 0 ? { x: event.clientX, y: event.clientY } : null;
-    if (!boxArmed || event.button !== 0) return;
-    const [x0, y0] = localPx(event);
-    const element = document.createElement('div');
-    element.className = 'box-select';
-    element.dataset.testid = 'box-select';
-    Object.assign(element.style, { position: 'absolute', left: `${x0}px`, top: `${y0}px`, width: '0px', height: '0px', pointerEvents: 'none' });
-    canvas.parentElement?.append(element);
-    box = { x0, y0, element };
-    scene.setOrbitEnabled(false);
-    canvas.setPointerCapture(event.pointerId);
-    canvas.addEventListener('pointermove', onBoxMove);
-  };
+  });
+  const onPointerDown = (event: PointerEvent) => { pressed = event.button === 0 ? { x: event.clientX, y: event.clientY } : null; };
   const onPointerUp = (event: PointerEvent) => {
     const start = pressed;
     pressed = null;
-    if (box) {
-      endBox(event);
-      return;
-    }
-    if (!start || Math.hypot(event.clientX - start.x, event.clientY - start.y) > 4) return;
+    if (!wasClick(start, event)) return;
     if (tool !== WARP_TOOL || selected?.kind !== 'warp' || !evaluatedMesh) return;
     const hit = scene.pointerRay(event.clientX, event.clientY).intersectObject(mesh, false)[0];
     if (!hit?.face) return;
@@ -303,9 +257,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
     },
     dispose() {
       stopEscape();
-      window.removeEventListener('keydown', onKey);
-      canvas.removeEventListener('pointermove', onBoxMove);
-      box?.element.remove();
+      stopBox();
       canvas.removeEventListener('pointerdown', onPointerDown);
       canvas.removeEventListener('pointerup', onPointerUp);
       for (const gizmo of [...axisGizmos, pullGizmo]) scene.showGizmo(gizmo, null);

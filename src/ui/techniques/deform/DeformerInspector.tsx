@@ -6,6 +6,7 @@ import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editor
 import { KeyButton } from '../../kit/KeyButton';
 import { NumberField } from '../../kit/NumberField';
 import { NUMBER_SPECS, numberOf, tryDeformerNumber } from './fields';
+import { LatticeInspector } from './LatticeInspector';
 
 /** Typed, scrubbed and keyed values of the selected deformer, as they are at the playhead. */
 export function DeformerInspector({ deformer, problem }: { deformer: DeformerDoc; problem: string | null }) {
@@ -72,6 +73,7 @@ export function DeformerInspector({ deformer, problem }: { deformer: DeformerDoc
           </button>
         </div>
       )}
+      {now.kind === 'lattice' && <LatticeInspector lattice={now} />}
       {(deformer.kind === 'grid' || deformer.kind === 'polyline') && (
         <div className="inspector-row muted">Drag the {deformer.kind === 'grid' ? 'grid\'s points' : 'skeleton\'s points'} in the 2D view tab; the mesh follows on its {deformer.plane} plane.</div>
       )}

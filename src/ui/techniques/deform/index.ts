@@ -1,4 +1,5 @@
 import { removeDeformer } from '../../../document/index';
+import { latticeLayer } from '../../../preview/layers/lattice';
 import { meshLayer } from '../../../preview/layers/mesh';
 import type { TechniqueFamily } from '../../kit/family';
 import { Deform2DPanel } from './Deform2DPanel';
@@ -16,9 +17,9 @@ export const deformFamily: TechniqueFamily = {
     { id: 'profiles', slot: 'tab', title: () => 'Profiles', component: ProfilePanel },
     { id: 'plane', slot: 'tab', title: () => '2D view', component: Deform2DPanel },
   ],
-  previewLayers: [meshLayer],
+  previewLayers: [meshLayer, latticeLayer],
   previewHint: WarpHint,
-  previewLegend: 'orange planes: the selected deformer\'s region (drag the arrows)',
+  previewLegend: 'orange: the selected deformer (drag its arrows; a lattice\'s points: click, Shift+click, B for a box)',
   selectionParts: ['deformers'],
   shortcuts: [
     { key: 'w', description: 'Warp tool: pick the seed vertex and pull it', run: ({ session }) => session.setTool(session.tool === 'warp' ? 'none' : 'warp') },

@@ -1,0 +1,76 @@
+import { createHash } from 'node:crypto';
+import { expect, test, type Page } from '@playwright/test';
+import { canvasImage, redPixel, shoot } from './helpers';
+
+async function openFfd(page: Page): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto('/#/ffd');
+  await expect(page.getByTestId('deformer-stack')).toBeVisible();
+  await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100);
+  await page.waitForTimeout(300);
+  expect(errors).toEqual([]);
+}
+
+async function picture(page: Page): Promise<string> {
+  return createHash('sha1').update(await canvasImage(page)).digest('hex');
+}
+
+test.describe('ffd', () => {
+  test('the sample bulges the tube with a keyed lattice, then bends it; selecting the lattice shows its points', async ({ page }) => {
+    await openFfd(page);
+    await expect(page.locator('[data-testid^=stack-row-]')).toHaveCount(2);
+    const atRest = await picture(page);
+    await page.getByTestId('frame').fill('48');
+    await page.getByTestId('frame').press('Enter');
+    await expect.poll(() => picture(page)).not.toBe(atRest);
+    await page.getByTestId('stack-row-0').click();
+    await expect(page.getByTestId('lattice-selection')).toContainText('No point selected');
+    await shoot(page, '50-ffd-sample');
+  });
+
+  test('select all, nudge, reset and undo; B and a box select points; the gizmo drags them, one undo step', async ({ page }) => {
+    await openFfd(page);
+    await page.getByTestId('stack-row-0').click();
+    await page.getByRole('button', { name: 'All', exact: true }).click();
+    await expect(page.getByTestId('lattice-selection')).toContainText('64 of 64 points selected');
+    const start = await picture(page);
+    await page.getByTestId('lattice-nudge-x-plus').click();
+    await expect.poll(() => picture(page)).not.toBe(start);
+    await page.keyboard.press('Control+z');
+    await expect.poll(() => picture(page)).toBe(start);
+
+    await page.getByTestId('view-front').click();
+    const canvas = (await page.getByTestId('preview-canvas').boundingBox())!;
+    await page.getByRole('button', { name: 'None', exact: true }).click();
+    await page.keyboard.press('b');
+    await page.mouse.move(canvas.x + canvas.width / 2 - 200, canvas.y + 20);
+    await page.mouse.down();
+    await page.mouse.move(canvas.x + canvas.width / 2 + 200, canvas.y + canvas.height / 2, { steps: 5 });
+    await page.mouse.up();
+    await expect(page.getByTestId('lattice-selection')).toContainText(/\d+ of 64 points selected/);
+    const front = await picture(page);
+    await expect.poll(() => redPixel(page, 'preview-canvas')).not.toBeNull();
+    const arrow = (await redPixel(page, 'preview-canvas'))!;
+    await page.mouse.move(arrow.x, arrow.y);
+    await page.mouse.down();
+    await page.mouse.move(arrow.x + 60, arrow.y, { steps: 8 });
+    await page.mouse.up();
+    await expect.poll(() => picture(page)).not.toBe(front);
+    await shoot(page, '51-ffd-dragged');
+    await page.keyboard.press('Control+z');
+    await expect.poll(() => picture(page)).toBe(front);
+  });
+
+  test('a new lattice on a plain mesh: l, m, n rebind it; fitting it again brings the points back', async ({ page }) => {
+    await openFfd(page);
+    await page.getByTestId('new').click();
+    await page.getByTestId('add-deformer').selectOption('lattice');
+    await expect(page.getByTestId('lattice-selection')).toContainText('No point selected');
+    await page.getByTestId('lattice-l').fill('2');
+    await page.getByTestId('lattice-l').press('Enter');
+    await expect(page.getByTestId('deformer-inspector')).toContainText('48 points');
+    await page.getByTestId('lattice-fit').click();
+    await expect(page.getByTestId('lattice-outside')).toHaveCount(0);
+  });
+});

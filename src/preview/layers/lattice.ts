@@ -1,0 +1,182 @@
+import * as THREE from 'three';
+import {
+  deformerAt, LATTICE_MIRROR_VIEW, mirroredLatticePoint, setDeformerNumbers,
+  type DeformerDoc, type EvaluatedProject, type Id, type SessionState,
+} from '../../document/index';
+import { boxSelect, wasClick } from '../boxSelect';
+import { cancelDragOnEscape } from '../escape';
+import type { LayerContext, PreviewLayer } from '../layer';
+import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
+
+type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' }>;
+
+/** The selection part a lattice's control points are selected under (`items`: their indices). */
+export const LATTICE_POINTS = 'lattice-points';
+
+const POINT = new THREE.Color(0xe8e8e8), PICKED = new THREE.Color(PREVIEW_COLORS.selected);
+
+/** Index of control point (i, j, k) of an l x m x n lattice, the contract's order. */
+const at = (m: number, n: number, i: number, j: number, k: number) => (i * (m + 1) + j) * (n + 1) + k;
+
+/**
+ * The selected lattice in 3D (Sederberg and Parry's FFD): its lines and control points as
+ * they are at the playhead, drawn through the mesh; a click picks a point (Shift toggles it),
+ * B and a drag box-selects, and a gizmo at the selection's centre moves every selected point
+ * together (one undo step a drag; Escape puts them back; keyed where animated).
+ */
+export function latticeLayer({ scene, store, session }: LayerContext): PreviewLayer {
+  const lines = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.selected, transparent: true, opacity: 0.7, depthTest: false }));
+  const points = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ size: 10, sizeAttenuation: false, vertexColors: true, depthTest: false }));
+  lines.renderOrder = 2;
+  points.renderOrder = 3;
+  const handle = new THREE.Object3D();
+  scene.scene.add(lines, points, handle);
+  let lattice: LatticeDoc | null = null;
+  let picked: readonly number[] = [];
+  let mirror = false;
+  let timeSec = 0;
+  let drag: { from: THREE.Vector3; start: readonly number[] } | null = null;
+  let handlers: GizmoHandlers<THREE.Vector3> | null = null;
+  const gizmo = scene.makeGizmo('translate', () => handlers, () => handle.position.clone());
+  const stopEscape = cancelDragOnEscape(store, () => drag !== null, () => { drag = null; });
+
+  const select = (items: readonly number[]) => {
+    if (!lattice) return;
+    session.select({ family: 'deform', recordId: lattice.id, part: LATTICE_POINTS, keyId: null, items: [...new Set(items)].sort((a, b) => a - b) });
+  };
+  const canvasPx = (i: number, out: THREE.Vector3) => scene.toCanvasPx(lattice!.points[3 * i]!, lattice!.points[3 * i + 1]!, lattice!.points[3 * i + 2]!, out);
+  const stopBox = boxSelect(scene, () => lattice !== null, (rect, additive) => {
+    if (!lattice) return;
+    const v = new THREE.Vector3(), inside: number[] = [];
+    for (let i = 0; i < lattice.points.length / 3; i++) {
+      canvasPx(i, v);
+      if (v.x >= rect.left && v.x <= rect.right && v.y >= rect.top && v.y <= rect.bottom && v.z <= 1) inside.push(i);
+    }
+    select(additive ? [...picked, ...inside] : inside);
+  });
+  // a click picks the nearest point within 12 px (Shift toggles it); a drag orbits
+  let pressed: { x: number; y: number } | null = null;
+  const canvas = scene.renderer.domElement;
+  const onDown = (event: PointerEvent) => { pressed = event.button === 0 ? { x: event.clientX, y: event.clientY } : null; };
+  const onUp = (event: PointerEvent) => {
+    const start = pressed;
+    pressed = null;
+    if (!lattice || !wasClick(start, event) || gizmo.dragging) return;
+    const box = canvas.getBoundingClientRect();
+    const x = event.clientX - box.left, y = event.clientY - box.top;
+    const v = new THREE.Vector3();
+    let best = -1, bestD = 12;
+    for (let i = 0; i < lattice.points.length / 3; i++) {
+      canvasPx(i, v);
+      const d = Math.hypot(v.x - x, v.y - y);
+      if (d < bestD && v.z <= 1) { bestD = d; best = i; }
+    }
+    if (best < 0) return;
+    select(event.shiftKey ? (picked.includes(best) ? picked.filter((p) => p !== best) : [...picked, best]) : [best]);
+  };
+  canvas.addEventListener('pointerdown', onDown);
+  canvas.addEventListener('pointerup', onUp);
+
+  const draw = () => {
+    if (!lattice) return;
+    const [l, m, n] = lattice.divisions;
+    const p = lattice.points;
+    const segments: number[] = [];
+    const edge = (a: number, b: number) => segments.push(p[3 * a]!, p[3 * a + 1]!, p[3 * a + 2]!, p[3 * b]!, p[3 * b + 1]!, p[3 * b + 2]!);
+    for (let i = 0; i <= l; i++) {
+      for (let j = 0; j <= m; j++) {
+        for (let k = 0; k <= n; k++) {
+          if (i < l) edge(at(m, n, i, j, k), at(m, n, i + 1, j, k));
+          if (j < m) edge(at(m, n, i, j, k), at(m, n, i, j + 1, k));
+          if (k < n) edge(at(m, n, i, j, k), at(m, n, i, j, k + 1));
+        }
+      }
+    }
+    lines.geometry.setAttribute('position', new THREE.Float32BufferAttribute(segments, 3));
+    const colours = new Float32Array(p.length);
+    const chosen = new Set(picked);
+    for (let i = 0; i < p.length / 3; i++) (chosen.has(i) ? PICKED : POINT).toArray(colours, 3 * i);
+    points.geometry.setAttribute('position', new THREE.Float32BufferAttribute(Array.from(p), 3));
+    points.geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+    points.geometry.computeBoundingSphere();
+    lines.geometry.computeBoundingSphere();
+    if (!gizmo.dragging && picked.length > 0) {
+      const c = new THREE.Vector3();
+      for (const i of picked) c.add(new THREE.Vector3(p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!));
+      handle.position.copy(c.multiplyScalar(1 / picked.length));
+    }
+  };
+
+  const refresh = (evaluated: EvaluatedProject, state: SessionState) => {
+    const selection = state.selection;
+    const record = selection?.family === 'deform' ? evaluated.project.deformers[selection.recordId] : undefined;
+    lattice = record?.kind === 'lattice' ? (deformerAt(evaluated.project, record.id, timeSec) as LatticeDoc) : null;
+    const count = lattice ? lattice.points.length / 3 : 0;
+    picked = selection?.part === LATTICE_POINTS ? (selection.items ?? []).filter((i) => i < count) : [];
+    mirror = state.view[LATTICE_MIRROR_VIEW] === true;
+    lines.visible = points.visible = lattice !== null;
+    draw();
+    if (lattice && picked.length > 0) {
+      const id: Id = lattice.id;
+      const chosen = picked;
+      handlers = {
+        onStart: () => {
+          const now = deformerAt(store.project, id, timeSec) as LatticeDoc;
+          drag = { from: handle.position.clone(), start: now.points.slice() };
+          store.beginGesture(chosen.length === 1 ? `Move lattice point ${chosen[0]! + 1}` : `Move ${chosen.length} lattice points`);
+        },
+        onChange: (to) => {
+          if (!drag || !store.inGesture) return;
+          const d = to.clone().sub(drag.from);
+          const start = drag.start, t = timeSec;
+          const moves = new Map<number, THREE.Vector3>(chosen.map((i) => [i, d]));
+          if (mirror) {
+            // the mirror point moves by d reflected across the plane normal to the lattice's first axis
+            const s = new THREE.Vector3(...lattice!.axes[0]).normalize();
+            const reflected = d.clone().addScaledVector(s, -2 * d.dot(s));
+            for (const i of chosen) {
+              const j = mirroredLatticePoint(lattice!.divisions, i);
+              if (!moves.has(j)) moves.set(j, reflected);
+            }
+          }
+          const changes = [...moves].flatMap(([i, v]) => [0, 1, 2].map((c) => [`points.${3 * i + c}`, start[3 * i + c]! + v.getComponent(c)] as const));
+          store.updateGesture((project) => setDeformerNumbers(project, id, changes, t));
+        },
+        onEnd: () => {
+          if (drag && store.inGesture) store.endGesture();
+          drag = null;
+        },
+      };
+      scene.showGizmo(gizmo, handle);
+    } else {
+      handlers = null;
+      scene.showGizmo(gizmo, null);
+    }
+  };
+
+  let last: { evaluated: EvaluatedProject; state: SessionState } | null = null;
+  return {
+    update(evaluated, state) {
+      timeSec = state.playback.timeSec;
+      last = { evaluated, state };
+      refresh(evaluated, state);
+    },
+    setTime(t) {
+      timeSec = t;
+      if (last && lattice) refresh(last.evaluated, last.state);
+    },
+    expandBounds(box) {
+      if (lattice) box.expandByObject(points);
+    },
+    dispose() {
+      stopEscape();
+      stopBox();
+      canvas.removeEventListener('pointerdown', onDown);
+      canvas.removeEventListener('pointerup', onUp);
+      scene.showGizmo(gizmo, null);
+      scene.scene.remove(lines, points, handle);
+      lines.geometry.dispose();
+      points.geometry.dispose();
+    },
+  };
+}
