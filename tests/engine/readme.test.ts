@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 // the package's own name, as README.md shows it
 import {
   arcLength, createCameraPath, createCurve, createKeyedRotation, easeSine, createPathMotion, createQuaternionSpline, easeSinePiecewise,
-  parameterizeByArcLength, quatFromEuler, rotationAngle, createGlobalDeformation, vertexNormals,
+  parameterizeByArcLength, quatFromEuler, rotationAngle, createGlobalDeformation, vertexNormals, createLattice, createFfd,
 } from 'inbetween/engine';
 import { sampleMesh } from 'inbetween/document';
 
@@ -65,6 +65,20 @@ describe('engine (README example)', () => {
       // the same positions as apply alone, and unit normals
       expect(Array.from(stack.apply(mesh.positions, new Float64Array(positions.length)))).toEqual(Array.from(positions));
       for (let i = 0; i < normals.length; i += 3) expect(Math.hypot(normals[i]!, normals[i + 1]!, normals[i + 2]!)).toBeCloseTo(1, 12);
+    });
+  });
+
+  describe('free-form deformation', () => {
+    it('runs the README FFD example as written', () => {
+      const mesh = sampleMesh('tube', 2);
+      const lattice = createLattice({ origin: [-1, 0, -1], axes: [[2, 0, 0], [0, 4, 0], [0, 0, 2]], divisions: [3, 3, 3] });
+      const ffd = createFfd(lattice, mesh.positions);
+      lattice.controlPoints[3 * 63 + 1] += 1;
+      const deformed = ffd.apply(new Float64Array(mesh.positions.length));
+      // the top pole (0, 4, 0) has (s, t, u) = (0.5, 1, 0.5): it rises by B_3(0.5) B_3(1) B_3(0.5) = 1/8 x 1 x 1/8 = 1/64
+      let top = -1;
+      for (let v = 0; v < mesh.positions.length / 3; v++) if (mesh.positions[3 * v + 1] === 4 && mesh.positions[3 * v] === 0) top = v;
+      expect(deformed[3 * top + 1]! - 4).toBeCloseTo(1 / 64, 12);
     });
   });
 });
