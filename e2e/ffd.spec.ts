@@ -1,4 +1,5 @@
 import { createHash } from 'node:crypto';
+import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
 import { canvasImage, redPixel, shoot } from './helpers';
 
@@ -72,5 +73,21 @@ test.describe('ffd', () => {
     await expect(page.getByTestId('deformer-inspector')).toContainText('48 points');
     await page.getByTestId('lattice-fit').click();
     await expect(page.getByTestId('lattice-outside')).toHaveCount(0);
+  });
+
+  test('a cylindrical lattice: the twist sample opens and shows its rings; a new one moves the mesh when its points move', async ({ page }) => {
+    await openFfd(page);
+    const file = await readFile('public/samples/cylindrical-twist.inbetween.json');
+    await page.getByTestId('open-file').setInputFiles({ name: 'cylindrical-twist.inbetween.json', mimeType: 'application/json', buffer: file });
+    await expect(page.getByTestId('notice')).toContainText('Opened cylindrical-twist');
+    await page.getByTestId('stack-row-0').click();
+    await expect(page.getByTestId('deformer-inspector')).toContainText('36 points');
+    await shoot(page, '52-ffd-cylindrical-twist');
+    await page.getByTestId('new').click();
+    await page.getByTestId('add-deformer').selectOption('cylinder');
+    await page.getByRole('button', { name: 'All', exact: true }).click();
+    const start = await picture(page);
+    await page.getByTestId('lattice-nudge-z-plus').click();
+    await expect.poll(() => picture(page)).not.toBe(start);
   });
 });

@@ -70,3 +70,33 @@ export function ffdSampleProject(): Project {
   project = addDeformer(project, meshId, bend).project;
   return project;
 }
+
+/**
+ * A cylindrical twist (the chapter's cylindrical lattice): a lattice of 8 control angles
+ * round the tube, each level's ring turned further about the axis, 0 at the bottom to 90
+ * degrees at the top; the angular basis closes on itself, so there is no seam.
+ */
+export function cylinderTwistProject(): Project {
+  let project = meshProject('Cylindrical twist');
+  const meshId = Object.keys(project.meshes)[0]!;
+  const bounds = boundsOf(baseMesh(project.meshes[meshId]!.source).positions);
+  const added = addDeformer(project, meshId, { ...defaultDeformer('cylinder', bounds), name: 'Twist lattice' } as ReturnType<typeof defaultDeformer>);
+  project = added.project;
+  const d = project.deformers[added.deformerId!]!;
+  if (d.kind !== 'cylinder') throw new Error('not a cylindrical lattice');
+  const [r, a, h] = d.divisions;
+  const changes: Array<readonly [string, number]> = [];
+  for (let k = 0; k <= h; k++) {
+    const turn = (Math.PI / 2) * (k / h);
+    const c = Math.cos(turn), s = Math.sin(turn);
+    for (let i = 1; i <= r; i++) {
+      for (let j = 0; j < a; j++) {
+        const index = (h + 1) * (1 + (i - 1) * a + j) + k;
+        const x = d.points[3 * index]! - d.origin[0], z = d.points[3 * index + 2]! - d.origin[2];
+        // turned about +y (the axis), right-handed: x' = c x + s z, z' = -s x + c z
+        changes.push([`points.${3 * index}`, d.origin[0] + c * x + s * z], [`points.${3 * index + 2}`, d.origin[2] - s * x + c * z]);
+      }
+    }
+  }
+  return setDeformerNumbers(project, d.id, changes, 0);
+}

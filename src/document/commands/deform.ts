@@ -1,3 +1,4 @@
+import { createCylindricalLattice } from '../../engine/index';
 import { nextId, type Id } from '../ids';
 import { planeAxes, type Bounds, type DeformerDoc, type DeformerKind, type MeshDoc, type MeshSource, type Project, type Vec3 } from '../schema/index';
 import { withFieldValue, withFieldValues } from '../schema/fields';
@@ -106,7 +107,7 @@ export function updateDeformer(project: Project, deformerId: Id, edit: (deformer
 
 /** Human names of the kinds, for the add menu and the stack. */
 export const DEFORMER_LABELS: Record<DeformerKind, string> = {
-  taper: 'Taper', twist: 'Twist', bend: 'Bend', warp: 'Warp', grid: '2D grid', polyline: 'Polyline (skeleton)', lattice: 'Lattice (FFD)',
+  taper: 'Taper', twist: 'Twist', bend: 'Bend', warp: 'Warp', grid: '2D grid', polyline: 'Polyline (skeleton)', lattice: 'Lattice (FFD)', cylinder: 'Cylindrical lattice (FFD)',
 };
 
 /**
@@ -149,6 +150,17 @@ export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): N
       const divisions: [number, number, number] = [3, 3, 3];
       return { kind, name, enabled, origin, axes, divisions, points: latticeRestPoints(origin, axes, divisions) };
     }
+    case 'cylinder': {
+      // round the vertical through the mesh's centre, a little wider and taller than it
+      const cx = (bounds.min[0] + bounds.max[0]) / 2, cz = (bounds.min[2] + bounds.max[2]) / 2;
+      const height = Math.max(1e-3, bounds.max[1] - bounds.min[1]);
+      const radius = 1.1 * Math.max(1e-3, (bounds.max[0] - bounds.min[0]) / 2, (bounds.max[2] - bounds.min[2]) / 2);
+      const origin: Vec3 = [cx, bounds.min[1] - 0.05 * height, cz];
+      const axis: Vec3 = [0, 1.1 * height, 0];
+      const reference: Vec3 = [1, 0, 0];
+      const divisions: [number, number, number] = [1, 8, 3];
+      return { kind, name, enabled, origin, axis, reference, radius, divisions, points: cylinderRestPoints({ origin, axis, reference, radius, divisions }) };
+    }
     case 'polyline': {
       const [, ay] = planeAxes('xy');
       const x = (bounds.min[0] + bounds.max[0]) / 2;
@@ -171,6 +183,16 @@ export function latticeRestPoints(origin: readonly number[], axes: readonly (rea
   return points;
 }
 
+/** A cylindrical lattice's rest points, as the engine lays them (the axis first, then ring by ring). */
+export function cylinderRestPoints(d: { origin: readonly number[]; axis: readonly number[]; reference: readonly number[]; radius: number; divisions: readonly [number, number, number] }): number[] {
+  return Array.from(createCylindricalLattice({ origin: d.origin, axis: d.axis, reference: d.reference, radius: d.radius, divisions: [...d.divisions] }).restPoints);
+}
+
+/** The rest points of any lattice deformer (box or cylinder). */
+export function latticeRest(d: Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>): number[] {
+  return d.kind === 'lattice' ? latticeRestPoints(d.origin, d.axes, d.divisions) : cylinderRestPoints(d);
+}
+
 /** The rest points of a grid (row by row, 2 numbers each), as createGrid2D lays them. */
 export function gridRestPoints(origin: readonly [number, number], size: readonly [number, number], [nx, ny]: readonly [number, number]): number[] {
   const points: number[] = [];
@@ -179,6 +201,7 @@ export function gridRestPoints(origin: readonly [number, number], size: readonly
 }
 
 type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' }>;
+type AnyLatticeDoc = Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>;
 
 /** The session view setting that turns mirror editing of lattice points on. */
 export const LATTICE_MIRROR_VIEW = 'lattice.mirror';
@@ -193,15 +216,27 @@ function updateLattice(project: Project, deformerId: Id, edit: (d: LatticeDoc) =
  * moves of the old lattice have no meaning on the new one), as Blender's lattice resolution.
  */
 export function setLatticeDivisions(project: Project, deformerId: Id, divisions: readonly [number, number, number]): Project {
-  return updateLattice(project, deformerId, (d) => {
+  return updateRecord(project, 'deformers', deformerId, (d) => {
+    if (d.kind !== 'lattice' && d.kind !== 'cylinder') return d;
     const next: [number, number, number] = [divisions[0], divisions[1], divisions[2]];
     if (next.every((x, i) => x === d.divisions[i])) return d;
-    return { ...d, divisions: next, points: latticeRestPoints(d.origin, d.axes, next) };
+    const rebound = { ...d, divisions: next } as AnyLatticeDoc;
+    return { ...rebound, points: latticeRest(rebound) };
   });
 }
 
 /** Fits the lattice around `bounds` (5 % larger), turned `turnDeg` about the vertical through their centre, its points at rest. */
 export function fitLattice(project: Project, deformerId: Id, bounds: Bounds, turnDeg = 0): Project {
+  const record = project.deformers[deformerId];
+  if (record?.kind === 'cylinder') {
+    return updateRecord(project, 'deformers', deformerId, (d) => {
+      if (d.kind !== 'cylinder') return d;
+      const fitted = defaultDeformer('cylinder', bounds) as Omit<Extract<DeformerDoc, { kind: 'cylinder' }>, 'id'>;
+      const a = (turnDeg * Math.PI) / 180;
+      const refitted = { ...d, origin: fitted.origin, axis: fitted.axis, radius: fitted.radius, reference: [Math.cos(a), 0, -Math.sin(a)] as Vec3 };
+      return { ...refitted, points: cylinderRestPoints(refitted) };
+    });
+  }
   return updateLattice(project, deformerId, (d) => {
     const fitted = defaultDeformer('lattice', bounds) as Omit<LatticeDoc, 'id'>;
     const a = (turnDeg * Math.PI) / 180, c = Math.cos(a), s = Math.sin(a);
@@ -220,8 +255,8 @@ export function fitLattice(project: Project, deformerId: Id, bounds: Bounds, tur
 /** The lattice's control points `indices` back at rest (keyed where animated). */
 export function resetLatticePoints(project: Project, deformerId: Id, indices: readonly number[], timeSec: number): Project {
   const d = project.deformers[deformerId];
-  if (d?.kind !== 'lattice') return project;
-  const rest = latticeRestPoints(d.origin, d.axes, d.divisions);
+  if (d?.kind !== 'lattice' && d?.kind !== 'cylinder') return project;
+  const rest = latticeRest(d);
   return setDeformerNumbers(project, deformerId, indices.flatMap((i) => [0, 1, 2].map((c) => [`points.${3 * i + c}`, rest[3 * i + c]!] as const)), timeSec);
 }
 

@@ -1,7 +1,7 @@
 import {
-  createFfd, createGlobalDeformation, createGrid2D, createLattice, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer,
+  createCylindricalFfd, createCylindricalLattice, createFfd, createGlobalDeformation, createGrid2D, createLattice, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer,
   registerPoints, vertexNormals,
-  type Deformer, type GlobalDeformation, type GlobalDeformer, type Lattice, type TriangleMesh, type Warp,
+  type CylindricalLattice, type Deformer, type GlobalDeformation, type GlobalDeformer, type Lattice, type TriangleMesh, type Warp,
 } from '../../engine/index';
 import { sampleMesh } from '../meshes/samples';
 import { withFieldValue } from '../schema/fields';
@@ -107,6 +107,20 @@ function bindLattice(origin: readonly number[], axes: readonly (readonly number[
 const latticeOnRest = memoize((base: TriangleMesh, origin: readonly number[], axes: readonly (readonly number[])[], divisions: readonly [number, number, number]): BoundLattice =>
   bindLattice(origin, axes, divisions, base.positions));
 
+interface BoundCylinder {
+  readonly lattice: CylindricalLattice;
+  readonly ffd: { apply(out: Float64Array): Float64Array };
+}
+
+function bindCylinder(origin: readonly number[], axis: readonly number[], reference: readonly number[], radius: number, divisions: readonly [number, number, number], positions: Float64Array): BoundCylinder {
+  const lattice = createCylindricalLattice({ origin, axis, reference, radius, divisions: [...divisions] });
+  return { lattice, ffd: createCylindricalFfd(lattice, positions) };
+}
+
+/** A cylindrical lattice bound to the rest mesh, once per (mesh, its frame and divisions). */
+const cylinderOnRest = memoize((base: TriangleMesh, origin: readonly number[], axis: readonly number[], reference: readonly number[], radius: number, divisions: readonly [number, number, number]): BoundCylinder =>
+  bindCylinder(origin, axis, reference, radius, divisions, base.positions));
+
 /** How many vertices of the mesh, as they reach lattice `d`, lie outside it (for a first-in-stack lattice; null otherwise). */
 export function verticesOutsideLattice(mesh: EvaluatedMesh, d: Extract<DeformerDoc, { kind: 'lattice' }>): number | null {
   if (mesh.deformersAt(0).find((x) => x.enabled)?.id !== d.id) return null;
@@ -140,6 +154,15 @@ function engineDeformer(d: DeformerDoc, base: TriangleMesh): Deformer {
       return {
         apply(positions, out) {
           const bound = positions === base.positions ? latticeOnRest(base, d.origin, d.axes, d.divisions) : bindLattice(d.origin, d.axes, d.divisions, positions);
+          bound.lattice.controlPoints.set(d.points);
+          return bound.ffd.apply(out);
+        },
+      };
+    }
+    case 'cylinder': {
+      return {
+        apply(positions, out) {
+          const bound = positions === base.positions ? cylinderOnRest(base, d.origin, d.axis, d.reference, d.radius, d.divisions) : bindCylinder(d.origin, d.axis, d.reference, d.radius, d.divisions, positions);
           bound.lattice.controlPoints.set(d.points);
           return bound.ffd.apply(out);
         },

@@ -1,5 +1,5 @@
 import { z } from 'zod';
-import { finite, idSchema, vec3 } from './common';
+import { finite, idSchema, nonZeroVec3, vec3 } from './common';
 
 /**
  * The axis a global deformation runs along, in the mesh's own frame: Barr's taper and twist
@@ -102,7 +102,27 @@ const lattice = z.object({
   if (!(Math.abs(volume) > 1e-9 * scale) || scale === 0) ctx.addIssue({ code: 'custom', path: ['axes'], message: 'must not be coplanar (S, T and U must span a volume)' });
 });
 
-export const deformerSchema = z.discriminatedUnion('kind', [taper, twist, bend, warp, grid, polyline, lattice]).superRefine((d, ctx) => {
+/** The most control angles round a cylindrical lattice's axis. */
+export const MAX_CYLINDER_ANGLES = 32;
+
+const cylinder = z.object({
+  ...base, kind: z.literal('cylinder'),
+  /** The centre of the base, the axis to the centre of the top (its length the height), the direction of angle 0, the radius. */
+  origin: vec3, axis: nonZeroVec3, reference: nonZeroVec3, radius: positive,
+  /** Radial, angular (3 or more, closing on itself) and height divisions. */
+  divisions: z.tuple([count(MAX_LATTICE_DIVISIONS), z.number().int('must be a whole number').min(3).max(MAX_CYLINDER_ANGLES), count(MAX_LATTICE_DIVISIONS)]),
+  /** The control points as moved: the axis points first (one a height), then ring by ring (the engine's order). */
+  points: z.array(finite),
+}).superRefine((d, ctx) => {
+  const [r, a, h] = d.divisions;
+  const expected = 3 * (h + 1) * (1 + r * a);
+  if (d.points.length !== expected) ctx.addIssue({ code: 'custom', path: ['points'], message: `must hold ${expected / 3} points (3 numbers each) for ${r} rings of ${a} angles on ${h + 1} levels, got ${d.points.length} numbers` });
+  const [ax, ay, az] = d.axis, [rx, ry, rz] = d.reference;
+  const crossLength = Math.hypot(ay * rz - az * ry, az * rx - ax * rz, ax * ry - ay * rx);
+  if (!(crossLength > 1e-9 * Math.hypot(ax, ay, az) * Math.hypot(rx, ry, rz))) ctx.addIssue({ code: 'custom', path: ['reference'], message: 'must not be parallel to the axis' });
+});
+
+export const deformerSchema = z.discriminatedUnion('kind', [taper, twist, bend, warp, grid, polyline, lattice, cylinder]).superRefine((d, ctx) => {
   if ((d.kind === 'taper' || d.kind === 'twist') && !(d.zMax > d.zMin)) ctx.addIssue({ code: 'custom', path: ['zMax'], message: 'must be greater than zMin' });
   if (d.kind === 'bend') {
     if (!(d.yMax > d.yMin)) ctx.addIssue({ code: 'custom', path: ['yMax'], message: 'must be greater than yMin' });

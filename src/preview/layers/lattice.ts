@@ -8,7 +8,7 @@ import { cancelDragOnEscape } from '../escape';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 
-type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' }>;
+type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>;
 
 /** The selection part a lattice's control points are selected under (`items`: their indices). */
 export const LATTICE_POINTS = 'lattice-points';
@@ -17,6 +17,40 @@ const POINT = new THREE.Color(0xe8e8e8), PICKED = new THREE.Color(PREVIEW_COLORS
 
 /** Index of control point (i, j, k) of an l x m x n lattice, the contract's order. */
 const at = (m: number, n: number, i: number, j: number, k: number) => (i * (m + 1) + j) * (n + 1) + k;
+
+/**
+ * The lines of a lattice, as pairs of point indices: along each of a box's three directions;
+ * round each ring of a cylinder (closing on itself), out along its spokes from the axis point,
+ * and up its height (the engine's order: the axis first, then ring i >= 1, angle j).
+ */
+function edgesOf(d: LatticeDoc): Array<readonly [number, number]> {
+  const edges: Array<readonly [number, number]> = [];
+  if (d.kind === 'lattice') {
+    const [l, m, n] = d.divisions;
+    for (let i = 0; i <= l; i++) {
+      for (let j = 0; j <= m; j++) {
+        for (let k = 0; k <= n; k++) {
+          if (i < l) edges.push([at(m, n, i, j, k), at(m, n, i + 1, j, k)]);
+          if (j < m) edges.push([at(m, n, i, j, k), at(m, n, i, j + 1, k)]);
+          if (k < n) edges.push([at(m, n, i, j, k), at(m, n, i, j, k + 1)]);
+        }
+      }
+    }
+    return edges;
+  }
+  const [r, a, h] = d.divisions;
+  const ring = (i: number, j: number, k: number) => (i === 0 ? k : (h + 1) * (1 + (i - 1) * a + (j % a)) + k);
+  for (let k = 0; k <= h; k++) {
+    if (k < h) edges.push([ring(0, 0, k), ring(0, 0, k + 1)]);
+    for (let i = 1; i <= r; i++) {
+      for (let j = 0; j < a; j++) {
+        edges.push([ring(i, j, k), ring(i, j + 1, k)], [ring(i - 1, j, k), ring(i, j, k)]);
+        if (k < h) edges.push([ring(i, j, k), ring(i, j, k + 1)]);
+      }
+    }
+  }
+  return edges;
+}
 
 /**
  * The selected lattice in 3D (Sederberg and Parry's FFD): its lines and control points as
@@ -79,19 +113,9 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
 
   const draw = () => {
     if (!lattice) return;
-    const [l, m, n] = lattice.divisions;
     const p = lattice.points;
     const segments: number[] = [];
-    const edge = (a: number, b: number) => segments.push(p[3 * a]!, p[3 * a + 1]!, p[3 * a + 2]!, p[3 * b]!, p[3 * b + 1]!, p[3 * b + 2]!);
-    for (let i = 0; i <= l; i++) {
-      for (let j = 0; j <= m; j++) {
-        for (let k = 0; k <= n; k++) {
-          if (i < l) edge(at(m, n, i, j, k), at(m, n, i + 1, j, k));
-          if (j < m) edge(at(m, n, i, j, k), at(m, n, i, j + 1, k));
-          if (k < n) edge(at(m, n, i, j, k), at(m, n, i, j, k + 1));
-        }
-      }
-    }
+    for (const [a, b] of edgesOf(lattice)) segments.push(p[3 * a]!, p[3 * a + 1]!, p[3 * a + 2]!, p[3 * b]!, p[3 * b + 1]!, p[3 * b + 2]!);
     lines.geometry.setAttribute('position', new THREE.Float32BufferAttribute(segments, 3));
     const colours = new Float32Array(p.length);
     const chosen = new Set(picked);
@@ -110,7 +134,7 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
   const refresh = (evaluated: EvaluatedProject, state: SessionState) => {
     const selection = state.selection;
     const record = selection?.family === 'deform' ? evaluated.project.deformers[selection.recordId] : undefined;
-    lattice = record?.kind === 'lattice' ? (deformerAt(evaluated.project, record.id, timeSec) as LatticeDoc) : null;
+    lattice = record?.kind === 'lattice' || record?.kind === 'cylinder' ? (deformerAt(evaluated.project, record.id, timeSec) as LatticeDoc) : null;
     const count = lattice ? lattice.points.length / 3 : 0;
     picked = selection?.part === LATTICE_POINTS ? (selection.items ?? []).filter((i) => i < count) : [];
     mirror = state.view[LATTICE_MIRROR_VIEW] === true;
@@ -130,7 +154,7 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
           const d = to.clone().sub(drag.from);
           const start = drag.start, t = timeSec;
           const moves = new Map<number, THREE.Vector3>(chosen.map((i) => [i, d]));
-          if (mirror) {
+          if (mirror && lattice!.kind === 'lattice') {
             // the mirror point moves by d reflected across the plane normal to the lattice's first axis
             const s = new THREE.Vector3(...lattice!.axes[0]).normalize();
             const reflected = d.clone().addScaledVector(s, -2 * d.dot(s));

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  addDeformer, baseMesh, boundsOf, defaultDeformer, evaluateMesh, ffdSampleProject, fitLattice, keyField, latticeRestPoints, meshProject,
+  addDeformer, baseMesh, boundsOf, cylinderTwistProject, defaultDeformer, evaluateMesh, ffdSampleProject, fitLattice, keyField, latticeRestPoints, meshProject,
   mirroredLatticePoint, resetLatticePoints, setDeformerNumbers, setLatticeDivisions, trackOf, validateProject, verticesOutsideLattice,
   type NewDeformer, type Project,
 } from '../../../src/document/index';
@@ -114,6 +114,34 @@ describe('document/deform lattice', () => {
       // points.0 is animated: keyed at 1 s, its stored value untouched
       expect(latticeOf(next).points[0]).toBe(latticeOf(project).points[0]);
       expect(trackOf(next, { collection: 'deformers', recordId: 'f1', field: 'points.0' })!.keys.map((k) => k.value)).toEqual([latticeOf(project).points[0], 1]);
+    });
+  });
+
+  describe('cylindrical lattice', () => {
+    it('is exactly the identity at rest, and its twist sample turns the top and leaves the bottom and the axis', () => {
+      const bounds = boundsOf(baseMesh(TUBE).positions);
+      const rest = addDeformer(meshProject('c', TUBE), MESH, defaultDeformer('cylinder', bounds)).project;
+      expect(validateProject(rest).ok).toBe(true);
+      const model = evaluateMesh(rest, rest.meshes[MESH]!);
+      expect(Array.from(model.deformedAt(0).positions)).toEqual(Array.from(model.base.positions));
+
+      const twisted = cylinderTwistProject();
+      expect(validateProject(twisted).ok).toBe(true);
+      const twistedModel = evaluateMesh(twisted, twisted.meshes[MESH]!);
+      const shape = twistedModel.deformedAt(0).positions;
+      const base = twistedModel.base.positions;
+      let poleTop = -1, rimTop = -1, rimBottom = -1;
+      for (let v = 0; v < base.length / 3; v++) {
+        const [x, y, z] = [base[3 * v]!, base[3 * v + 1]!, base[3 * v + 2]!];
+        if (x === 0 && z === 0 && y === 4) poleTop = v;
+        if (Math.abs(x - 0.5) < 1e-12 && Math.abs(z) < 1e-12 && Math.abs(y - 3.95) < 1e-12) rimTop = v;
+        if (Math.abs(x - 0.5) < 1e-12 && Math.abs(z) < 1e-12 && Math.abs(y - 0.05) < 1e-12) rimBottom = v;
+      }
+      // on the axis only the axis points act, and they did not move
+      expect([shape[3 * poleTop]!, shape[3 * poleTop + 2]!]).toEqual([0, 0]);
+      // the top rim turned towards -z (a right-handed turn about +y), the bottom rim barely
+      expect(shape[3 * rimTop + 2]!).toBeLessThan(-0.2);
+      expect(Math.abs(shape[3 * rimBottom + 2]!)).toBeLessThan(0.05);
     });
   });
 });

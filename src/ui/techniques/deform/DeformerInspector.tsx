@@ -8,6 +8,11 @@ import { NumberField } from '../../kit/NumberField';
 import { NUMBER_SPECS, numberOf, tryDeformerNumber } from './fields';
 import { LatticeInspector } from './LatticeInspector';
 
+/** Barr's three, which run along one of the mesh's axes. */
+function isGlobal(d: DeformerDoc): d is Extract<DeformerDoc, { kind: 'taper' | 'twist' | 'bend' }> {
+  return d.kind === 'taper' || d.kind === 'twist' || d.kind === 'bend';
+}
+
 /** Typed, scrubbed and keyed values of the selected deformer, as they are at the playhead. */
 export function DeformerInspector({ deformer, problem }: { deformer: DeformerDoc; problem: string | null }) {
   const { store, session } = useEditor();
@@ -32,9 +37,9 @@ export function DeformerInspector({ deformer, problem }: { deformer: DeformerDoc
         <input className="deformer-name" aria-label="Deformer name" defaultValue={deformer.name} key={`${id}:${deformer.name}`} maxLength={200}
           onBlur={(e) => e.target.value !== deformer.name && store.apply('Rename deformer', (p) => renameDeformer(p, id, e.target.value))}
           onKeyDown={(e) => e.key === 'Enter' && (e.target as HTMLInputElement).blur()} />
-        {'axis' in deformer && (
+        {isGlobal(deformer) && (
           <label>axis{' '}
-            <select value={deformer.axis} data-testid="deformer-axis" onChange={(e) => edit('Axis', (d) => ('axis' in d ? { ...d, axis: e.target.value as DeformAxis } : d))}>
+            <select value={deformer.axis} data-testid="deformer-axis" onChange={(e) => edit('Axis', (d) => (isGlobal(d) ? { ...d, axis: e.target.value as DeformAxis } : d))}>
               {DEFORM_AXES.map((a) => <option key={a} value={a}>{a}</option>)}
             </select>
           </label>
@@ -73,7 +78,7 @@ export function DeformerInspector({ deformer, problem }: { deformer: DeformerDoc
           </button>
         </div>
       )}
-      {now.kind === 'lattice' && <LatticeInspector lattice={now} />}
+      {(now.kind === 'lattice' || now.kind === 'cylinder') && <LatticeInspector lattice={now} />}
       {(deformer.kind === 'grid' || deformer.kind === 'polyline') && (
         <div className="inspector-row muted">Drag the {deformer.kind === 'grid' ? 'grid\'s points' : 'skeleton\'s points'} in the 2D view tab; the mesh follows on its {deformer.plane} plane.</div>
       )}

@@ -6,7 +6,7 @@ import { LATTICE_POINTS } from '../../../preview/layers/lattice';
 import { useEditor, useEvaluated, usePlayhead, useSession, useViewSetting } from '../../kit/editorContext';
 import { NumberField } from '../../kit/NumberField';
 
-type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' }>;
+type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>;
 
 /**
  * A lattice's own controls: its l, m, n (binding it anew), fitting it round the mesh (turned
@@ -26,19 +26,20 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
   const model = meshId ? evaluated.meshes[meshId] : undefined;
   const count = lattice.points.length / 3;
   const picked = selection?.family === 'deform' && selection.recordId === lattice.id && selection.part === LATTICE_POINTS ? (selection.items ?? []) : [];
-  const outside = model ? verticesOutsideLattice(model, lattice) : null;
+  const outside = model && lattice.kind === 'lattice' ? verticesOutsideLattice(model, lattice) : null;
   const apply = (label: string, change: (p: Project) => Project) => store.apply(`${label} (${lattice.name})`, change);
   const selectAll = (all: boolean) => session.select({ family: 'deform', recordId: lattice.id, part: LATTICE_POINTS, keyId: null, items: all ? Array.from({ length: count }, (_, i) => i) : [] });
   const moveBy = (axis: number, sign: number) => apply(`Move ${picked.length} points`, (p) => {
     const d = p.deformers[lattice.id];
-    if (d?.kind !== 'lattice') return p;
+    if (d?.kind !== 'lattice' && d?.kind !== 'cylinder') return p;
     return setDeformerNumbers(p, lattice.id, picked.map((i) => [`points.${3 * i + axis}`, lattice.points[3 * i + axis]! + sign * offset] as const), playhead);
   });
   return (
     <>
       <div className="inspector-row">
-        {(['l', 'm', 'n'] as const).map((name, a) => (
-          <NumberField key={name} label={name} value={lattice.divisions[a]} step={1} digits={0} min={1} max={6} testId={`lattice-${name}`}
+        {(lattice.kind === 'lattice' ? (['l', 'm', 'n'] as const) : (['rings', 'angles', 'levels'] as const)).map((name, a) => (
+          <NumberField key={name} label={name} value={lattice.divisions[a]} step={1} digits={0}
+            min={lattice.kind === 'cylinder' && a === 1 ? 3 : 1} max={lattice.kind === 'cylinder' && a === 1 ? 32 : 6} testId={`lattice-${name}`}
             onChange={(v) => {
               const next = [...lattice.divisions] as [number, number, number];
               next[a] = Math.round(v);
@@ -58,7 +59,9 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
         <span>{picked.length === 0 ? 'No point selected: click one in the preview (Shift+click adds, B and a drag box-selects)' : `${picked.length} of ${count} points selected`}</span>
         <button type="button" onClick={() => selectAll(true)} title="Select every control point">All</button>
         <button type="button" onClick={() => selectAll(false)} disabled={picked.length === 0}>None</button>
-        <label title="Moving a point moves its mirror across the lattice's middle plane too"><input type="checkbox" checked={mirror} data-testid="lattice-mirror" onChange={(e) => setMirror(e.target.checked)} /> mirror</label>
+        {lattice.kind === 'lattice' && (
+          <label title="Moving a point moves its mirror across the lattice's middle plane too"><input type="checkbox" checked={mirror} data-testid="lattice-mirror" onChange={(e) => setMirror(e.target.checked)} /> mirror</label>
+        )}
       </div>
       {picked.length > 0 && (
         <div className="inspector-row">

@@ -5,7 +5,7 @@ import {
 } from '../../../document/index';
 import { useEditor } from '../../kit/editorContext';
 
-const KINDS: readonly DeformerKind[] = ['taper', 'twist', 'bend', 'warp', 'grid', 'polyline', 'lattice'];
+const KINDS: readonly DeformerKind[] = ['taper', 'twist', 'bend', 'warp', 'grid', 'polyline', 'lattice', 'cylinder'];
 
 /**
  * The deformer stack, in the order it applies (the first row acts on the mesh as it is,
@@ -67,7 +67,7 @@ export function StackList({ meshId, model, deformers, selectedId, problems }: {
               onClick={(e) => e.stopPropagation()}
               onChange={(e) => store.apply(`${e.target.checked ? 'Turn on' : 'Turn off'} ${d.name}`, (p) => setDeformerEnabled(p, d.id, e.target.checked))} />
             <span className="stack-name">{d.name}</span>
-            <span className="muted stack-kind">{DEFORMER_LABELS[d.kind]}{'axis' in d ? ` along ${d.axis}` : ''}</span>
+            <span className="muted stack-kind">{DEFORMER_LABELS[d.kind]}{d.kind === 'taper' || d.kind === 'twist' || d.kind === 'bend' ? ` along ${d.axis}` : ''}</span>
             {problems[d.id] && <span className="stack-problem" role="status" title={problems[d.id]}>⚠ left out</span>}
             <button type="button" aria-label={`Move ${d.name} up`} title="Move up (Alt+Up)" disabled={i === 0}
               onClick={(e) => { e.stopPropagation(); move(d.id, i - 1); }}>↑</button>

@@ -45,6 +45,7 @@ export const NUMBER_SPECS: Record<DeformerKind, readonly NumberSpec[]> = {
   grid: [],
   polyline: [],
   lattice: [],
+  cylinder: [],
 };
 
 /** A zod issue path and message as a sentence for the field it names. */

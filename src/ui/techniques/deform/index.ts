@@ -19,7 +19,7 @@ export const deformFamily: TechniqueFamily = {
   ],
   previewLayers: [meshLayer, latticeLayer],
   previewHint: WarpHint,
-  previewLegend: 'orange: the selected deformer (drag its arrows; a lattice\'s points: click, Shift+click, B for a box)',
+  previewLegend: 'orange: the selected deformer (drag its arrows; lattice points: click, Shift+click, B)',
   selectionParts: ['deformers'],
   shortcuts: [
     { key: 'w', description: 'Warp tool: pick the seed vertex and pull it', run: ({ session }) => session.setTool(session.tool === 'warp' ? 'none' : 'warp') },
