@@ -7,8 +7,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  applyStack, createGlobalDeformation, createGrid2D, createWarp, grid2DDeformer, polylineDeformer, warpDeformer,
-  type Deformer, type GlobalDeformation,
+  applyStack, createCylindricalLattice, createGlobalDeformation, createGrid2D, createLattice, createWarp, cylindricalFfdDeformer,
+  ffdDeformer, grid2DDeformer, polylineDeformer, warpDeformer, type Deformer, type GlobalDeformation,
 } from '../../../src/engine/index';
 import { maxAbs, maxDifference } from '../../helpers/numeric';
 import { expectInvalidInput } from '../../helpers/invalid';
@@ -35,6 +35,20 @@ const warpMesh = gridMesh(6, 6);
 const warp = createWarp(warpMesh, [24, 3], { edges: 3, power: 1 });
 const grid = createGrid2D({ origin: [-3, -3], size: [6, 6], divisions: [3, 3] });
 const restPolyline = Float64Array.of(-3, 0, 0, 0, 3, 1);
+
+// FFD lattices over part of the positions' range [-4, 4]^3 (so some points are inside, some out)
+const skewLattice = (divisions: [number, number, number]) =>
+  createLattice({ origin: [-3, -2.5, -3], axes: [[5, 0.5, 0], [1, 5, 0], [0.5, 0.5, 6]], divisions });
+const cylinder = () => createCylindricalLattice({ origin: [0.5, 0, -3], axis: [0, 0.5, 6], reference: [1, 0, 0], radius: 3, divisions: [2, 6, 3] });
+/** A deformer on a fresh lattice whose control points are the jittered rest points. */
+function movedLattice<L extends { restPoints: Float64Array; controlPoints: Float64Array }>(make: () => L, size: number, deformer: (l: L) => Deformer) {
+  const template = make();
+  return jitter(template.restPoints, size).map((points) => {
+    const lattice = make();
+    lattice.controlPoints.set(points);
+    return deformer(lattice);
+  });
+}
 
 const globalAtRest = (kinds: Array<'taper' | 'twist' | 'bend'>): GlobalDeformation[] => kinds.map((kind) =>
   kind === 'taper' ? { kind, zMin: -1, zMax: 2, scaleMin: 1, scaleMax: 1 }
@@ -80,6 +94,37 @@ const CASES: Case[] = [
   globalCase(['bend']),
   globalCase(['taper', 'twist', 'bend']),
   globalCase(['bend', 'twist', 'taper', 'bend']),
+  {
+    name: 'ffd (4 x 4 x 4 points, skew axes)',
+    atRest: () => ffdDeformer(skewLattice([3, 3, 3])),
+    moved: movedLattice(() => skewLattice([3, 3, 3]), 1, ffdDeformer),
+    positions: anyPositions,
+  },
+  {
+    name: 'ffd (degrees 1, 4, 2)',
+    atRest: () => ffdDeformer(skewLattice([1, 4, 2])),
+    moved: movedLattice(() => skewLattice([1, 4, 2]), 1, ffdDeformer),
+    positions: anyPositions,
+  },
+  {
+    name: 'cylindrical ffd',
+    atRest: () => cylindricalFfdDeformer(cylinder()),
+    moved: movedLattice(cylinder, 1, cylindricalFfdDeformer),
+    positions: anyPositions,
+  },
+  {
+    name: 'stack (ffd, cylindrical ffd, global bend)',
+    atRest: () => {
+      const stack = [ffdDeformer(skewLattice([2, 3, 2])), cylindricalFfdDeformer(cylinder()), createGlobalDeformation(globalAtRest(['bend']))];
+      return { apply: (p, out) => applyStack(stack, p, out) };
+    },
+    moved: fc.tuple(movedLattice(() => skewLattice([2, 3, 2]), 1, ffdDeformer), movedLattice(cylinder, 1, cylindricalFfdDeformer), globalMoved(['bend']))
+      .map(([a, b, steps]) => {
+        const stack = [a, b, createGlobalDeformation(steps)];
+        return { apply: (p: Float64Array, out: Float64Array) => applyStack(stack, p, out) };
+      }),
+    positions: anyPositions,
+  },
   {
     name: 'stack (grid2D, global, polyline)',
     atRest: () => {
