@@ -85,7 +85,8 @@ export class PreviewScene {
     this.controls.maxDistance = Math.max(150, radius * 20);
     if (this.preset === 'perspective') {
       const direction = new THREE.Vector3(0.45, 0.55, 0.7).normalize();
-      this.perspective.position.copy(center).addScaledVector(direction, radius * 2.6);
+      // 45 degrees of view hold a sphere of the radius from 2.4 radii: a little more, so nothing touches the edge
+      this.perspective.position.copy(center).addScaledVector(direction, radius * 3);
     } else {
       const half = radius * 1.2;
       this.orthographic.left = -half * this.aspect;
