@@ -86,7 +86,8 @@ export { applyStack, grid2DDeformer, polylineDeformer, warpDeformer } from './de
 export type { Deformer } from './deform/deformer';
 
 // deform/ffd: free-form deformation (Sederberg and Parry): lattices of any degree 1..16 on
-// skew axes, the trivariate Bernstein sum, cylindrical lattices
+// skew axes, the trivariate Bernstein sum, cylindrical lattices, joined (C0 / C1) and
+// hierarchical lattices, keyed lattices and objects moving through one, the exo-muscular hinge
 export { bernsteinWeights, bernsteinDerivatives, MAX_DEGREE } from './deform/ffd/bernstein';
 export { createLattice, registerPoints, MIN_DIVISIONS, MAX_DIVISIONS } from './deform/ffd/lattice';
 export type { Lattice, LatticeOptions } from './deform/ffd/lattice';
@@ -95,6 +96,10 @@ export type { Ffd } from './deform/ffd/ffd';
 export { createCylindricalLattice, createCylindricalFfd, MIN_ANGULAR, MAX_ANGULAR } from './deform/ffd/cylindrical';
 export type { CylindricalLattice, CylindricalLatticeOptions } from './deform/ffd/cylindrical';
 export { ffdDeformer, cylindricalFfdDeformer } from './deform/ffd/deformers';
+export { joinLattices, LATTICE_FACES } from './deform/ffd/joined';
+export type { LatticeJoin, LatticeFace, JoinContinuity, JoinOptions } from './deform/ffd/joined';
+export { createFfdHierarchy } from './deform/ffd/hierarchy';
+export type { FfdHierarchy, FfdHierarchyNode } from './deform/ffd/hierarchy';
 
 // keyframes: avars, a value keyed over time with Blender's F-curve conventions
 export { createTrack } from './keyframes/track';

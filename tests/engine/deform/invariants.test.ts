@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   applyStack, createCylindricalLattice, createGlobalDeformation, createGrid2D, createLattice, createWarp, cylindricalFfdDeformer,
-  ffdDeformer, grid2DDeformer, polylineDeformer, warpDeformer, type Deformer, type GlobalDeformation,
+  createFfdHierarchy, ffdDeformer, grid2DDeformer, joinLattices, polylineDeformer, warpDeformer, type Deformer, type GlobalDeformation,
 } from '../../../src/engine/index';
 import { maxAbs, maxDifference } from '../../helpers/numeric';
 import { expectInvalidInput } from '../../helpers/invalid';
@@ -40,6 +40,13 @@ const restPolyline = Float64Array.of(-3, 0, 0, 0, 3, 1);
 const skewLattice = (divisions: [number, number, number]) =>
   createLattice({ origin: [-3, -2.5, -3], axes: [[5, 0.5, 0], [1, 5, 0], [0.5, 0.5, 6]], divisions });
 const cylinder = () => createCylindricalLattice({ origin: [0.5, 0, -3], axis: [0, 0.5, 6], reference: [1, 0, 0], radius: 3, divisions: [2, 6, 3] });
+/** Two lattices side by side along x, sharing the face x = 0; b's step across it (3 / 2) 1.5 times a's (3 / 3). */
+const joinedPair = () => [
+  createLattice({ origin: [-3, -3, -3], axes: [[3, 0, 0], [0, 6, 0], [0, 1, 6]], divisions: [3, 2, 2] }),
+  createLattice({ origin: [0, -3, -3], axes: [[3, 0, 0], [0, 6, 0], [0, 1, 6]], divisions: [2, 2, 2] }),
+] as const;
+/** A box inside the skew lattice, half (size 2) or a quarter (size 1) of it, degrees 4, 3, 2. */
+const innerLattice = (size: number) => createLattice({ origin: [-size, -size, -size], axes: [[size * 1.5, 0, 0], [0, size * 1.5, 0], [0, 0, size * 1.5]], divisions: [4, 3, 2] });
 /** A deformer on a fresh lattice whose control points are the jittered rest points. */
 function movedLattice<L extends { restPoints: Float64Array; controlPoints: Float64Array }>(make: () => L, size: number, deformer: (l: L) => Deformer) {
   const template = make();
@@ -110,6 +117,29 @@ const CASES: Case[] = [
     name: 'cylindrical ffd',
     atRest: () => cylindricalFfdDeformer(cylinder()),
     moved: movedLattice(cylinder, 1, cylindricalFfdDeformer),
+    positions: anyPositions,
+  },
+  {
+    name: 'joined lattices (C1)',
+    atRest: () => { const [a, b] = joinedPair(); return joinLattices(a, b, { faceA: 's1', faceB: 's0', continuity: 'C1' }); },
+    moved: jitter(joinedPair()[0].restPoints, 1).map((points) => {
+      const [a, b] = joinedPair();
+      const join = joinLattices(a, b, { faceA: 's1', faceB: 's0', continuity: 'C1' });
+      a.controlPoints.set(points);
+      join.enforce('a');
+      return join;
+    }),
+    positions: anyPositions,
+  },
+  {
+    name: 'hierarchy (parent, child, grandchild)',
+    atRest: () => createFfdHierarchy({ lattice: skewLattice([2, 2, 3]), children: [{ lattice: innerLattice(2), children: [{ lattice: innerLattice(1) }] }] }),
+    moved: fc.tuple(jitter(skewLattice([2, 2, 3]).restPoints, 1), jitter(innerLattice(2).restPoints, 0.5), jitter(innerLattice(1).restPoints, 0.3))
+      .map(([p, c, g]) => {
+        const lattices = [skewLattice([2, 2, 3]), innerLattice(2), innerLattice(1)];
+        lattices[0]!.controlPoints.set(p); lattices[1]!.controlPoints.set(c); lattices[2]!.controlPoints.set(g);
+        return createFfdHierarchy({ lattice: lattices[0]!, children: [{ lattice: lattices[1]!, children: [{ lattice: lattices[2]! }] }] });
+      }),
     positions: anyPositions,
   },
   {

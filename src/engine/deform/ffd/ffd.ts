@@ -89,27 +89,37 @@ const MAX_WEIGHTS = 3 * 17;
 const SCRATCH = new Float64Array(MAX_WEIGHTS);
 
 /**
+ * The move of one point (x, y, z) by `lattice` (registration rows `rows`, displacements D)
+ * into acc: sum B_i sum B_j sum B_k D_ijk. Returns false (acc untouched) when the point
+ * lies outside the lattice. Unchecked; what every one-pass deformer here is made of.
+ */
+export function displacementAt(lattice: Lattice, rows: Float64Array, D: Float64Array, x: number, y: number, z: number, acc: Float64Array): boolean {
+  const [l, m, n] = lattice.divisions;
+  const dx = x - lattice.origin[0]!, dy = y - lattice.origin[1]!, dz = z - lattice.origin[2]!;
+  const r = rows;
+  const s = r[0]! * dx + r[1]! * dy + r[2]! * dz, t = r[3]! * dx + r[4]! * dy + r[5]! * dz, u = r[6]! * dx + r[7]! * dy + r[8]! * dz;
+  if (!isInside(s, t, u)) return false;
+  const w = SCRATCH;
+  bernsteinInto(l, clamp01(s), w, 0);
+  bernsteinInto(m, clamp01(t), w, l + 1);
+  bernsteinInto(n, clamp01(u), w, l + m + 2);
+  if (l === 3 && m === 3 && n === 3) contract333(D, w, 0, acc); else contract(D, l, m, n, w, 0, acc);
+  return true;
+}
+
+/**
  * Registers, weighs and deforms in one pass (no stored weights): out = the deformed
  * positions by `lattice` with displacements D (controlPoints - restPoints). Reads each point
  * before writing it, so out may be positions. Unchecked.
  */
 export function deformInto(lattice: Lattice, D: Float64Array, positions: Float64Array, out: Float64Array): Float64Array {
-  const [l, m, n] = lattice.divisions;
-  const r = registrationRows(lattice);
-  const ox = lattice.origin[0]!, oy = lattice.origin[1]!, oz = lattice.origin[2]!;
-  const w = SCRATCH, acc = ACC, cubic = l === 3 && m === 3 && n === 3;
+  const rows = registrationRows(lattice), acc = ACC;
   for (let o = 0; o < positions.length; o += 3) {
-    const px = positions[o]!, py = positions[o + 1]!, pz = positions[o + 2]!;
-    const x = px - ox, y = py - oy, z = pz - oz;
-    const s = r[0]! * x + r[1]! * y + r[2]! * z, t = r[3]! * x + r[4]! * y + r[5]! * z, u = r[6]! * x + r[7]! * y + r[8]! * z;
-    if (isInside(s, t, u)) {
-      bernsteinInto(l, clamp01(s), w, 0);
-      bernsteinInto(m, clamp01(t), w, l + 1);
-      bernsteinInto(n, clamp01(u), w, l + m + 2);
-      if (cubic) contract333(D, w, 0, acc); else contract(D, l, m, n, w, 0, acc);
-      out[o] = px + acc[0]!; out[o + 1] = py + acc[1]!; out[o + 2] = pz + acc[2]!;
+    const x = positions[o]!, y = positions[o + 1]!, z = positions[o + 2]!;
+    if (displacementAt(lattice, rows, D, x, y, z, acc)) {
+      out[o] = x + acc[0]!; out[o + 1] = y + acc[1]!; out[o + 2] = z + acc[2]!;
     } else {
-      out[o] = px; out[o + 1] = py; out[o + 2] = pz;
+      out[o] = x; out[o + 1] = y; out[o + 2] = z;
     }
   }
   return out;
