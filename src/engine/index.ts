@@ -100,6 +100,8 @@ export { joinLattices, LATTICE_FACES } from './deform/ffd/joined';
 export type { LatticeJoin, LatticeFace, JoinContinuity, JoinOptions } from './deform/ffd/joined';
 export { createFfdHierarchy } from './deform/ffd/hierarchy';
 export type { FfdHierarchy, FfdHierarchyNode } from './deform/ffd/hierarchy';
+export { createKeyedLattice, createLatticeTraversal } from './deform/ffd/animated';
+export type { KeyedLattice, KeyedPoint, Vec3Source, LatticeTraversal, LatticeTraversalOptions } from './deform/ffd/animated';
 
 // keyframes: avars, a value keyed over time with Blender's F-curve conventions
 export { createTrack } from './keyframes/track';
