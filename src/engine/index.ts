@@ -102,6 +102,8 @@ export { createFfdHierarchy } from './deform/ffd/hierarchy';
 export type { FfdHierarchy, FfdHierarchyNode } from './deform/ffd/hierarchy';
 export { createKeyedLattice, createLatticeTraversal } from './deform/ffd/animated';
 export type { KeyedLattice, KeyedPoint, Vec3Source, LatticeTraversal, LatticeTraversalOptions } from './deform/ffd/animated';
+export { createHinge } from './deform/ffd/hinge';
+export type { Hinge, HingeOptions } from './deform/ffd/hinge';
 
 // keyframes: avars, a value keyed over time with Blender's F-curve conventions
 export { createTrack } from './keyframes/track';

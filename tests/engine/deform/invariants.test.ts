@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   applyStack, createCylindricalLattice, createGlobalDeformation, createGrid2D, createLattice, createWarp, cylindricalFfdDeformer,
-  createFfdHierarchy, ffdDeformer, grid2DDeformer, joinLattices, polylineDeformer, warpDeformer, type Deformer, type GlobalDeformation,
+  createFfdHierarchy, createHinge, ffdDeformer, grid2DDeformer, joinLattices, polylineDeformer, warpDeformer, type Deformer, type GlobalDeformation,
 } from '../../../src/engine/index';
 import { maxAbs, maxDifference } from '../../helpers/numeric';
 import { expectInvalidInput } from '../../helpers/invalid';
@@ -140,6 +140,16 @@ const CASES: Case[] = [
         lattices[0]!.controlPoints.set(p); lattices[1]!.controlPoints.set(c); lattices[2]!.controlPoints.set(g);
         return createFfdHierarchy({ lattice: lattices[0]!, children: [{ lattice: lattices[1]!, children: [{ lattice: lattices[2]! }] }] });
       }),
+    positions: anyPositions,
+  },
+  {
+    name: 'exo-muscular hinge',
+    atRest: () => createHinge({ radius: 1, upperLength: 2, lowerLength: 2, jointLength: 2 }),
+    moved: uniform(0, Math.PI).map((angle) => {
+      const hinge = createHinge({ radius: 1, upperLength: 2, lowerLength: 2, jointLength: 2 });
+      hinge.setAngle(angle);
+      return hinge;
+    }),
     positions: anyPositions,
   },
   {
