@@ -90,4 +90,22 @@ test.describe('ffd', () => {
     await page.getByTestId('lattice-nudge-z-plus').click();
     await expect.poll(() => picture(page)).not.toBe(start);
   });
+
+  test('the exo-muscular hinge: its keyed angle bends the tube to 150 degrees over the shot, and the angle can be typed', async ({ page }) => {
+    await openFfd(page);
+    const file = await readFile('public/samples/hinge.inbetween.json');
+    await page.getByTestId('open-file').setInputFiles({ name: 'hinge.inbetween.json', mimeType: 'application/json', buffer: file });
+    await expect(page.getByTestId('notice')).toContainText('Opened hinge');
+    const straight = await picture(page);
+    await page.keyboard.press('End');
+    await expect.poll(() => picture(page)).not.toBe(straight);
+    await page.getByTestId('stack-row-0').click();
+    await expect(page.getByTestId('deformer-angleDeg')).toHaveValue('150');
+    await expect(page.getByTestId('key-angleDeg')).toHaveAttribute('data-state', 'key');
+    await shoot(page, '53-ffd-hinge-150');
+    await page.getByTestId('deformer-angleDeg').fill('200');
+    await page.getByTestId('deformer-angleDeg').press('Enter');
+    // kept within 0 to 180
+    await expect(page.getByTestId('deformer-angleDeg')).toHaveValue('180');
+  });
 });

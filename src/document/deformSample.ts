@@ -100,3 +100,18 @@ export function cylinderTwistProject(): Project {
   }
   return setDeformerNumbers(project, d.id, changes, 0);
 }
+
+/**
+ * The exo-muscular hinge: the tube bent at its middle from straight to 150 degrees over four
+ * seconds, past where a single lattice would fold the skin into itself; the muscles swell.
+ */
+export function hingeProject(): Project {
+  let project = meshProject('Hinge past 120 degrees');
+  const meshId = Object.keys(project.meshes)[0]!;
+  const bounds = boundsOf(baseMesh(project.meshes[meshId]!.source).positions);
+  const added = addDeformer(project, meshId, defaultDeformer('hinge', bounds));
+  project = added.project;
+  const target = { collection: 'deformers' as const, recordId: added.deformerId!, field: 'angleDeg' };
+  project = keyField(project, target, 0, 0).project;
+  return keyField(project, target, 4, 150).project;
+}

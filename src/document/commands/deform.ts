@@ -107,7 +107,7 @@ export function updateDeformer(project: Project, deformerId: Id, edit: (deformer
 
 /** Human names of the kinds, for the add menu and the stack. */
 export const DEFORMER_LABELS: Record<DeformerKind, string> = {
-  taper: 'Taper', twist: 'Twist', bend: 'Bend', warp: 'Warp', grid: '2D grid', polyline: 'Polyline (skeleton)', lattice: 'Lattice (FFD)', cylinder: 'Cylindrical lattice (FFD)',
+  taper: 'Taper', twist: 'Twist', bend: 'Bend', warp: 'Warp', grid: '2D grid', polyline: 'Polyline (skeleton)', lattice: 'Lattice (FFD)', cylinder: 'Cylindrical lattice (FFD)', hinge: 'Hinge (three lattices)',
 };
 
 /**
@@ -160,6 +160,14 @@ export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): N
       const reference: Vec3 = [1, 0, 0];
       const divisions: [number, number, number] = [1, 8, 3];
       return { kind, name, enabled, origin, axis, reference, radius, divisions, points: cylinderRestPoints({ origin, axis, reference, radius, divisions }) };
+    }
+    case 'hinge': {
+      // the joint at mid height, a quarter of the height long; the links fill the rest
+      const height = Math.max(1e-3, bounds.max[1] - bounds.min[1]);
+      const center = (bounds.min[1] + bounds.max[1]) / 2, jointLength = height / 4;
+      const radius = Math.max(1e-3, (bounds.max[0] - bounds.min[0]) / 2, (bounds.max[2] - bounds.min[2]) / 2);
+      const link = (height - jointLength) / 2 + 0.02 * height;
+      return { kind, name, enabled, center, radius, upperLength: link, lowerLength: link, jointLength, angleDeg: 45, muscleUpper: 0.3, muscleLower: 0.15 };
     }
     case 'polyline': {
       const [, ay] = planeAxes('xy');

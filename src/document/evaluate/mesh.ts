@@ -1,5 +1,5 @@
 import {
-  createCylindricalFfd, createCylindricalLattice, createFfd, createGlobalDeformation, createGrid2D, createLattice, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer,
+  createCylindricalFfd, createCylindricalLattice, createFfd, createHinge, createGlobalDeformation, createGrid2D, createLattice, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer,
   registerPoints, vertexNormals,
   type CylindricalLattice, type Deformer, type GlobalDeformation, type GlobalDeformer, type Lattice, type TriangleMesh, type Warp,
 } from '../../engine/index';
@@ -121,6 +121,10 @@ function bindCylinder(origin: readonly number[], axis: readonly number[], refere
 const cylinderOnRest = memoize((base: TriangleMesh, origin: readonly number[], axis: readonly number[], reference: readonly number[], radius: number, divisions: readonly [number, number, number]): BoundCylinder =>
   bindCylinder(origin, axis, reference, radius, divisions, base.positions));
 
+/** The hinge's three lattices, once per shape (the angle is set each time it is applied). */
+const hingeOf = memoize((radius: number, upperLength: number, lowerLength: number, jointLength: number, muscleUpper: number, muscleLower: number) =>
+  createHinge({ radius, upperLength, lowerLength, jointLength, muscle: { upper: muscleUpper, lower: muscleLower } }));
+
 /** How many vertices of the mesh, as they reach lattice `d`, lie outside it (for a first-in-stack lattice; null otherwise). */
 export function verticesOutsideLattice(mesh: EvaluatedMesh, d: Extract<DeformerDoc, { kind: 'lattice' }>): number | null {
   if (mesh.deformersAt(0).find((x) => x.enabled)?.id !== d.id) return null;
@@ -165,6 +169,29 @@ function engineDeformer(d: DeformerDoc, base: TriangleMesh): Deformer {
           const bound = positions === base.positions ? cylinderOnRest(base, d.origin, d.axis, d.reference, d.radius, d.divisions) : bindCylinder(d.origin, d.axis, d.reference, d.radius, d.divisions, positions);
           bound.lattice.controlPoints.set(d.points);
           return bound.ffd.apply(out);
+        },
+      };
+    }
+    case 'hinge': {
+      const hinge = hingeOf(d.radius, d.upperLength, d.lowerLength, d.jointLength, d.muscleUpper, d.muscleLower);
+      hinge.setAngle((d.angleDeg * Math.PI) / 180);
+      // the hinge's own frame: the limb along +z, the joint at the origin, bending +z towards -y;
+      // the mesh's y is its z (less the centre), the mesh's z its y and -x its x: a rotation
+      // (right-handed), so the lower link swings towards the mesh's -z
+      let scratch = new Float64Array(0);
+      return {
+        apply(positions, out) {
+          if (scratch.length !== positions.length) scratch = new Float64Array(positions.length);
+          for (let i = 0; i < positions.length; i += 3) {
+            const x = positions[i]!, y = positions[i + 1]!, z = positions[i + 2]!;
+            scratch[i] = -x; scratch[i + 1] = z; scratch[i + 2] = y - d.center;
+          }
+          hinge.apply(scratch, scratch);
+          for (let i = 0; i < positions.length; i += 3) {
+            const x = scratch[i]!, y = scratch[i + 1]!, z = scratch[i + 2]!;
+            out[i] = -x; out[i + 1] = z + d.center; out[i + 2] = y;
+          }
+          return out;
         },
       };
     }

@@ -122,7 +122,20 @@ const cylinder = z.object({
   if (!(crossLength > 1e-9 * Math.hypot(ax, ay, az) * Math.hypot(rx, ry, rz))) ctx.addIssue({ code: 'custom', path: ['reference'], message: 'must not be parallel to the axis' });
 });
 
-export const deformerSchema = z.discriminatedUnion('kind', [taper, twist, bend, warp, grid, polyline, lattice, cylinder]).superRefine((d, ctx) => {
+const muscle = finite.refine((x) => x >= 0 && x <= 1, 'must lie in [0, 1]');
+const hinge = z.object({
+  ...base, kind: z.literal('hinge'),
+  /** Where along the mesh's y the joint is centred, and the limb's radius. */
+  center: finite, radius: positive,
+  /** The links' and the joint's lengths along y (the upper link below the joint, the lower above it). */
+  upperLength: positive, lowerLength: positive, jointLength: positive,
+  /** The joint angle: 0 straight, up to 180; the lower link swings towards -z. */
+  angleDeg: finite.refine((a) => a >= 0 && a <= 180, 'must lie in [0, 180] degrees'),
+  /** How much each link's muscle swells as the joint bends (0 none, 1 doubling at 180 degrees). */
+  muscleUpper: muscle, muscleLower: muscle,
+});
+
+export const deformerSchema = z.discriminatedUnion('kind', [taper, twist, bend, warp, grid, polyline, lattice, cylinder, hinge]).superRefine((d, ctx) => {
   if ((d.kind === 'taper' || d.kind === 'twist') && !(d.zMax > d.zMin)) ctx.addIssue({ code: 'custom', path: ['zMax'], message: 'must be greater than zMin' });
   if (d.kind === 'bend') {
     if (!(d.yMax > d.yMin)) ctx.addIssue({ code: 'custom', path: ['yMax'], message: 'must be greater than yMin' });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  addDeformer, baseMesh, boundsOf, cylinderTwistProject, defaultDeformer, evaluateMesh, ffdSampleProject, fitLattice, keyField, latticeRestPoints, meshProject,
+  addDeformer, baseMesh, boundsOf, cylinderTwistProject, defaultDeformer, hingeProject, evaluateMesh, ffdSampleProject, fitLattice, keyField, latticeRestPoints, meshProject,
   mirroredLatticePoint, resetLatticePoints, setDeformerNumbers, setLatticeDivisions, trackOf, validateProject, verticesOutsideLattice,
   type NewDeformer, type Project,
 } from '../../../src/document/index';
@@ -142,6 +142,44 @@ describe('document/deform lattice', () => {
       // the top rim turned towards -z (a right-handed turn about +y), the bottom rim barely
       expect(shape[3 * rimTop + 2]!).toBeLessThan(-0.2);
       expect(Math.abs(shape[3 * rimBottom + 2]!)).toBeLessThan(0.05);
+    });
+  });
+
+  describe('hinge', () => {
+    /** The volume a closed mesh holds, by the divergence theorem (positive when it faces outward). */
+    function volume(positions: Float64Array, indices: Uint32Array): number {
+      let v = 0;
+      for (let t = 0; t < indices.length; t += 3) {
+        const [a, b, c] = [3 * indices[t]!, 3 * indices[t + 1]!, 3 * indices[t + 2]!];
+        v += (positions[a]! * (positions[b + 1]! * positions[c + 2]! - positions[b + 2]! * positions[c + 1]!)
+          - positions[a + 1]! * (positions[b]! * positions[c + 2]! - positions[b + 2]! * positions[c]!)
+          + positions[a + 2]! * (positions[b]! * positions[c + 1]! - positions[b + 1]! * positions[c]!)) / 6;
+      }
+      return v;
+    }
+
+    it('is straight at 0 degrees, and at 150 swings the top towards -z without turning the skin inside out', () => {
+      const project = hingeProject();
+      expect(validateProject(project).ok).toBe(true);
+      const model = evaluateMesh(project, project.meshes[MESH]!);
+      const straight = model.deformedAt(0);
+      let worst = 0;
+      for (let i = 0; i < straight.positions.length; i++) worst = Math.max(worst, Math.abs(straight.positions[i]! - model.base.positions[i]!));
+      expect(worst).toBeLessThan(1e-12);
+      const restVolume = volume(model.base.positions, model.base.indices);
+      // a tube of radius 0.5 and height 4, bevelled: a little under pi 0.25 4 = 3.14
+      expect(restVolume).toBeGreaterThan(3);
+      const bent = model.deformedAt(4);
+      expect(bent.problems).toEqual({});
+      let top = -1;
+      for (let v = 0; v < model.vertexCount; v++) if (model.base.positions[3 * v + 1] === 4 && model.base.positions[3 * v] === 0) top = v;
+      // 150 degrees: the top (2 above the joint) ends below its height and well towards -z
+      expect(bent.positions[3 * top + 2]!).toBeLessThan(-1);
+      expect(bent.positions[3 * top + 1]!).toBeLessThan(3);
+      // folded skin would cancel volume: bent, the tube keeps most of it (muscles swell it a little)
+      const bentVolume = volume(bent.positions, bent.indices);
+      expect(bentVolume).toBeGreaterThan(0.8 * restVolume);
+      expect(bentVolume).toBeLessThan(1.6 * restVolume);
     });
   });
 });

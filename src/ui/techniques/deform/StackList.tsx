@@ -5,7 +5,7 @@ import {
 } from '../../../document/index';
 import { useEditor } from '../../kit/editorContext';
 
-const KINDS: readonly DeformerKind[] = ['taper', 'twist', 'bend', 'warp', 'grid', 'polyline', 'lattice', 'cylinder'];
+const KINDS: readonly DeformerKind[] = ['taper', 'twist', 'bend', 'warp', 'grid', 'polyline', 'lattice', 'cylinder', 'hinge'];
 
 /**
  * The deformer stack, in the order it applies (the first row acts on the mesh as it is,

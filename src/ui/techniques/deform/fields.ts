@@ -46,6 +46,14 @@ export const NUMBER_SPECS: Record<DeformerKind, readonly NumberSpec[]> = {
   polyline: [],
   lattice: [],
   cylinder: [],
+  hinge: [
+    { field: 'angleDeg', label: 'angle', help: 'The joint angle: 0 straight, up to 180 degrees; the joint lattice keeps the skin from folding', step: 1, digits: 1, unit: '°', min: 0, max: 180 },
+    { field: 'center', label: 'joint at', help: 'Where along y the joint is centred', step: 0.05, digits: 3 },
+    { field: 'jointLength', label: 'joint', help: 'How long the joint lattice is along y', step: 0.05, digits: 3, min: 0.001 },
+    { field: 'radius', label: 'radius', help: 'The limb\'s radius (the lattices are 1.25 times it either side)', step: 0.01, digits: 3, min: 0.001 },
+    { field: 'muscleUpper', label: 'upper muscle', help: 'How much the upper link swells as the joint bends', step: 0.05, digits: 2, min: 0, max: 1 },
+    { field: 'muscleLower', label: 'lower muscle', help: 'How much the lower link swells as the joint bends', step: 0.05, digits: 2, min: 0, max: 1 },
+  ],
 };
 
 /** A zod issue path and message as a sentence for the field it names. */
