@@ -1,26 +1,12 @@
-import { createHash } from 'node:crypto';
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { canvasImage, gizmoPixel, redPixel, shoot, waitForSave } from './helpers';
+import { gizmoPixel, openMeshWorkspace, picture, redPixel, shoot, waitForSave } from './helpers';
 
 /** Opens the deform workspace on its sample and waits for the mesh in the preview. */
-async function openDeform(page: Page): Promise<void> {
-  const errors: string[] = [];
-  page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/#/deform');
-  await expect(page.getByTestId('deformer-stack')).toBeVisible();
-  await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100);
-  await page.waitForTimeout(300);
-  expect(errors).toEqual([]);
-}
+const openDeform = (page: Page) => openMeshWorkspace(page, '/#/deform');
 
 /** The order of the stack, by deformer id. */
 const stackOrder = (page: Page) => page.locator('[data-testid^=stack-row-]').evaluateAll((rows) => rows.map((r) => r.getAttribute('data-deformer-id')));
-
-/** The preview's picture, as a short digest (a failure prints two digests, not two images). */
-async function picture(page: Page): Promise<string> {
-  return createHash('sha1').update(await canvasImage(page)).digest('hex');
-}
 
 /** Waits for the preview to draw something other than `before`. */
 async function canvasChangedFrom(page: Page, before: string): Promise<string> {

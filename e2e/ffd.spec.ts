@@ -1,21 +1,8 @@
-import { createHash } from 'node:crypto';
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { canvasImage, redPixel, shoot } from './helpers';
+import { openMeshWorkspace, picture, redPixel, shoot } from './helpers';
 
-async function openFfd(page: Page): Promise<void> {
-  const errors: string[] = [];
-  page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/#/ffd');
-  await expect(page.getByTestId('deformer-stack')).toBeVisible();
-  await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100);
-  await page.waitForTimeout(300);
-  expect(errors).toEqual([]);
-}
-
-async function picture(page: Page): Promise<string> {
-  return createHash('sha1').update(await canvasImage(page)).digest('hex');
-}
+const openFfd = (page: Page) => openMeshWorkspace(page, '/#/ffd');
 
 test.describe('ffd', () => {
   test('the sample bulges the tube with a keyed lattice, then bends it; selecting the lattice shows its points', async ({ page }) => {

@@ -1,3 +1,4 @@
+import { createHash } from 'node:crypto';
 import { mkdirSync } from 'node:fs';
 import { expect, type Locator, type Page } from '@playwright/test';
 
@@ -113,4 +114,20 @@ export async function gizmoPixel(page: Page, testId: string, colour: 'red' | 'gr
 /** The gizmo's x handle (see gizmoPixel). */
 export function redPixel(page: Page, testId: string): Promise<{ x: number; y: number } | null> {
   return gizmoPixel(page, testId, 'red');
+}
+
+/** Opens a mesh workspace (`#/deform`, `#/ffd`) on its sample and waits for its stack and the preview. */
+export async function openMeshWorkspace(page: Page, route: string): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto(route);
+  await expect(page.getByTestId('deformer-stack')).toBeVisible();
+  await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100);
+  await page.waitForTimeout(300);
+  expect(errors).toEqual([]);
+}
+
+/** The preview's picture as a short digest: a failed comparison prints two digests, not two images. */
+export async function picture(page: Page): Promise<string> {
+  return createHash('sha1').update(await canvasImage(page)).digest('hex');
 }
