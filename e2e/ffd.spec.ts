@@ -95,4 +95,23 @@ test.describe('ffd', () => {
     // kept within 0 to 180
     await expect(page.getByTestId('deformer-angleDeg')).toHaveValue('180');
   });
+
+  test('a second lattice nested in the bulge: the stack says so, its points move the mesh through its parent, undo takes it out again', async ({ page }) => {
+    await openFfd(page);
+    await page.getByTestId('add-deformer').selectOption('lattice');
+    await expect(page.locator('[data-testid^=stack-row-]')).toHaveCount(3);
+    await page.getByTestId('lattice-parent').selectOption({ label: 'Bulge' });
+    // the child moves just before its parent, and says where it is nested
+    await expect(page.getByTestId('stack-row-0')).toContainText('in Bulge');
+    await page.getByTestId('frame').fill('48');
+    await page.getByTestId('frame').press('Enter');
+    await page.getByRole('button', { name: 'All', exact: true }).click();
+    const before = await picture(page);
+    await page.getByTestId('lattice-nudge-x-plus').click();
+    await expect.poll(() => picture(page)).not.toBe(before);
+    await shoot(page, '54-ffd-nested');
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('stack-row-0')).not.toContainText('in Bulge');
+  });
 });

@@ -40,7 +40,9 @@ export function addDeformer(project: Project, meshId: Id, deformer: NewDeformer)
 /** Removes a deformer from the project, its stack and its tracks. */
 export function removeDeformer(project: Project, deformerId: Id): Project {
   if (!project.deformers[deformerId]) return project;
-  const { [deformerId]: _, ...deformers } = project.deformers;
+  const { [deformerId]: _, ...rest } = project.deformers;
+  // the lattices nested in it are nested in nothing now
+  const deformers = Object.fromEntries(Object.entries(rest).map(([id, d]) => [id, d.kind === 'lattice' && d.parentId === deformerId ? { ...d, parentId: null } : d]));
   const meshes = Object.fromEntries(Object.entries(project.meshes).map(([id, m]) =>
     [id, m.stack.includes(deformerId) ? { ...m, stack: m.stack.filter((d) => d !== deformerId) } : m]));
   return removeTracksOf({ ...project, deformers, meshes }, 'deformers', deformerId);
@@ -56,6 +58,12 @@ export function moveDeformer(project: Project, meshId: Id, deformerId: Id, toInd
     const stack = m.stack.slice();
     stack.splice(from, 1);
     stack.splice(to, 0, deformerId);
+    // a nested lattice stays before its parent (it deforms first): a move that breaks that is not made
+    const position = new Map(stack.map((id, i) => [id, i]));
+    for (const id of stack) {
+      const d = project.deformers[id];
+      if (d?.kind === 'lattice' && d.parentId !== null && (position.get(d.parentId) ?? -1) < position.get(id)!) return m;
+    }
     return { ...m, stack };
   });
 }
@@ -148,7 +156,7 @@ export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): N
       const size = [0, 1, 2].map((i) => bounds.max[i]! - bounds.min[i]! + 2 * pad[i]!);
       const axes: [Vec3, Vec3, Vec3] = [[size[0]!, 0, 0], [0, size[1]!, 0], [0, 0, size[2]!]];
       const divisions: [number, number, number] = [3, 3, 3];
-      return { kind, name, enabled, origin, axes, divisions, points: latticeRestPoints(origin, axes, divisions) };
+      return { kind, name, enabled, origin, axes, divisions, points: latticeRestPoints(origin, axes, divisions), parentId: null };
     }
     case 'cylinder': {
       // round the vertical through the mesh's centre, a little wider and taller than it
@@ -277,4 +285,53 @@ export function mirroredLatticePoint(divisions: readonly [number, number, number
   const [l, m, n] = divisions;
   const k = index % (n + 1), j = Math.floor(index / (n + 1)) % (m + 1), i = Math.floor(index / ((n + 1) * (m + 1)));
   return ((l - i) * (m + 1) + j) * (n + 1) + k;
+}
+
+/**
+ * Nests lattice `childId` in lattice `parentId` (null: takes it out): the child goes just
+ * before its parent in the stack, so it deforms first and the parent carries it. Its own
+ * points stay as they are, in the parent's rest space. A parent nested in the child (a
+ * loop) is refused: the project stays as it is.
+ */
+export function nestLattice(project: Project, childId: Id, parentId: Id | null): Project {
+  const child = project.deformers[childId];
+  if (child?.kind !== 'lattice' || parentId === childId) return project;
+  const mesh = Object.values(project.meshes).find((m) => m.stack.includes(childId));
+  if (!mesh) return project;
+  if (parentId === null) return updateLattice(project, childId, (d) => (d.parentId === null ? d : { ...d, parentId: null }));
+  const parent = project.deformers[parentId];
+  if (parent?.kind !== 'lattice' || !mesh.stack.includes(parentId)) return project;
+  // no loops: the parent's chain of parents must not reach the child
+  for (let up: Id | null = parent.parentId; up !== null; up = (project.deformers[up] as LatticeDoc | undefined)?.parentId ?? null) {
+    if (up === childId) return project;
+  }
+  const stack = mesh.stack.filter((id) => id !== childId);
+  stack.splice(stack.indexOf(parentId), 0, childId);
+  // children of the child come along: each stays before the child it is nested in
+  const ordered = keepChildrenBeforeParents(stack, (id) => {
+    const d = id === childId ? { ...child, parentId } : project.deformers[id];
+    return d?.kind === 'lattice' ? d.parentId : null;
+  });
+  const next = updateRecord(project, 'meshes', mesh.id, (m) => ({ ...m, stack: ordered }));
+  return updateLattice(next, childId, (d) => ({ ...d, parentId }));
+}
+
+/** The stack with every nested lattice moved just before its parent where it came after it. */
+function keepChildrenBeforeParents(stack: readonly Id[], parentOf: (id: Id) => Id | null): Id[] {
+  const out = stack.slice();
+  for (let pass = 0; pass < out.length; pass++) {
+    let moved = false;
+    for (const id of out.slice()) {
+      const parent = parentOf(id);
+      if (parent === null) continue;
+      const i = out.indexOf(id), p = out.indexOf(parent);
+      if (p >= 0 && i > p) {
+        out.splice(i, 1);
+        out.splice(out.indexOf(parent), 0, id);
+        moved = true;
+      }
+    }
+    if (!moved) break;
+  }
+  return out;
 }

@@ -91,6 +91,13 @@ const lattice = z.object({
   divisions: z.tuple([count(MAX_LATTICE_DIVISIONS), count(MAX_LATTICE_DIVISIONS), count(MAX_LATTICE_DIVISIONS)]),
   /** The control points as moved, 3 numbers each, point (i, j, k) at index (i (m + 1) + j)(n + 1) + k. */
   points: z.array(finite),
+  /**
+   * Hierarchical FFD: the coarser lattice (later in the stack) this one is nested in, or
+   * null. The child deforms first and its parent carries the result (H = F_parent o F_child),
+   * so the child's own edits stay put in its parent's rest space whatever the parent does;
+   * the editor draws and drags the child through its parent.
+   */
+  parentId: idSchema.nullable().default(null),
 }).superRefine((d, ctx) => {
   const [l, m, n] = d.divisions;
   const expected = 3 * (l + 1) * (m + 1) * (n + 1);

@@ -53,6 +53,17 @@ export const projectSchema = z.object({
   for (const id of Object.keys(project.deformers)) {
     if (!owner.has(id)) ctx.addIssue({ code: 'custom', path: ['deformers', id], message: 'is in no mesh\'s stack' });
   }
+  // a nested lattice's parent is a lattice later in the same stack (children deform first)
+  for (const mesh of Object.values(project.meshes)) {
+    mesh.stack.forEach((id, i) => {
+      const d = project.deformers[id];
+      if (d?.kind !== 'lattice' || d.parentId === null) return;
+      const at = mesh.stack.indexOf(d.parentId);
+      if (at <= i || project.deformers[d.parentId]?.kind !== 'lattice') {
+        ctx.addIssue({ code: 'custom', path: ['deformers', id, 'parentId'], message: `must name a lattice after it in its mesh's stack ("${d.parentId}")` });
+      }
+    });
+  }
   // a track animates a number that is there, and no number has two tracks
   const animated = new Set<string>();
   for (const track of Object.values(project.tracks)) {

@@ -3,9 +3,11 @@ import {
   deformerAt, LATTICE_MIRROR_VIEW, mirroredLatticePoint, setDeformerNumbers,
   type DeformerDoc, type EvaluatedProject, type Id, type SessionState,
 } from '../../document/index';
+import { InvalidInputError, type Lattice } from '../../engine/index';
 import { boxSelect, wasClick } from '../boxSelect';
 import { cancelDragOnEscape } from '../escape';
 import type { LayerContext, PreviewLayer } from '../layer';
+import { ancestorsOf, carryThrough, solveThrough } from '../latticeChain';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 
 type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>;
@@ -66,10 +68,13 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
   const handle = new THREE.Object3D();
   scene.scene.add(lines, points, handle);
   let lattice: LatticeDoc | null = null;
+  /** The lattices a nested one is drawn through (nearest first), and its points as drawn. */
+  let chain: Lattice[] = [];
+  let shown: ArrayLike<number> = [];
   let picked: readonly number[] = [];
   let mirror = false;
   let timeSec = 0;
-  let drag: { from: THREE.Vector3; start: readonly number[] } | null = null;
+  let drag: { from: THREE.Vector3; start: readonly number[]; shownStart: ArrayLike<number> } | null = null;
   let handlers: GizmoHandlers<THREE.Vector3> | null = null;
   const gizmo = scene.makeGizmo('translate', () => handlers, () => handle.position.clone());
   const stopEscape = cancelDragOnEscape(store, () => drag !== null, () => { drag = null; });
@@ -78,7 +83,7 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
     if (!lattice) return;
     session.select({ family: 'deform', recordId: lattice.id, part: LATTICE_POINTS, keyId: null, items: [...new Set(items)].sort((a, b) => a - b) });
   };
-  const canvasPx = (i: number, out: THREE.Vector3) => scene.toCanvasPx(lattice!.points[3 * i]!, lattice!.points[3 * i + 1]!, lattice!.points[3 * i + 2]!, out);
+  const canvasPx = (i: number, out: THREE.Vector3) => scene.toCanvasPx(shown[3 * i]!, shown[3 * i + 1]!, shown[3 * i + 2]!, out);
   const stopBox = boxSelect(scene, () => lattice !== null, (rect, additive) => {
     if (!lattice) return;
     const v = new THREE.Vector3(), inside: number[] = [];
@@ -113,7 +118,7 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
 
   const draw = () => {
     if (!lattice) return;
-    const p = lattice.points;
+    const p = shown;
     const segments: number[] = [];
     for (const [a, b] of edgesOf(lattice)) segments.push(p[3 * a]!, p[3 * a + 1]!, p[3 * a + 2]!, p[3 * b]!, p[3 * b + 1]!, p[3 * b + 2]!);
     lines.geometry.setAttribute('position', new THREE.Float32BufferAttribute(segments, 3));
@@ -135,6 +140,14 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
     const selection = state.selection;
     const record = selection?.family === 'deform' ? evaluated.project.deformers[selection.recordId] : undefined;
     lattice = record?.kind === 'lattice' || record?.kind === 'cylinder' ? (deformerAt(evaluated.project, record.id, timeSec) as LatticeDoc) : null;
+    // a nested lattice is drawn, picked and dragged through its parents
+    try {
+      chain = lattice ? ancestorsOf(evaluated.project, lattice, timeSec) : [];
+    } catch (error) {
+      if (!(error instanceof InvalidInputError)) throw error;
+      chain = [];
+    }
+    shown = lattice ? (chain.length > 0 ? carryThrough(chain, lattice.points) : lattice.points) : [];
     const count = lattice ? lattice.points.length / 3 : 0;
     picked = selection?.part === LATTICE_POINTS ? (selection.items ?? []).filter((i) => i < count) : [];
     mirror = state.view[LATTICE_MIRROR_VIEW] === true;
@@ -146,7 +159,7 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
       handlers = {
         onStart: () => {
           const now = deformerAt(store.project, id, timeSec) as LatticeDoc;
-          drag = { from: handle.position.clone(), start: now.points.slice() };
+          drag = { from: handle.position.clone(), start: now.points.slice(), shownStart: chain.length > 0 ? carryThrough(chain, now.points) : now.points.slice() };
           store.beginGesture(chosen.length === 1 ? `Move lattice point ${chosen[0]! + 1}` : `Move ${chosen.length} lattice points`);
         },
         onChange: (to) => {
@@ -163,7 +176,13 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
               if (!moves.has(j)) moves.set(j, reflected);
             }
           }
-          const changes = [...moves].flatMap(([i, v]) => [0, 1, 2].map((c) => [`points.${3 * i + c}`, start[3 * i + c]! + v.getComponent(c)] as const));
+          const shownStart = drag.shownStart;
+          const changes = [...moves].flatMap(([i, v]) => {
+            // where it is drawn moves by v; through parents, the point in their rest space that lands there
+            const target = [0, 1, 2].map((c) => shownStart[3 * i + c]! + v.getComponent(c));
+            const x = chain.length > 0 ? solveThrough(chain, [start[3 * i]!, start[3 * i + 1]!, start[3 * i + 2]!], target) : target;
+            return [0, 1, 2].map((c) => [`points.${3 * i + c}`, x[c]!] as const);
+          });
           store.updateGesture((project) => setDeformerNumbers(project, id, changes, t));
         },
         onEnd: () => {

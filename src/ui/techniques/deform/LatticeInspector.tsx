@@ -1,5 +1,5 @@
 import {
-  fitLattice, keyField, LATTICE_MIRROR_VIEW, meshFocusOf, resetLatticePoints, setDeformerNumbers, setLatticeDivisions, verticesOutsideLattice,
+  fitLattice, keyField, LATTICE_MIRROR_VIEW, meshFocusOf, nestLattice, resetLatticePoints, setDeformerNumbers, setLatticeDivisions, verticesOutsideLattice,
   type DeformerDoc, type Project,
 } from '../../../document/index';
 import { LATTICE_POINTS } from '../../../preview/layers/lattice';
@@ -52,6 +52,21 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
           title="Fit the lattice round the mesh (turned about the vertical by 'turn'), its points at rest"
           onClick={() => model && apply('Fit lattice', (p) => fitLattice(p, lattice.id, model.bounds, turnDeg))}>Fit to mesh</button>
       </div>
+      {lattice.kind === 'lattice' && model && (
+        <div className="inspector-row">
+          <label title="Hierarchical FFD: nested in a coarser lattice, this one deforms first and the parent carries it; its own edits stay put whatever the parent does">
+            Nested in{' '}
+            <select data-testid="lattice-parent" value={lattice.parentId ?? ''}
+              onChange={(e) => apply(e.target.value ? 'Nest lattice' : 'Un-nest lattice', (p) => nestLattice(p, lattice.id, e.target.value || null))}>
+              <option value="">nothing (a lattice of its own)</option>
+              {model.mesh.stack.filter((id) => id !== lattice.id && evaluated.project.deformers[id]?.kind === 'lattice').map((id) => (
+                <option key={id} value={id}>{evaluated.project.deformers[id]!.name}</option>
+              ))}
+            </select>
+          </label>
+          {lattice.parentId && <span className="muted">drawn and dragged through its parent</span>}
+        </div>
+      )}
       {outside !== null && outside > 0 && (
         <div className="inspector-row warning" role="status" data-testid="lattice-outside">{outside} vertices lie outside the lattice and do not move: Fit to mesh (or grow it) to take them in.</div>
       )}

@@ -66,6 +66,7 @@ export function StackList({ meshId, model, deformers, selectedId, problems }: {
             <input type="checkbox" checked={d.enabled} aria-label={`${d.name} on`} data-testid={`stack-enabled-${i}`}
               onClick={(e) => e.stopPropagation()}
               onChange={(e) => store.apply(`${e.target.checked ? 'Turn on' : 'Turn off'} ${d.name}`, (p) => setDeformerEnabled(p, d.id, e.target.checked))} />
+            {d.kind === 'lattice' && d.parentId && <span className="stack-nested" title="Nested: deforms first, then its parent carries it">↳ in {deformers.find((x) => x.id === d.parentId)?.name ?? d.parentId}</span>}
             <span className="stack-name">{d.name}</span>
             <span className="muted stack-kind">{DEFORMER_LABELS[d.kind]}{d.kind === 'taper' || d.kind === 'twist' || d.kind === 'bend' ? ` along ${d.axis}` : ''}</span>
             {problems[d.id] && <span className="stack-problem" role="status" title={problems[d.id]}>⚠ left out</span>}
