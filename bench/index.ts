@@ -3,7 +3,8 @@
  * CatmullRomCurve3 on the same points, then (bench/rotation.ts) slerp and quaternion splines
  * against three.js and gl-matrix, then (bench/frames.ts) frames along a path against three.js
  * computeFrenetFrames, then (bench/deform.ts) the global deformation stack and the warp
- * against three.js Matrix4 per vertex and the formulas one step at a time, then
+ * against three.js Matrix4 per vertex and the formulas one step at a time, then (bench/ffd.ts)
+ * free-form deformation against the seed's formula written naively, then
  * (bench/keyframes.ts) keyframe tracks against three.js AnimationMixer, in one run.
  * Prints plain-text tables of accuracy,
  * time and the ratio three.js / inbetween (above 1: inbetween is better, i.e. more accurate
@@ -19,6 +20,7 @@ import { compare, mulberry32, ns, printTable, sci, times, type Row } from './har
 import { CASES, threeCurveType, type BenchCase } from './pointSets';
 import { legendreRule, ourDerivativeLength, ReferenceCurve, ruleSelfCheck } from './reference';
 import { deformBench } from './deform';
+import { ffdBench } from './ffd';
 import { framesBench } from './frames';
 import { keyframesBench } from './keyframes';
 import { rotationBench } from './rotation';
@@ -441,6 +443,7 @@ function main(): void {
   rotationBench();
   framesBench();
   deformBench();
+  ffdBench();
   keyframesBench();
   console.log(`\nbench done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }

@@ -23,8 +23,8 @@ import { createVec3Track, type Vec3Key } from '../../keyframes/vec3Track';
 import type { FrameField } from '../../orientation/frames';
 import type { PathMotion } from '../../speed/pathMotion';
 import { requireFinite } from '../../validate';
-import { displacementAt, displacements } from './ffd';
-import { registrationRows, requireLattice, type Lattice } from './lattice';
+import { displacementAt, prepareLattice, type PreparedLattice } from './ffd';
+import { requireLattice, type Lattice } from './lattice';
 
 /** Anything that gives a 3D value at a time: a Vec3Track, a wrapper of a PathMotion. */
 export interface Vec3Source {
@@ -130,7 +130,7 @@ export function createLatticeTraversal(lattice: Lattice, positions: Float64Array
   const P0 = motion.positionAt(0, new Float64Array(3));
   const M0 = frames ? frames.frameAt(motion.parameterAt(0), new Float64Array(9)) : null;
   const Pt = new Float64Array(3), Mt = new Float64Array(9), R = new Float64Array(9);
-  let D: Float64Array = new Float64Array(lattice.restPoints.length);
+  let prepared: PreparedLattice | undefined;
   const acc = new Float64Array(3);
 
   /** R = M(t) M(0)^T (column-major), the turn since time 0; the identity without frames. */
@@ -149,15 +149,14 @@ export function createLatticeTraversal(lattice: Lattice, positions: Float64Array
     turn(timeSec);
     if (deform) {
       requireLattice(lattice);
-      D = displacements(lattice, D);
+      prepared = prepareLattice(lattice, prepared);
     }
-    const rows = registrationRows(lattice);
     const r0 = R[0]!, r1 = R[1]!, r2 = R[2]!, r3 = R[3]!, r4 = R[4]!, r5 = R[5]!, r6 = R[6]!, r7 = R[7]!, r8 = R[8]!;
     const ox = P0[0]!, oy = P0[1]!, oz = P0[2]!, tx = Pt[0]!, ty = Pt[1]!, tz = Pt[2]!;
     for (let o = 0; o < rest.length; o += 3) {
       const dx = rest[o]! - ox, dy = rest[o + 1]! - oy, dz = rest[o + 2]! - oz;
       const x = tx + r0 * dx + r3 * dy + r6 * dz, y = ty + r1 * dx + r4 * dy + r7 * dz, z = tz + r2 * dx + r5 * dy + r8 * dz;
-      if (deform && displacementAt(lattice, rows, D, x, y, z, acc)) {
+      if (prepared && deform && displacementAt(prepared, x, y, z, acc)) {
         out[o] = x + acc[0]!; out[o + 1] = y + acc[1]!; out[o + 2] = z + acc[2]!;
       } else {
         out[o] = x; out[o + 1] = y; out[o + 2] = z;

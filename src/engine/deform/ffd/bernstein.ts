@@ -20,6 +20,12 @@ export const MAX_DEGREE = 16;
  */
 export function bernsteinInto(d: number, t: number, out: Float64Array, offset: number): void {
   const s = 1 - t;
+  if (d === 3) {
+    // the recurrence's last row written out: s^3, 3 s^2 t, 3 s t^2, t^3 (the same products of s and t)
+    const ss = s * s, tt = t * t;
+    out[offset] = ss * s; out[offset + 1] = 3 * ss * t; out[offset + 2] = 3 * s * tt; out[offset + 3] = tt * t;
+    return;
+  }
   out[offset] = 1;
   for (let r = 1; r <= d; r++) {
     // row r from row r - 1: B_r^r = t B_(r-1)^(r-1); B_i^r = s B_i^(r-1) + t B_(i-1)^(r-1); B_0^r = s B_0^(r-1)

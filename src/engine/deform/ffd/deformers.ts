@@ -10,20 +10,20 @@
 import { requireFlatPoints, requireOut } from '../../mesh';
 import type { Deformer } from '../deformer';
 import { deformCylindricalInto, requireCylindricalLattice, type CylindricalLattice } from './cylindrical';
-import { deformInto, displacements } from './ffd';
+import { deformInto, prepareLattice, type PreparedLattice } from './ffd';
 import { requireLattice, type Lattice } from './lattice';
 
 /** The FFD of `lattice` as a Deformer: out = positions deformed by the control points as they are now. */
 export function ffdDeformer(lattice: Lattice): Deformer {
   requireLattice(lattice);
-  let D: Float64Array = new Float64Array(lattice.restPoints.length);
+  let prepared: PreparedLattice | undefined;
   return {
     apply(positions, out) {
       requireFlatPoints(positions, 3, 'positions');
       requireOut(out, positions.length);
       requireLattice(lattice);
-      D = displacements(lattice, D);
-      return deformInto(lattice, D, positions, out);
+      prepared = prepareLattice(lattice, prepared);
+      return deformInto(prepared, positions, out);
     },
   };
 }

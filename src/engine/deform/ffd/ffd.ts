@@ -51,35 +51,25 @@ function contract(D: Float64Array, l: number, m: number, n: number, w: Float64Ar
 }
 
 /**
- * The same for l = m = n = 3 (the cubic lattice of 4 x 4 x 4 points), written out: the u
- * weights held in locals, the loops over k and j unrolled. What the bench times.
+ * The same for l = m = n = 3 (the cubic lattice of 4 x 4 x 4 points): the u weights held in
+ * locals, the sum over k written out, one row (i, j) added into the running sums at a time
+ * (holding the four rows of an i at once, 12 sums, spills registers and costs half again as
+ * much). What the bench times.
  */
 function contract333(D: Float64Array, w: Float64Array, base: number, acc: Float64Array): void {
   const u0 = w[base + 8]!, u1 = w[base + 9]!, u2 = w[base + 10]!, u3 = w[base + 11]!;
-  const t0 = w[base + 4]!, t1 = w[base + 5]!, t2 = w[base + 6]!, t3 = w[base + 7]!;
   let x = 0, y = 0, z = 0;
-  for (let i = 0, p = 0; i < 4; i++, p += 48) {
-    // row (i, j) of 4 points at p + 12 j
-    let q = p;
-    const x0 = u0 * D[q]! + u1 * D[q + 3]! + u2 * D[q + 6]! + u3 * D[q + 9]!;
-    const y0 = u0 * D[q + 1]! + u1 * D[q + 4]! + u2 * D[q + 7]! + u3 * D[q + 10]!;
-    const z0 = u0 * D[q + 2]! + u1 * D[q + 5]! + u2 * D[q + 8]! + u3 * D[q + 11]!;
-    q += 12;
-    const x1 = u0 * D[q]! + u1 * D[q + 3]! + u2 * D[q + 6]! + u3 * D[q + 9]!;
-    const y1 = u0 * D[q + 1]! + u1 * D[q + 4]! + u2 * D[q + 7]! + u3 * D[q + 10]!;
-    const z1 = u0 * D[q + 2]! + u1 * D[q + 5]! + u2 * D[q + 8]! + u3 * D[q + 11]!;
-    q += 12;
-    const x2 = u0 * D[q]! + u1 * D[q + 3]! + u2 * D[q + 6]! + u3 * D[q + 9]!;
-    const y2 = u0 * D[q + 1]! + u1 * D[q + 4]! + u2 * D[q + 7]! + u3 * D[q + 10]!;
-    const z2 = u0 * D[q + 2]! + u1 * D[q + 5]! + u2 * D[q + 8]! + u3 * D[q + 11]!;
-    q += 12;
-    const x3 = u0 * D[q]! + u1 * D[q + 3]! + u2 * D[q + 6]! + u3 * D[q + 9]!;
-    const y3 = u0 * D[q + 1]! + u1 * D[q + 4]! + u2 * D[q + 7]! + u3 * D[q + 10]!;
-    const z3 = u0 * D[q + 2]! + u1 * D[q + 5]! + u2 * D[q + 8]! + u3 * D[q + 11]!;
+  for (let i = 0, q = 0; i < 4; i++) {
+    let xi = 0, yi = 0, zi = 0;
+    for (let j = 0; j < 4; j++, q += 12) {
+      // row (i, j): its 4 points at q, q + 3, q + 6, q + 9
+      const tj = w[base + 4 + j]!;
+      xi += tj * (u0 * D[q]! + u1 * D[q + 3]! + u2 * D[q + 6]! + u3 * D[q + 9]!);
+      yi += tj * (u0 * D[q + 1]! + u1 * D[q + 4]! + u2 * D[q + 7]! + u3 * D[q + 10]!);
+      zi += tj * (u0 * D[q + 2]! + u1 * D[q + 5]! + u2 * D[q + 8]! + u3 * D[q + 11]!);
+    }
     const wi = w[base + i]!;
-    x += wi * (t0 * x0 + t1 * x1 + t2 * x2 + t3 * x3);
-    y += wi * (t0 * y0 + t1 * y1 + t2 * y2 + t3 * y3);
-    z += wi * (t0 * z0 + t1 * z1 + t2 * z2 + t3 * z3);
+    x += wi * xi; y += wi * yi; z += wi * zi;
   }
   acc[0] = x; acc[1] = y; acc[2] = z;
 }
@@ -89,41 +79,80 @@ const MAX_WEIGHTS = 3 * 17;
 const SCRATCH = new Float64Array(MAX_WEIGHTS);
 
 /**
- * The move of one point (x, y, z) by `lattice` (registration rows `rows`, displacements D)
- * into acc: sum B_i sum B_j sum B_k D_ijk. Returns false (acc untouched) when the point
- * lies outside the lattice. Unchecked; what every one-pass deformer here is made of.
+ * A lattice made ready for deforming points one pass at a time: its divisions, origin and
+ * registration rows as plain numbers, and the displacements D = controlPoints - restPoints
+ * as they are now (in a buffer kept between calls).
  */
-export function displacementAt(lattice: Lattice, rows: Float64Array, D: Float64Array, x: number, y: number, z: number, acc: Float64Array): boolean {
-  const [l, m, n] = lattice.divisions;
-  const dx = x - lattice.origin[0]!, dy = y - lattice.origin[1]!, dz = z - lattice.origin[2]!;
-  const r = rows;
-  const s = r[0]! * dx + r[1]! * dy + r[2]! * dz, t = r[3]! * dx + r[4]! * dy + r[5]! * dz, u = r[6]! * dx + r[7]! * dy + r[8]! * dz;
+export interface PreparedLattice {
+  l: number; m: number; n: number; cubic: boolean;
+  ox: number; oy: number; oz: number;
+  r0: number; r1: number; r2: number; r3: number; r4: number; r5: number; r6: number; r7: number; r8: number;
+  D: Float64Array;
+}
+
+/** prepare: the lattice read now (control points as they are; unchecked), into `into` when given. */
+export function prepareLattice(lattice: Lattice, into?: PreparedLattice): PreparedLattice {
+  const r = registrationRows(lattice), d = lattice.divisions;
+  const p = into ?? {
+    l: 0, m: 0, n: 0, cubic: false, ox: 0, oy: 0, oz: 0, r0: 0, r1: 0, r2: 0, r3: 0, r4: 0, r5: 0, r6: 0, r7: 0, r8: 0,
+    D: new Float64Array(lattice.restPoints.length),
+  };
+  p.l = d[0]; p.m = d[1]; p.n = d[2]; p.cubic = d[0] === 3 && d[1] === 3 && d[2] === 3;
+  p.ox = lattice.origin[0]!; p.oy = lattice.origin[1]!; p.oz = lattice.origin[2]!;
+  p.r0 = r[0]!; p.r1 = r[1]!; p.r2 = r[2]!; p.r3 = r[3]!; p.r4 = r[4]!; p.r5 = r[5]!; p.r6 = r[6]!; p.r7 = r[7]!; p.r8 = r[8]!;
+  p.D = displacements(lattice, p.D);
+  return p;
+}
+
+/**
+ * The move of one point (x, y, z) by a prepared lattice into acc: sum B_i sum B_j sum B_k
+ * D_ijk. Returns false (acc untouched) when the point lies outside the lattice. Unchecked;
+ * what every one-pass deformer here is made of.
+ */
+export function displacementAt(p: PreparedLattice, x: number, y: number, z: number, acc: Float64Array): boolean {
+  if (!weighInto(p, x, y, z, SCRATCH, 0)) return false;
+  if (p.cubic) contract333(p.D, SCRATCH, 0, acc); else contract(p.D, p.l, p.m, p.n, SCRATCH, 0, acc);
+  return true;
+}
+
+/** Registers (x, y, z) and writes its l + m + n + 3 weights into w from `base`; false when it lies outside. */
+function weighInto(p: PreparedLattice, x: number, y: number, z: number, w: Float64Array, base: number): boolean {
+  const dx = x - p.ox, dy = y - p.oy, dz = z - p.oz;
+  const s = p.r0 * dx + p.r1 * dy + p.r2 * dz, t = p.r3 * dx + p.r4 * dy + p.r5 * dz, u = p.r6 * dx + p.r7 * dy + p.r8 * dz;
   if (!isInside(s, t, u)) return false;
-  const w = SCRATCH;
-  bernsteinInto(l, clamp01(s), w, 0);
-  bernsteinInto(m, clamp01(t), w, l + 1);
-  bernsteinInto(n, clamp01(u), w, l + m + 2);
-  if (l === 3 && m === 3 && n === 3) contract333(D, w, 0, acc); else contract(D, l, m, n, w, 0, acc);
+  const l = p.l, m = p.m;
+  bernsteinInto(l, clamp01(s), w, base);
+  bernsteinInto(m, clamp01(t), w, base + l + 1);
+  bernsteinInto(p.n, clamp01(u), w, base + l + m + 2);
   return true;
 }
 
 /**
- * Registers, weighs and deforms in one pass (no stored weights): out = the deformed
- * positions by `lattice` with displacements D (controlPoints - restPoints). Reads each point
- * before writing it, so out may be positions. Unchecked.
+ * Registers, weighs and deforms in one pass (no stored weights): out = the positions
+ * deformed by the prepared lattice. Reads each point before writing it, so out may be
+ * positions. Unchecked. (The cubic and the general contraction in loops of their own: one
+ * loop holding both is slower by half.)
  */
-export function deformInto(lattice: Lattice, D: Float64Array, positions: Float64Array, out: Float64Array): Float64Array {
-  const rows = registrationRows(lattice), acc = ACC;
-  for (let o = 0; o < positions.length; o += 3) {
-    const x = positions[o]!, y = positions[o + 1]!, z = positions[o + 2]!;
-    if (displacementAt(lattice, rows, D, x, y, z, acc)) {
-      out[o] = x + acc[0]!; out[o + 1] = y + acc[1]!; out[o + 2] = z + acc[2]!;
-    } else {
-      out[o] = x; out[o + 1] = y; out[o + 2] = z;
+export function deformInto(p: PreparedLattice, positions: Float64Array, out: Float64Array): Float64Array {
+  const D = p.D, l = p.l, m = p.m, n = p.n, W = l + m + n + 3;
+  const weights = BLOCK_WEIGHTS, at = BLOCK_INDEX;
+  // in blocks: first the weights of a block's inside points, then their contraction (as createFfd's apply does)
+  for (let start = 0; start < positions.length; start += 3 * BLOCK) {
+    const end = Math.min(positions.length, start + 3 * BLOCK);
+    let count = 0;
+    for (let o = start; o < end; o += 3) {
+      const x = positions[o]!, y = positions[o + 1]!, z = positions[o + 2]!;
+      if (weighInto(p, x, y, z, weights, count * W)) at[count++] = o / 3;
+      else { out[o] = x; out[o + 1] = y; out[o + 2] = z; }
     }
+    if (p.cubic) contractAll333(D, weights, at, count, positions, out);
+    else contractAll(D, l, m, n, weights, at, count, positions, out);
   }
   return out;
 }
+const BLOCK = 512;
+const BLOCK_WEIGHTS = new Float64Array(BLOCK * MAX_WEIGHTS);
+const BLOCK_INDEX = new Uint32Array(BLOCK);
 
 /**
  * Deformed positions of registered points `stu` (s, t, u, 3 a point, as registerPoints
@@ -180,22 +209,24 @@ export function createFfd(lattice: Lattice, positions: Float64Array): Ffd {
   const rest = positions.slice();
   const [l, m, n] = lattice.divisions;
   const W = l + m + n + 3;
-  const stu = registerInto(lattice, rest, new Float64Array(rest.length));
-  let insideCount = 0;
-  for (let v = 0; v < count; v++) if (isInside(stu[3 * v]!, stu[3 * v + 1]!, stu[3 * v + 2]!)) insideCount++;
-  const inside = new Uint32Array(insideCount), outside = new Uint32Array(count - insideCount);
-  const weights = new Float64Array(insideCount * W);
-  for (let v = 0, a = 0, b = 0; v < count; v++) {
-    const s = stu[3 * v]!, t = stu[3 * v + 1]!, u = stu[3 * v + 2]!;
+  // one pass: register (the chapter's cross products, as rows), keep the inside vertices' weights
+  const r = registrationRows(lattice), ox = lattice.origin[0]!, oy = lattice.origin[1]!, oz = lattice.origin[2]!;
+  const weights = new Float64Array(count * W), insideAll = new Uint32Array(count), outsideAll = new Uint32Array(count);
+  let insideCount = 0, outsideCount = 0;
+  for (let v = 0, o = 0; v < count; v++, o += 3) {
+    const x = rest[o]! - ox, y = rest[o + 1]! - oy, z = rest[o + 2]! - oz;
+    const s = r[0]! * x + r[1]! * y + r[2]! * z, t = r[3]! * x + r[4]! * y + r[5]! * z, u = r[6]! * x + r[7]! * y + r[8]! * z;
     if (isInside(s, t, u)) {
-      bernsteinInto(l, clamp01(s), weights, a * W);
-      bernsteinInto(m, clamp01(t), weights, a * W + l + 1);
-      bernsteinInto(n, clamp01(u), weights, a * W + l + m + 2);
-      inside[a++] = v;
+      const base = insideCount * W;
+      bernsteinInto(l, clamp01(s), weights, base);
+      bernsteinInto(m, clamp01(t), weights, base + l + 1);
+      bernsteinInto(n, clamp01(u), weights, base + l + m + 2);
+      insideAll[insideCount++] = v;
     } else {
-      outside[b++] = v;
+      outsideAll[outsideCount++] = v;
     }
   }
+  const inside = insideAll.subarray(0, insideCount), outside = outsideAll.slice(0, outsideCount);
   const D = new Float64Array(lattice.restPoints.length);
   const cubic = l === 3 && m === 3 && n === 3;
   return {
@@ -204,12 +235,8 @@ export function createFfd(lattice: Lattice, positions: Float64Array): Ffd {
       requireOut(out, rest.length);
       requireLattice(lattice);
       displacements(lattice, D);
-      const acc = ACC;
-      for (let q = 0; q < insideCount; q++) {
-        const o = 3 * inside[q]!;
-        if (cubic) contract333(D, weights, q * 12, acc); else contract(D, l, m, n, weights, q * W, acc);
-        out[o] = rest[o]! + acc[0]!; out[o + 1] = rest[o + 1]! + acc[1]!; out[o + 2] = rest[o + 2]! + acc[2]!;
-      }
+      if (cubic) contractAll333(D, weights, inside, insideCount, rest, out);
+      else contractAll(D, l, m, n, weights, inside, insideCount, rest, out);
       for (let q = 0; q < outside.length; q++) {
         const o = 3 * outside[q]!;
         out[o] = rest[o]!; out[o + 1] = rest[o + 1]!; out[o + 2] = rest[o + 2]!;
@@ -217,6 +244,54 @@ export function createFfd(lattice: Lattice, positions: Float64Array): Ffd {
       return out;
     },
   };
+}
+
+/** out = rest + the contraction, for the stored weights of the vertices `inside` (W a vertex). */
+function contractAll(D: Float64Array, l: number, m: number, n: number, weights: Float64Array, inside: Uint32Array, count: number,
+  rest: Float64Array, out: Float64Array): void {
+  const acc = ACC, W = l + m + n + 3;
+  for (let q = 0; q < count; q++) {
+    const o = 3 * inside[q]!;
+    contract(D, l, m, n, weights, q * W, acc);
+    out[o] = rest[o]! + acc[0]!; out[o + 1] = rest[o + 1]! + acc[1]!; out[o + 2] = rest[o + 2]! + acc[2]!;
+  }
+}
+
+/**
+ * The same for the 4 x 4 x 4 lattice, in a loop of its own (sharing one with the general
+ * case costs half again as much), two vertices at a time: each displacement is read once
+ * for both (a quarter faster than one at a time), an odd last vertex alone.
+ */
+function contractAll333(D: Float64Array, w: Float64Array, inside: Uint32Array, count: number, rest: Float64Array, out: Float64Array): void {
+  let q = 0;
+  for (; q + 1 < count; q += 2) {
+    const b = 12 * q, c = b + 12;
+    const u0 = w[b + 8]!, u1 = w[b + 9]!, u2 = w[b + 10]!, u3 = w[b + 11]!;
+    const v0 = w[c + 8]!, v1 = w[c + 9]!, v2 = w[c + 10]!, v3 = w[c + 11]!;
+    let x = 0, y = 0, z = 0, X = 0, Y = 0, Z = 0;
+    for (let i = 0, p = 0; i < 4; i++) {
+      let xi = 0, yi = 0, zi = 0, Xi = 0, Yi = 0, Zi = 0;
+      for (let j = 0; j < 4; j++, p += 12) {
+        const tj = w[b + 4 + j]!, Tj = w[c + 4 + j]!;
+        let a0 = D[p]!, a1 = D[p + 3]!, a2 = D[p + 6]!, a3 = D[p + 9]!;
+        xi += tj * (u0 * a0 + u1 * a1 + u2 * a2 + u3 * a3); Xi += Tj * (v0 * a0 + v1 * a1 + v2 * a2 + v3 * a3);
+        a0 = D[p + 1]!; a1 = D[p + 4]!; a2 = D[p + 7]!; a3 = D[p + 10]!;
+        yi += tj * (u0 * a0 + u1 * a1 + u2 * a2 + u3 * a3); Yi += Tj * (v0 * a0 + v1 * a1 + v2 * a2 + v3 * a3);
+        a0 = D[p + 2]!; a1 = D[p + 5]!; a2 = D[p + 8]!; a3 = D[p + 11]!;
+        zi += tj * (u0 * a0 + u1 * a1 + u2 * a2 + u3 * a3); Zi += Tj * (v0 * a0 + v1 * a1 + v2 * a2 + v3 * a3);
+      }
+      const si = w[b + i]!, Si = w[c + i]!;
+      x += si * xi; y += si * yi; z += si * zi; X += Si * Xi; Y += Si * Yi; Z += Si * Zi;
+    }
+    const o = 3 * inside[q]!, O = 3 * inside[q + 1]!;
+    out[o] = rest[o]! + x; out[o + 1] = rest[o + 1]! + y; out[o + 2] = rest[o + 2]! + z;
+    out[O] = rest[O]! + X; out[O + 1] = rest[O + 1]! + Y; out[O + 2] = rest[O + 2]! + Z;
+  }
+  if (q < count) {
+    const o = 3 * inside[q]!;
+    contract333(D, w, 12 * q, ACC);
+    out[o] = rest[o]! + ACC[0]!; out[o + 1] = rest[o + 1]! + ACC[1]!; out[o + 2] = rest[o + 2]! + ACC[2]!;
+  }
 }
 
 /**

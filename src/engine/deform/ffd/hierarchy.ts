@@ -23,7 +23,7 @@
 import { InvalidInputError } from '../../errors';
 import { requireFlatPoints, requireOut } from '../../mesh';
 import type { Deformer } from '../deformer';
-import { deformInto, displacements, ffdJacobian } from './ffd';
+import { deformInto, ffdJacobian, prepareLattice, type PreparedLattice } from './ffd';
 import { requireLattice, requireVec3, type Lattice } from './lattice';
 
 export interface FfdHierarchyNode {
@@ -63,12 +63,12 @@ export function createFfdHierarchy(root: FfdHierarchyNode): FfdHierarchy {
     return out;
   };
   nodes();
-  const scratch = new Map<Lattice, Float64Array>();
+  const scratch = new Map<Lattice, PreparedLattice>();
   const applyLattice = (lattice: Lattice, field: string, p: Float64Array, out: Float64Array) => {
     requireLattice(lattice, field);
-    const D = displacements(lattice, scratch.get(lattice));
-    scratch.set(lattice, D);
-    return deformInto(lattice, D, p, out);
+    const prepared = prepareLattice(lattice, scratch.get(lattice));
+    scratch.set(lattice, prepared);
+    return deformInto(prepared, p, out);
   };
   const applyNode = (node: FfdHierarchyNode, field: string, p: Float64Array, out: Float64Array): void => {
     let from = p;

@@ -34,8 +34,8 @@ import { InvalidInputError } from '../../errors';
 import { requireFlatPoints, requireOut } from '../../mesh';
 import { requireFinite, requireInteger } from '../../validate';
 import type { Deformer } from '../deformer';
-import { displacementAt, displacements } from './ffd';
-import { createLattice, registrationRows, requireLattice, type Lattice } from './lattice';
+import { displacementAt, prepareLattice, type PreparedLattice } from './ffd';
+import { createLattice, requireLattice, type Lattice } from './lattice';
 
 export interface HingeOptions {
   /** The skin's radius (the limb a tube of this radius along z). */
@@ -147,8 +147,7 @@ export function createHinge(options: HingeOptions): Hinge {
   };
 
   const lattices = [upper, joint, lower] as const;
-  const rows = lattices.map((l) => registrationRows(l));
-  const D: Float64Array[] = lattices.map((l) => new Float64Array(l.restPoints.length));
+  const prepared: PreparedLattice[] = lattices.map((l) => prepareLattice(l));
   const acc = new Float64Array(3);
   return {
     upper, joint, lower,
@@ -163,11 +162,11 @@ export function createHinge(options: HingeOptions): Hinge {
     apply(positions, out) {
       requireFlatPoints(positions, 3, 'positions');
       requireOut(out, positions.length);
-      lattices.forEach((l, i) => { requireLattice(l, ['upper', 'joint', 'lower'][i]); displacements(l, D[i]); });
+      lattices.forEach((l, i) => { requireLattice(l, ['upper', 'joint', 'lower'][i]); prepareLattice(l, prepared[i]); });
+      const [pu, pj, pl] = prepared as [PreparedLattice, PreparedLattice, PreparedLattice];
       for (let o = 0; o < positions.length; o += 3) {
         const x = positions[o]!, y = positions[o + 1]!, z = positions[o + 2]!;
-        if (displacementAt(upper, rows[0]!, D[0]!, x, y, z, acc) || displacementAt(joint, rows[1]!, D[1]!, x, y, z, acc)
-          || displacementAt(lower, rows[2]!, D[2]!, x, y, z, acc)) {
+        if (displacementAt(pu, x, y, z, acc) || displacementAt(pj, x, y, z, acc) || displacementAt(pl, x, y, z, acc)) {
           out[o] = x + acc[0]!; out[o + 1] = y + acc[1]!; out[o + 2] = z + acc[2]!;
         } else if (z > w && angle !== 0) {
           turnLower(y, z, pair);

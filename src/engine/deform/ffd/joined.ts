@@ -24,8 +24,8 @@
 import { InvalidInputError } from '../../errors';
 import { requireFlatPoints, requireOut } from '../../mesh';
 import type { Deformer } from '../deformer';
-import { displacementAt, displacements } from './ffd';
-import { registrationRows, requireLattice, type Lattice } from './lattice';
+import { displacementAt, prepareLattice, type PreparedLattice } from './ffd';
+import { requireLattice, type Lattice } from './lattice';
 
 /** A face of a lattice: s0 is i = 0, s1 is i = l; t0 / t1 are j = 0 / m; u0 / u1 are k = 0 / n. */
 export type LatticeFace = 's0' | 's1' | 't0' | 't1' | 'u0' | 'u1';
@@ -150,8 +150,7 @@ export function joinLattices(a: Lattice, b: Lattice, options: JoinOptions): Latt
     }
   };
   enforce('a');
-  const rowsA = registrationRows(a), rowsB = registrationRows(b);
-  let Da: Float64Array = new Float64Array(ra.length), Db: Float64Array = new Float64Array(rb.length);
+  let pa: PreparedLattice | undefined, pb: PreparedLattice | undefined;
   const acc = new Float64Array(3);
   return {
     a, b, faceA, faceB, continuity, ratio, pairs, enforce,
@@ -160,10 +159,10 @@ export function joinLattices(a: Lattice, b: Lattice, options: JoinOptions): Latt
       requireOut(out, positions.length);
       requireLattice(a, 'a');
       requireLattice(b, 'b');
-      Da = displacements(a, Da); Db = displacements(b, Db);
+      pa = prepareLattice(a, pa); pb = prepareLattice(b, pb);
       for (let o = 0; o < positions.length; o += 3) {
         const x = positions[o]!, y = positions[o + 1]!, z = positions[o + 2]!;
-        if (displacementAt(a, rowsA, Da, x, y, z, acc) || displacementAt(b, rowsB, Db, x, y, z, acc)) {
+        if (displacementAt(pa, x, y, z, acc) || displacementAt(pb, x, y, z, acc)) {
           out[o] = x + acc[0]!; out[o + 1] = y + acc[1]!; out[o + 2] = z + acc[2]!;
         } else {
           out[o] = x; out[o + 1] = y; out[o + 2] = z;
