@@ -5,7 +5,8 @@
  * of, B_i^r(t) = (1 - t) B_i^(r-1)(t) + t B_(i-1)^(r-1)(t), from B_0^0 = 1: d (d + 1) / 2
  * multiply-adds of numbers in [0, 1] for t in [0, 1], every one a convex combination, so no
  * cancellation and no overflow at any degree (the naive C(d, i) and powers lose nothing at
- * d = 3 but reach 1e29 binomials by d = 100).
+ * d = 3 but reach 1e29 binomials by d = 100). Degree 3, the common cubic lattice, has the
+ * triangle's last row written out (s^3, 3 s^2 t, 3 s t^2, t^3: the same positive products).
  */
 import { InvalidInputError } from '../../errors';
 import { requireFinite, requireInteger } from '../../validate';

@@ -54,7 +54,7 @@ function contract(D: Float64Array, l: number, m: number, n: number, w: Float64Ar
  * The same for l = m = n = 3 (the cubic lattice of 4 x 4 x 4 points): the u weights held in
  * locals, the sum over k written out, one row (i, j) added into the running sums at a time
  * (holding the four rows of an i at once, 12 sums, spills registers and costs half again as
- * much). What the bench times.
+ * much). For one point at a time (displacementAt); whole meshes go through contractAll333.
  */
 function contract333(D: Float64Array, w: Float64Array, base: number, acc: Float64Array): void {
   const u0 = w[base + 8]!, u1 = w[base + 9]!, u2 = w[base + 10]!, u3 = w[base + 11]!;
