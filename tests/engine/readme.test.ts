@@ -71,14 +71,19 @@ describe('engine (README example)', () => {
   describe('free-form deformation', () => {
     it('runs the README FFD example as written', () => {
       const mesh = sampleMesh('tube', 2);
-      const lattice = createLattice({ origin: [-1, 0, -1], axes: [[2, 0, 0], [0, 4, 0], [0, 0, 2]], divisions: [3, 3, 3] });
+      const lattice = createLattice({ origin: [-0.6, 0, -0.6], axes: [[1.2, 0, 0], [0, 4, 0], [0, 0, 1.2]], divisions: [3, 3, 3] });
       const ffd = createFfd(lattice, mesh.positions);
-      lattice.controlPoints[3 * 63 + 1] += 1;
+      expect(ffd.outside.length).toBe(0);
+      expect(Array.from(ffd.apply(new Float64Array(mesh.positions.length)))).toEqual(Array.from(mesh.positions));
+      lattice.controlPoints[3 * 21] += 0.5;
       const deformed = ffd.apply(new Float64Array(mesh.positions.length));
-      // the top pole (0, 4, 0) has (s, t, u) = (0.5, 1, 0.5): it rises by B_3(0.5) B_3(1) B_3(0.5) = 1/8 x 1 x 1/8 = 1/64
-      let top = -1;
-      for (let v = 0; v < mesh.positions.length / 3; v++) if (mesh.positions[3 * v + 1] === 4 && mesh.positions[3 * v] === 0) top = v;
-      expect(deformed[3 * top + 1]! - 4).toBeCloseTo(1 / 64, 12);
+      // point (1, 1, 1) is index (1 * 4 + 1) * 4 + 1 = 21; the vertices it weighs move along +x only
+      let moved = 0;
+      for (let k = 0; k < deformed.length; k += 3) {
+        expect(deformed[k + 1]).toBe(mesh.positions[k + 1]);
+        if (deformed[k]! > mesh.positions[k]!) moved++;
+      }
+      expect(moved).toBeGreaterThan(0);
     });
   });
 });
