@@ -24,9 +24,10 @@
  * point (x, y, z_k) to x, and (y, z) = (-R', -w') + (R' + y) (cos phi_k, sin phi_k). (That circle
  * is tangent to the upper link's axis at z = -w' and to the lower link's, carried by T_B, at
  * w': both tangent lengths from where the two axes cross are w' + h tan(theta / 2).) Every layer
- * is a rigid copy of the rest cross-section and every point of the lattice is at radius
- * R' + y >= R' - h >= w' cot(theta/2) >= 0 from the centre, so the inner side is squeezed but
- * never turned inside out: the Jacobian stays positive up to theta = pi. The links' muscles
+ * is a rigid copy of the rest cross-section and every control point is at radius
+ * R' + y >= R' - h = w' cot(theta/2) >= 0 from the centre, so the inner side is squeezed but
+ * not turned inside out (the tests sample the Jacobian of the whole hinge up to theta = pi:
+ * positive; with the pivot on the axis instead it is negative by 120 degrees). The links' muscles
  * scale their middle layer (of degree 4 along z) about the axis by 1 + muscle theta / pi, a
  * bulge that vanishes with its slope at both ends of the link.
  */
