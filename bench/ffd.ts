@@ -206,6 +206,8 @@ export function ffdBench(): void {
     `naive: timed on every ${NAIVE_STRIDE}th vertex and multiplied by ${NAIVE_STRIDE} (its time is linear in the vertex count).`,
     'hand loop: the contraction written for exactly l = m = n = 3 over the same stored weights, one vertex at a time, no index',
     '  list, no checks (ours: the same sums over k, then j, then i, two vertices at a time; see src/engine/deform/ffd/ffd.ts).',
+    'the issue measured such a hand loop at about 9 ms on this machine unloaded: on a busy machine, read ours against the hand',
+    '  loop of the same run (the 10 ms goal is for an unloaded one, and is reported as measured).',
   ]);
 
   const cylinder = createCylindricalLattice({ origin: [0, 0, -0.2], axis: [0, 0, 4.4], reference: [1, 0, 0], radius: 1.3, divisions: [2, 8, 3] });
