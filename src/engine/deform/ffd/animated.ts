@@ -14,8 +14,9 @@
  *    time. The placement keeps the object where it is at time 0: p(t) = p + P(t) - P(0); with
  *    a frame field of the same curve, it also turns with the path's frame,
  *    p(t) = P(t) + M(t) M(0)^T (p - P(0)), M the frame's columns T, N, B. Each time the
- *    points are where they have never been, so they are registered anew: one pass a frame
- *    (place, register, weigh, contract), no allocation.
+ *    points are where they have never been, so they are registered anew: a pass to place
+ *    them, then one to register, weigh and contract (in blocks, as ffdDeformer does), no
+ *    allocation.
  */
 import { InvalidInputError } from '../../errors';
 import { requireFlatPoints, requireOut } from '../../mesh';
@@ -23,7 +24,7 @@ import { createVec3Track, type Vec3Key } from '../../keyframes/vec3Track';
 import type { FrameField } from '../../orientation/frames';
 import type { PathMotion } from '../../speed/pathMotion';
 import { requireFinite } from '../../validate';
-import { displacementAt, prepareLattice, type PreparedLattice } from './ffd';
+import { deformInto, prepareLattice, type PreparedLattice } from './ffd';
 import { requireLattice, type Lattice } from './lattice';
 
 /** Anything that gives a 3D value at a time: a Vec3Track, a wrapper of a PathMotion. */
@@ -131,7 +132,6 @@ export function createLatticeTraversal(lattice: Lattice, positions: Float64Array
   const M0 = frames ? frames.frameAt(motion.parameterAt(0), new Float64Array(9)) : null;
   const Pt = new Float64Array(3), Mt = new Float64Array(9), R = new Float64Array(9);
   let prepared: PreparedLattice | undefined;
-  const acc = new Float64Array(3);
 
   /** R = M(t) M(0)^T (column-major), the turn since time 0; the identity without frames. */
   const turn = (timeSec: number): void => {
@@ -155,14 +155,10 @@ export function createLatticeTraversal(lattice: Lattice, positions: Float64Array
     const ox = P0[0]!, oy = P0[1]!, oz = P0[2]!, tx = Pt[0]!, ty = Pt[1]!, tz = Pt[2]!;
     for (let o = 0; o < rest.length; o += 3) {
       const dx = rest[o]! - ox, dy = rest[o + 1]! - oy, dz = rest[o + 2]! - oz;
-      const x = tx + r0 * dx + r3 * dy + r6 * dz, y = ty + r1 * dx + r4 * dy + r7 * dz, z = tz + r2 * dx + r5 * dy + r8 * dz;
-      if (prepared && deform && displacementAt(prepared, x, y, z, acc)) {
-        out[o] = x + acc[0]!; out[o + 1] = y + acc[1]!; out[o + 2] = z + acc[2]!;
-      } else {
-        out[o] = x; out[o + 1] = y; out[o + 2] = z;
-      }
+      out[o] = tx + r0 * dx + r3 * dy + r6 * dz; out[o + 1] = ty + r1 * dx + r4 * dy + r7 * dz; out[o + 2] = tz + r2 * dx + r5 * dy + r8 * dz;
     }
-    return out;
+    // then registered, weighed and deformed where they are, in place
+    return deform && prepared ? deformInto(prepared, out, out) : out;
   };
   return {
     durationSec: motion.durationSec,
