@@ -12,8 +12,8 @@
  * asserted. Then what registering costs, and apply() at other degrees (information).
  */
 import {
-  bernsteinWeights, createCylindricalFfd, createCylindricalLattice, createFfd, createLattice, ffdDeformer, registerPoints,
-  type Lattice, type TriangleMesh,
+  bernsteinWeights, createCurve, createCylindricalFfd, createCylindricalLattice, createFfd, createLattice, createLatticeTraversal,
+  createPathMotion, easeLinear, ffdDeformer, registerPoints, type Lattice, type TriangleMesh,
 } from '../src/engine/index';
 import { compareMany, mulberry32, printGrid, sci, times } from './harness';
 
@@ -214,12 +214,17 @@ export function ffdBench(): void {
   const random = mulberry32(9);
   for (let k = 0; k < cylinder.controlPoints.length; k++) cylinder.controlPoints[k]! += 0.4 * random() - 0.2;
   const cyl = createCylindricalFfd(cylinder, P);
-  const [tCreate, tRegister, tDeformer, tCylCreate, tCylApply] = compareMany([
+  // the tube sliding 0.5 along its axis and back through the lattice over 1 s
+  const slide = createPathMotion(createCurve({ kind: 'polyline', points: [[0, 0, -0.25], [0, 0, 0.25]] }), easeLinear(), { durationSec: 1 });
+  const traversal = createLatticeTraversal(lattice, P, slide);
+  let time = 0;
+  const [tCreate, tRegister, tDeformer, tCylCreate, tCylApply, tTraversal] = compareMany([
     { ops: 1, run: () => createFfd(lattice, P).outside.length },
     { ops: 1, run: () => registerPoints(lattice, P)[0]! },
     { ops: 1, run: () => deformer.apply(P, out)[0]! },
     { ops: 1, run: () => createCylindricalFfd(cylinder, P).outside.length },
     { ops: 1, run: () => cyl.apply(out)[0]! },
+    { ops: 1, run: () => { time = (time + 0.01) % 1; return traversal.at(time, out)[0]!; } },
   ], { warmupMs: 150, roundMs: 40, rounds: 7 }).map((x) => x / 1e6);
   printGrid('13. Registration (information): what binding and re-binding cost on the same mesh and lattice (ms)', [
     'measure', 'inbetween',
@@ -229,6 +234,7 @@ export function ffdBench(): void {
     ['ffdDeformer.apply: register + weigh + contract every call (a stack)', ms(tDeformer!)],
     ['createCylindricalFfd (r, a, h = 2, 8, 3): bind', ms(tCylCreate!)],
     ['  its apply, every control point moved', ms(tCylApply!)],
+    ['createLatticeTraversal.at: place the tube along a path, register, deform', ms(tTraversal!)],
   ], ['the deformer registers anew each call since in a stack its input changes; to deform the same vertices, bind once with createFfd.']);
 
   const rows: string[][] = [];
