@@ -8,14 +8,15 @@
  * displacement) on the same mesh. The three sides must agree on the positions, or the run
  * fails; goals are reported, never asserted.
  */
+import { benchTube, TUBE_AROUND, TUBE_RINGS } from './tube';
 import { Matrix3, Matrix4, Vector3 } from 'three';
 import {
   createGlobalDeformation, createWarp, edgeDistances, vertexNormals, warpVertices, type GlobalDeformation, type TriangleMesh,
 } from '../src/engine/index';
 import { sinCos } from '../src/engine/rotation/trig';
-import { compareMany, mulberry32, printGrid, sci, times, type Timed } from './harness';
+import { compareMany, mulberry32, printGrid, sci, times, type Timed, met } from './harness';
 
-const RINGS = 250, AROUND = 400;            // 100 000 vertices
+const RINGS = TUBE_RINGS, AROUND = TUBE_AROUND;
 const STACK_GOAL_MS = 6;                    // ours, positions and normals
 const THREE_GOAL = 3;                       // three's time / ours
 const WARP_GOAL_MS = 1;
@@ -28,27 +29,7 @@ const STEPS: GlobalDeformation[] = [
   { kind: 'bend', yMin: -1, yMax: 1, y0: 0, rate: 0.2 },
 ];
 
-function met(ok: boolean): string {
-  return ok ? 'yes' : 'NO';
-}
 
-/** A closed tube along z (radius 1, z from 0 to 4): every vertex inside every step's range, so every step does its trigonometry. */
-function tube(): TriangleMesh {
-  const positions = new Float64Array(RINGS * AROUND * 3);
-  const indices = new Uint32Array((RINGS - 1) * AROUND * 6);
-  for (let k = 0, t = 0; k < RINGS; k++) {
-    for (let j = 0; j < AROUND; j++) {
-      const a = (2 * Math.PI * j) / AROUND, o = 3 * (k * AROUND + j);
-      positions[o] = Math.cos(a); positions[o + 1] = Math.sin(a); positions[o + 2] = (4 * k) / (RINGS - 1);
-      if (k + 1 < RINGS) {
-        const v = k * AROUND + j, w = k * AROUND + ((j + 1) % AROUND);
-        indices.set([v, w, w + AROUND, v, w + AROUND, v + AROUND], t);
-        t += 6;
-      }
-    }
-  }
-  return { positions, indices };
-}
 
 // ---------------------------------------------------------------------------------------------
 // the other two sides
@@ -311,7 +292,7 @@ function warpTable(mesh: TriangleMesh): void {
 export function deformBench(): void {
   const started = performance.now();
   console.log('\n--- deform: inbetween global deformations and warp vs three.js Matrix4 per vertex and the formulas one step at a time ---');
-  const mesh = tube();
+  const mesh = benchTube();
   if (!stackTables(mesh)) {
     console.error('\nFAIL (section 11): the engine, three.js and the step-by-step formulas do not give the same shape, so no comparison would be fair.');
     process.exitCode = 1;

@@ -13,38 +13,19 @@
  */
 import {
   bernsteinWeights, createCurve, createCylindricalFfd, createCylindricalLattice, createFfd, createLattice, createLatticeTraversal,
-  createPathMotion, easeLinear, ffdDeformer, registerPoints, type Lattice, type TriangleMesh,
+  createPathMotion, easeLinear, ffdDeformer, registerPoints, type Lattice,
 } from '../src/engine/index';
-import { compareMany, mulberry32, printGrid, sci, times } from './harness';
+import { benchTube, TUBE_AROUND, TUBE_RINGS } from './tube';
+import { compareMany, mulberry32, printGrid, sci, times, met } from './harness';
 
-const RINGS = 250, AROUND = 400;            // 100 000 vertices
+const RINGS = TUBE_RINGS, AROUND = TUBE_AROUND;
 const APPLY_GOAL_MS = 10;
 const NAIVE_GOAL = 20;                      // naive time / ours
 const AGREEMENT = 1e-12;                    // max |ours - naive| / extent
 const NAIVE_STRIDE = 10;                    // the naive side deforms every 10th vertex
 const TIMING = { warmupMs: 200, roundMs: 60, rounds: 9 };
 
-function met(ok: boolean): string {
-  return ok ? 'yes' : 'NO';
-}
 
-/** The tube of the deform section: radius 1, z from 0 to 4, 250 rings of 400. */
-function tube(): TriangleMesh {
-  const positions = new Float64Array(RINGS * AROUND * 3);
-  const indices = new Uint32Array((RINGS - 1) * AROUND * 6);
-  for (let k = 0, t = 0; k < RINGS; k++) {
-    for (let j = 0; j < AROUND; j++) {
-      const a = (2 * Math.PI * j) / AROUND, o = 3 * (k * AROUND + j);
-      positions[o] = Math.cos(a); positions[o + 1] = Math.sin(a); positions[o + 2] = (4 * k) / (RINGS - 1);
-      if (k + 1 < RINGS) {
-        const v = k * AROUND + j, w = k * AROUND + ((j + 1) % AROUND);
-        indices.set([v, w, w + AROUND, v, w + AROUND, v + AROUND], t);
-        t += 6;
-      }
-    }
-  }
-  return { positions, indices };
-}
 
 /** A lattice round the tube (slightly skew, so registration is the general one), every control point moved by up to 0.3. */
 function movedLattice(divisions: [number, number, number], random: () => number): Lattice {
@@ -151,7 +132,7 @@ const ms = (x: number) => (x >= 100 ? `${x.toFixed(0)} ms` : `${x.toFixed(2)} ms
 export function ffdBench(): void {
   const started = performance.now();
   console.log('\n--- ffd: inbetween createFfd vs the seed\'s formula written naively (binomials and powers) and a hand-written loop ---');
-  const { positions: P } = tube();
+  const { positions: P } = benchTube();
   const lattice = movedLattice([3, 3, 3], mulberry32(5));
   const ffd = createFfd(lattice, P);
   const ours = ffd.apply(new Float64Array(P.length));

@@ -13,7 +13,7 @@ import { CatmullRomCurve3, Vector3 } from 'three';
 import {
   computeFrames, createCurve, parameterizeByArcLength, type CatmullRomParameterization, type Curve, type FrameMethod,
 } from '../src/engine/index';
-import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed } from './harness';
+import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed, met } from './harness';
 import { threeCurveType, type Point } from './pointSets';
 
 const COUNT = 1000;
@@ -107,9 +107,6 @@ function prepare(c: FrameCase): Prepared {
   return { c, ours, three };
 }
 
-function met(ok: boolean): string {
-  return ok ? 'yes' : 'NO';
-}
 
 /** The angle between the vectors at 3i of a and 3j of b, atan2(|a x b|, a . b) (accurate when small). */
 function angleAt(a: Float64Array, i: number, b: Float64Array, j: number): number {

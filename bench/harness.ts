@@ -150,3 +150,8 @@ export function times(x: number): string {
   if (!Number.isFinite(x)) return 'inf';
   return x >= 100 ? `${x.toExponential(1).replace('e+', 'e')}x` : `${x.toPrecision(3)}x`;
 }
+
+/** A goal's verdict in a table: "yes", or "NO" to stand out. */
+export function met(ok: boolean): string {
+  return ok ? 'yes' : 'NO';
+}

@@ -16,7 +16,7 @@ import {
   arcLength, createCurve, createPathMotion, easeLinear, parameterizeByArcLength,
   type ArcLengthParameterization, type Curve,
 } from '../src/engine/index';
-import { compare, mulberry32, ns, printTable, sci, times, type Row } from './harness';
+import { compare, mulberry32, ns, printTable, sci, times, type Row, met } from './harness';
 import { CASES, threeCurveType, type BenchCase } from './pointSets';
 import { legendreRule, ourDerivativeLength, ReferenceCurve, ruleSelfCheck } from './reference';
 import { deformBench } from './deform';
@@ -61,9 +61,6 @@ function specOf(c: BenchCase) {
   return { kind: 'catmull-rom' as const, points: c.points, parameterization: c.parameterization, closed: c.closed };
 }
 
-function met(ok: boolean): string {
-  return ok ? 'yes' : 'NO';
-}
 
 function prepare(c: BenchCase): Prepared {
   const ours = createCurve(specOf(c));

@@ -10,7 +10,7 @@ import {
   AnimationClip, AnimationMixer, InterpolateBezier, NumberKeyframeTrack, Object3D, type Interpolant,
 } from 'three';
 import { createTrack, type ScalarKey, type Track } from '../src/engine/index';
-import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed } from './harness';
+import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed, met } from './harness';
 
 const TRACKS = 64;
 const KEYS = 24;              // one a second: the clip lasts 23 s
@@ -83,9 +83,6 @@ function scene(random: Random, kind: KeySet): Scene {
   return { ours, mixer, objects, interpolants, duration: clip.duration };
 }
 
-function met(ok: boolean): string {
-  return ok ? 'yes' : 'NO';
-}
 
 // ---------------------------------------------------------------------------------------------
 // 11. The same curves

@@ -8,7 +8,7 @@
 import { quat } from 'gl-matrix';
 import { Quaternion, QuaternionKeyframeTrack, type Interpolant } from 'three';
 import { createQuaternionSpline, slerp, type QuaternionMethod, type QuaternionSpline } from '../src/engine/index';
-import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed } from './harness';
+import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed, met } from './harness';
 import {
   angleError, fxAxisAngle, fxQuat, multiplyFx, quatToDoubles, referenceSelfCheck, referenceSlerp, unitError,
 } from './rotationReference';
@@ -42,9 +42,6 @@ const ACCEL_STEP = 1e-3;   // of a key interval, for angular acceleration
 
 type Random = () => number;
 
-function met(ok: boolean): string {
-  return ok ? 'yes' : 'NO';
-}
 
 /** A uniformly random unit quaternion (Shoemake, Graphics Gems III), normalized in doubles. */
 function randomQuat(random: Random): Float64Array {
