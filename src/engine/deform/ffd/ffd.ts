@@ -246,14 +246,40 @@ export function createFfd(lattice: Lattice, positions: Float64Array): Ffd {
   };
 }
 
-/** out = rest + the contraction, for the stored weights of the vertices `inside` (W a vertex). */
-function contractAll(D: Float64Array, l: number, m: number, n: number, weights: Float64Array, inside: Uint32Array, count: number,
+/**
+ * out = rest + the contraction for the first `count` vertices of `inside`, their weights
+ * stored W = l + m + n + 3 a vertex: the sums over k, then j, then i, two vertices at a time
+ * (each displacement read once for both: a third faster), an odd last vertex alone.
+ */
+function contractAll(D: Float64Array, l: number, m: number, n: number, w: Float64Array, inside: Uint32Array, count: number,
   rest: Float64Array, out: Float64Array): void {
-  const acc = ACC, W = l + m + n + 3;
-  for (let q = 0; q < count; q++) {
+  const W = l + m + n + 3;
+  let q = 0;
+  for (; q + 1 < count; q += 2) {
+    const b = q * W, c = b + W, bt = b + l + 1, ct = c + l + 1, bu = bt + m + 1, cu = ct + m + 1;
+    let x = 0, y = 0, z = 0, X = 0, Y = 0, Z = 0, p = 0;
+    for (let i = 0; i <= l; i++) {
+      let xi = 0, yi = 0, zi = 0, Xi = 0, Yi = 0, Zi = 0;
+      for (let j = 0; j <= m; j++) {
+        let xj = 0, yj = 0, zj = 0, Xj = 0, Yj = 0, Zj = 0;
+        for (let k = 0; k <= n; k++, p += 3) {
+          const wk = w[bu + k]!, Wk = w[cu + k]!, d0 = D[p]!, d1 = D[p + 1]!, d2 = D[p + 2]!;
+          xj += wk * d0; yj += wk * d1; zj += wk * d2; Xj += Wk * d0; Yj += Wk * d1; Zj += Wk * d2;
+        }
+        const wj = w[bt + j]!, Wj = w[ct + j]!;
+        xi += wj * xj; yi += wj * yj; zi += wj * zj; Xi += Wj * Xj; Yi += Wj * Yj; Zi += Wj * Zj;
+      }
+      const wi = w[b + i]!, Wi = w[c + i]!;
+      x += wi * xi; y += wi * yi; z += wi * zi; X += Wi * Xi; Y += Wi * Yi; Z += Wi * Zi;
+    }
+    const o = 3 * inside[q]!, O = 3 * inside[q + 1]!;
+    out[o] = rest[o]! + x; out[o + 1] = rest[o + 1]! + y; out[o + 2] = rest[o + 2]! + z;
+    out[O] = rest[O]! + X; out[O + 1] = rest[O + 1]! + Y; out[O + 2] = rest[O + 2]! + Z;
+  }
+  if (q < count) {
     const o = 3 * inside[q]!;
-    contract(D, l, m, n, weights, q * W, acc);
-    out[o] = rest[o]! + acc[0]!; out[o + 1] = rest[o + 1]! + acc[1]!; out[o + 2] = rest[o + 2]! + acc[2]!;
+    contract(D, l, m, n, w, q * W, ACC);
+    out[o] = rest[o]! + ACC[0]!; out[o + 1] = rest[o + 1]! + ACC[1]!; out[o + 2] = rest[o + 2]! + ACC[2]!;
   }
 }
 
