@@ -226,6 +226,6 @@ export function ffdBench(): void {
     rows.push([`${divisions.map((d) => d + 1).join(' x ')} points (l, m, n = ${divisions.join(', ')})`, ms(t!)]);
   }
   printGrid('14. createFfd.apply at other degrees (information), 100k vertices, every control point moved (ms a frame)', ['lattice', 'apply'], rows,
-    ['4 x 4 x 4 has its own unrolled contraction; the others run the general loops over k, j, i.']);
+    ['4 x 4 x 4 has its own unrolled contraction; the others run the general loops over k, j, i (both two vertices at a time).']);
   console.log(`\nffd section done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
