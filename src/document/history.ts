@@ -116,6 +116,15 @@ export class ProjectStore {
     this.record(label, before, next);
   }
 
+  /**
+   * A field's edit: a step of the drag in progress (a scrubbed label, a slider) when there
+   * is one, else an undo step of its own named `label` (typed, stepped with the arrows).
+   */
+  edit(label: string, edit: (project: Project) => Project): void {
+    if (this.gesture) this.updateGesture(edit);
+    else this.apply(label, edit);
+  }
+
   /** Starts a gesture (a drag): updates until endGesture make one undo step. */
   beginGesture(label: string): void {
     if (this.gesture) this.endGesture();

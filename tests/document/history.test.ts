@@ -50,6 +50,24 @@ describe('document/history', () => {
   });
 
   describe('ProjectStore', () => {
+    it('edit: a step of an open gesture, else an undo step of its own', () => {
+      const store = new ProjectStore(sampleProject());
+      const original = store.project;
+      store.edit('Typed x', (p) => move(p, 0, [1, 0, 0]));
+      expect(store.undoLabel).toBe('Typed x');
+      store.beginGesture('Scrub x');
+      store.edit('ignored inside the gesture', (p) => move(p, 0, [2, 0, 0]));
+      store.edit('ignored inside the gesture', (p) => move(p, 0, [3, 0, 0]));
+      store.endGesture();
+      // the two scrub steps are one undo step, named by the gesture
+      expect(store.undoLabel).toBe('Scrub x');
+      expect(pathOf(store.project).keys[0]!.position).toEqual([3, 0, 0]);
+      store.undo();
+      expect(pathOf(store.project).keys[0]!.position).toEqual([1, 0, 0]);
+      store.undo();
+      expect(store.project).toEqual(original);
+    });
+
     it('undoes and redoes each edit as one step', () => {
       const store = new ProjectStore(sampleProject());
       const original = store.project;

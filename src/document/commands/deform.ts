@@ -1,7 +1,8 @@
-import { createCylindricalLattice } from '../../engine/index';
+import { createCylindricalLattice, createGrid2D, createLattice } from '../../engine/index';
 import { nextId, type Id } from '../ids';
-import { planeAxes, type Bounds, type DeformerDoc, type DeformerKind, type MeshDoc, type MeshSource, type Project, type Vec3 } from '../schema/index';
+import { deformerSchema, planeAxes, type Bounds, type DeformerDoc, type DeformerKind, type MeshDoc, type MeshSource, type Project, type Vec3 } from '../schema/index';
 import { withFieldValue, withFieldValues } from '../schema/fields';
+import { deformerAt } from '../evaluate/mesh';
 import { updateRecord } from './records';
 import { removeTracksOf, setAnimatedField } from './track';
 
@@ -186,17 +187,9 @@ export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): N
   }
 }
 
-/** A lattice's rest points P0 + i/l S + j/m T + k/n U, 3 numbers each, in the contract's order (i (m + 1) + j)(n + 1) + k. */
-export function latticeRestPoints(origin: readonly number[], axes: readonly (readonly number[])[], [l, m, n]: readonly [number, number, number]): number[] {
-  const points: number[] = [];
-  for (let i = 0; i <= l; i++) {
-    for (let j = 0; j <= m; j++) {
-      for (let k = 0; k <= n; k++) {
-        for (let c = 0; c < 3; c++) points.push(origin[c]! + (i / l) * axes[0]![c]! + (j / m) * axes[1]![c]! + (k / n) * axes[2]![c]!);
-      }
-    }
-  }
-  return points;
+/** A lattice's rest points P0 + i/l S + j/m T + k/n U, 3 numbers each, in the contract's order, as the engine lays them. */
+export function latticeRestPoints(origin: readonly number[], axes: readonly (readonly number[])[], divisions: readonly [number, number, number]): number[] {
+  return Array.from(createLattice({ origin, axes: [axes[0]!, axes[1]!, axes[2]!], divisions: [...divisions] }).restPoints);
 }
 
 /** A cylindrical lattice's rest points, as the engine lays them (the axis first, then ring by ring). */
@@ -210,10 +203,8 @@ export function latticeRest(d: Extract<DeformerDoc, { kind: 'lattice' | 'cylinde
 }
 
 /** The rest points of a grid (row by row, 2 numbers each), as createGrid2D lays them. */
-export function gridRestPoints(origin: readonly [number, number], size: readonly [number, number], [nx, ny]: readonly [number, number]): number[] {
-  const points: number[] = [];
-  for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) points.push(origin[0] + (size[0] * i) / nx, origin[1] + (size[1] * j) / ny);
-  return points;
+export function gridRestPoints(origin: readonly [number, number], size: readonly [number, number], divisions: readonly [number, number]): number[] {
+  return Array.from(createGrid2D({ origin: [...origin], size: [...size], divisions: [...divisions] }).restPoints);
 }
 
 type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' }>;
@@ -232,7 +223,9 @@ function updateLattice(project: Project, deformerId: Id, edit: (d: LatticeDoc) =
  * moves of the old lattice have no meaning on the new one), as Blender's lattice resolution.
  */
 export function setLatticeDivisions(project: Project, deformerId: Id, divisions: readonly [number, number, number]): Project {
-  return updateRecord(project, 'deformers', deformerId, (d) => {
+  const record = project.deformers[deformerId];
+  if ((record?.kind === 'lattice' || record?.kind === 'cylinder') && divisions.every((x, i) => x === record.divisions[i])) return project;
+  return updateRecord(withoutPointTracks(project, deformerId), 'deformers', deformerId, (d) => {
     if (d.kind !== 'lattice' && d.kind !== 'cylinder') return d;
     const next: [number, number, number] = [divisions[0], divisions[1], divisions[2]];
     if (next.every((x, i) => x === d.divisions[i])) return d;
@@ -244,6 +237,8 @@ export function setLatticeDivisions(project: Project, deformerId: Id, divisions:
 /** Fits the lattice around `bounds` (5 % larger), turned `turnDeg` about the vertical through their centre, its points at rest. */
 export function fitLattice(project: Project, deformerId: Id, bounds: Bounds, turnDeg = 0): Project {
   const record = project.deformers[deformerId];
+  if (record?.kind !== 'lattice' && record?.kind !== 'cylinder') return project;
+  project = withoutPointTracks(project, deformerId);
   if (record?.kind === 'cylinder') {
     return updateRecord(project, 'deformers', deformerId, (d) => {
       if (d.kind !== 'cylinder') return d;
@@ -266,6 +261,15 @@ export function fitLattice(project: Project, deformerId: Id, bounds: Bounds, tur
     const axes = fitted.axes.map((axis) => turn(axis, false)) as [Vec3, Vec3, Vec3];
     return { ...d, origin, axes, points: latticeRestPoints(origin, axes, d.divisions) };
   });
+}
+
+/**
+ * The project without the tracks of a lattice's control points: binding it anew (other
+ * divisions, fitted again) gives every index another point, where the old keys mean nothing.
+ */
+function withoutPointTracks(project: Project, deformerId: Id): Project {
+  const kept = Object.entries(project.tracks).filter(([, t]) => !(t.target.recordId === deformerId && t.target.field.startsWith('points.')));
+  return kept.length === Object.keys(project.tracks).length ? project : { ...project, tracks: Object.fromEntries(kept) };
 }
 
 /** The lattice's control points `indices` back at rest (keyed where animated). */
@@ -334,4 +338,26 @@ function keepChildrenBeforeParents(stack: readonly Id[], parentOf: (id: Id) => I
     if (!moved) break;
   }
   return out;
+}
+
+/** A zod issue path and message as a sentence for the field it names. */
+function refusalOf(issues: ReadonlyArray<{ path: PropertyKey[]; message: string }>): string {
+  const issue = issues[0]!;
+  return `${issue.path.map(String).join('.') || 'value'} ${issue.message}`;
+}
+
+/**
+ * The project with a deformer's number set (keyed at `timeSec` when animated), or the reason
+ * it is refused: a value the deformer cannot take (a region with its end before its start,
+ * a bend past a full turn) is said at the field, and the project keeps the value it had.
+ */
+export function tryDeformerNumber(project: Project, deformerId: Id, field: string, value: number, timeSec: number): { project: Project } | { refusal: string } {
+  if (!Number.isFinite(value)) return { refusal: 'must be a finite number' };
+  const next = setDeformerNumber(project, deformerId, field, value, timeSec);
+  // checked as it will be seen at this time (an animated number was keyed, not set)
+  const record = deformerAt(next, deformerId, timeSec);
+  if (!record) return { project };
+  const checked = deformerSchema.safeParse(record);
+  if (!checked.success) return { refusal: refusalOf(checked.error.issues) };
+  return { project: next };
 }

@@ -1,15 +1,18 @@
 import {
   createCylindricalFfd, createCylindricalLattice, createFfd, createHinge, createGlobalDeformation, createGrid2D, createLattice, createWarp, grid2DDeformer, InvalidInputError, polylineDeformer,
-  registerPoints, vertexNormals,
+  vertexNormals,
   type CylindricalLattice, type Deformer, type GlobalDeformation, type GlobalDeformer, type Lattice, type TriangleMesh, type Warp,
 } from '../../engine/index';
 import { sampleMesh } from '../meshes/samples';
-import { withFieldValue } from '../schema/fields';
+import { withFieldValues } from '../schema/fields';
 import { planeAxes, type Bounds, type DeformAxis, type DeformerDoc, type DeformPlane, type GlobalDeformerDoc, type MeshDoc, type MeshSource, type Project, type TrackDoc } from '../schema/index';
 import { memoize } from './memo';
 import { trackCurve, tracksOfRecord } from './track';
 
-/** The mesh as its stack leaves it at one time. The arrays are reused by the next deformedAt call of the same mesh. */
+/**
+ * The mesh as its stack leaves it at one time. Its arrays belong to the mesh's vertices, not
+ * to this result: the next deformedAt of the same mesh (after an edit too) writes into them.
+ */
 export interface DeformedMesh {
   readonly timeSec: number;
   readonly positions: Float64Array;
@@ -94,13 +97,8 @@ interface BoundLattice {
 
 function bindLattice(origin: readonly number[], axes: readonly (readonly number[])[], divisions: readonly [number, number, number], positions: Float64Array): BoundLattice {
   const lattice = createLattice({ origin, axes: [axes[0]!, axes[1]!, axes[2]!], divisions: [...divisions] });
-  const stu = registerPoints(lattice, positions);
-  let outside = 0;
-  for (let i = 0; i < stu.length; i += 3) {
-    const a = stu[i]!, b = stu[i + 1]!, c = stu[i + 2]!;
-    if (a < 0 || a > 1 || b < 0 || b > 1 || c < 0 || c > 1) outside++;
-  }
-  return { lattice, ffd: createFfd(lattice, positions), outside };
+  const ffd = createFfd(lattice, positions);
+  return { lattice, ffd, outside: ffd.outside.length };
 }
 
 /** A lattice bound to the rest mesh, once per (mesh, origin, axes, divisions): dragging its points re-registers nothing. */
@@ -217,6 +215,15 @@ function onPlane(plane: DeformPlane, inner: Deformer): Deformer {
   };
 }
 
+/** The working buffers of a mesh's evaluations (see deformedAt), once per mesh. */
+const buffersOf = memoize((base: TriangleMesh) => {
+  const n = base.positions.length;
+  return { p: new Float64Array(n), q: new Float64Array(n), np: new Float64Array(n), nq: new Float64Array(n) };
+});
+
+/** The rest mesh's bounds, once per mesh. */
+const restBoundsOf = memoize((base: TriangleMesh): Bounds => boundsOf(base.positions));
+
 /** Normals of the undeformed mesh, once per mesh. */
 const restNormalsOf = memoize((base: TriangleMesh): Float64Array => vertexNormals(base));
 
@@ -240,8 +247,10 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
   const animated = trackMaps.some((m) => m.size > 0);
   const n = base.positions.length;
   // two buffers each for positions and normals: a step writes into the other pair, which becomes
-  // the current one only when the step succeeded (a refusal halfway leaves the shape as it was)
-  let p = new Float64Array(n), q = new Float64Array(n), np = new Float64Array(n), nq = new Float64Array(n);
+  // the current one only when the step succeeded (a refusal halfway leaves the shape as it was);
+  // kept per mesh across edits, so a drag does not allocate four arrays of the mesh a step
+  const buffers = buffersOf(base);
+  let { p, q, np, nq } = buffers;
   let last: DeformedMesh | null = null;
 
   const deformersAt = (timeSec: number): DeformerDoc[] => stack.map((d, i) => withTracks(d, trackMaps[i]!, timeSec));
@@ -295,17 +304,18 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
       }
     }
     if (!normalsValid) np.set(vertexNormals({ positions: p, indices: base.indices }));
+    Object.assign(buffers, { p, q, np, nq });
     last = { timeSec: t, positions: p, normals: np, indices: base.indices, problems };
     return last;
   };
 
-  return { mesh, base, vertexCount: n / 3, bounds: boundsOf(base.positions), animated, deformersAt, deformedAt };
+  return { mesh, base, vertexCount: n / 3, bounds: restBoundsOf(base), animated, deformersAt, deformedAt };
 });
 
 function withTracks(deformer: DeformerDoc, tracks: ReadonlyMap<string, TrackDoc>, timeSec: number): DeformerDoc {
-  let record = deformer;
-  for (const [field, track] of tracks) record = withFieldValue(record, field, trackCurve(track).evaluate(timeSec));
-  return record;
+  if (tracks.size === 0) return deformer;
+  // every animated number at once: one copy of a list however many of its numbers are keyed (a lattice's points)
+  return withFieldValues(deformer, [...tracks].map(([field, track]) => [field, trackCurve(track).evaluate(timeSec)] as const));
 }
 
 /** Deformer `deformerId` as it is at `timeSec`: its numbers that have tracks set from them. */

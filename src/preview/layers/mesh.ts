@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import {
-  deformerAt, meshFocusOf, setDeformerNumber, updateDeformer, warpWeights,
+  meshFocusOf, setDeformerNumbers, tryDeformerNumber, updateDeformer, warpWeights,
   type DeformerDoc, type DeformedMesh, type EvaluatedMesh, type EvaluatedProject, type Id, type SessionState,
 } from '../../document/index';
 import { cancelDragOnEscape } from '../escape';
@@ -43,7 +43,6 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
 
   let evaluatedMesh: EvaluatedMesh | null = null;
   let selected: DeformerDoc | null = null;
-  let meshId: Id | null = null;
   let tool = 'none';
   let timeSec = 0;
   let drag: { deformerId: Id; field: string; label: string } | null = null;
@@ -124,19 +123,23 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
     return index;
   };
 
+  // the colours depend on the rest mesh and the selected warp's weights only: painted again when either changes, not every step of a drag
+  let painted: { color: THREE.BufferAttribute; base: Float64Array; weights: Float64Array | null } | null = null;
   const paint = () => {
     const color = geometry.getAttribute('color') as THREE.BufferAttribute | undefined;
     if (!color || !evaluatedMesh) return;
+    const base = evaluatedMesh.base.positions;
     const weights = selected?.kind === 'warp' ? warpWeights(evaluatedMesh, selected) : null;
-    const c = new THREE.Color();
+    if (painted && painted.color === color && painted.base === base && painted.weights === weights) return;
+    painted = { color, base, weights };
     const array = color.array as Float32Array;
-    const rest = evaluatedMesh.base.positions;
-    for (let v = 0; v < array.length / 3; v++) {
-      // eight darker and lighter stripes round the y axis, by the rest position: a twist shows on a round tube
-      const stripe = Math.floor((4 * (Math.atan2(rest[3 * v + 2]!, rest[3 * v]!) + Math.PI)) / Math.PI) % 2;
-      c.copy(BASE_COLOR).multiplyScalar(stripe ? 0.82 : 1);
-      if (weights && weights[v]! > 0) c.lerp(PULL_COLOR, 0.25 + 0.75 * weights[v]!);
-      array[3 * v] = c.r; array[3 * v + 1] = c.g; array[3 * v + 2] = c.b;
+    array.set(stripesOf(base));
+    if (weights) {
+      const c = new THREE.Color();
+      for (let v = 0; v < weights.length; v++) {
+        if (!(weights[v]! > 0)) continue;
+        c.fromArray(array, 3 * v).lerp(PULL_COLOR, 0.25 + 0.75 * weights[v]!).toArray(array, 3 * v);
+      }
     }
     color.needsUpdate = true;
   };
@@ -186,11 +189,10 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
     onChange: (value) => {
       if (!drag || !store.inGesture) return;
       const t = timeSec;
+      // a region dragged through its other end (or a bend past a full turn) is refused: it stops there
       store.updateGesture((p) => {
-        const next = setDeformerNumber(p, deformerId, field, value, t);
-        // a region dragged through its other end would have no inside: stop at it
-        const checked = deformerAt(next, deformerId, t);
-        return checked && regionValid(checked) ? next : p;
+        const result = tryDeformerNumber(p, deformerId, field, value, t);
+        return 'project' in result ? result.project : p;
       });
     },
     onEnd: () => {
@@ -201,7 +203,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
 
   return {
     update(evaluated: EvaluatedProject, state: SessionState) {
-      meshId = meshFocusOf(evaluated.project);
+      const meshId = meshFocusOf(evaluated.project);
       evaluatedMesh = meshId ? evaluated.meshes[meshId] ?? null : null;
       mesh.visible = evaluatedMesh !== null;
       tool = state.tool;
@@ -234,7 +236,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
             if (!drag || !store.inGesture || !pullFrom) return;
             const d = to.clone().sub(pullFrom);
             const t = timeSec;
-            store.updateGesture((p) => [0, 1, 2].reduce((q, i) => setDeformerNumber(q, warp.id, `displacement.${i}`, d.getComponent(i), t), p));
+            store.updateGesture((p) => setDeformerNumbers(p, warp.id, [0, 1, 2].map((i) => [`displacement.${i}`, d.getComponent(i)] as const), t));
           },
           onEnd: () => {
             if (drag && store.inGesture) store.endGesture();
@@ -268,13 +270,23 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
   };
 }
 
+const stripes = new WeakMap<Float64Array, Float32Array>();
+
+/** Eight darker and lighter stripes round the y axis, by the rest position (so a twist shows on a round tube), once per mesh. */
+function stripesOf(rest: Float64Array): Float32Array {
+  let colours = stripes.get(rest);
+  if (colours) return colours;
+  colours = new Float32Array(rest.length);
+  const c = new THREE.Color();
+  for (let v = 0; v < rest.length / 3; v++) {
+    const stripe = Math.floor((4 * (Math.atan2(rest[3 * v + 2]!, rest[3 * v]!) + Math.PI)) / Math.PI) % 2;
+    c.copy(BASE_COLOR).multiplyScalar(stripe ? 0.82 : 1).toArray(colours, 3 * v);
+  }
+  stripes.set(rest, colours);
+  return colours;
+}
+
 /** The mesh's bounds before its stack, as a Box3. */
 function restBounds(mesh: EvaluatedMesh): THREE.Box3 {
   return new THREE.Box3(new THREE.Vector3(...mesh.bounds.min), new THREE.Vector3(...mesh.bounds.max));
-}
-
-function regionValid(d: DeformerDoc): boolean {
-  if (d.kind === 'taper' || d.kind === 'twist') return d.zMax > d.zMin;
-  if (d.kind === 'bend') return d.yMax > d.yMin && Math.abs(d.rate) * (d.yMax - d.yMin) <= 2 * Math.PI;
-  return true;
 }

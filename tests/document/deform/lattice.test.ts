@@ -106,6 +106,19 @@ describe('document/deform lattice', () => {
       expect(latticeOf(resetLatticePoints(moved, 'f1', [1], 0)).points).toEqual(lattice.points);
     });
 
+    it('drops the keys of the points when it binds anew (other divisions, or fitted again): they name other points now', () => {
+      const sample = ffdSampleProject();
+      const id = sample.meshes[MESH]!.stack[0]!;
+      expect(Object.keys(sample.tracks).length).toBeGreaterThan(0);
+      const rebound = setLatticeDivisions(sample, id, [4, 3, 3]);
+      expect(rebound.tracks).toEqual({});
+      expect(validateProject(rebound).ok).toBe(true);
+      const refitted = fitLattice(sample, id, boundsOf(baseMesh(sample.meshes[MESH]!.source).positions));
+      expect(refitted.tracks).toEqual({});
+      // the same divisions: nothing to bind, nothing dropped
+      expect(setLatticeDivisions(sample, id, [3, 3, 3])).toBe(sample);
+    });
+
     it('keys the numbers that are animated and writes the others in one record', () => {
       let project = withLattice();
       project = keyField(project, { collection: 'deformers', recordId: 'f1', field: 'points.0' }, 0, latticeOf(project).points[0]!).project;

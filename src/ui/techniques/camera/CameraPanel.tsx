@@ -94,10 +94,7 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
   const error = describeCameraProblem(model, path);
   // a refused edit (a zero up vector) is said for a moment
   const [refusal, setRefusal] = useFleeting<string>(5000);
-  const edit = (label: string, change: (c: CameraDoc) => CameraDoc) => {
-    if (store.inGesture) store.updateGesture((p) => updateCamera(p, cameraId, change));
-    else store.apply(label, (p) => updateCamera(p, cameraId, change));
-  };
+  const edit = (label: string, change: (c: CameraDoc) => CameraDoc) => store.edit(label, (p) => updateCamera(p, cameraId, change));
   const scrub = (what: string) => ({ onScrubStart: () => store.beginGesture(`Drag ${what}`), onScrubEnd: () => store.endGesture() });
   const vector = (what: string, value: Vec3, set: (v: Vec3) => void, testId: string, min = -1e6, max = 1e6) =>
     [0, 1, 2].map((d) => (
@@ -243,9 +240,7 @@ function TargetPathKeys({ cameraId, keys }: { cameraId: Id; keys: readonly Targe
   const scrub = { onScrubStart: () => store.beginGesture('Drag target key'), onScrubEnd: () => store.endGesture() };
   const move = (key: TargetKey, index: number, d: number, v: number) => {
     const position = key.position.map((x, e) => (e === d ? v : x)) as Vec3;
-    const edit = (p: typeof store.project) => moveCameraTarget(p, cameraId, key.id, position);
-    if (store.inGesture) store.updateGesture(edit);
-    else store.apply(`Move target key ${index + 1}`, edit);
+    store.edit(`Move target key ${index + 1}`, (p) => moveCameraTarget(p, cameraId, key.id, position));
   };
   return (
     <div className="target-keys" data-testid="target-path">

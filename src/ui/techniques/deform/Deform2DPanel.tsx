@@ -1,23 +1,21 @@
-import { useEffect, useRef, type PointerEvent } from 'react';
+import { useEffect, useMemo, useRef, type PointerEvent } from 'react';
 import {
-  gridRestPoints, meshFocusOf, planeAxes, updateDeformer, type DeformerDoc, type DeformedMesh,
+  gridRestPoints, meshFocusOf, planeAxes, tryDeformerNumber, updateDeformer, type DeformerDoc, type DeformedMesh,
 } from '../../../document/index';
 import { useEditor, useEvaluated, usePlayhead, useSession, useViewSetting } from '../../kit/editorContext';
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { KeyButton } from '../../kit/KeyButton';
 import { NumberField } from '../../kit/NumberField';
+import { fitView, pxToWorld, worldToPx, type ViewTransform } from '../../kit/orthoView';
 import { useElementSize } from '../../kit/useElementSize';
 import { useGestureDrag } from '../../kit/useGestureDrag';
-import { tryDeformerNumber } from './fields';
 
 type Planar = Extract<DeformerDoc, { kind: 'grid' | 'polyline' }>;
 const AXIS = 'xyz';
 
-/** 2D px from the plane's coordinates and back: the extent fitted with a margin, y up. */
-interface View2D { scale: number; cx: number; cy: number; widthPx: number; heightPx: number }
-const toPx = (v: View2D, x: number, y: number): [number, number] => [v.widthPx / 2 + (x - v.cx) * v.scale, v.heightPx / 2 - (y - v.cy) * v.scale];
-const fromPx = (v: View2D, px: number, py: number): [number, number] => [v.cx + (px - v.widthPx / 2) / v.scale, v.cy - (py - v.heightPx / 2) / v.scale];
+/** The plane's 2D coordinates on screen, y up: the kit's front-view transform, with (x, y) as its (x, y). */
+const toPx = (view: ViewTransform, x: number, y: number): [number, number] => worldToPx(view, [x, y, 0]);
 
 /**
  * The 2D deformations on their plane: the mesh as the stack leaves it, seen along the
@@ -38,10 +36,10 @@ export function Deform2DPanel() {
   if (!deformer) {
     return <EmptyPanel className="deform-2d-panel" label="2D view" text="Add a 2D grid or a polyline (skeleton) deformer to the stack: its points are dragged here, over the mesh seen on its plane." />;
   }
-  return <PlaneView deformer={deformer} shape={model.deformedAt(playhead)} key={deformer.id} />;
+  return <PlaneView deformer={deformer} shape={model.deformedAt(playhead)} restMesh={model.base.positions} key={deformer.id} />;
 }
 
-function PlaneView({ deformer, shape }: { deformer: Planar; shape: DeformedMesh }) {
+function PlaneView({ deformer, shape, restMesh }: { deformer: Planar; shape: DeformedMesh; restMesh: Float64Array }) {
   const { store } = useEditor();
   const playhead = usePlayhead();
   const [container, [widthPx, heightPx]] = useElementSize<HTMLDivElement>();
@@ -49,20 +47,20 @@ function PlaneView({ deformer, shape }: { deformer: Planar; shape: DeformedMesh 
   const drag = useGestureDrag(store);
   const [picked, setPicked] = useViewSetting<number>(`deform.point.${deformer.id}`, 0);
   const [u, v] = planeAxes(deformer.plane);
-  const rest = deformer.kind === 'grid' ? gridRestPoints(deformer.origin, deformer.size, deformer.divisions) : deformer.rest;
+  const rest = useMemo(() => (deformer.kind === 'grid' ? gridRestPoints(deformer.origin, deformer.size, deformer.divisions) : deformer.rest),
+    // the rest layout's own arrays: an edit of the points keeps them (and the view) as they are
+    deformer.kind === 'grid' ? [deformer.origin, deformer.size, deformer.divisions] : [deformer.rest, null, null]);
   const moved = deformer.points;
   const count = moved.length / 2;
   const point = Math.min(count - 1, Math.max(0, picked));
 
-  // fitted to the rest layout and the mesh's extent on the plane
-  let minX = Infinity, minY = Infinity, maxX = -Infinity, maxY = -Infinity;
-  const grow = (x: number, y: number) => { minX = Math.min(minX, x); maxX = Math.max(maxX, x); minY = Math.min(minY, y); maxY = Math.max(maxY, y); };
-  for (let i = 0; i < rest.length; i += 2) grow(rest[i]!, rest[i + 1]!);
-  for (let i = 0; i < shape.positions.length; i += 3) grow(shape.positions[i + u]!, shape.positions[i + v]!);
-  const view: View2D = {
-    widthPx, heightPx, cx: (minX + maxX) / 2, cy: (minY + maxY) / 2,
-    scale: Math.max(1e-6, Math.min((widthPx - 40) / Math.max(1e-9, maxX - minX), (heightPx - 40) / Math.max(1e-9, maxY - minY))),
-  };
+  // fitted to the rest layout and the rest mesh on the plane, so the view holds still while points are dragged
+  const view = useMemo(() => {
+    const extent: number[] = [];
+    for (let i = 0; i < rest.length; i += 2) extent.push(rest[i]!, rest[i + 1]!, 0);
+    for (let i = 0; i < restMesh.length; i += 3) extent.push(restMesh[i + u]!, restMesh[i + v]!, 0);
+    return fitView('xy', extent, widthPx, heightPx);
+  }, [rest, restMesh, u, v, widthPx, heightPx]);
 
   useEffect(() => {
     const element = canvas.current;
@@ -108,7 +106,7 @@ function PlaneView({ deformer, shape }: { deformer: Planar; shape: DeformedMesh 
     setPicked(i);
     const box = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
     drag.start(event, `Move point ${i + 1} of ${deformer.name}`, (move) => {
-      const [x, y] = fromPx(view, move.clientX - box.left, move.clientY - box.top);
+      const [x, y] = pxToWorld(view, move.clientX - box.left, move.clientY - box.top);
       setPoint(i, x, y);
     });
   };
@@ -128,8 +126,6 @@ function PlaneView({ deformer, shape }: { deformer: Planar; shape: DeformedMesh 
     for (let i = 0; i <= nx; i++) for (let j = 0; j <= ny; j++) d += `${j ? 'L' : 'M'}${at(i, j)}`;
     return d;
   };
-  // `deformer` is as it is at the playhead (its tracks applied): what the fields show
-  const nowPoints = deformer.points;
   return (
     <section className="panel deform-2d-panel" aria-label="2D view">
       <div className="inspector-row deform-2d-bar">
@@ -139,8 +135,8 @@ function PlaneView({ deformer, shape }: { deformer: Planar; shape: DeformedMesh 
           <span>point {point + 1}</span>
           {([0, 1] as const).map((axis) => (
             <span key={axis} className="keyed-field">
-              <KeyButton target={{ collection: 'deformers', recordId: deformer.id, field: field(point, axis) }} value={nowPoints[2 * point + axis]!} label={`point ${point + 1} ${AXIS[axis ? v : u]}`} />
-              <NumberField label={AXIS[axis ? v : u]!} value={nowPoints[2 * point + axis]!} digits={3} step={0.01} testId={`plane-point-${axis ? 'y' : 'x'}`} onChange={(value) => typed(axis, value)} />
+              <KeyButton target={{ collection: 'deformers', recordId: deformer.id, field: field(point, axis) }} value={moved[2 * point + axis]!} label={`point ${point + 1} ${AXIS[axis ? v : u]}`} />
+              <NumberField label={AXIS[axis ? v : u]!} value={moved[2 * point + axis]!} digits={3} step={0.01} testId={`plane-point-${axis ? 'y' : 'x'}`} onChange={(value) => typed(axis, value)} />
             </span>
           ))}
         </span>

@@ -1,11 +1,11 @@
 import {
-  DEFORM_AXES, DEFORM_PLANES, deformerAt, DEFORMER_LABELS, renameDeformer, updateDeformer,
+  DEFORM_AXES, DEFORM_PLANES, deformerAt, DEFORMER_LABELS, fieldValue, renameDeformer, tryDeformerNumber, updateDeformer,
   type DeformAxis, type DeformerDoc, type DeformPlane, type Project,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editorContext';
 import { KeyButton } from '../../kit/KeyButton';
 import { NumberField } from '../../kit/NumberField';
-import { NUMBER_SPECS, numberOf, tryDeformerNumber } from './fields';
+import { NUMBER_SPECS } from './fields';
 import { LatticeInspector } from './LatticeInspector';
 
 /** Barr's three, which run along one of the mesh's axes. */
@@ -25,9 +25,7 @@ export function DeformerInspector({ deformer, problem }: { deformer: DeformerDoc
   const setNumber = (field: string, label: string, value: number): string | void => {
     const result = tryDeformerNumber(store.project, id, field, value, playhead);
     if ('refusal' in result) return result.refusal;
-    const change = () => result.project;
-    if (store.inGesture) store.updateGesture(change);
-    else store.apply(`Set ${label} of ${deformer.name}`, change);
+    store.edit(`Set ${label} of ${deformer.name}`, () => result.project);
   };
   const edit = (label: string, change: (d: DeformerDoc) => DeformerDoc) => store.apply(`${label} of ${deformer.name}`, (p: Project) => updateDeformer(p, id, change));
   return (
@@ -54,7 +52,7 @@ export function DeformerInspector({ deformer, problem }: { deformer: DeformerDoc
       </div>
       <div className="inspector-row deform-numbers">
         {NUMBER_SPECS[deformer.kind].map((spec) => {
-          const value = numberOf(now, spec.field);
+          const value = fieldValue(now, spec.field) ?? 0;
           return (
             <span key={spec.field} className="keyed-field" title={spec.help}>
               <KeyButton target={{ collection: 'deformers', recordId: id, field: spec.field }} value={value} label={spec.label} testId={`key-${spec.field}`} />

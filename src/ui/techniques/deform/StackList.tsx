@@ -1,4 +1,4 @@
-import { useRef, useState, type DragEvent } from 'react';
+import { useState, type DragEvent } from 'react';
 import {
   addDeformer, DEFORMER_LABELS, defaultDeformer, moveDeformer, removeDeformer, setDeformerEnabled,
   type DeformerDoc, type DeformerKind, type EvaluatedMesh, type Id,
@@ -18,7 +18,6 @@ export function StackList({ meshId, model, deformers, selectedId, problems }: {
   const { store, session } = useEditor();
   const [dragging, setDragging] = useState<Id | null>(null);
   const [over, setOver] = useState<number | null>(null);
-  const list = useRef<HTMLOListElement>(null);
   const select = (id: Id | null) => session.select(id ? { family: 'deform', recordId: id, keyId: null } : null);
   const move = (id: Id, to: number) => {
     const name = store.project.deformers[id]?.name ?? id;
@@ -48,7 +47,7 @@ export function StackList({ meshId, model, deformers, selectedId, problems }: {
         </select>
       </div>
       {deformers.length === 0 && <p className="muted hint">No deformers yet: add a taper, twist or bend to shape the whole mesh, or a warp to pull a vertex.</p>}
-      <ol className="stack-rows" ref={list} data-testid="deformer-stack" onDragLeave={() => setOver(null)}>
+      <ol className="stack-rows" data-testid="deformer-stack" onDragLeave={() => setOver(null)}>
         {deformers.map((d, i) => (
           <li key={d.id} data-testid={`stack-row-${i}`} data-deformer-id={d.id}
             className={`stack-row${d.id === selectedId ? ' selected' : ''}${d.enabled ? '' : ' off'}${over === i ? ' drop-here' : ''}${dragging === d.id ? ' dragging' : ''}`}

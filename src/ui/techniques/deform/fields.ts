@@ -1,6 +1,4 @@
-import {
-  deformerAt, deformerSchema, setDeformerNumber, type DeformerDoc, type DeformerKind, type Id, type Project,
-} from '../../../document/index';
+import type { DeformerKind } from '../../../document/index';
 
 /** One number of a deformer as the inspector shows it. */
 export interface NumberSpec {
@@ -55,32 +53,3 @@ export const NUMBER_SPECS: Record<DeformerKind, readonly NumberSpec[]> = {
     { field: 'muscleLower', label: 'lower muscle', help: 'How much the lower link swells as the joint bends', step: 0.05, digits: 2, min: 0, max: 1 },
   ],
 };
-
-/** A zod issue path and message as a sentence for the field it names. */
-function refusalOf(issues: ReadonlyArray<{ path: PropertyKey[]; message: string }>): string {
-  const issue = issues[0]!;
-  return `${issue.path.map(String).join('.') || 'value'} ${issue.message}`;
-}
-
-/**
- * The project with a deformer's number set (keyed at `timeSec` when animated), or the reason
- * it is refused: a value the deformer cannot take (a region with its end before its start,
- * a bend past a full turn) is said at the field, and the project keeps the value it had.
- */
-export function tryDeformerNumber(project: Project, deformerId: Id, field: string, value: number, timeSec: number): { project: Project } | { refusal: string } {
-  if (!Number.isFinite(value)) return { refusal: 'must be a finite number' };
-  const next = setDeformerNumber(project, deformerId, field, value, timeSec);
-  // checked as it will be seen at this time (an animated number was keyed, not set)
-  const record = deformerAt(next, deformerId, timeSec);
-  if (!record) return { project };
-  const checked = deformerSchema.safeParse(record);
-  if (!checked.success) return { refusal: refusalOf(checked.error.issues) };
-  return { project: next };
-}
-
-/** The value of `field` on a deformer record (one the tracks were applied to). */
-export function numberOf(deformer: DeformerDoc, field: string): number {
-  const [name, index] = field.split('.') as [string, string | undefined];
-  const value = (deformer as unknown as Record<string, unknown>)[name];
-  return index === undefined ? (value as number) : (value as number[])[Number(index)]!;
-}

@@ -29,10 +29,7 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
     onScrubStart: () => store.beginGesture(`Drag value of key ${n}`),
     onScrubEnd: () => store.endGesture(),
   };
-  const edit = (label: string, change: (project: Project) => Project) => {
-    if (store.inGesture) store.updateGesture(change);
-    else store.apply(label, change);
-  };
+  const edit = (label: string, change: (project: Project) => Project) => store.edit(label, change);
   const keyNow = (p: Project) => p.paths[pathId]?.keys.find((k) => k.id === keyId);
   const setCoordinate = (d: number, value: number) => {
     edit(`Set ${'xyz'[d]} of key ${n}`, (p) => {

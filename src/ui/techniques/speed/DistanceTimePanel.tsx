@@ -214,10 +214,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const t = duration > 0 ? timeSec / duration : 0;
   const preset = timing.preset;
   const scrub = { onScrubStart: () => store.beginGesture('Drag ease parameter'), onScrubEnd: () => store.endGesture() };
-  const presetEdit = (label: string, change: Parameters<typeof setPreset>[2]) => {
-    if (store.inGesture) store.updateGesture((p) => setPreset(p, objectId, change));
-    else store.apply(label, (p) => setPreset(p, objectId, change));
-  };
+  const presetEdit = (label: string, change: Parameters<typeof setPreset>[2]) => store.edit(label, (p) => setPreset(p, objectId, change));
   const selectedList = selected?.part as TimingKeyList | undefined;
   const showingSelected = selected && selectedList && timing.mode === (selectedList === 'distanceKeys' ? 'distance-time' : 'velocity-time')
     && timing[selectedList].some((k) => k.id === selected.keyId);
