@@ -39,16 +39,7 @@ export class PreviewStage {
   /** Brings every layer up to the project and the session now, and draws. */
   refresh(): void {
     this.pending = 0;
-    const evaluated = evaluateProject(this.store.project);
-    const state = this.session.getSnapshot();
-    const last = this.shown.state;
-    const version = this.store.historyVersion;
-    if (evaluated !== this.shown.evaluated || version !== this.shown.version || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view) {
-      for (const layer of this.layers) layer.update(evaluated, state);
-    } else if (last.playback.timeSec !== state.playback.timeSec) {
-      for (const layer of this.layers) layer.setTime(state.playback.timeSec);
-    }
-    this.shown = { evaluated, state, version };
+    this.sync();
     // the first time there is something with an extent to see, the overview frames it
     if (!this.framed) {
       const box = this.bounds();
@@ -61,6 +52,20 @@ export class PreviewStage {
     this.scene.render();
   }
 
+  /** Brings the layers up to the project and the session as they are now. */
+  private sync(): void {
+    const evaluated = evaluateProject(this.store.project);
+    const state = this.session.getSnapshot();
+    const last = this.shown.state;
+    const version = this.store.historyVersion;
+    if (evaluated !== this.shown.evaluated || version !== this.shown.version || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view) {
+      for (const layer of this.layers) layer.update(evaluated, state);
+    } else if (last.playback.timeSec !== state.playback.timeSec) {
+      for (const layer of this.layers) layer.setTime(state.playback.timeSec);
+    }
+    this.shown = { evaluated, state, version };
+  }
+
   private bounds(): THREE.Box3 {
     const box = new THREE.Box3();
     for (const layer of this.layers) layer.expandBounds?.(box);
@@ -69,9 +74,12 @@ export class PreviewStage {
     return box;
   }
 
-  /** Frames the overview on everything the layers show. */
+  /** Frames the overview on everything the layers show (the project as it is now: a demo just opened). */
   frame(): void {
-    this.scene.frame(this.bounds());
+    this.sync();
+    const box = this.bounds();
+    if (!box.isEmpty()) this.framed = true;
+    this.scene.frame(box);
   }
 
   setViewPreset(preset: ViewPreset): void {

@@ -92,12 +92,15 @@ export function PreviewPanel({ families }: { families: readonly TechniqueFamily[
         {shownViews.map((view) => <ExtraCanvas key={view.id} view={view} evaluated={evaluated} onDrawn={() => stage.current?.scene.render()} />)}
         <div className="preview-canvas" ref={holder}>
           <canvas ref={canvas} data-testid="preview-canvas" onPointerDown={releaseFocus} />
-          {shownViews.length > 0
-            ? <p className="overlay view-label">Overview · the camera every 1/48 of the time: red right, green up, blue where it looks</p>
-            : <p className="overlay view-label muted">{legend}</p>}
+          {/* the legend and what the preview lacks, one under the other however long the legend runs */}
+          <div className="overlay overlay-stack">
+            {shownViews.length > 0
+              ? <p className="view-label">Overview · the camera every 1/48 of the time: red right, green up, blue where it looks</p>
+              : <p className="view-label muted">{legend}</p>}
+            {failure && <p className="error">{failure}</p>}
+            {still && !failure && <p className="muted nothing">Nothing moves: {still}</p>}
+          </div>
           {families.map((f) => (f.previewHint ? <f.previewHint key={f.id} /> : null))}
-          {failure && <p className="error overlay">{failure}</p>}
-          {still && !failure && <p className="overlay muted nothing">Nothing moves: {still}</p>}
         </div>
       </div>
       <Transport />

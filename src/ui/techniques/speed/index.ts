@@ -13,7 +13,9 @@ export const speedFamily: TechniqueFamily = {
   previewLegend: 'green dots: the plane on every frame',
   previewStatus(evaluated) {
     const { objectId } = focusOf(evaluated.project);
-    const object = objectId ? evaluated.objects[objectId] : null;
+    // a project with nothing to fly (a mesh and its lattices) is not missing a path
+    if (!objectId) return null;
+    const object = evaluated.objects[objectId];
     if (object?.motion.motion) return null;
     return object?.path?.error ? describeCurveProblem(object.path.path, object.path.error)
       : object?.motion.easeError ? describeTimingProblem(object.motion.easeError) : 'no path';
