@@ -1,15 +1,12 @@
 // Writes the sample projects in public/samples from the code that makes them (npm run samples).
 // tests/document/samples.test.ts checks the files are up to date.
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { cameraDemos, cylinderTwistProject, hingeProject, deformSampleProject, ffdSampleProject, MESH_SAMPLES, objText, sampleMesh, sampleProject, serializeProject } from '../src/document/index';
+import { cameraDemos, MESH_DEMOS, MESH_SAMPLES, objText, sampleMesh, sampleProject, serializeProject } from '../src/document/index';
 
 export const SAMPLE_FILES: Record<string, () => string> = {
   'sample-flight.inbetween.json': () => serializeProject(sampleProject()),
   ...Object.fromEntries(cameraDemos().map((d) => [`demo-${d.id}.inbetween.json`, () => serializeProject(d.project())])),
-  'bending-tube.inbetween.json': () => serializeProject(deformSampleProject()),
-  'bulge-then-bend.inbetween.json': () => serializeProject(ffdSampleProject()),
-  'cylindrical-twist.inbetween.json': () => serializeProject(cylinderTwistProject()),
-  'hinge.inbetween.json': () => serializeProject(hingeProject()),
+  ...Object.fromEntries(MESH_DEMOS.map((d) => [`${d.id}.inbetween.json`, () => serializeProject(d.project())])),
   // the sample meshes as OBJ files, to import into the deform workspace or anywhere else
   ...Object.fromEntries(MESH_SAMPLES.map((name) => [`meshes/${name}.obj`, () => objText(sampleMesh(name, 1), name)])),
 };

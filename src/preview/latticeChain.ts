@@ -1,15 +1,6 @@
-import { createFfd, createLattice, ffdJacobian, type Lattice } from '../engine/index';
+import { createFfd, ffdJacobian, type Lattice } from '../engine/index';
 import type { DeformerDoc, Project } from '../document/index';
-import { deformerAt } from '../document/index';
-
-type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' }>;
-
-/** An engine lattice with a document lattice's frame and points. */
-function engineLattice(d: LatticeDoc): Lattice {
-  const lattice = createLattice({ origin: d.origin, axes: [d.axes[0], d.axes[1], d.axes[2]], divisions: [...d.divisions] });
-  lattice.controlPoints.set(d.points);
-  return lattice;
-}
+import { deformerAt, engineLattice } from '../document/index';
 
 /** The lattices a nested lattice is drawn through, nearest first (its parent, then the parent's parent, ...), at `timeSec`. */
 export function ancestorsOf(project: Project, d: DeformerDoc, timeSec: number): Lattice[] {

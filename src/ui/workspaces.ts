@@ -24,7 +24,9 @@ export const WORKSPACES = {
   ffd: {
     id: 'ffd',
     label: 'Free-form deformation: lattices',
-    families: ['deform'],
+    // the path and its speed for a mesh travelling through lattices, the Path panel as a tab
+    families: ['path', 'speed', 'deform'],
+    panelSlots: { path: 'tab' },
     sampleProject: ffdSampleProject,
     emptyProject: () => meshProject('Untitled'),
     defaultTab: 'profiles',

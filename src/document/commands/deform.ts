@@ -2,7 +2,8 @@ import { createCylindricalLattice, createGrid2D, createLattice } from '../../eng
 import { nextId, type Id } from '../ids';
 import { deformerSchema, planeAxes, type Bounds, type DeformerDoc, type DeformerKind, type MeshDoc, type MeshSource, type Project, type Vec3 } from '../schema/index';
 import { withFieldValue, withFieldValues } from '../schema/fields';
-import { deformerAt } from '../evaluate/mesh';
+import { deformerAt, joinFollowers } from '../evaluate/deformerAt';
+import { isJoined } from '../evaluate/joined';
 import { updateRecord } from './records';
 import { removeTracksOf, setAnimatedField } from './track';
 
@@ -12,7 +13,7 @@ export type NewDeformer = DeformerDoc extends infer D ? (D extends DeformerDoc ?
 /** Adds a mesh with an empty stack; returns its id (m1, m2, ...). */
 export function addMesh(project: Project, name: string, source: MeshSource): { project: Project; meshId: Id } {
   const meshId = nextId('m', Object.keys(project.meshes));
-  const mesh: MeshDoc = { id: meshId, name, source, stack: [] };
+  const mesh: MeshDoc = { id: meshId, name, source, stack: [], travel: null };
   return { project: { ...project, meshes: { ...project.meshes, [meshId]: mesh } }, meshId };
 }
 
@@ -42,23 +43,34 @@ export function addDeformer(project: Project, meshId: Id, deformer: NewDeformer)
 export function removeDeformer(project: Project, deformerId: Id): Project {
   if (!project.deformers[deformerId]) return project;
   const { [deformerId]: _, ...rest } = project.deformers;
-  // the lattices nested in it are nested in nothing now
-  const deformers = Object.fromEntries(Object.entries(rest).map(([id, d]) => [id, d.kind === 'lattice' && d.parentId === deformerId ? { ...d, parentId: null } : d]));
+  // the lattices nested in it are nested in nothing now, and one joined to it is joined to nothing
+  const deformers = Object.fromEntries(Object.entries(rest).map(([id, d]) => [id, d.kind === 'lattice' && (d.parentId === deformerId || d.join?.partnerId === deformerId)
+    ? { ...d, parentId: d.parentId === deformerId ? null : d.parentId, join: d.join?.partnerId === deformerId ? null : d.join } : d]));
   const meshes = Object.fromEntries(Object.entries(project.meshes).map(([id, m]) =>
     [id, m.stack.includes(deformerId) ? { ...m, stack: m.stack.filter((d) => d !== deformerId) } : m]));
   return removeTracksOf({ ...project, deformers, meshes }, 'deformers', deformerId);
 }
 
-/** Moves a deformer to `toIndex` of its mesh's stack (0 is applied first), clamped into the stack. */
+/**
+ * Moves a deformer to `toIndex` of its mesh's stack (0 is applied first), clamped into the
+ * stack. Two joined lattices move together, the pair's first one to `toIndex`.
+ */
 export function moveDeformer(project: Project, meshId: Id, deformerId: Id, toIndex: number): Project {
+  const record = project.deformers[deformerId];
+  // moving the second of a pair moves the pair: its first one a place before where it goes
+  if (isJoined(record)) return moveDeformer(project, meshId, record.join.partnerId, toIndex - 1);
+  const joined = Object.values(project.deformers).find((d) => isJoined(d) && d.join.partnerId === deformerId);
+  const block = joined ? [deformerId, joined.id] : [deformerId];
   return updateRecord(project, 'meshes', meshId, (m) => {
     const from = m.stack.indexOf(deformerId);
     if (from < 0) return m;
-    const to = Math.max(0, Math.min(m.stack.length - 1, Math.round(toIndex)));
+    const stack = m.stack.filter((id) => !block.includes(id));
+    let to = Math.max(0, Math.min(stack.length, Math.round(toIndex)));
+    // never between the two of a pair: past it, the way it was moving
+    const after = stack[to] === undefined ? undefined : project.deformers[stack[to]!];
+    if (isJoined(after) && after.join.partnerId === stack[to - 1]) to += to > from ? 1 : -1;
     if (to === from) return m;
-    const stack = m.stack.slice();
-    stack.splice(from, 1);
-    stack.splice(to, 0, deformerId);
+    stack.splice(to, 0, ...block);
     // a nested lattice stays before its parent (it deforms first): a move that breaks that is not made
     const position = new Map(stack.map((id, i) => [id, i]));
     for (const id of stack) {
@@ -86,8 +98,14 @@ export function setDeformerNumber(project: Project, deformerId: Id, field: strin
   const record = project.deformers[deformerId];
   if (!record) return project;
   const animated = setAnimatedField(project, { collection: 'deformers', recordId: deformerId, field }, value, timeSec);
-  if (animated) return animated;
-  return updateRecord(project, 'deformers', deformerId, (d) => withFieldValue(d, field, value));
+  const next = animated ?? updateRecord(project, 'deformers', deformerId, (d) => withFieldValue(d, field, value));
+  return field.startsWith('points.') ? withJoinKept(next, deformerId, timeSec) : next;
+}
+
+/** The project with the other lattice of `editedId`'s join (if any) following its edit at `timeSec` (keyed where animated). */
+function withJoinKept(project: Project, editedId: Id, timeSec: number): Project {
+  const follow = joinFollowers(project, editedId, timeSec);
+  return follow ? writeNumbers(project, follow.id, follow.changes, timeSec) : project;
 }
 
 /**
@@ -96,6 +114,10 @@ export function setDeformerNumber(project: Project, deformerId: Id, field: strin
  * list, however many of its numbers change).
  */
 export function setDeformerNumbers(project: Project, deformerId: Id, changes: ReadonlyArray<readonly [field: string, value: number]>, timeSec: number): Project {
+  return withJoinKept(writeNumbers(project, deformerId, changes, timeSec), deformerId, timeSec);
+}
+
+function writeNumbers(project: Project, deformerId: Id, changes: ReadonlyArray<readonly [field: string, value: number]>, timeSec: number): Project {
   const record = project.deformers[deformerId];
   if (!record) return project;
   let next = project;
@@ -157,7 +179,7 @@ export function defaultDeformer(kind: DeformerKind, bounds: Bounds, seed = 0): N
       const size = [0, 1, 2].map((i) => bounds.max[i]! - bounds.min[i]! + 2 * pad[i]!);
       const axes: [Vec3, Vec3, Vec3] = [[size[0]!, 0, 0], [0, size[1]!, 0], [0, 0, size[2]!]];
       const divisions: [number, number, number] = [3, 3, 3];
-      return { kind, name, enabled, origin, axes, divisions, points: latticeRestPoints(origin, axes, divisions), parentId: null };
+      return { kind, name, enabled, origin, axes, divisions, points: latticeRestPoints(origin, axes, divisions), parentId: null, join: null };
     }
     case 'cylinder': {
       // round the vertical through the mesh's centre, a little wider and taller than it
@@ -224,6 +246,7 @@ function updateLattice(project: Project, deformerId: Id, edit: (d: LatticeDoc) =
  */
 export function setLatticeDivisions(project: Project, deformerId: Id, divisions: readonly [number, number, number]): Project {
   const record = project.deformers[deformerId];
+  if (inJoin(project, deformerId)) return project;
   if ((record?.kind === 'lattice' || record?.kind === 'cylinder') && divisions.every((x, i) => x === record.divisions[i])) return project;
   return updateRecord(withoutPointTracks(project, deformerId), 'deformers', deformerId, (d) => {
     if (d.kind !== 'lattice' && d.kind !== 'cylinder') return d;
@@ -237,6 +260,7 @@ export function setLatticeDivisions(project: Project, deformerId: Id, divisions:
 /** Fits the lattice around `bounds` (5 % larger), turned `turnDeg` about the vertical through their centre, its points at rest. */
 export function fitLattice(project: Project, deformerId: Id, bounds: Bounds, turnDeg = 0): Project {
   const record = project.deformers[deformerId];
+  if (inJoin(project, deformerId)) return project;
   if (record?.kind !== 'lattice' && record?.kind !== 'cylinder') return project;
   project = withoutPointTracks(project, deformerId);
   if (record?.kind === 'cylinder') {
@@ -261,6 +285,11 @@ export function fitLattice(project: Project, deformerId: Id, bounds: Bounds, tur
     const axes = fitted.axes.map((axis) => turn(axis, false)) as [Vec3, Vec3, Vec3];
     return { ...d, origin, axes, points: latticeRestPoints(origin, axes, d.divisions) };
   });
+}
+
+/** Whether lattice `id` is one of a joined pair: its frame and divisions are then the pair's (unjoin to change them). */
+export function inJoin(project: Project, id: Id): boolean {
+  return isJoined(project.deformers[id]) || Object.values(project.deformers).some((d) => isJoined(d) && d.join.partnerId === id);
 }
 
 /**
@@ -299,7 +328,8 @@ export function mirroredLatticePoint(divisions: readonly [number, number, number
  */
 export function nestLattice(project: Project, childId: Id, parentId: Id | null): Project {
   const child = project.deformers[childId];
-  if (child?.kind !== 'lattice' || parentId === childId) return project;
+  // joined lattices are one volume of their own: nesting either one is not made
+  if (child?.kind !== 'lattice' || parentId === childId || inJoin(project, childId) || (parentId !== null && inJoin(project, parentId))) return project;
   const mesh = Object.values(project.meshes).find((m) => m.stack.includes(childId));
   if (!mesh) return project;
   if (parentId === null) return updateLattice(project, childId, (d) => (d.parentId === null ? d : { ...d, parentId: null }));

@@ -6,3 +6,5 @@ export * from './camera';
 export * from './project';
 export * from './deform';
 export * from './track';
+export * from './join';
+export * from './travel';

@@ -9,3 +9,5 @@ export * from './camera';
 export * from './project';
 export * from './mesh';
 export * from './track';
+export { deformerAt, deformerOwnAt, joinFollowers } from './deformerAt';
+export { engineLattice, isJoined, type JoinedLatticeDoc } from './joined';

@@ -4,10 +4,12 @@ import {
   type CylindricalLattice, type Deformer, type GlobalDeformation, type GlobalDeformer, type Lattice, type TriangleMesh, type Warp,
 } from '../../engine/index';
 import { sampleMesh } from '../meshes/samples';
-import { withFieldValues } from '../schema/fields';
-import { planeAxes, type Bounds, type DeformAxis, type DeformerDoc, type DeformPlane, type GlobalDeformerDoc, type MeshDoc, type MeshSource, type Project, type TrackDoc } from '../schema/index';
+import { planeAxes, type Bounds, type DeformAxis, type DeformerDoc, type DeformPlane, type GlobalDeformerDoc, type MeshDoc, type MeshSource, type Project } from '../schema/index';
+import { withJoinsKept, withTracks } from './deformerAt';
+import { isJoined, joinedDeformer, type LatticeDoc } from './joined';
 import { memoize } from './memo';
-import { trackCurve, tracksOfRecord } from './track';
+import { evaluateObject } from './object';
+import { tracksOfRecord } from './track';
 
 /**
  * The mesh as its stack leaves it at one time. Its arrays belong to the mesh's vertices, not
@@ -28,8 +30,10 @@ export interface EvaluatedMesh {
   readonly base: TriangleMesh;
   readonly vertexCount: number;
   readonly bounds: Bounds;
-  /** Whether any deformer of the stack has a track (so the shape changes with time). */
+  /** Whether any deformer of the stack has a track, or the mesh travels (so the shape changes with time). */
   readonly animated: boolean;
+  /** Whether the mesh travels along an object's path through its lattices (mesh.travel, with a path that moves). */
+  readonly travelling: boolean;
   /** The stack's deformers as they are at `timeSec` (their tracks applied). */
   deformersAt(timeSec: number): DeformerDoc[];
   deformedAt(timeSec: number): DeformedMesh;
@@ -125,7 +129,10 @@ const hingeOf = memoize((radius: number, upperLength: number, lowerLength: numbe
 
 /** How many vertices of the mesh, as they reach lattice `d`, lie outside it (for a first-in-stack lattice; null otherwise). */
 export function verticesOutsideLattice(mesh: EvaluatedMesh, d: Extract<DeformerDoc, { kind: 'lattice' }>): number | null {
-  if (mesh.deformersAt(0).find((x) => x.enabled)?.id !== d.id) return null;
+  // a joined lattice shares its mesh with its partner: what lies outside one may lie in the other
+  const stack = mesh.deformersAt(0);
+  if (mesh.travelling || d.join || stack.some((x) => isJoined(x) && x.join.partnerId === d.id)) return null;
+  if (stack.find((x) => x.enabled)?.id !== d.id) return null;
   try {
     return latticeOnRest(mesh.base, d.origin, d.axes, d.divisions).outside;
   } catch (error) {
@@ -218,7 +225,7 @@ function onPlane(plane: DeformPlane, inner: Deformer): Deformer {
 /** The working buffers of a mesh's evaluations (see deformedAt), once per mesh. */
 const buffersOf = memoize((base: TriangleMesh) => {
   const n = base.positions.length;
-  return { p: new Float64Array(n), q: new Float64Array(n), np: new Float64Array(n), nq: new Float64Array(n) };
+  return { p: new Float64Array(n), q: new Float64Array(n), np: new Float64Array(n), nq: new Float64Array(n), owner: null as DeformedMesh | null };
 });
 
 /** The rest mesh's bounds, once per mesh. */
@@ -240,7 +247,12 @@ function stepOf(d: DeformerDoc, base: TriangleMesh): Step {
   return { kind: 'local', deformer: engineDeformer(d, base) };
 }
 
-const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers'], tracks: Project['tracks']): EvaluatedMesh => {
+/** The positions of a travelling mesh before its stack, once per mesh. */
+const placedOf = memoize((base: TriangleMesh) => new Float64Array(base.positions.length));
+const P_T = new Float64Array(3), P_0 = new Float64Array(3);
+
+const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers'], tracks: Project['tracks'],
+  objects: Project['objects'], paths: Project['paths'], durationSec: number): EvaluatedMesh => {
   const base = baseMesh(mesh.source);
   const stack = mesh.stack.map((id) => deformers[id]).filter((d): d is DeformerDoc => d !== undefined);
   const trackMaps = stack.map((d) => tracksOfRecord(tracks, 'deformers', d.id));
@@ -253,7 +265,12 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
   let { p, q, np, nq } = buffers;
   let last: DeformedMesh | null = null;
 
-  const deformersAt = (timeSec: number): DeformerDoc[] => stack.map((d, i) => withTracks(d, trackMaps[i]!, timeSec));
+  const deformersAt = (timeSec: number): DeformerDoc[] => withJoinsKept(stack.map((d, i) => withTracks(d, trackMaps[i]!, timeSec)));
+  // the object the mesh travels with, if any: carried rigidly, p + P(t) - P(0), before its stack
+  const rider = mesh.travel ? objects[mesh.travel.objectId] : undefined;
+  const carrier = rider ? evaluateObject(rider, rider.pathId ? paths[rider.pathId] ?? null : null, durationSec) : null;
+  const travelling = carrier !== null && carrier.motion.motion !== null;
+  const placed = travelling ? placedOf(base) : null;
 
   /** Runs a global step from (p, np) into (q, nq); false when its normals are undefined somewhere (a singular Jacobian). */
   const runGlobal = (step: Extract<Step, { kind: 'global' }>): boolean => {
@@ -273,20 +290,31 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
   };
 
   const deformedAt = (timeSec: number): DeformedMesh => {
-    const t = animated ? timeSec : 0;
-    if (last && last.timeSec === t) return last;
-    p.set(base.positions);
-    np.set(restNormalsOf(base));
+    const t = animated || travelling ? timeSec : 0;
+    // the buffers are the mesh's: another evaluation (an edit since undone) may have written them since
+    if (last && last.timeSec === t && buffers.owner === last) return last;
     // until a deformer has moved them, the positions are the rest mesh's (a lattice first in the stack keeps its registration)
     let input: Float64Array = base.positions;
+    if (placed && carrier) {
+      const at = carrier.positionAt(t, P_T)!, start = carrier.positionAt(0, P_0)!;
+      for (let i = 0; i < n; i += 3) for (let c = 0; c < 3; c++) placed[i + c] = base.positions[i + c]! + at[c]! - start[c]!;
+      input = placed;
+    }
+    p.set(input);
+    np.set(restNormalsOf(base));
     // normals by J^-T through the global deformers; a local deformer (warp, grid, polyline) moves
     // vertices with no Jacobian of its own, so the normals are made again from the faces after it
     let normalsValid = true;
     const problems: Record<string, string> = {};
-    for (const d of deformersAt(t)) {
+    const now = deformersAt(t);
+    for (const d of now) {
       if (!d.enabled) continue;
+      // joined lattices act side by side, as one step where the first of the two stands
+      const partner = isJoined(d) ? now.find((x) => x.id === d.join.partnerId) : undefined;
+      if (partner?.enabled) continue;
+      const joined = d.kind === 'lattice' ? now.find((x): x is LatticeDoc & { join: NonNullable<LatticeDoc['join']> } => isJoined(x) && x.enabled && x.join.partnerId === d.id) : undefined;
       try {
-        const step = stepOf(d, base);
+        const step: Step = joined ? { kind: 'local', deformer: joinedDeformer(d as LatticeDoc, joined, base) } : stepOf(d, base);
         if (step.kind === 'global') {
           if (!normalsValid) np.set(vertexNormals({ positions: p, indices: base.indices }));
           normalsValid = runGlobal(step);
@@ -301,28 +329,17 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
       } catch (error) {
         if (!(error instanceof InvalidInputError)) throw error;
         problems[d.id] = error.message;
+        if (joined) problems[joined.id] = `is joined to ${d.name}, which ${error.message}`;
       }
     }
     if (!normalsValid) np.set(vertexNormals({ positions: p, indices: base.indices }));
-    Object.assign(buffers, { p, q, np, nq });
     last = { timeSec: t, positions: p, normals: np, indices: base.indices, problems };
+    Object.assign(buffers, { p, q, np, nq, owner: last });
     return last;
   };
 
-  return { mesh, base, vertexCount: n / 3, bounds: restBoundsOf(base), animated, deformersAt, deformedAt };
+  return { mesh, base, vertexCount: n / 3, bounds: restBoundsOf(base), animated: animated || travelling, travelling, deformersAt, deformedAt };
 });
-
-function withTracks(deformer: DeformerDoc, tracks: ReadonlyMap<string, TrackDoc>, timeSec: number): DeformerDoc {
-  if (tracks.size === 0) return deformer;
-  // every animated number at once: one copy of a list however many of its numbers are keyed (a lattice's points)
-  return withFieldValues(deformer, [...tracks].map(([field, track]) => [field, trackCurve(track).evaluate(timeSec)] as const));
-}
-
-/** Deformer `deformerId` as it is at `timeSec`: its numbers that have tracks set from them. */
-export function deformerAt(project: Project, deformerId: string, timeSec: number): DeformerDoc | undefined {
-  const deformer = project.deformers[deformerId];
-  return deformer && withTracks(deformer, tracksOfRecord(project.tracks, 'deformers', deformerId), timeSec);
-}
 
 /**
  * S(i) of a warp at every vertex of the mesh (0 where it does not reach), for drawing its
@@ -340,5 +357,5 @@ export function warpWeights(mesh: EvaluatedMesh, warp: Extract<DeformerDoc, { ki
 
 /** Mesh `mesh` of `project` evaluated (memoized on the records it reads). */
 export function evaluateMesh(project: Project, mesh: MeshDoc): EvaluatedMesh {
-  return evaluateMeshRecord(mesh, project.deformers, project.tracks);
+  return evaluateMeshRecord(mesh, project.deformers, project.tracks, project.objects, project.paths, project.durationSec);
 }

@@ -7,7 +7,7 @@ import { lathe, steps } from './lathe';
  * on its height. `detail` (1..6) multiplies the resolution; detail 1 is light enough for a
  * test, detail 6 is 55 730 vertices for the tube.
  */
-export const MESH_SAMPLES = ['tube', 'pawn', 'sphere', 'box'] as const;
+export const MESH_SAMPLES = ['tube', 'pawn', 'sphere', 'box', 'face'] as const;
 export type MeshSample = (typeof MESH_SAMPLES)[number];
 export const MAX_DETAIL = 6;
 
@@ -16,6 +16,7 @@ export const MESH_SAMPLE_LABELS: Record<MeshSample, string> = {
   pawn: 'Chess pawn (turned profile)',
   sphere: 'Sphere',
   box: 'Box (subdivided)',
+  face: 'Face (a head with nose, brows, mouth)',
 };
 
 /** The sample `name` at `detail`. */
@@ -26,6 +27,7 @@ export function sampleMesh(name: MeshSample, detail: number): TriangleMesh {
     case 'pawn': return pawn(d);
     case 'sphere': return sphere(d);
     case 'box': return box(d);
+    case 'face': return face(d);
   }
 }
 
@@ -116,4 +118,40 @@ function box(d: number): TriangleMesh {
     }
   }
   return { positions: Float64Array.from(positions), indices: Uint32Array.from(indices) };
+}
+
+/** A gaussian bump of the unit direction (x, y, z) round the unit direction c, sigma wide (radians, near enough). */
+function bump(x: number, y: number, z: number, c: readonly [number, number, number], sigma: number): number {
+  const l = Math.hypot(c[0], c[1], c[2]);
+  const dx = x - c[0] / l, dy = y - c[1] / l, dz = z - c[2] / l;
+  return Math.exp(-(dx * dx + dy * dy + dz * dz) / (2 * sigma * sigma));
+}
+
+/**
+ * A head about 2.4 units tall facing +z, for keying expressions with a lattice: a sphere
+ * (16 d latitudes, 32 d longitudes) pushed along its radius by smooth bumps (a nose, brows
+ * over two eye sockets, cheeks, a chin, a mouth groove), then stretched into an egg.
+ */
+function face(d: number): TriangleMesh {
+  const profile: Array<[number, number]> = [];
+  for (const a of steps(-Math.PI / 2, Math.PI / 2, 16 * d)) profile.push([Math.abs(a) === Math.PI / 2 ? 0 : Math.cos(a), Math.sin(a)]);
+  const head = lathe(profile, 32 * d);
+  const p = head.positions;
+  for (let i = 0; i < p.length; i += 3) {
+    const x = p[i]!, y = p[i + 1]!, z = p[i + 2]!;
+    let r = 1 + 0.28 * bump(x, y, z, [0, -0.05, 1], 0.11) + 0.07 * bump(x, y, z, [0, -0.8, 0.6], 0.16);
+    for (const side of [-1, 1]) {
+      r += -0.13 * bump(x, y, z, [0.34 * side, 0.22, 0.92], 0.1) + 0.07 * bump(x, y, z, [0.34 * side, 0.4, 0.85], 0.08)
+        + 0.06 * bump(x, y, z, [0.5 * side, -0.2, 0.8], 0.15);
+    }
+    // the mouth: a groove across the front, 0.5 wide and thin
+    if (z > 0) r -= 0.12 * Math.exp(-((x / 0.24) ** 2 + ((y + 0.42) / 0.05) ** 2) / 2);
+    p[i] = 0.85 * r * x; p[i + 1] = 1.15 * r * y; p[i + 2] = 0.95 * r * z;
+  }
+  // stood on the ground and centred like the others (the nose moves the mean forward a little)
+  let minY = Infinity, meanX = 0, meanZ = 0;
+  for (let i = 0; i < p.length; i += 3) { minY = Math.min(minY, p[i + 1]!); meanX += p[i]!; meanZ += p[i + 2]!; }
+  meanX /= p.length / 3; meanZ /= p.length / 3;
+  for (let i = 0; i < p.length; i += 3) { p[i]! -= meanX; p[i + 1]! -= minY; p[i + 2]! -= meanZ; }
+  return head;
 }

@@ -1,4 +1,5 @@
 import { z } from 'zod';
+import { LATTICE_FACES } from '../../engine/index';
 import { finite, idSchema, nonZeroVec3, vec3 } from './common';
 
 /**
@@ -98,6 +99,19 @@ const lattice = z.object({
    * the editor draws and drags the child through its parent.
    */
   parentId: idSchema.nullable().default(null),
+  /**
+   * Joined lattices (the chapter's joined Bezier solids): this lattice's `face` lies on its
+   * partner's `partnerFace` (the lattice just before it in the stack), and the two act as one
+   * volume, each vertex moved by the one that holds it. C0 shares the face's points; C1 also
+   * keeps the layers either side of the face collinear with it and spaced as at rest, so the
+   * deformation is smooth across. Edits of either lattice move the other's dependent points.
+   */
+  join: z.object({
+    partnerId: idSchema,
+    partnerFace: z.enum(LATTICE_FACES),
+    face: z.enum(LATTICE_FACES),
+    continuity: z.enum(['C0', 'C1']),
+  }).nullable().default(null),
 }).superRefine((d, ctx) => {
   const [l, m, n] = d.divisions;
   const expected = 3 * (l + 1) * (m + 1) * (n + 1);

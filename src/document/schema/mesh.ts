@@ -38,6 +38,12 @@ export const meshSchema = z.object({
   name: z.string().max(200),
   source: meshSourceSchema,
   stack: z.array(idSchema).refine((ids) => new Set(ids).size === ids.length, 'names a deformer twice'),
+  /**
+   * The chapter's other animated FFD: the mesh carried rigidly along an object's path (its
+   * speed control included) through lattices that stay where they are, deforming as it goes;
+   * null: the mesh stays where it is made.
+   */
+  travel: z.object({ objectId: idSchema }).nullable().default(null),
 });
 
 export type MeshSource = z.infer<typeof meshSourceSchema>;

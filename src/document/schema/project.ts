@@ -64,6 +64,24 @@ export const projectSchema = z.object({
       }
     });
   }
+  // a joined lattice comes just after its partner, a lattice of its own (neither nested nor a parent, joined to nothing else)
+  for (const mesh of Object.values(project.meshes)) {
+    if (mesh.travel && !project.objects[mesh.travel.objectId]) {
+      ctx.addIssue({ code: 'custom', path: ['meshes', mesh.id, 'travel', 'objectId'], message: `names no object ("${mesh.travel.objectId}")` });
+    }
+    mesh.stack.forEach((id, i) => {
+      const d = project.deformers[id];
+      if (d?.kind !== 'lattice' || d.join === null) return;
+      const partner = project.deformers[d.join.partnerId];
+      const where = ['deformers', id, 'join', 'partnerId'];
+      const isParent = (x: string) => mesh.stack.some((other) => { const o = project.deformers[other]; return o?.kind === 'lattice' && o.parentId === x; });
+      if (mesh.stack[i - 1] !== d.join.partnerId || partner?.kind !== 'lattice') {
+        ctx.addIssue({ code: 'custom', path: where, message: `must name the lattice just before it in its mesh's stack ("${d.join.partnerId}")` });
+      } else if (partner.join !== null || d.parentId !== null || partner.parentId !== null || isParent(id) || isParent(partner.id)) {
+        ctx.addIssue({ code: 'custom', path: where, message: 'must join two lattices of their own (neither nested, nor a parent, nor joined to a third)' });
+      }
+    });
+  }
   // a track animates a number that is there, and no number has two tracks
   const animated = new Set<string>();
   for (const track of Object.values(project.tracks)) {

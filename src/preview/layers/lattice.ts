@@ -63,10 +63,13 @@ function edgesOf(d: LatticeDoc): Array<readonly [number, number]> {
 export function latticeLayer({ scene, store, session }: LayerContext): PreviewLayer {
   const lines = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.selected, transparent: true, opacity: 0.7, depthTest: false }));
   const points = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ size: 10, sizeAttenuation: false, vertexColors: true, depthTest: false }));
+  // the other lattice of a joined pair, fainter: where the shared face carries the edit
+  const partnerLines = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.selected, transparent: true, opacity: 0.3, depthTest: false }));
   lines.renderOrder = 2;
   points.renderOrder = 3;
+  partnerLines.renderOrder = 2;
   const handle = new THREE.Object3D();
-  scene.scene.add(lines, points, handle);
+  scene.scene.add(lines, points, partnerLines, handle);
   let lattice: LatticeDoc | null = null;
   /** The lattices a nested one is drawn through (nearest first), and its points as drawn. */
   let chain: Lattice[] = [];
@@ -152,6 +155,16 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
     picked = selection?.part === LATTICE_POINTS ? (selection.items ?? []).filter((i) => i < count) : [];
     mirror = state.view[LATTICE_MIRROR_VIEW] === true;
     lines.visible = points.visible = lattice !== null;
+    const partnerId = lattice?.kind !== 'lattice' ? undefined : lattice.join?.partnerId
+      ?? Object.values(evaluated.project.deformers).find((d) => d.kind === 'lattice' && d.join?.partnerId === lattice!.id)?.id;
+    const partner = partnerId ? deformerAt(evaluated.project, partnerId, timeSec) : undefined;
+    partnerLines.visible = partner?.kind === 'lattice';
+    if (partner?.kind === 'lattice') {
+      const q = partner.points, segments: number[] = [];
+      for (const [a, b] of edgesOf(partner)) segments.push(q[3 * a]!, q[3 * a + 1]!, q[3 * a + 2]!, q[3 * b]!, q[3 * b + 1]!, q[3 * b + 2]!);
+      partnerLines.geometry.setAttribute('position', new THREE.Float32BufferAttribute(segments, 3));
+      partnerLines.geometry.computeBoundingSphere();
+    }
     draw();
     if (lattice && picked.length > 0) {
       const id: Id = lattice.id;
@@ -217,9 +230,11 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
       canvas.removeEventListener('pointerdown', onDown);
       canvas.removeEventListener('pointerup', onUp);
       scene.showGizmo(gizmo, null);
-      scene.scene.remove(lines, points, handle);
+      scene.scene.remove(lines, points, partnerLines, handle);
       lines.geometry.dispose();
       points.geometry.dispose();
+      partnerLines.geometry.dispose();
+      (partnerLines.material as THREE.Material).dispose();
     },
   };
 }

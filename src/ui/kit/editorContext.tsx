@@ -28,6 +28,8 @@ export interface EditorContextValue {
   readonly orthoOverlays: readonly OrthoOverlay[];
   /** Points every family wants a framed view to include (flat xyz). */
   framePoints(evaluated: EvaluatedProject): number[];
+  /** The ids of the families on show (a panel offers what only another family can edit when it is there). */
+  readonly familyIds: readonly string[];
 }
 
 export const EditorContext = createContext<EditorContextValue | null>(null);

@@ -85,9 +85,10 @@ export function Editor({ store, session, workspace, families, autosave, initialN
   const reframe = useCallback(() => session.requestFrame(), [session]);
   const orthoOverlays = useMemo(() => families.flatMap((f) => f.viewOverlays ?? []), [families]);
   const framePoints = useCallback((evaluated: EvaluatedProject) => families.flatMap((f) => Array.from(f.framePoints?.(evaluated) ?? [])), [families]);
+  const familyIds = useMemo(() => families.map((f) => f.id), [families]);
   const editor: EditorContextValue = useMemo(() => ({
-    store, session, notify: setNotice, reframe, frameRequest, orthoOverlays, framePoints,
-  }), [store, session, reframe, frameRequest, orthoOverlays, framePoints]);
+    store, session, notify: setNotice, reframe, frameRequest, orthoOverlays, framePoints, familyIds,
+  }), [store, session, reframe, frameRequest, orthoOverlays, framePoints, familyIds]);
   useShortcuts(editor, families, active);
 
   return (
@@ -119,8 +120,10 @@ const Body = memo(function Body({ families, workspace }: { families: readonly Te
   // a new try after each finished change: an error in one step of a drag waits for its end
   const version = useSyncExternalStore(store.subscribeCommits, () => store.historyVersion);
   usePlayback(store, session, playing);
-  const main = families.flatMap((f) => f.panels.filter((p) => p.slot === 'main'));
-  const tabs = families.flatMap((f) => f.panels.filter((p) => p.slot === 'tab'));
+  // a workspace may show a family's main panel as a tab (the FFD workspace's Path)
+  const slotOf = (p: PanelEntry) => workspace.panelSlots?.[p.id] ?? p.slot;
+  const main = families.flatMap((f) => f.panels.filter((p) => slotOf(p) === 'main'));
+  const tabs = families.flatMap((f) => f.panels.filter((p) => slotOf(p) === 'tab'));
   const tab = tabs.find((t) => t.id === requested) ?? tabs.find((t) => t.id === workspace.defaultTab) ?? tabs[0];
   return (
     <PanelBoundary resetKey={version} onUndo={() => store.undo()}

@@ -12,6 +12,8 @@ export interface Workspace {
   sampleProject(): Project;
   /** What New opens (a blank project of this workspace's kind); the path workspace's empty flight if not given. */
   emptyProject?(): Project;
+  /** Panels shown in another slot than their family's (panel id to slot). */
+  readonly panelSlots?: Readonly<Record<string, 'main' | 'tab'>>;
   /** The tab the bottom area opens on, when nothing was remembered. */
   readonly defaultTab?: string;
 }

@@ -45,6 +45,17 @@ describe('document/deform lattice', () => {
   });
 
   describe('evaluateMesh', () => {
+    it('gives an undone edit\'s shape back, though the edit wrote into the mesh\'s buffers since', () => {
+      const rest = withLattice();
+      const project = setDeformerNumbers(rest, 'f1', [['points.1', latticeOf(rest).points[1]! - 0.5]], 0);
+      const before = evaluateMesh(project, project.meshes[MESH]!).deformedAt(0).positions.slice();
+      const edited = setDeformerNumbers(project, 'f1', [['points.1', latticeOf(rest).points[1]! - 1]], 0);
+      const moved = evaluateMesh(edited, edited.meshes[MESH]!).deformedAt(0).positions.slice();
+      expect(moved).not.toEqual(before);
+      // the project before the edit (as undo brings it back): its evaluation is memoized, its shape must be its own
+      expect(evaluateMesh(project, project.meshes[MESH]!).deformedAt(0).positions).toEqual(before);
+    });
+
     it('leaves the mesh where it is while the lattice rests, and moves it when a point moves', () => {
       const project = withLattice();
       const model = evaluateMesh(project, project.meshes[MESH]!);

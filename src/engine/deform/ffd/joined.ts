@@ -28,8 +28,8 @@ import { displacementAt, prepareLattice, type PreparedLattice } from './ffd';
 import { requireLattice, type Lattice } from './lattice';
 
 /** A face of a lattice: s0 is i = 0, s1 is i = l; t0 / t1 are j = 0 / m; u0 / u1 are k = 0 / n. */
-export type LatticeFace = 's0' | 's1' | 't0' | 't1' | 'u0' | 'u1';
-export const LATTICE_FACES: readonly LatticeFace[] = ['s0', 's1', 't0', 't1', 'u0', 'u1'];
+export const LATTICE_FACES = ['s0', 's1', 't0', 't1', 'u0', 'u1'] as const;
+export type LatticeFace = (typeof LATTICE_FACES)[number];
 export type JoinContinuity = 'C0' | 'C1';
 
 export interface JoinOptions {
@@ -93,8 +93,8 @@ export function joinLattices(a: Lattice, b: Lattice, options: JoinOptions): Latt
   if (a === b) throw new InvalidInputError('b', 'must be another lattice than a');
   if (!options || typeof options !== 'object') throw new InvalidInputError('options', 'must be { faceA, faceB, continuity }');
   const { faceA, faceB, continuity } = options;
-  if (!LATTICE_FACES.includes(faceA)) throw new InvalidInputError('faceA', `must be one of ${LATTICE_FACES.join(', ')}, got ${String(faceA)}`);
-  if (!LATTICE_FACES.includes(faceB)) throw new InvalidInputError('faceB', `must be one of ${LATTICE_FACES.join(', ')}, got ${String(faceB)}`);
+  if (!LATTICE_FACES.includes(faceA as LatticeFace)) throw new InvalidInputError('faceA', `must be one of ${LATTICE_FACES.join(', ')}, got ${String(faceA)}`);
+  if (!LATTICE_FACES.includes(faceB as LatticeFace)) throw new InvalidInputError('faceB', `must be one of ${LATTICE_FACES.join(', ')}, got ${String(faceB)}`);
   if (continuity !== 'C0' && continuity !== 'C1') throw new InvalidInputError('continuity', `must be 'C0' or 'C1', got ${String(continuity)}`);
   const A = faceLayers(a, faceA), B = faceLayers(b, faceB);
   const ra = a.restPoints, rb = b.restPoints;

@@ -1,6 +1,6 @@
 import { useRef, useState } from 'react';
 import {
-  MAX_DETAIL, MAX_MESH_VERTICES, MESH_SAMPLE_LABELS, MESH_SAMPLES, meshFocusOf, setMeshSource,
+  MAX_DETAIL, MAX_MESH_VERTICES, MESH_DEMOS, MESH_SAMPLE_LABELS, MESH_SAMPLES, meshFocusOf, replaceProject, setMeshSource,
   type MeshSample, type MeshSource,
 } from '../../../document/index';
 import { loadMeshGltf, meshGltf, MeshFileError, readMeshFile } from '../../../preview/meshIO';
@@ -9,7 +9,9 @@ import { useEditor, useEvaluated, usePlayhead, useSession } from '../../kit/edit
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { NumberField } from '../../kit/NumberField';
 import { DeformerInspector } from './DeformerInspector';
+import { LatticeTree } from './LatticeRelations';
 import { StackList } from './StackList';
+import { TravelRow } from './TravelRow';
 
 type Check = { kind: 'ok' | 'error'; text: string } | null;
 
@@ -19,11 +21,12 @@ type Check = { kind: 'ok' | 'error'; text: string } | null;
  * and export of the mesh as the stack leaves it at the playhead (glTF, read back to check).
  */
 export function DeformPanel() {
-  const { store, notify } = useEditor();
+  const { store, session, notify, reframe, familyIds } = useEditor();
   const evaluated = useEvaluated();
   const playhead = usePlayhead();
   const selection = useSession().selection;
   const [check, setCheck] = useState<Check>(null);
+  const [demoId, setDemoId] = useState<string | null>(null);
   const fileInput = useRef<HTMLInputElement>(null);
   const meshId = meshFocusOf(evaluated.project);
   const model = meshId ? evaluated.meshes[meshId] : undefined;
@@ -86,13 +89,31 @@ export function DeformPanel() {
         <input ref={fileInput} type="file" accept=".obj,.gltf,.glb" hidden data-testid="mesh-file"
           onChange={(e) => { const file = e.target.files?.[0]; e.target.value = ''; if (file) void importFile(file); }} />
         <button type="button" data-testid="export-mesh" onClick={() => void exportGltf()} title="The mesh as the stack leaves it at the playhead, with its normals">Export glTF</button>
+        <span className="spacer" />
+        <label>
+          Demo{' '}
+          <select value="" data-testid="mesh-demo" onChange={(e) => {
+            const demo = MESH_DEMOS.find((d) => d.id === e.target.value);
+            if (!demo) return;
+            store.apply(`Open ${demo.name}`, (p) => replaceProject(p, demo.project()));
+            session.select(null);
+            setDemoId(demo.id);
+            reframe();
+          }}>
+            <option value="">Open a demo…</option>
+            {MESH_DEMOS.filter((d) => !d.travels || familyIds.includes('path')).map((d) => <option key={d.id} value={d.id}>{d.name}</option>)}
+          </select>
+        </label>
       </header>
+      {demoId && <p className="muted hint panel-hint" data-testid="demo-about">{MESH_DEMOS.find((d) => d.id === demoId)?.about}</p>}
       <p className="status-line muted" data-testid="mesh-status">
         {mesh.name}: {model.vertexCount.toLocaleString('en-US')} vertices, {(shape.indices.length / 3).toLocaleString('en-US')} triangles
         {model.animated ? '; the stack is animated (its keyed values change with the playhead)' : ''}
       </p>
       {check && <p className={check.kind === 'ok' ? 'status-line check-ok' : 'status-line error'} role="status" data-testid="mesh-export-check">{check.text}</p>}
       <StackList meshId={meshId} model={model} deformers={deformers} selectedId={selectedId} problems={shape.problems} />
+      <LatticeTree model={model} selectedId={selectedId} />
+      {familyIds.includes('path') && deformers.some((d) => d.kind === 'lattice') && <TravelRow model={model} selectedId={selectedId} />}
       {selected
         ? <DeformerInspector deformer={selected} problem={shape.problems[selected.id] ?? null} />
         : <div className="inspector muted"><div className="inspector-row">Select a deformer in the stack to edit its values; the diamond beside a value keys it at the playhead.</div></div>}

@@ -1,10 +1,11 @@
 import {
-  fitLattice, keyField, LATTICE_MIRROR_VIEW, meshFocusOf, nestLattice, resetLatticePoints, setDeformerNumbers, setLatticeDivisions, verticesOutsideLattice,
+  fitLattice, inJoin, keyField, LATTICE_MIRROR_VIEW, meshFocusOf, resetLatticePoints, setDeformerNumbers, setLatticeDivisions, verticesOutsideLattice,
   type DeformerDoc, type Project,
 } from '../../../document/index';
 import { LATTICE_POINTS } from '../../../preview/layers/lattice';
 import { useEditor, useEvaluated, usePlayhead, useSession, useViewSetting } from '../../kit/editorContext';
 import { NumberField } from '../../kit/NumberField';
+import { LatticeRelations } from './LatticeRelations';
 
 type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>;
 
@@ -27,6 +28,9 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
   const count = lattice.points.length / 3;
   const picked = selection?.family === 'deform' && selection.recordId === lattice.id && selection.part === LATTICE_POINTS ? (selection.items ?? []) : [];
   const outside = model && lattice.kind === 'lattice' ? verticesOutsideLattice(model, lattice) : null;
+  // a joined pair shares a face: its frame and divisions stay as they are while it is joined
+  const joined = inJoin(evaluated.project, lattice.id);
+  const frameLocked = joined ? 'Joined lattices keep their frame and divisions (they share a face): Unjoin first' : null;
   const apply = (label: string, change: (p: Project) => Project) => store.apply(`${label} (${lattice.name})`, change);
   const selectAll = (all: boolean) => session.select({ family: 'deform', recordId: lattice.id, part: LATTICE_POINTS, keyId: null, items: all ? Array.from({ length: count }, (_, i) => i) : [] });
   const moveBy = (axis: number, sign: number) => apply(`Move ${picked.length} points`, (p) => {
@@ -41,6 +45,7 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
           <NumberField key={name} label={name} value={lattice.divisions[a]} step={1} digits={0}
             min={lattice.kind === 'cylinder' && a === 1 ? 3 : 1} max={lattice.kind === 'cylinder' && a === 1 ? 32 : 6} testId={`lattice-${name}`}
             onChange={(v) => {
+              if (frameLocked) return frameLocked;
               const next = [...lattice.divisions] as [number, number, number];
               next[a] = Math.round(v);
               apply(`Lattice ${next.join(' x ')}`, (p) => setLatticeDivisions(p, lattice.id, next));
@@ -48,25 +53,11 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
         ))}
         <span className="muted">{count} points</span>
         <NumberField label="turn" value={turnDeg} step={5} digits={1} unit="°" testId="lattice-turn" onChange={(v) => setTurnDeg(v)} />
-        <button type="button" data-testid="lattice-fit" disabled={!model}
-          title="Fit the lattice round the mesh (turned about the vertical by 'turn'), its points at rest"
+        <button type="button" data-testid="lattice-fit" disabled={!model || joined}
+          title={frameLocked ?? 'Fit the lattice round the mesh (turned about the vertical by \'turn\'), its points at rest'}
           onClick={() => model && apply('Fit lattice', (p) => fitLattice(p, lattice.id, model.bounds, turnDeg))}>Fit to mesh</button>
       </div>
-      {lattice.kind === 'lattice' && model && (
-        <div className="inspector-row">
-          <label title="Hierarchical FFD: nested in a coarser lattice, this one deforms first and the parent carries it; its own edits stay put whatever the parent does">
-            Nested in{' '}
-            <select data-testid="lattice-parent" value={lattice.parentId ?? ''}
-              onChange={(e) => apply(e.target.value ? 'Nest lattice' : 'Un-nest lattice', (p) => nestLattice(p, lattice.id, e.target.value || null))}>
-              <option value="">nothing (a lattice of its own)</option>
-              {model.mesh.stack.filter((id) => id !== lattice.id && evaluated.project.deformers[id]?.kind === 'lattice').map((id) => (
-                <option key={id} value={id}>{evaluated.project.deformers[id]!.name}</option>
-              ))}
-            </select>
-          </label>
-          {lattice.parentId && <span className="muted">drawn and dragged through its parent</span>}
-        </div>
-      )}
+      {lattice.kind === 'lattice' && model && <LatticeRelations lattice={lattice} model={model} />}
       {outside !== null && outside > 0 && (
         <div className="inspector-row warning" role="status" data-testid="lattice-outside">{outside} vertices lie outside the lattice and do not move: Fit to mesh (or grow it) to take them in.</div>
       )}
