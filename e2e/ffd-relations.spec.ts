@@ -10,6 +10,18 @@ async function downloaded(page: Page): Promise<{ deformers: Record<string, { poi
   return JSON.parse(await readFile((await download.path())!, 'utf8'));
 }
 
+/** The preview once two looks 200 ms apart agree (a new lattice's first drawing done). */
+async function settledPicture(page: Page): Promise<string> {
+  let last = await picture(page);
+  for (let i = 0; i < 20; i++) {
+    await page.waitForTimeout(200);
+    const now = await picture(page);
+    if (now === last) return now;
+    last = now;
+  }
+  return last;
+}
+
 async function atFrame(page: Page, frame: number): Promise<string> {
   await page.getByTestId('frame').fill(String(frame));
   await page.getByTestId('frame').press('Enter');
@@ -23,7 +35,7 @@ test.describe('ffd joins, travel and keyed demos', () => {
     await openFfd(page);
     await page.getByTestId('new').click();
     await page.getByTestId('add-deformer').selectOption('lattice');
-    const start = await picture(page);
+    const start = await settledPicture(page);
     await page.getByTestId('lattice-join-face').selectOption('t1');
     await page.getByTestId('lattice-join-continuity').selectOption('C1');
     await page.getByTestId('lattice-join-add').click();
@@ -48,6 +60,9 @@ test.describe('ffd joins, travel and keyed demos', () => {
     }
     expect(b!.join).toMatchObject({ partnerFace: 't1', face: 't0', continuity: 'C1' });
     for (let i = 0; i < 4; i++) await page.keyboard.press('Control+z');
+    await expect(page.locator('[data-testid^=stack-row-]')).toHaveCount(1);
+    // the selection is not the project's: the joined lattice it named is gone, so pick the first again
+    await page.getByTestId('stack-row-0').click();
     await expect.poll(() => picture(page)).toBe(start);
   });
 
@@ -79,6 +94,11 @@ test.describe('ffd joins, travel and keyed demos', () => {
     expect(await atFrame(page, 24)).not.toBe(rest);
     expect(await atFrame(page, 72)).not.toBe(rest);
     expect(await atFrame(page, 96)).toBe(rest);
+    // the whole shot as a glTF animation, played back by three.js at a sampled time as the engine has it
+    const [glb] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-mesh-animation').click()]);
+    expect(glb.suggestedFilename()).toMatch(/\.animated\.glb$/);
+    await expect(page.getByTestId('mesh-animation-check')).toContainText('97 frames');
+    await expect(page.getByTestId('mesh-animation-check')).toContainText('as the engine');
     await page.getByTestId('mesh-travel-make').click();
     await expect(page.getByTestId('tab-path')).toHaveAttribute('aria-selected', 'true');
     const project = await downloaded(page);

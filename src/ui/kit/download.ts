@@ -1,6 +1,6 @@
-/** Hands `text` to the browser as a file download named `file`. */
-export function download(text: string, file: string, type: string): void {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+/** Hands `content` (text, or the bytes of a binary file) to the browser as a file download named `file`. */
+export function download(content: string | ArrayBuffer, file: string, type: string): void {
+  const url = URL.createObjectURL(new Blob([content], { type }));
   const link = document.createElement('a');
   link.href = url;
   link.download = file;

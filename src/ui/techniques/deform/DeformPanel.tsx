@@ -8,6 +8,7 @@ import { download, fileBase } from '../../kit/download';
 import { useEditor, useEvaluated, usePlayhead, useSession } from '../../kit/editorContext';
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { NumberField } from '../../kit/NumberField';
+import { AnimationExport } from './AnimationExport';
 import { DeformerInspector } from './DeformerInspector';
 import { LatticeTree } from './LatticeRelations';
 import { StackList } from './StackList';
@@ -111,6 +112,7 @@ export function DeformPanel() {
         {model.animated ? '; the stack is animated (its keyed values change with the playhead)' : ''}
       </p>
       {check && <p className={check.kind === 'ok' ? 'status-line check-ok' : 'status-line error'} role="status" data-testid="mesh-export-check">{check.text}</p>}
+      <AnimationExport model={model} />
       <StackList meshId={meshId} model={model} deformers={deformers} selectedId={selectedId} problems={shape.problems} />
       <LatticeTree model={model} selectedId={selectedId} />
       {familyIds.includes('path') && deformers.some((d) => d.kind === 'lattice') && <TravelRow model={model} selectedId={selectedId} />}
