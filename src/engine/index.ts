@@ -1,7 +1,7 @@
 /**
  * inbetween/engine: the interpolation engine, pure TypeScript (gl-matrix only).
  * Curves through or near key points, arc length by the chapter's six methods, and speed
- * control along a path: p = P(U(S(t))); orientation and rotation; deformers.
+ * control along a path: p = P(U(S(t))); orientation and rotation; deformers; path tools.
  */
 export { InvalidInputError } from './errors';
 export type { InvalidInputCode, InvalidInputDetails } from './errors';
@@ -112,3 +112,23 @@ export { KEY_INTERPOLATIONS, HANDLE_TYPES } from './keyframes/keys';
 export type { KeyInterpolation, HandleType, ScalarKey, ResolvedKey, Handle } from './keyframes/keys';
 export { createVec3Track } from './keyframes/vec3Track';
 export type { Vec3Track, Vec3Key, Vec3Handle } from './keyframes/vec3Track';
+
+// paths: digitized paths smoothed (averaging, the cubic estimate, convolution by exact area
+// weights) and fitted to a few keys; paths across a surface and downhill on it
+export { smoothAverage, smoothAverageFlat } from './paths/average';
+export type { SmoothAverageOptions } from './paths/average';
+export { smoothCubic, smoothCubicFlat } from './paths/cubic';
+export type { SmoothCubicOptions, CubicEnds } from './paths/cubic';
+export {
+  smoothConvolution, smoothPathByConvolution, smoothPathByConvolutionFlat, areaWeight, CONVOLUTION_KERNELS,
+} from './paths/convolution';
+export type { ConvolutionKernel, ConvolutionOptions } from './paths/convolution';
+export { erf, erfc } from './paths/erf';
+export { fitPathKeys, PATH_FIT_KINDS } from './paths/fit';
+export type { FitPathKeysOptions, PathKeyFit, PathFitKind } from './paths/fit';
+export { createMeshAdjacency } from './paths/adjacency';
+export type { MeshAdjacency } from './paths/adjacency';
+export { surfacePath } from './paths/surfacePath';
+export type { SurfacePathOptions } from './paths/surfacePath';
+export { downhillPath } from './paths/downhill';
+export type { DownhillOptions } from './paths/downhill';
