@@ -71,7 +71,8 @@ class PlaneWalk {
     const sx = normals[a]! + normals[b]!, sy = normals[a + 1]! + normals[b + 1]!, sz = normals[a + 2]! + normals[b + 2]!;
     const nx = cy * sz - cz * sy, ny = cz * sx - cx * sz, nz = cx * sy - cy * sx;
     const chord = Math.hypot(cx, cy, cz), length = Math.hypot(nx, ny, nz);
-    if (!(length > 1e-9 * chord * Math.hypot(sx, sy, sz))) {
+    const sum = Math.hypot(sx, sy, sz);
+    if (!(sum > 1e-9) || !(length > 1e-9 * chord * sum)) {
       throw new InvalidInputError('to', `the plane through vertices ${from} and ${to} is undefined: the sum of their normals is zero or lies along the chord between them`);
     }
     this.nx = nx / length; this.ny = ny / length; this.nz = nz / length;
