@@ -3,8 +3,8 @@
  * cross product of the normal and global up vector defines a vector that lies on the surface
  * perpendicular to the downhill direction. So the cross product of this vector and the normal
  * vector defines the downhill (and uphill) vector": on a face of unit normal n,
- *   downhill = (n x up) x n = -(up - (up . n) n)
- * (the two agree: (n x u) x n = u (n . n) - n (n . u)), up's part along the face, negated.
+ *   downhill = -((n x up) x n) = -(up - (up . n) n)
+ * ((n x u) x n = u (n . n) - n (n . u) is the uphill one), up's part along the face, negated.
  * Followed across the face to its edge and on into the next face; where the next face's
  * downhill leads back to the edge (a valley) the path runs down the edge to its lower vertex,
  * and at a vertex it takes the steepest way down, into a face or along an edge. It stops at a
@@ -34,7 +34,7 @@ const ON_EDGE = 1e-12;
 
 /**
  * The downhill path from `start` (a point on `mesh`; taken to the nearest point of its face)
- * along the chapter's (n x up) x n, 3 numbers a point, first the start. Height along up
+ * along the chapter's -((n x up) x n), 3 numbers a point, first the start. Height along up
  * never increases. Refused: a bad mesh, start or up (fields 'mesh', 'start', 'up'),
  * maxPoints not a whole number >= 1, a face that is not a face index.
  */
