@@ -5,7 +5,8 @@
  * computeFrenetFrames, then (bench/deform.ts) the global deformation stack and the warp
  * against three.js Matrix4 per vertex and the formulas one step at a time, then (bench/ffd.ts)
  * free-form deformation against the seed's formula written naively, then
- * (bench/keyframes.ts) keyframe tracks against three.js AnimationMixer, in one run.
+ * (bench/keyframes.ts) keyframe tracks against three.js AnimationMixer, then (bench/paths.ts)
+ * smoothing digitized points and paths across a terrain against plain loops, in one run.
  * Prints plain-text tables of accuracy,
  * time and the ratio three.js / inbetween (above 1: inbetween is better, i.e. more accurate
  * or faster). Goals are reported, never asserted; the process fails only when the two
@@ -23,6 +24,7 @@ import { deformBench } from './deform';
 import { ffdBench } from './ffd';
 import { framesBench } from './frames';
 import { keyframesBench } from './keyframes';
+import { pathsBench } from './paths';
 import { rotationBench } from './rotation';
 
 const started = performance.now();
@@ -442,6 +444,7 @@ function main(): void {
   deformBench();
   ffdBench();
   keyframesBench();
+  pathsBench();
   console.log(`\nbench done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 

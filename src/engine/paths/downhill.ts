@@ -65,7 +65,6 @@ class Descent {
   private readonly ux: number; private readonly uy: number; private readonly uz: number;
   private readonly out = new GrowingFloats();
   private last = Infinity;
-  private readonly slack: number;
   /** The barycentric change of the downhill of the last face asked for (see downhillOf). */
   private readonly delta = new Float64Array(3);
   /** Barycentrics of the current point in the current face. */
@@ -75,9 +74,6 @@ class Descent {
     this.p = mesh.positions;
     this.idx = mesh.indices;
     [this.ux, this.uy, this.uz] = up;
-    let scale = 0;
-    for (let k = 0; k < this.p.length; k += 3) scale = Math.max(scale, Math.abs(this.p[k]!), Math.abs(this.p[k + 1]!), Math.abs(this.p[k + 2]!));
-    this.slack = 1e-12 * Math.max(scale, 1e-300);
   }
 
   private height(x: number, y: number, z: number): number { return this.ux * x + this.uy * y + this.uz * z; }
@@ -85,7 +81,8 @@ class Descent {
   /** Appends a point unless it rises above the last one by more than rounding; false when the path must stop. */
   private append(x: number, y: number, z: number): boolean {
     const h = this.height(x, y, z);
-    if (h > this.last) return h - this.last <= this.slack;   // a rise of rounding: walk on, keep the path monotone
+    // a rise of rounding (1e-12 of the point's size): walk on, but keep the path monotone
+    if (h > this.last) return h - this.last <= 1e-12 * (Math.abs(x) + Math.abs(y) + Math.abs(z));
     const o = this.out;
     o.push3(x, y, z);
     o.dropRepeat();
@@ -282,36 +279,29 @@ class Descent {
    */
   private project(f: number, s: number[]): number {
     const p = this.p, i0 = 3 * this.idx[3 * f]!, i1 = 3 * this.idx[3 * f + 1]!, i2 = 3 * this.idx[3 * f + 2]!;
-    const ab = [p[i1]! - p[i0]!, p[i1 + 1]! - p[i0 + 1]!, p[i1 + 2]! - p[i0 + 2]!];
-    const ac = [p[i2]! - p[i0]!, p[i2 + 1]! - p[i0 + 1]!, p[i2 + 2]! - p[i0 + 2]!];
-    const ap = [s[0]! - p[i0]!, s[1]! - p[i0 + 1]!, s[2]! - p[i0 + 2]!];
-    const dot = (u: number[], w: number[]) => u[0]! * w[0]! + u[1]! * w[1]! + u[2]! * w[2]!;
+    const ax = p[i0]!, ay = p[i0 + 1]!, az = p[i0 + 2]!;
+    const abx = p[i1]! - ax, aby = p[i1 + 1]! - ay, abz = p[i1 + 2]! - az;
+    const acx = p[i2]! - ax, acy = p[i2 + 1]! - ay, acz = p[i2 + 2]! - az;
+    const apx = s[0]! - ax, apy = s[1]! - ay, apz = s[2]! - az;
+    const d1 = abx * apx + aby * apy + abz * apz, d2 = acx * apx + acy * apy + acz * apz;
+    let v: number, w: number;
+    const d3 = d1 - (abx * abx + aby * aby + abz * abz), d4 = d2 - (acx * abx + acy * aby + acz * abz);   // ab . bp, ac . bp
+    const d5 = d1 - (abx * acx + aby * acy + abz * acz), d6 = d2 - (acx * acx + acy * acy + acz * acz);   // ab . cp, ac . cp
+    const va = d3 * d6 - d5 * d4, vb = d5 * d2 - d1 * d6, vc = d1 * d4 - d3 * d2;
+    if (d1 <= 0 && d2 <= 0) { v = 0; w = 0; }
+    else if (d3 >= 0 && d4 <= d3) { v = 1; w = 0; }
+    else if (vc <= 0 && d1 >= 0 && d3 <= 0) { v = d1 / (d1 - d3); w = 0; }
+    else if (d6 >= 0 && d5 <= d6) { v = 0; w = 1; }
+    else if (vb <= 0 && d2 >= 0 && d6 <= 0) { v = 0; w = d2 / (d2 - d6); }
+    else if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) { w = (d4 - d3) / (d4 - d3 + (d5 - d6)); v = 1 - w; }
+    else {
+      const denom = 1 / (va + vb + vc);
+      if (Number.isFinite(denom)) { v = vb * denom; w = vc * denom; } else { v = 0; w = 0; }
+    }
     const b = this.bary;
-    const set = (l0: number, l1: number, l2: number): number => {
-      b[0] = l0; b[1] = l1; b[2] = l2;
-      const x = l0 * p[i0]! + l1 * p[i1]! + l2 * p[i2]! - s[0]!;
-      const y = l0 * p[i0 + 1]! + l1 * p[i1 + 1]! + l2 * p[i2 + 1]! - s[1]!;
-      const z = l0 * p[i0 + 2]! + l1 * p[i1 + 2]! + l2 * p[i2 + 2]! - s[2]!;
-      return x * x + y * y + z * z;
-    };
-    const d1 = dot(ab, ap), d2 = dot(ac, ap);
-    if (d1 <= 0 && d2 <= 0) return set(1, 0, 0);
-    const bp = [ap[0]! - ab[0]!, ap[1]! - ab[1]!, ap[2]! - ab[2]!];
-    const d3 = dot(ab, bp), d4 = dot(ac, bp);
-    if (d3 >= 0 && d4 <= d3) return set(0, 1, 0);
-    const vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) { const t = d1 / (d1 - d3); return set(1 - t, t, 0); }
-    const cp = [ap[0]! - ac[0]!, ap[1]! - ac[1]!, ap[2]! - ac[2]!];
-    const d5 = dot(ab, cp), d6 = dot(ac, cp);
-    if (d6 >= 0 && d5 <= d6) return set(0, 0, 1);
-    const vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) { const t = d2 / (d2 - d6); return set(1 - t, 0, t); }
-    const va = d3 * d6 - d5 * d4;
-    if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) { const t = (d4 - d3) / (d4 - d3 + (d5 - d6)); return set(0, 1 - t, t); }
-    const denom = 1 / (va + vb + vc);
-    if (!Number.isFinite(denom)) return set(1, 0, 0);
-    const v = vb * denom, w = vc * denom;
-    return set(1 - v - w, v, w);
+    b[0] = 1 - v - w; b[1] = v; b[2] = w;
+    const x = v * abx + w * acx - apx, y = v * aby + w * acy - apy, z = v * abz + w * acz - apz;
+    return x * x + y * y + z * z;
   }
 }
 

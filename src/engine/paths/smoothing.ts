@@ -35,10 +35,13 @@ export function outFor(positions: Float64Array, out: Float64Array | undefined): 
   return out === undefined ? new Float64Array(positions.length) : requireOut(out, positions.length);
 }
 
-/** A list of 3-number points of flat positions (the contract's return shape). */
+/**
+ * A list of 3-number points of flat positions (the contract's return shape): views of 3 into
+ * `flat`, which the caller made for this result alone (a view costs a third of a copy's time).
+ */
 export function toPoints(flat: Float64Array): Float64Array[] {
   const points: Float64Array[] = new Array(flat.length / 3);
-  for (let i = 0, o = 0; o < flat.length; i++, o += 3) points[i] = flat.slice(o, o + 3);
+  for (let i = 0, o = 0; o < flat.length; i++, o += 3) points[i] = flat.subarray(o, o + 3);
   return points;
 }
 
