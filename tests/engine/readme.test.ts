@@ -3,6 +3,7 @@ import { describe, expect, it } from 'vitest';
 import {
   arcLength, createCameraPath, createCurve, createKeyedRotation, easeSine, createPathMotion, createQuaternionSpline, easeSinePiecewise,
   parameterizeByArcLength, quatFromEuler, rotationAngle, createGlobalDeformation, vertexNormals, createLattice, createFfd,
+  smoothCubic, fitPathKeys, createMeshAdjacency, surfacePath, downhillPath,
 } from 'inbetween/engine';
 import { sampleMesh } from 'inbetween/document';
 
@@ -84,6 +85,28 @@ describe('engine (README example)', () => {
         if (deformed[k]! > mesh.positions[k]!) moved++;
       }
       expect(moved).toBeGreaterThan(0);
+    });
+  });
+
+  describe('paths', () => {
+    it('runs the README paths example as written', () => {
+      const drawn = Array.from({ length: 200 }, (_, i) => [i / 20, Math.sin(i / 30) + 0.02 * Math.sin(i * 1.7), 0]);
+      const times = drawn.map((_, i) => i / 60);
+      const smooth = smoothCubic(drawn, { iterations: 4 });
+      const fit = fitPathKeys(smooth, { kind: 'bezier', tolerance: 0.01, times });
+      expect(fit.maxError).toBeLessThanOrEqual(0.01);
+      expect(fit.keys.length).toBeLessThan(20);
+      expect(fit.spec.points).toHaveLength(3 * fit.keys.length - 2);
+      expect(Array.from(fit.keyTimes!)).toEqual(Array.from(fit.sampleIndices, (i) => times[i]!));
+
+      const ball = sampleMesh('sphere', 1);
+      const adjacency = createMeshAdjacency(ball);
+      const across = surfacePath(ball, 0, 100, { adjacency });
+      expect(Array.from(across.subarray(0, 3))).toEqual(Array.from(ball.positions.subarray(0, 3)));
+      expect(Array.from(across.subarray(across.length - 3))).toEqual(Array.from(ball.positions.subarray(300, 303)));
+      const down = downhillPath(ball, [0.3, 1.9, 0.2], { adjacency });
+      for (let k = 4; k < down.length; k += 3) expect(down[k]).toBeLessThanOrEqual(down[k - 3]!);
+      expect(Array.from(down.subarray(down.length - 3))).toEqual([0, 0, 0]);
     });
   });
 });
