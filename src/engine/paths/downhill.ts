@@ -123,7 +123,7 @@ class Descent {
     if (vertex >= 0) {
       this.append(p[3 * vertex]!, p[3 * vertex + 1]!, p[3 * vertex + 2]!);
     } else {
-      this.append(...this.pointOf(f));
+      this.appendBary(f);
     }
     const guard = 4 * this.maxPoints + 16;
     for (let steps = 0; steps < guard; steps++) {
@@ -134,7 +134,7 @@ class Descent {
         // into a face: fromVertex left it in f = faceOut, bary on its far edge
         f = this.faceOut;
         vertex = -1;
-        if (!this.append(...this.pointOf(f))) break;
+        if (!this.appendBary(f)) break;
         const crossed = this.cross(f, this.edgeOut);
         if (crossed === STOP) break;
         if (crossed === AT_VERTEX) { vertex = this.vertexOut; continue; }
@@ -161,7 +161,7 @@ class Descent {
         if (!this.append(p[3 * vertex]!, p[3 * vertex + 1]!, p[3 * vertex + 2]!)) break;
         continue;
       }
-      if (!this.append(...this.pointOf(f))) break;
+      if (!this.appendBary(f)) break;
       const crossed = this.cross(f, (k + 1) % 3);
       if (crossed === STOP) break;
       if (crossed === AT_VERTEX) { vertex = this.vertexOut; continue; }
@@ -181,13 +181,14 @@ class Descent {
     return -1;
   }
 
-  private pointOf(f: number): [number, number, number] {
+  /** Appends the point of face f at the current barycentrics (see append). */
+  private appendBary(f: number): boolean {
     const p = this.p, b = this.bary, i0 = 3 * this.idx[3 * f]!, i1 = 3 * this.idx[3 * f + 1]!, i2 = 3 * this.idx[3 * f + 2]!;
-    return [
+    return this.append(
       b[0]! * p[i0]! + b[1]! * p[i1]! + b[2]! * p[i2]!,
       b[0]! * p[i0 + 1]! + b[1]! * p[i1 + 1]! + b[2]! * p[i2 + 1]!,
       b[0]! * p[i0 + 2]! + b[1]! * p[i1 + 2]! + b[2]! * p[i2 + 2]!,
-    ];
+    );
   }
 
   /**

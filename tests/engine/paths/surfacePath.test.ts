@@ -99,6 +99,9 @@ describe('paths/surfacePath', () => {
         expect(q[1]).toBeCloseTo((1 - k / 8) / l, 14);
         expect(q[2]).toBeCloseTo(k / 8 / l, 14);
       });
+      // to the next vertex down the meridian: the edge between them is on the plane, the path that edge
+      const next = vertexAt(sphere, 0, 7 / 8 / Math.hypot(7 / 8, 1 / 8), 1 / 8 / Math.hypot(7 / 8, 1 / 8));
+      expect(pointsOf(surfacePath(sphere, from, next))).toEqual([vertex(sphere, from), vertex(sphere, next)]);
       // the other way round is three quarters of the meridian: the quarter is the shorter
       expect(polylineLength(surfacePath(sphere, from, to, { adjacency }))).toBeCloseTo(cutLength(sphere, from, to) / 4, 12);
     });
