@@ -62,6 +62,35 @@ describe('paths/downhill', () => {
       }), seeded(60));
     });
 
+    it('on a terrain of sines: never rises, stays on the mesh, and ends at a local minimum or the boundary (seeded)', () => {
+      const terrain = heightfield(24, 3, (x, z) => 0.5 * Math.sin(1.7 * x) * Math.cos(1.3 * z) + 0.2 * Math.sin(0.9 * x + 2.1 * z));
+      const adjacency = createMeshAdjacency(terrain);
+      const n = terrain.positions.length / 3;
+      fc.assert(fc.property(fc.integer({ min: 0, max: terrain.indices.length / 3 - 1 }), fc.double({ min: 0.05, max: 0.9, noNaN: true }),
+        fc.double({ min: 0.05, max: 0.9, noNaN: true }), (face, r, t) => {
+          // a point inside the face: barycentrics (1 - a - b, a, b) with a = r (1 - t'), b = r t'
+          const [a, b, c] = [0, 1, 2].map((k) => vertex(terrain, terrain.indices[3 * face + k]!)) as [number[], number[], number[]];
+          const u = r * (1 - t), v = r * t;
+          const start = [0, 1, 2].map((d) => (1 - u - v) * a[d]! + u * b[d]! + v * c[d]!);
+          const path = pointsOf(downhillPath(terrain, start, { adjacency }));
+          for (let k = 0; k < 3; k++) expect(path[0]![k]).toBeCloseTo(start[k]!, 12);
+          for (let i = 1; i < path.length; i++) expect(path[i]![1]).toBeLessThanOrEqual(path[i - 1]![1]!);
+          for (const q of path) expect(distanceToMesh(terrain, q)).toBeLessThan(1e-12);
+          const last = path[path.length - 1]!;
+          const onBoundary = Math.abs(Math.abs(last[0]!) - 3) < 1e-12 || Math.abs(Math.abs(last[2]!) - 3) < 1e-12;
+          if (!onBoundary) {
+            // a vertex none of whose neighbours is lower (a face leading down has a lower corner)
+            const at = [...Array(n).keys()].find((w) => Math.hypot(...[0, 1, 2].map((d) => terrain.positions[3 * w + d]! - last[d]!)) < 1e-12);
+            expect(at).toBeDefined();
+            for (let f = 0; f < terrain.indices.length; f += 3) {
+              const corners = Array.from(terrain.indices.subarray(f, f + 3));
+              if (!corners.includes(at!)) continue;
+              for (const w of corners) expect(terrain.positions[3 * w + 1]).toBeGreaterThanOrEqual(last[1]!);
+            }
+          }
+        }), seeded(60));
+    });
+
     it('runs down a valley along its edges to the lowest vertex', () => {
       // y = |x| + 0.1 z: the faces on either side lead down to the crease x = 0, which falls towards z = -2
       const valley = heightfield(8, 2, (x, z) => Math.abs(x) + 0.1 * z);
