@@ -3,6 +3,7 @@ import { cameraFamily } from './techniques/camera/index';
 import { deformFamily } from './techniques/deform/index';
 import { pathFamily } from './techniques/path/index';
 import { rotationFamily } from './techniques/rotation/index';
+import { smoothFamily } from './techniques/smooth/index';
 import { speedFamily } from './techniques/speed/index';
 
 /**
@@ -10,7 +11,7 @@ import { speedFamily } from './techniques/speed/index';
  * tabs, preview tools). The shell knows this list, never a family; a new family is its
  * folder under techniques/ and a line here.
  */
-export const FAMILIES: readonly TechniqueFamily[] = [pathFamily, speedFamily, rotationFamily, cameraFamily, deformFamily];
+export const FAMILIES: readonly TechniqueFamily[] = [pathFamily, smoothFamily, speedFamily, rotationFamily, cameraFamily, deformFamily];
 
 /** The families of `ids`, in registry order; an unknown id is refused in words. */
 export function familiesOf(ids: readonly string[]): TechniqueFamily[] {

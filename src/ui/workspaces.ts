@@ -9,7 +9,7 @@ export const WORKSPACES = {
   path: {
     id: 'path',
     label: 'Paths, speed, rotation and camera',
-    families: ['path', 'speed', 'rotation', 'camera'],
+    families: ['path', 'smooth', 'speed', 'rotation', 'camera'],
     sampleProject,
     defaultTab: 'speed',
   },
@@ -25,7 +25,7 @@ export const WORKSPACES = {
     id: 'ffd',
     label: 'Free-form deformation: lattices',
     // the path and its speed for a mesh travelling through lattices, the Path panel as a tab
-    families: ['path', 'speed', 'deform'],
+    families: ['path', 'smooth', 'speed', 'deform'],
     panelSlots: { path: 'tab' },
     sampleProject: ffdSampleProject,
     emptyProject: () => meshProject('Untitled'),

@@ -8,3 +8,4 @@ export * from './deform';
 export * from './track';
 export * from './join';
 export * from './travel';
+export * from './stroke';

@@ -11,3 +11,4 @@ export * from './mesh';
 export * from './track';
 export { deformerAt, deformerOwnAt, joinFollowers } from './deformerAt';
 export { engineLattice, isJoined, type JoinedLatticeDoc } from './joined';
+export * from './stroke';

@@ -3,6 +3,7 @@ import { v1ToV2 } from './v1ToV2';
 import { v2ToV3 } from './v2ToV3';
 import { v3ToV4 } from './v3ToV4';
 import { v4ToV5 } from './v4ToV5';
+import { v5ToV6 } from './v5ToV6';
 
 export { V3_IDS } from './v3ToV4';
 
@@ -16,6 +17,7 @@ const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<st
   2: v2ToV3,
   3: v3ToV4,
   4: v4ToV5,
+  5: v5ToV6,
 };
 
 export class MigrationError extends Error {

@@ -7,5 +7,6 @@ export * from './object';
 export * from './mesh';
 export * from './deformer';
 export * from './track';
+export * from './stroke';
 export * from './fields';
 export * from './project';

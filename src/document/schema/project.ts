@@ -5,11 +5,12 @@ import { meshSchema } from './mesh';
 import { finite, idSchema, recordsOf } from './common';
 import { objectSchema } from './object';
 import { pathSchema } from './path';
+import { strokeSchema } from './stroke';
 import { trackSchema } from './track';
 import { fieldValue } from './fields';
 
 /** The version this editor writes. Older files are migrated on load (see migrations/). */
-export const PROJECT_VERSION = 5;
+export const PROJECT_VERSION = 6;
 
 /**
  * A family whose records have not landed yet (lattices, morphs): an empty
@@ -30,6 +31,8 @@ export const projectSchema = z.object({
   meshes: recordsOf(meshSchema),
   deformers: recordsOf(deformerSchema),
   tracks: recordsOf(trackSchema),
+  /** Paths drawn by hand, as drawn (their paths hold the keys fitted to them). */
+  strokes: recordsOf(strokeSchema),
   lattices: reserved,
   morphs: reserved,
 }).superRefine((project, ctx) => {
@@ -40,6 +43,9 @@ export const projectSchema = z.object({
   }
   for (const camera of Object.values(project.cameras)) {
     if (!project.objects[camera.rides]) ctx.addIssue({ code: 'custom', path: ['cameras', camera.id, 'rides'], message: `names no object ("${camera.rides}")` });
+  }
+  for (const stroke of Object.values(project.strokes)) {
+    if (!project.paths[stroke.pathId]) ctx.addIssue({ code: 'custom', path: ['strokes', stroke.id, 'pathId'], message: `names no path ("${stroke.pathId}")` });
   }
   // every deformer in exactly one mesh's stack
   const owner = new Map<string, string>();

@@ -3,7 +3,8 @@ import {
   type Id, type PathDoc, type Project, type Vec3,
 } from '../../../document/index';
 import { curveDescriptor } from '../../../engine/index';
-import { useEditor, usePlayhead, useProject } from '../../kit/editorContext';
+import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editorContext';
+import { DRAW_TOOL } from './drawTool';
 import { formatNumber } from '../../kit/format';
 import { NumberField, RangeField } from '../../kit/NumberField';
 
@@ -14,11 +15,14 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
   const { store } = useEditor();
   const project = useProject();
   const playhead = usePlayhead();
+  const drawing = useSession().tool === DRAW_TOOL;
   const index = path.keys.findIndex((k) => k.id === selectedKey);
   if (selectedKey === null || index < 0) {
     return (
       <div className="inspector muted" data-testid="key-inspector">
-        <div className="inspector-row">Click a key to edit it. Click empty space in a view to add a key (on the curve to insert it there), Delete removes the selected key.</div>
+        <div className="inspector-row">{drawing
+          ? 'Drawing: press and drag in the Top or Front view to draw the path by hand; it is smoothed and fitted with keys (the Smooth tab), one undo step. Escape drops a drawing; D or Draw turns the tool off.'
+          : 'Click a key to edit it. Click empty space in a view to add a key (on the curve to insert it there), Delete removes the selected key. Draw (D) draws the path by hand.'}</div>
       </div>
     );
   }

@@ -6,6 +6,7 @@ import {
 import { arcLength, ARC_LENGTH_METHODS, CURVE_KINDS, curveDescriptor, InvalidInputError, type ArcLengthMethod, type Curve, type CurveKind } from '../../../engine/index';
 import { useEditor, useEvaluated, useFocus, useSession, useViewSetting } from '../../kit/editorContext';
 import { EmptyPanel } from '../../kit/EmptyPanel';
+import { DrawToggle } from './DrawToggle';
 import { formatNumber } from '../../kit/format';
 import { describeCurveProblem } from '../../kit/messages';
 import { NumberField } from '../../kit/NumberField';
@@ -69,6 +70,7 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
           Closed
         </label>
         <span className="spacer" />
+        <DrawToggle />
         <button type="button" data-testid="path-frame" onClick={() => setFramePresses((n) => n + 1)} title="Frame the whole path in both views">Frame</button>
       </header>
       <p className="curve-summary">

@@ -4,7 +4,7 @@ import {
   type EvaluatedPath, type Id, type PathDoc, type Vec3,
 } from '../../../document/index';
 import { curveDescriptor } from '../../../engine/index';
-import { useEditor, usePlayhead, useEvaluated, useFocus } from '../../kit/editorContext';
+import { useEditor, usePlayhead, useEvaluated, useFocus, useSession } from '../../kit/editorContext';
 import { formatNumber, gridStep } from '../../kit/format';
 import type { OrthoOverlayProps } from '../../kit/orthoOverlay';
 import {
@@ -14,6 +14,7 @@ import {
 import { svgPolylineOf } from '../../kit/svgPath';
 import { useElementSize } from '../../kit/useElementSize';
 import { useGestureDrag } from '../../kit/useGestureDrag';
+import { DRAW_TOOL, useDrawTool } from './drawTool';
 
 /** Ticks along the path: at equal arc length (with the tangent there) and at equal u. */
 export interface PathTicks {
@@ -58,6 +59,12 @@ export function PathView(props: PathViewProps) {
   const svg = useRef<SVGSVGElement>(null);
   const drag = useGestureDrag(store);
   const a = verticalAxis(axes);
+  const drawing = useSession().tool === DRAW_TOOL;
+  // a drawing done, the tool is put down and the Smooth tab shows what came of it
+  const draw = useDrawTool(editor, axes, path, () => {
+    editor.session.setTool('none');
+    editor.session.setView({ 'shell.tab': 'smooth' });
+  });
 
   const objectPosition = focus.objectId ? evaluated.objects[focus.objectId]?.positionAt(playhead) ?? null : null;
 
@@ -139,6 +146,10 @@ export function PathView(props: PathViewProps) {
 
   const onBackgroundDown = (event: PointerEvent<SVGSVGElement>) => {
     if (event.button !== 0 || !view) return;
+    if (drawing) {
+      draw.begin(event, toWorld, localPx, (e, label, onMove, onEnd) => drag.start(e, label, onMove, onEnd));
+      return;
+    }
     const startPx = localPx(event);
     const startCenter = view.centerInWorld;
     const startWorld = toWorld(event);
@@ -211,13 +222,15 @@ export function PathView(props: PathViewProps) {
         {title} <span className="muted">({AXIS_NAMES[0]} →, {AXIS_NAMES[a]} {axes === 'xz' ? '↓' : '↑'})</span>
       </div>
       {view && (
-        <svg ref={svg} width={size[0]} height={size[1]} data-testid={`path-view-${axes}`} onPointerDown={onBackgroundDown} {...drag.handlers}>
+        <svg ref={svg} width={size[0]} height={size[1]} data-testid={`path-view-${axes}`} onPointerDown={onBackgroundDown} {...drag.handlers}
+          className={drawing ? 'drawing' : undefined}>
           <Grid view={view} />
           {descriptor.showsControlPolygon && (
             <polyline className="control-polygon" points={path.keys.map((k) => worldToPx(view, k.position).join(',')).join(' ')} />
           )}
           <path className="curve" d={curveD} data-testid={`curve-${axes}`} />
           {ticks && <Ticks view={view} ticks={ticks} />}
+          {draw.live && <path className="live-stroke" d={svgPolylineOf(Float64Array.from(draw.live), (p, o) => worldToPx(view, p, o))} />}
           {overlayProps && editor.orthoOverlays.map(({ id, component: Overlay }) => <Overlay key={id} {...overlayProps} />)}
           {objectPosition && evaluatedPath.curve && (() => {
             const [x, y] = worldToPx(view, objectPosition);

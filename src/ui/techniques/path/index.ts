@@ -2,6 +2,7 @@ import { removePathKey } from '../../../document/index';
 import { pathLayer } from '../../../preview/layers/path';
 import type { TechniqueFamily } from '../../kit/family';
 import { PathPanel } from './PathPanel';
+import { DRAW_TOOL } from './drawTool';
 import { MoveHint, MoveTool } from './MoveTool';
 
 /** Curves through or near key points: the path, its keys, its kind; the Move gizmo in 3D. */
@@ -15,6 +16,7 @@ export const pathFamily: TechniqueFamily = {
   selectionParts: ['keys'],
   shortcuts: [
     { key: 'g', description: 'Move gizmo on the selected path key', run: ({ session }) => session.setTool(session.tool === 'move' ? 'none' : 'move') },
+    { key: 'd', description: 'Draw tool: drag in the Top or Front view to draw the path by hand', run: ({ session }) => session.setTool(session.tool === DRAW_TOOL ? 'none' : DRAW_TOOL) },
   ],
   deleteSelection({ store }, selection) {
     const path = store.project.paths[selection.recordId];
