@@ -8,7 +8,8 @@ export const SAMPLE_FILES: Record<string, () => string> = {
   ...Object.fromEntries(cameraDemos().map((d) => [`demo-${d.id}.inbetween.json`, () => serializeProject(d.project())])),
   ...Object.fromEntries(MESH_DEMOS.map((d) => [`${d.id}.inbetween.json`, () => serializeProject(d.project())])),
   // the sample meshes as OBJ files, to import into the deform workspace or anywhere else
-  ...Object.fromEntries(MESH_SAMPLES.map((name) => [`meshes/${name}.obj`, () => objText(sampleMesh(name, 1), name)])),
+  // the dense tube is the tube made finer (for the GPU preview): no file of its own
+  ...Object.fromEntries(MESH_SAMPLES.filter((name) => name !== 'dense').map((name) => [`meshes/${name}.obj`, () => objText(sampleMesh(name, 1), name)])),
 };
 
 if (process.argv[1]?.endsWith('samples.ts')) {

@@ -5,9 +5,10 @@ import { lathe, steps } from './lathe';
  * The project's own sample meshes, made in code (never copied from elsewhere): each stands on
  * the ground (y = 0) about the y axis, so a bend along y and a taper or twist about it act
  * on its height. `detail` (1..6) multiplies the resolution; detail 1 is light enough for a
- * test, detail 6 is 55 730 vertices for the tube.
+ * test, detail 6 is 55 730 vertices for the tube. The dense tube is the same tube about 4.3
+ * times finer each way (detail 1: 25 346 vertices, detail 6: 1 040 210), for the GPU preview.
  */
-export const MESH_SAMPLES = ['tube', 'pawn', 'sphere', 'box', 'face'] as const;
+export const MESH_SAMPLES = ['tube', 'pawn', 'sphere', 'box', 'face', 'dense'] as const;
 export type MeshSample = (typeof MESH_SAMPLES)[number];
 export const MAX_DETAIL = 6;
 
@@ -17,7 +18,13 @@ export const MESH_SAMPLE_LABELS: Record<MeshSample, string> = {
   sphere: 'Sphere',
   box: 'Box (subdivided)',
   face: 'Face (a head with nose, brows, mouth)',
+  dense: 'Dense tube (1 million vertices at detail 6)',
 };
+
+/** The dense tube's resolution at `detail`: the tube's of round(26 d / 6), 26 at detail 6 (1 040 210 vertices). */
+export function denseTubeScale(detail: number): number {
+  return Math.round((26 * detail) / 6);
+}
 
 /** The sample `name` at `detail`. */
 export function sampleMesh(name: MeshSample, detail: number): TriangleMesh {
@@ -28,6 +35,7 @@ export function sampleMesh(name: MeshSample, detail: number): TriangleMesh {
     case 'sphere': return sphere(d);
     case 'box': return box(d);
     case 'face': return face(d);
+    case 'dense': return tube(denseTubeScale(d));
   }
 }
 

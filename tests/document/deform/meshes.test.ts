@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { MESH_SAMPLES, sampleMesh, type MeshSample } from '../../../src/document/index';
+import { denseTubeScale, MESH_SAMPLES, sampleMesh, type MeshSample } from '../../../src/document/index';
 import { vertexNormals } from '../../../src/engine/index';
 
 /** Every undirected edge and how many triangles use it, with the direction each uses it in. */
@@ -59,6 +59,13 @@ describe('document/meshes', () => {
     it('the tube has (64 d + 3) rings of 24 d vertices and two poles', () => {
       // rows: the bottom rim's 2, 64 d - 1 along the side, the top rim's 2; detail 6: 387 x 144 + 2 = 55 730
       for (const d of [1, 6]) expect(sampleMesh('tube', d).positions.length / 3).toBe((64 * d + 3) * 24 * d + 2);
+    });
+
+    it('the dense tube is the tube at 26 d / 6: over a million vertices at detail 6', () => {
+      expect(sampleMesh('dense', 1).positions.length / 3).toBe((64 * 4 + 3) * 24 * 4 + 2);
+      // detail 6 itself (1 040 210 vertices) is built by the GPU browser test (e2e/ffd-gpu.spec.ts), not here
+      expect(denseTubeScale(6)).toBe(26);
+      expect((64 * 26 + 3) * 24 * 26 + 2).toBe(1_040_210);
     });
   });
 });
