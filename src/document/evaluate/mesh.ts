@@ -289,10 +289,8 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
     return normalsOk;
   };
 
-  const deformedAt = (timeSec: number): DeformedMesh => {
-    const t = animated || travelling ? timeSec : 0;
-    // the buffers are the mesh's: another evaluation (an edit since undone) may have written them since
-    if (last && last.timeSec === t && buffers.owner === last) return last;
+  /** The stack run at t (already resolved for animation) into the buffers: what deformedAt gives. */
+  const computeAt = (t: number): DeformedMesh => {
     // until a deformer has moved them, the positions are the rest mesh's (a lattice first in the stack keeps its registration)
     let input: Float64Array = base.positions;
     if (placed && carrier) {
@@ -338,8 +336,57 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
     return last;
   };
 
+  // ---- GPU preview (issue 10) ------------------------------------------------------------------
+  // A stack whose only enabled deformer is a lattice is deformed when its positions or normals are
+  // first read, not when deformedAt is called: the preview can draw it on the GPU (rest positions
+  // and the lattice's points as uniforms) while the panels, which read only `problems`, cost
+  // nothing a drag step. Any other stack is run at once, as before.
+  let pending: DeformedMesh | null = null;
+  const deformedAt = (timeSec: number): DeformedMesh => {
+    const t = animated || travelling ? timeSec : 0;
+    // the buffers are the mesh's: another evaluation (an edit since undone) may have written them since
+    if (last && last.timeSec === t && (buffers.owner === last || last === pending)) return last;
+    // a travelling mesh is not at its rest place: the GPU path (rest positions) does not draw it
+    const problems = travelling ? null : singleLatticeProblems(deformersAt(t), base);
+    if (!problems) return computeAt(t);
+    let shape: DeformedMesh | null = null;
+    const made = () => (shape && buffers.owner === shape ? shape : (shape = computeAt(t)));
+    last = pending = {
+      timeSec: t, indices: base.indices, problems,
+      get positions() { return made().positions; },
+      get normals() { return made().normals; },
+    };
+    return last;
+  };
+  // ---- end GPU preview -------------------------------------------------------------------------
+
   return { mesh, base, vertexCount: n / 3, bounds: restBoundsOf(base), animated: animated || travelling, travelling, deformersAt, deformedAt };
 });
+
+// ---- GPU preview (issue 10) --------------------------------------------------------------------
+/**
+ * The problems of a stack whose only enabled deformer is a lattice, found without moving a
+ * vertex (binding it to the rest mesh, memoized; finite points of the right count); null for
+ * any other stack, or points so large the sum could overflow (then the stack runs as usual).
+ */
+function singleLatticeProblems(deformers: readonly DeformerDoc[], base: TriangleMesh): Record<string, string> | null {
+  const on = deformers.filter((d) => d.enabled);
+  const d = on[0];
+  if (on.length !== 1 || d?.kind !== 'lattice' || !d.points.every((x) => Math.abs(x) < 1e150)) return null;
+  try {
+    const bound = latticeOnRest(base, d.origin, d.axes, d.divisions);
+    return bound.lattice.restPoints.length === d.points.length ? {} : null;
+  } catch (error) {
+    if (error instanceof InvalidInputError) return { [d.id]: error.message };
+    throw error;
+  }
+}
+
+/** The mesh's normals before its stack (what the GPU preview turns by the lattice's Jacobian), once per mesh. */
+export function restNormals(mesh: EvaluatedMesh): Float64Array {
+  return restNormalsOf(mesh.base);
+}
+// ---- end GPU preview ---------------------------------------------------------------------------
 
 /**
  * S(i) of a warp at every vertex of the mesh (0 where it does not reach), for drawing its
