@@ -89,7 +89,7 @@ export type { Deformer } from './deform/deformer';
 // skew axes, the trivariate Bernstein sum, cylindrical lattices, joined (C0 / C1) and
 // hierarchical lattices, keyed lattices and objects moving through one, the exo-muscular hinge
 export { bernsteinWeights, bernsteinDerivatives, MAX_DEGREE } from './deform/ffd/bernstein';
-export { createLattice, registerPoints, MIN_DIVISIONS, MAX_DIVISIONS } from './deform/ffd/lattice';
+export { createLattice, registerPoints, isInside, MIN_DIVISIONS, MAX_DIVISIONS } from './deform/ffd/lattice';
 export type { Lattice, LatticeOptions } from './deform/ffd/lattice';
 export { deformPoints, createFfd, ffdJacobian } from './deform/ffd/ffd';
 export type { Ffd } from './deform/ffd/ffd';

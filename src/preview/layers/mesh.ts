@@ -8,6 +8,7 @@ import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 import { boxSelect, wasClick } from '../boxSelect';
 import { regionOf } from './deformRegion';
+import { gpuDeformer } from './meshGpu';
 
 /** The tool that picks warp seeds and drags them (the deform family's). */
 export const WARP_TOOL = 'warp';
@@ -39,6 +40,12 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
   const seeds = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: PREVIEW_COLORS.selected, size: 9, sizeAttenuation: false, depthTest: false }));
   const pullTarget = new THREE.Object3D();
   scene.scene.add(mesh, ...planes, axisLine, seeds, pullTarget);
+  // a stack of one lattice may be deformed in the vertex shader instead (see meshGpu.ts)
+  const gpu = gpuDeformer(scene, mesh, material, () => {
+    place(timeSec);
+    paint();
+    scene.render();
+  });
   const bounds = new THREE.Box3();
 
   let evaluatedMesh: EvaluatedMesh | null = null;
@@ -98,6 +105,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
   canvas.addEventListener('pointerup', onPointerUp);
 
   const showShape = (shape: DeformedMesh) => {
+    gpu.leave();
     const n = shape.positions.length;
     let position = geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
     if (!position || position.array.length !== n || geometry.index?.array !== shapeIndex(shape)) {
@@ -148,7 +156,9 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
     timeSec = t;
     if (!evaluatedMesh) return;
     const shape = evaluatedMesh.deformedAt(t);
-    showShape(shape);
+    // the GPU path reads neither the shape's positions nor its normals (so the CPU deforms nothing)
+    if (gpu.show(evaluatedMesh, t, shapeIndex(shape))) bounds.copy(gpu.bounds);
+    else showShape(shape);
     const current = selected && evaluatedMesh.deformersAt(t).find((d) => d.id === selected!.id);
     placeRegion(current ?? null);
     placeSeeds(current ?? null, shape);
@@ -266,6 +276,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
       scene.scene.remove(mesh, ...planes, axisLine, seeds, pullTarget);
       geometry.dispose();
       planeGeometry.dispose();
+      gpu.dispose();
     },
   };
 }

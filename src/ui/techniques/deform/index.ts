@@ -4,6 +4,7 @@ import { meshLayer } from '../../../preview/layers/mesh';
 import type { TechniqueFamily } from '../../kit/family';
 import { Deform2DPanel } from './Deform2DPanel';
 import { DeformPanel } from './DeformPanel';
+import { FfdGpuTool } from './FfdGpuTool';
 import { ProfilePanel } from './ProfilePanel';
 import { WarpHint } from './WarpHint';
 import './deform.css';
@@ -19,6 +20,7 @@ export const deformFamily: TechniqueFamily = {
   ],
   previewLayers: [meshLayer, latticeLayer],
   previewHint: WarpHint,
+  previewTools: FfdGpuTool,
   previewLegend: 'orange: the selected deformer (drag its arrows; lattice points: click, Shift+click, B)',
   selectionParts: ['deformers'],
   shortcuts: [
