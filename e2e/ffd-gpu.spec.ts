@@ -23,22 +23,21 @@ async function setMode(page: Page, mode: Mode): Promise<void> {
 
 /**
  * Waits until the page has drawn a frame after what it was given and the GL work of that frame
- * is done (a pixel read back). Returns the frame's main-thread work before this callback (the
- * preview's refresh: evaluation, the layers, the draw calls issued) and the wait for the GL to
- * finish (SwiftShader's vertex and pixel work), ms.
+ * is done (a pixel read back); returns how long the read waited for the GL, ms.
  */
-function presented(page: Page): Promise<{ script: number; gl: number }> {
+function presented(page: Page): Promise<number> {
   return page.evaluate(() => new Promise((resolve) => {
-    setTimeout(() => requestAnimationFrame((frameStart) => {
+    setTimeout(() => requestAnimationFrame(() => {
       const before = performance.now();
       const canvas = document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement;
       const gl = canvas.getContext('webgl2')!;
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
-      resolve({ script: before - frameStart, gl: performance.now() - before });
+      resolve(performance.now() - before);
     }), 0);
   }));
 }
 
+/** A step's time from the mouse move to its frame presented; of it the page's script (Chrome's ScriptDuration, less the read's wait) and the read's wait for the GL, ms. */
 interface Step { total: number; script: number; gl: number }
 
 async function setField(page: Page, testId: string, value: string): Promise<void> {
@@ -48,6 +47,9 @@ async function setField(page: Page, testId: string, value: string): Promise<void
 
 /** Drags the gizmo's x arrow `steps` steps of 3 px (after WARM unmeasured ones): each step's time from the move to its frame presented, ms. */
 async function timedDrag(page: Page, steps: number): Promise<Step[]> {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const scriptSeconds = async () => (await cdp.send('Performance.getMetrics')).metrics.find((m) => m.name === 'ScriptDuration')!.value;
   await presented(page);
   await expect.poll(() => redPixel(page, 'preview-canvas')).not.toBeNull();
   const arrow = (await redPixel(page, 'preview-canvas'))!;
@@ -55,10 +57,12 @@ async function timedDrag(page: Page, steps: number): Promise<Step[]> {
   await page.mouse.down();
   const times: Step[] = [];
   for (let i = 1; i <= WARM + steps; i++) {
+    const script = await scriptSeconds();
     const start = performance.now();
     await page.mouse.move(arrow.x + 3 * i, arrow.y);
-    const frame = await presented(page);
-    if (i > WARM) times.push({ total: performance.now() - start, ...frame });
+    const gl = await presented(page);
+    const total = performance.now() - start;
+    if (i > WARM) times.push({ total, script: 1000 * (await scriptSeconds() - script) - gl, gl });
   }
   await page.mouse.up();
   await presented(page);
@@ -70,7 +74,7 @@ const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.len
 const summary = (steps: Step[]) => {
   const totals = steps.map((s) => s.total);
   return `move to frame presented median ${median(totals).toFixed(0)} ms (min ${Math.min(...totals).toFixed(0)}, max ${Math.max(...totals).toFixed(0)}, ${steps.length} steps);`
-    + ` of it the frame's refresh on the main thread ${median(steps.map((s) => s.script)).toFixed(0)} ms, the wait for the GL to finish ${median(steps.map((s) => s.gl)).toFixed(0)} ms`;
+    + ` of it the page's script ${median(steps.map((s) => s.script)).toFixed(0)} ms, the last frame's wait for the GL to finish ${median(steps.map((s) => s.gl)).toFixed(0)} ms`;
 };
 
 /** The share of pixels of two canvas pictures that differ by more than 24 in some channel. */
