@@ -101,8 +101,12 @@ export const ffdGpu = {
 
 export type PlainLattice = Extract<DeformerDoc, { kind: 'lattice' }>;
 
-/** The stack's only enabled deformer when it is a lattice nested in none at time t (what the GPU path takes), else null. */
+/**
+ * The stack's only enabled deformer when it is a lattice nested in none at time t (what the
+ * GPU path takes), else null; never for a travelling mesh (it is not at its rest place).
+ */
 export function gpuLatticeOf(mesh: EvaluatedMesh, timeSec: number): PlainLattice | null {
+  if (mesh.travelling) return null;
   const on = mesh.deformersAt(timeSec).filter((d) => d.enabled);
   const d = on[0];
   return on.length === 1 && d?.kind === 'lattice' && d.parentId === null ? d : null;

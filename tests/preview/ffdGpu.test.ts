@@ -4,7 +4,7 @@ import { bindGpuLattice, ffdGlsl, registeredStu, useGpu, type PlainLattice } fro
 
 const doc = (divisions: [number, number, number]): PlainLattice => {
   const lattice = createLattice({ origin: [-1, 0, -1], axes: [[2, 0, 0], [0.2, 4, 0], [0, 0, 2]], divisions });
-  return { id: 'l', name: 'L', enabled: true, kind: 'lattice', origin: [-1, 0, -1], axes: [[2, 0, 0], [0.2, 4, 0], [0, 0, 2]], divisions, points: Array.from(lattice.restPoints), parentId: null };
+  return { id: 'l', name: 'L', enabled: true, kind: 'lattice', origin: [-1, 0, -1], axes: [[2, 0, 0], [0.2, 4, 0], [0, 0, 2]], divisions, points: Array.from(lattice.restPoints), parentId: null, join: null };
 };
 
 describe('preview/ffdGpu', () => {
