@@ -16,7 +16,7 @@ export const WORKSPACES = {
   deform: {
     id: 'deform',
     label: 'Deformers: warp, taper, twist, bend, 2D grid, polyline',
-    families: ['deform'],
+    families: ['deform', 'tracks'],
     sampleProject: deformSampleProject,
     emptyProject: () => meshProject('Untitled'),
     defaultTab: 'profiles',
@@ -25,7 +25,7 @@ export const WORKSPACES = {
     id: 'ffd',
     label: 'Free-form deformation: lattices',
     // the path and its speed for a mesh travelling through lattices, the Path panel as a tab
-    families: ['path', 'smooth', 'speed', 'deform'],
+    families: ['path', 'smooth', 'speed', 'deform', 'tracks'],
     panelSlots: { path: 'tab' },
     sampleProject: ffdSampleProject,
     emptyProject: () => meshProject('Untitled'),

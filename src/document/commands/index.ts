@@ -9,3 +9,4 @@ export * from './track';
 export * from './join';
 export * from './travel';
 export * from './stroke';
+export * from './dopesheet';

@@ -1,0 +1,53 @@
+import { expect, test, type Page } from '@playwright/test';
+import { centerOf, openMeshWorkspace, picture, shoot } from './helpers';
+
+const count = (page: Page) => page.getByTestId('dopesheet-count').textContent();
+
+test.describe('dope sheet', () => {
+  test('the FFD sample\'s 64 keyed lattice coordinates: take every key at 2 s from the summary, drag them later, undo; box select, delete, paste', async ({ page }) => {
+    await openMeshWorkspace(page, '/#/ffd');
+    await page.getByTestId('tab-dopesheet').click();
+    await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 128 keys');
+    const summary = page.locator('[data-testid^="dope-summary-"][data-testid$="-48"]');
+    await summary.click();
+    await expect(page.getByTestId('dopesheet-count')).toContainText('64 selected');
+    // the mesh at 2 s is bulged; with the keys moved to 3 s it is only part way there
+    await page.getByTestId('frame').fill('48');
+    await page.getByTestId('frame').press('Enter');
+    const bulged = await picture(page);
+    const from = await centerOf(summary);
+    const svg = (await page.getByTestId('dopesheet').boundingBox())!;
+    // 24 frames later: a quarter of the axis (96 frames) further right
+    const axisPx = svg.width - 190 - 8 - 14;
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(from.x + axisPx / 4, from.y, { steps: 6 });
+    await page.mouse.up();
+    await expect(page.locator('[data-testid^="dope-summary-"][data-testid$="-72"]')).toHaveCount(1);
+    await expect.poll(() => picture(page)).not.toBe(bulged);
+    await shoot(page, '61-dopesheet-moved');
+    await page.keyboard.press('Control+z');
+    await expect(page.locator('[data-testid^="dope-summary-"][data-testid$="-48"]')).toHaveCount(1);
+    await expect.poll(() => picture(page)).toBe(bulged);
+
+    // a box over the first rows' keys at 0 s, then Delete: those tracks keep one key each
+    const first = await centerOf(page.locator('[data-testid^="dope-key-"]').first());
+    await page.mouse.move(first.x - 8, first.y - 6);
+    await page.mouse.down();
+    await page.mouse.move(first.x + 8, first.y + 2 * 18 + 6, { steps: 4 });
+    await page.mouse.up();
+    await expect(page.getByTestId('dopesheet-count')).toContainText('3 selected');
+    await page.getByTestId('dopesheet').press('Delete');
+    await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 125 keys');
+    // copy a summary's keys and paste them at the playhead (frame 48 already has keys: replaced, so the count stays)
+    await page.locator('[data-testid^="dope-summary-"][data-testid$="-48"]').click();
+    await page.getByTestId('dopesheet').press('Control+c');
+    await page.getByTestId('frame').fill('84');
+    await page.getByTestId('frame').press('Enter');
+    await page.getByTestId('dopesheet-paste').click();
+    expect(await count(page)).toContain('64 tracks, 189 keys');
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 128 keys');
+  });
+});

@@ -1,0 +1,183 @@
+import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import {
+  copyKeys, deleteKeys, pasteKeys, scaleKeys, shiftKeys,
+  type CopiedKey, type KeyRef, type Project, type TrackDoc,
+} from '../../../document/index';
+import { useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
+import { EmptyPanel } from '../../kit/EmptyPanel';
+import { NumberField } from '../../kit/NumberField';
+import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
+import { useElementSize } from '../../kit/useElementSize';
+import { trackRows, type DopeRow } from './rows';
+
+const ROW_PX = 18, LABEL_PX = 190, RULER_PX = 20;
+
+/**
+ * The dope sheet: a row per track, grouped by the record it animates, its keys as diamonds on
+ * the shot's time axis. Click a key (Shift+click adds or drops it, a drag on empty space
+ * box-selects), drag the selection in time (snapped to frames, one undo step, Escape puts it
+ * back), scale it about the playhead, Delete, Ctrl+C and Ctrl+V at the playhead, Ctrl+A all.
+ * The selection is the panel's, not the project's.
+ */
+export function DopeSheetPanel() {
+  const { store, notify } = useEditor();
+  const project = useProject();
+  const playhead = usePlayhead();
+  const [holder, [width]] = useElementSize<HTMLDivElement>();
+  const [picked, setPicked] = useState<KeyRef[]>([]);
+  const [box, setBox] = useState<{ x0: number; y0: number; x1: number; y1: number } | null>(null);
+  const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
+  const clipboard = useRef<CopiedKey[]>([]);
+  const drag = useRef<{ x0: number; base: Project; refs: KeyRef[]; moved: boolean } | null>(null);
+  const rows = trackRows(project);
+  const tracks = rows.filter((r): r is Extract<DopeRow, { kind: 'track' }> => r.kind === 'track');
+  if (tracks.length === 0) {
+    return <EmptyPanel className="dopesheet-panel" label="Dope sheet" text="Nothing is keyed yet: the diamond beside a number keys it at the playhead, and its track shows here." />;
+  }
+  // keys gone with an undo are no longer selected
+  const live = picked.filter((r) => project.tracks[r.trackId]?.keys.some((k) => k.id === r.keyId));
+  const isPicked = (trackId: string, keyId: string) => live.some((r) => r.trackId === trackId && r.keyId === keyId);
+  const axis = timeAxis(project.durationSec, project.fps, LABEL_PX + 8, Math.max(60, width - LABEL_PX - 8 - TIME_MARGIN.right));
+  const height = RULER_PX + rows.length * ROW_PX + 4;
+  const rowY = (i: number) => RULER_PX + i * ROW_PX + ROW_PX / 2;
+  const localPx = (event: PointerEvent) => {
+    const rect = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
+    return [event.clientX - rect.left, event.clientY - rect.top] as const;
+  };
+  const all = (): KeyRef[] => tracks.flatMap(({ track }) => track.keys.map((k) => ({ trackId: track.id, keyId: k.id })));
+  const apply = (label: string, change: (p: Project) => Project) => store.apply(label, change);
+
+  const onKeyDown = (event: PointerEvent, track: TrackDoc, keyId: string) => onKeysDown(event, [{ trackId: track.id, keyId }]);
+  /** A press on a key (or a summary's keys): picks them (Shift adds or drops them) and starts dragging the selection. */
+  const onKeysDown = (event: PointerEvent, pressed: KeyRef[]) => {
+    if (event.button !== 0) return;
+    event.stopPropagation();
+    const on = pressed.every((r) => isPicked(r.trackId, r.keyId));
+    const without = live.filter((r) => !pressed.some((p) => p.trackId === r.trackId && p.keyId === r.keyId));
+    let refs = live;
+    if (event.shiftKey) refs = on ? without : [...without, ...pressed];
+    else if (!on) refs = pressed;
+    setPicked(refs);
+    if (event.shiftKey || refs.length === 0) return;
+    (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
+    store.beginGesture(refs.length === 1 ? 'Move a key' : `Move ${refs.length} keys`);
+    drag.current = { x0: localPx(event)[0], base: store.project, refs, moved: false };
+  };
+  const onMove = (event: PointerEvent) => {
+    const [x, y] = localPx(event);
+    if (drag.current) {
+      const d = drag.current;
+      const deltaSec = axis.timeAt(x) - axis.timeAt(d.x0);
+      d.moved = true;
+      store.updateGesture(() => shiftKeys(d.base, d.refs, deltaSec, project.fps));
+    } else if (box) setBox({ ...box, x1: x, y1: y });
+  };
+  const onUp = (event: PointerEvent) => {
+    if (drag.current) {
+      store.endGesture();
+      drag.current = null;
+      return;
+    }
+    if (!box) return;
+    setBox(null);
+    const [x0, x1] = [Math.min(box.x0, box.x1), Math.max(box.x0, box.x1)], [y0, y1] = [Math.min(box.y0, box.y1), Math.max(box.y0, box.y1)];
+    if (x1 - x0 < 3 && y1 - y0 < 3) {
+      if (!event.shiftKey) setPicked([]);
+      return;
+    }
+    const inside: KeyRef[] = [];
+    rows.forEach((row, i) => {
+      if (row.kind !== 'track' || rowY(i) < y0 || rowY(i) > y1) return;
+      for (const k of row.track.keys) if (axis.xOf(k.timeSec) >= x0 && axis.xOf(k.timeSec) <= x1) inside.push({ trackId: row.track.id, keyId: k.id });
+    });
+    setPicked(event.shiftKey ? [...live, ...inside.filter((r) => !isPicked(r.trackId, r.keyId))] : inside);
+  };
+  const onBackgroundDown = (event: PointerEvent) => {
+    if (event.button !== 0) return;
+    const [x, y] = localPx(event);
+    (event.currentTarget as Element).setPointerCapture(event.pointerId);
+    setBox({ x0: x, y0: y, x1: x, y1: y });
+  };
+  const remove = () => { if (live.length) { apply(`Delete ${live.length} keys`, (p) => deleteKeys(p, live)); setPicked([]); } };
+  const copy = () => { clipboard.current = copyKeys(store.project, live); notify({ kind: 'info', text: `Copied ${clipboard.current.length} keys: Ctrl+V pastes them at the playhead.` }); };
+  const paste = () => {
+    if (clipboard.current.length === 0) return;
+    const result = pasteKeys(store.project, clipboard.current, playhead, project.fps);
+    apply(`Paste ${result.refs.length} keys`, () => result.project);
+    setPicked(result.refs);
+  };
+  const scale = () => {
+    const next = scaleKeys(store.project, live, factor, playhead, project.fps);
+    if (next === store.project) notify({ kind: 'info', text: 'Not scaled: two keys of a track would land on one frame (or nothing is selected).' });
+    else apply(`Scale ${live.length} keys by ${factor}`, () => next);
+  };
+  const onKeys = (event: KeyboardEvent) => {
+    const mod = event.ctrlKey || event.metaKey;
+    if (event.key === 'Delete' || event.key === 'Backspace') remove();
+    else if (mod && event.key.toLowerCase() === 'c') copy();
+    else if (mod && event.key.toLowerCase() === 'v') paste();
+    else if (mod && event.key.toLowerCase() === 'a') setPicked(all());
+    else return;
+    event.preventDefault();
+    event.stopPropagation();
+  };
+  const keyCount = tracks.reduce((n, r) => n + r.track.keys.length, 0);
+  return (
+    <section className="panel dopesheet-panel" aria-label="Dope sheet">
+      <header className="panel-header">
+        <h2>Dope sheet</h2>
+        <span className="muted" data-testid="dopesheet-count">{tracks.length} tracks, {keyCount} keys{live.length ? `; ${live.length} selected` : ''}</span>
+        <span className="spacer" />
+        <button type="button" data-testid="dopesheet-delete" disabled={!live.length} onClick={remove} title="Delete the selected keys (Delete)">Delete</button>
+        <button type="button" data-testid="dopesheet-copy" disabled={!live.length} onClick={copy} title="Copy the selected keys (Ctrl+C)">Copy</button>
+        <button type="button" data-testid="dopesheet-paste" onClick={paste} title="Paste at the playhead (Ctrl+V)">Paste</button>
+        <NumberField label="scale ×" value={factor} step={0.1} digits={2} min={0.01} testId="dopesheet-factor" onChange={(v) => (v > 0 ? setFactor(v) : 'must be positive')} />
+        <button type="button" data-testid="dopesheet-scale" disabled={!live.length} onClick={scale} title="Scale the selected keys in time about the playhead">Scale about playhead</button>
+      </header>
+      <div className="dopesheet" ref={holder}>
+        {width > 0 && (
+          <svg width={width} height={height} tabIndex={0} data-testid="dopesheet" onKeyDown={onKeys}
+            onPointerDown={onBackgroundDown} onPointerMove={onMove} onPointerUp={onUp}>
+            {axis.ticks.map((t) => (
+              <g key={t.timeSec}>
+                <line className="grid" x1={t.xInPx} x2={t.xInPx} y1={RULER_PX - 4} y2={height} />
+                <text className="grid-label" x={t.xInPx + 2} y={12}>{t.label}</text>
+              </g>
+            ))}
+            {rows.map((row, i) => (row.kind === 'group'
+              ? (
+                <g key={row.id}>
+                  <text className="dope-group" x={6} y={rowY(i) + 4}>{row.label}</text>
+                  {/* the group's summary: a diamond wherever any of its tracks has a key; a click takes them all */}
+                  {[...new Set(row.tracks.flatMap((t) => t.keys.map((k) => k.timeSec)))].map((timeSec) => {
+                    const x = axis.xOf(timeSec), y = rowY(i);
+                    const refs = row.tracks.flatMap((t) => t.keys.filter((k) => k.timeSec === timeSec).map((k) => ({ trackId: t.id, keyId: k.id })));
+                    const all = refs.every((r) => isPicked(r.trackId, r.keyId));
+                    return (
+                      <path key={timeSec} className={`dope-key summary${all ? ' selected' : ''}`} d={`M${x} ${y - 6}L${x + 6} ${y}L${x} ${y + 6}L${x - 6} ${y}Z`}
+                        data-testid={`dope-summary-${row.id}-${Math.round(timeSec * project.fps)}`} onPointerDown={(e) => onKeysDown(e, refs)} />
+                    );
+                  })}
+                </g>
+              )
+              : (
+                <g key={row.track.id} data-testid={`dope-row-${row.track.id}`}>
+                  <text className="dope-label" x={16} y={rowY(i) + 4}>{row.label}</text>
+                  <line className="dope-line" x1={axis.xOf(0)} x2={axis.xOf(project.durationSec)} y1={rowY(i)} y2={rowY(i)} />
+                  {row.track.keys.map((k) => {
+                    const x = axis.xOf(k.timeSec), y = rowY(i);
+                    return (
+                      <path key={k.id} className={`dope-key${isPicked(row.track.id, k.id) ? ' selected' : ''}`} d={`M${x} ${y - 5}L${x + 5} ${y}L${x} ${y + 5}L${x - 5} ${y}Z`}
+                        data-testid={`dope-key-${row.track.id}-${k.id}`} onPointerDown={(e) => onKeyDown(e, row.track, k.id)} />
+                    );
+                  })}
+                </g>
+              )))}
+            <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
+            {box && <rect className="box-select-rect" x={Math.min(box.x0, box.x1)} y={Math.min(box.y0, box.y1)} width={Math.abs(box.x1 - box.x0)} height={Math.abs(box.y1 - box.y0)} />}
+          </svg>
+        )}
+      </div>
+    </section>
+  );
+}
