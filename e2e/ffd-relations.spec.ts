@@ -66,6 +66,30 @@ test.describe('ffd joins, travel and keyed demos', () => {
     await expect.poll(() => picture(page)).toBe(start);
   });
 
+  test('fit a lattice to a box-selected part of the mesh: only the upper half is held; undo', async ({ page }) => {
+    await openFfd(page);
+    await page.getByTestId('new').click();
+    await page.getByTestId('add-deformer').selectOption('lattice');
+    await page.getByTestId('view-front').click();
+    await page.getByTestId('lattice-fit-part').click();
+    await expect(page.getByTestId('lattice-part-hint')).toBeVisible();
+    const canvas = (await page.getByTestId('preview-canvas').boundingBox())!;
+    // the tube stands in the middle of the front view: a box over everything above the centre
+    await page.mouse.move(canvas.x + 20, canvas.y + 4);
+    await page.mouse.down();
+    await page.mouse.move(canvas.x + canvas.width - 20, canvas.y + canvas.height / 2, { steps: 5 });
+    await page.mouse.up();
+    await expect(page.getByTestId('lattice-part-hint')).toHaveCount(0);
+    const project = await downloaded(page);
+    const lattice = project.deformers[project.meshes.m1!.stack[0]!] as unknown as { origin: number[]; axes: number[][] };
+    // the tube runs y 0..4: the part fitted starts well above the bottom and reaches the top (5 % margins)
+    expect(lattice.origin[1]).toBeGreaterThan(1);
+    expect(lattice.origin[1]! + lattice.axes[1]![1]!).toBeGreaterThan(4);
+    await page.keyboard.press('Control+z');
+    const back = await downloaded(page);
+    expect((back.deformers[back.meshes.m1!.stack[0]!] as unknown as { origin: number[] }).origin[1]).toBeLessThan(0);
+  });
+
   test('a mesh travelling through a fixed, pinched lattice deforms as it passes; the Path tab edits its path; it can stay put', async ({ page }) => {
     await openFfd(page);
     await page.getByTestId('mesh-demo').selectOption('through-a-pinch');

@@ -11,7 +11,7 @@ export const CLICK_SLOP_PX = 4;
  * fields), the next drag on the canvas draws a dashed box (orbiting paused) and hands it to
  * `onBox` on release, with whether Shift was held (add to the selection). Returns its removal.
  */
-export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (rect: CanvasRect, additive: boolean) => void): () => void {
+export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (rect: CanvasRect, additive: boolean) => void): (() => void) & { arm(): void } {
   const canvas = scene.renderer.domElement;
   let armed = false;
   let box: { x0: number; y0: number; element: HTMLDivElement } | null = null;
@@ -24,6 +24,7 @@ export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (r
     canvas.style.cursor = '';
   };
   const onKey = (event: KeyboardEvent) => {
+    if (event.key === 'Escape' && armed && !box) { disarm(); return; }
     const target = event.target as HTMLElement | null;
     if (event.key.toLowerCase() !== 'b' || event.ctrlKey || event.metaKey || event.altKey || !allowed()) return;
     if (target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')) return;
@@ -63,13 +64,15 @@ export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (r
   canvas.addEventListener('pointerdown', onDown);
   canvas.addEventListener('pointermove', onMove);
   canvas.addEventListener('pointerup', onUp);
-  return () => {
+  const remove = () => {
     window.removeEventListener('keydown', onKey);
     canvas.removeEventListener('pointerdown', onDown);
     canvas.removeEventListener('pointermove', onMove);
     canvas.removeEventListener('pointerup', onUp);
     box?.element.remove();
   };
+  // a tool that is a box from the start (no B first) arms it itself
+  return Object.assign(remove, { arm: () => { armed = true; canvas.style.cursor = 'crosshair'; } });
 }
 
 /** Whether a pointer press and release were a click (moved at most CLICK_SLOP_PX). */

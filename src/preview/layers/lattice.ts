@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import {
-  deformerAt, LATTICE_MIRROR_VIEW, mirroredLatticePoint, setDeformerNumbers,
+  deformerAt, fitLattice, LATTICE_MIRROR_VIEW, meshFocusOf, mirroredLatticePoint, setDeformerNumbers,
   type DeformerDoc, type EvaluatedProject, type Id, type SessionState,
 } from '../../document/index';
 import { InvalidInputError, type Lattice } from '../../engine/index';
@@ -11,6 +11,9 @@ import { ancestorsOf, carryThrough, solveThrough } from '../latticeChain';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 
 type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>;
+
+/** The tool that fits the selected lattice round the part of the mesh a box is dragged over. */
+export const LATTICE_PART_TOOL = 'lattice-part';
 
 /** The selection part a lattice's control points are selected under (`items`: their indices). */
 export const LATTICE_POINTS = 'lattice-points';
@@ -87,7 +90,26 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
     session.select({ family: 'deform', recordId: lattice.id, part: LATTICE_POINTS, keyId: null, items: [...new Set(items)].sort((a, b) => a - b) });
   };
   const canvasPx = (i: number, out: THREE.Vector3) => scene.toCanvasPx(shown[3 * i]!, shown[3 * i + 1]!, shown[3 * i + 2]!, out);
-  const stopBox = boxSelect(scene, () => lattice !== null, (rect, additive) => {
+  // Fit to a part: the box's vertices (as drawn now) give the rest bounds the lattice is fitted round
+  let tool = 'none';
+  let meshNow: { base: Float64Array; shown: Float64Array } | null = null;
+  const partBox = boxSelect(scene, () => tool === LATTICE_PART_TOOL && lattice?.kind === 'lattice', (rect) => {
+    session.setTool('none');
+    if (!lattice || !meshNow) return;
+    const v = new THREE.Vector3(), min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
+    const { base, shown: at } = meshNow;
+    for (let i = 0; i < at.length; i += 3) {
+      scene.toCanvasPx(at[i]!, at[i + 1]!, at[i + 2]!, v);
+      if (v.x < rect.left || v.x > rect.right || v.y < rect.top || v.y > rect.bottom || v.z > 1) continue;
+      for (let c = 0; c < 3; c++) { min[c] = Math.min(min[c]!, base[i + c]!); max[c] = Math.max(max[c]!, base[i + c]!); }
+    }
+    if (!(min[0]! <= max[0]!)) return;
+    const id = lattice.id, turnDeg = Number(session.view['lattice.turnDeg'] ?? 0);
+    store.apply('Fit lattice to the boxed part', (p) => fitLattice(p, id, { min: min as [number, number, number], max: max as [number, number, number] }, turnDeg));
+  });
+  const onEscape = (event: KeyboardEvent) => { if (event.key === 'Escape' && tool === LATTICE_PART_TOOL) session.setTool('none'); };
+  window.addEventListener('keydown', onEscape);
+  const stopBox = boxSelect(scene, () => lattice !== null && tool !== LATTICE_PART_TOOL, (rect, additive) => {
     if (!lattice) return;
     const v = new THREE.Vector3(), inside: number[] = [];
     for (let i = 0; i < lattice.points.length / 3; i++) {
@@ -154,6 +176,12 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
     const count = lattice ? lattice.points.length / 3 : 0;
     picked = selection?.part === LATTICE_POINTS ? (selection.items ?? []).filter((i) => i < count) : [];
     mirror = state.view[LATTICE_MIRROR_VIEW] === true;
+    const wasTool = tool;
+    tool = state.tool;
+    if (tool === LATTICE_PART_TOOL && wasTool !== tool) partBox.arm();
+    const meshId = meshFocusOf(evaluated.project);
+    const model = meshId ? evaluated.meshes[meshId] : undefined;
+    meshNow = model ? { base: model.base.positions, get shown() { return model.deformedAt(timeSec).positions; } } : null;
     lines.visible = points.visible = lattice !== null;
     const partnerId = lattice?.kind !== 'lattice' ? undefined : lattice.join?.partnerId
       ?? Object.values(evaluated.project.deformers).find((d) => d.kind === 'lattice' && d.join?.partnerId === lattice!.id)?.id;
@@ -227,6 +255,8 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
     dispose() {
       stopEscape();
       stopBox();
+      partBox();
+      window.removeEventListener('keydown', onEscape);
       canvas.removeEventListener('pointerdown', onDown);
       canvas.removeEventListener('pointerup', onUp);
       scene.showGizmo(gizmo, null);

@@ -2,7 +2,7 @@ import {
   fitLattice, inJoin, keyField, LATTICE_MIRROR_VIEW, meshFocusOf, resetLatticePoints, setDeformerNumbers, setLatticeDivisions, verticesOutsideLattice,
   type DeformerDoc, type Project,
 } from '../../../document/index';
-import { LATTICE_POINTS } from '../../../preview/layers/lattice';
+import { LATTICE_PART_TOOL, LATTICE_POINTS } from '../../../preview/layers/lattice';
 import { useEditor, useEvaluated, usePlayhead, useSession, useViewSetting } from '../../kit/editorContext';
 import { NumberField } from '../../kit/NumberField';
 import { LatticeRelations } from './LatticeRelations';
@@ -19,7 +19,7 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
   const { store, session } = useEditor();
   const evaluated = useEvaluated();
   const playhead = usePlayhead();
-  const selection = useSession().selection;
+  const { selection, tool } = useSession();
   const [turnDeg, setTurnDeg] = useViewSetting<number>('lattice.turnDeg', 0);
   const [mirror, setMirror] = useViewSetting<boolean>(LATTICE_MIRROR_VIEW, false);
   const [offset, setOffset] = useViewSetting<number>('lattice.offset', 0.1);
@@ -56,6 +56,11 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
         <button type="button" data-testid="lattice-fit" disabled={!model || joined}
           title={frameLocked ?? 'Fit the lattice round the mesh (turned about the vertical by \'turn\'), its points at rest'}
           onClick={() => model && apply('Fit lattice', (p) => fitLattice(p, lattice.id, model.bounds, turnDeg))}>Fit to mesh</button>
+        {lattice.kind === 'lattice' && (
+          <button type="button" data-testid="lattice-fit-part" disabled={!model || joined} className={tool === LATTICE_PART_TOOL ? 'active' : ''}
+            title={frameLocked ?? 'Then drag a box in the preview over the part of the mesh to fit the lattice round (Escape: not now)'}
+            onClick={() => session.setTool(tool === LATTICE_PART_TOOL ? 'none' : LATTICE_PART_TOOL)}>Fit to a part…</button>
+        )}
       </div>
       {lattice.kind === 'lattice' && model && <LatticeRelations lattice={lattice} model={model} />}
       {outside !== null && outside > 0 && (

@@ -1,9 +1,13 @@
+import { LATTICE_PART_TOOL } from '../../../preview/layers/lattice';
 import { useProject, useSession } from '../../kit/editorContext';
 
-/** What the Warp tool needs before it pulls: a warp selected in the stack, then a click on the mesh. */
+/** What the deform family's tools need: the Warp tool a warp selected and a click on the mesh; Fit to a part a box dragged over the mesh. */
 export function WarpHint() {
   const state = useSession();
   const project = useProject();
+  if (state.tool === LATTICE_PART_TOOL) {
+    return <p className="overlay gizmo-hint" data-testid="lattice-part-hint">Fit to a part: drag a box over the part of the mesh the lattice should hold (Escape: not now)</p>;
+  }
   if (state.tool !== 'warp') return null;
   const selected = state.selection?.family === 'deform' ? project.deformers[state.selection.recordId] : undefined;
   const text = selected?.kind === 'warp'
