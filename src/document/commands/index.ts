@@ -10,3 +10,4 @@ export * from './join';
 export * from './travel';
 export * from './stroke';
 export * from './dopesheet';
+export * from './graph';

@@ -1,12 +1,16 @@
 import type { TechniqueFamily } from '../../kit/family';
 import { DopeSheetPanel } from './DopeSheetPanel';
+import { GraphEditorPanel } from './GraphEditorPanel';
 import './tracks.css';
 
-/** Keyframe tracks (avars): every keyed number of the project on one time axis, its keys moved, scaled, copied and deleted. */
+/** Keyframe tracks (avars): every keyed number of the project on one time axis (the dope sheet) and as value curves (the graph editor). */
 export const tracksFamily: TechniqueFamily = {
   id: 'tracks',
   label: 'Keyframe tracks',
-  panels: [{ id: 'dopesheet', slot: 'tab', title: (project) => `Dope sheet (${Object.keys(project.tracks).length})`, component: DopeSheetPanel }],
+  panels: [
+    { id: 'dopesheet', slot: 'tab', title: (project) => `Dope sheet (${Object.keys(project.tracks).length})`, component: DopeSheetPanel },
+    { id: 'graph', slot: 'tab', title: () => 'Graph editor', component: GraphEditorPanel },
+  ],
   previewLayers: [],
   selectionParts: [],
 };

@@ -1,0 +1,162 @@
+import { useRef, useState, type PointerEvent } from 'react';
+import {
+  HANDLE_TYPES, KEY_INTERPOLATIONS, moveGraphKey, setKeyHandle, setKeysHandleType, setKeysInterpolation, trackCurve,
+  type KeyRef, type Project, type TrackDoc,
+} from '../../../document/index';
+import { useEditor, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
+import { EmptyPanel } from '../../kit/EmptyPanel';
+import { formatNumber, gridStep } from '../../kit/format';
+import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
+import { useElementSize } from '../../kit/useElementSize';
+import { fieldLabel } from './rows';
+
+const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
+const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
+
+/** Each curve's own value range, for Normalize (each drawn in [-1, 1]) and for framing. */
+function rangeOf(track: TrackDoc, durationSec: number): [number, number] {
+  const curve = trackCurve(track);
+  const times = Array.from({ length: 201 }, (_, i) => (durationSec * i) / 200);
+  const values = curve.sampleInto(times, new Float64Array(201));
+  let lo = Math.min(...values), hi = Math.max(...values);
+  for (const k of curve.keys) { lo = Math.min(lo, k.value + k.inHandle[1], k.value + k.outHandle[1]); hi = Math.max(hi, k.value + k.inHandle[1], k.value + k.outHandle[1]); }
+  return hi - lo > 1e-12 ? [lo, hi] : [lo - 1, hi + 1];
+}
+
+/**
+ * The graph editor: the value curves of the selected deformer's tracks (every track when none
+ * is selected) on the shot's time axis, as Blender's. Drag a key in time (snapped to frames)
+ * and value; a selected Bezier key shows its handles: drag one and the key's type follows
+ * Blender's rules (auto becomes aligned, vector free). Interpolation and handle type are set
+ * for the selected keys; Normalize draws every curve in [-1, 1]; Frame all / Frame selected.
+ */
+export function GraphEditorPanel() {
+  const { store } = useEditor();
+  const project = useProject();
+  const playhead = usePlayhead();
+  const selection = useSession().selection;
+  const [holder, [width, height]] = useElementSize<HTMLDivElement>();
+  const [normalize, setNormalize] = useViewSetting<boolean>('graph.normalize', false);
+  const [picked, setPicked] = useState<KeyRef[]>([]);
+  const [frame, setFrame] = useState<{ lo: number; hi: number } | null>(null);
+  const drag = useRef<{ kind: 'key' | 'in' | 'out'; ref: KeyRef; base: Project } | null>(null);
+  const recordId = selection?.family === 'deform' ? selection.recordId : null;
+  const all = Object.values(project.tracks);
+  const shown = (recordId && all.some((t) => t.target.recordId === recordId) ? all.filter((t) => t.target.recordId === recordId) : all).slice(0, MAX_CURVES);
+  if (shown.length === 0) return <EmptyPanel className="graph-panel" label="Graph editor" text="Nothing is keyed yet: key a number (the diamond beside it) and its curve shows here." />;
+  const live = picked.filter((r) => project.tracks[r.trackId]?.keys.some((k) => k.id === r.keyId));
+  const isPicked = (trackId: string, keyId: string) => live.some((r) => r.trackId === trackId && r.keyId === keyId);
+  const ranges = new Map(shown.map((t) => [t.id, rangeOf(t, project.durationSec)] as const));
+  // the value axis: each curve in [-1, 1] when normalized, else all of them (or the framed range)
+  const norm = (t: TrackDoc, v: number) => { const [lo, hi] = ranges.get(t.id)!; return normalize ? (2 * (v - lo)) / (hi - lo) - 1 : v; };
+  const denorm = (t: TrackDoc, y: number) => { const [lo, hi] = ranges.get(t.id)!; return normalize ? lo + ((y + 1) * (hi - lo)) / 2 : y; };
+  const allLo = normalize ? -1 : Math.min(...[...ranges.values()].map((r) => r[0])), allHi = normalize ? 1 : Math.max(...[...ranges.values()].map((r) => r[1]));
+  const [lo, hi] = frame ? [frame.lo, frame.hi] : [allLo - 0.08 * (allHi - allLo), allHi + 0.08 * (allHi - allLo)];
+  const axis = timeAxis(project.durationSec, project.fps, TIME_MARGIN.left, Math.max(60, width - TIME_MARGIN.left - TIME_MARGIN.right));
+  const plotH = Math.max(40, height - TOP_PX - BOTTOM_PX);
+  const yOf = (v: number) => TOP_PX + ((hi - v) / (hi - lo)) * plotH;
+  const valueAt = (y: number) => hi - ((y - TOP_PX) / plotH) * (hi - lo);
+  const local = (e: PointerEvent) => { const r = (e.currentTarget as Element).closest('svg')!.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top] as const; };
+
+  const press = (event: PointerEvent, kind: 'key' | 'in' | 'out', ref: KeyRef) => {
+    if (event.button !== 0) return;
+    event.stopPropagation();
+    if (kind === 'key') setPicked(event.shiftKey ? (isPicked(ref.trackId, ref.keyId) ? live.filter((r) => r.keyId !== ref.keyId || r.trackId !== ref.trackId) : [...live, ref]) : [ref]);
+    (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
+    store.beginGesture(kind === 'key' ? 'Move a key' : 'Drag a handle');
+    drag.current = { kind, ref, base: store.project };
+  };
+  const move = (event: PointerEvent) => {
+    const d = drag.current;
+    if (!d) return;
+    const [x, y] = local(event);
+    const track = d.base.tracks[d.ref.trackId]!;
+    const key = track.keys.find((k) => k.id === d.ref.keyId)!;
+    const value = denorm(track, valueAt(y));
+    if (d.kind === 'key') {
+      const timeSec = Math.round(axis.timeAt(x) * project.fps) / project.fps;
+      store.updateGesture(() => moveGraphKey(d.base, track.id, key.id, timeSec, value));
+    } else {
+      store.updateGesture(() => setKeyHandle(d.base, track.id, key.id, d.kind as 'in' | 'out', [axis.timeAt(x) - key.timeSec, value - key.value]));
+    }
+  };
+  const up = () => { if (drag.current) { store.endGesture(); drag.current = null; } };
+  const frameSelected = () => {
+    const values = live.flatMap((r) => { const t = project.tracks[r.trackId]!; const k = t.keys.find((x) => x.id === r.keyId)!; return [norm(t, k.value)]; });
+    if (values.length === 0) return;
+    const a = Math.min(...values), b = Math.max(...values), pad = Math.max(1e-3, 0.2 * (b - a || Math.abs(a) || 1));
+    setFrame({ lo: a - pad, hi: b + pad });
+  };
+  const step = gridStep(plotH / (hi - lo), 30);
+  const gridValues: number[] = [];
+  for (let v = Math.ceil(lo / step) * step, n = 0; v <= hi && n < 60; v += step, n++) gridValues.push(v);
+  // a sample every 2 px across the shot
+  const samples = Math.max(2, Math.round(axis.widthPx / 2));
+  const times = Array.from({ length: samples }, (_, i) => (project.durationSec * i) / (samples - 1));
+  return (
+    <section className="panel graph-panel" aria-label="Graph editor">
+      <header className="panel-header">
+        <h2>Graph</h2>
+        <span className="muted" data-testid="graph-count">{shown.length} curves{live.length ? `; ${live.length} keys selected` : ''}</span>
+        <label>Interpolation{' '}
+          <select data-testid="graph-interpolation" value="" disabled={!live.length} onChange={(e) => e.target.value && store.apply('Set interpolation', (p) => setKeysInterpolation(p, live, e.target.value as (typeof KEY_INTERPOLATIONS)[number]))}>
+            <option value="">…</option>{KEY_INTERPOLATIONS.map((k) => <option key={k} value={k}>{k}</option>)}
+          </select>
+        </label>
+        <label>Handles{' '}
+          <select data-testid="graph-handle-type" value="" disabled={!live.length} onChange={(e) => e.target.value && store.apply('Set handle type', (p) => setKeysHandleType(p, live, e.target.value as (typeof HANDLE_TYPES)[number]))}>
+            <option value="">…</option>{HANDLE_TYPES.map((k) => <option key={k} value={k}>{k}</option>)}
+          </select>
+        </label>
+        <label><input type="checkbox" data-testid="graph-normalize" checked={normalize} onChange={(e) => { setNormalize(e.target.checked); setFrame(null); }} /> normalize</label>
+        <span className="spacer" />
+        <button type="button" data-testid="graph-frame-all" onClick={() => setFrame(null)}>Frame all</button>
+        <button type="button" data-testid="graph-frame-selected" disabled={!live.length} onClick={frameSelected}>Frame selected</button>
+      </header>
+      <div className="graph-view" ref={holder}>
+        {width > 0 && height > 0 && (
+          <svg width={width} height={height} data-testid="graph" onPointerMove={move} onPointerUp={up} onPointerDown={() => setPicked([])}>
+            {gridValues.map((v) => (
+              <g key={v}><line className="grid" x1={axis.leftPx} x2={axis.leftPx + axis.widthPx} y1={yOf(v)} y2={yOf(v)} />
+                <text className="grid-label" x={4} y={yOf(v) + 3}>{formatNumber(v, Math.max(0, Math.ceil(-Math.log10(step))))}</text></g>
+            ))}
+            {axis.ticks.map((t) => <text key={t.timeSec} className="grid-label" x={t.xInPx + 2} y={height - 4}>{t.label}</text>)}
+            <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
+            {shown.map((track, c) => {
+              const curve = trackCurve(track), colour = COLOURS[c % COLOURS.length]!;
+              const values = curve.sampleInto(times, new Float64Array(times.length));
+              const d = times.map((t, i) => `${i ? 'L' : 'M'}${axis.xOf(t).toFixed(1)} ${yOf(norm(track, values[i]!)).toFixed(1)}`).join('');
+              return (
+                <g key={track.id} data-testid={`graph-curve-${track.id}`}>
+                  <path className="graph-curve" d={d} stroke={colour}><title>{fieldLabel(project, track)}</title></path>
+                  {track.keys.map((k, i) => {
+                    const r = curve.keys[i]!, x = axis.xOf(k.timeSec), y = yOf(norm(track, k.value)), on = isPicked(track.id, k.id);
+                    const ref = { trackId: track.id, keyId: k.id };
+                    const handles = on && k.interpolation === 'bezier' ? (['in', 'out'] as const).map((side) => {
+                      const h = side === 'in' ? r.inHandle : r.outHandle;
+                      if ((side === 'in' && i === 0) || (side === 'out' && i === track.keys.length - 1)) return null;
+                      const hx = axis.xOf(k.timeSec + h[0]), hy = yOf(norm(track, k.value + h[1]));
+                      return (
+                        <g key={side} className="graph-handle">
+                          <line x1={x} y1={y} x2={hx} y2={hy} />
+                          <circle cx={hx} cy={hy} r={4} data-testid={`graph-handle-${track.id}-${k.id}-${side}`} onPointerDown={(e) => press(e, side, ref)} />
+                        </g>
+                      );
+                    }) : null;
+                    return (
+                      <g key={k.id}>
+                        {handles}
+                        <rect className={`graph-key${on ? ' selected' : ''}`} x={x - 4} y={y - 4} width={8} height={8} data-testid={`graph-key-${track.id}-${k.id}`}
+                          onPointerDown={(e) => press(e, 'key', ref)}><title>{`${fieldLabel(project, track)}: ${formatNumber(k.value, 4)} at ${formatNumber(k.timeSec * project.fps, 1)} (${k.handleType}, ${k.interpolation})`}</title></rect>
+                      </g>
+                    );
+                  })}
+                </g>
+              );
+            })}
+          </svg>
+        )}
+      </div>
+    </section>
+  );
+}
