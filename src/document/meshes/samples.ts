@@ -1,5 +1,6 @@
 import type { TriangleMesh } from '../../engine/index';
 import { lathe, steps } from './lathe';
+import { terrain } from './terrain';
 
 /**
  * The project's own sample meshes, made in code (never copied from elsewhere): each stands on
@@ -7,8 +8,10 @@ import { lathe, steps } from './lathe';
  * on its height. `detail` (1..6) multiplies the resolution; detail 1 is light enough for a
  * test, detail 6 is 55 730 vertices for the tube. The dense tube is the same tube about 4.3
  * times finer each way (detail 1: 25 346 vertices, detail 6: 1 040 210), for the GPU preview.
+ * The terrain (terrain.ts) is the one open surface: a heightfield whose outside is up, for
+ * paths across it and balls rolling down it.
  */
-export const MESH_SAMPLES = ['tube', 'pawn', 'sphere', 'box', 'face', 'dense'] as const;
+export const MESH_SAMPLES = ['tube', 'pawn', 'sphere', 'box', 'face', 'dense', 'terrain'] as const;
 export type MeshSample = (typeof MESH_SAMPLES)[number];
 export const MAX_DETAIL = 6;
 
@@ -19,6 +22,7 @@ export const MESH_SAMPLE_LABELS: Record<MeshSample, string> = {
   box: 'Box (subdivided)',
   face: 'Face (a head with nose, brows, mouth)',
   dense: 'Dense tube (1 million vertices at detail 6)',
+  terrain: 'Terrain (hills round a valley, 10 x 10 units)',
 };
 
 /** The dense tube's resolution at `detail`: the tube's of round(26 d / 6), 26 at detail 6 (1 040 210 vertices). */
@@ -36,6 +40,7 @@ export function sampleMesh(name: MeshSample, detail: number): TriangleMesh {
     case 'box': return box(d);
     case 'face': return face(d);
     case 'dense': return tube(denseTubeScale(d));
+    case 'terrain': return terrain(d);
   }
 }
 

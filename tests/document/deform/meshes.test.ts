@@ -20,7 +20,9 @@ function edgeUse(indices: Uint32Array): Map<string, { count: number; forward: nu
 
 describe('document/meshes', () => {
   describe('sampleMesh', () => {
-    it.each(MESH_SAMPLES.map((s) => [s]))('%s is watertight and consistently wound: every edge in two triangles, once each way', (name) => {
+    const CLOSED = MESH_SAMPLES.filter((s) => s !== 'terrain');
+
+    it.each(CLOSED.map((s) => [s]))('%s is watertight and consistently wound: every edge in two triangles, once each way', (name) => {
       const mesh = sampleMesh(name as MeshSample, 1);
       for (const [key, e] of edgeUse(mesh.indices)) {
         expect(e.count, key).toBe(2);
@@ -28,7 +30,7 @@ describe('document/meshes', () => {
       }
     });
 
-    it.each(MESH_SAMPLES.map((s) => [s]))('%s faces outward: normals point away from its vertical axis (or its centre)', (name) => {
+    it.each(CLOSED.map((s) => [s]))('%s faces outward: normals point away from its vertical axis (or its centre)', (name) => {
       const mesh = sampleMesh(name as MeshSample, 1);
       const normals = vertexNormals(mesh);
       let outward = 0, total = 0;
@@ -43,6 +45,46 @@ describe('document/meshes', () => {
       }
       // the turned shapes' caps point up or down (their dot with the radius is ~0): most, not all
       expect(outward / total).toBeGreaterThan(name === 'box' || name === 'sphere' ? 0.999 : 0.8);
+    });
+
+    it('the terrain is an open heightfield, consistently wound: inner edges in two triangles once each way, the 4 x 32 d boundary edges in one', () => {
+      for (const d of [1, 2]) {
+        const mesh = sampleMesh('terrain', d);
+        expect(mesh.positions.length / 3).toBe((32 * d + 1) ** 2);
+        let boundary = 0;
+        for (const [key, e] of edgeUse(mesh.indices)) {
+          if (e.count === 1) { boundary++; continue; }
+          expect(e.count, key).toBe(2);
+          expect(e.forward, key).toBe(1);
+        }
+        expect(boundary).toBe(4 * 32 * d);
+      }
+    });
+
+    it('the terrain faces up (its outside), spans about 10 x 10 units and has one hollow, inside it', () => {
+      const mesh = sampleMesh('terrain', 1);
+      const normals = vertexNormals(mesh);
+      for (let v = 0; v < normals.length / 3; v++) expect(normals[3 * v + 1]!).toBeGreaterThan(0.3);
+      const p = mesh.positions, n = 33;
+      const y = (i: number, j: number) => p[3 * (i * n + j) + 1]!;
+      expect(p[0]).toBeCloseTo(-5, 9);
+      expect(p[3 * (n * n - 1)]).toBeCloseTo(5, 9);
+      // a vertex lower than its eight neighbours (a dropped ball stops there): just one, not on the edge
+      const hollows: Array<[number, number]> = [];
+      for (let i = 0; i < n; i++) {
+        for (let j = 0; j < n; j++) {
+          let lowest = true;
+          for (let di = -1; di <= 1; di++) for (let dj = -1; dj <= 1; dj++) {
+            const a = i + di, b = j + dj;
+            if ((di || dj) && a >= 0 && b >= 0 && a < n && b < n && y(a, b) <= y(i, j)) lowest = false;
+          }
+          if (lowest) hollows.push([i, j]);
+        }
+      }
+      expect(hollows).toHaveLength(1);
+      const [[i, j]] = hollows as [[number, number]];
+      expect(Math.min(i, j, n - 1 - i, n - 1 - j)).toBeGreaterThan(4);
+      expect(y(i, j)).toBe(0);
     });
 
     it('stands on the ground about the y axis: y from 0, x and z centred', () => {
