@@ -13,3 +13,4 @@ export * from './focus';
 export * from './meshes/samples';
 export * from './deformSample';
 export * from './meshes/obj';
+export * from './pathToolsSample';

@@ -11,3 +11,4 @@ export * from './travel';
 export * from './stroke';
 export * from './dopesheet';
 export * from './graph';
+export * from './surface';

@@ -12,3 +12,4 @@ export * from './track';
 export { deformerAt, deformerOwnAt, joinFollowers } from './deformerAt';
 export { engineLattice, isJoined, type JoinedLatticeDoc } from './joined';
 export * from './stroke';
+export * from './surface';
