@@ -1,4 +1,4 @@
-import { deformSampleProject, ffdSampleProject, meshProject, sampleProject } from '../document/index';
+import { deformSampleProject, ffdSampleProject, meshProject, pathToolsSampleProject, sampleProject } from '../document/index';
 import type { Workspace } from './shell/workspace';
 
 /**
@@ -30,5 +30,13 @@ export const WORKSPACES = {
     sampleProject: ffdSampleProject,
     emptyProject: () => meshProject('Untitled'),
     defaultTab: 'profiles',
+  },
+  'path-tools': {
+    id: 'path-tools',
+    label: 'Path tools: surface paths and downhill (and drawn paths)',
+    // the path the tools make lands in the Path panel, its speed and orientation keys in theirs
+    families: ['path', 'speed', 'rotation', 'surface'],
+    sampleProject: pathToolsSampleProject,
+    defaultTab: 'surface',
   },
 } as const satisfies Record<string, Workspace>;

@@ -168,3 +168,4 @@ function face(d: number): TriangleMesh {
   for (let i = 0; i < p.length; i += 3) { p[i]! -= meanX; p[i + 1]! -= minY; p[i + 2]! -= meanZ; }
   return head;
 }
+export { terrainHeight, TERRAIN_HALF_M } from './terrain';
