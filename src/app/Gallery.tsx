@@ -1,4 +1,5 @@
-import { createCurve, createFfd, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
+import { sampleMesh, terrainHeight, TERRAIN_HALF_M } from '../document/index';
+import { createCurve, createFfd, downhillPath, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
 import { GALLERY, type GalleryCard } from './routes';
 
 const W = 220, H = 120;
@@ -101,6 +102,42 @@ function Picture({ kind }: { kind: GalleryCard['picture'] }) {
         <svg width={W} height={H} aria-hidden="true">
           <line x1={60} y1={108} x2={60} y2={0} className="pic-ghost" />
           {lines.map((line, i) => <path key={i} d={d(px(line))} className={i === 1 ? 'pic-curve' : 'pic-velocity'} />)}
+        </svg>
+      );
+    }
+    case 'surface': {
+      // the terrain from above (x right, z down the card, squashed as if seen at a slant):
+      // contours of its height by marching squares, and the engine's downhill path of a ball
+      // dropped on the hill at the back right rolling down into the valley
+      const toCard = (x: number, z: number): [number, number] => [110 + 20 * x, 60 + 10.5 * z];
+      const n = 44, h = (i: number, j: number) => terrainHeight(-TERRAIN_HALF_M + (10 * i) / n, -TERRAIN_HALF_M + (10 * j) / n);
+      let contours = '';
+      for (let level = -0.3; level < 2.8; level += 0.3) {
+        for (let i = 0; i < n; i++) {
+          for (let j = 0; j < n; j++) {
+            // the cell's corners in order round it; a crossing on each edge whose ends straddle the level
+            const corners: Array<[number, number]> = [[i, j], [i + 1, j], [i + 1, j + 1], [i, j + 1]];
+            const cuts: Array<[number, number]> = [];
+            for (let k = 0; k < 4; k++) {
+              const [ai, aj] = corners[k]!, [bi, bj] = corners[(k + 1) % 4]!;
+              const a = h(ai, aj) - level, b = h(bi, bj) - level;
+              if ((a < 0) !== (b < 0)) {
+                const t = a / (a - b);
+                cuts.push(toCard(-TERRAIN_HALF_M + (10 * (ai + t * (bi - ai))) / n, -TERRAIN_HALF_M + (10 * (aj + t * (bj - aj))) / n));
+              }
+            }
+            for (let k = 0; k + 1 < cuts.length; k += 2) contours += `M${cuts[k]![0].toFixed(1)},${cuts[k]![1].toFixed(1)}L${cuts[k + 1]![0].toFixed(1)},${cuts[k + 1]![1].toFixed(1)}`;
+          }
+        }
+      }
+      const terrain = sampleMesh('terrain', 1);
+      const down = downhillPath(terrain, [3.2, 3, -2.9]);
+      const path = Float64Array.from({ length: down.length }, (_, i) => (i % 3 === 0 ? toCard(down[i]!, down[i + 2]!)[0] : i % 3 === 1 ? toCard(down[i - 1]!, down[i + 1]!)[1] : 0));
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <path d={contours} className="pic-contour" />
+          <path d={d(path)} className="pic-curve" />
+          <circle cx={path[0]} cy={path[1]} r={4.5} className="pic-key" />
         </svg>
       );
     }

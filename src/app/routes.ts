@@ -29,7 +29,7 @@ export interface GalleryCard {
   /** The route it opens. */
   readonly href: string;
   /** Which picture to draw (drawn in code from the engine: see Gallery.tsx). */
-  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd';
+  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd' | 'surface';
 }
 
 export const GALLERY: readonly GalleryCard[] = [
@@ -47,4 +47,6 @@ export const GALLERY: readonly GalleryCard[] = [
     sentence: 'Taper, twist and bend a whole mesh along an axis (Barr), pull one vertex and let it fade over its neighbours, stack them and key them over time.' },
   { id: 'ffd', title: 'Free-form deformation', picture: 'ffd', href: '#/ffd',
     sentence: 'Drop a lattice round a mesh and drag its control points: the mesh follows smoothly (Sederberg and Parry). Box-select, mirror, key the lattice.' },
+  { id: 'path-tools', title: 'Paths on a surface', picture: 'surface', href: '#/path-tools',
+    sentence: 'Click two vertices for the path across a terrain or a sphere, or drop a ball and watch it roll downhill; then fly the plane along it, riding the surface.' },
 ];
