@@ -59,6 +59,9 @@ test.describe('path tools', () => {
     await expect(page.getByTestId('surface-status')).toContainText('missed the surface');
     await click(page, { x: centre.x - 0.6 * radius, y: centre.y });
     await expect(page.getByTestId('surface-instruction')).toContainText(/vertex \d+ picked/);
+    // the same vertex again is refused, the first stays picked
+    await click(page, { x: centre.x - 0.6 * radius, y: centre.y });
+    await expect(page.getByTestId('surface-status')).toContainText('two different ones');
     await click(page, { x: centre.x + 0.7 * radius, y: centre.y + 0.3 * radius });
     await expect(page.getByTestId('surface-status')).toContainText(/Path across from vertex \d+ to vertex \d+: [\d.]+ units long, \d+ points/);
     await page.getByTestId('view-perspective').click();
@@ -76,8 +79,18 @@ test.describe('path tools', () => {
     }
     expect(new Set(frames).size).toBe(3);
     await shoot(page, '62-path-tools-sphere-riding');
+    // and on play: the picture moves on by itself
+    await page.getByTestId('frame').fill('0');
+    await page.getByTestId('frame').press('Enter');
+    const still = await picture(page);
+    await page.getByTestId('play').click();
+    await expect.poll(() => picture(page)).not.toBe(still);
+    await page.getByTestId('play').click();
+    await expect(page.getByTestId('tab-rotation')).toContainText(/Rotation \([1-9]\d* keys?\)/);
+    // one undo step takes the path keys and the orientation keys back
     await page.keyboard.press('Control+z');
-    await expect(page.getByTestId('surface-use')).toBeEnabled();
+    await expect(page.getByTestId('tab-rotation')).toContainText('Rotation (0 keys)');
+    await expect(page.getByTestId('path-length')).toHaveCount(0);
     expect(errors).toEqual([]);
   });
 
@@ -107,6 +120,7 @@ test.describe('path tools', () => {
     await shoot(page, '64-path-tools-terrain-riding');
     await page.keyboard.press('Control+z');
     await expect(page.getByTestId('path-length')).toHaveText(flown!);
+    await expect(page.getByTestId('tab-rotation')).toContainText('Rotation (0 keys)');
     expect(errors).toEqual([]);
   });
 });
