@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addMesh, downhillFrom, evaluateProject, focusOf, meshFocusOf, pathAcross, pathToolsSampleProject, rideSurfacePath,
-  setPathKind, surfaceNormalAt, surfaceOf, validateProject, type Project, type SurfacePathResult,
+  nearestOnSurface, setPathKind, surfaceNormalAt, surfaceOf, validateProject, type Project, type SurfacePathResult,
 } from '../../src/document/index';
 import { rotateVector } from '../../src/engine/index';
 
@@ -147,5 +147,53 @@ describe('document/surface', () => {
       for (let i = 4; i < down.points.length; i += 3) expect(down.points[i]!).toBeLessThanOrEqual(down.points[i - 3]! + 1e-12);
       expect(down.lengthM).toBeGreaterThan(1);
     });
+  });
+});
+
+describe('document/surface: nearestOnSurface', () => {
+  const small = [surfaceOf({ kind: 'sample', sample: 'terrain', detail: 1 }), surfaceOf({ kind: 'sample', sample: 'sphere', detail: 1 })];
+
+  it('a point on a face is found on it, at distance 0; its normal is that face\'s blend of vertex normals (seeded)', () => {
+    let seed = 7;
+    const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    for (const surface of small) {
+      const { positions: p, indices } = surface.mesh;
+      for (let trial = 0; trial < 30; trial++) {
+        const f = Math.floor(random() * (indices.length / 3));
+        const w = [random() + 0.05, random() + 0.05, random() + 0.05], sum = w[0]! + w[1]! + w[2]!;
+        const point = [0, 1, 2].map((c) => [0, 1, 2].reduce((acc, k) => acc + (w[k]! / sum) * p[3 * indices[3 * f + k]! + c]!, 0));
+        const found = nearestOnSurface(surface, point);
+        expect(found.distanceM).toBeLessThan(1e-9);
+        expect(found.face).toBe(f);
+        const n = surfaceNormalAt(surface, point);
+        const blend = [0, 1, 2].map((c) => [0, 1, 2].reduce((acc, k) => acc + (w[k]! / sum) * surface.normals[3 * indices[3 * f + k]! + c]!, 0));
+        const length = Math.hypot(...blend);
+        for (let c = 0; c < 3; c++) expect(n[c]!).toBeCloseTo(blend[c]! / length, 9);
+      }
+    }
+  });
+
+  it('off the surface (near it and far away) no face is nearer than the one found: against every face sampled (seeded)', () => {
+    let seed = 11;
+    const random = () => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    for (const surface of small) {
+      const { positions: p, indices } = surface.mesh;
+      for (let trial = 0; trial < 20; trial++) {
+        const f = Math.floor(random() * (indices.length / 3));
+        const spread = trial % 5 === 4 ? 30 : 0.8;
+        const point = [0, 1, 2].map((c) => p[3 * indices[3 * f]! + c]! + spread * (random() - 0.5));
+        const found = nearestOnSurface(surface, point);
+        // every face's corners and points between them are at least as far as the nearest point found
+        let sampled = Infinity;
+        for (let g = 0; g < indices.length / 3; g++) {
+          for (let a = 0; a <= 3; a++) for (let b = 0; a + b <= 3; b++) {
+            const q = [0, 1, 2].map((c) => ((3 - a - b) * p[3 * indices[3 * g]! + c]! + a * p[3 * indices[3 * g + 1]! + c]! + b * p[3 * indices[3 * g + 2]! + c]!) / 3);
+            sampled = Math.min(sampled, Math.hypot(q[0]! - point[0]!, q[1]! - point[1]!, q[2]! - point[2]!));
+          }
+        }
+        expect(found.distanceM).toBeLessThanOrEqual(sampled + 1e-12);
+        expect(Math.hypot(...surfaceNormalAt(surface, point))).toBeCloseTo(1, 12);
+      }
+    }
   });
 });

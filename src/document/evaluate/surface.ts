@@ -69,26 +69,95 @@ export function downhillFrom(surface: Surface, start: Vec3, face?: number): Surf
 }
 
 /**
- * The surface normal at `point` (on or near the mesh): the nearest point of the nearest face
- * (Ericson, Real-Time Collision Detection, 5.1.5, by Voronoi regions), and the vertex normals
- * of that face blended by its barycentric coordinates there, made unit length (Phong's
- * normal interpolation, so the normal turns smoothly from face to face as the shading does).
- * Every face is tried: the tools ask for a few dozen keys, not every frame.
+ * The faces bucketed in a uniform grid of cubes (each face in every cube its bounding box
+ * meets), the cube's side twice the mean face's bounding-box size, once per surface: a point
+ * on or near the surface finds its nearest face among a few dozen.
+ */
+interface FaceGrid {
+  readonly cellM: number;
+  readonly cells: Map<number, number[]>;
+}
+
+/** A cube's key: 17 bits an axis (cubes -65 536 to 65 535: a mesh's extent is far fewer of its mean face), 51 bits in all, exact in a double. */
+const cellKey = (i: number, j: number, k: number): number => ((i + 65536) * 131072 + (j + 65536)) * 131072 + (k + 65536);
+
+const faceGrid = memoize((surface: Surface): FaceGrid => {
+  const { positions: p, indices } = surface.mesh;
+  const faces = indices.length / 3;
+  const boxes = new Float64Array(6 * faces);
+  let size = 0;
+  for (let f = 0; f < faces; f++) {
+    for (let c = 0; c < 3; c++) {
+      const a = p[3 * indices[3 * f]! + c]!, b = p[3 * indices[3 * f + 1]! + c]!, d = p[3 * indices[3 * f + 2]! + c]!;
+      boxes[6 * f + c] = Math.min(a, b, d);
+      boxes[6 * f + 3 + c] = Math.max(a, b, d);
+      size += (boxes[6 * f + 3 + c]! - boxes[6 * f + c]!) / (3 * faces);
+    }
+  }
+  const cellM = Math.max(2 * size, 1e-9);
+  const cells = new Map<number, number[]>();
+  for (let f = 0; f < faces; f++) {
+    const lo = [0, 1, 2].map((c) => Math.floor(boxes[6 * f + c]! / cellM)), hi = [0, 1, 2].map((c) => Math.floor(boxes[6 * f + 3 + c]! / cellM));
+    for (let i = lo[0]!; i <= hi[0]!; i++) {
+      for (let j = lo[1]!; j <= hi[1]!; j++) {
+        for (let k = lo[2]!; k <= hi[2]!; k++) {
+          const key = cellKey(i, j, k);
+          const list = cells.get(key);
+          if (list) list.push(f); else cells.set(key, [f]);
+        }
+      }
+    }
+  }
+  return { cellM, cells };
+});
+
+/**
+ * The nearest point of the surface to `point`: its face, its barycentric coordinates there
+ * and its distance (Ericson, Real-Time Collision Detection, 5.1.5: the point's nearest point
+ * on each triangle, by Voronoi regions). The faces are searched in shells of grid cubes round
+ * the point's (faceGrid), outwards until no nearer face can lie further out; a point far off
+ * the mesh falls back to every face.
+ */
+export function nearestOnSurface(surface: Surface, point: ArrayLike<number>): { face: number; barycentric: Float64Array; distanceM: number } {
+  const { positions: p, indices } = surface.mesh;
+  const x = point[0]!, y = point[1]!, z = point[2]!;
+  const { cellM, cells } = faceGrid(surface);
+  let best = Infinity, face = 0;
+  const bary = new Float64Array(3), barycentric = new Float64Array(3);
+  const tryFace = (f: number) => {
+    const d = closestOnTriangle(p, indices[3 * f]!, indices[3 * f + 1]!, indices[3 * f + 2]!, x, y, z, bary);
+    if (d < best) { best = d; face = f; barycentric.set(bary); }
+  };
+  const ci = Math.floor(x / cellM), cj = Math.floor(y / cellM), ck = Math.floor(z / cellM);
+  // shell r holds the cubes at Chebyshev distance r: every point of a cube further out is at least r cubes away
+  for (let r = 0; r <= 8 && !(best <= ((r - 1) * cellM) ** 2); r++) {
+    for (let i = ci - r; i <= ci + r; i++) {
+      for (let j = cj - r; j <= cj + r; j++) {
+        for (let k = ck - r; k <= ck + r; k++) {
+          if (Math.max(Math.abs(i - ci), Math.abs(j - cj), Math.abs(k - ck)) !== r) continue;
+          for (const f of cells.get(cellKey(i, j, k)) ?? []) tryFace(f);
+        }
+      }
+    }
+  }
+  if (!(best <= (8 * cellM) ** 2)) for (let f = 0; f < indices.length / 3; f++) tryFace(f);
+  return { face, barycentric, distanceM: Math.sqrt(best) };
+}
+
+/**
+ * The surface normal at `point` (on or near the mesh): at its nearest point on the surface
+ * (nearestOnSurface), the vertex normals of that face blended by the barycentric coordinates
+ * there, made unit length (Phong's normal interpolation, so the normal turns smoothly from
+ * face to face as the shading does).
  */
 export function surfaceNormalAt(surface: Surface, point: ArrayLike<number>, out = new Float64Array(3)): Float64Array {
-  const { positions: p, indices } = surface.mesh;
+  const { indices } = surface.mesh;
   const n = surface.normals;
-  const x = point[0]!, y = point[1]!, z = point[2]!;
-  let best = Infinity, bestFace = 0;
-  const bary = new Float64Array(3), bestBary = new Float64Array(3);
-  for (let f = 0; f < indices.length / 3; f++) {
-    const d = closestOnTriangle(p, indices[3 * f]!, indices[3 * f + 1]!, indices[3 * f + 2]!, x, y, z, bary);
-    if (d < best) { best = d; bestFace = f; bestBary.set(bary); }
-  }
+  const { face, barycentric } = nearestOnSurface(surface, point);
   out.fill(0);
   for (let k = 0; k < 3; k++) {
-    const v = indices[3 * bestFace + k]!;
-    for (let c = 0; c < 3; c++) out[c]! += bestBary[k]! * n[3 * v + c]!;
+    const v = indices[3 * face + k]!;
+    for (let c = 0; c < 3; c++) out[c]! += barycentric[k]! * n[3 * v + c]!;
   }
   const length = Math.hypot(out[0]!, out[1]!, out[2]!);
   if (length > 0) for (let c = 0; c < 3; c++) out[c]! /= length;
