@@ -21,7 +21,9 @@ const TUBE_FRACTION = 0.0075, BALL_FRACTION = 0.02;
  * from the first picked vertex, a white dot, to the second) or the downhill path from the
  * dropped ball (a white ball where it was dropped, the tube down to where it stops). A click
  * (not a drag: drags orbit) with "Path across" picks the nearest vertex of the face hit, the
- * first then the second; with "Drop a ball" it drops the ball where the ray meets the mesh.
+ * first then the second (Escape lets go of the first); with "Drop a ball" it drops the ball
+ * where the ray meets the mesh. A click that misses, or a path the engine refuses, leaves a
+ * message in the picks (the panel and the hint say it).
  */
 export function surfaceLayer({ scene, session }: LayerContext): PreviewLayer {
   const picks = surfacePicks(session);
@@ -131,6 +133,12 @@ export function surfaceLayer({ scene, session }: LayerContext): PreviewLayer {
   };
   canvas.addEventListener('pointerdown', onPointerDown);
   canvas.addEventListener('pointerup', onPointerUp);
+  // Escape lets go of a first vertex picked (as it clears a selection), and of the last message
+  const onKeyDown = (event: KeyboardEvent) => {
+    const state = picks.getSnapshot();
+    if (event.key === 'Escape' && (state.from !== null || state.message !== null)) picks.set({ from: null, message: null });
+  };
+  window.addEventListener('keydown', onKeyDown);
   const stopPicks = picks.subscribe(() => {
     const state = picks.getSnapshot();
     draw(state.result, state.from);
@@ -163,6 +171,7 @@ export function surfaceLayer({ scene, session }: LayerContext): PreviewLayer {
       stopPicks();
       canvas.removeEventListener('pointerdown', onPointerDown);
       canvas.removeEventListener('pointerup', onPointerUp);
+      window.removeEventListener('keydown', onKeyDown);
       canvas.style.cursor = '';
       scene.scene.remove(mesh, tube, ball, fromMark, toMark);
       geometry.dispose();
