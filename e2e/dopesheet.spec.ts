@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { centerOf, openMeshWorkspace, picture, shoot } from './helpers';
+import { centerOf, openMeshWorkspace, picture, settledPicture, shoot } from './helpers';
 
 const count = (page: Page) => page.getByTestId('dopesheet-count').textContent();
 
@@ -14,7 +14,7 @@ test.describe('dope sheet', () => {
     // the mesh at 2 s is bulged; with the keys moved to 3 s it is only part way there
     await page.getByTestId('frame').fill('48');
     await page.getByTestId('frame').press('Enter');
-    const bulged = await picture(page);
+    const bulged = await settledPicture(page);
     const from = await centerOf(summary);
     const svg = (await page.getByTestId('dopesheet').boundingBox())!;
     // 24 frames later: a quarter of the axis (96 frames) further right

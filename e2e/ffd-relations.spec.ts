@@ -1,6 +1,6 @@
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { openMeshWorkspace, picture, shoot } from './helpers';
+import { openMeshWorkspace, picture, settledPicture, shoot } from './helpers';
 
 const openFfd = (page: Page) => openMeshWorkspace(page, '/#/ffd');
 
@@ -10,24 +10,11 @@ async function downloaded(page: Page): Promise<{ deformers: Record<string, { poi
   return JSON.parse(await readFile((await download.path())!, 'utf8'));
 }
 
-/** The preview once two looks 200 ms apart agree (a new lattice's first drawing done). */
-async function settledPicture(page: Page): Promise<string> {
-  let last = await picture(page);
-  for (let i = 0; i < 20; i++) {
-    await page.waitForTimeout(200);
-    const now = await picture(page);
-    if (now === last) return now;
-    last = now;
-  }
-  return last;
-}
-
 async function atFrame(page: Page, frame: number): Promise<string> {
   await page.getByTestId('frame').fill(String(frame));
   await page.getByTestId('frame').press('Enter');
   await expect(page.getByTestId('frame')).toHaveValue(String(frame));
-  await page.waitForTimeout(150);
-  return picture(page);
+  return settledPicture(page);
 }
 
 test.describe('ffd joins, travel and keyed demos', () => {

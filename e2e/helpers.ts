@@ -131,3 +131,15 @@ export async function openMeshWorkspace(page: Page, route: string): Promise<void
 export async function picture(page: Page): Promise<string> {
   return createHash('sha1').update(await canvasImage(page)).digest('hex');
 }
+
+/** The preview once two looks 200 ms apart agree (a change's drawing done). */
+export async function settledPicture(page: Page): Promise<string> {
+  let last = await picture(page);
+  for (let i = 0; i < 20; i++) {
+    await page.waitForTimeout(200);
+    const now = await picture(page);
+    if (now === last) return now;
+    last = now;
+  }
+  return last;
+}

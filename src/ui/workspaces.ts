@@ -33,9 +33,9 @@ export const WORKSPACES = {
   },
   'path-tools': {
     id: 'path-tools',
-    label: 'Path tools: surface paths and downhill (and drawn paths)',
+    label: 'Path tools: drawn paths, surface paths and downhill',
     // the path the tools make lands in the Path panel, its speed and orientation keys in theirs
-    families: ['path', 'speed', 'rotation', 'surface'],
+    families: ['path', 'smooth', 'speed', 'rotation', 'surface'],
     sampleProject: pathToolsSampleProject,
     defaultTab: 'surface',
   },

@@ -1,7 +1,7 @@
 import { createContext, useCallback, useContext, useSyncExternalStore } from 'react';
 import {
   evaluateProject, focusOf,
-  type EditorSession, type EvaluatedProject, type Focus, type Project, type ProjectStore, type SessionState,
+  type EditorSession, type EvaluatedProject, type Focus, type Project, type ProjectStore, type SessionState, type TrackTarget,
 } from '../../document/index';
 import type { OrthoOverlay } from './orthoOverlay';
 
@@ -30,6 +30,8 @@ export interface EditorContextValue {
   framePoints(evaluated: EvaluatedProject): number[];
   /** The ids of the families on show (a panel offers what only another family can edit when it is there). */
   readonly familyIds: readonly string[];
+  /** A keyed number in words, as the family that owns it names it (else its field). */
+  fieldLabel(project: Project, target: TrackTarget): string;
 }
 
 export const EditorContext = createContext<EditorContextValue | null>(null);

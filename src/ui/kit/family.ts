@@ -1,5 +1,5 @@
 import type { ComponentType } from 'react';
-import type { EvaluatedProject, Project, Selection } from '../../document/index';
+import type { EvaluatedProject, Project, Selection, TrackTarget } from '../../document/index';
 import type { LayerFactory } from '../../preview/layer';
 import type { EditorContextValue } from './editorContext';
 import type { OrthoOverlay } from './orthoOverlay';
@@ -48,4 +48,6 @@ export interface TechniqueFamily {
   deleteSelection?(editor: EditorContextValue, selection: Selection): boolean;
   /** Points the 2D views and the preview should include when they frame the project. */
   framePoints?(evaluated: EvaluatedProject): ArrayLike<number>;
+  /** A keyed number of its records in words (the dope sheet's rows), or undefined when not its own. */
+  fieldLabel?(project: Project, target: TrackTarget): string | undefined;
 }

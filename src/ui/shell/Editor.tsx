@@ -1,7 +1,7 @@
 import { memo, useCallback, useEffect, useMemo, useRef, useState, useSyncExternalStore } from 'react';
 import {
   COPY_REASON_HIDDEN, COPY_REASON_OTHER_TAB, COPY_REASON_THIS_TAB, emptyProject, parseProject, replaceProject, serializeProject, setName,
-  type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type Project, type ProjectStore, type SaveState,
+  type AutosaveConflict, type EditorSession, type EvaluatedProject, type KeptCopy, type Project, type ProjectStore, type SaveState, type TrackTarget,
 } from '../../document/index';
 import { EditorContext, useEditor, useProjectValue, type EditorContextValue, type Notice } from '../kit/editorContext';
 import { download, fileBase } from '../kit/download';
@@ -86,9 +86,16 @@ export function Editor({ store, session, workspace, families, autosave, initialN
   const orthoOverlays = useMemo(() => families.flatMap((f) => f.viewOverlays ?? []), [families]);
   const framePoints = useCallback((evaluated: EvaluatedProject) => families.flatMap((f) => Array.from(f.framePoints?.(evaluated) ?? [])), [families]);
   const familyIds = useMemo(() => families.map((f) => f.id), [families]);
+  const fieldLabel = useCallback((project: Project, target: TrackTarget) => {
+    for (const f of families) {
+      const label = f.fieldLabel?.(project, target);
+      if (label !== undefined) return label;
+    }
+    return target.field;
+  }, [families]);
   const editor: EditorContextValue = useMemo(() => ({
-    store, session, notify: setNotice, reframe, frameRequest, orthoOverlays, framePoints, familyIds,
-  }), [store, session, reframe, frameRequest, orthoOverlays, framePoints, familyIds]);
+    store, session, notify: setNotice, reframe, frameRequest, orthoOverlays, framePoints, familyIds, fieldLabel,
+  }), [store, session, reframe, frameRequest, orthoOverlays, framePoints, familyIds, fieldLabel]);
   useShortcuts(editor, families, active);
 
   return (

@@ -1,4 +1,4 @@
-import type { DeformerKind } from '../../../document/index';
+import type { DeformerKind, Project, TrackTarget } from '../../../document/index';
 
 /** One number of a deformer as the inspector shows it. */
 export interface NumberSpec {
@@ -53,3 +53,20 @@ export const NUMBER_SPECS: Record<DeformerKind, readonly NumberSpec[]> = {
     { field: 'muscleLower', label: 'lower muscle', help: 'How much the lower link swells as the joint bends', step: 0.05, digits: 2, min: 0, max: 1 },
   ],
 };
+
+/** A deformer's keyed number in words: the inspector's label, or a lattice point by its (i, j, k) and axis. */
+export function deformerFieldLabel(project: Project, target: TrackTarget): string | undefined {
+  const record = target.collection === 'deformers' ? project.deformers[target.recordId] : undefined;
+  if (!record) return undefined;
+  const spec = NUMBER_SPECS[record.kind].find((s) => s.field === target.field);
+  if (spec) return spec.label;
+  const [name, index] = target.field.split('.');
+  if (index === undefined) return target.field;
+  const n = Number(index), axis = 'xyz'[n % 3];
+  if (name === 'points' && record.kind === 'lattice') {
+    const [, m, k] = record.divisions;
+    const q = Math.floor(n / 3), kk = q % (k + 1), j = Math.floor(q / (k + 1)) % (m + 1), i = Math.floor(q / ((k + 1) * (m + 1)));
+    return `point (${i}, ${j}, ${kk}) ${axis}`;
+  }
+  return name === 'points' ? `point ${Math.floor(n / 3)} ${axis}` : `${name} ${axis}`;
+}

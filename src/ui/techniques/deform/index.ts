@@ -4,6 +4,7 @@ import { meshLayer } from '../../../preview/layers/mesh';
 import type { TechniqueFamily } from '../../kit/family';
 import { Deform2DPanel } from './Deform2DPanel';
 import { DeformPanel } from './DeformPanel';
+import { deformerFieldLabel } from './fields';
 import { FfdGpuTool } from './FfdGpuTool';
 import { ProfilePanel } from './ProfilePanel';
 import { WarpHint } from './WarpHint';
@@ -23,6 +24,7 @@ export const deformFamily: TechniqueFamily = {
   previewTools: FfdGpuTool,
   previewLegend: 'orange: the selected deformer (drag its arrows; lattice points: click, Shift+click, B)',
   selectionParts: ['deformers'],
+  fieldLabel: deformerFieldLabel,
   shortcuts: [
     { key: 'w', description: 'Warp tool: pick the seed vertex and pull it', run: ({ session }) => session.setTool(session.tool === 'warp' ? 'none' : 'warp') },
   ],

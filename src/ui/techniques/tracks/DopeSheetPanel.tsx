@@ -20,7 +20,7 @@ const ROW_PX = 18, LABEL_PX = 190, RULER_PX = 20;
  * The selection is the panel's, not the project's.
  */
 export function DopeSheetPanel() {
-  const { store, notify } = useEditor();
+  const { store, notify, fieldLabel } = useEditor();
   const project = useProject();
   const playhead = usePlayhead();
   const [holder, [width]] = useElementSize<HTMLDivElement>();
@@ -29,7 +29,7 @@ export function DopeSheetPanel() {
   const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
   const clipboard = useRef<CopiedKey[]>([]);
   const drag = useRef<{ x0: number; base: Project; refs: KeyRef[]; moved: boolean } | null>(null);
-  const rows = trackRows(project);
+  const rows = trackRows(project, fieldLabel);
   const tracks = rows.filter((r): r is Extract<DopeRow, { kind: 'track' }> => r.kind === 'track');
   if (tracks.length === 0) {
     return <EmptyPanel className="dopesheet-panel" label="Dope sheet" text="Nothing is keyed yet: the diamond beside a number keys it at the playhead, and its track shows here." />;

@@ -8,7 +8,6 @@ import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
-import { fieldLabel } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
@@ -31,7 +30,7 @@ function rangeOf(track: TrackDoc, durationSec: number): [number, number] {
  * for the selected keys; Normalize draws every curve in [-1, 1]; Frame all / Frame selected.
  */
 export function GraphEditorPanel() {
-  const { store } = useEditor();
+  const { store, fieldLabel } = useEditor();
   const project = useProject();
   const playhead = usePlayhead();
   const selection = useSession().selection;
@@ -128,7 +127,7 @@ export function GraphEditorPanel() {
               const d = times.map((t, i) => `${i ? 'L' : 'M'}${axis.xOf(t).toFixed(1)} ${yOf(norm(track, values[i]!)).toFixed(1)}`).join('');
               return (
                 <g key={track.id} data-testid={`graph-curve-${track.id}`}>
-                  <path className="graph-curve" d={d} stroke={colour}><title>{fieldLabel(project, track)}</title></path>
+                  <path className="graph-curve" d={d} stroke={colour}><title>{fieldLabel(project, track.target)}</title></path>
                   {track.keys.map((k, i) => {
                     const r = curve.keys[i]!, x = axis.xOf(k.timeSec), y = yOf(norm(track, k.value)), on = isPicked(track.id, k.id);
                     const ref = { trackId: track.id, keyId: k.id };
@@ -147,7 +146,7 @@ export function GraphEditorPanel() {
                       <g key={k.id}>
                         {handles}
                         <rect className={`graph-key${on ? ' selected' : ''}`} x={x - 4} y={y - 4} width={8} height={8} data-testid={`graph-key-${track.id}-${k.id}`}
-                          onPointerDown={(e) => press(e, 'key', ref)}><title>{`${fieldLabel(project, track)}: ${formatNumber(k.value, 4)} at ${formatNumber(k.timeSec * project.fps, 1)} (${k.handleType}, ${k.interpolation})`}</title></rect>
+                          onPointerDown={(e) => press(e, 'key', ref)}><title>{`${fieldLabel(project, track.target)}: ${formatNumber(k.value, 4)} at ${formatNumber(k.timeSec * project.fps, 1)} (${k.handleType}, ${k.interpolation})`}</title></rect>
                       </g>
                     );
                   })}

@@ -1,30 +1,12 @@
-import type { Project, TrackDoc } from '../../../document/index';
-import { NUMBER_SPECS } from '../deform/fields';
+import type { Project, TrackDoc, TrackTarget } from '../../../document/index';
 
 /** A row of the dope sheet: a record's heading, or one of its tracks. */
 export type DopeRow =
   | { readonly kind: 'group'; readonly id: string; readonly label: string; readonly tracks: readonly TrackDoc[] }
   | { readonly kind: 'track'; readonly track: TrackDoc; readonly label: string };
 
-/** The number a track animates, in words: the inspector's label, or a lattice point by its (i, j, k) and axis. */
-export function fieldLabel(project: Project, track: TrackDoc): string {
-  const { collection, recordId, field } = track.target;
-  const record = project[collection][recordId];
-  const spec = record ? NUMBER_SPECS[record.kind].find((s) => s.field === field) : undefined;
-  if (spec) return spec.label;
-  const [name, index] = field.split('.');
-  if (index === undefined) return field;
-  const n = Number(index), axis = 'xyz'[n % 3];
-  if (name === 'points' && record?.kind === 'lattice') {
-    const [, m, k] = record.divisions;
-    const q = Math.floor(n / 3), kk = q % (k + 1), j = Math.floor(q / (k + 1)) % (m + 1), i = Math.floor(q / ((k + 1) * (m + 1)));
-    return `point (${i}, ${j}, ${kk}) ${axis}`;
-  }
-  return name === 'points' ? `point ${Math.floor(n / 3)} ${axis}` : `${name} ${axis}`;
-}
-
 /** The project's tracks grouped by the record they animate (records in id order, tracks in field order). */
-export function trackRows(project: Project): DopeRow[] {
+export function trackRows(project: Project, fieldLabel: (project: Project, target: TrackTarget) => string): DopeRow[] {
   const groups = new Map<string, TrackDoc[]>();
   for (const track of Object.values(project.tracks)) {
     const key = `${track.target.collection}/${track.target.recordId}`;
@@ -41,7 +23,7 @@ export function trackRows(project: Project): DopeRow[] {
       const [na, ia] = order(a.target.field), [nb, ib] = order(b.target.field);
       return na === nb ? ia - ib : na.localeCompare(nb);
     });
-    for (const track of tracks) rows.push({ kind: 'track', track, label: fieldLabel(project, track) });
+    for (const track of tracks) rows.push({ kind: 'track', track, label: fieldLabel(project, track.target) });
   }
   return rows;
 }
