@@ -112,6 +112,8 @@ export { KEY_INTERPOLATIONS, HANDLE_TYPES } from './keyframes/keys';
 export type { KeyInterpolation, HandleType, ScalarKey, ResolvedKey, Handle } from './keyframes/keys';
 export { createVec3Track } from './keyframes/vec3Track';
 export type { Vec3Track, Vec3Key, Vec3Handle } from './keyframes/vec3Track';
+export { createShapeKeys } from './keyframes/shapeKeys';
+export type { ShapeKeys, ShapeKey, ShapeKeysOptions, ShapeTemporal, ShapeClosedStart } from './keyframes/shapeKeys';
 
 // paths: digitized paths smoothed (averaging, the cubic estimate, convolution by exact area
 // weights) and fitted to a few keys; paths across a surface and downhill on it
