@@ -114,6 +114,8 @@ export { createVec3Track } from './keyframes/vec3Track';
 export type { Vec3Track, Vec3Key, Vec3Handle } from './keyframes/vec3Track';
 export { createShapeKeys } from './keyframes/shapeKeys';
 export type { ShapeKeys, ShapeKey, ShapeKeysOptions, ShapeTemporal, ShapeClosedStart } from './keyframes/shapeKeys';
+export { trackToGltfSampler, tracksToCsv } from './keyframes/export';
+export type { GltfSampler, CsvColumn } from './keyframes/export';
 
 // paths: digitized paths smoothed (averaging, the cubic estimate, convolution by exact area
 // weights) and fitted to a few keys; paths across a surface and downhill on it
