@@ -4,12 +4,13 @@
  * three's own 2D Bezier interpolant, given the same control points) on a scene of Object3Ds,
  * per track and sample. The curves are checked to be the same first (a NO fails the run and
  * skips the timing); times are medians of interleaved rounds after warm-up
- * (harness.compareMany). Goals are reported, never asserted.
+ * (harness.compareMany). Goals are reported, never asserted. Section 14 times createShapeKeys.at
+ * (information, no goal).
  */
 import {
   AnimationClip, AnimationMixer, InterpolateBezier, NumberKeyframeTrack, Object3D, type Interpolant,
 } from 'three';
-import { createTrack, type ScalarKey, type Track } from '../src/engine/index';
+import { createShapeKeys, createTrack, type ScalarKey, type Track } from '../src/engine/index';
 import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed, met } from './harness';
 
 const TRACKS = 64;
@@ -215,6 +216,43 @@ function constructionTable(random: Random): void {
 }
 
 // ---------------------------------------------------------------------------------------------
+// 14. Shape keys
+
+/** A closed outline of `count` points: an egg (e = 0) flattening into a splat (e = 1), wobbled by `random`. */
+function outline(random: Random, count: number, e: number): number[][] {
+  return Array.from({ length: count }, (_, i) => {
+    const a = (2 * Math.PI * i) / count, r = 1 + 0.05 * random();
+    return [r * Math.cos(a) * (1 + 1.5 * e), r * Math.sin(a) * (1.3 - e) * (Math.sin(a) > 0 ? 1 : 0.8)];
+  });
+}
+
+function shapeKeysTable(random: Random): void {
+  const rows: string[][] = [];
+  for (const samples of [64, 256, 1024]) {
+    for (const temporal of ['linear', 'catmull-rom'] as const) {
+      // four closed keys of different point counts, the egg to the splat, drawn from different starts
+      const keys = [0, 1, 2, 3].map((k) => ({ time: 0.4 * k, closed: true, points: outline(random, 40 + 17 * k, k / 3) }));
+      const shapes = createShapeKeys(keys, { samples, temporal });
+      const out = new Float64Array(3 * samples);
+      const frameTimes = Float64Array.from({ length: FRAMES }, (_, f) => (f / FRAMES) * 1.2);
+      const [at] = compareMany([{ ops: FRAMES, run: () => {
+        let acc = 0;
+        for (let f = 0; f < FRAMES; f++) acc += shapes.at(frameTimes[f]!, out)[0]!;
+        return acc;
+      } }], { warmupMs: 100, roundMs: 25, rounds: 7 });
+      const [build] = compareMany([{ ops: 1, run: () => createShapeKeys(keys, { samples, temporal }).samples }], { warmupMs: 50, roundMs: 25, rounds: 5 });
+      rows.push([String(samples), temporal, ns(at!), ns(at! / samples), ns(build!)]);
+    }
+  }
+  printGrid('14. Shape keys (information): createShapeKeys(4 closed keys).at(t, out), in playback order', [
+    'samples', 'temporal', 'per at()', 'per point', 'construction',
+  ], rows, [
+    `${FRAMES} frames over the keys; at() writes 3 numbers a point into a given out (2 key curves read for linear, 2 curves and 2 tangent sets for catmull-rom).`,
+    "construction resamples every key by arc length and aligns each closed key's start and direction to the key before (O(samples^2) a key).",
+  ]);
+}
+
+// ---------------------------------------------------------------------------------------------
 
 export function keyframesBench(): void {
   const started = performance.now();
@@ -228,5 +266,6 @@ export function keyframesBench(): void {
   }
   timeTable(scenes, mulberry32(32));
   constructionTable(mulberry32(33));
+  shapeKeysTable(mulberry32(34));
   console.log(`\nkeyframes section done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
