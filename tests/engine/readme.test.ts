@@ -3,7 +3,7 @@ import { describe, expect, it } from 'vitest';
 import {
   arcLength, createCameraPath, createCurve, createKeyedRotation, easeSine, createPathMotion, createQuaternionSpline, easeSinePiecewise,
   parameterizeByArcLength, quatFromEuler, rotationAngle, createGlobalDeformation, vertexNormals, createLattice, createFfd,
-  smoothCubic, fitPathKeys, createMeshAdjacency, surfacePath, downhillPath,
+  smoothCubic, fitPathKeys, createMeshAdjacency, surfacePath, downhillPath, createShapeKeys, createTrack, trackToGltfSampler,
 } from 'inbetween/engine';
 import { sampleMesh } from 'inbetween/document';
 
@@ -85,6 +85,28 @@ describe('engine (README example)', () => {
         if (deformed[k]! > mesh.positions[k]!) moved++;
       }
       expect(moved).toBeGreaterThan(0);
+    });
+  });
+
+  describe('keyframes', () => {
+    it('runs the README shape keys and export example as written', () => {
+      const egg = Array.from({ length: 24 }, (_, i) => [Math.cos(i * Math.PI / 12), 1.3 * Math.sin(i * Math.PI / 12)]);
+      const splat = Array.from({ length: 40 }, (_, i) => [2.5 * Math.cos(i * Math.PI / 20), 0.3 * Math.sin(i * Math.PI / 20)]);
+      const shapes = createShapeKeys([
+        { time: 0, points: egg, closed: true },
+        { time: 0.5, points: splat, closed: true },
+      ], { samples: 64, temporal: 'catmull-rom' });
+      const outline = shapes.at(0.25, new Float64Array(3 * 64));
+      const sampler = trackToGltfSampler(createTrack([{ time: 0, value: 0 }, { time: 1, value: 2 }]), 30);
+      expect(sampler.interpolation).toBe('CUBICSPLINE');
+      expect(outline).toHaveLength(192);
+      // with two keys Catmull-Rom is linear in time: midway is the average of the two key outlines
+      const a = shapes.at(0), b = shapes.at(0.5);
+      for (let i = 0; i < 192; i++) expect(outline[i]).toBeCloseTo((a[i]! + b[i]!) / 2, 12);
+      // the egg's width 2 (x in [-1, 1]) and the splat's 5: the in-between is wider than the egg, narrower than the splat
+      const width = (c: Float64Array) => Math.max(...c.filter((_, i) => i % 3 === 0)) - Math.min(...c.filter((_, i) => i % 3 === 0));
+      expect(width(outline)).toBeGreaterThan(2);
+      expect(width(outline)).toBeLessThan(5);
     });
   });
 
