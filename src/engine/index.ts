@@ -113,7 +113,7 @@ export type { KeyInterpolation, HandleType, ScalarKey, ResolvedKey, Handle } fro
 export { createVec3Track } from './keyframes/vec3Track';
 export type { Vec3Track, Vec3Key, Vec3Handle } from './keyframes/vec3Track';
 export { createShapeKeys } from './keyframes/shapeKeys';
-export type { ShapeKeys, ShapeKey, ShapeKeysOptions, ShapeTemporal, ShapeClosedStart } from './keyframes/shapeKeys';
+export type { ShapeKeys, ShapeKey, ShapeKeysOptions, ShapeTemporal, ShapeClosedStart, ShapeKeyCurve } from './keyframes/shapeKeys';
 export { trackToGltfSampler, tracksToCsv } from './keyframes/export';
 export type { GltfSampler, CsvColumn } from './keyframes/export';
 

@@ -1,3 +1,5 @@
+import { parameterizeByArcLength } from '../arclength/parameterize';
+import { createCatmullRom } from '../curves/catmullRom';
 import { InvalidInputError } from '../errors';
 import { requireInteger, type Vec3Like } from '../validate';
 
@@ -9,6 +11,8 @@ export interface ShapeKey {
 }
 
 export type ShapeTemporal = 'linear' | 'catmull-rom';
+/** What curve a key's points make: the polyline through them, or the centripetal Catmull-Rom (DESIGN.md's wording). */
+export type ShapeKeyCurve = 'polyline' | 'centripetal';
 /** How a closed key curve's start point and direction are chosen (see createShapeKeys). */
 export type ShapeClosedStart = 'aligned' | 'first-point';
 
@@ -19,6 +23,8 @@ export interface ShapeKeysOptions {
   temporal?: ShapeTemporal;
   /** Closed curves only; default 'aligned'. */
   closedStart?: ShapeClosedStart;
+  /** Default 'polyline'. */
+  keyCurve?: ShapeKeyCurve;
 }
 
 export interface ShapeKeys {
@@ -49,7 +55,9 @@ const MAX_SAMPLES = 1_000_000;
  * Curve-to-curve keys, the chapter's time-space patches ("Keyframing curves": interpolate
  * in one dimension spatially, along each key curve, and in the other temporally): each key
  * curve is the polyline through its points (closed: with the edge from the last point back
- * to the first); key curves may have any point counts. They are put in correspondence by
+ * to the first), or with keyCurve 'centripetal' the centripetal Catmull-Rom through them
+ * (createCatmullRom, measured by parameterizeByArcLength's adaptive Gauss, 1e-10 relative);
+ * key curves may have any point counts. They are put in correspondence by
  * normalized arc length: point j of every key sits at s_j = j / (samples - 1) of its
  * curve's length from the first point (closed: j / samples from the start, so the start is
  * not repeated), linear along the edge it falls on. Each corresponding point then follows
@@ -94,6 +102,10 @@ export function createShapeKeys(keys: ReadonlyArray<ShapeKey>, options: ShapeKey
   if (closedStart !== 'aligned' && closedStart !== 'first-point') {
     throw new InvalidInputError('closedStart', `must be 'aligned' or 'first-point', got ${String(closedStart)}`);
   }
+  const keyCurve = options.keyCurve ?? 'polyline';
+  if (keyCurve !== 'polyline' && keyCurve !== 'centripetal') {
+    throw new InvalidInputError('keyCurve', `must be 'polyline' or 'centripetal', got ${String(keyCurve)}`);
+  }
   const n = keys.length;
   const times = new Float64Array(n);
   const curves: Float64Array[] = [];
@@ -130,6 +142,7 @@ export function createShapeKeys(keys: ReadonlyArray<ShapeKey>, options: ShapeKey
     if (!resampleByArcLength(target, curves[k]!, closed, samples)) {
       throw new InvalidInputError(`keys[${k}].points`, 'make a curve of length 0 (or one whose length overflows a double)', 'zero-length');
     }
+    if (keyCurve === 'centripetal') resampleCentripetal(target, curves[k]!, closed, samples, `keys[${k}].points`);
     if (closed && closedStart === 'aligned' && k > 0) alignClosed(target, keyCurves.subarray((k - 1) * stride, k * stride), samples);
   }
   const tangents = temporal === 'catmull-rom' ? catmullRomTangents(keyCurves, times, stride) : null;
@@ -184,6 +197,28 @@ export function resampleByArcLength(out: Float64Array, p: Float64Array, closed: 
   }
   if (!closed) for (let d = 0; d < 3; d++) out[3 * (samples - 1) + d] = p[3 * (count - 1) + d]!;
   return true;
+}
+
+/**
+ * resampleByArcLength on the centripetal Catmull-Rom through the points of `p` (the
+ * polyline's length already checked > 0, so the curve's is too): point j at
+ * u(s_j L), u(s) by parameterizeByArcLength; open, the end points are the first and last
+ * points exactly.
+ */
+function resampleCentripetal(out: Float64Array, p: Float64Array, closed: boolean, samples: number, field: string): void {
+  const points = Array.from({ length: p.length / 3 }, (_, i) => p.subarray(3 * i, 3 * i + 3));
+  let curve, byLength;
+  try {
+    curve = createCatmullRom({ kind: 'catmull-rom', points, parameterization: 'centripetal', closed });
+    byLength = parameterizeByArcLength(curve);
+  } catch (e) {
+    if (e instanceof InvalidInputError) throw new InvalidInputError(field, `make no measurable centripetal curve (${e.message})`, e.code, e.details);
+    throw e;
+  }
+  const divisions = closed ? samples : samples - 1, point = new Float64Array(3);
+  for (let j = 0; j < samples; j++) out.set(curve.point(byLength.parameterAt((j / divisions) * byLength.length), point), 3 * j);
+  if (!closed) out.set(p.subarray(p.length - 3), 3 * (samples - 1));
+  out.set(p.subarray(0, 3), 0);
 }
 
 function edgeLength(p: Float64Array, a: number, b: number): number {

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { createShapeKeys, createTrack, type ShapeKey } from '../../../src/engine/index';
+import { createCurve, createShapeKeys, createTrack, type ShapeKey } from '../../../src/engine/index';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { seeded } from '../../helpers/seeded';
 
@@ -170,6 +170,20 @@ describe('keyframes/shapeKeys', () => {
       expect(pointOf(given.at(1), 0)).toEqual([4, 1, 0]);
     });
 
+    it("resamples the centripetal Catmull-Rom through a key's points by its arc length (keyCurve)", () => {
+      // the test's own: the engine's curve (createCurve) as a polyline of 20 000 chords, resampled as above;
+      // chords of length h on curvature k sit within k h^2 / 8 of the curve (about 1e-8 here)
+      const open: P[] = [[0, 0, 0], [1, 2, 0], [3, 1, 1], [4, 3, 0]];
+      const closed: P[] = [[0, 0, 0], [2, 0, 0], [2, 1, 0], [1, 3, 0], [0, 1, 0]];
+      for (const [points, isClosed] of [[open, false], [closed, true]] as const) {
+        const shapes = createShapeKeys([{ time: 0, points, closed: isClosed }, { time: 1, points: points.map(([x, y, z]) => [2 * x!, y!, z!]), closed: isClosed }],
+          { samples: 33, keyCurve: 'centripetal', closedStart: 'first-point' });
+        const curve = createCurve({ kind: 'catmull-rom', points, parameterization: 'centripetal', closed: isClosed });
+        const dense = Array.from({ length: 20001 }, (_, i) => Array.from(curve.point(i / 20000)));
+        expectCurve(shapes.at(0), referenceResample(dense, false, isClosed ? 34 : 33).slice(0, 33), 1e-6);
+      }
+    });
+
     it('finds the same curves by bisection as in playback order', () => {
       const keys: ShapeKey[] = [0, 1, 2, 3, 4, 5].map((time) => ({ time, points: [[0, time], [1 + time, 0], [2, 2 * time]] }));
       const shapes = createShapeKeys(keys, { temporal: 'catmull-rom' });
@@ -250,6 +264,7 @@ describe('keyframes/shapeKeys', () => {
         expectInvalidInput(() => createShapeKeys([{ time: 0, points: line }, { time: 1, points: line }], { samples: 2.5 }), 'samples');
         expectInvalidInput(() => createShapeKeys([{ time: 0, points: line }, { time: 1, points: line }], { temporal: 'cubic' as never }), 'temporal');
         expectInvalidInput(() => createShapeKeys([{ time: 0, points: line }, { time: 1, points: line }], { closedStart: 'x' as never }), 'closedStart');
+        expectInvalidInput(() => createShapeKeys([{ time: 0, points: line }, { time: 1, points: line }], { keyCurve: 'bezier' as never }), 'keyCurve');
         const shapes = createShapeKeys([{ time: 0, points: line }, { time: 1, points: line }]);
         expectInvalidInput(() => shapes.at(NaN), 'time');
         expectInvalidInput(() => shapes.at(0.5, new Float64Array(5)), 'out');
