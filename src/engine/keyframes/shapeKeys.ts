@@ -225,28 +225,42 @@ function edgeLength(p: Float64Array, a: number, b: number): number {
   return Math.hypot(p[3 * b]! - p[3 * a]!, p[3 * b + 1]! - p[3 * a + 1]!, p[3 * b + 2]! - p[3 * a + 2]!);
 }
 
+/** Samples up to which alignClosed tries every start against every point; beyond, every stride-th. */
+const ALIGN_EXACT = 2048;
+
 /**
  * Rotates (and reverses if that fits better) the closed resampled curve q in place so that
- * it best matches `previous`, centroids removed (createShapeKeys, 'aligned'): O(samples^2)
- * once per key at construction. Reversed, sample j is q[(shift - j) mod samples], still at
+ * it best matches `previous`, centroids removed (createShapeKeys, 'aligned'), once per key
+ * at construction: every start against every point up to 2048 samples (O(samples^2));
+ * beyond, with stride = ceil(samples / 2048), the starts and points at multiples of the
+ * stride, then every start within a stride of the best, still on those points (about
+ * 12 million terms at most). Reversed, sample j is q[(shift - j) mod samples], still at
  * arc length j / samples from the start, the other way round. Ties keep the smaller shift,
  * forward first, so curves already matched stay as given.
  */
 function alignClosed(q: Float64Array, previous: Float64Array, samples: number): void {
   const cq = centroid(q, samples), cp = centroid(previous, samples);
+  const stride = Math.ceil(samples / ALIGN_EXACT);
   let best = Infinity, bestShift = 0, bestReversed = false;
-  for (const reversed of [false, true]) {
-    for (let shift = 0; shift < samples; shift++) {
-      let cost = 0;
-      for (let j = 0; j < samples && cost < best; j++) {
-        const i = 3 * (reversed ? (shift - j + samples) % samples : (shift + j) % samples);
-        for (let d = 0; d < 3; d++) {
-          const r = q[i + d]! - cq[d]! - (previous[3 * j + d]! - cp[d]!);
-          cost += r * r;
-        }
+  const cost = (shift: number, reversed: boolean): number => {
+    let sum = 0;
+    for (let j = 0; j < samples && sum < best; j += stride) {
+      const i = 3 * (reversed ? (shift - j + samples) % samples : (shift + j) % samples);
+      for (let d = 0; d < 3; d++) {
+        const r = q[i + d]! - cq[d]! - (previous[3 * j + d]! - cp[d]!);
+        sum += r * r;
       }
-      if (cost < best) [best, bestShift, bestReversed] = [cost, shift, reversed];
     }
+    return sum;
+  };
+  const consider = (shift: number, reversed: boolean): void => {
+    const c = cost(shift, reversed);
+    if (c < best) [best, bestShift, bestReversed] = [c, shift, reversed];
+  };
+  for (const reversed of [false, true]) for (let shift = 0; shift < samples; shift += stride) consider(shift, reversed);
+  if (stride > 1) {
+    const around = bestShift, reversed = bestReversed;
+    for (let r = -stride + 1; r < stride; r++) if (r !== 0) consider((around + r + samples) % samples, reversed);
   }
   if (bestShift === 0 && !bestReversed) return;
   const copy = q.slice();

@@ -170,6 +170,18 @@ describe('keyframes/shapeKeys', () => {
       expect(pointOf(given.at(1), 0)).toEqual([4, 1, 0]);
     });
 
+    it('aligns closed keys of many samples too (beyond 2048, on every third point for 4100)', () => {
+      // ceil(4100 / 2048) = 3: starts at multiples of 3 first, then every start within 3 of the best; the
+      // second square runs (6,1), (6,-1), (4,-1), (4,1): the first's start (-1,-1) matches (4,-1), sample
+      // 2 * 4100 / 4 = 2050, not a multiple of 3
+      const first = square(1, [0, 0]), second = [[6, 1], [6, -1], [4, -1], [4, 1]];
+      const shapes = createShapeKeys([{ time: 0, points: first, closed: true }, { time: 1, points: second, closed: true }], { samples: 4100 });
+      const a = shapes.at(0), b = shapes.at(1);
+      let worst = 0;
+      for (let i = 0; i < a.length; i++) worst = Math.max(worst, Math.abs(b[i]! - a[i]! - (i % 3 === 0 ? 5 : 0)));
+      expect(worst).toBeLessThan(1e-12);
+    });
+
     it("resamples the centripetal Catmull-Rom through a key's points by its arc length (keyCurve)", () => {
       // the test's own: the engine's curve (createCurve) as a polyline of 20 000 chords, resampled as above;
       // chords of length h on curvature k sit within k h^2 / 8 of the curve (about 1e-8 here)
