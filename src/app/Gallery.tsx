@@ -1,4 +1,4 @@
-import { sampleMesh, terrainHeight, TERRAIN_HALF_M } from '../document/index';
+import { eggSplatProject, evaluateShape, sampleMesh, terrainHeight, TERRAIN_HALF_M } from '../document/index';
 import { createCurve, createFfd, downhillPath, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
 import { GALLERY, type GalleryCard } from './routes';
 
@@ -138,6 +138,23 @@ function Picture({ kind }: { kind: GalleryCard['picture'] }) {
           <path d={contours} className="pic-contour" />
           <path d={d(path)} className="pic-curve" />
           <circle cx={path[0]} cy={path[1]} r={4.5} className="pic-key" />
+        </svg>
+      );
+    }
+    case 'shapes': {
+      // the egg splat's in-betweens as onion skin: the engine's shape keys every other frame, the floor under them
+      const shape = Object.values(eggSplatProject().shapes)[0]!;
+      const evaluated = evaluateShape(shape);
+      const frames = Array.from({ length: 15 }, (_, i) => evaluated.at((1.2 * i) / 14)!);
+      const toCard = (p: Float64Array) => {
+        const out = new Float64Array((p.length / 2) * 3 + 3);
+        for (let i = 0; i <= p.length / 2; i++) { const j = i % (p.length / 2); out.set([110 + 22 * p[2 * j]!, 108 - 22 * p[2 * j + 1]!, 0], 3 * i); }
+        return out;
+      };
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          <line x1={10} x2={210} y1={108} y2={108} className="pic-ghost" />
+          {frames.map((p, i) => <path key={i} d={d(toCard(p))} className={i === 10 ? 'pic-curve' : 'pic-ghost'} />)}
         </svg>
       );
     }

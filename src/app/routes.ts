@@ -29,7 +29,7 @@ export interface GalleryCard {
   /** The route it opens. */
   readonly href: string;
   /** Which picture to draw (drawn in code from the engine: see Gallery.tsx). */
-  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd' | 'surface';
+  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd' | 'shapes' | 'surface';
 }
 
 export const GALLERY: readonly GalleryCard[] = [
@@ -49,4 +49,6 @@ export const GALLERY: readonly GalleryCard[] = [
     sentence: 'Drop a lattice round a mesh and drag its control points: the mesh follows smoothly (Sederberg and Parry). Box-select, mirror, key the lattice.' },
   { id: 'path-tools', title: 'Paths on a surface', picture: 'surface', href: '#/path-tools',
     sentence: 'Click two vertices for the path across a terrain or a sphere, or drop a ball and watch it roll downhill; then fly the plane along it, riding the surface.' },
+  { id: 'timeline', title: 'Shape keys and tracks', picture: 'shapes', href: '#/timeline',
+    sentence: 'Outlines drawn at key times, any number of points each, in-between by arc length (an egg splats); every keyed number in a dope sheet and a graph editor.' },
 ];

@@ -14,3 +14,4 @@ export * from './meshes/samples';
 export * from './deformSample';
 export * from './meshes/obj';
 export * from './pathToolsSample';
+export * from './shapeSample';

@@ -1,4 +1,4 @@
-import { deformSampleProject, ffdSampleProject, meshProject, pathToolsSampleProject, sampleProject } from '../document/index';
+import { deformSampleProject, eggSplatProject, ffdSampleProject, meshProject, pathToolsSampleProject, sampleProject } from '../document/index';
 import type { Workspace } from './shell/workspace';
 
 /**
@@ -38,5 +38,13 @@ export const WORKSPACES = {
     families: ['path', 'smooth', 'speed', 'rotation', 'surface'],
     sampleProject: pathToolsSampleProject,
     defaultTab: 'surface',
+  },
+  timeline: {
+    id: 'timeline',
+    label: 'Keyframes: shape keys, the dope sheet and the graph editor',
+    families: ['shapes', 'tracks'],
+    sampleProject: eggSplatProject,
+    emptyProject: () => ({ ...eggSplatProject(), name: 'Untitled', shapes: {} }),
+    defaultTab: 'dopesheet',
   },
 } as const satisfies Record<string, Workspace>;

@@ -12,3 +12,4 @@ export * from './stroke';
 export * from './dopesheet';
 export * from './graph';
 export * from './surface';
+export * from './shape';

@@ -13,3 +13,4 @@ export { deformerAt, deformerOwnAt, joinFollowers } from './deformerAt';
 export { engineLattice, isJoined, type JoinedLatticeDoc } from './joined';
 export * from './stroke';
 export * from './surface';
+export * from './shape';

@@ -8,5 +8,6 @@ export * from './mesh';
 export * from './deformer';
 export * from './track';
 export * from './stroke';
+export * from './shape';
 export * from './fields';
 export * from './project';

@@ -5,6 +5,7 @@ import { meshSchema } from './mesh';
 import { finite, idSchema, recordsOf } from './common';
 import { objectSchema } from './object';
 import { pathSchema } from './path';
+import { shapeSchema } from './shape';
 import { strokeSchema } from './stroke';
 import { trackSchema } from './track';
 import { fieldValue } from './fields';
@@ -33,6 +34,8 @@ export const projectSchema = z.object({
   tracks: recordsOf(trackSchema),
   /** Paths drawn by hand, as drawn (their paths hold the keys fitted to them). */
   strokes: recordsOf(strokeSchema),
+  /** 2D shapes keyed as outlines (curve-to-curve keys). */
+  shapes: recordsOf(shapeSchema),
   lattices: reserved,
   morphs: reserved,
 }).superRefine((project, ctx) => {
