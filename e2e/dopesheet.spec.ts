@@ -1,3 +1,4 @@
+import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
 import { centerOf, openMeshWorkspace, picture, settledPicture, shoot } from './helpers';
 
@@ -49,5 +50,15 @@ test.describe('dope sheet', () => {
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
     await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 128 keys');
+    // exported as a three.js AnimationClip, played back by AnimationMixer as the engine has it; and as CSV
+    const [clip] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clip-tracks').click()]);
+    expect(clip.suggestedFilename()).toMatch(/\.clip\.json$/);
+    await expect(page.getByTestId('tracks-export-check')).toContainText('plays it as the engine');
+    const [csv] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv-tracks').click()]);
+    const rows = (await readFile((await csv.path())!, 'utf8')).trim().split('\n');
+    // a header and a row a frame, 0 to 96: the time and 64 tracks (the header's names are quoted: they hold commas)
+    expect(rows).toHaveLength(98);
+    expect(rows[1]!.split(',')).toHaveLength(65);
+    expect(rows[0]).toContain('"Bulge point (0, 1, 0) x"');
   });
 });

@@ -9,6 +9,7 @@ import { NumberField } from '../../kit/NumberField';
 import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { trackRows, type DopeRow } from './rows';
+import { TrackExport } from './TrackExport';
 
 const ROW_PX = 18, LABEL_PX = 190, RULER_PX = 20;
 
@@ -133,6 +134,7 @@ export function DopeSheetPanel() {
         <button type="button" data-testid="dopesheet-paste" onClick={paste} title="Paste at the playhead (Ctrl+V)">Paste</button>
         <NumberField label="scale ×" value={factor} step={0.1} digits={2} min={0.01} testId="dopesheet-factor" onChange={(v) => (v > 0 ? setFactor(v) : 'must be positive')} />
         <button type="button" data-testid="dopesheet-scale" disabled={!live.length} onClick={scale} title="Scale the selected keys in time about the playhead">Scale about playhead</button>
+        <TrackExport project={project} />
       </header>
       <div className="dopesheet" ref={holder}>
         {width > 0 && (
