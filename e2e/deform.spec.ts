@@ -81,6 +81,13 @@ test.describe('deform', () => {
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
     await expect(key).toHaveAttribute('data-state', 'static');
+    // I with the pointer over a field keys it there, as in Blender (the field itself not focused)
+    await page.getByTestId('frame').press('Tab');
+    await page.getByTestId('key-scaleMin').hover();
+    await page.keyboard.press('i');
+    await expect(page.getByTestId('key-scaleMin')).toHaveAttribute('data-state', 'key');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('key-scaleMin')).toHaveAttribute('data-state', 'static');
   });
 
   test('the bend\'s region is two planes in the preview; dragging one moves yMax, one undo step', async ({ page }) => {

@@ -1,7 +1,18 @@
+import { useEffect, useRef } from 'react';
 import {
   keyField, removeTrackKey, stopAnimating, trackOf, TRACK_KEY_MERGE_SEC, type TrackTarget,
 } from '../../document/index';
 import { useEditor, usePlayhead, useProject } from './editorContext';
+
+/** What I keys now: the field the pointer is over (beside its key button), as Blender's I over a field; null over none. */
+let hoveredKeyer: (() => void) | null = null;
+
+/** Keys the field under the pointer at the playhead; false when the pointer is over no keyable field. */
+export function keyHoveredField(): boolean {
+  if (!hoveredKeyer) return false;
+  hoveredKeyer();
+  return true;
+}
 import { formatNumber } from './format';
 
 /**
@@ -9,7 +20,7 @@ import { formatNumber } from './format';
  * keyframe dot in one): hollow when the number is not animated, half when it is animated but
  * has no key at the playhead, filled on a key. A click keys the number at the playhead, or
  * takes the key there away; Shift+click stops animating it (the track goes, the number keeps
- * the value it has now).
+ * the value it has now). I with the pointer over the field keys it, as in Blender.
  */
 export function KeyButton({ target, value, label, testId }: { target: TrackTarget; value: number; label: string; testId?: string }) {
   const { store } = useEditor();
@@ -24,6 +35,20 @@ export function KeyButton({ target, value, label, testId }: { target: TrackTarge
     : state === 'animated'
       ? `${label} is animated (${track!.keys.length} ${track!.keys.length === 1 ? 'key' : 'keys'}): click to key it at frame ${frame}; Shift+click stops animating it`
       : `Key ${label} at frame ${frame} (it then changes over time)`;
+  // I over the field (the key button's row) keys it at the playhead
+  const button = useRef<HTMLButtonElement>(null);
+  const keyNow = useRef(() => {});
+  keyNow.current = () => store.apply(`Key ${label} at frame ${frame}`, (p) => keyField(p, target, playhead, value).project);
+  useEffect(() => {
+    const field = button.current?.parentElement;
+    if (!field) return;
+    const keyer = () => keyNow.current();
+    const enter = () => { hoveredKeyer = keyer; };
+    const leave = () => { if (hoveredKeyer === keyer) hoveredKeyer = null; };
+    field.addEventListener('pointerenter', enter);
+    field.addEventListener('pointerleave', leave);
+    return () => { leave(); field.removeEventListener('pointerenter', enter); field.removeEventListener('pointerleave', leave); };
+  }, []);
   const onClick = (shift: boolean) => {
     if (track && shift) {
       store.apply(`Stop animating ${label}`, (p) => stopAnimating(p, track.id, value));
@@ -34,7 +59,7 @@ export function KeyButton({ target, value, label, testId }: { target: TrackTarge
     }
   };
   return (
-    <button type="button" className={`key-button ${state}`} title={title} aria-label={title} data-testid={testId} data-state={state}
+    <button ref={button} type="button" className={`key-button ${state}`} title={title} aria-label={title} data-testid={testId} data-state={state}
       onClick={(event) => onClick(event.shiftKey)}>
       <svg width="12" height="12" viewBox="0 0 12 12" aria-hidden="true">
         <path d="M6 1 L11 6 L6 11 L1 6 Z" className="key-outline" />

@@ -1,5 +1,6 @@
 import { useEffect, type RefObject } from 'react';
 import { goToTime, type EditorContextValue } from '../kit/editorContext';
+import { keyHoveredField } from '../kit/KeyButton';
 import type { TechniqueFamily } from '../kit/family';
 import { keyBelongsToControl } from './keyboard';
 import { togglePlay } from './usePlayback';
@@ -7,7 +8,8 @@ import { togglePlay } from './usePlayback';
 /**
  * The editor's keys: Ctrl+Z / Ctrl+Shift+Z (or Ctrl+Y) undo and redo, Delete removes the
  * selection (its family says how), Space plays, Home / End and the arrows move in time
- * (Shift: ten frames), Escape cancels a drag or clears the selection; then each family's
+ * (Shift: ten frames), Escape cancels a drag or clears the selection, I over a keyable field
+ * keys it at the playhead; then each family's
  * own keys. `active` says whether the editor has the keyboard (embedded: after a click in it).
  */
 export function useShortcuts(editor: EditorContextValue, families: readonly TechniqueFamily[], active: RefObject<boolean>): void {
@@ -47,6 +49,8 @@ export function useShortcuts(editor: EditorContextValue, families: readonly Tech
       } else if (event.key === 'Escape') {
         if (store.inGesture) store.cancelGesture();
         else session.select(null);
+      } else if (!mod && !event.altKey && key === 'i' && keyHoveredField()) {
+        event.preventDefault();
       } else if (!mod && !event.altKey) {
         for (const family of families) {
           const shortcut = family.shortcuts?.find((s) => s.key === key);
