@@ -1,5 +1,6 @@
 import { parameterizeByArcLength } from '../arclength/parameterize';
 import { createCatmullRom } from '../curves/catmullRom';
+import { SegmentCursor } from './segmentCursor';
 import { InvalidInputError } from '../errors';
 import { requireInteger, type Vec3Like } from '../validate';
 
@@ -301,8 +302,8 @@ class TimeSpacePatch implements ShapeKeys {
   readonly endTime: number;
   private readonly stride: number;
   private readonly lastSegment: number;
-  /** The segment found last: playback asks in order, so the next time is in it or the one after. */
-  private last = 0;
+  /** Playback asks in order: the next time is in the segment found last or the one after. */
+  private readonly cursor: SegmentCursor;
 
   constructor(
     readonly samples: number,
@@ -315,6 +316,7 @@ class TimeSpacePatch implements ShapeKeys {
     this.startTime = times[0]!;
     this.endTime = times[times.length - 1]!;
     this.lastSegment = times.length - 2;
+    this.cursor = new SegmentCursor(times);
   }
 
   at(time: number, out: Float64Array = new Float64Array(this.stride)): Float64Array {
@@ -326,7 +328,7 @@ class TimeSpacePatch implements ShapeKeys {
     const p = this.keyCurves;
     if (!(time > this.startTime)) return copyInto(out, p, 0, stride);
     if (!(time < this.endTime)) return copyInto(out, p, this.lastSegment + 1, stride);
-    const k = this.locate(time);
+    const k = this.cursor.locate(time);
     const t0 = this.times[k]!, h = this.times[k + 1]! - t0;
     const u = (time - t0) / h;
     const a = k * stride, b = a + stride;
@@ -342,21 +344,6 @@ class TimeSpacePatch implements ShapeKeys {
     return out;
   }
 
-  /** The k with t_k <= time < t_k+1 (startTime < time < endTime): the cached one or the next in O(1), else bisection. */
-  private locate(time: number): number {
-    const t = this.times, k = this.last;
-    if (time >= t[k]!) {
-      if (time < t[k + 1]!) return k;
-      if (k + 2 < t.length && time < t[k + 2]!) return (this.last = k + 1);
-    }
-    let lo = 0, hi = this.lastSegment;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (t[mid]! <= time) lo = mid;
-      else hi = mid - 1;
-    }
-    return (this.last = lo);
-  }
 }
 
 function copyInto(out: Float64Array, p: Float64Array, key: number, stride: number): Float64Array {

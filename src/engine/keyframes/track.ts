@@ -1,3 +1,4 @@
+import { SegmentCursor } from './segmentCursor';
 import { InvalidInputError } from '../errors';
 import {
   C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, SOLVE, segmentParameter, STRIDE, timeSlope, U1, U2, writeSegment,
@@ -68,8 +69,8 @@ class KeyframeTrack implements Track {
   private readonly firstValue: number;
   private readonly lastValue: number;
   private readonly lastSegment: number;
-  /** The segment found last: playback samples in order, so the next time is in it or the one after. */
-  private last = 0;
+  /** Playback samples in order: the next time is in the segment found last or the one after. */
+  private readonly cursor: SegmentCursor;
   private reported: ReadonlyArray<ResolvedKey> | null = null;
 
   constructor(
@@ -84,6 +85,7 @@ class KeyframeTrack implements Track {
     this.firstValue = values[0]!;
     this.lastValue = values[n - 1]!;
     this.lastSegment = Math.max(0, n - 2);
+    this.cursor = new SegmentCursor(times);
   }
 
   get keys(): ReadonlyArray<ResolvedKey> {
@@ -117,7 +119,7 @@ class KeyframeTrack implements Track {
       k = this.lastSegment;
       s = 1;
     } else {
-      k = this.locate(time);
+      k = this.cursor.locate(time);
       s = this.localParameter(k, time);
     }
     const o = k * STRIDE;
@@ -131,7 +133,7 @@ class KeyframeTrack implements Track {
   private valueAt(time: number): number {
     if (!(time > this.startTime)) return this.firstValue;
     if (!(time < this.endTime)) return this.lastValue;
-    const k = this.locate(time);
+    const k = this.cursor.locate(time);
     const s = this.localParameter(k, time);
     const seg = this.segments, o = k * STRIDE;
     const v = seg[o + C0]! + s * (seg[o + C1]! + s * (seg[o + C2]! + s * seg[o + C3]!));
@@ -146,24 +148,4 @@ class KeyframeTrack implements Track {
     return segmentParameter(seg, o, Math.min(1, (time - this.times[k]!) * seg[o + INV_SPAN]!));
   }
 
-  /**
-   * The segment k with t_k <= time < t_k+1, for startTime <= time < endTime: the cached one
-   * or the one after it in O(1), else by bisection. (time < endTime = t_n-1 makes t_k+2
-   * exist whenever time >= t_k+1.)
-   */
-  private locate(time: number): number {
-    const t = this.times;
-    const k = this.last;
-    if (time >= t[k]!) {
-      if (time < t[k + 1]!) return k;
-      if (time < t[k + 2]!) return (this.last = k + 1);
-    }
-    let lo = 0, hi = this.lastSegment;
-    while (lo < hi) {
-      const mid = (lo + hi + 1) >> 1;
-      if (t[mid]! <= time) lo = mid;
-      else hi = mid - 1;
-    }
-    return (this.last = lo);
-  }
 }
