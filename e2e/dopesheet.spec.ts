@@ -62,3 +62,45 @@ test.describe('dope sheet', () => {
     expect(rows[0]).toContain('"Bulge point (0, 1, 0) x"');
   });
 });
+
+test.describe('graph editor', () => {
+  test('drag a key and a handle (the auto key becomes aligned), set the interpolation, Delete takes the key not the deformer; undo', async ({ page }) => {
+    await openMeshWorkspace(page, '/#/ffd');
+    await page.getByTestId('stack-row-0').click();
+    await page.getByTestId('tab-graph').click();
+    await expect(page.getByTestId('graph-count')).toContainText('the first 16 of 64 curves');
+    await expect(page.getByTestId('graph-legend')).toContainText('point (0, 1, 0) x');
+    // keys of several curves may sit on one another: click where one is, and take the one on top
+    const first = await centerOf(page.locator('[data-testid^="graph-key-"]').nth(1));
+    await page.mouse.click(first.x, first.y);
+    const key = page.locator('.graph-key.selected');
+    await expect(key).toHaveCount(1);
+    const id = (await key.getAttribute('data-testid'))!;
+    const before = await page.getByTestId(id).boundingBox();
+    await expect(page.getByTestId('graph-handle-type')).toHaveValue('auto-clamped');
+    // the key moved up by 30 px: its value changes, one undo step
+    const at = await centerOf(page.getByTestId(id));
+    await page.mouse.move(at.x, at.y);
+    await page.mouse.down();
+    await page.mouse.move(at.x, at.y - 30, { steps: 4 });
+    await page.mouse.up();
+    await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeLessThan(before!.y - 20);
+    // the in handle dragged: the key's handles become aligned
+    const handle = page.getByTestId(`${id.replace('graph-key-', 'graph-handle-')}-in`);
+    const h = await centerOf(handle);
+    await page.mouse.move(h.x, h.y);
+    await page.mouse.down();
+    await page.mouse.move(h.x - 10, h.y + 25, { steps: 4 });
+    await page.mouse.up();
+    await expect(page.getByTestId('graph-handle-type')).toHaveValue('aligned');
+    await page.getByTestId('graph-interpolation').selectOption('linear');
+    await expect(page.getByTestId('graph-interpolation')).toHaveValue('linear');
+    await page.getByTestId('graph').press('Delete');
+    await expect(page.locator('[data-testid^=stack-row-]')).toHaveCount(2);
+    await expect(page.getByTestId(id)).toHaveCount(0);
+    await shoot(page, '62-graph-editor');
+    for (let i = 0; i < 4; i++) await page.keyboard.press('Control+z');
+    await expect(page.getByTestId(id)).toHaveCount(1);
+    await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeCloseTo(before!.y, 0);
+  });
+});

@@ -11,7 +11,7 @@ export const CLICK_SLOP_PX = 4;
  * fields), the next drag on the canvas draws a dashed box (orbiting paused) and hands it to
  * `onBox` on release, with whether Shift was held (add to the selection). Returns its removal.
  */
-export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (rect: CanvasRect, additive: boolean) => void): (() => void) & { arm(): void } {
+export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (rect: CanvasRect, additive: boolean) => void): (() => void) & { arm(): void; disarm(): void } {
   const canvas = scene.renderer.domElement;
   let armed = false;
   let box: { x0: number; y0: number; element: HTMLDivElement } | null = null;
@@ -72,7 +72,7 @@ export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (r
     box?.element.remove();
   };
   // a tool that is a box from the start (no B first) arms it itself
-  return Object.assign(remove, { arm: () => { armed = true; canvas.style.cursor = 'crosshair'; } });
+  return Object.assign(remove, { arm: () => { armed = true; canvas.style.cursor = 'crosshair'; }, disarm });
 }
 
 /** Whether a pointer press and release were a click (moved at most CLICK_SLOP_PX). */

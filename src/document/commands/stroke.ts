@@ -90,7 +90,10 @@ export function applyStroke(project: Project, strokeId: Id): StrokeResult {
   return { project: next, strokeId };
 }
 
+/** The first issue as the Smooth panel names its fields (width, passes, tolerance), not the schema's paths. */
 function refusalOf(issues: ReadonlyArray<{ path: PropertyKey[]; message: string }>): string {
   const issue = issues[0]!;
-  return `${issue.path.map(String).join('.') || 'value'} ${issue.message}`;
+  const names: Record<string, string> = { iterations: 'passes', timesSec: 'the drawing\'s times', points: 'the drawing' };
+  const field = issue.path.filter((p) => p !== 'smoothing' && typeof p !== 'number').map(String).pop() ?? 'value';
+  return `${names[field] ?? field} ${issue.message}`;
 }

@@ -94,7 +94,6 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
   let tool = 'none';
   let meshNow: { base: Float64Array; shown: Float64Array } | null = null;
   const partBox = boxSelect(scene, () => tool === LATTICE_PART_TOOL && lattice?.kind === 'lattice', (rect) => {
-    session.setTool('none');
     if (!lattice || !meshNow) return;
     const v = new THREE.Vector3(), min = [Infinity, Infinity, Infinity], max = [-Infinity, -Infinity, -Infinity];
     const { base, shown: at } = meshNow;
@@ -103,12 +102,20 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
       if (v.x < rect.left || v.x > rect.right || v.y < rect.top || v.y > rect.bottom || v.z > 1) continue;
       for (let c = 0; c < 3; c++) { min[c] = Math.min(min[c]!, base[i + c]!); max[c] = Math.max(max[c]!, base[i + c]!); }
     }
-    if (!(min[0]! <= max[0]!)) return;
+    // a box that held no vertex: the tool stays, for another try (the hint says what to do)
+    if (!(min[0]! <= max[0]!)) { partBox.arm(); return; }
+    session.setTool('none');
     const id = lattice.id, turnDeg = Number(session.view['lattice.turnDeg'] ?? 0);
     store.apply('Fit lattice to the boxed part', (p) => fitLattice(p, id, { min: min as [number, number, number], max: max as [number, number, number] }, turnDeg));
   });
-  const onEscape = (event: KeyboardEvent) => { if (event.key === 'Escape' && tool === LATTICE_PART_TOOL) session.setTool('none'); };
-  window.addEventListener('keydown', onEscape);
+  // Escape puts the tool down and does nothing else (captured before the shell clears the selection)
+  const onEscape = (event: KeyboardEvent) => {
+    if (event.key !== 'Escape' || tool !== LATTICE_PART_TOOL) return;
+    event.stopImmediatePropagation();
+    partBox.disarm();
+    session.setTool('none');
+  };
+  window.addEventListener('keydown', onEscape, true);
   const stopBox = boxSelect(scene, () => lattice !== null && tool !== LATTICE_PART_TOOL, (rect, additive) => {
     if (!lattice) return;
     const v = new THREE.Vector3(), inside: number[] = [];
@@ -256,7 +263,7 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
       stopEscape();
       stopBox();
       partBox();
-      window.removeEventListener('keydown', onEscape);
+      window.removeEventListener('keydown', onEscape, true);
       canvas.removeEventListener('pointerdown', onDown);
       canvas.removeEventListener('pointerup', onUp);
       scene.showGizmo(gizmo, null);

@@ -96,8 +96,11 @@ export function DeformPanel() {
           <select value="" data-testid="mesh-demo" onChange={(e) => {
             const demo = MESH_DEMOS.find((d) => d.id === e.target.value);
             if (!demo) return;
-            store.apply(`Open ${demo.name}`, (p) => replaceProject(p, demo.project()));
-            session.select(null);
+            const next = demo.project();
+            store.apply(`Open ${demo.name}`, (p) => replaceProject(p, next));
+            // its first lattice selected, so it is drawn (the pinched lattice the tube travels through)
+            const lattice = Object.values(next.deformers).find((d) => d.kind === 'lattice' || d.kind === 'cylinder');
+            session.select(lattice ? { family: 'deform', recordId: lattice.id, keyId: null } : null);
             setDemoId(demo.id);
             reframe();
           }}>

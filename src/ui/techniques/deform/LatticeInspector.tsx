@@ -16,7 +16,7 @@ type LatticeDoc = Extract<DeformerDoc, { kind: 'lattice' | 'cylinder' }>;
  * whole lattice keyed at the playhead.
  */
 export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
-  const { store, session } = useEditor();
+  const { store, session, notify } = useEditor();
   const evaluated = useEvaluated();
   const playhead = usePlayhead();
   const { selection, tool } = useSession();
@@ -31,6 +31,12 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
   // a joined pair shares a face: its frame and divisions stay as they are while it is joined
   const joined = inJoin(evaluated.project, lattice.id);
   const frameLocked = joined ? 'Joined lattices keep their frame and divisions (they share a face): Unjoin first' : null;
+  // binding anew (other l, m, n; fitting) gives every index another point: its point keys go
+  const pointTracks = Object.values(evaluated.project.tracks).filter((t) => t.target.recordId === lattice.id && t.target.field.startsWith('points.')).length;
+  const rebind = (label: string, change: (p: Project) => Project) => {
+    apply(label, change);
+    if (pointTracks > 0) notify({ kind: 'info', text: `${label}: the lattice is bound anew, so the keys of its points (${pointTracks} tracks) were let go. Undo (Ctrl+Z) brings them back.` });
+  };
   const apply = (label: string, change: (p: Project) => Project) => store.apply(`${label} (${lattice.name})`, change);
   const selectAll = (all: boolean) => session.select({ family: 'deform', recordId: lattice.id, part: LATTICE_POINTS, keyId: null, items: all ? Array.from({ length: count }, (_, i) => i) : [] });
   const moveBy = (axis: number, sign: number) => apply(`Move ${picked.length} points`, (p) => {
@@ -48,20 +54,23 @@ export function LatticeInspector({ lattice }: { lattice: LatticeDoc }) {
               if (frameLocked) return frameLocked;
               const next = [...lattice.divisions] as [number, number, number];
               next[a] = Math.round(v);
-              apply(`Lattice ${next.join(' x ')}`, (p) => setLatticeDivisions(p, lattice.id, next));
+              rebind(`Lattice ${next.join(' x ')}`, (p) => setLatticeDivisions(p, lattice.id, next));
             }} />
         ))}
         <span className="muted">{count} points</span>
         <NumberField label="turn" value={turnDeg} step={5} digits={1} unit="°" testId="lattice-turn" onChange={(v) => setTurnDeg(v)} />
         <button type="button" data-testid="lattice-fit" disabled={!model || joined}
           title={frameLocked ?? 'Fit the lattice round the mesh (turned about the vertical by \'turn\'), its points at rest'}
-          onClick={() => model && apply('Fit lattice', (p) => fitLattice(p, lattice.id, model.bounds, turnDeg))}>Fit to mesh</button>
+          onClick={() => model && rebind('Fit lattice', (p) => fitLattice(p, lattice.id, model.bounds, turnDeg))}>Fit to mesh</button>
         {lattice.kind === 'lattice' && (
           <button type="button" data-testid="lattice-fit-part" disabled={!model || joined} className={tool === LATTICE_PART_TOOL ? 'active' : ''}
             title={frameLocked ?? 'Then drag a box in the preview over the part of the mesh to fit the lattice round (Escape: not now)'}
             onClick={() => session.setTool(tool === LATTICE_PART_TOOL ? 'none' : LATTICE_PART_TOOL)}>Fit to a part…</button>
         )}
       </div>
+      {pointTracks > 0 && (
+        <div className="inspector-row muted" data-testid="lattice-keyed-note">Its points are keyed ({pointTracks} tracks): changing l, m, n or fitting it binds it anew and lets go of those keys (Undo brings them back).</div>
+      )}
       {lattice.kind === 'lattice' && model && <LatticeRelations lattice={lattice} model={model} />}
       {outside !== null && outside > 0 && (
         <div className="inspector-row warning" role="status" data-testid="lattice-outside">{outside} vertices lie outside the lattice and do not move: Fit to mesh (or grow it) to take them in.</div>

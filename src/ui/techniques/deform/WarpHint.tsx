@@ -6,7 +6,7 @@ export function WarpHint() {
   const state = useSession();
   const project = useProject();
   if (state.tool === LATTICE_PART_TOOL) {
-    return <p className="overlay gizmo-hint" data-testid="lattice-part-hint">Fit to a part: drag a box over the part of the mesh the lattice should hold (Escape: not now)</p>;
+    return <p className="overlay gizmo-hint" data-testid="lattice-part-hint">Fit to a part: drag a box over the part of the mesh the lattice should hold; a box that holds no vertex changes nothing (Escape: not now)</p>;
   }
   if (state.tool !== 'warp') return null;
   const selected = state.selection?.family === 'deform' ? project.deformers[state.selection.recordId] : undefined;

@@ -4,11 +4,10 @@ import {
   type CopiedKey, type KeyRef, type Project, type TrackDoc,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
-import { EmptyPanel } from '../../kit/EmptyPanel';
 import { NumberField } from '../../kit/NumberField';
 import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
-import { trackRows, type DopeRow } from './rows';
+import { plural, trackRows, type DopeRow } from './rows';
 import { TrackExport } from './TrackExport';
 
 const ROW_PX = 18, LABEL_PX = 190, RULER_PX = 20;
@@ -28,13 +27,10 @@ export function DopeSheetPanel() {
   const [picked, setPicked] = useState<KeyRef[]>([]);
   const [box, setBox] = useState<{ x0: number; y0: number; x1: number; y1: number } | null>(null);
   const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
-  const clipboard = useRef<CopiedKey[]>([]);
+  const [clipboard, setClipboard] = useState<CopiedKey[]>([]);
   const drag = useRef<{ x0: number; base: Project; refs: KeyRef[]; moved: boolean } | null>(null);
   const rows = trackRows(project, fieldLabel);
   const tracks = rows.filter((r): r is Extract<DopeRow, { kind: 'track' }> => r.kind === 'track');
-  if (tracks.length === 0) {
-    return <EmptyPanel className="dopesheet-panel" label="Dope sheet" text="Nothing is keyed yet: the diamond beside a number keys it at the playhead, and its track shows here." />;
-  }
   // keys gone with an undo are no longer selected
   const live = picked.filter((r) => project.tracks[r.trackId]?.keys.some((k) => k.id === r.keyId));
   const isPicked = (trackId: string, keyId: string) => live.some((r) => r.trackId === trackId && r.keyId === keyId);
@@ -99,20 +95,23 @@ export function DopeSheetPanel() {
     (event.currentTarget as Element).setPointerCapture(event.pointerId);
     setBox({ x0: x, y0: y, x1: x, y1: y });
   };
-  const remove = () => { if (live.length) { apply(`Delete ${live.length} keys`, (p) => deleteKeys(p, live)); setPicked([]); } };
-  const copy = () => { clipboard.current = copyKeys(store.project, live); notify({ kind: 'info', text: `Copied ${clipboard.current.length} keys: Ctrl+V pastes them at the playhead.` }); };
+  const remove = () => { if (live.length) { apply(`Delete ${plural(live.length, 'key')}`, (p) => deleteKeys(p, live)); setPicked([]); } };
+  const copy = () => { const copied = copyKeys(store.project, live); setClipboard(copied); notify({ kind: 'info', text: `Copied ${plural(copied.length, 'key')}: Ctrl+V pastes them at the playhead.` }); };
   const paste = () => {
-    if (clipboard.current.length === 0) return;
-    const result = pasteKeys(store.project, clipboard.current, playhead, project.fps);
+    if (clipboard.length === 0) { notify({ kind: 'info', text: 'Nothing copied yet: select keys and Ctrl+C first.' }); return; }
+    const result = pasteKeys(store.project, clipboard, playhead, project.fps);
     apply(`Paste ${result.refs.length} keys`, () => result.project);
     setPicked(result.refs);
   };
   const scale = () => {
+    if (live.length === 0) return;
     const next = scaleKeys(store.project, live, factor, playhead, project.fps);
-    if (next === store.project) notify({ kind: 'info', text: 'Not scaled: two keys of a track would land on one frame (or nothing is selected).' });
-    else apply(`Scale ${live.length} keys by ${factor}`, () => next);
+    if (next === store.project) notify({ kind: 'info', text: `Not scaled by ${factor}: two keys of a track would land on one frame. Try a factor further from 1, or fewer keys.` });
+    else apply(`Scale ${plural(live.length, 'key')} by ${factor}`, () => next);
   };
   const onKeys = (event: KeyboardEvent) => {
+    const target = event.target as HTMLElement;
+    if (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA') return;
     const mod = event.ctrlKey || event.metaKey;
     if (event.key === 'Delete' || event.key === 'Backspace') remove();
     else if (mod && event.key.toLowerCase() === 'c') copy();
@@ -124,21 +123,23 @@ export function DopeSheetPanel() {
   };
   const keyCount = tracks.reduce((n, r) => n + r.track.keys.length, 0);
   return (
-    <section className="panel dopesheet-panel" aria-label="Dope sheet">
+    <section className="panel dopesheet-panel" aria-label="Dope sheet" onKeyDown={onKeys}>
       <header className="panel-header">
         <h2>Dope sheet</h2>
-        <span className="muted" data-testid="dopesheet-count">{tracks.length} tracks, {keyCount} keys{live.length ? `; ${live.length} selected` : ''}</span>
+        <span className="muted" data-testid="dopesheet-count">{plural(tracks.length, 'track')}, {plural(keyCount, 'key')}{live.length ? `; ${live.length} selected` : ''}</span>
         <span className="spacer" />
         <button type="button" data-testid="dopesheet-delete" disabled={!live.length} onClick={remove} title="Delete the selected keys (Delete)">Delete</button>
         <button type="button" data-testid="dopesheet-copy" disabled={!live.length} onClick={copy} title="Copy the selected keys (Ctrl+C)">Copy</button>
-        <button type="button" data-testid="dopesheet-paste" onClick={paste} title="Paste at the playhead (Ctrl+V)">Paste</button>
-        <NumberField label="scale ×" value={factor} step={0.1} digits={2} min={0.01} testId="dopesheet-factor" onChange={(v) => (v > 0 ? setFactor(v) : 'must be positive')} />
+        <button type="button" data-testid="dopesheet-paste" disabled={clipboard.length === 0} onClick={paste} title="Paste the copied keys at the playhead (Ctrl+V)">Paste</button>
+        <NumberField label="scale ×" value={factor} step={0.1} digits={2} testId="dopesheet-factor"
+          onChange={(v) => (v > 0 && v <= 1000 ? setFactor(v) : 'the factor must be a positive number, at most 1000')} />
         <button type="button" data-testid="dopesheet-scale" disabled={!live.length} onClick={scale} title="Scale the selected keys in time about the playhead">Scale about playhead</button>
         <TrackExport project={project} />
       </header>
-      <div className="dopesheet" ref={holder}>
-        {width > 0 && (
-          <svg width={width} height={height} tabIndex={0} data-testid="dopesheet" onKeyDown={onKeys}
+      {tracks.length === 0 && <p className="muted hint panel-hint" data-testid="dopesheet-empty">Nothing is keyed yet: the diamond beside a number (or I over it) keys it at the playhead, and its track shows here.</p>}
+      <div className="dopesheet" ref={holder} hidden={tracks.length === 0}>
+        {width > 0 && tracks.length > 0 && (
+          <svg width={width} height={height} tabIndex={0} data-testid="dopesheet"
             onPointerDown={onBackgroundDown} onPointerMove={onMove} onPointerUp={onUp}>
             {axis.ticks.map((t) => (
               <g key={t.timeSec}>

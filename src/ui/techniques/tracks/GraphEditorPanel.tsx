@@ -1,13 +1,13 @@
-import { useRef, useState, type PointerEvent } from 'react';
+import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   HANDLE_TYPES, KEY_INTERPOLATIONS, moveGraphKey, setKeyHandle, setKeysHandleType, setKeysInterpolation, trackCurve,
-  type KeyRef, type Project, type TrackDoc,
+  deleteKeys, type KeyRef, type Project, type TrackDoc,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
-import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
+import { plural } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
@@ -41,8 +41,11 @@ export function GraphEditorPanel() {
   const drag = useRef<{ kind: 'key' | 'in' | 'out'; ref: KeyRef; base: Project } | null>(null);
   const recordId = selection?.family === 'deform' ? selection.recordId : null;
   const all = Object.values(project.tracks);
-  const shown = (recordId && all.some((t) => t.target.recordId === recordId) ? all.filter((t) => t.target.recordId === recordId) : all).slice(0, MAX_CURVES);
-  if (shown.length === 0) return <EmptyPanel className="graph-panel" label="Graph editor" text="Nothing is keyed yet: key a number (the diamond beside it) and its curve shows here." />;
+  const candidates = recordId && all.some((t) => t.target.recordId === recordId) ? all.filter((t) => t.target.recordId === recordId) : all;
+  const shown = candidates.slice(0, MAX_CURVES);
+  if (shown.length === 0) {
+    return <EmptyGraph />;
+  }
   const live = picked.filter((r) => project.tracks[r.trackId]?.keys.some((k) => k.id === r.keyId));
   const isPicked = (trackId: string, keyId: string) => live.some((r) => r.trackId === trackId && r.keyId === keyId);
   const ranges = new Map(shown.map((t) => [t.id, rangeOf(t, project.durationSec)] as const));
@@ -86,6 +89,24 @@ export function GraphEditorPanel() {
     const a = Math.min(...values), b = Math.max(...values), pad = Math.max(1e-3, 0.2 * (b - a || Math.abs(a) || 1));
     setFrame({ lo: a - pad, hi: b + pad });
   };
+  const onKeys = (event: KeyboardEvent) => {
+    const target = event.target as HTMLElement;
+    if (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA') return;
+    if (event.key === 'Delete' || event.key === 'Backspace') {
+      if (live.length) store.apply(`Delete ${plural(live.length, 'key')}`, (p) => deleteKeys(p, live));
+      setPicked([]);
+    } else if ((event.ctrlKey || event.metaKey) && event.key.toLowerCase() === 'a') {
+      setPicked(shown.flatMap((t) => t.keys.map((k) => ({ trackId: t.id, keyId: k.id }))));
+    } else return;
+    // the graph's keys, never the selected deformer (the shell's Delete)
+    event.preventDefault();
+    event.stopPropagation();
+  };
+  // what the selected keys share, for the selects (blank when they differ)
+  const common = <F extends 'interpolation' | 'handleType'>(field: F) => {
+    const values = new Set(live.map((r) => project.tracks[r.trackId]!.keys.find((k) => k.id === r.keyId)![field]));
+    return values.size === 1 ? [...values][0]! : '';
+  };
   const step = gridStep(plotH / (hi - lo), 30);
   const gridValues: number[] = [];
   for (let v = Math.ceil(lo / step) * step, n = 0; v <= hi && n < 60; v += step, n++) gridValues.push(v);
@@ -93,17 +114,17 @@ export function GraphEditorPanel() {
   const samples = Math.max(2, Math.round(axis.widthPx / 2));
   const times = Array.from({ length: samples }, (_, i) => (project.durationSec * i) / (samples - 1));
   return (
-    <section className="panel graph-panel" aria-label="Graph editor">
+    <section className="panel graph-panel" aria-label="Graph editor" onKeyDown={onKeys}>
       <header className="panel-header">
         <h2>Graph</h2>
-        <span className="muted" data-testid="graph-count">{shown.length} curves{live.length ? `; ${live.length} keys selected` : ''}</span>
+        <span className="muted" data-testid="graph-count">{shown.length < candidates.length ? `the first ${shown.length} of ${candidates.length} curves` : plural(shown.length, 'curve')}{live.length ? `; ${plural(live.length, 'key')} selected` : ''}</span>
         <label>Interpolation{' '}
-          <select data-testid="graph-interpolation" value="" disabled={!live.length} onChange={(e) => e.target.value && store.apply('Set interpolation', (p) => setKeysInterpolation(p, live, e.target.value as (typeof KEY_INTERPOLATIONS)[number]))}>
+          <select data-testid="graph-interpolation" value={common('interpolation')} disabled={!live.length} onChange={(e) => e.target.value && store.apply('Set interpolation', (p) => setKeysInterpolation(p, live, e.target.value as (typeof KEY_INTERPOLATIONS)[number]))}>
             <option value="">…</option>{KEY_INTERPOLATIONS.map((k) => <option key={k} value={k}>{k}</option>)}
           </select>
         </label>
         <label>Handles{' '}
-          <select data-testid="graph-handle-type" value="" disabled={!live.length} onChange={(e) => e.target.value && store.apply('Set handle type', (p) => setKeysHandleType(p, live, e.target.value as (typeof HANDLE_TYPES)[number]))}>
+          <select data-testid="graph-handle-type" value={common('handleType')} disabled={!live.length} onChange={(e) => e.target.value && store.apply('Set handle type', (p) => setKeysHandleType(p, live, e.target.value as (typeof HANDLE_TYPES)[number]))}>
             <option value="">…</option>{HANDLE_TYPES.map((k) => <option key={k} value={k}>{k}</option>)}
           </select>
         </label>
@@ -112,22 +133,28 @@ export function GraphEditorPanel() {
         <button type="button" data-testid="graph-frame-all" onClick={() => setFrame(null)}>Frame all</button>
         <button type="button" data-testid="graph-frame-selected" disabled={!live.length} onClick={frameSelected}>Frame selected</button>
       </header>
+      <ul className="graph-legend" data-testid="graph-legend">
+        {shown.map((track, c) => <li key={track.id}><span className="swatch" style={{ background: COLOURS[c % COLOURS.length] }} />{fieldLabel(project, track.target)}</li>)}
+      </ul>
       <div className="graph-view" ref={holder}>
         {width > 0 && height > 0 && (
-          <svg width={width} height={height} data-testid="graph" onPointerMove={move} onPointerUp={up} onPointerDown={() => setPicked([])}>
+          <svg width={width} height={height} tabIndex={0} data-testid="graph" onPointerMove={move} onPointerUp={up} onPointerDown={() => setPicked([])}>
             {gridValues.map((v) => (
               <g key={v}><line className="grid" x1={axis.leftPx} x2={axis.leftPx + axis.widthPx} y1={yOf(v)} y2={yOf(v)} />
                 <text className="grid-label" x={4} y={yOf(v) + 3}>{formatNumber(v, Math.max(0, Math.ceil(-Math.log10(step))))}</text></g>
             ))}
             {axis.ticks.map((t) => <text key={t.timeSec} className="grid-label" x={t.xInPx + 2} y={height - 4}>{t.label}</text>)}
             <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
+            {/* every curve first, then every key and handle over them, so no curve hides a key */}
             {shown.map((track, c) => {
-              const curve = trackCurve(track), colour = COLOURS[c % COLOURS.length]!;
-              const values = curve.sampleInto(times, new Float64Array(times.length));
+              const values = trackCurve(track).sampleInto(times, new Float64Array(times.length));
               const d = times.map((t, i) => `${i ? 'L' : 'M'}${axis.xOf(t).toFixed(1)} ${yOf(norm(track, values[i]!)).toFixed(1)}`).join('');
+              return <path key={track.id} className="graph-curve" d={d} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}><title>{fieldLabel(project, track.target)}</title></path>;
+            })}
+            {shown.map((track) => {
+              const curve = trackCurve(track);
               return (
-                <g key={track.id} data-testid={`graph-curve-${track.id}`}>
-                  <path className="graph-curve" d={d} stroke={colour}><title>{fieldLabel(project, track.target)}</title></path>
+                <g key={track.id}>
                   {track.keys.map((k, i) => {
                     const r = curve.keys[i]!, x = axis.xOf(k.timeSec), y = yOf(norm(track, k.value)), on = isPicked(track.id, k.id);
                     const ref = { trackId: track.id, keyId: k.id };
@@ -146,7 +173,7 @@ export function GraphEditorPanel() {
                       <g key={k.id}>
                         {handles}
                         <rect className={`graph-key${on ? ' selected' : ''}`} x={x - 4} y={y - 4} width={8} height={8} data-testid={`graph-key-${track.id}-${k.id}`}
-                          onPointerDown={(e) => press(e, 'key', ref)}><title>{`${fieldLabel(project, track.target)}: ${formatNumber(k.value, 4)} at ${formatNumber(k.timeSec * project.fps, 1)} (${k.handleType}, ${k.interpolation})`}</title></rect>
+                          onPointerDown={(e) => press(e, 'key', ref)}><title>{`${fieldLabel(project, track.target)}: ${formatNumber(k.value, 4)} at frame ${formatNumber(k.timeSec * project.fps, 1)} (${k.handleType}, ${k.interpolation})`}</title></rect>
                       </g>
                     );
                   })}
@@ -158,4 +185,8 @@ export function GraphEditorPanel() {
       </div>
     </section>
   );
+}
+
+function EmptyGraph() {
+  return <section className="panel graph-panel" aria-label="Graph editor"><p className="muted hint panel-hint">Nothing is keyed yet: key a number (the diamond beside it, or I over it) and its curve shows here.</p></section>;
 }

@@ -27,3 +27,6 @@ export function trackRows(project: Project, fieldLabel: (project: Project, targe
   }
   return rows;
 }
+
+/** "1 key", "3 keys". */
+export const plural = (n: number, word: string) => `${n} ${word}${n === 1 ? '' : 's'}`;
