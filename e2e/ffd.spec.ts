@@ -1,6 +1,6 @@
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { openMeshWorkspace, picture, redPixel, shoot } from './helpers';
+import { openMeshWorkspace, picture, redPixel, settledPicture, shoot } from './helpers';
 
 const openFfd = (page: Page) => openMeshWorkspace(page, '/#/ffd');
 
@@ -22,7 +22,8 @@ test.describe('ffd', () => {
     await page.getByTestId('stack-row-0').click();
     await page.getByRole('button', { name: 'All', exact: true }).click();
     await expect(page.getByTestId('lattice-selection')).toContainText('64 of 64 points selected');
-    const start = await picture(page);
+    // the picked points drawn (the preview draws on the next frame) before the picture to come back to
+    const start = await settledPicture(page);
     await page.getByTestId('lattice-nudge-x-plus').click();
     await expect.poll(() => picture(page)).not.toBe(start);
     await page.keyboard.press('Control+z');
@@ -37,7 +38,7 @@ test.describe('ffd', () => {
     await page.mouse.move(canvas.x + canvas.width / 2 + 200, canvas.y + canvas.height / 2, { steps: 5 });
     await page.mouse.up();
     await expect(page.getByTestId('lattice-selection')).toContainText(/\d+ of 64 points selected/);
-    const front = await picture(page);
+    const front = await settledPicture(page);
     await expect.poll(() => redPixel(page, 'preview-canvas')).not.toBeNull();
     const arrow = (await redPixel(page, 'preview-canvas'))!;
     await page.mouse.move(arrow.x, arrow.y);
