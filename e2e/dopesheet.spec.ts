@@ -32,7 +32,9 @@ test.describe('dope sheet', () => {
     await expect.poll(() => picture(page)).toBe(bulged);
 
     // a box over the first rows' keys at 0 s, then Delete: those tracks keep one key each
-    const first = await centerOf(page.locator('[data-testid^="dope-key-"]').first());
+    // the first row's line starts at 0 s, where its first key is
+    const line = (await page.locator('[data-testid^="dope-row-"] line').first().boundingBox())!;
+    const first = { x: line.x, y: line.y + line.height / 2 };
     await page.mouse.move(first.x - 8, first.y - 6);
     await page.mouse.down();
     await page.mouse.move(first.x + 8, first.y + 2 * 18 + 6, { steps: 4 });

@@ -1,4 +1,5 @@
 import { readFileSync } from 'node:fs';
+import { addDeformer, baseMesh, boundsOf, defaultDeformer, meshProject, type Project } from '../src/document/index';
 
 /**
  * A v4 project like the sample flight (its plane, timing, rotation keys and camera) but with
@@ -29,3 +30,24 @@ export function projectWithKeys(count: number): string {
 
 /** Run directly (npx tsx e2e/perfProject.ts 400 > file.json) to write the project to try it by hand. */
 if (import.meta.url === `file://${process.argv[1]}`) process.stdout.write(projectWithKeys(Number(process.argv[2] ?? 40)));
+
+/** 100 tracks of 100 keys (a lattice's first 100 coordinates, a key a frame): issue 11's 10 000 keys. */
+export function tenThousandKeys(): Project {
+  const source = { kind: 'sample' as const, sample: 'tube' as const, detail: 1 };
+  let project = addDeformer(meshProject('10 000 keys', source), 'm1', defaultDeformer('lattice', boundsOf(baseMesh(source).positions))).project;
+  const lattice = project.deformers.f1!;
+  if (lattice.kind !== 'lattice') throw new Error('not a lattice');
+  const tracks: Project['tracks'] = {};
+  for (let f = 0; f < 100; f++) {
+    const id = `a${f + 1}`;
+    tracks[id] = {
+      id, target: { collection: 'deformers', recordId: 'f1', field: `points.${f}` },
+      keys: Array.from({ length: 100 }, (_, k) => ({
+        id: `a${k + 1}`, timeSec: k / 24, value: lattice.points[f]! + 0.05 * Math.sin(k / 5 + f), interpolation: 'bezier' as const, handleType: 'auto-clamped' as const, inHandle: null, outHandle: null,
+      })),
+    };
+  }
+  project = { ...project, durationSec: 100 / 24, tracks };
+  return project;
+}
+

@@ -21,8 +21,12 @@ const snap = (timeSec: number, fps: number) => Math.max(0, Math.round(timeSec * 
 /** The selected keys grouped by track (unknown tracks and keys left out). */
 function byTrack(project: Project, refs: readonly KeyRef[]): Map<Id, Set<Id>> {
   const out = new Map<Id, Set<Id>>();
+  const ids = new Map<Id, Set<Id>>();
   for (const { trackId, keyId } of refs) {
-    if (!project.tracks[trackId]?.keys.some((k) => k.id === keyId)) continue;
+    const track = project.tracks[trackId];
+    if (!track) continue;
+    if (!ids.has(trackId)) ids.set(trackId, new Set(track.keys.map((k) => k.id)));
+    if (!ids.get(trackId)!.has(keyId)) continue;
     if (!out.has(trackId)) out.set(trackId, new Set());
     out.get(trackId)!.add(keyId);
   }

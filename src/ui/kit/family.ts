@@ -36,7 +36,7 @@ export interface TechniqueFamily {
   /** A line over the preview's canvas (what a tool needs before it works). */
   readonly previewHint?: ComponentType;
   /** What its marks in the preview mean, for the preview's legend ("green dots: the plane on every frame"). */
-  readonly previewLegend?: string;
+  readonly previewLegend?: string | ((evaluated: EvaluatedProject) => string | null);
   /** Why the preview shows nothing of it moving, in words; null when it moves. */
   previewStatus?(evaluated: EvaluatedProject): string | null;
   /** Marks this family draws, and drags, in the orthographic 2D views (the path's Top and Front). */

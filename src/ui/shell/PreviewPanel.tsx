@@ -71,7 +71,8 @@ export function PreviewPanel({ families }: { families: readonly TechniqueFamily[
     stage.current?.frame();
   }, [shownViews.length]);
 
-  const legend = ['drag: orbit', 'wheel: zoom', ...families.flatMap((f) => (f.previewLegend ? [f.previewLegend] : []))].join(' · ');
+  const legends = families.map((f) => (typeof f.previewLegend === 'function' ? f.previewLegend(evaluated) : f.previewLegend ?? null));
+  const legend = ['drag: orbit', 'wheel: zoom', ...legends.filter((l): l is string => !!l)].join(' · ');
   const still = families.map((f) => f.previewStatus?.(evaluated) ?? null).find((s) => s !== null) ?? null;
 
   return (

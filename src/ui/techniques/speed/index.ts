@@ -10,7 +10,8 @@ export const speedFamily: TechniqueFamily = {
   label: 'Speed along the path',
   panels: [{ id: 'speed', slot: 'tab', title: () => 'Speed along the path', component: DistanceTimePanel }],
   previewLayers: [frameDotsLayer],
-  previewLegend: 'green dots: the plane on every frame',
+  // only where something flies (a mesh's lattices have no plane)
+  previewLegend: (evaluated) => (focusOf(evaluated.project).objectId ? 'green dots: the plane on every frame' : null),
   previewStatus(evaluated) {
     const { objectId } = focusOf(evaluated.project);
     // a project with nothing to fly (a mesh and its lattices) is not missing a path

@@ -1,4 +1,4 @@
-import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { memo, useCallback, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   copyKeys, deleteKeys, pasteKeys, scaleKeys, shiftKeys,
   type CopiedKey, type KeyRef, type Project, type TrackDoc,
@@ -29,11 +29,15 @@ export function DopeSheetPanel() {
   const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
   const [clipboard, setClipboard] = useState<CopiedKey[]>([]);
   const drag = useRef<{ x0: number; base: Project; refs: KeyRef[]; moved: boolean } | null>(null);
+  const keyDownNow = useRef<(event: PointerEvent, track: TrackDoc, keyId: string) => void>(() => {});
+  const stableKeyDown = useCallback((event: PointerEvent, track: TrackDoc, keyId: string) => keyDownNow.current(event, track, keyId), []);
   const rows = trackRows(project, fieldLabel);
   const tracks = rows.filter((r): r is Extract<DopeRow, { kind: 'track' }> => r.kind === 'track');
-  // keys gone with an undo are no longer selected
-  const live = picked.filter((r) => project.tracks[r.trackId]?.keys.some((k) => k.id === r.keyId));
-  const isPicked = (trackId: string, keyId: string) => live.some((r) => r.trackId === trackId && r.keyId === keyId);
+  // keys gone with an undo are no longer selected; a set, so 10 000 keys look up in O(1)
+  const keyIds = keyIdsOf(project.tracks);
+  const live = picked.filter((r) => keyIds.get(r.trackId)?.has(r.keyId));
+  const pickedSet = new Set(live.map((r) => `${r.trackId}/${r.keyId}`));
+  const isPicked = (trackId: string, keyId: string) => pickedSet.has(`${trackId}/${keyId}`);
   const axis = timeAxis(project.durationSec, project.fps, LABEL_PX + 8, Math.max(60, width - LABEL_PX - 8 - TIME_MARGIN.right));
   const height = RULER_PX + rows.length * ROW_PX + 4;
   const rowY = (i: number) => RULER_PX + i * ROW_PX + ROW_PX / 2;
@@ -45,6 +49,8 @@ export function DopeSheetPanel() {
   const apply = (label: string, change: (p: Project) => Project) => store.apply(label, change);
 
   const onKeyDown = (event: PointerEvent, track: TrackDoc, keyId: string) => onKeysDown(event, [{ trackId: track.id, keyId }]);
+  // the same function every render, so a row whose track did not change is not drawn again
+  keyDownNow.current = onKeyDown;
   /** A press on a key (or a summary's keys): picks them (Shift adds or drops them) and starts dragging the selection. */
   const onKeysDown = (event: PointerEvent, pressed: KeyRef[]) => {
     if (event.button !== 0) return;
@@ -152,9 +158,8 @@ export function DopeSheetPanel() {
                 <g key={row.id}>
                   <text className="dope-group" x={6} y={rowY(i) + 4}>{row.label}</text>
                   {/* the group's summary: a diamond wherever any of its tracks has a key; a click takes them all */}
-                  {[...new Set(row.tracks.flatMap((t) => t.keys.map((k) => k.timeSec)))].map((timeSec) => {
+                  {[...summaryOf(row.tracks)].map(([timeSec, refs]) => {
                     const x = axis.xOf(timeSec), y = rowY(i);
-                    const refs = row.tracks.flatMap((t) => t.keys.filter((k) => k.timeSec === timeSec).map((k) => ({ trackId: t.id, keyId: k.id })));
                     const all = refs.every((r) => isPicked(r.trackId, r.keyId));
                     return (
                       <path key={timeSec} className={`dope-key summary${all ? ' selected' : ''}`} d={`M${x} ${y - 6}L${x + 6} ${y}L${x} ${y + 6}L${x - 6} ${y}Z`}
@@ -164,17 +169,9 @@ export function DopeSheetPanel() {
                 </g>
               )
               : (
-                <g key={row.track.id} data-testid={`dope-row-${row.track.id}`}>
-                  <text className="dope-label" x={16} y={rowY(i) + 4}>{row.label}</text>
-                  <line className="dope-line" x1={axis.xOf(0)} x2={axis.xOf(project.durationSec)} y1={rowY(i)} y2={rowY(i)} />
-                  {row.track.keys.map((k) => {
-                    const x = axis.xOf(k.timeSec), y = rowY(i);
-                    return (
-                      <path key={k.id} className={`dope-key${isPicked(row.track.id, k.id) ? ' selected' : ''}`} d={`M${x} ${y - 5}L${x + 5} ${y}L${x} ${y + 5}L${x - 5} ${y}Z`}
-                        data-testid={`dope-key-${row.track.id}-${k.id}`} onPointerDown={(e) => onKeyDown(e, row.track, k.id)} />
-                    );
-                  })}
-                </g>
+                <TrackRow key={row.track.id} track={row.track} label={row.label} y={rowY(i)} x0={axis.xOf(0)} pxPerSec={axis.xOf(1) - axis.xOf(0)}
+                  xEnd={axis.xOf(project.durationSec)} picked={row.track.keys.filter((k) => isPicked(row.track.id, k.id)).map((k) => k.id).join(' ')}
+                  onKeyDown={stableKeyDown} />
               )))}
             <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
             {box && <rect className="box-select-rect" x={Math.min(box.x0, box.x1)} y={Math.min(box.y0, box.y1)} width={Math.abs(box.x1 - box.x0)} height={Math.abs(box.y1 - box.y0)} />}
@@ -183,4 +180,68 @@ export function DopeSheetPanel() {
       </div>
     </section>
   );
+}
+
+const diamond = (x: number, y: number, r: number) => `M${x.toFixed(1)} ${y - r}L${(x + r).toFixed(1)} ${y}L${x.toFixed(1)} ${y + r}L${(x - r).toFixed(1)} ${y}Z`;
+
+/**
+ * One track's row: its keys as one path (and the selected ones as another), so 10 000 keys
+ * are a few hundred elements; a press finds the key under it (within 7 px) by its x. Drawn
+ * again only when its track, place or selection changes.
+ */
+const TrackRow = memo(function TrackRow({ track, label, y, x0, pxPerSec, xEnd, picked, onKeyDown }: {
+  track: TrackDoc; label: string; y: number; x0: number; pxPerSec: number; xEnd: number; picked: string;
+  onKeyDown: (event: PointerEvent, track: TrackDoc, keyId: string) => void;
+}) {
+  const chosen = new Set(picked ? picked.split(' ') : []);
+  let plain = '', selected = '';
+  for (const k of track.keys) {
+    const d = diamond(x0 + k.timeSec * pxPerSec, y, 5);
+    if (chosen.has(k.id)) selected += d;
+    else plain += d;
+  }
+  const press = (event: PointerEvent) => {
+    const rect = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
+    const x = event.clientX - rect.left;
+    let best: string | null = null, bestPx = 7;
+    for (const k of track.keys) {
+      const d = Math.abs(x0 + k.timeSec * pxPerSec - x);
+      if (d <= bestPx) { bestPx = d; best = k.id; }
+    }
+    // between keys the press is the sheet's (a box select)
+    if (best !== null) onKeyDown(event, track, best);
+  };
+  return (
+    <g data-testid={`dope-row-${track.id}`} data-key-frames={track.keys.map((k) => k.timeSec).join(' ')}>
+      <text className="dope-label" x={16} y={y + 4}>{label}</text>
+      <line className="dope-line" x1={x0} x2={xEnd} y1={y} y2={y} />
+      <rect className="dope-hit" x={x0 - 8} y={y - 8} width={xEnd - x0 + 16} height={16} onPointerDown={press} />
+      <path className="dope-key" d={plain} />
+      {selected && <path className="dope-key selected" d={selected} data-testid={`dope-selected-${track.id}`} />}
+    </g>
+  );
+});
+
+/** Each track's key ids as a set, once per tracks record (the selection's check after an edit, in O(1) a key). */
+const keyIdsCache = new WeakMap<object, Map<string, Set<string>>>();
+function keyIdsOf(tracks: Project['tracks']): Map<string, Set<string>> {
+  let ids = keyIdsCache.get(tracks);
+  if (!ids) {
+    ids = new Map(Object.values(tracks).map((t) => [t.id, new Set(t.keys.map((k) => k.id))]));
+    keyIdsCache.set(tracks, ids);
+  }
+  return ids;
+}
+
+/** A group's summary: every time any of its tracks has a key, and those keys (one pass over the keys). */
+function summaryOf(tracks: readonly TrackDoc[]): Map<number, KeyRef[]> {
+  const out = new Map<number, KeyRef[]>();
+  for (const t of tracks) {
+    for (const k of t.keys) {
+      let refs = out.get(k.timeSec);
+      if (!refs) out.set(k.timeSec, (refs = []));
+      refs.push({ trackId: t.id, keyId: k.id });
+    }
+  }
+  return out;
 }
