@@ -42,13 +42,23 @@ export interface NumberFieldProps {
  * Blender and After Effects. Text that is not a number is refused with a message and
  * the value is kept.
  */
+/** How to quiet the field whose message is on show (the last to speak). */
+let speaking: (() => void) | null = null;
+
 export function NumberField(props: NumberFieldProps) {
   const { label, value, onChange, step = 0.1, min = -Infinity, max = Infinity, digits = 3, unit, testId, disabled } = props;
   // what the user is typing; null when the field shows the value itself
   const [draft, setDraft] = useState<string | null>(null);
   const text = draft ?? formatNumber(value, digits);
-  // a refusal or a clamp is said for a moment, then the field is quiet again
-  const [message, setMessage] = useFleeting<{ kind: 'error' | 'note'; text: string }>(4000);
+  // a refusal or a clamp is said for a moment, then the field is quiet again; one field's at a
+  // time, so messages of fields side by side never lie over each other
+  const [message, setOwnMessage] = useFleeting<{ kind: 'error' | 'note'; text: string }>(4000);
+  const clearOwn = useRef(() => setOwnMessage(null));
+  const setMessage = (next: { kind: 'error' | 'note'; text: string } | null) => {
+    if (next && speaking && speaking !== clearOwn.current) speaking();
+    if (next) speaking = clearOwn.current;
+    setOwnMessage(next);
+  };
   const editing = useRef(false);
   const input = useRef<HTMLInputElement>(null);
   const error = message?.kind === 'error' ? message.text : null;
