@@ -136,3 +136,7 @@ export { surfacePath } from './paths/surfacePath';
 export type { SurfacePathOptions } from './paths/surfacePath';
 export { downhillPath } from './paths/downhill';
 export type { DownhillOptions } from './paths/downhill';
+
+// shape: 3D shape interpolation (the chapter's matching topology, blend shapes, radial and
+// axial resampling to one topology)
+export { interpolateVertices, blendShapes } from './shape/blend';
