@@ -140,3 +140,6 @@ export type { DownhillOptions } from './paths/downhill';
 // shape: 3D shape interpolation (the chapter's matching topology, blend shapes, radial and
 // axial resampling to one topology)
 export { interpolateVertices, blendShapes } from './shape/blend';
+export { radialResample, uvSphereDirection, uvSphereIndices, MAX_RADIAL_DIVISIONS } from './shape/radial';
+export type { RadialOptions } from './shape/radial';
+export { findKernelPoint, kernelMargin } from './shape/kernel';

@@ -1,0 +1,128 @@
+/**
+ * Procedural meshes for the shape tests, made here (the engine has no generators of its own,
+ * and the document layer's are off limits to engine tests): all closed and counter-clockwise
+ * seen from outside.
+ */
+import type { TriangleMesh } from '../../../src/engine/index';
+
+/**
+ * A closed surface r(direction) direction + center over a latitude-longitude grid: rings
+ * k = 1..rings at polar angle pi k / (rings + 1), longitude j at 2 pi j / segments, the poles
+ * first (+z) and last (-z). Star-shaped from `center` whenever r > 0 (every triangle seen from
+ * the center covers its own spherical triangle of directions, and those tile the sphere).
+ */
+export function radialMesh(radius: (x: number, y: number, z: number) => number, rings: number, segments: number,
+  center: [number, number, number] = [0, 0, 0]): TriangleMesh {
+  const dirs: number[][] = [[0, 0, 1]];
+  for (let k = 1; k <= rings; k++) {
+    const theta = (Math.PI * k) / (rings + 1);
+    for (let j = 0; j < segments; j++) {
+      const phi = (2 * Math.PI * j) / segments;
+      dirs.push([Math.sin(theta) * Math.cos(phi), Math.sin(theta) * Math.sin(phi), Math.cos(theta)]);
+    }
+  }
+  dirs.push([0, 0, -1]);
+  const positions = new Float64Array(dirs.length * 3);
+  dirs.forEach(([x, y, z], i) => {
+    const r = radius(x!, y!, z!);
+    positions[3 * i] = center[0] + r * x!; positions[3 * i + 1] = center[1] + r * y!; positions[3 * i + 2] = center[2] + r * z!;
+  });
+  const tris: number[] = [];
+  const at = (k: number, j: number) => 1 + (k - 1) * segments + (j % segments);
+  const south = dirs.length - 1;
+  for (let j = 0; j < segments; j++) tris.push(0, at(1, j), at(1, j + 1));
+  for (let k = 1; k < rings; k++) {
+    for (let j = 0; j < segments; j++) tris.push(at(k, j), at(k + 1, j), at(k + 1, j + 1), at(k, j), at(k + 1, j + 1), at(k, j + 1));
+  }
+  for (let j = 0; j < segments; j++) tris.push(at(rings, j), south, at(rings, j + 1));
+  return { positions, indices: Uint32Array.from(tris) };
+}
+
+/** The cube [-h, h]^3 + center, two triangles a face, counter-clockwise outside. */
+export function cube(h = 1, center: [number, number, number] = [0, 0, 0]): TriangleMesh {
+  const positions = new Float64Array(24);
+  for (let i = 0; i < 8; i++) {
+    positions[3 * i] = center[0] + (i & 1 ? h : -h);
+    positions[3 * i + 1] = center[1] + (i & 2 ? h : -h);
+    positions[3 * i + 2] = center[2] + (i & 4 ? h : -h);
+  }
+  // vertex i = x bit 1, y bit 2, z bit 4; each face's quad counter-clockwise seen from outside
+  const quads = [[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]];
+  const tris: number[] = [];
+  for (const [a, b, c, d] of quads) tris.push(a!, b!, c!, a!, c!, d!);
+  return { positions, indices: Uint32Array.from(tris) };
+}
+
+/** A torus about z: major radius R, minor r, n around z, m around the tube. Its kernel is empty. */
+export function torus(R: number, r: number, n: number, m: number): TriangleMesh {
+  const positions = new Float64Array(n * m * 3);
+  for (let i = 0; i < n; i++) {
+    const u = (2 * Math.PI * i) / n;
+    for (let j = 0; j < m; j++) {
+      const v = (2 * Math.PI * j) / m;
+      const o = 3 * (i * m + j);
+      positions[o] = (R + r * Math.cos(v)) * Math.cos(u);
+      positions[o + 1] = (R + r * Math.cos(v)) * Math.sin(u);
+      positions[o + 2] = r * Math.sin(v);
+    }
+  }
+  const tris: number[] = [];
+  const at = (i: number, j: number) => (i % n) * m + (j % m);
+  for (let i = 0; i < n; i++) for (let j = 0; j < m; j++) {
+    tris.push(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j), at(i + 1, j + 1), at(i, j + 1));
+  }
+  return { positions, indices: Uint32Array.from(tris) };
+}
+
+/** 6 x the signed volume (sum a . (b x c)): positive for a closed mesh counter-clockwise outside. */
+export function signedVolume6(mesh: TriangleMesh): number {
+  const p = mesh.positions, idx = mesh.indices;
+  let v = 0;
+  for (let t = 0; t < idx.length; t += 3) {
+    const a = idx[t]! * 3, b = idx[t + 1]! * 3, c = idx[t + 2]! * 3;
+    v += p[a]! * (p[b + 1]! * p[c + 2]! - p[b + 2]! * p[c + 1]!) + p[a + 1]! * (p[b + 2]! * p[c]! - p[b]! * p[c + 2]!)
+      + p[a + 2]! * (p[b]! * p[c + 1]! - p[b + 1]! * p[c]!);
+  }
+  return v;
+}
+
+/** Every directed edge once and its reverse once: closed, consistently oriented, manifold. */
+export function isClosedOriented(indices: Uint32Array): boolean {
+  const edges = new Map<string, number>();
+  for (let t = 0; t < indices.length; t += 3) {
+    for (let e = 0; e < 3; e++) {
+      const key = `${indices[t + e]}>${indices[t + ((e + 1) % 3)]}`;
+      edges.set(key, (edges.get(key) ?? 0) + 1);
+    }
+  }
+  for (const [key, n] of edges) {
+    const [a, b] = key.split('>');
+    if (n !== 1 || edges.get(`${b}>${a}`) !== 1) return false;
+  }
+  return true;
+}
+
+/**
+ * The distance from p to the nearest triangle's plane among the triangles whose barycentric
+ * coordinates of p's projection lie in [-1e-9, 1 + 1e-9] (Infinity when none): 0 to rounding
+ * for a point on the surface.
+ */
+export function distanceToSurface(mesh: TriangleMesh, px: number, py: number, pz: number): number {
+  const p = mesh.positions, idx = mesh.indices;
+  let best = Infinity;
+  for (let t = 0; t < idx.length; t += 3) {
+    const a = idx[t]! * 3, b = idx[t + 1]! * 3, c = idx[t + 2]! * 3;
+    const u = [p[b]! - p[a]!, p[b + 1]! - p[a + 1]!, p[b + 2]! - p[a + 2]!];
+    const v = [p[c]! - p[a]!, p[c + 1]! - p[a + 1]!, p[c + 2]! - p[a + 2]!];
+    const w = [px - p[a]!, py - p[a + 1]!, pz - p[a + 2]!];
+    const dot = (x: number[], y: number[]) => x[0]! * y[0]! + x[1]! * y[1]! + x[2]! * y[2]!;
+    const uu = dot(u, u), uv = dot(u, v), vv = dot(v, v), wu = dot(w, u), wv = dot(w, v);
+    const den = uu * vv - uv * uv;
+    if (den === 0) continue;
+    const s = (vv * wu - uv * wv) / den, r = (uu * wv - uv * wu) / den;
+    if (s < -1e-9 || r < -1e-9 || s + r > 1 + 1e-9) continue;
+    const n = [u[1]! * v[2]! - u[2]! * v[1]!, u[2]! * v[0]! - u[0]! * v[2]!, u[0]! * v[1]! - u[1]! * v[0]!];
+    best = Math.min(best, Math.abs(dot(w, n)) / Math.sqrt(dot(n, n)));
+  }
+  return best;
+}
