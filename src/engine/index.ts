@@ -143,3 +143,5 @@ export { interpolateVertices, blendShapes } from './shape/blend';
 export { radialResample, uvSphereDirection, uvSphereIndices, MAX_RADIAL_DIVISIONS } from './shape/radial';
 export type { RadialOptions } from './shape/radial';
 export { findKernelPoint, kernelMargin } from './shape/kernel';
+export { axialResample, axialFrames, tubeIndices, MAX_AXIAL_DIVISIONS } from './shape/axial';
+export type { AxialOptions } from './shape/axial';

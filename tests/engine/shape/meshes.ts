@@ -126,3 +126,83 @@ export function distanceToSurface(mesh: TriangleMesh, px: number, py: number, pz
   }
   return best;
 }
+
+type V3 = [number, number, number];
+const add = (a: V3, b: V3, s = 1): V3 => [a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]];
+
+/**
+ * A surface of revolution about the line origin + s axis (axis unit, `reference` a unit
+ * vector perpendicular to it): ring i at height heights[i], radius radii[i], n points at
+ * angles 2 pi j / n from `reference`, right-handed about `axis`; no caps unless `caps` (a fan
+ * to a point on the axis at each end). Counter-clockwise seen from outside.
+ */
+export function lathe(heights: number[], radii: number[], n: number, options: { origin?: V3; axis?: V3; reference?: V3; caps?: boolean } = {}): TriangleMesh {
+  const origin = options.origin ?? [0, 0, 0], axis = options.axis ?? [0, 0, 1], reference = options.reference ?? [1, 0, 0];
+  const side: V3 = [axis[1] * reference[2] - axis[2] * reference[1], axis[2] * reference[0] - axis[0] * reference[2], axis[0] * reference[1] - axis[1] * reference[0]];
+  const points: V3[] = [];
+  heights.forEach((h, i) => {
+    for (let j = 0; j < n; j++) {
+      const a = (2 * Math.PI * j) / n;
+      points.push(add(add(add(origin, axis, h), reference, radii[i]! * Math.cos(a)), side, radii[i]! * Math.sin(a)));
+    }
+  });
+  const tris: number[] = [];
+  for (let i = 0; i + 1 < heights.length; i++) for (let j = 0; j < n; j++) {
+    const a = i * n + j, b = i * n + ((j + 1) % n), c = a + n, d = b + n;
+    tris.push(a, b, d, a, d, c);
+  }
+  if (options.caps) {
+    const bottom = points.length, top = bottom + 1, last = (heights.length - 1) * n;
+    points.push(add(origin, axis, heights[0]!), add(origin, axis, heights[heights.length - 1]!));
+    for (let j = 0; j < n; j++) {
+      const j1 = (j + 1) % n;
+      tris.push(bottom, j1, j, top, last + j, last + j1);
+    }
+  }
+  return { positions: Float64Array.from(points.flat()), indices: Uint32Array.from(tris) };
+}
+
+/**
+ * A tube of radius rho bent at a right angle: along z from (0, 0, -1) to (0, 0, 4), then
+ * along x to (5, 0, 4), mitred at the joint (the ring there in the plane x + z = 4), n sides,
+ * capped. Ring point at angle phi: (rho cos phi, rho sin phi, z) on the first arm,
+ * (x, rho sin phi, 4 - rho cos phi) on the second.
+ */
+export function bentTube(rho: number, n: number): TriangleMesh {
+  const rings: V3[][] = [[], [], []];
+  for (let j = 0; j < n; j++) {
+    const c = rho * Math.cos((2 * Math.PI * j) / n), s = rho * Math.sin((2 * Math.PI * j) / n);
+    rings[0]!.push([c, s, -1]);
+    rings[1]!.push([c, s, 4 - c]);
+    rings[2]!.push([5, s, 4 - c]);
+  }
+  const points = rings.flat();
+  const tris: number[] = [];
+  for (let i = 0; i < 2; i++) for (let j = 0; j < n; j++) {
+    const a = i * n + j, b = i * n + ((j + 1) % n), c = a + n, d = b + n;
+    tris.push(a, b, d, a, d, c);
+  }
+  points.push([0, 0, -1], [5, 0, 4]);
+  for (let j = 0; j < n; j++) tris.push(3 * n, (j + 1) % n, j, 3 * n + 1, 2 * n + j, 2 * n + ((j + 1) % n));
+  return { positions: Float64Array.from(points.flat()), indices: Uint32Array.from(tris) };
+}
+
+/**
+ * An open prism along z (0 to h) over a C-shaped outline: the outer arc of radius 1 and the
+ * inner of radius 0.5 from 30 to 330 degrees, joined at the opening. Not star-shaped from any
+ * point of the z axis (the origin is in its opening).
+ */
+export function cPrism(h: number, arcPoints: number): TriangleMesh {
+  const outline: Array<[number, number]> = [];
+  const angle = (i: number) => ((30 + (300 * i) / (arcPoints - 1)) * Math.PI) / 180;
+  for (let i = 0; i < arcPoints; i++) outline.push([Math.cos(angle(i)), Math.sin(angle(i))]);
+  for (let i = arcPoints - 1; i >= 0; i--) outline.push([0.5 * Math.cos(angle(i)), 0.5 * Math.sin(angle(i))]);
+  const n = outline.length;
+  const points = [...outline.map(([x, y]) => [x, y, 0]), ...outline.map(([x, y]) => [x, y, h])];
+  const tris: number[] = [];
+  for (let j = 0; j < n; j++) {
+    const a = j, b = (j + 1) % n;
+    tris.push(a, b, b + n, a, b + n, a + n);
+  }
+  return { positions: Float64Array.from(points.flat()), indices: Uint32Array.from(tris) };
+}
