@@ -14,9 +14,15 @@
 import { InvalidInputError } from '../errors';
 import { requireMesh, type TriangleMesh } from '../mesh';
 import { flattenPoints, requireInteger, type Vec3Like } from '../validate';
+import { buildTriangleGrid, castRayGrid } from './grid';
 import { castRay, formatPoint, meshScale, prepareTriangles } from './rays';
 
 export interface AxialOptions {
+  /**
+   * Cast the rays through a uniform grid over the triangles (buildTriangleGrid; the default) or
+   * against every triangle (false: the brute force, for comparison). The crossings are the same.
+   */
+  spatialIndex?: boolean;
   /** The axis: its start and end, or a polyline of 2 or more points (no two consecutive equal). */
   axis: ReadonlyArray<Vec3Like>;
   /** Where ray 0 of the first slice points, made perpendicular to the axis there. */
@@ -119,6 +125,7 @@ export function axialResample(mesh: TriangleMesh, options: AxialOptions): Triang
   axialFrames(axis, orientation, slices, points, normals, references);
   const triangles = prepareTriangles(mesh.positions, mesh.indices);
   const scale = meshScale(mesh.positions);
+  const grid = options.spatialIndex === false ? null : buildTriangleGrid(triangles);
   const positions = new Float64Array(3 * slices * rays);
   const hits = new Float64Array(16);
   // cos and sin of the ray angles, once
@@ -132,7 +139,8 @@ export function axialResample(mesh: TriangleMesh, options: AxialOptions): Triang
     const sx = ny * rz - nz * ry, sy = nz * rx - nx * rz, sz = nx * ry - ny * rx;   // n x r: r turned a quarter about n
     for (let j = 0; j < rays; j++) {
       const dx = cos[j]! * rx + sin[j]! * sx, dy = cos[j]! * ry + sin[j]! * sy, dz = cos[j]! * rz + sin[j]! * sz;
-      const count = castRay(triangles, px, py, pz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits);
+      const count = grid ? castRayGrid(grid, px, py, pz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits)
+        : castRay(triangles, px, py, pz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits);
       if (count !== 1) {
         const where = count === 0 ? 'does not reach the surface'
           : `crosses the surface ${count} times (at distances ${Array.from(hits.subarray(0, Math.min(count, 4)), (t) => Number(t.toPrecision(6))).join(', ')}${count > 4 ? ', ...' : ''})`;

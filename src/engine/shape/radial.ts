@@ -11,9 +11,15 @@
 import { InvalidInputError } from '../errors';
 import { requireMesh, type TriangleMesh } from '../mesh';
 import { requireInteger, type Vec3Like } from '../validate';
+import { buildTriangleGrid, castRayGrid } from './grid';
 import { castRay, formatPoint, meshScale, prepareTriangles } from './rays';
 
 export interface RadialOptions {
+  /**
+   * Cast the rays through a uniform grid over the triangles (buildTriangleGrid; the default) or
+   * against every triangle (false: the brute force, for comparison). The crossings are the same.
+   */
+  spatialIndex?: boolean;
   /** Rings between the poles, L >= 1. */
   latitudes: number;
   /** Rays a ring, M >= 3. */
@@ -93,7 +99,8 @@ function rayName(L: number, M: number, ray: number): string {
  * resampled with the same options). Refused (field 'center') where a ray does not cross the
  * surface exactly once, naming the first such ray: the mesh is not star-shaped from `center`
  * (or `center` is outside, or the mesh has a hole there). Hits on a shared edge or vertex, at
- * one distance to 1e-9 of the mesh's size, are one crossing. Brute force: rays x triangles.
+ * one distance to 1e-9 of the mesh's size, are one crossing. Rays through a uniform grid of the triangles
+ * (or, spatialIndex false, against every one).
  */
 export function radialResample(mesh: TriangleMesh, center: Vec3Like, options: RadialOptions): TriangleMesh {
   requireMesh(mesh);
@@ -103,6 +110,7 @@ export function radialResample(mesh: TriangleMesh, center: Vec3Like, options: Ra
   const M = requireInteger(options.longitudes, 3, MAX_RADIAL_DIVISIONS, 'longitudes');
   const triangles = prepareTriangles(mesh.positions, mesh.indices);
   const scale = meshScale(mesh.positions);
+  const grid = options.spatialIndex === false ? null : buildTriangleGrid(triangles);
   const rays = 2 + L * M;
   const positions = new Float64Array(3 * rays);
   const hits = new Float64Array(16);
@@ -110,7 +118,8 @@ export function radialResample(mesh: TriangleMesh, center: Vec3Like, options: Ra
   for (let r = 0; r < rays; r++) {
     uvSphereDirection(L, M, r, direction);
     const dx = direction[0]!, dy = direction[1]!, dz = direction[2]!;
-    const count = castRay(triangles, cx, cy, cz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits);
+    const count = grid ? castRayGrid(grid, cx, cy, cz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits)
+        : castRay(triangles, cx, cy, cz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits);
     if (count !== 1) {
       const where = count === 0 ? 'does not reach the surface'
         : `crosses the surface ${count} times (at distances ${Array.from(hits.subarray(0, Math.min(count, 4)), (t) => Number(t.toPrecision(6))).join(', ')}${count > 4 ? ', ...' : ''})`;

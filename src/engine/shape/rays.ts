@@ -36,46 +36,64 @@ export function meshScale(positions: Float64Array): number {
 const BARYCENTRIC_SLACK = 1e-9;
 
 /**
+ * Where the ray o + t d crosses the prepared triangle at offset `o9`: its t, or -Infinity when
+ * it misses. Moller and Trumbore 1997: p = d x e2, det = e1 . p, s = o - a, q = s x e1,
+ * u = (s . p) / det, v = (d . q) / det, t = (e2 . q) / det; inside when u, v >= 0 and
+ * u + v <= 1 (with a slack of 1e-9: a ray through an edge hits both sides, and they merge);
+ * a ray along the triangle's plane (|det| below 1e-14 |d| |e1| |e2|) misses it (the edges it
+ * touches are hit by the neighbours).
+ */
+export function intersectTriangle(triangles: Float64Array, o9: number, ox: number, oy: number, oz: number,
+  dx: number, dy: number, dz: number): number {
+  const e1x = triangles[o9 + 3]!, e1y = triangles[o9 + 4]!, e1z = triangles[o9 + 5]!;
+  const e2x = triangles[o9 + 6]!, e2y = triangles[o9 + 7]!, e2z = triangles[o9 + 8]!;
+  const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
+  const det = e1x * px + e1y * py + e1z * pz;
+  const scale = Math.sqrt((dx * dx + dy * dy + dz * dz) * (e1x * e1x + e1y * e1y + e1z * e1z) * (e2x * e2x + e2y * e2y + e2z * e2z));
+  if (Math.abs(det) <= 1e-14 * scale) return -Infinity;
+  const inv = 1 / det;
+  const sx = ox - triangles[o9]!, sy = oy - triangles[o9 + 1]!, sz = oz - triangles[o9 + 2]!;
+  const u = (sx * px + sy * py + sz * pz) * inv;
+  if (u < -BARYCENTRIC_SLACK || u > 1 + BARYCENTRIC_SLACK) return -Infinity;
+  const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
+  const v = (dx * qx + dy * qy + dz * qz) * inv;
+  if (v < -BARYCENTRIC_SLACK || u + v > 1 + BARYCENTRIC_SLACK) return -Infinity;
+  return (e2x * qx + e2y * qy + e2z * qz) * inv;
+}
+
+/**
+ * Inserts t into the ascending list of distinct hits hits[0 .. counts[0]) unless one there is
+ * within `merge` of it (the same point found on several triangles, or in several grid cells);
+ * a distinct hit past the list's capacity is only counted, in counts[1].
+ */
+export function insertHit(hits: Float64Array, t: number, merge: number, counts: Int32Array): void {
+  const raw = counts[0]!;
+  let i = raw;
+  while (i > 0 && hits[i - 1]! > t) i--;
+  if ((i > 0 && t - hits[i - 1]! <= merge) || (i < raw && hits[i]! - t <= merge)) return;
+  if (raw === hits.length) { counts[1]++; return; }
+  for (let k = raw; k > i; k--) hits[k] = hits[k - 1]!;
+  hits[i] = t;
+  counts[0] = raw + 1;
+}
+
+/** Scratch for the hit counts (stored, past the capacity) of one ray: rays are cast one at a time. */
+export const HIT_COUNTS = new Int32Array(2);
+
+/**
  * The distinct distances t > minT at which the ray o + t d (d need not be unit; t is in
  * units of |d|) crosses the prepared triangles, ascending, hits closer than `merge` taken as
  * one, in `hits` (as many as fit); returns how many distinct crossings there are (counted
- * even past what fits). Moller and Trumbore 1997: t = (e2 . q) / (e1 . p) with p = d x e2,
- * s = o - a, q = s x e1, u = (s . p) / det, v = (d . q) / det; a ray parallel to a triangle's
- * plane (|det| tiny) misses it.
+ * even past what fits). Brute force: every triangle.
  */
 export function castRay(triangles: Float64Array, ox: number, oy: number, oz: number, dx: number, dy: number, dz: number,
   minT: number, merge: number, hits: Float64Array): number {
-  let raw = 0, overflow = 0;   // distinct hits stored, and distinct ones past the capacity
-  const capacity = hits.length;
-  const dd = Math.hypot(dx, dy, dz);
+  HIT_COUNTS[0] = 0; HIT_COUNTS[1] = 0;
   for (let o = 0; o < triangles.length; o += 9) {
-    const e1x = triangles[o + 3]!, e1y = triangles[o + 4]!, e1z = triangles[o + 5]!;
-    const e2x = triangles[o + 6]!, e2y = triangles[o + 7]!, e2z = triangles[o + 8]!;
-    const px = dy * e2z - dz * e2y, py = dz * e2x - dx * e2z, pz = dx * e2y - dy * e2x;
-    const det = e1x * px + e1y * py + e1z * pz;
-    // |det| = |d . (e1 x e2)|: the ray's direction against twice the triangle's area; below
-    // 1e-14 of |d| |e1| |e2| the ray runs along the plane (the edges it touches are hit by the neighbours)
-    if (Math.abs(det) <= 1e-14 * dd * Math.hypot(e1x, e1y, e1z) * Math.hypot(e2x, e2y, e2z)) continue;
-    const inv = 1 / det;
-    const sx = ox - triangles[o]!, sy = oy - triangles[o + 1]!, sz = oz - triangles[o + 2]!;
-    const u = (sx * px + sy * py + sz * pz) * inv;
-    if (u < -BARYCENTRIC_SLACK || u > 1 + BARYCENTRIC_SLACK) continue;
-    const qx = sy * e1z - sz * e1y, qy = sz * e1x - sx * e1z, qz = sx * e1y - sy * e1x;
-    const v = (dx * qx + dy * qy + dz * qz) * inv;
-    if (v < -BARYCENTRIC_SLACK || u + v > 1 + BARYCENTRIC_SLACK) continue;
-    const t = (e2x * qx + e2y * qy + e2z * qz) * inv;
-    if (t <= minT) continue;
-    // insertion into the sorted list of distinct hits (a ray crosses a handful of triangles); a hit
-    // within `merge` of one already there is that one (the same point found on several triangles)
-    let i = raw;
-    while (i > 0 && hits[i - 1]! > t) i--;
-    if ((i > 0 && t - hits[i - 1]! <= merge) || (i < raw && hits[i]! - t <= merge)) continue;
-    if (raw === capacity) { overflow++; continue; }
-    for (let k = raw; k > i; k--) hits[k] = hits[k - 1]!;
-    hits[i] = t;
-    raw++;
+    const t = intersectTriangle(triangles, o, ox, oy, oz, dx, dy, dz);
+    if (t > minT) insertHit(hits, t, merge, HIT_COUNTS);
   }
-  return raw + overflow;
+  return HIT_COUNTS[0]! + HIT_COUNTS[1]!;
 }
 
 /** "(x, y, z)" to 6 significant digits, for messages. */
