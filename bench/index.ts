@@ -6,7 +6,8 @@
  * against three.js Matrix4 per vertex and the formulas one step at a time, then (bench/ffd.ts)
  * free-form deformation against the seed's formula written naively, then
  * (bench/keyframes.ts) keyframe tracks against three.js AnimationMixer, then (bench/paths.ts)
- * smoothing digitized points and paths across a terrain against plain loops, in one run.
+ * smoothing digitized points and paths across a terrain against plain loops, then
+ * (bench/shape.ts) radial and axial resampling through a grid against the brute force, in one run.
  * Prints plain-text tables of accuracy,
  * time and the ratio three.js / inbetween (above 1: inbetween is better, i.e. more accurate
  * or faster). Goals are reported, never asserted; the process fails only when the two
@@ -25,6 +26,7 @@ import { ffdBench } from './ffd';
 import { framesBench } from './frames';
 import { keyframesBench } from './keyframes';
 import { pathsBench } from './paths';
+import { shapeBench } from './shape';
 import { rotationBench } from './rotation';
 
 const started = performance.now();
@@ -445,6 +447,7 @@ function main(): void {
   ffdBench();
   keyframesBench();
   pathsBench();
+  shapeBench();
   console.log(`\nbench done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 

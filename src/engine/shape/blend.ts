@@ -48,8 +48,9 @@ export function interpolateVertices(a: Float64Array, b: Float64Array, t: number,
  * above 1 extrapolate). Refused: a target or out of another length than base (field
  * `targets[i]` / `out`), a non-finite coordinate or weight (`base`, `targets[i]`,
  * `weights[i]`), and a weights list of another length than targets (`weights`).
- * Coordinate i of out reads only coordinate i of base and the targets, before it is written,
- * so `out` may be `base` or a target. Returns `out`.
+ * Summed in target order, base + w_0 d_0 + w_1 d_1 + ... (d_k = target_k - base), the same
+ * rounding whether `out` is a new array (target by target) or `base` or a target (then
+ * coordinate by coordinate, each read before it is written). Returns `out`.
  */
 export function blendShapes(base: Float64Array, targets: ReadonlyArray<Float64Array>, weights: ArrayLike<number>,
   out: Float64Array): Float64Array {
@@ -68,12 +69,24 @@ export function blendShapes(base: Float64Array, targets: ReadonlyArray<Float64Ar
   }
   requireSameLength(out, n, 'out');
   const count = targets.length;
+  let aliased = out === base;
+  for (let k = 0; k < count; k++) if (targets[k] === out) aliased = true;
+  if (!aliased) {
+    // target by target over contiguous rows (the fast order): out = base, then out += w_k (target_k - base)
+    out.set(base);
+    for (let k = 0; k < count; k++) {
+      const w = weights[k]!, target = targets[k]!;
+      if (w === 0) continue;
+      for (let i = 0; i < n; i++) out[i] += w * (target[i]! - base[i]!);
+    }
+    return out;
+  }
   for (let i = 0; i < n; i++) {
-    // the contract's form, base + sum w_k (target_k - base), summed in target order
+    // out is base or a target: coordinate by coordinate, each read before it is written
     const b = base[i]!;
-    let sum = 0;
-    for (let k = 0; k < count; k++) sum += weights[k]! * (targets[k]![i]! - b);
-    out[i] = b + sum;
+    let value = b;
+    for (let k = 0; k < count; k++) value += weights[k]! * (targets[k]![i]! - b);
+    out[i] = value;
   }
   return out;
 }

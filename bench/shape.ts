@@ -1,0 +1,120 @@
+/**
+ * The shape section of npm run bench: radial resampling at 64 x 128 rays of a 100k-triangle
+ * star-shaped blob and axial resampling at 64 slices x 128 rays of a 100k-triangle vase, each
+ * through the engine's uniform grid (the default) side by side with the brute force
+ * (spatialIndex: false, every ray against every triangle: what one writes first), then
+ * blendShapes over 100k vertices. The two ways must give the same resampled meshes, or the
+ * run fails; the issue's goal (radial under 200 ms) is reported, never asserted. The brute
+ * force takes half a minute at these counts, so it is checked and timed once at 16 x 32 rays and
+ * scaled by the ray count; the grid is timed by interleaved rounds.
+ */
+import { axialResample, blendShapes, radialResample, type TriangleMesh } from '../src/engine/index';
+import { compareMany, cpuNow, met, mulberry32, printGrid, times } from './harness';
+
+const RADIAL_GOAL_MS = 200;
+const AGREEMENT = 1e-8;            // max |grid - brute| / the mesh's size (merged hits may differ by 1e-9 of it)
+const RAYS = { latitudes: 64, longitudes: 128 };
+const AXIAL = { axis: [[0, 0, 0.05], [0, 0, 3.95]], orientation: [1, 0, 0], slices: 64, rays: 128 };
+// the brute force tests every ray against every triangle (34 s a call at the full counts here): it is checked and timed at
+// 16 x 32 rays (16 slices x 32 rays), and its time scaled by the ray count (its cost is rays x triangles, exactly)
+const BRUTE_RAYS = { latitudes: 16, longitudes: 32 };
+const BRUTE_AXIAL = { ...AXIAL, slices: 16, rays: 32 };
+
+/** A closed latitude-longitude surface r(direction) direction, 2 segments x rings triangles. */
+function blob(rings: number, segments: number): TriangleMesh {
+  const positions = new Float64Array(3 * (2 + rings * segments));
+  const r = (x: number, y: number, z: number) => 1 + 0.25 * Math.sin(3 * x + 1) * Math.cos(2 * y) + 0.15 * z * z;
+  positions.set([0, 0, r(0, 0, 1)], 0);
+  for (let k = 1; k <= rings; k++) for (let j = 0; j < segments; j++) {
+    const th = (Math.PI * k) / (rings + 1), ph = (2 * Math.PI * j) / segments;
+    const x = Math.sin(th) * Math.cos(ph), y = Math.sin(th) * Math.sin(ph), z = Math.cos(th), s = r(x, y, z);
+    positions.set([s * x, s * y, s * z], 3 * (1 + (k - 1) * segments + j));
+  }
+  positions.set([0, 0, -r(0, 0, -1)], positions.length - 3);
+  const tris: number[] = [];
+  const at = (k: number, j: number) => 1 + (k - 1) * segments + (j % segments), south = 1 + rings * segments;
+  for (let j = 0; j < segments; j++) tris.push(0, at(1, j), at(1, j + 1), at(rings, j), south, at(rings, j + 1));
+  for (let k = 1; k < rings; k++) for (let j = 0; j < segments; j++) {
+    tris.push(at(k, j), at(k + 1, j), at(k + 1, j + 1), at(k, j), at(k + 1, j + 1), at(k, j + 1));
+  }
+  return { positions, indices: Uint32Array.from(tris) };
+}
+
+/** An open vase about z from 0 to 4: radius 1 + 0.3 sin(2 z), rings x around quads. */
+function vase(rings: number, around: number): TriangleMesh {
+  const positions = new Float64Array(3 * rings * around);
+  for (let i = 0; i < rings; i++) for (let j = 0; j < around; j++) {
+    const z = (4 * i) / (rings - 1), a = (2 * Math.PI * j) / around, r = 1 + 0.3 * Math.sin(2 * z);
+    positions.set([r * Math.cos(a), r * Math.sin(a), z], 3 * (i * around + j));
+  }
+  const tris: number[] = [];
+  for (let i = 0; i + 1 < rings; i++) for (let j = 0; j < around; j++) {
+    const a = i * around + j, b = i * around + ((j + 1) % around);
+    tris.push(a, b, b + around, a, b + around, a + around);
+  }
+  return { positions, indices: Uint32Array.from(tris) };
+}
+
+function maxDiff(a: Float64Array, b: Float64Array): number {
+  let m = 0;
+  for (let i = 0; i < a.length; i++) m = Math.max(m, Math.abs(a[i]! - b[i]!));
+  return m;
+}
+
+function once(f: () => unknown): number {
+  const start = cpuNow();
+  f();
+  return cpuNow() - start;
+}
+
+const ms = (x: number) => `${x.toFixed(x < 10 ? 2 : 0)} ms`;
+
+export function shapeBench(): void {
+  console.log('\n--- shape: radial and axial resampling of 100k-triangle meshes, grid vs brute force; blend shapes ---');
+  const star = blob(224, 224);         // 2 x 224 x 224 = 100 352 triangles
+  const pot = vase(197, 256);          // 2 x 196 x 256 = 100 352 triangles
+  const starTriangles = star.indices.length / 3, potTriangles = pot.indices.length / 3;
+  const center = [0.05, -0.02, 0.01];
+  const radialGrid = radialResample(star, center, BRUTE_RAYS);
+  let radialBrute!: TriangleMesh, axialBrute!: TriangleMesh;
+  const radialScale = (2 + RAYS.latitudes * RAYS.longitudes) / (2 + BRUTE_RAYS.latitudes * BRUTE_RAYS.longitudes);
+  const axialScale = (AXIAL.slices * AXIAL.rays) / (BRUTE_AXIAL.slices * BRUTE_AXIAL.rays);
+  const tRadialBrute = radialScale * once(() => { radialBrute = radialResample(star, center, { ...BRUTE_RAYS, spatialIndex: false }); });
+  const axialGrid = axialResample(pot, BRUTE_AXIAL);
+  const tAxialBrute = axialScale * once(() => { axialBrute = axialResample(pot, { ...BRUTE_AXIAL, spatialIndex: false }); });
+  const radialAgree = maxDiff(radialGrid.positions, radialBrute.positions) / 2;   // the blob is about 2 across
+  const axialAgree = maxDiff(axialGrid.positions, axialBrute.positions) / 4;
+  const ok = radialAgree <= AGREEMENT && axialAgree <= AGREEMENT;
+  printGrid('18. Same results (correctness; a NO fails the run)', ['measure', 'value', 'goal', 'met?'], [
+    [`radialResample grid vs brute force, ${BRUTE_RAYS.latitudes} x ${BRUTE_RAYS.longitudes} rays: max |difference| / size`, radialAgree.toExponential(1), `<= ${AGREEMENT}`, met(radialAgree <= AGREEMENT)],
+    [`axialResample grid vs brute force, ${BRUTE_AXIAL.slices} x ${BRUTE_AXIAL.rays} rays: max |difference| / size`, axialAgree.toExponential(1), `<= ${AGREEMENT}`, met(axialAgree <= AGREEMENT)],
+  ], [
+    `blob: ${starTriangles} triangles, r = 1 + 0.25 sin(3x + 1) cos(2y) + 0.15 z^2 on a 224 x 224 latitude-longitude grid; center ${center.join(', ')}.`,
+    `vase: ${potTriangles} triangles, open, radius 1 + 0.3 sin(2z), z in [0, 4]; axis (0, 0, 0.05) to (0, 0, 3.95).`,
+  ]);
+  if (!ok) {
+    console.error('\nFAIL (section 18): the grid and the brute force do not give the same resampling, so no comparison would be fair.');
+    process.exitCode = 1;
+    return;
+  }
+  const TIMING = { warmupMs: 300, roundMs: 150, rounds: 5 };
+  const [tRadial, tAxial] = compareMany([
+    { ops: 1, run: () => radialResample(star, center, RAYS).positions[3]! },
+    { ops: 1, run: () => axialResample(pot, AXIAL).positions[3]! },
+  ], TIMING).map((x) => x / 1e6);
+  // blend shapes: 100k vertices, 8 targets at once, into one out
+  const random = mulberry32(12);
+  const base = new Float64Array(300_000).map(() => random());
+  const targets = Array.from({ length: 8 }, () => base.map((x) => x + 0.1 * (random() - 0.5)));
+  const weights = [0.5, 0.25, 0, 0.1, 0.3, 0.05, 0.2, 0.7];
+  const out = new Float64Array(base.length);
+  const [tBlend] = compareMany([{ ops: 1, run: () => blendShapes(base, targets, weights, out)[0]! }], TIMING).map((x) => x / 1e6);
+  printGrid('19. Resampling a 100k-triangle mesh (ms, CPU time)', ['measure', 'grid', 'brute force', 'brute/grid', 'goal', 'met?'], [
+    [`radialResample, ${RAYS.latitudes} x ${RAYS.longitudes} rays (grid built each call)`, ms(tRadial!), ms(tRadialBrute), times(tRadialBrute / tRadial!), `<= ${RADIAL_GOAL_MS} ms`, met(tRadial! <= RADIAL_GOAL_MS)],
+    [`axialResample, ${AXIAL.slices} slices x ${AXIAL.rays} rays (grid built each call)`, ms(tAxial!), ms(tAxialBrute), times(tAxialBrute / tAxial!), 'info', '-'],
+    ['blendShapes, 100k vertices, 8 targets', ms(tBlend!), '-', '-', 'info', '-'],
+  ], [
+    'grid: median of 5 interleaved rounds of process CPU time after warm-up (bench/harness.ts); brute force: one call at',
+    `16 x 32 rays, times ${radialScale.toFixed(1)} (radial) and ${axialScale.toFixed(1)} (axial), the ratio of ray counts.`,
+  ]);
+}
