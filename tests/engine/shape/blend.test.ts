@@ -81,6 +81,22 @@ describe('shape/blend', () => {
       expect(Array.from(base)).toEqual([1, 1, 1]);
     });
 
+    it('rounds alike whether out is a new array or the base (seeded)', () => {
+      const setup = fc.integer({ min: 1, max: 5 }).chain((n) => fc.tuple(shape(n), fc.array(shape(n), { minLength: 1, maxLength: 4 })))
+        .chain(([base, targets]) => fc.tuple(fc.constant(base), fc.constant(targets),
+          fc.array(fc.double({ min: -2, max: 2, noNaN: true }), { minLength: targets.length, maxLength: targets.length })));
+      fc.assert(fc.property(setup, ([base, targets, weights]) => {
+        const fresh = blendShapes(base, targets, weights, new Float64Array(base.length));
+        const copy = base.slice();
+        blendShapes(copy, targets, weights, copy);
+        expect(Array.from(copy)).toEqual(Array.from(fresh));
+        // and into the first target (a copy of it), coordinate by coordinate too
+        const first = targets[0]!.slice();
+        blendShapes(base, [first, ...targets.slice(1)], weights, first);
+        expect(Array.from(first)).toEqual(Array.from(fresh));
+      }), seeded());
+    });
+
     it('refuses mismatched lengths, missing weights and non-finite values, naming the field', () => {
       const base = new Float64Array(6), out = new Float64Array(6), t = new Float64Array(6);
       expectInvalidInput(() => blendShapes(base, [t, new Float64Array(3)], [1, 1], out), 'targets[1]');

@@ -154,10 +154,12 @@ describe('shape/radial', () => {
     });
 
     it('returns only points in the kernel: every ray from them crosses a random blob once (seeded)', () => {
+      let found = 0;
       fc.assert(fc.property(fc.array(fc.double({ min: -0.4, max: 0.4, noNaN: true }), { minLength: 2, maxLength: 2 }), (a) => {
         const mesh = radialMesh((x, y, z) => 1 + a[0]! * Math.sin(2 * x + y) + a[1]! * z * z, 8, 12, [1, 1, 1]);
         const p = findKernelPoint(mesh);
         if (p === null) return;
+        found++;
         expect(kernelMargin(mesh, p)).toBeLessThan(-1e-9);
         try {
           radialResample(mesh, p, { latitudes: 5, longitudes: 7 });
@@ -165,6 +167,8 @@ describe('shape/radial', () => {
           expect.fail(`refused from a kernel point: ${(e as InvalidInputError).message}`);
         }
       }), seeded(50));
+      // not vacuous: these blobs are star-shaped from (1, 1, 1), and the search finds a kernel point for most of them
+      expect(found).toBeGreaterThan(25);
     });
   });
 });
