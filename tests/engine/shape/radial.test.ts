@@ -133,6 +133,11 @@ describe('shape/radial', () => {
       for (let t = 0; t < inward.indices.length; t += 3) [inward.indices[t + 1], inward.indices[t + 2]] = [inward.indices[t + 2]!, inward.indices[t + 1]!];
       expect(kernelMargin(inward, [1.5, 0, 0])).toBeCloseTo(0.5, 15);
     });
+
+    it('refuses a point that is not three finite numbers, naming it', () => {
+      expectInvalidInput(() => kernelMargin(cube(1), [0, NaN, 0]), 'point');
+      expectInvalidInput(() => kernelMargin(cube(1), [0, 0]), 'point');
+    });
   });
 
   describe('findKernelPoint', () => {
@@ -141,6 +146,10 @@ describe('shape/radial', () => {
       // the cube's volume centroid is its center
       expect(Array.from(p).map((v) => Number(v.toFixed(12)))).toEqual([1, 2, 3]);
       expect(findKernelPoint(torus(2, 0.6, 24, 12))).toBeNull();
+      expectInvalidInput(() => findKernelPoint(cube(1), { iterations: -1 }), 'iterations');
+      // no steps: the centroid or nothing; an empty mesh has no kernel
+      expect(findKernelPoint(cube(1), { iterations: 0 })).not.toBeNull();
+      expect(findKernelPoint({ positions: new Float64Array(0), indices: new Uint32Array(0) })).toBeNull();
     });
 
     it("finds a kernel point of a star-shaped mesh whose centroid is outside its kernel, and radialResample works from it", () => {
