@@ -25,8 +25,12 @@ export interface AxialOptions {
   spatialIndex?: boolean;
   /** The axis: its start and end, or a polyline of 2 or more points (no two consecutive equal). */
   axis: ReadonlyArray<Vec3Like>;
-  /** Where ray 0 of the first slice points, made perpendicular to the axis there. */
-  orientation: Vec3Like;
+  /**
+   * Where ray 0 of the first slice points, made perpendicular to the axis there. Left out, the
+   * chapter's "default direction": the coordinate axis (x, then y, then z on ties) least
+   * along the axis's first segment.
+   */
+  orientation?: Vec3Like;
   /** Slices along the axis, >= 2: slice k at arc length k / (slices - 1) of the axis. */
   slices: number;
   /** Rays a slice, >= 3: ray j at angle 2 pi j / rays, right-handed about the axis's direction. */
@@ -118,7 +122,7 @@ export function axialResample(mesh: TriangleMesh, options: AxialOptions): Triang
   requireMesh(mesh);
   if (!options || typeof options !== 'object') throw new InvalidInputError('options', 'must be { axis, orientation, slices, rays }');
   const axis = flattenPoints(options.axis, 2, 'axis');
-  const orientation = flattenPoints([options.orientation], 1, 'orientation');
+  const orientation = options.orientation === undefined ? defaultOrientation(axis) : flattenPoints([options.orientation], 1, 'orientation');
   const slices = requireInteger(options.slices, 2, MAX_AXIAL_DIVISIONS, 'slices');
   const rays = requireInteger(options.rays, 3, MAX_AXIAL_DIVISIONS, 'rays');
   const points = new Float64Array(3 * slices), normals = new Float64Array(3 * slices), references = new Float64Array(3 * slices);
@@ -153,6 +157,12 @@ export function axialResample(mesh: TriangleMesh, options: AxialOptions): Triang
     }
   }
   return { positions, indices: tubeIndices(slices, rays) };
+}
+
+/** The coordinate axis least along the first segment (its smallest |component|, the first on ties). */
+function defaultOrientation(axis: Float64Array): Float64Array {
+  const x = Math.abs(axis[3]! - axis[0]!), y = Math.abs(axis[4]! - axis[1]!), z = Math.abs(axis[5]! - axis[2]!);
+  return new Float64Array(x <= y && x <= z ? [1, 0, 0] : y <= z ? [0, 1, 0] : [0, 0, 1]);
 }
 
 /** The tube's triangles of axialResample: 2 (slices - 1) rays of them. */

@@ -23,6 +23,19 @@ describe('shape/axial', () => {
       }
     });
 
+    it("takes the chapter's default direction when no orientation is given: the coordinate axis least along the axis", () => {
+      const cylinder = lathe([0, 2], [1, 1], 16);
+      // axis along z: x is least along it (ties x, y: x first), so ray 0 points along +x
+      const out = axialResample(cylinder, { axis: [[0, 0, 0.5], [0, 0, 1.5]], slices: 2, rays: 4 });
+      expect(Array.from(out.positions.subarray(0, 3)).map((v) => Number(v.toFixed(12)))).toEqual([1, 0, 0.5]);
+      // a tilted axis (0.1, 0.2, 1): x's component is the least, and ray 0 is +x made perpendicular to the axis,
+      // x - (x . t) t / |t|^2 = (1 - 0.01 / 1.05, -0.02 / 1.05, -0.1 / 1.05): y and z against x are -0.02 / 1.04, -0.1 / 1.04
+      const tilted = axialResample(cylinder, { axis: [[0, 0, 0.5], [0.1, 0.2, 1.5]], slices: 2, rays: 4 });
+      const [x, y, z] = at(tilted, 0);
+      expect(y! / x!).toBeCloseTo(-0.02 / 1.04, 12);
+      expect((z! - 0.5) / x!).toBeCloseTo(-0.1 / 1.04, 12);
+    });
+
     it('takes the end slices in the cap planes when the axis runs cap to cap', () => {
       const cylinder = lathe([0, 2], [1, 1], 16, { caps: true });
       const out = axialResample(cylinder, { axis: [[0, 0, 0], [0, 0, 2]], orientation: [1, 0, 0], slices: 3, rays: 8 });
