@@ -145,3 +145,8 @@ export type { RadialOptions } from './shape/radial';
 export { findKernelPoint, kernelMargin } from './shape/kernel';
 export { axialResample, axialFrames, tubeIndices, MAX_AXIAL_DIVISIONS } from './shape/axial';
 export type { AxialOptions } from './shape/axial';
+
+// images and morphing: RGBA Float32 images (pixel centres at half integers), Smythe's two-pass
+// mesh warp, Beier and Neely's feature lines, and the morph of two images
+export { createImage, requireImage, requireOutImage, sampleBilinear, MAX_IMAGE_SIDE } from './image';
+export type { Image2D } from './image';
