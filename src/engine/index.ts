@@ -150,3 +150,5 @@ export type { AxialOptions } from './shape/axial';
 // mesh warp, Beier and Neely's feature lines, and the morph of two images
 export { createImage, requireImage, requireOutImage, sampleBilinear, MAX_IMAGE_SIDE } from './image';
 export type { Image2D } from './image';
+export { featureSourcePoint, warpImageByFeatures, requireFeatureLines, requireFeatureOptions } from './morph/features';
+export type { FeatureLine, FeatureOptions } from './morph/features';

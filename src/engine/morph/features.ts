@@ -1,0 +1,212 @@
+/**
+ * Feature-based morphing (Beier and Neely, "Feature-Based Image Metamorphosis", SIGGRAPH
+ * 1992; the chapter's "Morphing: feature based"). Each pair of lines, one in the target (the
+ * picture being made) and one in the source, gives every target point X coordinates along
+ * and across its target line,
+ *   u = (X - P).(Q - P) / |Q - P|^2,   v = (X - P).perp(Q - P) / |Q - P|,   perp(x, y) = (-y, x),
+ * and the point with the same coordinates about the source line,
+ *   X_i = P' + u (Q' - P') + v perp(Q' - P') / |Q' - P'|.
+ * Several pairs are blended by weight = (|Q - P|^p / (a + dist))^b, dist = |v| for 0 <= u <= 1,
+ * else the distance from X to the nearer end point (the paper's section 3.3): the source point
+ * is X + sum w_i (X_i - X) / sum w_i. a > 0 keeps the weight finite on a line (the paper's
+ * "a near zero: pixels on the line go exactly where it goes"); b sets how fast influence falls
+ * with distance (the paper: [0.5, 2]); p how much a longer line counts (the paper: [0, 1]).
+ * The weights depend on the target lines only, so warps of two images to the same
+ * (interpolated) lines share them: warpFeaturesInto does both warps and the cross-dissolve in
+ * one pass over the pixels (morph.ts).
+ */
+import { InvalidInputError } from '../errors';
+import { requireImage, requireOutImage, sampleBilinearRaw, type Image2D } from '../image';
+
+/** A directed line from p to q in image coordinates (pixel centres at half integers). */
+export interface FeatureLine {
+  p: readonly [number, number];
+  q: readonly [number, number];
+}
+
+/** Beier and Neely's weight parameters: weight = (length^p / (a + dist))^b. */
+export interface FeatureOptions {
+  a: number;
+  b: number;
+  p: number;
+}
+
+/** Per line in the target, stride TARGET_STRIDE: P, Q - P, 1 / |Q - P|^2, 1 / |Q - P|, |Q - P|^p, Q. */
+const TARGET_STRIDE = 9;
+/** Per line in a source, stride 6: P', Q' - P', perp(Q' - P') / |Q' - P'|. */
+const SOURCE_STRIDE = 6;
+
+function requirePoint(value: unknown, field: string): [number, number] {
+  if (!value || typeof value !== 'object' || (value as ArrayLike<number>).length !== 2) {
+    throw new InvalidInputError(field, 'must be a point [x, y]');
+  }
+  const p = value as ArrayLike<number>;
+  for (let d = 0; d < 2; d++) {
+    const v = p[d];
+    if (typeof v !== 'number' || !Number.isFinite(v)) {
+      throw new InvalidInputError(field, `coordinate ${'xy'[d]} must be a finite number, got ${String(v)}`, 'not-finite', { value: String(v) });
+    }
+  }
+  return [p[0]!, p[1]!];
+}
+
+/**
+ * Throws unless `lines` is an array of FeatureLines with finite end points and a length > 0
+ * (refusals name `${field}[i].p`, `${field}[i].q`, or `${field}[i]` for a zero-length line,
+ * code 'zero-length'); with `count`, unless there are exactly that many.
+ */
+export function requireFeatureLines(lines: unknown, field: string, count?: number): ReadonlyArray<FeatureLine> {
+  if (!Array.isArray(lines)) throw new InvalidInputError(field, 'must be an array of lines { p: [x, y], q: [x, y] }');
+  if (count !== undefined && lines.length !== count) {
+    throw new InvalidInputError(field, `must have as many lines as its partner (${count}), got ${lines.length}`, 'invalid', { needed: count, got: lines.length });
+  }
+  lines.forEach((line: unknown, i) => {
+    if (!line || typeof line !== 'object') throw new InvalidInputError(`${field}[${i}]`, 'must be a line { p: [x, y], q: [x, y] }');
+    const p = requirePoint((line as FeatureLine).p, `${field}[${i}].p`);
+    const q = requirePoint((line as FeatureLine).q, `${field}[${i}].q`);
+    if (p[0] === q[0] && p[1] === q[1]) throw new InvalidInputError(`${field}[${i}]`, 'must have a length > 0 (p and q are the same point)', 'zero-length');
+  });
+  return lines as ReadonlyArray<FeatureLine>;
+}
+
+/** Throws unless a > 0, b >= 0 and p >= 0 are finite (fields 'a', 'b', 'p'). */
+export function requireFeatureOptions(options: unknown): FeatureOptions {
+  if (!options || typeof options !== 'object') throw new InvalidInputError('options', 'must be { a, b, p }');
+  const o = options as FeatureOptions;
+  for (const key of ['a', 'b', 'p'] as const) {
+    const v = o[key];
+    if (typeof v !== 'number' || !Number.isFinite(v)) throw new InvalidInputError(key, `must be a finite number, got ${String(v)}`, 'not-finite', { value: String(v) });
+    if (key === 'a' ? v <= 0 : v < 0) {
+      throw new InvalidInputError(key, key === 'a' ? `must be > 0 (the weight is infinite on a line otherwise), got ${v}` : `must be >= 0, got ${v}`,
+        'out-of-range', { min: 0, max: Infinity, value: v });
+    }
+  }
+  return o;
+}
+
+/** The target lines' coefficients (checked lines), stride TARGET_STRIDE. */
+export function packTargetLines(lines: ReadonlyArray<FeatureLine>, p: number, out = new Float64Array(lines.length * TARGET_STRIDE)): Float64Array {
+  for (let i = 0; i < lines.length; i++) {
+    const l = lines[i]!, o = i * TARGET_STRIDE;
+    const dx = l.q[0] - l.p[0], dy = l.q[1] - l.p[1], len2 = dx * dx + dy * dy, len = Math.sqrt(len2);
+    out[o] = l.p[0]; out[o + 1] = l.p[1]; out[o + 2] = dx; out[o + 3] = dy;
+    out[o + 4] = 1 / len2; out[o + 5] = 1 / len; out[o + 6] = Math.pow(len, p);
+    out[o + 7] = l.q[0]; out[o + 8] = l.q[1];
+  }
+  return out;
+}
+
+/** The source lines' coefficients (checked lines), stride SOURCE_STRIDE. */
+export function packSourceLines(lines: ReadonlyArray<FeatureLine>, out = new Float64Array(lines.length * SOURCE_STRIDE)): Float64Array {
+  for (let i = 0; i < lines.length; i++) {
+    const l = lines[i]!, o = i * SOURCE_STRIDE;
+    const dx = l.q[0] - l.p[0], dy = l.q[1] - l.p[1], len = Math.hypot(dx, dy);
+    out[o] = l.p[0]; out[o + 1] = l.p[1]; out[o + 2] = dx; out[o + 3] = dy;
+    out[o + 4] = -dy / len; out[o + 5] = dx / len;
+  }
+  return out;
+}
+
+/** (lenP / (a + dist))^b with the common exponents done without Math.pow. */
+function weightOf(lenP: number, a: number, dist: number, b: number): number {
+  const r = lenP / (a + dist);
+  if (b === 2) return r * r;
+  if (b === 1) return r;
+  if (b === 0.5) return Math.sqrt(r);
+  if (b === 0) return 1;
+  return Math.pow(r, b);
+}
+
+/**
+ * The core of the mapping for one target point: writes the source point for sources SA to
+ * out[0..1] and, when SB is given, for sources SB to out[2..3]. No checks, no allocation.
+ */
+export function sourcePointsRaw(x: number, y: number, T: Float64Array, SA: Float64Array, SB: Float64Array | null,
+                                n: number, a: number, b: number, out: Float64Array): void {
+  let wsum = 0, ax = 0, ay = 0, bx = 0, by = 0;
+  for (let i = 0; i < n; i++) {
+    const o = i * TARGET_STRIDE;
+    const ex = x - T[o]!, ey = y - T[o + 1]!, dx = T[o + 2]!, dy = T[o + 3]!;
+    const u = (ex * dx + ey * dy) * T[o + 4]!;
+    const v = (ey * dx - ex * dy) * T[o + 5]!;          // (X - P).(-dy, dx) / |d|
+    let dist: number;
+    if (u < 0) dist = Math.sqrt(ex * ex + ey * ey);
+    else if (u > 1) { const fx = x - T[o + 7]!, fy = y - T[o + 8]!; dist = Math.sqrt(fx * fx + fy * fy); }
+    else dist = v < 0 ? -v : v;
+    const w = weightOf(T[o + 6]!, a, dist, b);
+    wsum += w;
+    const s = i * SOURCE_STRIDE;
+    // X_i - X, weighted
+    ax += w * (SA[s]! + u * SA[s + 2]! + v * SA[s + 4]! - x);
+    ay += w * (SA[s + 1]! + u * SA[s + 3]! + v * SA[s + 5]! - y);
+    if (SB !== null) {
+      bx += w * (SB[s]! + u * SB[s + 2]! + v * SB[s + 4]! - x);
+      by += w * (SB[s + 1]! + u * SB[s + 3]! + v * SB[s + 5]! - y);
+    }
+  }
+  const inv = wsum > 0 ? 1 / wsum : 0;                 // no lines: the identity
+  out[0] = x + ax * inv; out[1] = y + ay * inv;
+  if (SB !== null) { out[2] = x + bx * inv; out[3] = y + by * inv; }
+}
+
+/**
+ * Beier and Neely's mapping: the point of the source that the target point (x, y) comes
+ * from, for corresponding `target` and `source` lines (as many of each, none of zero length),
+ * written to out[0..1] (a Float64Array of >= 2) and returned. No lines: (x, y) itself.
+ */
+export function featureSourcePoint(x: number, y: number, target: ReadonlyArray<FeatureLine>, source: ReadonlyArray<FeatureLine>,
+                                   options: FeatureOptions, out: Float64Array = new Float64Array(2)): Float64Array {
+  if (typeof x !== 'number' || !Number.isFinite(x)) throw new InvalidInputError('x', `must be a finite number, got ${String(x)}`, 'not-finite', { value: String(x) });
+  if (typeof y !== 'number' || !Number.isFinite(y)) throw new InvalidInputError('y', `must be a finite number, got ${String(y)}`, 'not-finite', { value: String(y) });
+  requireFeatureLines(target, 'target');
+  requireFeatureLines(source, 'source', target.length);
+  const { a, b, p } = requireFeatureOptions(options);
+  if (!(out instanceof Float64Array) || out.length < 2) throw new InvalidInputError('out', 'must be a Float64Array of at least 2 numbers');
+  sourcePointsRaw(x, y, packTargetLines(target, p), packSourceLines(source), null, target.length, a, b, out);
+  return out;
+}
+
+/**
+ * The one pass over the pixels both warps share: every pixel centre X of `out` gets
+ * (1 - t) A(X_A) + t B(X_B), X_A and X_B the source points for SA and SB (bilinear, clamped
+ * at the border); with B null, A(X_A). Images and out of one size; checked by the callers.
+ */
+export function warpFeaturesInto(A: Image2D, SA: Float64Array, B: Image2D | null, SB: Float64Array | null, T: Float64Array,
+                                 n: number, a: number, b: number, t: number, out: Image2D): Image2D {
+  const w = out.width, h = out.height, dst = out.data;
+  const pts = new Float64Array(4), ca = new Float64Array(4), cb = new Float64Array(4);
+  const both = B !== null && SB !== null;
+  const s = 1 - t;
+  for (let j = 0; j < h; j++) {
+    const y = j + 0.5;
+    for (let i = 0; i < w; i++) {
+      const x = i + 0.5, k = 4 * (j * w + i);
+      sourcePointsRaw(x, y, T, SA, both ? SB : null, n, a, b, pts);
+      sampleBilinearRaw(A.data, A.width, A.height, pts[0]!, pts[1]!, ca, 0);
+      if (both) {
+        sampleBilinearRaw(B.data, B.width, B.height, pts[2]!, pts[3]!, cb, 0);
+        dst[k] = s * ca[0]! + t * cb[0]!; dst[k + 1] = s * ca[1]! + t * cb[1]!;
+        dst[k + 2] = s * ca[2]! + t * cb[2]!; dst[k + 3] = s * ca[3]! + t * cb[3]!;
+      } else {
+        dst[k] = ca[0]!; dst[k + 1] = ca[1]!; dst[k + 2] = ca[2]!; dst[k + 3] = ca[3]!;
+      }
+    }
+  }
+  return out;
+}
+
+/**
+ * The image warped so that what lies along each `source` line ends along its `target`
+ * line: every output pixel centre X samples the image (bilinear, clamped at the border) at
+ * featureSourcePoint(X, target, source). `out` is an image of the same size (not `image`).
+ */
+export function warpImageByFeatures(image: Image2D, source: ReadonlyArray<FeatureLine>, target: ReadonlyArray<FeatureLine>,
+                                    options: FeatureOptions, out: Image2D): Image2D {
+  requireImage(image, 'image');
+  requireFeatureLines(source, 'source');
+  requireFeatureLines(target, 'target', source.length);
+  const { a, b, p } = requireFeatureOptions(options);
+  requireOutImage(out, image.width, image.height);
+  if (out.data === image.data) throw new InvalidInputError('out', 'must not be the input image (every pixel reads from anywhere in it)');
+  return warpFeaturesInto(image, packSourceLines(source), null, null, packTargetLines(target, p), target.length, a, b, 0, out);
+}
