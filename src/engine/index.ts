@@ -152,3 +152,4 @@ export { createImage, requireImage, requireOutImage, sampleBilinear, MAX_IMAGE_S
 export type { Image2D } from './image';
 export { featureSourcePoint, warpImageByFeatures, requireFeatureLines, requireFeatureOptions } from './morph/features';
 export type { FeatureLine, FeatureOptions } from './morph/features';
+export { warpImageByMesh, requireMeshGrid, requireGridSize, uniformMeshGrid } from './morph/mesh';
