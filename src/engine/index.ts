@@ -153,3 +153,5 @@ export type { Image2D } from './image';
 export { featureSourcePoint, warpImageByFeatures, requireFeatureLines, requireFeatureOptions } from './morph/features';
 export type { FeatureLine, FeatureOptions } from './morph/features';
 export { warpImageByMesh, requireMeshGrid, requireGridSize, uniformMeshGrid } from './morph/mesh';
+export { morphImages, interpolateGrid, interpolateLines } from './morph/morph';
+export type { MorphSetup, MeshMorphSetup, FeatureMorphSetup } from './morph/morph';
