@@ -47,7 +47,15 @@ export function requireImage(image: unknown, field = 'image'): Image2D {
     throw new InvalidInputError(`${field}.data`, `must hold 4 x ${width} x ${height} = ${needed} numbers, got ${data.length}`,
       'invalid', { needed, got: data.length });
   }
-  // one pass; !(v >= 0 && v <= 1) is true for NaN too
+  // one pass of min / max in four independent lanes (a NaN makes Math.min NaN for good),
+  // the culprit looked for only when there is one
+  let lo0 = 0, lo1 = 0, lo2 = 0, lo3 = 0, hi0 = 1, hi1 = 1, hi2 = 1, hi3 = 1;
+  for (let k = 0; k < needed; k += 4) {
+    const r = data[k]!, g = data[k + 1]!, b = data[k + 2]!, a = data[k + 3]!;
+    lo0 = Math.min(lo0, r); lo1 = Math.min(lo1, g); lo2 = Math.min(lo2, b); lo3 = Math.min(lo3, a);
+    hi0 = Math.max(hi0, r); hi1 = Math.max(hi1, g); hi2 = Math.max(hi2, b); hi3 = Math.max(hi3, a);
+  }
+  if (Math.min(lo0, lo1, lo2, lo3) === 0 && Math.max(hi0, hi1, hi2, hi3) === 1) return img as Image2D;
   for (let k = 0; k < needed; k++) {
     const v = data[k]!;
     if (!(v >= 0 && v <= 1)) {

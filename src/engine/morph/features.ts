@@ -107,14 +107,22 @@ export function packSourceLines(lines: ReadonlyArray<FeatureLine>, out = new Flo
   return out;
 }
 
-/** (lenP / (a + dist))^b with the common exponents done without Math.pow. */
-function weightOf(lenP: number, a: number, dist: number, b: number): number {
+/**
+ * (lenP / (a + dist))^b. Math.pow costs ~100 ns here (node 22), more than the rest of a pair,
+ * so b a multiple of 1/2 up to 4 (the paper's range is [0.5, 2]) is whole powers times one
+ * square root, and any other b is exp(b ln r) (within a few ulps of pow; r > 0 always).
+ */
+function weightOf(lenP: number, a: number, dist: number, b: number, whole: number, half: boolean): number {
   const r = lenP / (a + dist);
-  if (b === 2) return r * r;
-  if (b === 1) return r;
-  if (b === 0.5) return Math.sqrt(r);
-  if (b === 0) return 1;
-  return Math.pow(r, b);
+  if (whole < 0) return Math.exp(b * Math.log(r));
+  let w = half ? Math.sqrt(r) : 1;
+  for (let k = 0; k < whole; k++) w *= r;
+  return w;
+}
+
+/** The whole part of b when b is a multiple of 1/2 in [0, 4], else -1 (weightOf's general path). */
+function wholePart(b: number): number {
+  return Number.isInteger(2 * b) && b <= 4 ? Math.floor(b) : -1;
 }
 
 /**
@@ -124,6 +132,7 @@ function weightOf(lenP: number, a: number, dist: number, b: number): number {
 export function sourcePointsRaw(x: number, y: number, T: Float64Array, SA: Float64Array, SB: Float64Array | null,
                                 n: number, a: number, b: number, out: Float64Array): void {
   let wsum = 0, ax = 0, ay = 0, bx = 0, by = 0;
+  const whole = wholePart(b), half = whole >= 0 && b !== whole;
   for (let i = 0; i < n; i++) {
     const o = i * TARGET_STRIDE;
     const ex = x - T[o]!, ey = y - T[o + 1]!, dx = T[o + 2]!, dy = T[o + 3]!;
@@ -133,7 +142,7 @@ export function sourcePointsRaw(x: number, y: number, T: Float64Array, SA: Float
     if (u < 0) dist = Math.sqrt(ex * ex + ey * ey);
     else if (u > 1) { const fx = x - T[o + 7]!, fy = y - T[o + 8]!; dist = Math.sqrt(fx * fx + fy * fy); }
     else dist = v < 0 ? -v : v;
-    const w = weightOf(T[o + 6]!, a, dist, b);
+    const w = weightOf(T[o + 6]!, a, dist, b, whole, half);
     wsum += w;
     const s = i * SOURCE_STRIDE;
     // X_i - X, weighted

@@ -32,6 +32,16 @@ describe('morph/features', () => {
       expect(out[1]).toBeCloseTo(2.6, 14);
     });
 
+    it('takes any b >= 0: the sqrt path (multiples of 1/2 to 4) and the general path agree with Math.pow', () => {
+      // the two pairs above, a = 1, p = 0.5: w1 = (2^0.5 / (1 + 1))^b, w2 = (1 / (1 + 3))^b, source = (1, 1) + w1 / (w1 + w2) (-1, 2)
+      for (const b of [0, 0.5, 1.5, 1.3, 2.7, 3.5, 4.5]) {
+        const w1 = Math.pow(Math.SQRT2 / 2, b), w2 = Math.pow(0.25, b), f = w1 / (w1 + w2);
+        const out = featureSourcePoint(1, 1, [line(0, 0, 2, 0), line(4, 0, 4, 1)], [line(1, 1, 1, 5), line(4, 0, 4, 1)], { a: 1, b, p: 0.5 });
+        expect(out[0]).toBeCloseTo(1 - f, 13);
+        expect(out[1]).toBeCloseTo(1 + 2 * f, 13);
+      }
+    });
+
     it('measures dist to the nearer end point beyond the ends of a line (by hand)', () => {
       // X = (-3, 4), a = b = p = 1. pair 1: X - P = (-3, 4): u = -6 / 4 = -1.5 < 0, so dist = |X - P| = 5,
       //   w1 = 2 / 6 = 1/3; v = (-3, 4).(0, 2) / 2 = 4: X1 = (1, 1) - 1.5 (0, 4) + 4 (-1, 0) = (-3, -5)
