@@ -123,7 +123,7 @@ const unit = (v: number): number => (v > 0 ? (v < 1 ? v : 1) : 0);
 
 /** Scratch reused between calls (grown as needed): no allocation per scan line or pixel. */
 const scratch = {
-  image: new Float32Array(0), prefix: new Float64Array(0), areas: new Float64Array(0), bounds: new Float64Array(0),
+  image: new Float32Array(0), prefix: new Float64Array(0),
   crossSrc: new Float64Array(0), crossDst: new Float64Array(0), lineCoef: new Float64Array(0), segment: new Int32Array(0),
 };
 function grow<T extends Float32Array | Float64Array | Int32Array>(a: T, n: number, make: (n: number) => T): T {
@@ -141,13 +141,11 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
               curveCoef: Float64Array, C: number, E: number): void {
   const s = scratch;
   s.prefix = grow(s.prefix, 4 * (n + 1), (m) => new Float64Array(m));
-  s.areas = grow(s.areas, 4 * (n + 1), (m) => new Float64Array(m));
-  s.bounds = grow(s.bounds, n + 1, (m) => new Float64Array(m));
   s.crossSrc = grow(s.crossSrc, C, (m) => new Float64Array(m));
   s.crossDst = grow(s.crossDst, C, (m) => new Float64Array(m));
   s.lineCoef = grow(s.lineCoef, 8 * C, (m) => new Float64Array(m));
   s.segment = grow(s.segment, C, (m) => new Int32Array(m));
-  const { prefix: P, areas: A, bounds: F, crossSrc: xs, crossDst: xd, lineCoef: lc, segment: seg } = s;
+  const { prefix: P, crossSrc: xs, crossDst: xd, lineCoef: lc, segment: seg } = s;
   seg.fill(0, 0, C);
   for (let L = 0; L < lines; L++) {
     const centre = L + 0.5, base = L * lineStride;
@@ -171,38 +169,58 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
       const k = base + q * pixelStride, o = 4 * q;
       P[o + 4] = P[o] + src[k]!; P[o + 5] = P[o + 1] + src[k + 1]!; P[o + 6] = P[o + 2] + src[k + 2]!; P[o + 7] = P[o + 3] + src[k + 3]!;
     }
-    // F at every output pixel boundary b = 0..n, and the integral of the input step function up to F(b)
-    let k = 0;
-    const last = base + (n - 1) * pixelStride;
+    // F at every output pixel boundary b = 0..n (Newton on the segment's cubic from the last s,
+    // kept in a bracket), the integral of the input step function up to F(b), and output pixel
+    // b - 1 as the mean over [F(b - 1), F(b)] (either order; a point where the interval vanishes)
+    let k = 0, o = 0, s = 0, x0 = 0, a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+    let d0 = lc[0]!, d1 = lc[1]!, d2 = lc[2]!, d3 = lc[3]!;
+    const last = base + (n - 1) * pixelStride, pn = 4 * n;
     for (let b = 0; b <= n; b++) {
-      while (k < C - 2 && xd[k + 1]! <= b) k++;
-      const x = cubicAt(lc, 8 * k + 4, solveCubic(lc, 8 * k, b));
-      F[b] = x;
-      const o = 4 * b;
+      if (k < C - 2 && xd[k + 1]! <= b) {
+        do k++; while (k < C - 2 && xd[k + 1]! <= b);
+        o = 8 * k; s = 0;
+        d0 = lc[o]!; d1 = lc[o + 1]!; d2 = lc[o + 2]!; d3 = lc[o + 3]!;
+      }
+      // solve d(s) = b on [0, 1]
+      const g0 = d0 - b, g1 = g0 + d1 + d2 + d3;
+      if (g0 >= 0) s = 0;
+      else if (g1 <= 0) s = 1;
+      else {
+        let lo = 0, hi = 1;
+        for (let it = 0; it < 60; it++) {
+          const f = g0 + s * (d1 + s * (d2 + s * d3));
+          if (f === 0) break;
+          if (f < 0) lo = s; else hi = s;
+          let next = s - f / (d1 + s * (2 * d2 + 3 * s * d3));
+          if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+          const step = next - s;
+          s = next;
+          if ((step < 1e-14 && step > -1e-14) || hi - lo < 1e-14) break;
+        }
+      }
+      const x = lc[o + 4]! + s * (lc[o + 5]! + s * (lc[o + 6]! + s * lc[o + 7]!));
+      let c0: number, c1: number, c2: number, c3: number;
       if (x <= 0) {
-        A[o] = x * src[base]!; A[o + 1] = x * src[base + 1]!; A[o + 2] = x * src[base + 2]!; A[o + 3] = x * src[base + 3]!;
+        c0 = x * src[base]!; c1 = x * src[base + 1]!; c2 = x * src[base + 2]!; c3 = x * src[base + 3]!;
       } else if (x >= n) {
-        const d = x - n, pn = 4 * n;
-        A[o] = P[pn]! + d * src[last]!; A[o + 1] = P[pn + 1]! + d * src[last + 1]!;
-        A[o + 2] = P[pn + 2]! + d * src[last + 2]!; A[o + 3] = P[pn + 3]! + d * src[last + 3]!;
+        const e = x - n;
+        c0 = P[pn]! + e * src[last]!; c1 = P[pn + 1]! + e * src[last + 1]!; c2 = P[pn + 2]! + e * src[last + 2]!; c3 = P[pn + 3]! + e * src[last + 3]!;
       } else {
         const q = Math.floor(x), f = x - q, pk = base + q * pixelStride, pq = 4 * q;
-        A[o] = P[pq]! + f * src[pk]!; A[o + 1] = P[pq + 1]! + f * src[pk + 1]!;
-        A[o + 2] = P[pq + 2]! + f * src[pk + 2]!; A[o + 3] = P[pq + 3]! + f * src[pk + 3]!;
+        c0 = P[pq]! + f * src[pk]!; c1 = P[pq + 1]! + f * src[pk + 1]!; c2 = P[pq + 2]! + f * src[pk + 2]!; c3 = P[pq + 3]! + f * src[pk + 3]!;
       }
-    }
-    // output pixel q: the mean over [F(q), F(q+1)] (either order); a point where the interval vanishes
-    for (let q = 0; q < n; q++) {
-      const x0 = F[q]!, x1 = F[q + 1]!, w = x1 - x0, d = base + q * pixelStride;
-      if (w > 1e-9 || w < -1e-9) {
-        const o = 4 * q, inv = 1 / w;
-        // a difference of sums can round a hair outside [0, 1]: clamp (values stay valid input)
-        dst[d] = unit((A[o + 4]! - A[o]!) * inv); dst[d + 1] = unit((A[o + 5]! - A[o + 1]!) * inv);
-        dst[d + 2] = unit((A[o + 6]! - A[o + 2]!) * inv); dst[d + 3] = unit((A[o + 7]! - A[o + 3]!) * inv);
-      } else {
-        const at = Math.min(n - 1, Math.max(0, Math.floor(x0))), pk = base + at * pixelStride;
-        dst[d] = src[pk]!; dst[d + 1] = src[pk + 1]!; dst[d + 2] = src[pk + 2]!; dst[d + 3] = src[pk + 3]!;
+      if (b > 0) {
+        const w = x - x0, d = base + (b - 1) * pixelStride;
+        if (w > 1e-9 || w < -1e-9) {
+          // a difference of sums can round a hair outside [0, 1]: clamp (values stay valid input)
+          const inv = 1 / w;
+          dst[d] = unit((c0 - a0) * inv); dst[d + 1] = unit((c1 - a1) * inv); dst[d + 2] = unit((c2 - a2) * inv); dst[d + 3] = unit((c3 - a3) * inv);
+        } else {
+          const at = Math.min(n - 1, Math.max(0, Math.floor(x0))), pk = base + at * pixelStride;
+          dst[d] = src[pk]!; dst[d + 1] = src[pk + 1]!; dst[d + 2] = src[pk + 2]!; dst[d + 3] = src[pk + 3]!;
+        }
       }
+      x0 = x; a0 = c0; a1 = c1; a2 = c2; a3 = c3;
     }
   }
 }
