@@ -7,7 +7,8 @@
  * free-form deformation against the seed's formula written naively, then
  * (bench/keyframes.ts) keyframe tracks against three.js AnimationMixer, then (bench/paths.ts)
  * smoothing digitized points and paths across a terrain against plain loops, then
- * (bench/shape.ts) radial and axial resampling through a grid against the brute force, in one run.
+ * (bench/shape.ts) radial and axial resampling through a grid against the brute force, then
+ * (bench/morph.ts) image morphing against the Beier-Neely formula written naively, in one run.
  * Prints plain-text tables of accuracy,
  * time and the ratio three.js / inbetween (above 1: inbetween is better, i.e. more accurate
  * or faster). Goals are reported, never asserted; the process fails only when the two
@@ -25,6 +26,7 @@ import { deformBench } from './deform';
 import { ffdBench } from './ffd';
 import { framesBench } from './frames';
 import { keyframesBench } from './keyframes';
+import { morphBench } from './morph';
 import { pathsBench } from './paths';
 import { shapeBench } from './shape';
 import { rotationBench } from './rotation';
@@ -448,6 +450,7 @@ function main(): void {
   keyframesBench();
   pathsBench();
   shapeBench();
+  morphBench();
   console.log(`\nbench done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 
