@@ -108,19 +108,11 @@ export function packSourceLines(lines: ReadonlyArray<FeatureLine>, out = new Flo
 }
 
 /**
- * (lenP / (a + dist))^b. Math.pow costs ~100 ns here (node 22), more than the rest of a pair,
- * so b a multiple of 1/2 up to 4 (the paper's range is [0.5, 2]) is whole powers times one
- * square root, and any other b is exp(b ln r) (within a few ulps of pow; r > 0 always).
+ * The whole part of b when b is a multiple of 1/2 in [0, 4], else -1. The weight
+ * (lenP / (a + dist))^b is then whole powers of r times one square root, and for any other b
+ * exp(b ln r) (within a few ulps of pow; r > 0 always): Math.pow costs ~100 ns a call here
+ * (node 22), more than the rest of a pair, and the paper's range for b is [0.5, 2].
  */
-function weightOf(lenP: number, a: number, dist: number, b: number, whole: number, half: boolean): number {
-  const r = lenP / (a + dist);
-  if (whole < 0) return Math.exp(b * Math.log(r));
-  let w = half ? Math.sqrt(r) : 1;
-  for (let k = 0; k < whole; k++) w *= r;
-  return w;
-}
-
-/** The whole part of b when b is a multiple of 1/2 in [0, 4], else -1 (weightOf's general path). */
 function wholePart(b: number): number {
   return Number.isInteger(2 * b) && b <= 4 ? Math.floor(b) : -1;
 }
@@ -130,11 +122,10 @@ function wholePart(b: number): number {
  * out[0..1] and, when SB is given, for sources SB to out[2..3]. No checks, no allocation.
  */
 export function sourcePointsRaw(x: number, y: number, T: Float64Array, SA: Float64Array, SB: Float64Array | null,
-                                n: number, a: number, b: number, out: Float64Array): void {
+                                n: number, a: number, b: number, out: Float64Array, whole = wholePart(b)): void {
   let wsum = 0, ax = 0, ay = 0, bx = 0, by = 0;
-  const whole = wholePart(b), half = whole >= 0 && b !== whole;
-  for (let i = 0; i < n; i++) {
-    const o = i * TARGET_STRIDE;
+  const half = whole >= 0 && b !== whole;
+  for (let i = 0, o = 0, s = 0; i < n; i++, o += TARGET_STRIDE, s += SOURCE_STRIDE) {
     const ex = x - T[o]!, ey = y - T[o + 1]!, dx = T[o + 2]!, dy = T[o + 3]!;
     const u = (ex * dx + ey * dy) * T[o + 4]!;
     const v = (ey * dx - ex * dy) * T[o + 5]!;          // (X - P).(-dy, dx) / |d|
@@ -142,9 +133,15 @@ export function sourcePointsRaw(x: number, y: number, T: Float64Array, SA: Float
     if (u < 0) dist = Math.sqrt(ex * ex + ey * ey);
     else if (u > 1) { const fx = x - T[o + 7]!, fy = y - T[o + 8]!; dist = Math.sqrt(fx * fx + fy * fy); }
     else dist = v < 0 ? -v : v;
-    const w = weightOf(T[o + 6]!, a, dist, b, whole, half);
+    // (lenP / (a + dist))^b, wholePart's comment; by hand here: this loop is the morph's cost
+    const r = T[o + 6]! / (a + dist);
+    let w: number;
+    if (whole < 0) w = Math.exp(b * Math.log(r));
+    else {
+      w = half ? Math.sqrt(r) : 1;
+      for (let k = 0; k < whole; k++) w *= r;
+    }
     wsum += w;
-    const s = i * SOURCE_STRIDE;
     // X_i - X, weighted
     ax += w * (SA[s]! + u * SA[s + 2]! + v * SA[s + 4]! - x);
     ay += w * (SA[s + 1]! + u * SA[s + 3]! + v * SA[s + 5]! - y);
@@ -185,12 +182,12 @@ export function warpFeaturesInto(A: Image2D, SA: Float64Array, B: Image2D | null
   const w = out.width, h = out.height, dst = out.data;
   const pts = new Float64Array(4), ca = new Float64Array(4), cb = new Float64Array(4);
   const both = B !== null && SB !== null;
-  const s = 1 - t;
+  const s = 1 - t, whole = wholePart(b);
   for (let j = 0; j < h; j++) {
     const y = j + 0.5;
     for (let i = 0; i < w; i++) {
       const x = i + 0.5, k = 4 * (j * w + i);
-      sourcePointsRaw(x, y, T, SA, both ? SB : null, n, a, b, pts);
+      sourcePointsRaw(x, y, T, SA, both ? SB : null, n, a, b, pts, whole);
       sampleBilinearRaw(A.data, A.width, A.height, pts[0]!, pts[1]!, ca, 0);
       if (both) {
         sampleBilinearRaw(B.data, B.width, B.height, pts[2]!, pts[3]!, cb, 0);
