@@ -155,3 +155,5 @@ export type { FeatureLine, FeatureOptions } from './morph/features';
 export { warpImageByMesh, requireMeshGrid, requireGridSize, uniformMeshGrid } from './morph/mesh';
 export { morphImages, interpolateGrid, interpolateLines } from './morph/morph';
 export type { MorphSetup, MeshMorphSetup, FeatureMorphSetup } from './morph/morph';
+export { gridAtTime } from './morph/sequence';
+export type { KeyedGrid } from './morph/sequence';
