@@ -189,7 +189,7 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
         let lo = 0, hi = 1;
         for (let it = 0; it < 60; it++) {
           const f = g0 + s * (d1 + s * (d2 + s * d3));
-          if (f === 0) break;
+          if (f < 1e-11 && f > -1e-11) break;          // 1e-11 of a pixel: far below a Float32 value's step
           if (f < 0) lo = s; else hi = s;
           let next = s - f / (d1 + s * (2 * d2 + 3 * s * d3));
           if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
