@@ -176,21 +176,54 @@ export function featureSourcePoint(x: number, y: number, target: ReadonlyArray<F
  * The one pass over the pixels both warps share: every pixel centre X of `out` gets
  * (1 - t) A(X_A) + t B(X_B), X_A and X_B the source points for SA and SB (bilinear, clamped
  * at the border); with B null, A(X_A). Images and out of one size; checked by the callers.
+ * A row at a time, line by line across the row (sourcePointsRaw's sums, the loops swapped):
+ * along a row u and v are linear in x, u = u_0 + i du, v = v_0 + i dv, the line's numbers stay
+ * in registers, and the sums wait in five row buffers.
  */
 export function warpFeaturesInto(A: Image2D, SA: Float64Array, B: Image2D | null, SB: Float64Array | null, T: Float64Array,
                                  n: number, a: number, b: number, t: number, out: Image2D): Image2D {
   const w = out.width, h = out.height, dst = out.data;
-  const pts = new Float64Array(4), ca = new Float64Array(4), cb = new Float64Array(4);
+  const ca = new Float64Array(4), cb = new Float64Array(4);
   const both = B !== null && SB !== null;
-  const s = 1 - t, whole = wholePart(b);
+  const s = 1 - t, whole = wholePart(b), half = whole >= 0 && b !== whole;
+  const ws = new Float64Array(w), ax = new Float64Array(w), ay = new Float64Array(w), bx = new Float64Array(w), by = new Float64Array(w);
   for (let j = 0; j < h; j++) {
     const y = j + 0.5;
+    ws.fill(0); ax.fill(0); ay.fill(0); bx.fill(0); by.fill(0);
+    for (let l = 0, o = 0, q = 0; l < n; l++, o += TARGET_STRIDE, q += SOURCE_STRIDE) {
+      const px = T[o]!, dx = T[o + 2]!, dy = T[o + 3]!, inv2 = T[o + 4]!, inv1 = T[o + 5]!, lenP = T[o + 6]!, qx = T[o + 7]!;
+      const ey = y - T[o + 1]!, fy = y - T[o + 8]!, ey2 = ey * ey, fy2 = fy * fy;
+      const e0 = 0.5 - px, u0 = (e0 * dx + ey * dy) * inv2, du = dx * inv2, v0 = (ey * dx - e0 * dy) * inv1, dv = -dy * inv1;
+      const sax = SA[q]!, say = SA[q + 1]!, sadx = SA[q + 2]!, sady = SA[q + 3]!, sanx = SA[q + 4]!, sany = SA[q + 5]!;
+      const sbx = both ? SB[q]! : 0, sby = both ? SB[q + 1]! : 0, sbdx = both ? SB[q + 2]! : 0, sbdy = both ? SB[q + 3]! : 0;
+      const sbnx = both ? SB[q + 4]! : 0, sbny = both ? SB[q + 5]! : 0;
+      for (let i = 0; i < w; i++) {
+        const x = i + 0.5, u = u0 + i * du, v = v0 + i * dv;
+        let dist: number;
+        if (u < 0) { const ex = x - px; dist = Math.sqrt(ex * ex + ey2); }
+        else if (u > 1) { const fx = x - qx; dist = Math.sqrt(fx * fx + fy2); }
+        else dist = v < 0 ? -v : v;
+        const r = lenP / (a + dist);
+        let wt: number;
+        if (whole < 0) wt = Math.exp(b * Math.log(r));
+        else {
+          wt = half ? Math.sqrt(r) : 1;
+          for (let k = 0; k < whole; k++) wt *= r;
+        }
+        ws[i] += wt;
+        ax[i] += wt * (sax + u * sadx + v * sanx - x);
+        ay[i] += wt * (say + u * sady + v * sany - y);
+        if (both) {
+          bx[i] += wt * (sbx + u * sbdx + v * sbnx - x);
+          by[i] += wt * (sby + u * sbdy + v * sbny - y);
+        }
+      }
+    }
     for (let i = 0; i < w; i++) {
-      const x = i + 0.5, k = 4 * (j * w + i);
-      sourcePointsRaw(x, y, T, SA, both ? SB : null, n, a, b, pts, whole);
-      sampleBilinearRaw(A.data, A.width, A.height, pts[0]!, pts[1]!, ca, 0);
+      const x = i + 0.5, k = 4 * (j * w + i), sum = ws[i]!, inv = sum > 0 ? 1 / sum : 0;   // no lines: the identity
+      sampleBilinearRaw(A.data, A.width, A.height, x + ax[i]! * inv, y + ay[i]! * inv, ca, 0);
       if (both) {
-        sampleBilinearRaw(B.data, B.width, B.height, pts[2]!, pts[3]!, cb, 0);
+        sampleBilinearRaw(B.data, B.width, B.height, x + bx[i]! * inv, y + by[i]! * inv, cb, 0);
         dst[k] = s * ca[0]! + t * cb[0]!; dst[k + 1] = s * ca[1]! + t * cb[1]!;
         dst[k + 2] = s * ca[2]! + t * cb[2]!; dst[k + 3] = s * ca[3]! + t * cb[3]!;
       } else {

@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { featureSourcePoint, warpImageByFeatures, type FeatureLine } from '../../../src/engine/index';
+import { featureSourcePoint, sampleBilinear, warpImageByFeatures, type FeatureLine } from '../../../src/engine/index';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { seeded } from '../../helpers/seeded';
 import { blank, checker, gradient, maxPixelDifference, paint } from './images';
@@ -95,6 +95,23 @@ describe('morph/features', () => {
         const out = warpImageByFeatures(img, lines, lines, OPTIONS, blank(W, H));
         return maxPixelDifference(out, img) < 1e-6;
       }), seeded(30));
+    });
+
+    it('samples every pixel centre at featureSourcePoint, bilinearly (an independent composition; seeded)', () => {
+      const board = paint(W, H, checker(3)), probe = new Float64Array(4);
+      fc.assert(fc.property(fc.array(fc.tuple(lineArb(30), lineArb(30)), { minLength: 1, maxLength: 4 }), fc.constantFrom(0.5, 1.3, 2),
+        (pairs, b) => {
+          const source = pairs.map((p) => p[0]), target = pairs.map((p) => p[1]), options = { a: 0.7, b, p: 0.4 };
+          const out = warpImageByFeatures(board, source, target, options, blank(W, H));
+          for (let j = 0; j < H; j += 3) {
+            for (let i = 0; i < W; i += 2) {
+              const X = featureSourcePoint(i + 0.5, j + 0.5, target, source, options);
+              sampleBilinear(board, X[0]!, X[1]!, probe);
+              for (let c = 0; c < 4; c++) if (Math.abs(out.data[4 * (j * W + i) + c]! - probe[c]!) > 1e-5) return false;
+            }
+          }
+          return true;
+        }), seeded(30));
     });
 
     it('shifts the image by whole pixels for a translated pair: out(i, j) = image(i - 3, j - 2), clamped', () => {
