@@ -205,7 +205,9 @@ export function warpFeaturesInto(A: Image2D, SA: Float64Array, B: Image2D | null
         else dist = v < 0 ? -v : v;
         const r = lenP / (a + dist);
         let wt: number;
-        if (whole < 0) wt = Math.exp(b * Math.log(r));
+        if (whole === 1) wt = half ? r * Math.sqrt(r) : r;
+        else if (whole === 2) wt = half ? r * r * Math.sqrt(r) : r * r;
+        else if (whole < 0) wt = Math.exp(b * Math.log(r));
         else {
           wt = half ? Math.sqrt(r) : 1;
           for (let k = 0; k < whole; k++) wt *= r;
