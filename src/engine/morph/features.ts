@@ -111,7 +111,7 @@ export function packSourceLines(lines: ReadonlyArray<FeatureLine>, out = new Flo
  * The whole part of b when b is a multiple of 1/2 in [0, 4], else -1. The weight
  * (lenP / (a + dist))^b is then whole powers of r times one square root, and for any other b
  * exp(b ln r) (within a few ulps of pow; r > 0 always): Math.pow costs ~100 ns a call here
- * (node 22), more than the rest of a pair, and the paper's range for b is [0.5, 2].
+ * (node 20), more than the rest of a pair, and the paper's range for b is [0.5, 2].
  */
 function wholePart(b: number): number {
   return Number.isInteger(2 * b) && b <= 4 ? Math.floor(b) : -1;

@@ -173,13 +173,14 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
     // kept in a bracket), the integral of the input step function up to F(b), and output pixel
     // b - 1 as the mean over [F(b - 1), F(b)] (either order; a point where the interval vanishes)
     let k = 0, o = 0, s = 0, x0 = 0, a0 = 0, a1 = 0, a2 = 0, a3 = 0;
-    let d0 = lc[0]!, d1 = lc[1]!, d2 = lc[2]!, d3 = lc[3]!;
+    let d0 = lc[0]!, d1 = lc[1]!, d2 = lc[2]!, d3 = lc[3]!, e0 = lc[4]!, e1 = lc[5]!, e2 = lc[6]!, e3 = lc[7]!;
     const last = base + (n - 1) * pixelStride, pn = 4 * n;
     for (let b = 0; b <= n; b++) {
       if (k < C - 2 && xd[k + 1]! <= b) {
         do k++; while (k < C - 2 && xd[k + 1]! <= b);
         o = 8 * k; s = 0;
         d0 = lc[o]!; d1 = lc[o + 1]!; d2 = lc[o + 2]!; d3 = lc[o + 3]!;
+        e0 = lc[o + 4]!; e1 = lc[o + 5]!; e2 = lc[o + 6]!; e3 = lc[o + 7]!;
       }
       // solve d(s) = b on [0, 1]
       const g0 = d0 - b, g1 = g0 + d1 + d2 + d3;
@@ -198,7 +199,7 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
           if ((step < 1e-14 && step > -1e-14) || hi - lo < 1e-14) break;
         }
       }
-      const x = lc[o + 4]! + s * (lc[o + 5]! + s * (lc[o + 6]! + s * lc[o + 7]!));
+      const x = e0 + s * (e1 + s * (e2 + s * e3));
       let c0: number, c1: number, c2: number, c3: number;
       if (x <= 0) {
         c0 = x * src[base]!; c1 = x * src[base + 1]!; c2 = x * src[base + 2]!; c3 = x * src[base + 3]!;
@@ -206,7 +207,8 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
         const e = x - n;
         c0 = P[pn]! + e * src[last]!; c1 = P[pn + 1]! + e * src[last + 1]!; c2 = P[pn + 2]! + e * src[last + 2]!; c3 = P[pn + 3]! + e * src[last + 3]!;
       } else {
-        const q = Math.floor(x), f = x - q, pk = base + q * pixelStride, pq = 4 * q;
+        // 0 < x < n here, so x | 0 is its floor
+        const q = x | 0, f = x - q, pk = base + q * pixelStride, pq = 4 * q;
         c0 = P[pq]! + f * src[pk]!; c1 = P[pq + 1]! + f * src[pk + 1]!; c2 = P[pq + 2]! + f * src[pk + 2]!; c3 = P[pq + 3]! + f * src[pk + 3]!;
       }
       if (b > 0) {
