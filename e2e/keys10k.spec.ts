@@ -30,10 +30,8 @@ async function frameTimes(page: Page, frames: number, step: string): Promise<num
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
 
-// a measurement of a minute or more on this machine: run with KEYS10K=1 (the timings are reported, not asserted)
-test.skip(process.env.KEYS10K !== '1', 'the 10 000-key measurement runs with KEYS10K=1');
-
-test('10 000 keys in the dope sheet: scrolling and dragging them all, frame times reported', async ({ page }) => {
+// a measurement of a minute or more on this machine: there only with KEYS10K=1 (the timings are reported, not asserted)
+if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling and dragging them all, frame times reported', async ({ page }) => {
   test.setTimeout(240_000);
   await openMeshWorkspace(page, '/#/ffd');
   await page.getByTestId('open-file').setInputFiles({ name: 'keys.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(serializeProject(tenThousandKeys())) });
