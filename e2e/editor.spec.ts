@@ -254,8 +254,8 @@ test.describe('editor details', () => {
     const start = await centerOf(handle);
     await drag(page, start, { x: start.x + 40, y: start.y - 30 });
     await expect(page.getByTestId('key-inspector')).toContainText('Tangent');
-    const shaped = await pathSignature(page);
-    expect(shaped).not.toBe(automatic);
+    // the length under the views follows the drag on the next drawing: waited for, not read at once
+    await expect.poll(() => pathSignature(page)).not.toBe(automatic);
     await shoot(page, '10-hermite-tangent-handle');
     await handle.dblclick();
     await expect.poll(() => pathSignature(page)).toBe(automatic);
