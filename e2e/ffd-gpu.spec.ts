@@ -105,12 +105,14 @@ function differing(page: Page, a: string, b: string): Promise<number> {
  *   FFD_GPU_DENSE=1 npx playwright test -c e2e/playwright.config.ts e2e/ffd-gpu.spec.ts
  */
 const DENSE = process.env.FFD_GPU_DENSE === '1';
+/** The drag timings (half a minute on the tube here) run with FFD_GPU_TIMING=1 (or FFD_GPU_DENSE=1); the agreement check always. */
+const TIMING = DENSE || process.env.FFD_GPU_TIMING === '1';
 const SIZES = [
   ...(DENSE ? [{ sample: 'dense', vertices: '1,040,210', steps: 3 }] : []),
-  { sample: 'tube', vertices: '55,730', steps: 6 },
+  ...(TIMING ? [{ sample: 'tube', vertices: '55,730', steps: 6 }] : []),
 ] as const;
 
-test(`the lattice on the GPU: agrees with the engine; drag frame times on ${SIZES.map((s) => s.vertices).join(' and ')} vertices, GPU beside CPU`, async ({ page }) => {
+test(`the lattice on the GPU: agrees with the engine${TIMING ? `; drag frame times on ${SIZES.map((s) => s.vertices).join(' and ')} vertices, GPU beside CPU` : ''}`, async ({ page }) => {
   test.setTimeout(DENSE ? 400_000 : 120_000);
   const lines: string[] = [];
   await openMeshWorkspace(page, '/#/ffd');

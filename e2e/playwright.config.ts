@@ -13,10 +13,10 @@ export default defineConfig({
   outputDir: '../test-results',
   timeout: 60_000,
   expect: { timeout: 10_000 },
-  // two files at a time (each test still in its own context): the browser waits on drawing as
-  // much as it draws, so two keep both cores busy (E2E_WORKERS=1 for measurements in a quiet run)
+  // one file at a time: with two, the machine's two cores are shared by two browsers drawing in
+  // software, and tests that wait for a drawing by time flake (E2E_WORKERS=2 to try it anyway)
   fullyParallel: false,
-  workers: Number(process.env.E2E_WORKERS ?? 2),
+  workers: Number(process.env.E2E_WORKERS ?? 1),
   retries: 0,
   reporter: [['list'], ['json', { outputFile: '../reports/e2e.json' }]],
   use: {

@@ -135,13 +135,15 @@ test.describe('review', () => {
     const view = (await page.getByTestId('path-view-xz').boundingBox())!;
     await page.mouse.click(view.x + view.width * 0.3, view.y + view.height * 0.5);
     await expect(page.getByTestId('curve-error')).toHaveCount(1);
-    // once layout has settled (two reads agree): a frame mid-render may round a pixel differently
+    // once layout has settled (three reads 150 ms apart agree): a frame mid-render may round a
+    // pixel differently, and on a busy machine a drawing can wait longer than one gap
     const settled = async () => {
-      for (let last = '', i = 0; i < 20; i++) {
+      for (let last = '', same = 0, i = 0; i < 30; i++) {
         const now = await size();
-        if (now === last) return now;
+        same = now === last ? same + 1 : 0;
+        if (same === 2) return now;
         last = now;
-        await page.waitForTimeout(100);
+        await page.waitForTimeout(150);
       }
       throw new Error('the view kept changing size');
     };
