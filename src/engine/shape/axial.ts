@@ -14,8 +14,8 @@
 import { InvalidInputError } from '../errors';
 import { requireMesh, type TriangleMesh } from '../mesh';
 import { flattenPoints, requireInteger, type Vec3Like } from '../validate';
-import { buildTriangleGrid, castRayGrid } from './grid';
-import { castRay, formatPoint, meshScale, prepareTriangles } from './rays';
+import { buildTriangleGrid, castOnce, crossingsInWords } from './grid';
+import { formatPoint, meshScale, prepareTriangles } from './rays';
 
 export interface AxialOptions {
   /**
@@ -143,11 +143,9 @@ export function axialResample(mesh: TriangleMesh, options: AxialOptions): Triang
     const sx = ny * rz - nz * ry, sy = nz * rx - nx * rz, sz = nx * ry - ny * rx;   // n x r: r turned a quarter about n
     for (let j = 0; j < rays; j++) {
       const dx = cos[j]! * rx + sin[j]! * sx, dy = cos[j]! * ry + sin[j]! * sy, dz = cos[j]! * rz + sin[j]! * sz;
-      const count = grid ? castRayGrid(grid, px, py, pz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits)
-        : castRay(triangles, px, py, pz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits);
+      const count = castOnce(grid, triangles, px, py, pz, dx, dy, dz, scale, hits);
       if (count !== 1) {
-        const where = count === 0 ? 'does not reach the surface'
-          : `crosses the surface ${count} times (at distances ${Array.from(hits.subarray(0, Math.min(count, 4)), (t) => Number(t.toPrecision(6))).join(', ')}${count > 4 ? ', ...' : ''})`;
+        const where = crossingsInWords(count, hits);
         throw new InvalidInputError('axis',
           `slice ${k} (at ${formatPoint(px, py, pz)}) is not star-shaped from its axis point: ray ${j} (angle ${Number(((360 * j) / rays).toPrecision(6))} degrees), direction ${formatPoint(dx, dy, dz)}, ${where}`,
           'invalid', { slice: k, ray: j, crossings: count });

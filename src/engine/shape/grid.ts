@@ -8,7 +8,7 @@
  * A triangle in several cells is tested in each and its hits merge (castRay's merging), so
  * the crossings found are the brute force's.
  */
-import { HIT_COUNTS, insertHit, intersectTriangle } from './rays';
+import { castRay, HIT_COUNTS, insertHit, intersectTriangle } from './rays';
 
 export interface TriangleGrid {
   readonly triangles: Float64Array;   // prepareTriangles' layout
@@ -124,4 +124,22 @@ function slab(o: number, d: number, lo: number, hi: number, span: Float64Array):
   if (ta > span[0]!) span[0] = ta;
   if (tb < span[1]!) span[1] = tb;
   return span[0]! <= span[1]!;
+}
+
+/**
+ * The crossings of one ray from (ox, oy, oz) along (dx, dy, dz), through `grid` when there is
+ * one, else against every triangle, into `hits` (hits at one distance, to 1e-9 of the mesh's
+ * `scale`, are one); their count. What both resamplers cast.
+ */
+export function castOnce(grid: TriangleGrid | null, triangles: Float64Array, ox: number, oy: number, oz: number,
+  dx: number, dy: number, dz: number, scale: number, hits: Float64Array): number {
+  return grid ? castRayGrid(grid, ox, oy, oz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits)
+    : castRay(triangles, ox, oy, oz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits);
+}
+
+/** How a ray that does not cross the surface once meets it, in words (the resamplers' refusals). */
+export function crossingsInWords(count: number, hits: Float64Array): string {
+  if (count === 0) return 'does not reach the surface';
+  const at = Array.from(hits.subarray(0, Math.min(count, 4)), (t) => Number(t.toPrecision(6))).join(', ');
+  return `crosses the surface ${count} times (at distances ${at}${count > 4 ? ', ...' : ''})`;
 }

@@ -11,8 +11,8 @@
 import { InvalidInputError } from '../errors';
 import { requireMesh, type TriangleMesh } from '../mesh';
 import { requireInteger, type Vec3Like } from '../validate';
-import { buildTriangleGrid, castRayGrid } from './grid';
-import { castRay, formatPoint, meshScale, prepareTriangles } from './rays';
+import { buildTriangleGrid, castOnce, crossingsInWords } from './grid';
+import { formatPoint, meshScale, prepareTriangles } from './rays';
 
 export interface RadialOptions {
   /**
@@ -118,11 +118,9 @@ export function radialResample(mesh: TriangleMesh, center: Vec3Like, options: Ra
   for (let r = 0; r < rays; r++) {
     uvSphereDirection(L, M, r, direction);
     const dx = direction[0]!, dy = direction[1]!, dz = direction[2]!;
-    const count = grid ? castRayGrid(grid, cx, cy, cz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits)
-        : castRay(triangles, cx, cy, cz, dx, dy, dz, 1e-12 * scale, 1e-9 * scale, hits);
+    const count = castOnce(grid, triangles, cx, cy, cz, dx, dy, dz, scale, hits);
     if (count !== 1) {
-      const where = count === 0 ? 'does not reach the surface'
-        : `crosses the surface ${count} times (at distances ${Array.from(hits.subarray(0, Math.min(count, 4)), (t) => Number(t.toPrecision(6))).join(', ')}${count > 4 ? ', ...' : ''})`;
+      const where = crossingsInWords(count, hits);
       throw new InvalidInputError('center',
         `the mesh is not star-shaped from ${formatPoint(cx, cy, cz)}: ${rayName(L, M, r)}, direction ${formatPoint(dx, dy, dz)}, ${where}`,
         'invalid', { ray: r, crossings: count });
