@@ -11,7 +11,10 @@ function checked(project: Project, shape: ShapeDoc): ShapeResult {
   const result = shapeSchema.safeParse(shape);
   if (!result.success) {
     const issue = result.error.issues[0]!;
-    return { refusal: `${issue.path.map(String).join('.') || 'shape'} ${issue.message}` };
+    // named as the panel names it: key 2's time, key 3's outline
+    const [list, index, field] = issue.path;
+    const where = list === 'keys' && typeof index === 'number' ? `key ${index + 1}'s ${field === 'timeSec' ? 'time' : 'outline'}` : issue.path.map(String).join('.') || 'shape';
+    return { refusal: `${where} ${issue.message}` };
   }
   return { project: { ...project, shapes: { ...project.shapes, [shape.id]: result.data } } };
 }
