@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { evaluateProject, type EditorSession, type EvaluatedProject, type ProjectStore, type SessionState } from '../document/index';
+import { evaluateProject, projectAt, type EditorSession, type EvaluatedProject, type ProjectStore, type SessionState } from '../document/index';
 import type { ExtraView, LayerFactory, PreviewLayer } from './layer';
 import { PreviewScene, type ViewPreset } from './scene';
 
@@ -54,8 +54,9 @@ export class PreviewStage {
 
   /** Brings the layers up to the project and the session as they are now. */
   private sync(): void {
-    const evaluated = evaluateProject(this.store.project);
     const state = this.session.getSnapshot();
+    // animated paths and cameras are drawn as they are at the playhead
+    const evaluated = evaluateProject(projectAt(this.store.project, Math.min(this.store.project.durationSec, Math.max(0, state.playback.timeSec))));
     const last = this.shown.state;
     const version = this.store.historyVersion;
     if (evaluated !== this.shown.evaluated || version !== this.shown.version || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view) {

@@ -9,7 +9,7 @@ export const WORKSPACES = {
   path: {
     id: 'path',
     label: 'Paths, speed, rotation and camera',
-    families: ['path', 'smooth', 'speed', 'rotation', 'camera'],
+    families: ['path', 'smooth', 'speed', 'rotation', 'camera', 'tracks'],
     sampleProject,
     defaultTab: 'speed',
   },

@@ -1,6 +1,7 @@
 import { nextId, type Id } from '../ids';
 import type { CameraDoc, Project, Vec3 } from '../schema/index';
 import { updateItem, updateRecord } from './records';
+import { pruneTracks } from './track';
 
 /** Applies `edit` to camera `cameraId`'s settings (each panel field is one such edit). */
 export function updateCamera(project: Project, cameraId: Id, edit: (camera: CameraDoc) => CameraDoc): Project {
@@ -38,9 +39,9 @@ export function appendCameraTargetKey(project: Project, cameraId: Id): { project
 
 /** Removes a key of the target's path; its path keeps at least two. */
 export function removeCameraTargetKey(project: Project, cameraId: Id, keyId: Id): Project {
-  return updateCamera(project, cameraId, (c) => {
+  return pruneTracks(updateCamera(project, cameraId, (c) => {
     if (c.lookAt.path.length <= 2) return c;
     const path = c.lookAt.path.filter((k) => k.id !== keyId);
     return path.length === c.lookAt.path.length ? c : { ...c, lookAt: { ...c.lookAt, path } };
-  });
+  }));
 }

@@ -3,6 +3,7 @@ import { nextId, type Id } from '../ids';
 import { pathKey } from '../sample';
 import type { PathDoc, PathKey, Project, Vec3 } from '../schema/index';
 import { updateItem, updateRecord } from './records';
+import { pruneTracks, setNumbersAt } from './track';
 
 function withPath(project: Project, pathId: Id, edit: (path: PathDoc) => PathDoc): Project {
   return updateRecord(project, 'paths', pathId, edit);
@@ -24,24 +25,28 @@ export function insertPathKey(project: Project, pathId: Id, index: number, posit
   return { project: withPath(project, pathId, (p) => ({ ...p, keys })), keyId };
 }
 
-export function movePathKey(project: Project, pathId: Id, keyId: Id, position: Vec3): Project {
-  return withKey(project, pathId, keyId, (key) => ({ ...key, position }));
+/** Moves a key; where its position is animated, the move keys it at `timeSec`. */
+export function movePathKey(project: Project, pathId: Id, keyId: Id, position: Vec3, timeSec = 0): Project {
+  return setNumbersAt(project, 'paths', pathId, position.map((v, d) => [`keys.${keyId}.position.${d}`, v] as const), timeSec);
 }
 
+/** Removes a key, and the tracks that animated its numbers. */
 export function removePathKey(project: Project, pathId: Id, keyId: Id): Project {
-  return withPath(project, pathId, (path) => {
+  return pruneTracks(withPath(project, pathId, (path) => {
     const keys = path.keys.filter((k) => k.id !== keyId);
     return keys.length === path.keys.length ? path : { ...path, keys };
-  });
+  }));
 }
 
 /** Sets a key's tangent; null returns it to automatic. */
 export function setPathKeyTangent(project: Project, pathId: Id, keyId: Id, tangent: Vec3 | null): Project {
-  return withKey(project, pathId, keyId, (key) => ({ ...key, tangent }));
+  // automatic again: tracks that animated the tangent's numbers go
+  return pruneTracks(withKey(project, pathId, keyId, (key) => ({ ...key, tangent })));
 }
 
-export function setPathKeyShape(project: Project, pathId: Id, keyId: Id, shape: Partial<Pick<PathKey, 'tension' | 'continuity' | 'bias'>>): Project {
-  return withKey(project, pathId, keyId, (key) => ({ ...key, ...shape }));
+/** Sets a key's Kochanek-Bartels parameters; where one is animated, it is keyed at `timeSec`. */
+export function setPathKeyShape(project: Project, pathId: Id, keyId: Id, shape: Partial<Pick<PathKey, 'tension' | 'continuity' | 'bias'>>, timeSec = 0): Project {
+  return setNumbersAt(project, 'paths', pathId, Object.entries(shape).map(([name, v]) => [`keys.${keyId}.${name}`, v] as const), timeSec);
 }
 
 /**

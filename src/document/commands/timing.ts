@@ -3,6 +3,7 @@ import { nextId, type Id } from '../ids';
 import { buildEase } from '../evaluate/timing';
 import type { DistanceKey, EasePreset, Project, TimingDoc, TimingKeyList, VelocityKey } from '../schema/index';
 import { indexOfId, updateRecord } from './records';
+import { pruneTracks } from './track';
 
 function withTiming(project: Project, objectId: Id, edit: (timing: TimingDoc) => TimingDoc): Project {
   return updateRecord(project, 'objects', objectId, (object) => {
@@ -102,12 +103,12 @@ export function insertTimingKey(project: Project, objectId: Id, list: TimingKeyL
 
 /** Removes an interior key; the two end keys stay. */
 export function removeTimingKey(project: Project, objectId: Id, list: TimingKeyList, keyId: Id): Project {
-  return withTiming(project, objectId, (timing) => {
+  return pruneTracks(withTiming(project, objectId, (timing) => {
     const keys = keysOf(timing, list);
     const index = indexOfId(keys, keyId);
     if (index <= 0 || index >= keys.length - 1) return timing;
     return { ...timing, [list]: keys.filter((k) => k.id !== keyId) };
-  });
+  }));
 }
 
 /**

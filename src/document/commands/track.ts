@@ -1,6 +1,7 @@
 import { nextId, type Id } from '../ids';
-import { fieldValue, withFieldValue } from '../schema/fields';
+import { fieldValue, withFieldValue, withFieldValues } from '../schema/fields';
 import type { Project, TrackDoc, TrackKeyDoc, TrackTarget } from '../schema/index';
+import { trackCurve } from '../evaluate/track';
 import { updateItem, updateRecord } from './records';
 
 /** Two keys closer than this (seconds) are one key: keying again there changes it. */
@@ -95,5 +96,32 @@ export function moveTrackKey(project: Project, trackId: Id, keyId: Id, timeSec: 
 /** Removes every track of record `recordId` (when the record goes). */
 export function removeTracksOf(project: Project, collection: TrackTarget['collection'], recordId: Id): Project {
   const kept = Object.entries(project.tracks).filter(([, t]) => !(t.target.collection === collection && t.target.recordId === recordId));
+  return kept.length === Object.keys(project.tracks).length ? project : { ...project, tracks: Object.fromEntries(kept) };
+}
+
+/**
+ * Sets numbers of record `recordId` as an edit at `timeSec` does: an animated number is keyed
+ * there (the track decides its value at every time) where it changes, the others are set on
+ * the record.
+ */
+export function setNumbersAt(project: Project, collection: TrackTarget['collection'], recordId: Id, changes: ReadonlyArray<readonly [string, number]>, timeSec: number): Project {
+  const still: Array<readonly [string, number]> = [];
+  let next = project;
+  for (const [field, value] of changes) {
+    const target = { collection, recordId, field };
+    const track = trackOf(next, target);
+    // an edit that leaves an animated number as it is then (the other coordinates of a dragged key) adds no key to it
+    if (!track) still.push([field, value]);
+    else if (trackCurve(track).evaluate(timeSec) !== value) next = keyField(next, target, timeSec, value).project;
+  }
+  return still.length === 0 ? next : updateRecord(next, collection, recordId, (r) => withFieldValues(r, still));
+}
+
+/** The project without the tracks whose number is gone (a path key, a target key or a timing key removed). */
+export function pruneTracks(project: Project): Project {
+  const kept = Object.entries(project.tracks).filter(([, t]) => {
+    const record = project[t.target.collection][t.target.recordId];
+    return record !== undefined && fieldValue(record, t.target.field) !== undefined;
+  });
   return kept.length === Object.keys(project.tracks).length ? project : { ...project, tracks: Object.fromEntries(kept) };
 }

@@ -14,3 +14,4 @@ export { engineLattice, isJoined, type JoinedLatticeDoc } from './joined';
 export * from './stroke';
 export * from './surface';
 export * from './shape';
+export { animatesRecords, projectAt } from './projectAt';

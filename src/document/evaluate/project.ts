@@ -4,6 +4,7 @@ import { evaluateCamera, type EvaluatedCamera } from './camera';
 import { evaluateMesh, type EvaluatedMesh } from './mesh';
 import { evaluateObject, type EvaluatedObject } from './object';
 import { evaluatePath, type EvaluatedPath } from './path';
+import { projectAt } from './projectAt';
 
 /** What one object looks like at one time. */
 export interface ObjectSample {
@@ -27,7 +28,7 @@ export interface EvaluatedProject {
   readonly cameras: Readonly<Record<Id, EvaluatedCamera>>;
   /** Every mesh with its deformer stack (deformedAt(timeSec) gives its vertices then). */
   readonly meshes: Readonly<Record<Id, EvaluatedMesh>>;
-  /** Every object and camera at timeSec (clamped to [0, durationSec]), as plain arrays. */
+  /** Every object and camera at timeSec (clamped to [0, durationSec]), as plain arrays; animated paths and cameras as they are then. */
   sampleAt(timeSec: number): { objects: Record<Id, ObjectSample>; cameras: Record<Id, CameraSample> };
 }
 
@@ -51,6 +52,8 @@ export function evaluateProject(project: Project): EvaluatedProject {
     project, paths, objects, cameras, meshes,
     sampleAt(timeSec) {
       const t = Math.min(project.durationSec, Math.max(0, timeSec));
+      const then = projectAt(project, t);
+      if (then !== project) return evaluateProject(then).sampleAt(t);
       const objectSamples: Record<Id, ObjectSample> = {};
       for (const [id, object] of Object.entries(objects)) {
         const position = object.positionAt(t);

@@ -1,8 +1,14 @@
 import { z } from 'zod';
 import { finite, idSchema, refineUniqueIds } from './common';
+import { FIELD_PATH } from './fields';
 
-/** What a track can animate today: a number field of a deformer (more collections join with the keyframe issue). */
-export const TRACK_COLLECTIONS = ['deformers'] as const;
+/**
+ * The records whose numbers can be animated: a deformer's (applied by its mesh's evaluation,
+ * which keeps the binding across time), a path's and a camera's (applied to the whole record
+ * at a time by `projectAt`). An object's speed and orientation are not: their keys are keys
+ * in time already (a distance-time key, an orientation key).
+ */
+export const TRACK_COLLECTIONS = ['deformers', 'paths', 'cameras'] as const;
 
 export const KEY_INTERPOLATIONS = ['constant', 'linear', 'bezier'] as const;
 export const HANDLE_TYPES = ['free', 'aligned', 'vector', 'auto', 'auto-clamped'] as const;
@@ -31,7 +37,7 @@ export const trackSchema = z.object({
   target: z.object({
     collection: z.enum(TRACK_COLLECTIONS),
     recordId: idSchema,
-    field: z.string().regex(/^[A-Za-z][A-Za-z0-9]*(\.\d{1,6})?$/, 'must name a field (scaleMax, displacement.1)'),
+    field: z.string().regex(FIELD_PATH, 'must name a number of the record (scaleMax, points.4, keys.k3.position.1)'),
   }),
   keys: z.array(trackKeySchema).min(1, 'must have at least one key'),
 }).superRefine((track, ctx) => {

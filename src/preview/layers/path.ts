@@ -19,7 +19,8 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   const moveTarget = new THREE.Object3D();
   scene.scene.add(line, keys, moveTarget);
   let shownPath: EvaluatedProject['paths'][string] | null = null;
-  let drag: { pathId: Id; keyId: Id } | null = null;
+  // the playhead when the drag started: a drag of an animated key keys it there
+  let drag: { pathId: Id; keyId: Id; timeSec: number } | null = null;
   let handlers: GizmoHandlers<Float64Array> | null = null;
   const gizmo = scene.makeGizmo('translate', () => handlers, () => Float64Array.of(moveTarget.position.x, moveTarget.position.y, moveTarget.position.z));
   const stopEscape = cancelDragOnEscape(store, () => drag !== null, () => { drag = null; });
@@ -65,11 +66,11 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
         const keyId = key.id;
         handlers = {
           onStart: () => {
-            drag = { pathId, keyId };
+            drag = { pathId, keyId, timeSec: state.playback.timeSec };
             store.beginGesture(`Move key ${path!.path.keys.findIndex((k) => k.id === keyId) + 1}`);
           },
           onChange: (p) => {
-            if (drag && store.inGesture) store.updateGesture((project) => movePathKey(project, drag!.pathId, drag!.keyId, [p[0]!, p[1]!, p[2]!]));
+            if (drag && store.inGesture) store.updateGesture((project) => movePathKey(project, drag!.pathId, drag!.keyId, [p[0]!, p[1]!, p[2]!], drag!.timeSec));
           },
           onEnd: () => {
             if (drag && store.inGesture) store.endGesture();

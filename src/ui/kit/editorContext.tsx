@@ -1,6 +1,6 @@
 import { createContext, useCallback, useContext, useSyncExternalStore } from 'react';
 import {
-  evaluateProject, focusOf,
+  animatesRecords, evaluateProject, focusOf, projectAt,
   type EditorSession, type EvaluatedProject, type Focus, type Project, type ProjectStore, type SessionState, type TrackTarget,
 } from '../../document/index';
 import type { OrthoOverlay } from './orthoOverlay';
@@ -58,9 +58,22 @@ export function useProjectValue<T>(select: (project: Project) => T): T {
   return useSyncExternalStore(store.subscribe, () => select(store.getSnapshot()));
 }
 
-/** The project evaluated (memoized, so this is cheap when nothing changed). */
+/**
+ * The project as it is at the playhead: its animated paths and cameras set from
+ * their tracks. The project itself where nothing of those is animated, and then the playhead
+ * moving re-renders nothing.
+ */
+export function useProjectAtPlayhead(): Project {
+  const project = useProject();
+  const { session } = useEditor();
+  const animated = animatesRecords(project);
+  const timeSec = useSyncExternalStore(session.subscribe, () => (animated ? session.getSnapshot().playback.timeSec : 0));
+  return animated ? projectAt(project, Math.min(project.durationSec, Math.max(0, timeSec))) : project;
+}
+
+/** The project evaluated as it is at the playhead (memoized, so this is cheap when nothing changed). */
 export function useEvaluated(): EvaluatedProject {
-  return evaluateProject(useProject());
+  return evaluateProject(useProjectAtPlayhead());
 }
 
 export function useSession(): SessionState {

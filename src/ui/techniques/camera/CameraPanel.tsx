@@ -10,7 +10,7 @@ import { download, fileBase } from '../../kit/download';
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { describeCurveProblem, describeTimingProblem } from '../../kit/messages';
-import { NumberField } from '../../kit/NumberField';
+import { KeyedNumberField } from '../../kit/KeyedNumberField';
 import { useFleeting } from '../../kit/useFleeting';
 
 const ORIENTATION_LABELS: Record<FrameMethod, string> = {
@@ -96,9 +96,10 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
   const [refusal, setRefusal] = useFleeting<string>(5000);
   const edit = (label: string, change: (c: CameraDoc) => CameraDoc) => store.edit(label, (p) => updateCamera(p, cameraId, change));
   const scrub = (what: string) => ({ onScrubStart: () => store.beginGesture(`Drag ${what}`), onScrubEnd: () => store.endGesture() });
-  const vector = (what: string, value: Vec3, set: (v: Vec3) => void, testId: string, min = -1e6, max = 1e6) =>
+  const at = (field: string) => ({ collection: 'cameras' as const, recordId: cameraId, field });
+  const vector = (what: string, field: string, value: Vec3, set: (v: Vec3) => void, testId: string, min = -1e6, max = 1e6) =>
     [0, 1, 2].map((d) => (
-      <NumberField key={d} label={'xyz'[d]!} value={value[d]!} min={min} max={max} step={0.1} testId={`${testId}-${'xyz'[d]}`}
+      <KeyedNumberField key={d} target={at(`${field}.${d}`)} keyLabel={`${what} ${'xyz'[d]}`} keyTestId={`key-${testId}-${'xyz'[d]}`} label={'xyz'[d]!} value={value[d]!} min={min} max={max} step={0.1} testId={`${testId}-${'xyz'[d]}`}
         onChange={(v) => { const next = value.slice() as Vec3; next[d] = v; set(next); }} {...scrub(what)} />
     ));
   const setUp = (v: Vec3) => {
@@ -198,10 +199,10 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
       <div className="inspector camera-fields">
         <div className="inspector-row">
           {look.kind === 'point' && (
-            <><span className="row-label">Look at</span>{vector('the look-at point', look.point, (v) => edit('Move the look-at point', (c) => ({ ...c, lookAt: { ...c.lookAt, point: v } })), 'look-point')}</>
+            <><span className="row-label">Look at</span>{vector('the look-at point', 'lookAt.point', look.point, (v) => edit('Move the look-at point', (c) => ({ ...c, lookAt: { ...c.lookAt, point: v } })), 'look-point')}</>
           )}
           {look.kind === 'ahead' && (
-            <NumberField label="Look ahead" unit="units" value={look.distance} min={0.1} max={1e4} step={0.1} testId="look-ahead"
+            <KeyedNumberField target={at('lookAt.distance')} keyTestId="key-look-ahead" label="Look ahead" unit="units" value={look.distance} min={0.1} max={1e4} step={0.1} testId="look-ahead"
               onChange={(v) => edit('Set the look-ahead distance', (c) => ({ ...c, lookAt: { ...c.lookAt, distance: v } }))} {...scrub('look-ahead')} />
           )}
           {look.kind === 'path' && <TargetPathKeys cameraId={cameraId} keys={look.path} />}
@@ -209,14 +210,14 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
         </div>
         <div className="inspector-row">
           <span className="row-label" title="The world up (any length but zero): head up keeps the camera's up towards it; the others start from it, and Frenet uses it on a path with no bend at all">Up</span>
-          {vector('the up vector', camera.up, setUp, 'camera-up', -1e3, 1e3)}
-          <NumberField label="Bank" value={camera.bank.scale} min={0} max={1000} step={0.1} testId="bank-scale"
+          {vector('the up vector', 'up', camera.up, setUp, 'camera-up', -1e3, 1e3)}
+          <KeyedNumberField target={at('bank.scale')} keyTestId="key-bank-scale" label="Bank" value={camera.bank.scale} min={0} max={1000} step={0.1} testId="bank-scale"
             disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set banking', (c) => ({ ...c, bank: { ...c.bank, scale: v } }))} {...scrub('bank')} />
-          <NumberField label="limit" unit="°" value={camera.bank.limitDeg} min={0.5} max={90} step={1} testId="bank-limit"
+          <KeyedNumberField target={at('bank.limitDeg')} keyTestId="key-bank-limit" label="limit" unit="°" value={camera.bank.limitDeg} min={0.5} max={90} step={1} testId="bank-limit"
             disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set the bank limit', (c) => ({ ...c, bank: { ...c.bank, limitDeg: v } }))} {...scrub('bank limit')} />
-          <NumberField label="smoothing" unit="units" value={camera.bank.smoothing} min={0} max={1e3} step={0.1} testId="bank-smoothing"
+          <KeyedNumberField target={at('bank.smoothing')} keyTestId="key-bank-smoothing" label="smoothing" unit="units" value={camera.bank.smoothing} min={0} max={1e3} step={0.1} testId="bank-smoothing"
             disabled={camera.orientation === 'frenet'} onChange={(v) => edit('Set bank smoothing', (c) => ({ ...c, bank: { ...c.bank, smoothing: v } }))} {...scrub('bank smoothing')} />
-          <NumberField label="FOV" unit="° vertical" value={camera.fovDeg} min={5} max={150} step={1} testId="camera-fov"
+          <KeyedNumberField target={at('fovDeg')} keyTestId="key-camera-fov" label="FOV" unit="° vertical" value={camera.fovDeg} min={5} max={150} step={1} testId="camera-fov"
             onChange={(v) => edit('Set the field of view', (c) => ({ ...c, fovDeg: v }))} {...scrub('FOV')} />
         </div>
         {model.path && (
@@ -249,7 +250,8 @@ function TargetPathKeys({ cameraId, keys }: { cameraId: Id; keys: readonly Targe
         <span key={key.id} className="target-key">
           {i + 1}:
           {[0, 1, 2].map((d) => (
-            <NumberField key={d} label={'xyz'[d]!} value={key.position[d]!} min={-1e6} max={1e6} step={0.1} {...scrub} onChange={(v) => move(key, i, d, v)} />
+            <KeyedNumberField key={d} target={{ collection: 'cameras', recordId: cameraId, field: `lookAt.path.${key.id}.position.${d}` }} keyLabel={`target key ${i + 1} ${'xyz'[d]}`}
+              label={'xyz'[d]!} value={key.position[d]!} min={-1e6} max={1e6} step={0.1} {...scrub} onChange={(v) => move(key, i, d, v)} />
           ))}
           <button type="button" disabled={keys.length <= 2} title="Remove this key (the path needs two)"
             onClick={() => store.apply(`Remove target key ${i + 1}`, (p) => removeCameraTargetKey(p, cameraId, key.id))}>×</button>

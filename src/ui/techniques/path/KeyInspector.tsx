@@ -1,11 +1,13 @@
 import {
-  focusOf, keyTangent, MAX_COORDINATE, movePathKey, removePathKey, setPathKeyShape, setPathKeyTangent, setPathKeyTime, setTimingMode,
+  focusOf, keyTangent, MAX_COORDINATE, removePathKey, setNumbersAt, setPathKeyShape, setPathKeyTangent, setPathKeyTime, setTimingMode,
   type Id, type PathDoc, type Project, type Vec3,
 } from '../../../document/index';
 import { curveDescriptor } from '../../../engine/index';
 import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editorContext';
 import { DRAW_TOOL } from './drawTool';
 import { formatNumber } from '../../kit/format';
+import { KeyButton } from '../../kit/KeyButton';
+import { KeyedNumberField } from '../../kit/KeyedNumberField';
 import { NumberField, RangeField } from '../../kit/NumberField';
 
 /** Typed values for the selected key: position, and its tangent or tension/continuity/bias. */
@@ -34,18 +36,13 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
     onScrubEnd: () => store.endGesture(),
   };
   const edit = (label: string, change: (project: Project) => Project) => store.edit(label, change);
-  const keyNow = (p: Project) => p.paths[pathId]?.keys.find((k) => k.id === keyId);
-  const setCoordinate = (d: number, value: number) => {
-    edit(`Set ${'xyz'[d]} of key ${n}`, (p) => {
-      const current = keyNow(p);
-      if (!current) return p;
-      const position = current.position.slice() as Vec3;
-      position[d] = value;
-      return movePathKey(p, pathId, keyId, position);
-    });
-  };
+  const target = (field: string) => ({ collection: 'paths' as const, recordId: pathId, field: `keys.${keyId}.${field}` });
+  const setCoordinate = (d: number, value: number) =>
+    edit(`Set ${'xyz'[d]} of key ${n}`, (p) => setNumbersAt(p, 'paths', pathId, [[`keys.${keyId}.position.${d}`, value]], playhead));
   const tangent = curveDescriptor(path.kind).tangentHandles ? keyTangent(path, index) : null;
   const setTangent = (d: number, value: number) => {
+    // a tangent of its own is numbers like the position (keyed where animated); an automatic one becomes one
+    if (key.tangent) return edit(`Set tangent of key ${n}`, (p) => setNumbersAt(p, 'paths', pathId, [[`keys.${keyId}.tangent.${d}`, value]], playhead));
     edit(`Set tangent of key ${n}`, (p) => {
       const current = p.paths[pathId];
       const at = current?.keys.findIndex((k) => k.id === keyId) ?? -1;
@@ -60,7 +57,8 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
       <div className="inspector-row">
         <strong>Key {n}</strong>
         {[0, 1, 2].map((d) => (
-          <NumberField key={d} label={'xyz'[d]!} value={key.position[d]!} testId={`key-${'xyz'[d]}`} min={-MAX_COORDINATE} max={MAX_COORDINATE}
+          <KeyedNumberField key={d} target={target(`position.${d}`)} keyLabel={`key ${n} ${'xyz'[d]}`} keyTestId={`key-key-${'xyz'[d]}`}
+            label={'xyz'[d]!} value={key.position[d]!} testId={`key-${'xyz'[d]}`} min={-MAX_COORDINATE} max={MAX_COORDINATE}
             onChange={(v) => setCoordinate(d, v)} {...scrub} />
         ))}
         <button type="button" title="Delete this key (Delete)"
@@ -72,8 +70,11 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
         <div className="inspector-row">
           <span className="row-label">Tangent {key.tangent ? '' : '(auto)'}</span>
           {[0, 1, 2].map((d) => (
-            <NumberField key={d} label={`t${'xyz'[d]}`} value={tangent[d]!} testId={`tangent-${'xyz'[d]}`} min={-MAX_COORDINATE} max={MAX_COORDINATE}
-              onChange={(v) => setTangent(d, v)} {...scrub} />
+            key.tangent
+              ? <KeyedNumberField key={d} target={target(`tangent.${d}`)} keyLabel={`tangent ${'xyz'[d]} of key ${n}`} label={`t${'xyz'[d]}`} value={tangent[d]!}
+                  testId={`tangent-${'xyz'[d]}`} min={-MAX_COORDINATE} max={MAX_COORDINATE} onChange={(v) => setTangent(d, v)} {...scrub} />
+              : <NumberField key={d} label={`t${'xyz'[d]}`} value={tangent[d]!} testId={`tangent-${'xyz'[d]}`} min={-MAX_COORDINATE} max={MAX_COORDINATE}
+                  onChange={(v) => setTangent(d, v)} {...scrub} />
           ))}
           <button type="button" disabled={!key.tangent} onClick={() => store.apply(`Auto tangent of key ${n}`, (p) => setPathKeyTangent(p, pathId, keyId, null))}>Auto</button>
         </div>
@@ -81,8 +82,11 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
       {path.kind === 'kochanek-bartels' && (
         <div className="inspector-row">
           {(['tension', 'continuity', 'bias'] as const).map((name) => (
-            <RangeField key={name} label={name} value={key[name]} min={-1} max={1} step={0.05} testId={`key-${name}`}
-              onChange={(v) => edit(`Set ${name} of key ${n}`, (p) => setPathKeyShape(p, pathId, keyId, { [name]: v }))} scrub={scrub} />
+            <span key={name} className="keyed-field">
+              <KeyButton target={target(name)} value={key[name]} label={`${name} of key ${n}`} testId={`key-key-${name}`} />
+              <RangeField label={name} value={key[name]} min={-1} max={1} step={0.05} testId={`key-${name}`}
+                onChange={(v) => edit(`Set ${name} of key ${n}`, (p) => setPathKeyShape(p, pathId, keyId, { [name]: v }, playhead))} scrub={scrub} />
+            </span>
           ))}
         </div>
       )}

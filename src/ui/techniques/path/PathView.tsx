@@ -1,6 +1,6 @@
 import { memo, useCallback, useEffect, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
-  insertPathKey, keyParameter, keyTangent, movePathKey, setPathKeyTangent,
+  insertPathKey, keyParameter, keyTangent, movePathKey, projectAt, setPathKeyTangent,
   type EvaluatedPath, type Id, type PathDoc, type Vec3,
 } from '../../../document/index';
 import { curveDescriptor } from '../../../engine/index';
@@ -93,7 +93,8 @@ export function PathView(props: PathViewProps) {
     const [x, y] = localPx(event);
     return pxToWorld(view!, x, y);
   };
-  const currentPath = (): PathDoc | undefined => store.project.paths[path.id];
+  // the path as it is at the playhead: a drag of an animated key keys it there
+  const currentPath = (): PathDoc | undefined => projectAt(store.project, playhead).paths[path.id];
 
   const onKeyDown = (event: PointerEvent, keyId: Id, index: number) => {
     if (event.button !== 0 || !view) return;
@@ -107,7 +108,7 @@ export function PathView(props: PathViewProps) {
       if (!key) return;
       const [mx, my] = toWorld(move);
       const position = withViewCoordinates(axes, key.position, mx + offset[0]!, my + offset[1]!);
-      store.updateGesture((project) => movePathKey(project, path.id, keyId, position));
+      store.updateGesture((project) => movePathKey(project, path.id, keyId, position, playhead));
     });
   };
 

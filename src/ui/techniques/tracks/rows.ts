@@ -5,6 +5,9 @@ export type DopeRow =
   | { readonly kind: 'group'; readonly id: string; readonly label: string; readonly tracks: readonly TrackDoc[] }
   | { readonly kind: 'track'; readonly track: TrackDoc; readonly label: string };
 
+/** What a group's record is, before its name: the family that owns it. */
+const COLLECTION_LABELS: Record<TrackTarget['collection'], string> = { deformers: 'Deformer', paths: 'Path', cameras: 'Camera' };
+
 /** The project's tracks grouped by the record they animate (records in id order, tracks in field order). */
 export function trackRows(project: Project, fieldLabel: (project: Project, target: TrackTarget) => string): DopeRow[] {
   const groups = new Map<string, TrackDoc[]>();
@@ -13,16 +16,13 @@ export function trackRows(project: Project, fieldLabel: (project: Project, targe
     if (!groups.has(key)) groups.set(key, []);
     groups.get(key)!.push(track);
   }
-  const order = (field: string) => { const [name, i] = field.split('.'); return [name!, Number(i ?? -1)] as const; };
   const rows: DopeRow[] = [];
   for (const [key, tracks] of [...groups].sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))) {
     const [collection, recordId] = key.split('/') as [keyof Project, string];
     const record = (project[collection] as Record<string, { name?: string }>)[recordId];
-    rows.push({ kind: 'group', id: key, label: record?.name ?? recordId, tracks });
-    tracks.sort((a, b) => {
-      const [na, ia] = order(a.target.field), [nb, ib] = order(b.target.field);
-      return na === nb ? ia - ib : na.localeCompare(nb);
-    });
+    rows.push({ kind: 'group', id: key, label: `${COLLECTION_LABELS[collection as TrackTarget['collection']] ?? collection}: ${record?.name ?? recordId}`, tracks });
+    // points.2 before points.10, keys.k2 before keys.k10
+    tracks.sort((a, b) => a.target.field.localeCompare(b.target.field, 'en', { numeric: true }));
     for (const track of tracks) rows.push({ kind: 'track', track, label: fieldLabel(project, track.target) });
   }
   return rows;
