@@ -1,6 +1,6 @@
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { centerOf, openMeshWorkspace, picture, settledPicture, shoot } from './helpers';
+import { centerOf, dopePoint, openMeshWorkspace, picture, settledPicture, shoot } from './helpers';
 
 const count = (page: Page) => page.getByTestId('dopesheet-count').textContent();
 
@@ -9,32 +9,29 @@ test.describe('dope sheet', () => {
     await openMeshWorkspace(page, '/#/ffd');
     await page.getByTestId('tab-dopesheet').click();
     await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 128 keys');
-    const summary = page.locator('[data-testid^="dope-summary-"][data-testid$="-48"]');
-    await summary.click();
+    const group = (await page.locator('[data-testid^="dope-group-"]').first().getAttribute('data-testid'))!;
+    const firstRow = page.locator('[data-testid^="dope-row-"]').first();
+    const summaryAt48 = await dopePoint(page, group, 48);
+    await page.mouse.click(summaryAt48.x, summaryAt48.y);
     await expect(page.getByTestId('dopesheet-count')).toContainText('64 selected');
     // the mesh at 2 s is bulged; with the keys moved to 3 s it is only part way there
     await page.getByTestId('frame').fill('48');
     await page.getByTestId('frame').press('Enter');
     const bulged = await settledPicture(page);
-    const from = await centerOf(summary);
-    const svg = (await page.getByTestId('dopesheet').boundingBox())!;
-    // 24 frames later: a quarter of the axis (96 frames) further right
-    const axisPx = svg.width - 190 - 8 - 14;
+    const from = await dopePoint(page, group, 48), to = await dopePoint(page, group, 72);
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
-    await page.mouse.move(from.x + axisPx / 4, from.y, { steps: 6 });
+    await page.mouse.move(to.x, to.y, { steps: 6 });
     await page.mouse.up();
-    await expect(page.locator('[data-testid^="dope-summary-"][data-testid$="-72"]')).toHaveCount(1);
+    await expect(firstRow).toHaveAttribute('data-key-frames', '0 3');
     await expect.poll(() => picture(page)).not.toBe(bulged);
     await shoot(page, '61-dopesheet-moved');
     await page.keyboard.press('Control+z');
-    await expect(page.locator('[data-testid^="dope-summary-"][data-testid$="-48"]')).toHaveCount(1);
+    await expect(firstRow).toHaveAttribute('data-key-frames', '0 2');
     await expect.poll(() => picture(page)).toBe(bulged);
 
-    // a box over the first rows' keys at 0 s, then Delete: those tracks keep one key each
-    // the first row's line starts at 0 s, where its first key is
-    const line = (await page.locator('[data-testid^="dope-row-"] line').first().boundingBox())!;
-    const first = { x: line.x, y: line.y + line.height / 2 };
+    // a box over the first three rows' keys at 0 s, then Delete: those tracks keep one key each
+    const first = await dopePoint(page, (await firstRow.getAttribute('data-testid'))!, 0);
     await page.mouse.move(first.x - 8, first.y - 6);
     await page.mouse.down();
     await page.mouse.move(first.x + 8, first.y + 2 * 18 + 6, { steps: 4 });
@@ -42,13 +39,28 @@ test.describe('dope sheet', () => {
     await expect(page.getByTestId('dopesheet-count')).toContainText('3 selected');
     await page.getByTestId('dopesheet').press('Delete');
     await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 125 keys');
+    await expect(firstRow).toHaveAttribute('data-key-frames', '2');
     // copy a summary's keys and paste them at the playhead (frame 48 already has keys: replaced, so the count stays)
-    await page.locator('[data-testid^="dope-summary-"][data-testid$="-48"]').click();
+    const again = await dopePoint(page, group, 48);
+    await page.mouse.click(again.x, again.y);
     await page.getByTestId('dopesheet').press('Control+c');
     await page.getByTestId('frame').fill('84');
     await page.getByTestId('frame').press('Enter');
     await page.getByTestId('dopesheet-paste').click();
     expect(await count(page)).toContain('64 tracks, 189 keys');
+    // Ctrl+wheel zooms in time about the pointer (the keys at 48 stay under it), Home shows the whole shot again
+    const before = await page.getByTestId('dopesheet').getAttribute('data-px-per-sec');
+    const under = await dopePoint(page, group, 48);
+    await page.mouse.move(under.x, under.y);
+    await page.keyboard.down('Control');
+    await page.mouse.wheel(0, -400);
+    await page.keyboard.up('Control');
+    await expect.poll(async () => Number(await page.getByTestId('dopesheet').getAttribute('data-px-per-sec'))).toBeGreaterThan(1.5 * Number(before));
+    const zoomed = await dopePoint(page, group, 48);
+    expect(Math.abs(zoomed.x - under.x)).toBeLessThan(3);
+    await shoot(page, '61-dopesheet-zoomed');
+    await page.getByTestId('dopesheet').press('Home');
+    await expect(page.getByTestId('dopesheet')).toHaveAttribute('data-px-per-sec', before!);
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
     await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 128 keys');

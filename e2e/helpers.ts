@@ -143,3 +143,26 @@ export async function settledPicture(page: Page): Promise<string> {
   }
   return last;
 }
+
+/**
+ * Where the dope sheet draws row `rowTestId` (dope-group-… or dope-row-…, from its row list)
+ * at `frame`, in page px: the canvas has no elements, so its layout (data-x0, data-px-per-sec,
+ * data-row-px, data-ruler-px) and the list's order place it. Scrolls the row into view first.
+ */
+export async function dopePoint(page: Page, rowTestId: string, frame: number): Promise<{ x: number; y: number }> {
+  const index = await page.evaluate((id) => [...document.querySelectorAll('[data-testid=dope-rows] > li')].findIndex((li) => li.getAttribute('data-testid') === id), rowTestId);
+  expect(index, `the dope sheet has a row ${rowTestId}`).toBeGreaterThanOrEqual(0);
+  const canvas = page.getByTestId('dopesheet');
+  const read = async (name: string) => Number(await canvas.getAttribute(name));
+  const [x0, pxPerSec, rowPx, rulerPx] = [await read('data-x0'), await read('data-px-per-sec'), await read('data-row-px'), await read('data-ruler-px')];
+  const projectFps = await read('data-fps');
+  // the row in view: scrolled so it sits under the ruler's first rows
+  await page.evaluate(([i, row]) => {
+    const sheet = document.querySelector('.dopesheet')!;
+    const top = i * row;
+    if (top < sheet.scrollTop || top + row > sheet.scrollTop + sheet.clientHeight - 40) sheet.scrollTop = Math.max(0, top - 2 * row);
+  }, [index, rowPx] as const);
+  const scrollTop = await page.evaluate(() => document.querySelector('.dopesheet')!.scrollTop);
+  const box = (await canvas.boundingBox())!;
+  return { x: box.x + x0 + (frame / projectFps) * pxPerSec, y: box.y + rulerPx + index * rowPx + rowPx / 2 - scrollTop };
+}

@@ -1,7 +1,9 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { serializeProject } from '../src/document/index';
-import { openMeshWorkspace } from './helpers';
+import { fileURLToPath } from 'node:url';
+import { summarizeProfile, SourceMaps, type CpuProfile } from './cpuProfile';
+import { dopePoint, openMeshWorkspace } from './helpers';
 import { tenThousandKeys } from './perfProject';
 
 /**
@@ -37,30 +39,56 @@ if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling 
   await page.getByTestId('open-file').setInputFiles({ name: 'keys.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(serializeProject(tenThousandKeys())) });
   await page.getByTestId('tab-dopesheet').click();
   await expect(page.getByTestId('dopesheet-count')).toContainText('100 tracks, 10000 keys');
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Profiler.enable');
+  await cdp.send('Profiler.setSamplingInterval', { interval: 200 });
+  const maps = new SourceMaps(fileURLToPath(new URL('../dist', import.meta.url)));
+  const hot = async (what: string, per: number) => {
+    const { profile } = await cdp.send('Profiler.stop');
+    const summary = summarizeProfile(profile as CpuProfile, maps, per);
+    console.log(`${what}: ${summary.busyMs.toFixed(1)} ms busy each; self ms by function:\n${summary.hotspots.slice(0, 12).map((h) => `  ${h.selfMs.toFixed(1)}  ${h.name}  ${h.where}`).join('\n')}`);
+    if (process.env.KEYS10K_AREAS === '1') console.log(`by area:\n${summary.byArea.slice(0, 15).map((a) => `  ${a.selfMs.toFixed(1)}  ${a.area}`).join('\n')}\nby total:\n${[...summary.hotspots].sort((a, b) => b.totalMs - a.totalMs).slice(0, 25).map((h) => `  ${h.totalMs.toFixed(1)}  ${h.name}  ${h.where}`).join('\n')}`);
+  };
+  // the machine's floor: frames with nothing changing, and with one small text changing a frame
+  const idle = await frameTimes(page, 60, '');
+  const text = await frameTimes(page, 60, "document.querySelector('[data-testid=dopesheet-count]').textContent = 'frame ' + i;");
+  if (process.env.KEYS10K_NOGL === '1') {
+    await page.evaluate(() => { (document.querySelector('[data-testid=preview-canvas]') as HTMLElement).style.visibility = 'hidden'; });
+    const hidden = await frameTimes(page, 60, "document.querySelector('[data-testid=dopesheet-count]').textContent = 'frame ' + i;");
+    const scrollHidden = await frameTimes(page, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
+    console.log(`with the 3D preview hidden: one text ${median(hidden).toFixed(1)} ms, scrolling ${median(scrollHidden).toFixed(1)} ms`);
+    await page.evaluate(() => { (document.querySelector('[data-testid=preview-canvas]') as HTMLElement).style.visibility = ''; });
+  }
+  await cdp.send('Profiler.start');
   const scroll = await frameTimes(page, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
+  await hot('a scroll frame', 60);
   await page.evaluate(() => { document.querySelector('.dopesheet')!.scrollTop = 0; });
   // every key selected, then dragged 20 steps of 4 px, a step a frame
   await page.getByTestId('dopesheet').press('Control+a');
   await expect(page.getByTestId('dopesheet-count')).toContainText('10000 selected');
-  const line = (await page.locator('[data-testid^="dope-row-"] line').nth(5).boundingBox())!;
-  const at = { x: line.x + (line.width * 10) / 100, y: line.y + line.height / 2 };
+  // a key of the sixth row (a key a frame: frame 10's)
+  const at = await dopePoint(page, (await page.locator('[data-testid^="dope-row-"]').nth(5).getAttribute('data-testid'))!, 10);
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
   const steps: number[] = [];
+  await cdp.send('Profiler.start');
   for (let i = 1; i <= 20; i++) {
     const start = Date.now();
     await page.mouse.move(at.x + 4 * i, at.y);
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     steps.push(Date.now() - start);
   }
+  await hot('a drag step', 20);
   await page.mouse.up();
   const moved = await page.locator('[data-testid^="dope-row-"]').first().getAttribute('data-key-frames');
   expect(moved!.split(' ')[0]).not.toBe('0');
   const report = {
     keys: 10000,
+    floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text) },
     scroll: { medianFrameMs: median(scroll), fps: 1000 / median(scroll), worstFrameMs: Math.max(...scroll) },
     drag: { medianStepMs: median(steps), worstStepMs: Math.max(...steps), note: 'a step: the move, then two animation frames (Playwright\'s round trip included)' },
   };
+  console.log(`the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing`);
   console.log(`10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.medianStepMs} ms a step (worst ${report.drag.worstStepMs} ms)`);
   mkdirSync('reports', { recursive: true });
   writeFileSync('reports/keys10k.json', JSON.stringify(report, null, 2));

@@ -1,60 +1,111 @@
-import { memo, useCallback, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { useEffect, useLayoutEffect, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   copyKeys, deleteKeys, pasteKeys, scaleKeys, shiftKeys,
-  type CopiedKey, type KeyRef, type Project, type TrackDoc,
+  type CopiedKey, type KeyRef, type Project,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
 import { NumberField } from '../../kit/NumberField';
-import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
+import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
+import {
+  dopeColours, drawDopeSheet, keysAt, LABEL_PX, rowAt, rowY, ROW_PX, RULER_PX, summaryOf, type DopeLayout, type DopeScene,
+} from './dopeCanvas';
 import { plural, trackRows, type DopeRow } from './rows';
 import { TrackExport } from './TrackExport';
 
-const ROW_PX = 18, LABEL_PX = 190, RULER_PX = 20;
+/** The shortest span a zoom in time shows, in frames. */
+const MIN_SPAN_FRAMES = 4;
 
 /**
  * The dope sheet: a row per track, grouped by the record it animates, its keys as diamonds on
  * the shot's time axis. Click a key (Shift+click adds or drops it, a drag on empty space
  * box-selects), drag the selection in time (snapped to frames, one undo step, Escape puts it
  * back), scale it about the playhead, Delete, Ctrl+C and Ctrl+V at the playhead, Ctrl+A all.
- * The selection is the panel's, not the project's.
+ * The wheel scrolls the rows, Ctrl+wheel zooms in time about the pointer, Shift+wheel pans
+ * in time, Home shows the whole shot. Drawn on a canvas, the rows on show only, so 10 000
+ * keys scroll and drag as smoothly as a hundred. The selection and the view are the panel's,
+ * not the project's.
  */
 export function DopeSheetPanel() {
   const { store, notify, fieldLabel } = useEditor();
   const project = useProject();
   const playhead = usePlayhead();
-  const [holder, [width]] = useElementSize<HTMLDivElement>();
+  const [holder, [width, boxHeight]] = useElementSize<HTMLDivElement>();
+  const canvas = useRef<HTMLCanvasElement>(null);
   const [picked, setPicked] = useState<KeyRef[]>([]);
   const [box, setBox] = useState<{ x0: number; y0: number; x1: number; y1: number } | null>(null);
+  const [span, setSpan] = useState<readonly [number, number] | null>(null);
   const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
   const [clipboard, setClipboard] = useState<CopiedKey[]>([]);
-  const drag = useRef<{ x0: number; base: Project; refs: KeyRef[]; moved: boolean } | null>(null);
-  const keyDownNow = useRef<(event: PointerEvent, track: TrackDoc, keyId: string) => void>(() => {});
-  const stableKeyDown = useCallback((event: PointerEvent, track: TrackDoc, keyId: string) => keyDownNow.current(event, track, keyId), []);
-  const rows = trackRows(project, fieldLabel);
-  const tracks = rows.filter((r): r is Extract<DopeRow, { kind: 'track' }> => r.kind === 'track');
+  const drag = useRef<{ x0: number; base: Project; refs: KeyRef[] } | null>(null);
+  const rows = useMemo(() => trackRows(project, fieldLabel), [project, fieldLabel]);
+  const tracks = useMemo(() => rows.filter((r): r is Extract<DopeRow, { kind: 'track' }> => r.kind === 'track'), [rows]);
+  const summaries = useMemo(() => {
+    const byGroup = new Map(rows.flatMap((r) => (r.kind === 'group' ? [[r.id, summaryOf(r.tracks)] as const] : [])));
+    return (row: Extract<DopeRow, { kind: 'group' }>) => byGroup.get(row.id)!;
+  }, [rows]);
   // keys gone with an undo are no longer selected; a set, so 10 000 keys look up in O(1)
   const keyIds = keyIdsOf(project.tracks);
-  const live = picked.filter((r) => keyIds.get(r.trackId)?.has(r.keyId));
-  const pickedSet = new Set(live.map((r) => `${r.trackId}/${r.keyId}`));
-  const isPicked = (trackId: string, keyId: string) => pickedSet.has(`${trackId}/${keyId}`);
-  const axis = timeAxis(project.durationSec, project.fps, LABEL_PX + 8, Math.max(60, width - LABEL_PX - 8 - TIME_MARGIN.right));
-  const height = RULER_PX + rows.length * ROW_PX + 4;
-  const rowY = (i: number) => RULER_PX + i * ROW_PX + ROW_PX / 2;
-  const localPx = (event: PointerEvent) => {
-    const rect = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
+  const live = useMemo(() => picked.filter((r) => keyIds.get(r.trackId)?.has(r.keyId)), [picked, keyIds]);
+  const pickedByTrack = useMemo(() => {
+    const byTrack = new Map<string, Set<string>>();
+    for (const r of live) {
+      let ids = byTrack.get(r.trackId);
+      if (!ids) byTrack.set(r.trackId, (ids = new Set()));
+      ids.add(r.keyId);
+    }
+    return byTrack;
+  }, [live]);
+  const isPicked = (trackId: string, keyId: string) => pickedByTrack.get(trackId)?.has(keyId) === true;
+  // a summary is drawn selected where every key under it is: worked out once a selection, not once a frame
+  const summaryPicked = useMemo(() => {
+    const byGroup = new Map<string, Set<number>>();
+    for (const row of rows) {
+      if (row.kind !== 'group') continue;
+      const whole = new Set<number>();
+      for (const [timeSec, refs] of summaries(row)) if (refs.every((r) => pickedByTrack.get(r.trackId)?.has(r.keyId))) whole.add(timeSec);
+      byGroup.set(row.id, whole);
+    }
+    return (row: Extract<DopeRow, { kind: 'group' }>) => byGroup.get(row.id)!;
+  }, [rows, summaries, pickedByTrack]);
+  const shownSpan = span && span[1] <= project.durationSec ? span : ([0, project.durationSec] as const);
+  const axis = timeAxis(project.durationSec, project.fps, LABEL_PX + 8, Math.max(60, width - LABEL_PX - 8 - TIME_MARGIN.right), 'frames', shownSpan);
+  const contentPx = RULER_PX + rows.length * ROW_PX + 4;
+  const canvasPx = Math.max(0, Math.min(boxHeight, contentPx));
+  const layoutNow = (): DopeLayout => ({ widthPx: width, heightPx: canvasPx, scrollTopPx: holder.current?.scrollTop ?? 0, axis });
+  const scene: DopeScene = { rows, summaries, summaryPicked, isPicked, playheadSec: playhead, box };
+  // what a scroll redraws with, without React: the scene of the last render
+  const drawn = useRef<() => void>(() => {});
+  drawn.current = () => {
+    const element = canvas.current;
+    const ctx = element?.getContext('2d', { willReadFrequently: true });
+    if (!element || !ctx || width === 0) return;
+    const dpr = window.devicePixelRatio || 1;
+    if (element.width !== Math.round(width * dpr) || element.height !== Math.round(canvasPx * dpr)) {
+      element.width = Math.round(width * dpr);
+      element.height = Math.round(canvasPx * dpr);
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    drawDopeSheet(ctx, layoutNow(), scene, dopeColours(element));
+  };
+  useLayoutEffect(() => drawn.current());
+
+  const localPx = (event: { clientX: number; clientY: number }) => {
+    const rect = canvas.current!.getBoundingClientRect();
     return [event.clientX - rect.left, event.clientY - rect.top] as const;
   };
   const all = (): KeyRef[] => tracks.flatMap(({ track }) => track.keys.map((k) => ({ trackId: track.id, keyId: k.id })));
   const apply = (label: string, change: (p: Project) => Project) => store.apply(label, change);
 
-  const onKeyDown = (event: PointerEvent, track: TrackDoc, keyId: string) => onKeysDown(event, [{ trackId: track.id, keyId }]);
-  // the same function every render, so a row whose track did not change is not drawn again
-  keyDownNow.current = onKeyDown;
-  /** A press on a key (or a summary's keys): picks them (Shift adds or drops them) and starts dragging the selection. */
-  const onKeysDown = (event: PointerEvent, pressed: KeyRef[]) => {
+  const onDown = (event: PointerEvent<HTMLCanvasElement>) => {
     if (event.button !== 0) return;
-    event.stopPropagation();
+    const [x, y] = localPx(event);
+    const layout = layoutNow();
+    const index = rowAt(layout, y, rows.length);
+    const pressed = index >= 0 && x >= LABEL_PX ? keysAt(layout, rows[index]!, x, summaries) : [];
+    event.currentTarget.setPointerCapture(event.pointerId);
+    // between keys the press is a box select
+    if (pressed.length === 0) { setBox({ x0: x, y0: y, x1: x, y1: y }); return; }
     const on = pressed.every((r) => isPicked(r.trackId, r.keyId));
     const without = live.filter((r) => !pressed.some((p) => p.trackId === r.trackId && p.keyId === r.keyId));
     let refs = live;
@@ -62,22 +113,20 @@ export function DopeSheetPanel() {
     else if (!on) refs = pressed;
     setPicked(refs);
     if (event.shiftKey || refs.length === 0) return;
-    (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
     store.beginGesture(refs.length === 1 ? 'Move a key' : `Move ${refs.length} keys`);
-    drag.current = { x0: localPx(event)[0], base: store.project, refs, moved: false };
+    drag.current = { x0: x, base: store.project, refs };
   };
-  const onMove = (event: PointerEvent) => {
+  const onMove = (event: PointerEvent<HTMLCanvasElement>) => {
     const [x, y] = localPx(event);
-    if (drag.current) {
-      const d = drag.current;
-      const deltaSec = axis.timeAt(x) - axis.timeAt(d.x0);
-      d.moved = true;
-      store.updateGesture(() => shiftKeys(d.base, d.refs, deltaSec, project.fps));
+    const d = drag.current;
+    if (d) {
+      if (!store.inGesture) { drag.current = null; return; }
+      store.updateGesture(() => shiftKeys(d.base, d.refs, axis.timeAt(x) - axis.timeAt(d.x0), project.fps));
     } else if (box) setBox({ ...box, x1: x, y1: y });
   };
-  const onUp = (event: PointerEvent) => {
+  const onUp = (event: PointerEvent<HTMLCanvasElement>) => {
     if (drag.current) {
-      store.endGesture();
+      if (store.inGesture) store.endGesture();
       drag.current = null;
       return;
     }
@@ -88,19 +137,35 @@ export function DopeSheetPanel() {
       if (!event.shiftKey) setPicked([]);
       return;
     }
+    const layout = layoutNow();
     const inside: KeyRef[] = [];
     rows.forEach((row, i) => {
-      if (row.kind !== 'track' || rowY(i) < y0 || rowY(i) > y1) return;
+      if (row.kind !== 'track' || rowY(layout, i) < y0 || rowY(layout, i) > y1) return;
       for (const k of row.track.keys) if (axis.xOf(k.timeSec) >= x0 && axis.xOf(k.timeSec) <= x1) inside.push({ trackId: row.track.id, keyId: k.id });
     });
     setPicked(event.shiftKey ? [...live, ...inside.filter((r) => !isPicked(r.trackId, r.keyId))] : inside);
   };
-  const onBackgroundDown = (event: PointerEvent) => {
-    if (event.button !== 0) return;
-    const [x, y] = localPx(event);
-    (event.currentTarget as Element).setPointerCapture(event.pointerId);
-    setBox({ x0: x, y0: y, x1: x, y1: y });
+  /** Ctrl+wheel zooms in time about the pointer, Shift+wheel pans; the plain wheel scrolls the rows (the browser's). */
+  const onWheel = (event: globalThis.WheelEvent) => {
+    const zoom = event.ctrlKey || event.metaKey;
+    if (!zoom && !event.shiftKey) return;
+    event.preventDefault();
+    const delta = event.deltaY || event.deltaX, length = shownSpan[1] - shownSpan[0];
+    const next = zoom
+      ? zoomWindow(shownSpan, project.durationSec, Math.exp(delta / 500), axis.timeAt(localPx(event)[0]), 0, MIN_SPAN_FRAMES / project.fps)
+      : zoomWindow(shownSpan, project.durationSec, 1, shownSpan[0], (delta / 500) * length, MIN_SPAN_FRAMES / project.fps);
+    setSpan(next[0] <= 0 && next[1] >= project.durationSec ? null : next);
   };
+  // a listener of its own, not React's (passive, so the page would zoom instead)
+  const wheelNow = useRef(onWheel);
+  wheelNow.current = onWheel;
+  useEffect(() => {
+    const element = holder.current;
+    if (!element) return;
+    const listener = (event: globalThis.WheelEvent) => wheelNow.current(event);
+    element.addEventListener('wheel', listener, { passive: false });
+    return () => element.removeEventListener('wheel', listener);
+  }, [holder]);
   const remove = () => { if (live.length) { apply(`Delete ${plural(live.length, 'key')}`, (p) => deleteKeys(p, live)); setPicked([]); } };
   const copy = () => { const copied = copyKeys(store.project, live); setClipboard(copied); notify({ kind: 'info', text: `Copied ${plural(copied.length, 'key')}: Ctrl+V pastes them at the playhead.` }); };
   const paste = () => {
@@ -123,6 +188,7 @@ export function DopeSheetPanel() {
     else if (mod && event.key.toLowerCase() === 'c') copy();
     else if (mod && event.key.toLowerCase() === 'v') paste();
     else if (mod && event.key.toLowerCase() === 'a') setPicked(all());
+    else if (event.key === 'Home' && !mod) setSpan(null);
     else return;
     event.preventDefault();
     event.stopPropagation();
@@ -143,84 +209,33 @@ export function DopeSheetPanel() {
         <TrackExport project={project} />
       </header>
       {tracks.length === 0 && <p className="muted hint panel-hint" data-testid="dopesheet-empty">Nothing is keyed yet: the diamond beside a number (or I over it) keys it at the playhead, and its track shows here.</p>}
-      <div className="dopesheet" ref={holder} hidden={tracks.length === 0}>
-        {width > 0 && tracks.length > 0 && (
-          <svg width={width} height={height} tabIndex={0} data-testid="dopesheet"
-            onPointerDown={onBackgroundDown} onPointerMove={onMove} onPointerUp={onUp}>
-            {axis.ticks.map((t) => (
-              <g key={t.timeSec}>
-                <line className="grid" x1={t.xInPx} x2={t.xInPx} y1={RULER_PX - 4} y2={height} />
-                <text className="grid-label" x={t.xInPx + 2} y={12}>{t.label}</text>
-              </g>
-            ))}
-            {rows.map((row, i) => (row.kind === 'group'
-              ? (
-                <g key={row.id}>
-                  <text className="dope-group" x={6} y={rowY(i) + 4}>{row.label}</text>
-                  {/* the group's summary: a diamond wherever any of its tracks has a key; a click takes them all */}
-                  {[...summaryOf(row.tracks)].map(([timeSec, refs]) => {
-                    const x = axis.xOf(timeSec), y = rowY(i);
-                    const all = refs.every((r) => isPicked(r.trackId, r.keyId));
-                    return (
-                      <path key={timeSec} className={`dope-key summary${all ? ' selected' : ''}`} d={`M${x} ${y - 6}L${x + 6} ${y}L${x} ${y + 6}L${x - 6} ${y}Z`}
-                        data-testid={`dope-summary-${row.id}-${Math.round(timeSec * project.fps)}`} onPointerDown={(e) => onKeysDown(e, refs)} />
-                    );
-                  })}
-                </g>
-              )
-              : (
-                <TrackRow key={row.track.id} track={row.track} label={row.label} y={rowY(i)} x0={axis.xOf(0)} pxPerSec={axis.xOf(1) - axis.xOf(0)}
-                  xEnd={axis.xOf(project.durationSec)} picked={row.track.keys.filter((k) => isPicked(row.track.id, k.id)).map((k) => k.id).join(' ')}
-                  onKeyDown={stableKeyDown} />
-              )))}
-            <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
-            {box && <rect className="box-select-rect" x={Math.min(box.x0, box.x1)} y={Math.min(box.y0, box.y1)} width={Math.abs(box.x1 - box.x0)} height={Math.abs(box.y1 - box.y0)} />}
-          </svg>
-        )}
+      <div className="dopesheet" ref={holder} hidden={tracks.length === 0} onScroll={() => drawn.current()}>
+        <canvas ref={canvas} tabIndex={0} data-testid="dopesheet" style={{ width, height: canvasPx }}
+          aria-label={`Dope sheet: ${plural(tracks.length, 'track')}, ${plural(keyCount, 'key')}`}
+          data-x0={axis.xOf(0)} data-px-per-sec={axis.xOf(1) - axis.xOf(0)} data-fps={project.fps} data-row-px={ROW_PX} data-ruler-px={RULER_PX}
+          onPointerDown={onDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp} />
+        <div style={{ height: Math.max(0, contentPx - canvasPx) }} />
+        <DopeRowList rows={rows} fps={project.fps} />
       </div>
     </section>
   );
 }
 
-const diamond = (x: number, y: number, r: number) => `M${x.toFixed(1)} ${y - r}L${(x + r).toFixed(1)} ${y}L${x.toFixed(1)} ${y + r}L${(x - r).toFixed(1)} ${y}Z`;
-
 /**
- * One track's row: its keys as one path (and the selected ones as another), so 10 000 keys
- * are a few hundred elements; a press finds the key under it (within 7 px) by its x. Drawn
- * again only when its track, place or selection changes.
+ * The rows in words, for screen readers and tests (the canvas has no elements): each row's
+ * label and key frames, in the canvas's order. Not drawn.
  */
-const TrackRow = memo(function TrackRow({ track, label, y, x0, pxPerSec, xEnd, picked, onKeyDown }: {
-  track: TrackDoc; label: string; y: number; x0: number; pxPerSec: number; xEnd: number; picked: string;
-  onKeyDown: (event: PointerEvent, track: TrackDoc, keyId: string) => void;
-}) {
-  const chosen = new Set(picked ? picked.split(' ') : []);
-  let plain = '', selected = '';
-  for (const k of track.keys) {
-    const d = diamond(x0 + k.timeSec * pxPerSec, y, 5);
-    if (chosen.has(k.id)) selected += d;
-    else plain += d;
-  }
-  const press = (event: PointerEvent) => {
-    const rect = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
-    const x = event.clientX - rect.left;
-    let best: string | null = null, bestPx = 7;
-    for (const k of track.keys) {
-      const d = Math.abs(x0 + k.timeSec * pxPerSec - x);
-      if (d <= bestPx) { bestPx = d; best = k.id; }
-    }
-    // between keys the press is the sheet's (a box select)
-    if (best !== null) onKeyDown(event, track, best);
-  };
+function DopeRowList({ rows, fps }: { rows: readonly DopeRow[]; fps: number }) {
   return (
-    <g data-testid={`dope-row-${track.id}`} data-key-frames={track.keys.map((k) => k.timeSec).join(' ')}>
-      <text className="dope-label" x={16} y={y + 4}>{label}</text>
-      <line className="dope-line" x1={x0} x2={xEnd} y1={y} y2={y} />
-      <rect className="dope-hit" x={x0 - 8} y={y - 8} width={xEnd - x0 + 16} height={16} onPointerDown={press} />
-      <path className="dope-key" d={plain} />
-      {selected && <path className="dope-key selected" d={selected} data-testid={`dope-selected-${track.id}`} />}
-    </g>
+    <ol className="visually-hidden" data-testid="dope-rows">
+      {rows.map((row) => (row.kind === 'group'
+        ? <li key={row.id} data-testid={`dope-group-${row.id}`}>{row.label}</li>
+        : <li key={row.track.id} data-testid={`dope-row-${row.track.id}`} data-key-frames={row.track.keys.map((k) => k.timeSec).join(' ')}>
+            {row.label}: {plural(row.track.keys.length, 'key')} at frames {row.track.keys.map((k) => Math.round(k.timeSec * fps)).join(', ')}
+          </li>))}
+    </ol>
   );
-});
+}
 
 /** Each track's key ids as a set, once per tracks record (the selection's check after an edit, in O(1) a key). */
 const keyIdsCache = new WeakMap<object, Map<string, Set<string>>>();
@@ -231,17 +246,4 @@ function keyIdsOf(tracks: Project['tracks']): Map<string, Set<string>> {
     keyIdsCache.set(tracks, ids);
   }
   return ids;
-}
-
-/** A group's summary: every time any of its tracks has a key, and those keys (one pass over the keys). */
-function summaryOf(tracks: readonly TrackDoc[]): Map<number, KeyRef[]> {
-  const out = new Map<number, KeyRef[]>();
-  for (const t of tracks) {
-    for (const k of t.keys) {
-      let refs = out.get(k.timeSec);
-      if (!refs) out.set(k.timeSec, (refs = []));
-      refs.push({ trackId: t.id, keyId: k.id });
-    }
-  }
-  return out;
 }

@@ -1,0 +1,52 @@
+import { expect, test, type Page } from '@playwright/test';
+import { openEditor, shoot } from './helpers';
+
+const goToFrame = async (page: Page, frame: number) => {
+  await page.getByTestId('frame').fill(String(frame));
+  await page.getByTestId('frame').press('Enter');
+};
+const typeInto = async (page: Page, testId: string, value: string) => {
+  await page.getByTestId(testId).fill(value);
+  await page.getByTestId(testId).press('Enter');
+};
+
+test.describe('keyed fields', () => {
+  test('a path key\'s x and the camera\'s FOV keyed at two frames: the path changes shape as the playhead moves, the dope sheet lists both, undo takes a key back', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('key-xz-1').click();
+    const x0 = Number(await page.getByTestId('key-x').inputValue());
+    // frame 0: key x as it is; frame 48: type a new x, which keys it there (the number is animated now)
+    await page.getByTestId('key-key-x').click();
+    await expect(page.getByTestId('key-key-x')).toHaveAttribute('data-state', 'key');
+    const curveAt0 = await page.getByTestId('curve-xz').getAttribute('d');
+    await goToFrame(page, 48);
+    await expect(page.getByTestId('key-key-x')).toHaveAttribute('data-state', 'animated');
+    await typeInto(page, 'key-x', String(x0 + 3));
+    await expect(page.getByTestId('key-key-x')).toHaveAttribute('data-state', 'key');
+    const curveAt48 = await page.getByTestId('curve-xz').getAttribute('d');
+    expect(curveAt48).not.toBe(curveAt0);
+    // half way between the keys the key is part of the way over (auto-clamped keys: the middle by symmetry)
+    await goToFrame(page, 24);
+    await expect.poll(async () => Number(await page.getByTestId('key-x').inputValue())).toBeCloseTo(x0 + 1.5, 2);
+    await goToFrame(page, 0);
+    await expect(page.getByTestId('curve-xz')).toHaveAttribute('d', curveAt0!);
+
+    // the camera's FOV, keyed with I over its field at frame 0 and typed at frame 96
+    await page.getByTestId('tab-camera').click();
+    const fov0 = Number(await page.getByTestId('camera-fov').inputValue());
+    await page.getByTestId('camera-fov').hover();
+    await page.keyboard.press('i');
+    await expect(page.getByTestId('key-camera-fov')).toHaveAttribute('data-state', 'key');
+    await goToFrame(page, 96);
+    await typeInto(page, 'camera-fov', String(fov0 + 30));
+    await goToFrame(page, 48);
+    await expect.poll(async () => Number(await page.getByTestId('camera-fov').inputValue())).toBeCloseTo(fov0 + 15, 1);
+
+    await page.getByTestId('tab-dopesheet').click();
+    await expect(page.getByTestId('dopesheet-count')).toContainText('2 tracks, 4 keys');
+    await expect(page.locator('[data-testid=dope-rows] > li')).toContainText(['Camera:', 'FOV', 'Path:', 'key 2 x']);
+    await shoot(page, '70-keyed-path-and-camera');
+    await page.keyboard.press('Control+z');
+    await expect(page.getByTestId('dopesheet-count')).toContainText('2 tracks, 3 keys');
+  });
+});

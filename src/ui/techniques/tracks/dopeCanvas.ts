@@ -1,0 +1,214 @@
+import type { KeyRef, TrackDoc } from '../../../document/index';
+import type { TimeAxis } from '../../kit/timeAxis';
+import type { DopeRow } from './rows';
+
+/** The dope sheet's geometry in CSS pixels: rows under a ruler that stays put while the rows scroll. */
+export interface DopeLayout {
+  readonly widthPx: number;
+  /** The visible height (the canvas's). */
+  readonly heightPx: number;
+  /** How far the rows are scrolled up. */
+  readonly scrollTopPx: number;
+  readonly axis: TimeAxis;
+}
+
+export const ROW_PX = 18, LABEL_PX = 190, RULER_PX = 20;
+/** A press this close (px) to a key's centre takes it. */
+const HIT_PX = 7;
+
+/** The y of row `index`'s centre in the canvas. */
+export const rowY = (layout: DopeLayout, index: number) => RULER_PX + index * ROW_PX + ROW_PX / 2 - layout.scrollTopPx;
+
+/** The rows on show (whole or in part), as [first, end). */
+export function visibleRows(layout: DopeLayout, count: number): [number, number] {
+  const first = Math.max(0, Math.floor(layout.scrollTopPx / ROW_PX));
+  const end = Math.min(count, Math.ceil((layout.scrollTopPx + layout.heightPx - RULER_PX) / ROW_PX) + 1);
+  return [first, end];
+}
+
+/** The row under y (canvas px), or -1 on the ruler or below the last row. */
+export function rowAt(layout: DopeLayout, yInPx: number, count: number): number {
+  if (yInPx < RULER_PX) return -1;
+  const index = Math.floor((yInPx - RULER_PX + layout.scrollTopPx) / ROW_PX);
+  return index < count ? index : -1;
+}
+
+/** A group's summary: every time any of its tracks has a key, and those keys (one pass over the keys). */
+export function summaryOf(tracks: readonly TrackDoc[]): Map<number, KeyRef[]> {
+  const out = new Map<number, KeyRef[]>();
+  for (const t of tracks) {
+    for (const k of t.keys) {
+      let refs = out.get(k.timeSec);
+      if (!refs) out.set(k.timeSec, (refs = []));
+      refs.push({ trackId: t.id, keyId: k.id });
+    }
+  }
+  return out;
+}
+
+/** The keys a press at x on row `row` takes: the nearest key of a track within HIT_PX, or a summary's keys there; empty between keys. */
+export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, KeyRef[]>): KeyRef[] {
+  let best: KeyRef[] = [], bestPx = HIT_PX;
+  if (row.kind === 'track') {
+    for (const k of row.track.keys) {
+      const d = Math.abs(layout.axis.xOf(k.timeSec) - xInPx);
+      if (d <= bestPx) { bestPx = d; best = [{ trackId: row.track.id, keyId: k.id }]; }
+    }
+    return best;
+  }
+  for (const [timeSec, refs] of summaries(row)) {
+    const d = Math.abs(layout.axis.xOf(timeSec) - xInPx);
+    if (d <= bestPx) { bestPx = d; best = refs; }
+  }
+  return best;
+}
+
+/** The dope sheet's colours, from the stylesheet (read once a draw: a theme change shows at the next). */
+export interface DopeColours {
+  background: string; grid: string; gridLabel: string; line: string; key: string; summary: string; selected: string; outline: string;
+  group: string; label: string; accent: string; boxFill: string;
+}
+
+export function dopeColours(element: Element): DopeColours {
+  const style = getComputedStyle(element);
+  const read = (name: string, fallback: string) => style.getPropertyValue(name).trim() || fallback;
+  const accent = read('--accent', '#ffa94d');
+  return {
+    background: '#15171b', grid: '#262a31', gridLabel: read('--muted', '#8a909c'), line: '#2c313a', key: '#c9cdd6', summary: '#8a909c',
+    selected: accent, outline: '#15171b', group: read('--text', '#e6e8ec'), label: read('--muted', '#8a909c'), accent, boxFill: 'rgba(255, 169, 77, 0.12)',
+  };
+}
+
+export interface DopeScene {
+  readonly rows: readonly DopeRow[];
+  /** Each group's summary (summaryOf its tracks), made once a project. */
+  readonly summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, KeyRef[]>;
+  readonly isPicked: (trackId: string, keyId: string) => boolean;
+  /** The times of a group's summary whose keys are all selected. */
+  readonly summaryPicked: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlySet<number>;
+  readonly playheadSec: number;
+  readonly box: { x0: number; y0: number; x1: number; y1: number } | null;
+}
+
+/** A key's diamond drawn once (at the canvas's pixel ratio), then stamped for every key: a blit, where a path a key costs ten times more. */
+interface Sprite { readonly image: HTMLCanvasElement; readonly halfPx: number }
+const sprites = new Map<string, Sprite>();
+function sprite(fill: string, outline: string, radiusPx: number, dpr: number): Sprite {
+  const name = `${fill}/${outline}/${radiusPx}/${dpr}`;
+  let made = sprites.get(name);
+  if (!made) {
+    const half = radiusPx + 1, image = document.createElement('canvas');
+    image.width = image.height = Math.ceil(2 * half * dpr);
+    // kept on the CPU like the sheet's canvas: a GPU sprite stamped on a CPU canvas is read back at every stamp
+    const ctx = image.getContext('2d', { willReadFrequently: true })!;
+    ctx.scale(dpr, dpr);
+    ctx.beginPath();
+    ctx.moveTo(half, half - radiusPx);
+    ctx.lineTo(half + radiusPx, half);
+    ctx.lineTo(half, half + radiusPx);
+    ctx.lineTo(half - radiusPx, half);
+    ctx.closePath();
+    ctx.fillStyle = fill;
+    ctx.fill();
+    ctx.strokeStyle = outline;
+    ctx.lineWidth = 1;
+    ctx.stroke();
+    sprites.set(name, (made = { image, halfPx: half }));
+  }
+  return made;
+}
+
+/**
+ * Draws the rows on show only, their keys batched into one path a colour (so 10 000 keys cost
+ * what the visible few hundred do), then the ruler over them and the playhead over all.
+ */
+export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout, scene: DopeScene, colours: DopeColours): void {
+  const { widthPx, heightPx, axis } = layout;
+  const { rows } = scene;
+  ctx.fillStyle = colours.background;
+  ctx.fillRect(0, 0, widthPx, heightPx);
+  const xStart = axis.xOf(0), xEnd = axis.xOf(axis.durationSec);
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(0, RULER_PX, widthPx, heightPx - RULER_PX);
+  ctx.clip();
+  ctx.strokeStyle = colours.grid;
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  for (const t of axis.ticks) { ctx.moveTo(Math.round(t.xInPx) + 0.5, RULER_PX); ctx.lineTo(Math.round(t.xInPx) + 0.5, heightPx); }
+  ctx.stroke();
+  const [first, end] = visibleRows(layout, rows.length);
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.textBaseline = 'middle';
+  const dpr = ctx.getTransform().a || 1;
+  const plain = sprite(colours.key, colours.outline, 5, dpr), picked = sprite(colours.selected, colours.outline, 5, dpr);
+  const summary = sprite(colours.summary, colours.outline, 6, dpr), summaryPicked = sprite(colours.selected, colours.outline, 6, dpr);
+  // keys stamp after the lines, in one pass: their places first
+  const stamps: Array<{ s: Sprite; x: number; y: number }> = [];
+  const lines = new Path2D();
+  // keys left of the label column or past the axis are not drawn (a zoomed axis)
+  const left = LABEL_PX, right = widthPx;
+  for (let i = first; i < end; i++) {
+    const row = rows[i]!, y = rowY(layout, i);
+    if (row.kind === 'group') {
+      ctx.fillStyle = colours.group;
+      ctx.font = '600 11px system-ui, sans-serif';
+      ctx.fillText(row.label, 6, y, LABEL_PX - 10);
+      const whole = scene.summaryPicked(row);
+      for (const timeSec of scene.summaries(row).keys()) {
+        const x = axis.xOf(timeSec);
+        if (x < left - 6 || x > right + 6) continue;
+        stamps.push({ s: whole.has(timeSec) ? summaryPicked : summary, x, y });
+      }
+      continue;
+    }
+    ctx.fillStyle = colours.label;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillText(row.label, 16, y, LABEL_PX - 20);
+    lines.moveTo(Math.max(left, xStart), Math.round(y) + 0.5);
+    lines.lineTo(Math.min(right, xEnd), Math.round(y) + 0.5);
+    for (const k of row.track.keys) {
+      const x = axis.xOf(k.timeSec);
+      if (x < left - 5 || x > right + 5) continue;
+      stamps.push({ s: scene.isPicked(row.track.id, k.id) ? picked : plain, x, y });
+    }
+  }
+  ctx.strokeStyle = colours.line;
+  ctx.stroke(lines);
+  // whole pixels: a blit, not a resampling
+  for (const { s, x, y } of stamps) ctx.drawImage(s.image, Math.round(x - s.halfPx), Math.round(y - s.halfPx), 2 * s.halfPx, 2 * s.halfPx);
+  ctx.restore();
+  // the ruler
+  ctx.fillStyle = colours.background;
+  ctx.fillRect(0, 0, widthPx, RULER_PX);
+  ctx.fillStyle = colours.gridLabel;
+  ctx.font = '10px system-ui, sans-serif';
+  ctx.textBaseline = 'alphabetic';
+  ctx.strokeStyle = colours.grid;
+  ctx.beginPath();
+  for (const t of axis.ticks) {
+    if (t.xInPx < LABEL_PX - 2) continue;
+    ctx.fillText(t.label, t.xInPx + 2, 12);
+    ctx.moveTo(Math.round(t.xInPx) + 0.5, RULER_PX - 4);
+    ctx.lineTo(Math.round(t.xInPx) + 0.5, RULER_PX);
+  }
+  ctx.stroke();
+  const xPlay = axis.xOf(scene.playheadSec);
+  if (xPlay >= LABEL_PX - 1) {
+    ctx.strokeStyle = colours.accent;
+    ctx.beginPath();
+    ctx.moveTo(Math.round(xPlay) + 0.5, 0);
+    ctx.lineTo(Math.round(xPlay) + 0.5, heightPx);
+    ctx.stroke();
+  }
+  const box = scene.box;
+  if (box) {
+    const x = Math.min(box.x0, box.x1), y = Math.min(box.y0, box.y1), w = Math.abs(box.x1 - box.x0), h = Math.abs(box.y1 - box.y0);
+    ctx.fillStyle = colours.boxFill;
+    ctx.fillRect(x, y, w, h);
+    ctx.setLineDash([3, 3]);
+    ctx.strokeStyle = colours.accent;
+    ctx.strokeRect(x + 0.5, y + 0.5, w, h);
+    ctx.setLineDash([]);
+  }
+}
