@@ -8,7 +8,7 @@ test.describe('dope sheet', () => {
   test('the FFD sample\'s 64 keyed lattice coordinates: take every key at 2 s from the summary, drag them later, undo; box select, delete, paste', async ({ page }) => {
     await openMeshWorkspace(page, '/#/ffd');
     await page.getByTestId('tab-dopesheet').click();
-    await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 128 keys');
+    await expect(page.getByTestId('dopesheet-count')).toContainText('64 rows, 128 keys');
     const group = (await page.locator('[data-testid^="dope-group-"]').first().getAttribute('data-testid'))!;
     const firstRow = page.locator('[data-testid^="dope-row-"]').first();
     const summaryAt48 = await dopePoint(page, group, 48);
@@ -38,7 +38,7 @@ test.describe('dope sheet', () => {
     await page.mouse.up();
     await expect(page.getByTestId('dopesheet-count')).toContainText('3 selected');
     await page.getByTestId('dopesheet').press('Delete');
-    await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 125 keys');
+    await expect(page.getByTestId('dopesheet-count')).toContainText('64 rows, 125 keys');
     await expect(firstRow).toHaveAttribute('data-key-frames', '2');
     // copy a summary's keys and paste them at the playhead (frame 48 already has keys: replaced, so the count stays)
     const again = await dopePoint(page, group, 48);
@@ -47,7 +47,7 @@ test.describe('dope sheet', () => {
     await page.getByTestId('frame').fill('84');
     await page.getByTestId('frame').press('Enter');
     await page.getByTestId('dopesheet-paste').click();
-    expect(await count(page)).toContain('64 tracks, 189 keys');
+    expect(await count(page)).toContain('64 rows, 189 keys');
     // Ctrl+wheel zooms in time about the pointer (the keys at 48 stay under it), Home shows the whole shot again
     const before = await page.getByTestId('dopesheet').getAttribute('data-px-per-sec');
     const under = await dopePoint(page, group, 48);
@@ -63,14 +63,14 @@ test.describe('dope sheet', () => {
     await expect(page.getByTestId('dopesheet')).toHaveAttribute('data-px-per-sec', before!);
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
-    await expect(page.getByTestId('dopesheet-count')).toContainText('64 tracks, 128 keys');
+    await expect(page.getByTestId('dopesheet-count')).toContainText('64 rows, 128 keys');
     // exported as a three.js AnimationClip, played back by AnimationMixer as the engine has it; and as CSV
     const [clip] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clip-tracks').click()]);
     expect(clip.suggestedFilename()).toMatch(/\.clip\.json$/);
     await expect(page.getByTestId('tracks-export-check')).toContainText('plays it as the engine');
     const [csv] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-csv-tracks').click()]);
     const rows = (await readFile((await csv.path())!, 'utf8')).trim().split('\n');
-    // a header and a row a frame, 0 to 96: the time and 64 tracks (the header's names are quoted: they hold commas)
+    // a header and a row a frame, 0 to 96: the time and 64 rows (the header's names are quoted: they hold commas)
     expect(rows).toHaveLength(98);
     expect(rows[1]!.split(',')).toHaveLength(65);
     expect(rows[0]).toContain('"Bulge point (0, 1, 0) x"');

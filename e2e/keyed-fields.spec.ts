@@ -1,5 +1,5 @@
 import { expect, test, type Page } from '@playwright/test';
-import { openEditor, shoot } from './helpers';
+import { dopePoint, openEditor, shoot } from './helpers';
 
 const goToFrame = async (page: Page, frame: number) => {
   await page.getByTestId('frame').fill(String(frame));
@@ -43,10 +43,31 @@ test.describe('keyed fields', () => {
     await expect.poll(async () => Number(await page.getByTestId('camera-fov').inputValue())).toBeCloseTo(fov0 + 15, 1);
 
     await page.getByTestId('tab-dopesheet').click();
-    await expect(page.getByTestId('dopesheet-count')).toContainText('2 tracks, 4 keys');
-    await expect(page.locator('[data-testid=dope-rows] > li')).toContainText(['Camera:', 'FOV', 'Path:', 'key 2 x']);
+    await expect(page.getByTestId('dopesheet-count')).toContainText('3 rows, 8 keys');
+    await expect(page.locator('[data-testid=dope-rows] > li')).toContainText(['Camera:', 'FOV', 'Object:', 'orientation', 'Path:', 'key 2 x']);
     await shoot(page, '70-keyed-path-and-camera');
     await page.keyboard.press('Control+z');
-    await expect(page.getByTestId('dopesheet-count')).toContainText('2 tracks, 3 keys');
+    await expect(page.getByTestId('dopesheet-count')).toContainText('3 rows, 7 keys');
+  });
+});
+
+test.describe('dope sheet lanes', () => {
+  test('the egg\'s key outlines are a row of the dope sheet: dragging the last one 4 frames earlier retimes the splat, undo puts it back', async ({ page }) => {
+    await page.goto('/#/timeline');
+    await page.getByTestId('tab-dopesheet').click();
+    const row = page.locator('[data-testid^="dope-row-shape/"]').first();
+    await expect(row).toContainText('outline: 5 keys');
+    const frames = (await row.getAttribute('data-key-frames'))!.split(' ').map(Number);
+    const lastFrame = Math.round(frames[frames.length - 1]! * 24);
+    const from = await dopePoint(page, (await row.getAttribute('data-testid'))!, lastFrame);
+    const to = await dopePoint(page, (await row.getAttribute('data-testid'))!, lastFrame - 4);
+    await page.mouse.move(from.x, from.y);
+    await page.mouse.down();
+    await page.mouse.move(to.x, to.y, { steps: 5 });
+    await page.mouse.up();
+    await expect.poll(async () => Math.round(Number((await row.getAttribute('data-key-frames'))!.split(' ')[4]) * 24)).toBe(lastFrame - 4);
+    await shoot(page, '71-dopesheet-shape-lane');
+    await page.keyboard.press('Control+z');
+    await expect(row).toHaveAttribute('data-key-frames', frames.join(' '));
   });
 });

@@ -7,7 +7,7 @@ import { dopePoint, openMeshWorkspace } from './helpers';
 import { tenThousandKeys } from './perfProject';
 
 /**
- * Issue 11: at least 10 000 keys stay smooth in the dope sheet. A project of 100 tracks of
+ * Issue 11: at least 10 000 keys stay smooth in the dope sheet. A project of 100 rows of
  * 100 keys (a lattice's coordinates, a key a frame), then the dope sheet scrolled and all
  * 10 000 keys dragged at once, each measured from the browser's frames. Reported (printed,
  * and written to reports/keys10k.json), never asserted: the machines are shared and noisy.
@@ -38,7 +38,7 @@ if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling 
   await openMeshWorkspace(page, '/#/ffd');
   await page.getByTestId('open-file').setInputFiles({ name: 'keys.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(serializeProject(tenThousandKeys())) });
   await page.getByTestId('tab-dopesheet').click();
-  await expect(page.getByTestId('dopesheet-count')).toContainText('100 tracks, 10000 keys');
+  await expect(page.getByTestId('dopesheet-count')).toContainText('100 rows, 10000 keys');
   const cdp = await page.context().newCDPSession(page);
   await cdp.send('Profiler.enable');
   await cdp.send('Profiler.setSamplingInterval', { interval: 200 });

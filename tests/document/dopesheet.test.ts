@@ -2,8 +2,9 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   copyKeys, deleteKeys, ffdSampleProject, keyField, meshProject, addDeformer, defaultDeformer, baseMesh, boundsOf, pasteKeys, scaleKeys, shiftKeys,
-  validateProject, type KeyRef, type Project,
+  eggSplatProject, laneOf, lanesOf, rotationLaneId, sampleProject, shapeLaneId, validateProject, type LaneKeyRef, type Project,
 } from '../../src/document/index';
+import { O } from './helpers';
 
 const FPS = 24;
 const TUBE = { kind: 'sample' as const, sample: 'tube' as const, detail: 1 };
@@ -15,9 +16,9 @@ function keyed(): Project {
   return keyField(project, { collection: 'deformers', recordId: 'f1', field: 'zMax' }, 1, 3.5).project;
 }
 const trackOfField = (project: Project, field: string) => Object.values(project.tracks).find((t) => t.target.field === field)!;
-const refsAt = (project: Project, field: string, times: number[]): KeyRef[] => {
+const refsAt = (project: Project, field: string, times: number[]): LaneKeyRef[] => {
   const track = trackOfField(project, field);
-  return track.keys.filter((k) => times.includes(k.timeSec)).map((k) => ({ trackId: track.id, keyId: k.id }));
+  return track.keys.filter((k) => times.includes(k.timeSec)).map((k) => ({ laneId: track.id, keyId: k.id }));
 };
 const times = (project: Project, field: string) => trackOfField(project, field).keys.map((k) => k.timeSec);
 
@@ -86,11 +87,50 @@ describe('document/dopesheet', () => {
 
     it('moves every key of the FFD sample\'s lattice at 2 s to 2.5 s and keeps the project valid', () => {
       const project = ffdSampleProject();
-      const refs = Object.values(project.tracks).flatMap((t) => t.keys.filter((k) => k.timeSec === 2).map((k) => ({ trackId: t.id, keyId: k.id })));
+      const refs = Object.values(project.tracks).flatMap((t) => t.keys.filter((k) => k.timeSec === 2).map((k) => ({ laneId: t.id, keyId: k.id })));
       expect(refs).toHaveLength(64);
       const moved = shiftKeys(project, refs, 0.5, FPS);
       expect(Object.values(moved.tracks).every((t) => t.keys[1]!.timeSec === 2.5)).toBe(true);
       expect(validateProject(moved).ok).toBe(true);
+    });
+  });
+
+  describe('lanes of orientation keys and shape outlines', () => {
+    it('moves, scales, copies, pastes and deletes an object\'s orientation keys as a track\'s, keeping each key\'s quaternion', () => {
+      const project = sampleProject();
+      const lane = laneOf(project, rotationLaneId(O))!;
+      expect(lane.keys.map((k) => k.timeSec)).toEqual([0, 1.4, 2.7, 4]);
+      const [first, second] = project.objects[O]!.rotation.keys;
+      const refs = [{ laneId: lane.id, keyId: second!.id }];
+      // 1.4 s + 0.5 s = 45.6 frames at 24 fps, snapped to frame 46
+      const moved = shiftKeys(project, refs, 0.5, FPS);
+      expect(moved.objects[O]!.rotation.keys.map((k) => k.timeSec)).toEqual([0, 46 / 24, 2.7, 4]);
+      expect(moved.objects[O]!.rotation.keys[1]!.q).toEqual(second!.q);
+      expect(validateProject(moved).ok).toBe(true);
+      // scaled by 2 about 1 s: 1.8 s, frame 43.2 snapped to 43
+      expect(scaleKeys(project, refs, 2, 1, FPS).objects[O]!.rotation.keys[1]!.timeSec).toBe(43 / 24);
+      const pasted = pasteKeys(project, copyKeys(project, [{ laneId: lane.id, keyId: first!.id }]), 2, FPS);
+      expect(pasted.project.objects[O]!.rotation.keys.map((k) => [k.timeSec, k.q])).toContainEqual([2, first!.q]);
+      expect(validateProject(pasted.project).ok).toBe(true);
+      expect(deleteKeys(project, refs).objects[O]!.rotation.keys).toHaveLength(3);
+    });
+
+    it('moves a shape\'s key outline in time with its points, and the egg still splats in order', () => {
+      const project = eggSplatProject();
+      const [shapeId] = Object.keys(project.shapes);
+      const lane = laneOf(project, shapeLaneId(shapeId!))!;
+      const last = lane.keys[lane.keys.length - 1]!;
+      const moved = shiftKeys(project, [{ laneId: lane.id, keyId: last.id }], 1, FPS);
+      const keys = moved.shapes[shapeId!]!.keys;
+      expect(keys[keys.length - 1]!.timeSec).toBe(Math.round((last.timeSec + 1) * FPS) / FPS);
+      expect(keys[keys.length - 1]!.points).toBe(project.shapes[shapeId!]!.keys[keys.length - 1]!.points);
+      expect(validateProject(moved).ok).toBe(true);
+      expect(lanesOf(project).map((l) => l.id)).toContain(lane.id);
+    });
+
+    it('names nothing for an object without orientation keys or a lane of a removed record', () => {
+      expect(laneOf(ffdSampleProject(), rotationLaneId('nothing'))).toBeNull();
+      expect(laneOf(sampleProject(), 'shape/nothing')).toBeNull();
     });
   });
 });

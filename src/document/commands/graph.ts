@@ -1,9 +1,14 @@
 import { trackCurve } from '../evaluate/track';
 import type { Id } from '../ids';
 import type { Project, TrackKeyDoc } from '../schema/index';
-import type { KeyRef } from './dopesheet';
 import { updateRecord } from './records';
 import { TRACK_KEY_MERGE_SEC } from './track';
+
+/** A key of a track, as the graph editor selects it. */
+export interface KeyRef {
+  readonly trackId: Id;
+  readonly keyId: Id;
+}
 
 type Handle = [dt: number, dv: number];
 

@@ -13,3 +13,4 @@ export * from './dopesheet';
 export * from './graph';
 export * from './surface';
 export * from './shape';
+export * from './lanes';

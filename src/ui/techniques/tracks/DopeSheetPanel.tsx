@@ -1,7 +1,7 @@
 import { useEffect, useLayoutEffect, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   copyKeys, deleteKeys, pasteKeys, scaleKeys, shiftKeys,
-  type CopiedKey, type KeyRef, type Project,
+  type CopiedKey, type LaneKeyRef, type Project,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
 import { NumberField } from '../../kit/NumberField';
@@ -32,38 +32,38 @@ export function DopeSheetPanel() {
   const playhead = usePlayhead();
   const [holder, [width, boxHeight]] = useElementSize<HTMLDivElement>();
   const canvas = useRef<HTMLCanvasElement>(null);
-  const [picked, setPicked] = useState<KeyRef[]>([]);
+  const [picked, setPicked] = useState<LaneKeyRef[]>([]);
   const [box, setBox] = useState<{ x0: number; y0: number; x1: number; y1: number } | null>(null);
   const [span, setSpan] = useState<readonly [number, number] | null>(null);
   const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
   const [clipboard, setClipboard] = useState<CopiedKey[]>([]);
-  const drag = useRef<{ x0: number; base: Project; refs: KeyRef[] } | null>(null);
+  const drag = useRef<{ x0: number; base: Project; refs: LaneKeyRef[] } | null>(null);
   const rows = useMemo(() => trackRows(project, fieldLabel), [project, fieldLabel]);
-  const tracks = useMemo(() => rows.filter((r): r is Extract<DopeRow, { kind: 'track' }> => r.kind === 'track'), [rows]);
+  const lanes = useMemo(() => rows.filter((r): r is Extract<DopeRow, { kind: 'lane' }> => r.kind === 'lane'), [rows]);
   const summaries = useMemo(() => {
-    const byGroup = new Map(rows.flatMap((r) => (r.kind === 'group' ? [[r.id, summaryOf(r.tracks)] as const] : [])));
+    const byGroup = new Map(rows.flatMap((r) => (r.kind === 'group' ? [[r.id, summaryOf(r.lanes)] as const] : [])));
     return (row: Extract<DopeRow, { kind: 'group' }>) => byGroup.get(row.id)!;
   }, [rows]);
   // keys gone with an undo are no longer selected; a set, so 10 000 keys look up in O(1)
-  const keyIds = keyIdsOf(project.tracks);
-  const live = useMemo(() => picked.filter((r) => keyIds.get(r.trackId)?.has(r.keyId)), [picked, keyIds]);
+  const keyIds = useMemo(() => new Map(lanes.map(({ lane }) => [lane.id, new Set(lane.keys.map((k) => k.id))])), [lanes]);
+  const live = useMemo(() => picked.filter((r) => keyIds.get(r.laneId)?.has(r.keyId)), [picked, keyIds]);
   const pickedByTrack = useMemo(() => {
     const byTrack = new Map<string, Set<string>>();
     for (const r of live) {
-      let ids = byTrack.get(r.trackId);
-      if (!ids) byTrack.set(r.trackId, (ids = new Set()));
+      let ids = byTrack.get(r.laneId);
+      if (!ids) byTrack.set(r.laneId, (ids = new Set()));
       ids.add(r.keyId);
     }
     return byTrack;
   }, [live]);
-  const isPicked = (trackId: string, keyId: string) => pickedByTrack.get(trackId)?.has(keyId) === true;
+  const isPicked = (laneId: string, keyId: string) => pickedByTrack.get(laneId)?.has(keyId) === true;
   // a summary is drawn selected where every key under it is: worked out once a selection, not once a frame
   const summaryPicked = useMemo(() => {
     const byGroup = new Map<string, Set<number>>();
     for (const row of rows) {
       if (row.kind !== 'group') continue;
       const whole = new Set<number>();
-      for (const [timeSec, refs] of summaries(row)) if (refs.every((r) => pickedByTrack.get(r.trackId)?.has(r.keyId))) whole.add(timeSec);
+      for (const [timeSec, refs] of summaries(row)) if (refs.every((r) => pickedByTrack.get(r.laneId)?.has(r.keyId))) whole.add(timeSec);
       byGroup.set(row.id, whole);
     }
     return (row: Extract<DopeRow, { kind: 'group' }>) => byGroup.get(row.id)!;
@@ -94,7 +94,7 @@ export function DopeSheetPanel() {
     const rect = canvas.current!.getBoundingClientRect();
     return [event.clientX - rect.left, event.clientY - rect.top] as const;
   };
-  const all = (): KeyRef[] => tracks.flatMap(({ track }) => track.keys.map((k) => ({ trackId: track.id, keyId: k.id })));
+  const all = (): LaneKeyRef[] => lanes.flatMap(({ lane }) => lane.keys.map((k) => ({ laneId: lane.id, keyId: k.id })));
   const apply = (label: string, change: (p: Project) => Project) => store.apply(label, change);
 
   const onDown = (event: PointerEvent<HTMLCanvasElement>) => {
@@ -106,8 +106,8 @@ export function DopeSheetPanel() {
     event.currentTarget.setPointerCapture(event.pointerId);
     // between keys the press is a box select
     if (pressed.length === 0) { setBox({ x0: x, y0: y, x1: x, y1: y }); return; }
-    const on = pressed.every((r) => isPicked(r.trackId, r.keyId));
-    const without = live.filter((r) => !pressed.some((p) => p.trackId === r.trackId && p.keyId === r.keyId));
+    const on = pressed.every((r) => isPicked(r.laneId, r.keyId));
+    const without = live.filter((r) => !pressed.some((p) => p.laneId === r.laneId && p.keyId === r.keyId));
     let refs = live;
     if (event.shiftKey) refs = on ? without : [...without, ...pressed];
     else if (!on) refs = pressed;
@@ -138,12 +138,12 @@ export function DopeSheetPanel() {
       return;
     }
     const layout = layoutNow();
-    const inside: KeyRef[] = [];
+    const inside: LaneKeyRef[] = [];
     rows.forEach((row, i) => {
-      if (row.kind !== 'track' || rowY(layout, i) < y0 || rowY(layout, i) > y1) return;
-      for (const k of row.track.keys) if (axis.xOf(k.timeSec) >= x0 && axis.xOf(k.timeSec) <= x1) inside.push({ trackId: row.track.id, keyId: k.id });
+      if (row.kind !== 'lane' || rowY(layout, i) < y0 || rowY(layout, i) > y1) return;
+      for (const k of row.lane.keys) if (axis.xOf(k.timeSec) >= x0 && axis.xOf(k.timeSec) <= x1) inside.push({ laneId: row.lane.id, keyId: k.id });
     });
-    setPicked(event.shiftKey ? [...live, ...inside.filter((r) => !isPicked(r.trackId, r.keyId))] : inside);
+    setPicked(event.shiftKey ? [...live, ...inside.filter((r) => !isPicked(r.laneId, r.keyId))] : inside);
   };
   /** Ctrl+wheel zooms in time about the pointer, Shift+wheel pans; the plain wheel scrolls the rows (the browser's). */
   const onWheel = (event: globalThis.WheelEvent) => {
@@ -193,12 +193,12 @@ export function DopeSheetPanel() {
     event.preventDefault();
     event.stopPropagation();
   };
-  const keyCount = tracks.reduce((n, r) => n + r.track.keys.length, 0);
+  const keyCount = lanes.reduce((n, r) => n + r.lane.keys.length, 0);
   return (
     <section className="panel dopesheet-panel" aria-label="Dope sheet" onKeyDown={onKeys}>
       <header className="panel-header">
         <h2>Dope sheet</h2>
-        <span className="muted" data-testid="dopesheet-count">{plural(tracks.length, 'track')}, {plural(keyCount, 'key')}{live.length ? `; ${live.length} selected` : ''}</span>
+        <span className="muted" data-testid="dopesheet-count">{plural(lanes.length, 'row')}, {plural(keyCount, 'key')}{live.length ? `; ${live.length} selected` : ''}</span>
         <span className="spacer" />
         <button type="button" data-testid="dopesheet-delete" disabled={!live.length} onClick={remove} title="Delete the selected keys (Delete)">Delete</button>
         <button type="button" data-testid="dopesheet-copy" disabled={!live.length} onClick={copy} title="Copy the selected keys (Ctrl+C)">Copy</button>
@@ -208,10 +208,10 @@ export function DopeSheetPanel() {
         <button type="button" data-testid="dopesheet-scale" disabled={!live.length} onClick={scale} title="Scale the selected keys in time about the playhead">Scale about playhead</button>
         <TrackExport project={project} />
       </header>
-      {tracks.length === 0 && <p className="muted hint panel-hint" data-testid="dopesheet-empty">Nothing is keyed yet: the diamond beside a number (or I over it) keys it at the playhead, and its track shows here.</p>}
-      <div className="dopesheet" ref={holder} hidden={tracks.length === 0} onScroll={() => drawn.current()}>
+      {lanes.length === 0 && <p className="muted hint panel-hint" data-testid="dopesheet-empty">Nothing is keyed yet: the diamond beside a number (or I over it) keys it at the playhead, and its track shows here.</p>}
+      <div className="dopesheet" ref={holder} hidden={lanes.length === 0} onScroll={() => drawn.current()}>
         <canvas ref={canvas} tabIndex={0} data-testid="dopesheet" style={{ width, height: canvasPx }}
-          aria-label={`Dope sheet: ${plural(tracks.length, 'track')}, ${plural(keyCount, 'key')}`}
+          aria-label={`Dope sheet: ${plural(lanes.length, 'row')}, ${plural(keyCount, 'key')}`}
           data-x0={axis.xOf(0)} data-px-per-sec={axis.xOf(1) - axis.xOf(0)} data-fps={project.fps} data-row-px={ROW_PX} data-ruler-px={RULER_PX}
           onPointerDown={onDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp} />
         <div style={{ height: Math.max(0, contentPx - canvasPx) }} />
@@ -230,20 +230,9 @@ function DopeRowList({ rows, fps }: { rows: readonly DopeRow[]; fps: number }) {
     <ol className="visually-hidden" data-testid="dope-rows">
       {rows.map((row) => (row.kind === 'group'
         ? <li key={row.id} data-testid={`dope-group-${row.id}`}>{row.label}</li>
-        : <li key={row.track.id} data-testid={`dope-row-${row.track.id}`} data-key-frames={row.track.keys.map((k) => k.timeSec).join(' ')}>
-            {row.label}: {plural(row.track.keys.length, 'key')} at frames {row.track.keys.map((k) => Math.round(k.timeSec * fps)).join(', ')}
+        : <li key={row.lane.id} data-testid={`dope-row-${row.lane.id}`} data-key-frames={row.lane.keys.map((k) => k.timeSec).join(' ')}>
+            {row.label}: {plural(row.lane.keys.length, 'key')} at frames {row.lane.keys.map((k) => Math.round(k.timeSec * fps)).join(', ')}
           </li>))}
     </ol>
   );
-}
-
-/** Each track's key ids as a set, once per tracks record (the selection's check after an edit, in O(1) a key). */
-const keyIdsCache = new WeakMap<object, Map<string, Set<string>>>();
-function keyIdsOf(tracks: Project['tracks']): Map<string, Set<string>> {
-  let ids = keyIdsCache.get(tracks);
-  if (!ids) {
-    ids = new Map(Object.values(tracks).map((t) => [t.id, new Set(t.keys.map((k) => k.id))]));
-    keyIdsCache.set(tracks, ids);
-  }
-  return ids;
 }

@@ -93,7 +93,7 @@ export function GraphEditorPanel() {
     const target = event.target as HTMLElement;
     if (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA') return;
     if (event.key === 'Delete' || event.key === 'Backspace') {
-      if (live.length) store.apply(`Delete ${plural(live.length, 'key')}`, (p) => deleteKeys(p, live));
+      if (live.length) store.apply(`Delete ${plural(live.length, 'key')}`, (p) => deleteKeys(p, live.map((r) => ({ laneId: r.trackId, keyId: r.keyId }))));
       setPicked([]);
     } else if ((event.ctrlKey || event.metaKey) && event.key.toLowerCase() === 'a') {
       setPicked(shown.flatMap((t) => t.keys.map((k) => ({ trackId: t.id, keyId: k.id }))));

@@ -1,4 +1,4 @@
-import type { KeyRef, TrackDoc } from '../../../document/index';
+import type { Lane, LaneKeyRef } from '../../../document/index';
 import type { TimeAxis } from '../../kit/timeAxis';
 import type { DopeRow } from './rows';
 
@@ -33,26 +33,26 @@ export function rowAt(layout: DopeLayout, yInPx: number, count: number): number 
   return index < count ? index : -1;
 }
 
-/** A group's summary: every time any of its tracks has a key, and those keys (one pass over the keys). */
-export function summaryOf(tracks: readonly TrackDoc[]): Map<number, KeyRef[]> {
-  const out = new Map<number, KeyRef[]>();
-  for (const t of tracks) {
-    for (const k of t.keys) {
+/** A group's summary: every time any of its lanes has a key, and those keys (one pass over the keys). */
+export function summaryOf(lanes: readonly Lane[]): Map<number, LaneKeyRef[]> {
+  const out = new Map<number, LaneKeyRef[]>();
+  for (const lane of lanes) {
+    for (const k of lane.keys) {
       let refs = out.get(k.timeSec);
       if (!refs) out.set(k.timeSec, (refs = []));
-      refs.push({ trackId: t.id, keyId: k.id });
+      refs.push({ laneId: lane.id, keyId: k.id });
     }
   }
   return out;
 }
 
 /** The keys a press at x on row `row` takes: the nearest key of a track within HIT_PX, or a summary's keys there; empty between keys. */
-export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, KeyRef[]>): KeyRef[] {
-  let best: KeyRef[] = [], bestPx = HIT_PX;
-  if (row.kind === 'track') {
-    for (const k of row.track.keys) {
+export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, LaneKeyRef[]>): LaneKeyRef[] {
+  let best: LaneKeyRef[] = [], bestPx = HIT_PX;
+  if (row.kind === 'lane') {
+    for (const k of row.lane.keys) {
       const d = Math.abs(layout.axis.xOf(k.timeSec) - xInPx);
-      if (d <= bestPx) { bestPx = d; best = [{ trackId: row.track.id, keyId: k.id }]; }
+      if (d <= bestPx) { bestPx = d; best = [{ laneId: row.lane.id, keyId: k.id }]; }
     }
     return best;
   }
@@ -82,8 +82,8 @@ export function dopeColours(element: Element): DopeColours {
 export interface DopeScene {
   readonly rows: readonly DopeRow[];
   /** Each group's summary (summaryOf its tracks), made once a project. */
-  readonly summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, KeyRef[]>;
-  readonly isPicked: (trackId: string, keyId: string) => boolean;
+  readonly summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, LaneKeyRef[]>;
+  readonly isPicked: (laneId: string, keyId: string) => boolean;
   /** The times of a group's summary whose keys are all selected. */
   readonly summaryPicked: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlySet<number>;
   readonly playheadSec: number;
@@ -167,10 +167,10 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
     ctx.fillText(row.label, 16, y, LABEL_PX - 20);
     lines.moveTo(Math.max(left, xStart), Math.round(y) + 0.5);
     lines.lineTo(Math.min(right, xEnd), Math.round(y) + 0.5);
-    for (const k of row.track.keys) {
+    for (const k of row.lane.keys) {
       const x = axis.xOf(k.timeSec);
       if (x < left - 5 || x > right + 5) continue;
-      stamps.push({ s: scene.isPicked(row.track.id, k.id) ? picked : plain, x, y });
+      stamps.push({ s: scene.isPicked(row.lane.id, k.id) ? picked : plain, x, y });
     }
   }
   ctx.strokeStyle = colours.line;

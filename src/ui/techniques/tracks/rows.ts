@@ -1,29 +1,38 @@
-import type { Project, TrackDoc, TrackTarget } from '../../../document/index';
+import { laneOf, rotationLaneId, shapeLaneId, type Lane, type Project, type TrackDoc, type TrackTarget } from '../../../document/index';
 
-/** A row of the dope sheet: a record's heading, or one of its tracks. */
+/** A row of the dope sheet: a record's heading (its summary), or one lane of keys (a track, orientation keys, outlines). */
 export type DopeRow =
-  | { readonly kind: 'group'; readonly id: string; readonly label: string; readonly tracks: readonly TrackDoc[] }
-  | { readonly kind: 'track'; readonly track: TrackDoc; readonly label: string };
+  | { readonly kind: 'group'; readonly id: string; readonly label: string; readonly lanes: readonly Lane[] }
+  | { readonly kind: 'lane'; readonly lane: Lane; readonly label: string };
 
 /** What a group's record is, before its name: the family that owns it. */
-const COLLECTION_LABELS: Record<TrackTarget['collection'], string> = { deformers: 'Deformer', paths: 'Path', cameras: 'Camera' };
+const COLLECTION_LABELS: Record<string, string> = { deformers: 'Deformer', paths: 'Path', cameras: 'Camera', objects: 'Object', shapes: 'Shape' };
 
-/** The project's tracks grouped by the record they animate (records in id order, tracks in field order). */
+/**
+ * The project's lanes grouped by the record they animate, records in collection and id
+ * order: each record's tracks (in field order), an object's orientation keys, a shape's
+ * outlines.
+ */
 export function trackRows(project: Project, fieldLabel: (project: Project, target: TrackTarget) => string): DopeRow[] {
-  const groups = new Map<string, TrackDoc[]>();
-  for (const track of Object.values(project.tracks)) {
-    const key = `${track.target.collection}/${track.target.recordId}`;
+  const groups = new Map<string, Array<{ lane: Lane; label: string; order: string }>>();
+  const add = (key: string, lane: Lane | null, label: string, order: string) => {
+    if (!lane) return;
     if (!groups.has(key)) groups.set(key, []);
-    groups.get(key)!.push(track);
+    groups.get(key)!.push({ lane, label, order });
+  };
+  for (const track of Object.values(project.tracks) as TrackDoc[]) {
+    add(`${track.target.collection}/${track.target.recordId}`, laneOf(project, track.id), fieldLabel(project, track.target), track.target.field);
   }
+  for (const id of Object.keys(project.objects)) add(`objects/${id}`, laneOf(project, rotationLaneId(id)), 'orientation', '~');
+  for (const id of Object.keys(project.shapes)) add(`shapes/${id}`, laneOf(project, shapeLaneId(id)), 'outline', '~');
   const rows: DopeRow[] = [];
-  for (const [key, tracks] of [...groups].sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))) {
+  for (const [key, lanes] of [...groups].sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))) {
     const [collection, recordId] = key.split('/') as [keyof Project, string];
     const record = (project[collection] as Record<string, { name?: string }>)[recordId];
-    rows.push({ kind: 'group', id: key, label: `${COLLECTION_LABELS[collection as TrackTarget['collection']] ?? collection}: ${record?.name ?? recordId}`, tracks });
     // points.2 before points.10, keys.k2 before keys.k10
-    tracks.sort((a, b) => a.target.field.localeCompare(b.target.field, 'en', { numeric: true }));
-    for (const track of tracks) rows.push({ kind: 'track', track, label: fieldLabel(project, track.target) });
+    lanes.sort((a, b) => a.order.localeCompare(b.order, 'en', { numeric: true }));
+    rows.push({ kind: 'group', id: key, label: `${COLLECTION_LABELS[collection] ?? collection}: ${record?.name ?? recordId}`, lanes: lanes.map((l) => l.lane) });
+    for (const { lane, label } of lanes) rows.push({ kind: 'lane', lane, label });
   }
   return rows;
 }
