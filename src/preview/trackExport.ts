@@ -2,10 +2,26 @@ import * as THREE from 'three';
 import { trackCurve, type Project, type TrackDoc } from '../document/index';
 import { trackToGltfSampler, tracksToCsv } from '../engine/index';
 
-/** A track's property path for three.js: `f1.scaleMax`, `f1.points[12]` (PropertyBinding's node.property[index]). */
+/**
+ * Where a track's number sits on its record's stand-in for three.js: a property, with an index
+ * for a list's number (PropertyBinding's `property[index]`: `points[12]`), or a property named
+ * by the whole field path (`keys_k3_position_1`) for a number deeper in the record, as
+ * PropertyBinding reaches no further.
+ */
+function propertyOf(field: string): { name: string; index: number | null } {
+  const parts = field.split('.');
+  if (parts.length === 1) return { name: parts[0]!, index: null };
+  if (parts.length === 2 && /^\d+$/.test(parts[1]!)) return { name: parts[0]!, index: Number(parts[1]) };
+  return { name: parts.join('_'), index: null };
+}
+
+/** The stand-in node of a track's record: its collection and id (`deformers_f1`), as ids are unique within a collection only. */
+const nodeOf = (target: TrackDoc['target']) => `${target.collection}_${target.recordId}`;
+
+/** A track's property path for three.js: `deformers_f1.scaleMax`, `deformers_f1.points[12]`, `paths_p1.keys_k3_position_1`. */
 export function bindingName(track: TrackDoc): string {
-  const [name, index] = track.target.field.split('.');
-  return `${track.target.recordId}.${name}${index === undefined ? '' : `[${index}]`}`;
+  const { name, index } = propertyOf(track.target.field);
+  return `${nodeOf(track.target)}.${name}${index === null ? '' : `[${index}]`}`;
 }
 
 /**
@@ -46,17 +62,17 @@ export function playedValues(text: string, project: Project, timeSec: number): M
   const root = new THREE.Object3D();
   const stands = new Map<string, THREE.Object3D & Record<string, unknown>>();
   for (const track of Object.values(project.tracks)) {
-    const { recordId, field } = track.target;
-    if (!stands.has(recordId)) {
+    const nodeName = nodeOf(track.target);
+    if (!stands.has(nodeName)) {
       const node = new THREE.Object3D() as THREE.Object3D & Record<string, unknown>;
-      node.name = recordId;
+      node.name = nodeName;
       root.add(node);
-      stands.set(recordId, node);
+      stands.set(nodeName, node);
     }
-    const [name, index] = field.split('.');
-    const node = stands.get(recordId)!;
-    if (index === undefined) node[name!] = 0;
-    else if (!Array.isArray(node[name!])) node[name!] = [];
+    const { name, index } = propertyOf(track.target.field);
+    const node = stands.get(nodeName)!;
+    if (index === null) node[name] = 0;
+    else if (!Array.isArray(node[name])) node[name] = [];
   }
   const mixer = new THREE.AnimationMixer(root);
   // played once and held at its end, as the engine's tracks hold their last key (not looped)
@@ -67,9 +83,9 @@ export function playedValues(text: string, project: Project, timeSec: number): M
   mixer.setTime(timeSec);
   const out = new Map<string, number>();
   for (const track of Object.values(project.tracks)) {
-    const [name, index] = track.target.field.split('.');
-    const value = stands.get(track.target.recordId)![name!];
-    out.set(track.id, index === undefined ? (value as number) : (value as number[])[Number(index)]!);
+    const { name, index } = propertyOf(track.target.field);
+    const value = stands.get(nodeOf(track.target))![name];
+    out.set(track.id, index === null ? (value as number) : (value as number[])[index]!);
   }
   return out;
 }
