@@ -1,3 +1,4 @@
+import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
 import { dopePoint, openEditor, shoot } from './helpers';
 
@@ -69,5 +70,38 @@ test.describe('dope sheet lanes', () => {
     await shoot(page, '71-dopesheet-shape-lane');
     await page.keyboard.press('Control+z');
     await expect(row).toHaveAttribute('data-key-frames', frames.join(' '));
+  });
+});
+
+test.describe('keyed FOV export', () => {
+  test('a keyed FOV goes out as a yfov KHR_animation_pointer channel, key for key; three.js plays it back as the engine; the Khronos validator finds no error', async ({ page }) => {
+    await openEditor(page);
+    await page.getByTestId('tab-camera').click();
+    await typeInto(page, 'camera-fov', '30');
+    await page.getByTestId('key-camera-fov').click();
+    await goToFrame(page, 96);
+    await typeInto(page, 'camera-fov', '80');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-gltf').click()]);
+    await expect(page.getByTestId('export-check')).toContainText('the keyed FOV as a CUBICSPLINE yfov channel (KHR_animation_pointer) plays as the engine');
+    const bytes = await readFile((await download.path())!);
+    const gltf = JSON.parse(bytes.toString('utf8'));
+    expect(gltf.extensionsUsed).toContain('KHR_animation_pointer');
+    const channel = gltf.animations[0].channels.find((c: { target: { path: string } }) => c.target.path === 'pointer');
+    expect(channel.target.extensions.KHR_animation_pointer.pointer).toBe('/cameras/0/perspective/yfov');
+    const sampler = gltf.animations[0].samplers[channel.sampler];
+    // two keys, three numbers each (in-tangent, value, out-tangent): 30 and 80 degrees in radians
+    const output = gltf.accessors[sampler.output];
+    const view = gltf.bufferViews[output.bufferView];
+    const data = Buffer.from(gltf.buffers[0].uri.split(',')[1], 'base64');
+    const values = Array.from(new Float32Array(data.buffer, data.byteOffset + view.byteOffset, output.count));
+    expect(values).toHaveLength(6);
+    expect(values[1]).toBeCloseTo((30 * Math.PI) / 180, 6);
+    expect(values[4]).toBeCloseTo((80 * Math.PI) / 180, 6);
+    // auto-clamped keys are flat at both ends: every tangent 0
+    for (const i of [0, 2, 3, 5]) expect(values[i]).toBeCloseTo(0, 9);
+    const { validateBytes } = await import('gltf-validator');
+    const report = await validateBytes(new Uint8Array(bytes), { externalResourceFunction: () => Promise.reject(new Error('no external files')) });
+    expect(report.issues.numErrors, JSON.stringify(report.issues.messages.slice(0, 5))).toBe(0);
+    await shoot(page, '72-keyed-fov-export');
   });
 });

@@ -15,3 +15,4 @@ export * from './stroke';
 export * from './surface';
 export * from './shape';
 export { animatesRecords, projectAt } from './projectAt';
+export { cameraMoveOf, type CameraMove } from './cameraMove';

@@ -1,6 +1,6 @@
 import { useEffect, useMemo, useState } from 'react';
 import {
-  appendCameraTargetKey, cameraDemos, moveCameraTarget, removeCameraTargetKey, replaceProject, setLookAt, updateCamera,
+  appendCameraTargetKey, cameraDemos, cameraMoveOf, moveCameraTarget, removeCameraTargetKey, replaceProject, setLookAt, updateCamera,
   type CameraDoc, type EvaluatedCamera, type Id, type PathDoc, type TargetKey, type Vec3,
 } from '../../../document/index';
 import { FRAME_METHODS, LOOK_AT_KINDS, rotationAngle, type FrameMethod, type LookAtKind } from '../../../engine/index';
@@ -107,20 +107,28 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
     else setRefusal(`The up vector cannot be (0, 0, 0); kept (${camera.up.map((x) => formatNumber(x, 3)).join(', ')}). Type the new component first, then zero the old one.`);
   };
 
+  // the whole move as exports sample it: the camera as it is at each time (its keyed numbers), not at the playhead
+  const move = () => cameraMoveOf(store.project, cameraId)!;
   const verify = (loaded: LoadedCameraMove, format: string) => {
-    const path = model.path!;
-    const first = path.orientationAt(0), last = path.orientationAt(path.durationSec);
-    const p0 = path.positionAt(0), p1 = path.positionAt(path.durationSec);
+    const path = move(), end = path.durationSec;
+    const first = path.orientationAt(0, new Float64Array(4)), last = path.orientationAt(end, new Float64Array(4));
+    const p0 = path.positionAt(0, new Float64Array(3)), p1 = path.positionAt(end, new Float64Array(3));
     const off = Math.max(
       ...loaded.first.position.map((x, i) => Math.abs(x - p0[i]!)), ...loaded.last.position.map((x, i) => Math.abs(x - p1[i]!)),
       rotationAngle(loaded.first.quaternion, first), rotationAngle(loaded.last.quaternion, last),
     );
-    setCheck({ kind: off < 1e-5 ? 'ok' : 'error', text: `${format} read back with three.js: ${loaded.frames} frames over ${formatNumber(loaded.durationSec, 3)} s; first and last poses ${off < 1e-5 ? 'match' : 'differ'} (largest difference ${off.toExponential(1)}, float32 in the file).` });
+    // a keyed FOV: played back at its keys and between frames (a sampled clip is linear between its frames)
+    let fovOff = 0;
+    if (path.fovTrack) for (const t of [0, 0.31 * end, 0.5 * end, 0.77 * end, end]) fovOff = Math.max(fovOff, Math.abs((loaded.fovDegAt(t) ?? NaN) - path.fovDegAt(t)));
+    const fovOk = !path.fovTrack || fovOff <= (loaded.fovInterpolation === 'sampled' || loaded.fovInterpolation === 'LINEAR' ? 0.05 : 1e-3);
+    const ok = off < 1e-5 && fovOk;
+    const fovText = path.fovTrack ? `; the keyed FOV ${loaded.fovInterpolation === 'sampled' ? 'on every frame' : `as a ${loaded.fovInterpolation} yfov channel (KHR_animation_pointer)`} plays ${fovOk ? 'as' : 'unlike'} the engine (within ${fovOff.toExponential(1)}°)` : '';
+    setCheck({ kind: ok ? 'ok' : 'error', text: `${format} read back with three.js: ${loaded.frames} frames over ${formatNumber(loaded.durationSec, 3)} s; first and last poses ${off < 1e-5 ? 'match' : 'differ'} (largest difference ${off.toExponential(1)}, float32 in the file)${fovText}.` });
   };
   const base = fileBase(name, 'camera');
   const exportGltf = async () => {
     try {
-      const text = await cameraGltf(model.path!, fps, camera.fovDeg);
+      const text = await cameraGltf(move(), fps);
       download(text, `${base}.camera.gltf`, 'model/gltf+json');
       verify(await loadCameraGltf(text), 'glTF');
     } catch (error) {
@@ -129,7 +137,7 @@ function CameraEditor({ cameraId, model, path }: { cameraId: Id; model: Evaluate
   };
   const exportClip = () => {
     try {
-      const text = cameraClipJson(model.path!, fps, camera.fovDeg);
+      const text = cameraClipJson(move(), fps);
       download(text, `${base}.camera-clip.json`, 'application/json');
       verify(loadCameraClipJson(text), 'AnimationClip');
     } catch (error) {
