@@ -116,5 +116,21 @@ test.describe('graph editor', () => {
     for (let i = 0; i < 4; i++) await page.keyboard.press('Control+z');
     await expect(page.getByTestId(id)).toHaveCount(1);
     await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeCloseTo(before!.y, 0);
+    // Ctrl+wheel zooms the time about the pointer: the key under it stays, keys far from it leave the view; Home shows all again
+    const keys = page.locator('[data-testid^="graph-key-"]');
+    const under = await centerOf(page.getByTestId(id));
+    const shownBefore = await keys.count();
+    await page.mouse.move(under.x, under.y);
+    await page.keyboard.down('Control');
+    await page.mouse.wheel(0, -300);
+    await page.keyboard.up('Control');
+    await expect.poll(async () => Math.abs((await centerOf(page.getByTestId(id))).x - under.x)).toBeLessThan(3);
+    // keys far in time left the view (they are not drawn there)
+    expect(await keys.count()).toBeLessThan(shownBefore);
+    // the plain wheel zooms the values about the pointer: the key under it stays at its height
+    await page.mouse.wheel(0, 300);
+    await expect.poll(async () => Math.abs((await centerOf(page.getByTestId(id))).y - under.y)).toBeLessThan(3);
+    await page.getByTestId('graph').press('Home');
+    await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeCloseTo(before!.y, 0);
   });
 });

@@ -1,11 +1,11 @@
-import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { useEffect, useId, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   HANDLE_TYPES, KEY_INTERPOLATIONS, moveGraphKey, setKeyHandle, setKeysHandleType, setKeysInterpolation, trackCurve,
   deleteKeys, type KeyRef, type Project, type TrackDoc,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
 import { formatNumber, gridStep } from '../../kit/format';
-import { timeAxis, TIME_MARGIN } from '../../kit/timeAxis';
+import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { plural } from './rows';
 
@@ -23,11 +23,12 @@ function rangeOf(track: TrackDoc, durationSec: number): [number, number] {
 }
 
 /**
- * The graph editor: the value curves of the selected deformer's tracks (every track when none
+ * The graph editor: the value curves of the selected record's tracks (every track when none
  * is selected) on the shot's time axis, as Blender's. Drag a key in time (snapped to frames)
  * and value; a selected Bezier key shows its handles: drag one and the key's type follows
  * Blender's rules (auto becomes aligned, vector free). Interpolation and handle type are set
- * for the selected keys; Normalize draws every curve in [-1, 1]; Frame all / Frame selected.
+ * for the selected keys; Normalize draws every curve in [-1, 1]; Frame all / Frame selected;
+ * the wheel zooms the values about the pointer, Ctrl+wheel the time, Shift+wheel pans in time.
  */
 export function GraphEditorPanel() {
   const { store, fieldLabel } = useEditor();
@@ -38,8 +39,20 @@ export function GraphEditorPanel() {
   const [normalize, setNormalize] = useViewSetting<boolean>('graph.normalize', false);
   const [picked, setPicked] = useState<KeyRef[]>([]);
   const [frame, setFrame] = useState<{ lo: number; hi: number } | null>(null);
+  const [span, setSpan] = useState<readonly [number, number] | null>(null);
+  const clipId = `graph-plot-${useId().replace(/:/g, '')}`;
   const drag = useRef<{ kind: 'key' | 'in' | 'out'; ref: KeyRef; base: Project } | null>(null);
-  const recordId = selection?.family === 'deform' ? selection.recordId : null;
+  // the wheel: its own listener (React's is passive); the handler of the last render
+  const wheelNow = useRef<(event: WheelEvent) => void>(() => {});
+  useEffect(() => {
+    const element = holder.current;
+    if (!element) return;
+    const listener = (event: WheelEvent) => wheelNow.current(event);
+    element.addEventListener('wheel', listener, { passive: false });
+    return () => element.removeEventListener('wheel', listener);
+  });
+  // the selected record's curves (a deformer, a path, a camera), else every one
+  const recordId = selection?.recordId ?? null;
   const all = Object.values(project.tracks);
   const candidates = recordId && all.some((t) => t.target.recordId === recordId) ? all.filter((t) => t.target.recordId === recordId) : all;
   const shown = candidates.slice(0, MAX_CURVES);
@@ -54,7 +67,8 @@ export function GraphEditorPanel() {
   const denorm = (t: TrackDoc, y: number) => { const [lo, hi] = ranges.get(t.id)!; return normalize ? lo + ((y + 1) * (hi - lo)) / 2 : y; };
   const allLo = normalize ? -1 : Math.min(...[...ranges.values()].map((r) => r[0])), allHi = normalize ? 1 : Math.max(...[...ranges.values()].map((r) => r[1]));
   const [lo, hi] = frame ? [frame.lo, frame.hi] : [allLo - 0.08 * (allHi - allLo), allHi + 0.08 * (allHi - allLo)];
-  const axis = timeAxis(project.durationSec, project.fps, TIME_MARGIN.left, Math.max(60, width - TIME_MARGIN.left - TIME_MARGIN.right));
+  const shownSpan = span && span[1] <= project.durationSec ? span : ([0, project.durationSec] as const);
+  const axis = timeAxis(project.durationSec, project.fps, TIME_MARGIN.left, Math.max(60, width - TIME_MARGIN.left - TIME_MARGIN.right), 'frames', shownSpan);
   const plotH = Math.max(40, height - TOP_PX - BOTTOM_PX);
   const yOf = (v: number) => TOP_PX + ((hi - v) / (hi - lo)) * plotH;
   const valueAt = (y: number) => hi - ((y - TOP_PX) / plotH) * (hi - lo);
@@ -83,6 +97,25 @@ export function GraphEditorPanel() {
     }
   };
   const up = () => { if (drag.current) { store.endGesture(); drag.current = null; } };
+  /** The wheel zooms the values about the pointer, Ctrl+wheel the time, Shift+wheel pans in time (Blender's graph editor, its Ctrl for time). */
+  wheelNow.current = (event: WheelEvent) => {
+    event.preventDefault();
+    const rect = holder.current!.getBoundingClientRect();
+    const x = event.clientX - rect.left, y = event.clientY - rect.top;
+    const delta = event.deltaY || event.deltaX, factor = Math.exp(delta / 500);
+    const minSec = Math.min(project.durationSec, 4 / project.fps);
+    if (event.ctrlKey || event.metaKey) {
+      const next = zoomWindow(shownSpan, project.durationSec, factor, axis.timeAt(x), 0, minSec);
+      setSpan(next[0] <= 0 && next[1] >= project.durationSec ? null : next);
+    } else if (event.shiftKey) {
+      const next = zoomWindow(shownSpan, project.durationSec, 1, shownSpan[0], (delta / 500) * (shownSpan[1] - shownSpan[0]), minSec);
+      setSpan(next[0] <= 0 && next[1] >= project.durationSec ? null : next);
+    } else {
+      const at = valueAt(y), range = Math.max(1e-9, (hi - lo) * factor);
+      const below = (at - lo) / (hi - lo);
+      setFrame({ lo: at - below * range, hi: at - below * range + range });
+    }
+  };
   const frameSelected = () => {
     const values = live.flatMap((r) => { const t = project.tracks[r.trackId]!; const k = t.keys.find((x) => x.id === r.keyId)!; return [norm(t, k.value)]; });
     if (values.length === 0) return;
@@ -97,6 +130,9 @@ export function GraphEditorPanel() {
       setPicked([]);
     } else if ((event.ctrlKey || event.metaKey) && event.key.toLowerCase() === 'a') {
       setPicked(shown.flatMap((t) => t.keys.map((k) => ({ trackId: t.id, keyId: k.id }))));
+    } else if (event.key === 'Home') {
+      setFrame(null);
+      setSpan(null);
     } else return;
     // the graph's keys, never the selected deformer (the shell's Delete)
     event.preventDefault();
@@ -110,9 +146,10 @@ export function GraphEditorPanel() {
   const step = gridStep(plotH / (hi - lo), 30);
   const gridValues: number[] = [];
   for (let v = Math.ceil(lo / step) * step, n = 0; v <= hi && n < 60; v += step, n++) gridValues.push(v);
-  // a sample every 2 px across the shot
+  // a sample every 2 px across the time on show
   const samples = Math.max(2, Math.round(axis.widthPx / 2));
-  const times = Array.from({ length: samples }, (_, i) => (project.durationSec * i) / (samples - 1));
+  const times = Array.from({ length: samples }, (_, i) => shownSpan[0] + ((shownSpan[1] - shownSpan[0]) * i) / (samples - 1));
+  const inView = (x: number) => x >= axis.leftPx - 4 && x <= axis.leftPx + axis.widthPx + 4;
   return (
     <section className="panel graph-panel" aria-label="Graph editor" onKeyDown={onKeys}>
       <header className="panel-header">
@@ -130,7 +167,7 @@ export function GraphEditorPanel() {
         </label>
         <label><input type="checkbox" data-testid="graph-normalize" checked={normalize} onChange={(e) => { setNormalize(e.target.checked); setFrame(null); }} /> normalize</label>
         <span className="spacer" />
-        <button type="button" data-testid="graph-frame-all" onClick={() => setFrame(null)}>Frame all</button>
+        <button type="button" data-testid="graph-frame-all" title="Every curve's values and the whole shot (Home); the wheel zooms the values, Ctrl+wheel the time, Shift+wheel pans" onClick={() => { setFrame(null); setSpan(null); }}>Frame all</button>
         <button type="button" data-testid="graph-frame-selected" disabled={!live.length} onClick={frameSelected}>Frame selected</button>
       </header>
       <ul className="graph-legend" data-testid="graph-legend">
@@ -144,12 +181,13 @@ export function GraphEditorPanel() {
                 <text className="grid-label" x={4} y={yOf(v) + 3}>{formatNumber(v, Math.max(0, Math.ceil(-Math.log10(step))))}</text></g>
             ))}
             {axis.ticks.map((t) => <text key={t.timeSec} className="grid-label" x={t.xInPx + 2} y={height - 4}>{t.label}</text>)}
+            <clipPath id={clipId}><rect x={axis.leftPx} y={0} width={axis.widthPx} height={height} /></clipPath>
             <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
             {/* every curve first, then every key and handle over them, so no curve hides a key */}
             {shown.map((track, c) => {
               const values = trackCurve(track).sampleInto(times, new Float64Array(times.length));
               const d = times.map((t, i) => `${i ? 'L' : 'M'}${axis.xOf(t).toFixed(1)} ${yOf(norm(track, values[i]!)).toFixed(1)}`).join('');
-              return <path key={track.id} className="graph-curve" d={d} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}><title>{fieldLabel(project, track.target)}</title></path>;
+              return <path key={track.id} className="graph-curve" clipPath={`url(#${clipId})`} d={d} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}><title>{fieldLabel(project, track.target)}</title></path>;
             })}
             {shown.map((track) => {
               const curve = trackCurve(track);
@@ -157,6 +195,7 @@ export function GraphEditorPanel() {
                 <g key={track.id}>
                   {track.keys.map((k, i) => {
                     const r = curve.keys[i]!, x = axis.xOf(k.timeSec), y = yOf(norm(track, k.value)), on = isPicked(track.id, k.id);
+                    if (!inView(x) && !on) return null;
                     const ref = { trackId: track.id, keyId: k.id };
                     const handles = on && k.interpolation === 'bezier' ? (['in', 'out'] as const).map((side) => {
                       const h = side === 'in' ? r.inHandle : r.outHandle;
