@@ -52,13 +52,10 @@ if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling 
   // the machine's floor: frames with nothing changing, and with one small text changing a frame
   const idle = await frameTimes(page, 60, '');
   const text = await frameTimes(page, 60, "document.querySelector('[data-testid=dopesheet-count]').textContent = 'frame ' + i;");
-  if (process.env.KEYS10K_NOGL === '1') {
-    await page.evaluate(() => { (document.querySelector('[data-testid=preview-canvas]') as HTMLElement).style.visibility = 'hidden'; });
-    const hidden = await frameTimes(page, 60, "document.querySelector('[data-testid=dopesheet-count]').textContent = 'frame ' + i;");
-    const scrollHidden = await frameTimes(page, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
-    console.log(`with the 3D preview hidden: one text ${median(hidden).toFixed(1)} ms, scrolling ${median(scrollHidden).toFixed(1)} ms`);
-    await page.evaluate(() => { (document.querySelector('[data-testid=preview-canvas]') as HTMLElement).style.visibility = ''; });
-  }
+  // and with only a fixed 40 x 12 px box (contain: strict) changing its text: what this machine's compositor costs a frame, whatever the page
+  await page.evaluate(() => { const d = document.createElement('div'); d.id = 'floor-box'; d.style.cssText = 'position:fixed;left:0;top:0;width:40px;height:12px;font-size:9px;z-index:99;background:#000;color:#fff;contain:strict'; document.body.append(d); });
+  const box = await frameTimes(page, 60, "document.getElementById('floor-box').textContent = String(i);");
+  await page.evaluate(() => document.getElementById('floor-box')!.remove());
   await cdp.send('Profiler.start');
   const scroll = await frameTimes(page, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
   await hot('a scroll frame', 60);
@@ -70,26 +67,28 @@ if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling 
   const at = await dopePoint(page, (await page.locator('[data-testid^="dope-row-"]').nth(5).getAttribute('data-testid'))!, 10);
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
-  const steps: number[] = [];
+  // the moves dispatched in the page, one a frame (no round trip to Playwright): the frames the drag takes
   await cdp.send('Profiler.start');
-  for (let i = 1; i <= 20; i++) {
-    const start = Date.now();
-    await page.mouse.move(at.x + 4 * i, at.y);
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-    steps.push(Date.now() - start);
-  }
+  const steps = await frameTimes(page, 20, `document.querySelector('[data-testid=dopesheet]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${at.x} + 4 * (i + 1), clientY: ${at.y} }));`);
   await hot('a drag step', 20);
   await page.mouse.up();
   const moved = await page.locator('[data-testid^="dope-row-"]').first().getAttribute('data-key-frames');
   expect(moved!.split(' ')[0]).not.toBe('0');
+  await page.keyboard.press('Control+z');
+  // the graph editor: its first 16 curves (1 600 keys), zoomed in and out in time a frame at a time
+  await page.getByTestId('tab-graph').click();
+  await expect(page.getByTestId('graph-count')).toContainText('the first 16 of 100 curves');
+  const graph = (await page.getByTestId('graph').boundingBox())!;
+  const zoom = await frameTimes(page, 40, `document.querySelector('.graph-view').dispatchEvent(new WheelEvent('wheel', { bubbles: true, cancelable: true, ctrlKey: true, deltaY: i % 20 < 10 ? -60 : 60, clientX: ${graph.x + graph.width / 2}, clientY: ${graph.y + graph.height / 2} }));`);
   const report = {
     keys: 10000,
-    floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text) },
+    floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text), fixedBoxTextFrameMs: median(box) },
     scroll: { medianFrameMs: median(scroll), fps: 1000 / median(scroll), worstFrameMs: Math.max(...scroll) },
-    drag: { medianStepMs: median(steps), worstStepMs: Math.max(...steps), note: 'a step: the move, then two animation frames (Playwright\'s round trip included)' },
+    drag: { medianFrameMs: median(steps), fps: 1000 / median(steps), worstFrameMs: Math.max(...steps), note: 'a pointer move dispatched a frame while all 10 000 keys are dragged' },
+    graphZoom: { medianFrameMs: median(zoom), fps: 1000 / median(zoom), worstFrameMs: Math.max(...zoom), note: 'Ctrl+wheel a frame over 16 curves of 100 keys' },
   };
-  console.log(`the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing`);
-  console.log(`10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.medianStepMs} ms a step (worst ${report.drag.worstStepMs} ms)`);
+  console.log(`the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing`);
+  console.log(`10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.fps.toFixed(0)} fps (median frame ${report.drag.medianFrameMs.toFixed(1)} ms, worst ${report.drag.worstFrameMs.toFixed(0)} ms); zooming the graph editor ${report.graphZoom.fps.toFixed(0)} fps (median frame ${report.graphZoom.medianFrameMs.toFixed(1)} ms)`);
   mkdirSync('reports', { recursive: true });
   writeFileSync('reports/keys10k.json', JSON.stringify(report, null, 2));
 });

@@ -4,6 +4,7 @@ import {
   type CopiedKey, type LaneKeyRef, type Project,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
+import { formatNumber } from '../../kit/format';
 import { NumberField } from '../../kit/NumberField';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
@@ -223,7 +224,9 @@ export function DopeSheetPanel() {
 
 /**
  * The rows in words, for screen readers and tests (the canvas has no elements): each row's
- * label and key frames, in the canvas's order. Not drawn.
+ * label, its key count and (a dozen or fewer) frames, its key times as data-key-frames, in
+ * the canvas's order. Not drawn; a text that changes with every key moved of 10 000 would
+ * cost a layout a drag step.
  */
 function DopeRowList({ rows, fps }: { rows: readonly DopeRow[]; fps: number }) {
   return (
@@ -231,7 +234,7 @@ function DopeRowList({ rows, fps }: { rows: readonly DopeRow[]; fps: number }) {
       {rows.map((row) => (row.kind === 'group'
         ? <li key={row.id} data-testid={`dope-group-${row.id}`}>{row.label}</li>
         : <li key={row.lane.id} data-testid={`dope-row-${row.lane.id}`} data-key-frames={row.lane.keys.map((k) => k.timeSec).join(' ')}>
-            {row.label}: {plural(row.lane.keys.length, 'key')} at frames {row.lane.keys.map((k) => Math.round(k.timeSec * fps)).join(', ')}
+            {row.label}: {plural(row.lane.keys.length, 'key')}{row.lane.keys.length <= 12 ? ` at frames ${row.lane.keys.map((k) => formatNumber(k.timeSec * fps, 1)).join(', ')}` : ''}
           </li>))}
     </ol>
   );
