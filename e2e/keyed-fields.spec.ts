@@ -74,7 +74,7 @@ test.describe('dope sheet lanes', () => {
 });
 
 test.describe('keyed FOV export', () => {
-  test('a keyed FOV goes out as a yfov KHR_animation_pointer channel, key for key; three.js plays it back as the engine; the Khronos validator finds no error', async ({ page }) => {
+  test('a keyed FOV goes out as a yfov KHR_animation_pointer channel, key for key; an AnimationMixer plays it back as the engine; the Khronos validator finds no error; the clip keeps it on every frame', async ({ page }) => {
     await openEditor(page);
     await page.getByTestId('tab-camera').click();
     await typeInto(page, 'camera-fov', '30');
@@ -103,5 +103,8 @@ test.describe('keyed FOV export', () => {
     const report = await validateBytes(new Uint8Array(bytes), { externalResourceFunction: () => Promise.reject(new Error('no external files')) });
     expect(report.issues.numErrors, JSON.stringify(report.issues.messages.slice(0, 5))).toBe(0);
     await shoot(page, '72-keyed-fov-export');
+    // the clip keeps it on every frame, and an AnimationMixer plays that as the engine too
+    await Promise.all([page.waitForEvent('download'), page.getByTestId('export-clip').click()]);
+    await expect(page.getByTestId('export-check')).toContainText('the keyed FOV on every frame plays as the engine');
   });
 });

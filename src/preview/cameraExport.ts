@@ -75,7 +75,7 @@ export interface LoadedCameraMove {
   readonly durationSec: number;
   readonly first: { position: number[]; quaternion: number[] };
   readonly last: { position: number[]; quaternion: number[] };
-  /** The FOV (degrees) the file plays at a time, or null where it has no FOV animation. */
+  /** The FOV (degrees) an AnimationMixer playing the file gives the camera at a time, or null where it has no FOV animation. */
   fovDegAt(timeSec: number): number | null;
   /** How the file keeps the FOV: its glTF sampler's interpolation, 'sampled' in a clip, or null. */
   readonly fovInterpolation: string | null;
@@ -88,29 +88,46 @@ export async function loadCameraGltf(text: string): Promise<LoadedCameraMove> {
   if (!clip) throw new Error('the file has no animation');
   const json = JSON.parse(text) as { animations?: Array<{ samplers: Array<{ interpolation?: string }>; channels: Array<{ sampler: number; target: { path: string } }> }> };
   const pointer = json.animations?.[0]?.channels.find((c) => c.target.path === 'pointer');
-  return summarize(clip, pointer ? json.animations![0]!.samplers[pointer.sampler]!.interpolation ?? 'LINEAR' : null);
+  const camera = gltf.cameras[0];
+  return summarize(clip, pointer ? json.animations![0]!.samplers[pointer.sampler]!.interpolation ?? 'LINEAR' : null,
+    camera instanceof THREE.PerspectiveCamera ? { root: gltf.scene, camera } : null);
 }
 
 /** Reads an exported AnimationClip JSON back with AnimationClip.parse. */
 export function loadCameraClipJson(text: string): LoadedCameraMove {
   const clip = THREE.AnimationClip.parse(JSON.parse(text));
-  return summarize(clip, clip.tracks.some((t) => t.name.endsWith('.fov')) ? 'sampled' : null);
+  const camera = new THREE.PerspectiveCamera();
+  camera.name = CAMERA_NODE;
+  const root = new THREE.Group().add(camera);
+  return summarize(clip, clip.tracks.some((t) => t.name.endsWith('.fov')) ? 'sampled' : null, { root, camera });
 }
 
-function summarize(clip: THREE.AnimationClip, fovInterpolation: string | null): LoadedCameraMove {
+/** What an AnimationMixer makes of the clip on `root`: the camera's fov at a time (played once, held at its end). */
+function mixedFov(clip: THREE.AnimationClip, { root, camera }: { root: THREE.Object3D; camera: THREE.PerspectiveCamera }): (timeSec: number) => number {
+  const mixer = new THREE.AnimationMixer(root);
+  const action = mixer.clipAction(clip);
+  action.setLoop(THREE.LoopOnce, 1);
+  action.clampWhenFinished = true;
+  action.play();
+  return (timeSec) => {
+    mixer.setTime(timeSec);
+    return camera.fov;
+  };
+}
+
+function summarize(clip: THREE.AnimationClip, fovInterpolation: string | null, player: { root: THREE.Object3D; camera: THREE.PerspectiveCamera } | null): LoadedCameraMove {
   const position = clip.tracks.find((t) => t.name.endsWith('.position'));
   const quaternion = clip.tracks.find((t) => t.name.endsWith('.quaternion'));
   if (!position || !quaternion) throw new Error('the animation has no position and quaternion tracks');
   const n = position.times.length;
   const at = (track: THREE.KeyframeTrack, i: number, size: number) => Array.from(track.values.slice(i * size, i * size + size));
-  const fov = clip.tracks.find((t) => t.name.endsWith('.fov'));
-  const fovAt = fov ? (fov as THREE.KeyframeTrack & { createInterpolant(): THREE.Interpolant }).createInterpolant() : null;
+  const fovAt = clip.tracks.some((t) => t.name.endsWith('.fov')) && player ? mixedFov(clip, player) : null;
+  // read before the mixer moves anything
+  const first = { position: at(position, 0, 3), quaternion: at(quaternion, 0, 4) }, last = { position: at(position, n - 1, 3), quaternion: at(quaternion, n - 1, 4) };
   return {
     frames: n,
     durationSec: clip.duration,
-    fovDegAt: (timeSec) => (fovAt ? fovAt.evaluate(timeSec)[0]! : null),
-    fovInterpolation,
-    first: { position: at(position, 0, 3), quaternion: at(quaternion, 0, 4) },
-    last: { position: at(position, n - 1, 3), quaternion: at(quaternion, n - 1, 4) },
+    fovDegAt: (timeSec) => (fovAt ? fovAt(timeSec) : null),
+    fovInterpolation, first, last,
   };
 }
