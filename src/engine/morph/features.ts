@@ -177,32 +177,40 @@ export function featureSourcePoint(x: number, y: number, target: ReadonlyArray<F
  * (1 - t) A(X_A) + t B(X_B), X_A and X_B the source points for SA and SB (bilinear, clamped
  * at the border); with B null, A(X_A). Images and out of one size; checked by the callers.
  * A row at a time, line by line across the row (sourcePointsRaw's sums, the loops swapped):
- * along a row u and v are linear in x, u = u_0 + i du, v = v_0 + i dv, the line's numbers stay
- * in registers, and the sums wait in five row buffers.
+ * along a row u and v are linear in x, u = u_0 + i du, v = v_0 + i dv, and so is each
+ * coordinate of X_i - X (c_0 + i c_1, set up once a row and line); the line's numbers stay in
+ * registers, the sums wait in five row buffers (module scratch), and the two samples and the
+ * blend are one loop over the row (dissolveRow).
  */
 export function warpFeaturesInto(A: Image2D, SA: Float64Array, B: Image2D | null, SB: Float64Array | null, T: Float64Array,
                                  n: number, a: number, b: number, t: number, out: Image2D): Image2D {
   const w = out.width, h = out.height, dst = out.data;
-  const ca = new Float64Array(4), cb = new Float64Array(4);
   const both = B !== null && SB !== null;
-  const s = 1 - t, whole = wholePart(b), half = whole >= 0 && b !== whole;
-  const ws = new Float64Array(w), ax = new Float64Array(w), ay = new Float64Array(w), bx = new Float64Array(w), by = new Float64Array(w);
+  const whole = wholePart(b), half = whole >= 0 && b !== whole;
+  const rows = rowScratch(w), { ws, ax, ay, bx, by } = rows;
   for (let j = 0; j < h; j++) {
     const y = j + 0.5;
-    ws.fill(0); ax.fill(0); ay.fill(0); bx.fill(0); by.fill(0);
+    ws.fill(0, 0, w); ax.fill(0, 0, w); ay.fill(0, 0, w); bx.fill(0, 0, w); by.fill(0, 0, w);
     for (let l = 0, o = 0, q = 0; l < n; l++, o += TARGET_STRIDE, q += SOURCE_STRIDE) {
       const px = T[o]!, dx = T[o + 2]!, dy = T[o + 3]!, inv2 = T[o + 4]!, inv1 = T[o + 5]!, lenP = T[o + 6]!, qx = T[o + 7]!;
       const ey = y - T[o + 1]!, fy = y - T[o + 8]!, ey2 = ey * ey, fy2 = fy * fy;
       const e0 = 0.5 - px, u0 = (e0 * dx + ey * dy) * inv2, du = dx * inv2, v0 = (ey * dx - e0 * dy) * inv1, dv = -dy * inv1;
-      const sax = SA[q]!, say = SA[q + 1]!, sadx = SA[q + 2]!, sady = SA[q + 3]!, sanx = SA[q + 4]!, sany = SA[q + 5]!;
-      const sbx = both ? SB[q]! : 0, sby = both ? SB[q + 1]! : 0, sbdx = both ? SB[q + 2]! : 0, sbdy = both ? SB[q + 3]! : 0;
-      const sbnx = both ? SB[q + 4]! : 0, sbny = both ? SB[q + 5]! : 0;
+      // X_i - X = S' + u (S'q - S'p) + v n' - X is linear along the row too: c0 + i c1 for each coordinate
+      const sadx = SA[q + 2]!, sady = SA[q + 3]!, sanx = SA[q + 4]!, sany = SA[q + 5]!;
+      const ax0 = SA[q]! + u0 * sadx + v0 * sanx - 0.5, ax1 = du * sadx + dv * sanx - 1;
+      const ay0 = SA[q + 1]! + u0 * sady + v0 * sany - y, ay1 = du * sady + dv * sany;
+      let bx0 = 0, bx1 = 0, by0 = 0, by1 = 0;
+      if (both) {
+        const sbdx = SB[q + 2]!, sbdy = SB[q + 3]!, sbnx = SB[q + 4]!, sbny = SB[q + 5]!;
+        bx0 = SB[q]! + u0 * sbdx + v0 * sbnx - 0.5; bx1 = du * sbdx + dv * sbnx - 1;
+        by0 = SB[q + 1]! + u0 * sbdy + v0 * sbny - y; by1 = du * sbdy + dv * sbny;
+      }
       for (let i = 0; i < w; i++) {
-        const x = i + 0.5, u = u0 + i * du, v = v0 + i * dv;
+        const u = u0 + i * du;
         let dist: number;
-        if (u < 0) { const ex = x - px; dist = Math.sqrt(ex * ex + ey2); }
-        else if (u > 1) { const fx = x - qx; dist = Math.sqrt(fx * fx + fy2); }
-        else dist = v < 0 ? -v : v;
+        if (u < 0) { const ex = i + e0; dist = Math.sqrt(ex * ex + ey2); }
+        else if (u > 1) { const fx = i + 0.5 - qx; dist = Math.sqrt(fx * fx + fy2); }
+        else { const v = v0 + i * dv; dist = v < 0 ? -v : v; }
         const r = lenP / (a + dist);
         let wt: number;
         if (whole === 1) wt = half ? r * Math.sqrt(r) : r;
@@ -213,27 +221,64 @@ export function warpFeaturesInto(A: Image2D, SA: Float64Array, B: Image2D | null
           for (let k = 0; k < whole; k++) wt *= r;
         }
         ws[i] += wt;
-        ax[i] += wt * (sax + u * sadx + v * sanx - x);
-        ay[i] += wt * (say + u * sady + v * sany - y);
+        ax[i] += wt * (ax0 + i * ax1);
+        ay[i] += wt * (ay0 + i * ay1);
         if (both) {
-          bx[i] += wt * (sbx + u * sbdx + v * sbnx - x);
-          by[i] += wt * (sby + u * sbdy + v * sbny - y);
+          bx[i] += wt * (bx0 + i * bx1);
+          by[i] += wt * (by0 + i * by1);
         }
       }
     }
-    for (let i = 0; i < w; i++) {
-      const x = i + 0.5, k = 4 * (j * w + i), sum = ws[i]!, inv = sum > 0 ? 1 / sum : 0;   // no lines: the identity
-      sampleBilinearRaw(A.data, A.width, A.height, x + ax[i]! * inv, y + ay[i]! * inv, ca, 0);
-      if (both) {
-        sampleBilinearRaw(B.data, B.width, B.height, x + bx[i]! * inv, y + by[i]! * inv, cb, 0);
-        dst[k] = s * ca[0]! + t * cb[0]!; dst[k + 1] = s * ca[1]! + t * cb[1]!;
-        dst[k + 2] = s * ca[2]! + t * cb[2]!; dst[k + 3] = s * ca[3]! + t * cb[3]!;
-      } else {
-        dst[k] = ca[0]!; dst[k + 1] = ca[1]!; dst[k + 2] = ca[2]!; dst[k + 3] = ca[3]!;
+    const row = 4 * j * w;
+    if (both) dissolveRow(A, B, rows, w, y, t, dst, row);
+    else {
+      for (let i = 0; i < w; i++) {
+        const sum = ws[i]!, inv = sum > 0 ? 1 / sum : 0;         // no lines: the identity
+        sampleBilinearRaw(A.data, A.width, A.height, i + 0.5 + ax[i]! * inv, y + ay[i]! * inv, dst, row + 4 * i);
       }
     }
   }
   return out;
+}
+
+interface RowSums { ws: Float64Array; ax: Float64Array; ay: Float64Array; bx: Float64Array; by: Float64Array }
+let rowSums: RowSums = { ws: new Float64Array(0), ax: new Float64Array(0), ay: new Float64Array(0), bx: new Float64Array(0), by: new Float64Array(0) };
+
+/** The five row buffers of warpFeaturesInto (module scratch, grown to the widest row met). */
+function rowScratch(w: number): RowSums {
+  if (rowSums.ws.length < w) {
+    rowSums = { ws: new Float64Array(w), ax: new Float64Array(w), ay: new Float64Array(w), bx: new Float64Array(w), by: new Float64Array(w) };
+  }
+  return rowSums;
+}
+
+/**
+ * One row of the morph: dst pixel i = (1 - t) A(X_A) + t B(X_B), both sampled bilinearly
+ * (sampleBilinearRaw's arithmetic, written out here so the two samples and the blend share
+ * one pass and no scratch pixel).
+ */
+function dissolveRow(A: Image2D, B: Image2D, rows: RowSums, w: number, y: number, t: number, dst: Float32Array, row: number): void {
+  const { ws, ax, ay, bx, by } = rows, s = 1 - t, W = A.width, H = A.height, da = A.data, db = B.data;
+  const maxX = W - 1, maxY = H - 1;
+  for (let i = 0; i < w; i++) {
+    const sum = ws[i]!, inv = sum > 0 ? 1 / sum : 0, x = i + 0.5;   // no lines: the identity
+    let fx = x + ax[i]! * inv - 0.5, fy = y + ay[i]! * inv - 0.5;
+    fx = fx > 0 ? (fx < maxX ? fx : maxX) : 0; fy = fy > 0 ? (fy < maxY ? fy : maxY) : 0;
+    let gx = x + bx[i]! * inv - 0.5, gy = y + by[i]! * inv - 0.5;
+    gx = gx > 0 ? (gx < maxX ? gx : maxX) : 0; gy = gy > 0 ? (gy < maxY ? gy : maxY) : 0;
+    // fx, fy >= 0: | 0 is the floor
+    const ia = fx | 0, ja = fy | 0, ib = gx | 0, jb = gy | 0;
+    const tax = fx - ia, tay = fy - ja, tbx = gx - ib, tby = gy - jb;
+    const a00 = 4 * (ja * W + ia), a10 = ia < maxX ? a00 + 4 : a00, a01 = ja < maxY ? a00 + 4 * W : a00, a11 = a01 + (a10 - a00);
+    const b00 = 4 * (jb * W + ib), b10 = ib < maxX ? b00 + 4 : b00, b01 = jb < maxY ? b00 + 4 * W : b00, b11 = b01 + (b10 - b00);
+    const wa00 = s * (1 - tax) * (1 - tay), wa10 = s * tax * (1 - tay), wa01 = s * (1 - tax) * tay, wa11 = s * tax * tay;
+    const wb00 = t * (1 - tbx) * (1 - tby), wb10 = t * tbx * (1 - tby), wb01 = t * (1 - tbx) * tby, wb11 = t * tbx * tby;
+    const k = row + 4 * i;
+    for (let c = 0; c < 4; c++) {
+      dst[k + c] = wa00 * da[a00 + c]! + wa10 * da[a10 + c]! + wa01 * da[a01 + c]! + wa11 * da[a11 + c]!
+        + wb00 * db[b00 + c]! + wb10 * db[b10 + c]! + wb01 * db[b01 + c]! + wb11 * db[b11 + c]!;
+    }
+  }
 }
 
 /**
