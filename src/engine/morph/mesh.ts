@@ -16,7 +16,7 @@
  * them (in the curve index), which gives the map F from output to input positions; output
  * pixel [c, c+1) is the mean of the input scan line, read as a step function (each pixel
  * constant on its cell, the border pixels continued outside), over [F(c), F(c+1)]: resampling
- * by area (Fant 1986), exact by prefix sums, so no holes when stretching and no aliasing when
+ * by area (Fant 1986), exactly (a running sum of whole pixels plus the part of one), so no holes when stretching and no aliasing when
  * compressing. Equal grids make F the identity and give the image back.
  */
 import { InvalidInputError } from '../errors';
@@ -123,7 +123,7 @@ const unit = (v: number): number => (v > 0 ? (v < 1 ? v : 1) : 0);
 
 /** Scratch reused between calls (grown as needed): no allocation per scan line or pixel. */
 const scratch = {
-  image: new Float32Array(0), prefix: new Float64Array(0),
+  image: new Float32Array(0),
   crossSrc: new Float64Array(0), crossDst: new Float64Array(0), lineCoef: new Float64Array(0), segment: new Int32Array(0),
 };
 function grow<T extends Float32Array | Float64Array | Int32Array>(a: T, n: number, make: (n: number) => T): T {
@@ -140,12 +140,11 @@ function grow<T extends Float32Array | Float64Array | Int32Array>(a: T, n: numbe
 function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pixelStride: number, lineStride: number,
               curveCoef: Float64Array, C: number, E: number): void {
   const s = scratch;
-  s.prefix = grow(s.prefix, 4 * (n + 1), (m) => new Float64Array(m));
   s.crossSrc = grow(s.crossSrc, C, (m) => new Float64Array(m));
   s.crossDst = grow(s.crossDst, C, (m) => new Float64Array(m));
   s.lineCoef = grow(s.lineCoef, 8 * C, (m) => new Float64Array(m));
   s.segment = grow(s.segment, C, (m) => new Int32Array(m));
-  const { prefix: P, crossSrc: xs, crossDst: xd, lineCoef: lc, segment: seg } = s;
+  const { crossSrc: xs, crossDst: xd, lineCoef: lc, segment: seg } = s;
   seg.fill(0, 0, C);
   for (let L = 0; L < lines; L++) {
     const centre = L + 0.5, base = L * lineStride;
@@ -163,53 +162,59 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
       crCoefficients(xd, 0, 1, C - 1, k, lc, 8 * k);
       crCoefficients(xs, 0, 1, C - 1, k, lc, 8 * k + 4);
     }
-    // prefix sums of the input line, 4 channels: P[4 q + ch] = sum of the first q pixels
-    P[0] = P[1] = P[2] = P[3] = 0;
-    for (let q = 0; q < n; q++) {
-      const k = base + q * pixelStride, o = 4 * q;
-      P[o + 4] = P[o] + src[k]!; P[o + 5] = P[o + 1] + src[k + 1]!; P[o + 6] = P[o + 2] + src[k + 2]!; P[o + 7] = P[o + 3] + src[k + 3]!;
-    }
-    // F at every output pixel boundary b = 0..n (Newton on the segment's cubic from the last s,
-    // kept in a bracket), the integral of the input step function up to F(b), and output pixel
+    // F at every output pixel boundary b = 0..n (Newton on the segment's cubic, kept in a
+    // bracket), the integral of the input step function up to F(b), and output pixel
     // b - 1 as the mean over [F(b - 1), F(b)] (either order; a point where the interval vanishes)
-    let k = 0, o = 0, s = 0, x0 = 0, a0 = 0, a1 = 0, a2 = 0, a3 = 0;
+    let k = 0, o = 0, s = 0, s1 = 0, s2 = 0, known = 0, m2 = 2 * Math.abs(lc[2]!) + 6 * Math.abs(lc[3]!), x0 = 0, a0 = 0, a1 = 0, a2 = 0, a3 = 0;
     let d0 = lc[0]!, d1 = lc[1]!, d2 = lc[2]!, d3 = lc[3]!, e0 = lc[4]!, e1 = lc[5]!, e2 = lc[6]!, e3 = lc[7]!;
-    const last = base + (n - 1) * pixelStride, pn = 4 * n;
+    const last = base + (n - 1) * pixelStride;
+    let q = 0, i0 = 0, i1 = 0, i2 = 0, i3 = 0;
     for (let b = 0; b <= n; b++) {
       if (k < C - 2 && xd[k + 1]! <= b) {
         do k++; while (k < C - 2 && xd[k + 1]! <= b);
         o = 8 * k; s = 0;
         d0 = lc[o]!; d1 = lc[o + 1]!; d2 = lc[o + 2]!; d3 = lc[o + 3]!;
         e0 = lc[o + 4]!; e1 = lc[o + 5]!; e2 = lc[o + 6]!; e3 = lc[o + 7]!;
+        m2 = 2 * Math.abs(d2) + 6 * Math.abs(d3); known = 0;
       }
-      // solve d(s) = b on [0, 1]
+      // solve d(s) = b on [0, 1]. The start: s(b) extrapolated from this segment's last three
+      // boundaries (quadratic; fewer at a segment's start, the chord's guess for the first),
+      // then Newton in a bracket. A Newton step from residual f leaves about M2 f^2 / (2 d'^2),
+      // M2 = 2|d2| + 6|d3| bounding d'' on the segment: below the tolerance it is taken unchecked.
       const g0 = d0 - b, g1 = g0 + d1 + d2 + d3;
-      if (g0 >= 0) s = 0;
-      else if (g1 <= 0) s = 1;
+      if (g0 >= 0) { s = 0; known = 0; }
+      else if (g1 <= 0) { s = 1; known = 0; }
       else {
+        const s0 = s;
+        s = known >= 3 ? 3 * (s - s1) + s2 : known === 2 ? 2 * s - s1 : -g0 / (g1 - g0);
+        if (!(s > 0 && s < 1)) s = -g0 / (g1 - g0);
         let lo = 0, hi = 1;
         for (let it = 0; it < 60; it++) {
           const f = g0 + s * (d1 + s * (d2 + s * d3));
-          if (f < 1e-11 && f > -1e-11) break;          // 1e-11 of a pixel: far below a Float32 value's step
+          if (f < 1e-9 && f > -1e-9) break;          // 1e-9 of a pixel: far below a Float32 value's step
           if (f < 0) lo = s; else hi = s;
-          let next = s - f / (d1 + s * (2 * d2 + 3 * s * d3));
+          const inv = 1 / (d1 + s * (2 * d2 + 3 * s * d3));
+          let next = s - f * inv;
           if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+          else if (m2 * f * f * inv * inv < 2e-9) { s = next; break; }
           const step = next - s;
           s = next;
           if ((step < 1e-14 && step > -1e-14) || hi - lo < 1e-14) break;
         }
+        s2 = s1; s1 = s0; known++;
       }
       const x = e0 + s * (e1 + s * (e2 + s * e3));
+      // the integral of the input step function from 0 to x: whole pixels [0, q) summed in i0..i3
+      // (the cursor q walks to x's pixel, either way), then the part of pixel q below x
       let c0: number, c1: number, c2: number, c3: number;
       if (x <= 0) {
         c0 = x * src[base]!; c1 = x * src[base + 1]!; c2 = x * src[base + 2]!; c3 = x * src[base + 3]!;
-      } else if (x >= n) {
-        const e = x - n;
-        c0 = P[pn]! + e * src[last]!; c1 = P[pn + 1]! + e * src[last + 1]!; c2 = P[pn + 2]! + e * src[last + 2]!; c3 = P[pn + 3]! + e * src[last + 3]!;
       } else {
-        // 0 < x < n here, so x | 0 is its floor
-        const q = x | 0, f = x - q, pk = base + q * pixelStride, pq = 4 * q;
-        c0 = P[pq]! + f * src[pk]!; c1 = P[pq + 1]! + f * src[pk + 1]!; c2 = P[pq + 2]! + f * src[pk + 2]!; c3 = P[pq + 3]! + f * src[pk + 3]!;
+        const to = x < n ? x | 0 : n;                 // 0 < x < n: x | 0 is its floor
+        while (q < to) { const pk = base + q * pixelStride; i0 += src[pk]!; i1 += src[pk + 1]!; i2 += src[pk + 2]!; i3 += src[pk + 3]!; q++; }
+        while (q > to) { q--; const pk = base + q * pixelStride; i0 -= src[pk]!; i1 -= src[pk + 1]!; i2 -= src[pk + 2]!; i3 -= src[pk + 3]!; }
+        const pk = to < n ? base + to * pixelStride : last, f = x - to;
+        c0 = i0 + f * src[pk]!; c1 = i1 + f * src[pk + 1]!; c2 = i2 + f * src[pk + 2]!; c3 = i3 + f * src[pk + 3]!;
       }
       if (b > 0) {
         const w = x - x0, d = base + (b - 1) * pixelStride;
