@@ -5,7 +5,7 @@
  * formula written naively (the paper's pseudocode per pixel: { x, y } objects, Math.pow for
  * every weight, two separate warps, then the dissolve); a 20-line warpImageByFeatures beside
  * the naive warp alone; and Smythe's two-pass mesh warp of a 512 x 512 image with a 10 x 10
- * grid. The images are made here (a gradient with discs, a checkerboard with a ring). The
+ * grid beside the two passes written naively (bench/meshNaive.ts). The images are made here (a gradient with discs, a checkerboard with a ring). The
  * engine and the naive side must give the same pixels first, or the run fails; goals are
  * reported, never asserted.
  */
@@ -13,6 +13,7 @@ import {
   morphImages, uniformMeshGrid, warpImageByFeatures, warpImageByMesh, type FeatureLine, type Image2D,
 } from '../src/engine/index';
 import { compareMany, met, mulberry32, printGrid, sci, times } from './harness';
+import { naiveMeshWarp } from './meshNaive';
 
 const SIZE = 512;
 const MORPH_GOAL_MS = 80;
@@ -138,11 +139,16 @@ export function morphBench(): void {
   let meshIdentity = 0;
   warpImageByMesh(imageA, from, from, [cols, rows], out);
   for (let k = 0; k < out.data.length; k++) meshIdentity = Math.max(meshIdentity, Math.abs(out.data[k]! - imageA.data[k]!));
-  const ok = morphAgree <= AGREEMENT && warpAgree <= AGREEMENT && meshIdentity <= 1e-6;
+  const meshNaive = naiveMeshWarp(imageA, from, to, cols, rows).data;
+  let meshAgree = 0;
+  warpImageByMesh(imageA, from, to, [cols, rows], out);
+  for (let k = 0; k < out.data.length; k++) meshAgree = Math.max(meshAgree, Math.abs(out.data[k]! - meshNaive[k]!));
+  const ok = morphAgree <= AGREEMENT && warpAgree <= AGREEMENT && meshIdentity <= 1e-6 && meshAgree <= AGREEMENT;
   printGrid('18. Same results (correctness; a NO fails the run)', ['measure', 'value', 'goal', 'met?'], [
     ['morphImages (features, t = 0.4) vs the naive morph: max |difference|', sci(morphAgree), `<= ${sci(AGREEMENT)}`, met(morphAgree <= AGREEMENT)],
     ['warpImageByFeatures (20 lines) vs the naive warp: max |difference|', sci(warpAgree), `<= ${sci(AGREEMENT)}`, met(warpAgree <= AGREEMENT)],
     ['warpImageByMesh with equal 10 x 10 grids vs the image: max |difference|', sci(meshIdentity), '<= 1e-6', met(meshIdentity <= 1e-6)],
+    ['warpImageByMesh (10 x 10, moved grids) vs the naive two passes: max |difference|', sci(meshAgree), `<= ${sci(AGREEMENT)}`, met(meshAgree <= AGREEMENT)],
   ], ['lines: seeded, 30..110 pixels long, the partners moved up to 15 pixels; a = 2, b = 1.5, p = 0.5.']);
   if (!ok) {
     console.error('\nFAIL (section 18): the engine and the naive formula do not give the same pixels, so no comparison would be fair.');
@@ -170,14 +176,18 @@ export function morphBench(): void {
     'median of interleaved rounds of process CPU time after warm-up (bench/harness.ts).',
     'naive: the paper\'s per-pixel pseudocode with { x, y } objects, Math.pow twice a weight, a new image a warp, two warps then the dissolve.',
   ]);
-  const [tMesh, tMeshMorph] = compareMany([
+  const [tMesh, tNaiveMesh, tMeshMorph] = compareMany([
     { ops: 1, run: () => warpImageByMesh(imageA, from, to, [cols, rows], out).data[0]! },
+    { ops: 1, run: () => naiveMeshWarp(imageA, from, to, cols, rows).data[0]! },
     { ops: 1, run: () => morphImages(imageA, imageB, { kind: 'mesh', grid: [cols, rows], gridA: from, gridB: to }, 0.4, out).data[0]! },
   ], TIMING).map((x) => x / 1e6);
-  printGrid('20. Two-pass mesh warp, 512 x 512, 10 x 10 grid (ms)', ['measure', 'inbetween', 'goal', 'met?'], [
-    ['warpImageByMesh (x pass, y pass, area resampling)', ms(tMesh!), `<= ${MESH_GOAL_MS} ms`, met(tMesh! <= MESH_GOAL_MS)],
-    ['morphImages, mesh (two warps + the dissolve)', ms(tMeshMorph!), 'info', '-'],
-  ], ['grids: uniform 10 x 10 with interior points moved up to 0.3 of a cell (seeded).']);
+  printGrid('20. Two-pass mesh warp, 512 x 512, 10 x 10 grid (ms)', ['measure', 'inbetween', 'naive', 'naive/ours', 'goal', 'met?'], [
+    ['warpImageByMesh (x pass, y pass, area resampling)', ms(tMesh!), ms(tNaiveMesh!), times(tNaiveMesh! / tMesh!), `<= ${MESH_GOAL_MS} ms`, met(tMesh! <= MESH_GOAL_MS)],
+    ['morphImages, mesh (two warps + the dissolve)', ms(tMeshMorph!), '-', '-', 'info', '-'],
+  ], [
+    'grids: uniform 10 x 10 with interior points moved up to 0.3 of a cell (seeded).',
+    'naive (bench/meshNaive.ts): closures over { x, y } points, bisection for every crossing and pixel boundary, prefix sums a line and channel.',
+  ]);
 }
 
 // npx tsx bench/morph.ts runs this section alone
