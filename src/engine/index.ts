@@ -150,10 +150,10 @@ export type { AxialOptions } from './shape/axial';
 // mesh warp, Beier and Neely's feature lines, and the morph of two images
 export { createImage, requireImage, requireOutImage, sampleBilinear, MAX_IMAGE_SIDE } from './image';
 export type { Image2D } from './image';
-export { featureSourcePoint, warpImageByFeatures, requireFeatureLines, requireFeatureOptions } from './morph/features';
+export { featureSourcePoint, warpImageByFeatures, requireFeatureLines, requireFeatureOptions, packSourceLines, packTargetLines } from './morph/features';
 export type { FeatureLine, FeatureOptions } from './morph/features';
 export { warpImageByMesh, requireMeshGrid, requireGridSize, uniformMeshGrid } from './morph/mesh';
 export { morphImages, interpolateGrid, interpolateLines } from './morph/morph';
-export type { MorphSetup, MeshMorphSetup, FeatureMorphSetup } from './morph/morph';
+export type { MorphSetup, MeshMorphSetup, FeatureMorphSetup, MorphOptions } from './morph/morph';
 export { gridAtTime } from './morph/sequence';
 export type { KeyedGrid } from './morph/sequence';

@@ -58,17 +58,28 @@ export function interpolateLines(a: ReadonlyArray<FeatureLine>, b: ReadonlyArray
 
 let dissolveScratch = new Float32Array(0);
 
+/** morphImages' options: `dissolve`, the cross-dissolve's weight of b, in [0, 1]; default t. */
+export interface MorphOptions {
+  dissolve?: number;
+}
+
 /**
  * The in-between of images `a` and `b` (the same size) at t in [0, 1], written to `out` (the
- * same size; for feature lines neither input, for meshes either may be `out`).
+ * same size; for feature lines neither input, for meshes either may be `out`). The features
+ * are interpolated to t and the dissolve is (1 - d) A' + d B' with d = options.dissolve ?? t
+ * (an animator's dissolve curve eases d apart from the warp's t).
  */
-export function morphImages(a: Image2D, b: Image2D, setup: MorphSetup, t: number, out: Image2D): Image2D {
+export function morphImages(a: Image2D, b: Image2D, setup: MorphSetup, t: number, out: Image2D, options: MorphOptions = {}): Image2D {
   requireImage(a, 'a');
   requireImage(b, 'b');
   const { width: W, height: H } = a;
   if (b.width !== W || b.height !== H) throw new InvalidInputError('b', `must be the size of a (${W} x ${H}), got ${b.width} x ${b.height}`);
   if (typeof t !== 'number' || !(t >= 0 && t <= 1)) {
     throw new InvalidInputError('t', `must lie in [0, 1], got ${String(t)}`, Number.isNaN(t) ? 'not-finite' : 'out-of-range', { min: 0, max: 1, value: String(t) });
+  }
+  const d = options.dissolve ?? t;
+  if (typeof d !== 'number' || !(d >= 0 && d <= 1)) {
+    throw new InvalidInputError('dissolve', `must lie in [0, 1], got ${String(d)}`, Number.isNaN(d) ? 'not-finite' : 'out-of-range', { min: 0, max: 1, value: String(d) });
   }
   requireOutImage(out, W, H);
   if (!setup || typeof setup !== 'object') throw new InvalidInputError('setup', "must be { kind: 'mesh', ... } or { kind: 'features', ... }");
@@ -84,8 +95,8 @@ export function morphImages(a: Image2D, b: Image2D, setup: MorphSetup, t: number
   } else {
     throw new InvalidInputError('setup.kind', `must be 'mesh' or 'features', got ${String((setup as { kind: unknown }).kind)}`);
   }
-  if (t === 0) { out.data.set(a.data); return out; }
-  if (t === 1) { out.data.set(b.data); return out; }
+  if (t === 0 && d === 0) { out.data.set(a.data); return out; }
+  if (t === 1 && d === 1) { out.data.set(b.data); return out; }
 
   if (setup.kind === 'features') {
     const mid = interpolateLines(setup.linesA, setup.linesB, t);
@@ -93,7 +104,7 @@ export function morphImages(a: Image2D, b: Image2D, setup: MorphSetup, t: number
     const pick = <T>(xs: ReadonlyArray<T>) => xs.filter((_, i) => keep[i]);
     const target = pick(mid);
     return warpFeaturesInto(a, packSourceLines(pick(setup.linesA)), b, packSourceLines(pick(setup.linesB)),
-      packTargetLines(target, setup.p), target.length, setup.a, setup.b, t, out);
+      packTargetLines(target, setup.p), target.length, setup.a, setup.b, d, out);
   }
 
   const [cols, rows] = setup.grid;
@@ -103,7 +114,7 @@ export function morphImages(a: Image2D, b: Image2D, setup: MorphSetup, t: number
   // B first: out may be b, and A's warp (which may be in place) must not overwrite b before it is read
   warpMeshRaw(b, setup.gridB, mid, cols, rows, warpedB);
   warpMeshRaw(a, setup.gridA, mid, cols, rows, out);
-  const d = out.data, e = warpedB.data, s = 1 - t;
-  for (let k = 0; k < d.length; k++) d[k] = s * d[k]! + t * e[k]!;
+  const o = out.data, e = warpedB.data, s = 1 - d;
+  for (let k = 0; k < o.length; k++) o[k] = s * o[k]! + d * e[k]!;
   return out;
 }

@@ -103,5 +103,19 @@ describe('morph/morph', () => {
       expectInvalidInput(() => morphImages(A, B, { kind: 'mesh', grid: [2, 2], gridA: uniformMeshGrid([2, 2], W + 1, H), gridB: g }, 0.5, blank(W, H)), 'gridA');
       expectInvalidInput(() => morphImages(A, B, { kind: 'warp' } as unknown as MorphSetup, 0.5, blank(W, H)), 'setup.kind');
     });
+
+    it('takes the dissolve apart from t: dissolve 0 is A warped to the in-between, 1 is B warped, for lines and meshes', () => {
+      // at t = 1/2 A's features move 5 right and B's 5 left: either warp alone is the disc at x = 15
+      const mid = paint(W, H, disc(15, 12, 5));
+      for (const dissolve of [0, 1, 0.3]) expect(maxPixelDifference(morphImages(A, B, features, 0.5, blank(W, H), { dissolve }), mid)).toBeLessThan(1e-6);
+      // t = 0 with dissolve 1: B warped onto A's lines is A's disc
+      expect(maxPixelDifference(morphImages(A, B, features, 0, blank(W, H), { dissolve: 1 }), A)).toBeLessThan(1e-6);
+      const g = uniformMeshGrid([2, 2], W, H);
+      const plain = morphImages(A, B, { kind: 'mesh', grid: [2, 2], gridA: g, gridB: g }, 0.5, blank(W, H), { dissolve: 0.25 });
+      // equal grids: a plain dissolve, 3/4 A + 1/4 B at the middle of A's disc
+      expect(plain.data[4 * (12 * W + 10)]!).toBeCloseTo(0.75, 6);
+      expectInvalidInput(() => morphImages(A, B, features, 0.5, blank(W, H), { dissolve: 1.5 }), 'dissolve');
+      expectInvalidInput(() => morphImages(A, B, features, 0.5, blank(W, H), { dissolve: Number.NaN }), 'dissolve');
+    });
   });
 });
