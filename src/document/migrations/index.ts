@@ -4,6 +4,7 @@ import { v2ToV3 } from './v2ToV3';
 import { v3ToV4 } from './v3ToV4';
 import { v4ToV5 } from './v4ToV5';
 import { v5ToV6 } from './v5ToV6';
+import { v6ToV7 } from './v6ToV7';
 
 export { V3_IDS } from './v3ToV4';
 
@@ -18,6 +19,7 @@ const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<st
   3: v3ToV4,
   4: v4ToV5,
   5: v5ToV6,
+  6: v6ToV7,
 };
 
 export class MigrationError extends Error {

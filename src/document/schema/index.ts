@@ -9,5 +9,6 @@ export * from './deformer';
 export * from './track';
 export * from './stroke';
 export * from './shape';
+export * from './morph';
 export * from './fields';
 export * from './project';

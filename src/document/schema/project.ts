@@ -2,6 +2,7 @@ import { z } from 'zod';
 import { cameraSchema } from './camera';
 import { deformerSchema } from './deformer';
 import { meshSchema } from './mesh';
+import { morphSchema } from './morph';
 import { finite, idSchema, recordsOf } from './common';
 import { objectSchema } from './object';
 import { pathSchema } from './path';
@@ -11,11 +12,11 @@ import { trackSchema } from './track';
 import { fieldValue } from './fields';
 
 /** The version this editor writes. Older files are migrated on load (see migrations/). */
-export const PROJECT_VERSION = 6;
+export const PROJECT_VERSION = 7;
 
 /**
- * A family whose records have not landed yet (lattices, morphs): an empty
- * collection now, so files written today already have the place where they will go.
+ * A family whose records have not landed yet (lattices): an empty collection now, so files
+ * written today already have the place where they will go.
  */
 const reserved = z.record(idSchema, z.never());
 
@@ -37,7 +38,8 @@ export const projectSchema = z.object({
   /** 2D shapes keyed as outlines (curve-to-curve keys). */
   shapes: recordsOf(shapeSchema),
   lattices: reserved,
-  morphs: reserved,
+  /** Image morphs: two pictures, a mesh or feature lines, t (issue 13). */
+  morphs: recordsOf(morphSchema),
 }).superRefine((project, ctx) => {
   for (const object of Object.values(project.objects)) {
     if (object.pathId !== null && !project.paths[object.pathId]) {
