@@ -15,3 +15,4 @@ export * from './deformSample';
 export * from './meshes/obj';
 export * from './pathToolsSample';
 export * from './shapeSample';
+export * from './morphSample';

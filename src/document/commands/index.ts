@@ -14,3 +14,4 @@ export * from './graph';
 export * from './surface';
 export * from './shape';
 export * from './lanes';
+export * from './morph';

@@ -16,3 +16,4 @@ export * from './surface';
 export * from './shape';
 export { animatesRecords, projectAt } from './projectAt';
 export { cameraMoveOf, type CameraMove } from './cameraMove';
+export * from './morph';
