@@ -20,7 +20,7 @@ const ALLOWED_LAYERS: Record<Layer, readonly Layer[]> = {
 const ALLOWED_PACKAGES: Record<Layer, readonly string[]> = {
   engine: ['gl-matrix'],
   document: ['zod'],
-  preview: ['three'],
+  preview: ['three', 'fflate', 'webm-muxer'],
   ui: ['react', 'react-dom'],
   widget: ['react', 'react-dom'],
   app: ['react', 'react-dom'],
