@@ -1,5 +1,5 @@
-import { eggSplatProject, evaluateShape, sampleMesh, terrainHeight, TERRAIN_HALF_M } from '../document/index';
-import { createCurve, createFfd, downhillPath, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
+import { eggSplatProject, evaluateShape, sampleMesh, SAMPLE_LINES, terrainHeight, TERRAIN_HALF_M } from '../document/index';
+import { createCurve, createFfd, downhillPath, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, interpolateLines, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
 import { GALLERY, type GalleryCard } from './routes';
 
 const W = 220, H = 120;
@@ -155,6 +155,22 @@ function Picture({ kind }: { kind: GalleryCard['picture'] }) {
         <svg width={W} height={H} aria-hidden="true">
           <line x1={10} x2={210} y1={108} y2={108} className="pic-ghost" />
           {frames.map((p, i) => <path key={i} d={d(toCard(p))} className={i === 10 ? 'pic-curve' : 'pic-ghost'} />)}
+        </svg>
+      );
+    }
+    case 'morph': {
+      // the fox-into-owl sample's feature lines at t = 0, 1/2 and 1 (the engine's interpolateLines), three faces in a row
+      const toLine = (s: readonly (readonly number[])[]) => ({ p: [s[0]![0]!, s[0]![1]!] as const, q: [s[1]![0]!, s[1]![1]!] as const });
+      const a = SAMPLE_LINES.map((l) => toLine(l.a)), b = SAMPLE_LINES.map((l) => toLine(l.b));
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          {[0, 0.5, 1].map((t, n) => (
+            <g key={t} transform={`translate(${8 + 70 * n} 8) scale(0.2)`}>
+              <rect x={0} y={0} width={512} height={512} rx={40} className="pic-ghost" style={{ strokeWidth: 6 }} />
+              <path d={interpolateLines(a, b, t).map((l) => `M${l.p[0].toFixed(0)},${l.p[1].toFixed(0)}L${l.q[0].toFixed(0)},${l.q[1].toFixed(0)}`).join('')}
+                className="pic-curve" style={{ strokeWidth: 14, opacity: n === 1 ? 1 : 0.5 }} />
+            </g>
+          ))}
         </svg>
       );
     }

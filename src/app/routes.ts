@@ -29,7 +29,7 @@ export interface GalleryCard {
   /** The route it opens. */
   readonly href: string;
   /** Which picture to draw (drawn in code from the engine: see Gallery.tsx). */
-  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd' | 'shapes' | 'surface';
+  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd' | 'shapes' | 'surface' | 'morph';
 }
 
 export const GALLERY: readonly GalleryCard[] = [
@@ -51,4 +51,6 @@ export const GALLERY: readonly GalleryCard[] = [
     sentence: 'Click two vertices for the path across a terrain or a sphere, or drop a ball and watch it roll downhill; then fly the plane along it, riding the surface.' },
   { id: 'timeline', title: 'Shape keys and tracks', picture: 'shapes', href: '#/timeline',
     sentence: 'Outlines drawn at key times, any number of points each, in-between by arc length (an egg splats); every keyed number in a dope sheet and a graph editor.' },
+  { id: 'morph', title: 'Image morphing', picture: 'morph', href: '#/morph',
+    sentence: 'A fox becomes an owl: pairs of feature lines (Beier and Neely) or a grid over both pictures (Smythe\'s two passes), t keyed over time, on the GPU while you drag; export PNG frames or a WebM.' },
 ];

@@ -1,4 +1,4 @@
-import { deformSampleProject, eggSplatProject, ffdSampleProject, meshProject, pathToolsSampleProject, sampleProject } from '../document/index';
+import { deformSampleProject, eggSplatProject, emptyMorphProject, ffdSampleProject, meshProject, morphSampleProject, pathToolsSampleProject, sampleProject } from '../document/index';
 import type { Workspace } from './shell/workspace';
 
 /**
@@ -45,6 +45,15 @@ export const WORKSPACES = {
     families: ['shapes', 'tracks'],
     sampleProject: eggSplatProject,
     emptyProject: () => ({ ...eggSplatProject(), name: 'Untitled', shapes: {} }),
+    defaultTab: 'dopesheet',
+  },
+  morph: {
+    id: 'morph',
+    label: 'Image morphing: mesh warp and feature lines',
+    // the morph's t keyed over time: the dope sheet and the graph editor show its track
+    families: ['morph', 'tracks'],
+    sampleProject: morphSampleProject,
+    emptyProject: emptyMorphProject,
     defaultTab: 'dopesheet',
   },
 } as const satisfies Record<string, Workspace>;
