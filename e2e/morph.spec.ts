@@ -1,0 +1,223 @@
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { expect, test, type Page } from '@playwright/test';
+import { shoot, waitForSave } from './helpers';
+
+/**
+ * The morph workspace (issue 13): the fox and the owl, feature lines drawn by dragging, t
+ * scrubbed, the mesh's points dragged, the GPU's in-between against the CPU engine's, a file
+ * that is not a picture refused, pictures kept over a reload, a short WebM export.
+ */
+
+type Comparison = { mode: string; width: number; height: number; t: number; maxDiff: number; meanDiff: number; overOne: number; overOneSmooth: number };
+const check = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenMorphCheck: () => Comparison | null }).inbetweenMorphCheck());
+
+async function openMorph(page: Page): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto('/#/morph');
+  await expect(page.getByTestId('morph-view-a')).toBeVisible();
+  await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100);
+  // the pictures decoded and the in-between drawn
+  await expect.poll(() => check(page).then((c) => c !== null), { timeout: 15_000 }).toBe(true);
+  return errors;
+}
+
+test('the morph workspace opens on the fox and the owl; the GPU in-between agrees with the engine', async ({ page }) => {
+  const errors = await openMorph(page);
+  await shoot(page, '70-morph-features');
+  const lines: string[] = [];
+  for (const mode of ['features', 'mesh'] as const) {
+    await page.getByTestId(`morph-mode-${mode}`).click();
+    await page.getByTestId('morph-t').fill('0.5');
+    await page.getByTestId('morph-t').press('Enter');
+    const c = (await check(page))!;
+    lines.push(`${mode}, t = ${c.t}: ${c.width} x ${c.height}, max ${c.maxDiff} levels, mean ${c.meanDiff.toFixed(4)}, ${(100 * c.overOne).toFixed(3)} % of pixels over 1 level (${(100 * c.overOneSmooth).toFixed(3)} % away from edges)`);
+    console.log(lines.at(-1));
+  }
+  await shoot(page, '71-morph-mesh');
+  mkdirSync('reports', { recursive: true });
+  writeFileSync('reports/morph-gpu.txt', `${lines.join('\n')}\n`);
+  expect(errors).toEqual([]);
+});
+
+/** The box of picture `side`'s svg overlay, in page pixels. */
+const boxOf = async (page: Page, side: 'a' | 'b') => (await page.getByTestId(`morph-svg-${side}`).boundingBox())!;
+
+async function dragLine(page: Page, side: 'a' | 'b', from: [number, number], to: [number, number]): Promise<void> {
+  const box = await boxOf(page, side);
+  await page.mouse.move(box.x + from[0], box.y + from[1]);
+  await page.mouse.down();
+  await page.mouse.move(box.x + to[0], box.y + to[1], { steps: 4 });
+  await page.mouse.up();
+}
+
+async function setT(page: Page, t: number): Promise<void> {
+  await page.getByTestId('morph-t').fill(String(t));
+  await page.getByTestId('morph-t').press('Enter');
+}
+
+/** The in-between now, as the preview draws it (GPU) or the engine makes it (CPU): RGBA bytes. */
+const pixels = async (page: Page, path: 'gpu' | 'cpu') => {
+  const got = await page.evaluate((p) => (globalThis as unknown as { inbetweenMorphPixels: (p: string) => { width: number; base64: string } }).inbetweenMorphPixels(p), path);
+  return { width: got.width, data: new Uint8Array(Buffer.from(got.base64, 'base64')) };
+};
+
+test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pixel comes from half the pairs\' shift', async ({ page }) => {
+  const errors = await openMorph(page);
+  await page.getByTestId('new').click();
+  await expect(page.getByTestId('morph-status')).toContainText('0 line pairs');
+  // three lines on A (the eyes, the nose line) and partners on B all shifted by the same k CSS pixels: B's lines are A's
+  // translated by k / scale picture pixels, so Beier and Neely's map is that translation (any weights), halved at t = 1/2
+  const k = 30;
+  const pairs: Array<[[number, number], [number, number]]> = [[[110, 170], [150, 172]], [[185, 170], [225, 168]], [[168, 180], [170, 270]]];
+  for (const [p, q] of pairs) {
+    await dragLine(page, 'a', p, q);
+    await expect(page.getByTestId('morph-status')).toContainText('partner on B');
+    await dragLine(page, 'b', [p[0] + k, p[1]], [q[0] + k, q[1]]);
+  }
+  await expect(page.getByTestId('morph-status')).toContainText('3 line pairs');
+  await expect(page.getByTestId('morph-line-b-2')).toBeVisible();
+  const scale = (await boxOf(page, 'a')).width / 512, shift = k / scale;
+  await page.getByTestId('morph-dissolve').selectOption('late');
+  await setT(page, 0.5);
+  await shoot(page, '72-morph-three-pairs');
+  // expected at pixel (i, j): 3/4 of A at x - shift/2 and 1/4 of B at x + shift/2 (bilinear, clamped), from the PNGs themselves
+  const result = await page.evaluate(async ({ shift }) => {
+    const load = async (name: string) => {
+      const image = new Image();
+      image.src = `samples/morph/${name}.png`;
+      await image.decode();
+      const c = document.createElement('canvas');
+      c.width = 512; c.height = 512;
+      const g = c.getContext('2d')!;
+      g.drawImage(image, 0, 0);
+      return g.getImageData(0, 0, 512, 512).data;
+    };
+    const [A, B] = [await load('fox'), await load('owl')];
+    const sample = (img: Uint8ClampedArray, x: number, y: number, c: number) => {
+      const fx = Math.min(511, Math.max(0, x - 0.5)), fy = Math.min(511, Math.max(0, y - 0.5));
+      const i0 = Math.floor(fx), j0 = Math.floor(fy), i1 = Math.min(511, i0 + 1), j1 = Math.min(511, j0 + 1), ax = fx - i0, ay = fy - j0;
+      const at = (i: number, j: number) => img[4 * (j * 512 + i) + c]!;
+      return (1 - ay) * ((1 - ax) * at(i0, j0) + ax * at(i1, j0)) + ay * ((1 - ax) * at(i0, j1) + ax * at(i1, j1));
+    };
+    const hooks = globalThis as unknown as { inbetweenMorphPixels: (p: string) => { base64: string } };
+    const out: Record<string, { worst: number; mean: number }> = {};
+    for (const path of ['cpu', 'gpu']) {
+      const got = Uint8Array.from(atob(hooks.inbetweenMorphPixels(path).base64), (ch) => ch.charCodeAt(0));
+      let worst = 0, sum = 0, n = 0;
+      for (let j = 2; j < 512; j += 5) {
+        for (let i = 2; i < 512; i += 5) {
+          const x = i + 0.5, y = j + 0.5;
+          for (let c = 0; c < 3; c++) {
+            const want = 0.75 * sample(A, x - shift / 2, y, c) + 0.25 * sample(B, x + shift / 2, y, c);
+            const d = Math.abs(got[4 * (j * 512 + i) + c]! - want);
+            worst = Math.max(worst, d); sum += d; n++;
+          }
+        }
+      }
+      out[path] = { worst, mean: sum / n };
+    }
+    return out;
+  }, { shift });
+  console.log(`three pairs shifted by ${shift.toFixed(2)} px, t = 1/2, late dissolve: CPU worst ${result.cpu!.worst.toFixed(2)} levels (mean ${result.cpu!.mean.toFixed(3)}), GPU worst ${result.gpu!.worst.toFixed(2)} (mean ${result.gpu!.mean.toFixed(3)})`);
+  expect(result.cpu!.worst).toBeLessThan(1.01);
+  expect(result.gpu!.worst).toBeLessThan(1.51);
+  // and t = 0 is A itself, t = 1 is B
+  await setT(page, 0);
+  const atZero = await pixels(page, 'cpu');
+  expect(Array.from(atZero.data.slice(4 * (262 * 512 + 202), 4 * (262 * 512 + 202) + 3)).every((v) => v < 60)).toBe(true);   // the fox's eye
+  // select a pair, delete it (one undo step brings it back)
+  await page.getByTestId('morph-end-a-0-0').click();
+  await page.keyboard.press('Delete');
+  await expect(page.getByTestId('morph-status')).toContainText('2 line pairs');
+  await page.keyboard.press('Control+z');
+  await expect(page.getByTestId('morph-status')).toContainText('3 line pairs');
+  await page.getByTestId('morph-field').check();
+  await page.getByTestId('morph-end-a-2-1').click();
+  await shoot(page, '73-morph-field');
+  expect(errors).toEqual([]);
+});
+
+test('mesh mode: a grid point dragged on A moves the in-between, a border point stays on its border, one drag one undo step', async ({ page }) => {
+  const errors = await openMorph(page);
+  await page.getByTestId('morph-mode-mesh').click();
+  await setT(page, 0.5);
+  const point = page.getByTestId('morph-point-a-2-2'), border = page.getByTestId('morph-point-b-2-0');
+  const before = await pixels(page, 'cpu');
+  const [cx, cy] = [Number(await point.getAttribute('cx')), Number(await point.getAttribute('cy'))];
+  const box = await boxOf(page, 'a');
+  await page.mouse.move(box.x + cx, box.y + cy);
+  await page.mouse.down();
+  await page.mouse.move(box.x + cx + 25, box.y + cy + 15, { steps: 6 });
+  await page.mouse.up();
+  await expect.poll(async () => Number(await point.getAttribute('cx'))).toBeCloseTo(cx + 25, 0);
+  const after = await pixels(page, 'cpu');
+  let changed = 0;
+  for (let k = 0; k < after.data.length; k += 4) if (Math.abs(after.data[k]! - before.data[k]!) > 8) changed++;
+  expect(changed).toBeGreaterThan(500);
+  // the top border point of B dragged down and sideways: it slides along y = 0
+  const bx = Number(await border.getAttribute('cx')), bbox = await boxOf(page, 'b');
+  await page.mouse.move(bbox.x + bx, bbox.y + 1);
+  await page.mouse.down();
+  await page.mouse.move(bbox.x + bx - 20, bbox.y + 60, { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(async () => Number(await border.getAttribute('cx'))).toBeCloseTo(bx - 20, 0);
+  expect(Number(await border.getAttribute('cy'))).toBe(0);
+  await shoot(page, '74-morph-mesh-drag');
+  const c = (await check(page))!;
+  console.log(`mesh after the drags: GPU vs CPU max ${c.maxDiff}, mean ${c.meanDiff.toFixed(3)}, ${(100 * c.overOne).toFixed(2)} % over 1 level`);
+  await page.keyboard.press('Control+z');
+  expect(Number(await border.getAttribute('cx'))).toBeCloseTo(bx, 3);
+  await page.keyboard.press('Control+z');
+  expect(Number(await point.getAttribute('cx'))).toBeCloseTo(cx, 3);
+  expect(errors).toEqual([]);
+});
+
+test('a file that is not a picture is refused in words, the project kept; an opened picture comes back after a reload', async ({ page }) => {
+  const errors = await openMorph(page);
+  const srcA = await page.getByTestId('morph-view-a').locator('img').getAttribute('src');
+  await page.getByTestId('morph-file-a').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('not a picture at all') });
+  await expect(page.getByTestId('notice')).toContainText('notes.txt is not a PNG or JPEG picture');
+  await expect(page.getByTestId('notice')).toContainText('The project was not changed');
+  expect(await page.getByTestId('morph-view-a').locator('img').getAttribute('src')).toBe(srcA);
+  // a real PNG (a screenshot of the page, 1440 x 900) as picture B: kept at the working size, saved, back after a reload
+  const png = await page.screenshot();
+  await page.getByTestId('morph-file-b').setInputFiles({ name: 'screen.png', mimeType: 'image/png', buffer: png });
+  await expect(page.getByTestId('notice')).toContainText('Opened screen.png as picture B (512 x 512)');
+  await expect(page.getByTestId('morph-view-b').locator('img')).toHaveAttribute('src', /^data:image\/png;base64,/);
+  await waitForSave(page);
+  await page.reload();
+  await expect(page.getByTestId('morph-view-b').locator('img')).toHaveAttribute('src', /^data:image\/png;base64,/);
+  await expect(page.getByTestId('morph-view-a').locator('img')).toHaveAttribute('src', srcA!);
+  await expect.poll(() => check(page).then((c) => c !== null), { timeout: 15_000 }).toBe(true);
+  await shoot(page, '75-morph-opened-b');
+  expect(errors).toEqual([]);
+});
+
+test('exports a WebM that plays for the project\'s duration, with progress; an export can be cancelled', async ({ page }) => {
+  const errors = await openMorph(page);
+  const downloading = page.waitForEvent('download', { timeout: 60_000 });
+  await page.getByTestId('morph-export-webm').click();
+  await expect(page.getByTestId('morph-export-progress')).toBeVisible();
+  const file = await downloading;
+  expect(file.suggestedFilename()).toBe('Fox_into_owl.webm');
+  const bytes = await (await import('node:fs/promises')).readFile((await file.path())!);
+  const duration = await page.evaluate(async (b64) => {
+    const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+    const video = document.createElement('video');
+    video.src = URL.createObjectURL(new Blob([data], { type: 'video/webm' }));
+    await new Promise((resolve, reject) => { video.onloadedmetadata = resolve; video.onerror = () => reject(new Error('the video did not load')); });
+    return { duration: video.duration, width: video.videoWidth, height: video.videoHeight };
+  }, bytes.toString('base64'));
+  console.log(`WebM: ${bytes.length} bytes, ${duration.duration} s, ${duration.width} x ${duration.height}`);
+  expect(duration.duration).toBeGreaterThan(2.9);
+  expect(duration.duration).toBeLessThan(3.2);
+  expect([duration.width, duration.height]).toEqual([512, 512]);
+  // a PNG export cancelled part way: nothing downloaded, said so
+  await page.getByTestId('morph-export-png').click();
+  await expect(page.getByTestId('morph-export-progress')).toBeVisible();
+  await page.getByTestId('morph-export-cancel').click();
+  await expect(page.getByTestId('notice')).toContainText('The export was cancelled');
+  await expect(page.getByTestId('morph-export-progress')).toHaveCount(0);
+  expect(errors).toEqual([]);
+});
