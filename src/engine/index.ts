@@ -153,6 +153,7 @@ export type { Image2D } from './image';
 export { featureSourcePoint, warpImageByFeatures, requireFeatureLines, requireFeatureOptions, packSourceLines, packTargetLines } from './morph/features';
 export type { FeatureLine, FeatureOptions } from './morph/features';
 export { warpImageByMesh, requireMeshGrid, requireGridSize, uniformMeshGrid } from './morph/mesh';
+export { meshSourcePoints } from './morph/meshMap';
 export { morphImages, interpolateGrid, interpolateLines } from './morph/morph';
 export type { MorphSetup, MeshMorphSetup, FeatureMorphSetup, MorphOptions } from './morph/morph';
 export { gridAtTime } from './morph/sequence';

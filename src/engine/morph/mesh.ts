@@ -81,7 +81,7 @@ export function uniformMeshGrid(grid: [number, number], width: number, height: n
  *   P(s) = 1/2 [1 s s^2 s^3] [[0 2 0 0] [-1 0 1 0] [2 -5 4 -1] [-1 3 -3 1]] [P_k-1 P_k P_k+1 P_k+2]^T
  * with the end points reflected, P_-1 = 2 P_0 - P_1 and P_n+1 = 2 P_n - P_n-1.
  */
-function crCoefficients(v: Float64Array, off: number, stride: number, n: number, k: number, out: Float64Array, o: number): void {
+export function crCoefficients(v: Float64Array, off: number, stride: number, n: number, k: number, out: Float64Array, o: number): void {
   const p1 = v[off + k * stride]!, p2 = v[off + (k + 1) * stride]!;
   const p0 = k > 0 ? v[off + (k - 1) * stride]! : 2 * p1 - p2;
   const p3 = k + 1 < n ? v[off + (k + 2) * stride]! : 2 * p2 - p1;
@@ -91,7 +91,7 @@ function crCoefficients(v: Float64Array, off: number, stride: number, n: number,
   out[o + 3] = 0.5 * (-p0 + 3 * p1 - 3 * p2 + p3);
 }
 
-function cubicAt(c: Float64Array, o: number, s: number): number {
+export function cubicAt(c: Float64Array, o: number, s: number): number {
   return c[o]! + s * (c[o + 1]! + s * (c[o + 2]! + s * c[o + 3]!));
 }
 
@@ -100,7 +100,7 @@ function cubicAt(c: Float64Array, o: number, s: number): number {
  * below it and ends at or above it (clamped to 0 or 1 otherwise): Newton steps kept inside
  * a shrinking bracket, bisection when a step would leave it.
  */
-function solveCubic(c: Float64Array, o: number, target: number): number {
+export function solveCubic(c: Float64Array, o: number, target: number): number {
   const c0 = c[o]! - target, c1 = c[o + 1]!, c2 = c[o + 2]!, c3 = c[o + 3]!;
   const f0 = c0, f1 = c0 + c1 + c2 + c3;
   if (f0 >= 0) return 0;
@@ -248,12 +248,15 @@ export function warpImageByMesh(image: Image2D, from: Float64Array, to: Float64A
   return warpMeshRaw(image, from, to, cols, rows, out);
 }
 
-/** warpImageByMesh without the checks (morph.ts checks once and warps twice). */
-export function warpMeshRaw(image: Image2D, from: Float64Array, to: Float64Array, cols: number, rows: number, out: Image2D): Image2D {
-  const { width: W, height: H } = image, nx = cols + 1;
-  scratch.image = grow(scratch.image, 4 * W * H, (m) => new Float32Array(m));
-  const mid = scratch.image;
-  // pass 1: vertical curves i = 0..cols of rows segments; across = y of from, input = x of from, output = x of to
+/**
+ * The grid curves of the two passes, 12 numbers a segment (three cubics: across the scan lines,
+ * along them in the input, along them in the output; see pass). v: the vertical curves
+ * i = 0..cols of `rows` segments (across = y of from, input = x of from, output = x of to);
+ * h: the horizontal curves j = 0..rows of `cols` segments (across = x of to, the auxiliary
+ * grid's and to's; input = y of from, the auxiliary grid's; output = y of to).
+ */
+export function passCurves(from: Float64Array, to: Float64Array, cols: number, rows: number): { v: Float64Array; h: Float64Array } {
+  const nx = cols + 1;
   const v = new Float64Array(12 * nx * rows);
   for (let i = 0; i <= cols; i++) {
     for (let j = 0; j < rows; j++) {
@@ -263,9 +266,6 @@ export function warpMeshRaw(image: Image2D, from: Float64Array, to: Float64Array
       crCoefficients(to, 2 * i, stride, rows, j, v, o + 8);
     }
   }
-  pass(image.data, mid, H, W, 4, 4 * W, v, nx, rows);
-  // pass 2: horizontal curves j = 0..rows of cols segments; across = x of to (the auxiliary grid's and to's),
-  // input = y of from (the auxiliary grid's), output = y of to
   const h = new Float64Array(12 * (rows + 1) * cols);
   for (let j = 0; j <= rows; j++) {
     for (let i = 0; i < cols; i++) {
@@ -275,6 +275,16 @@ export function warpMeshRaw(image: Image2D, from: Float64Array, to: Float64Array
       crCoefficients(to, off + 1, 2, cols, i, h, o + 8);
     }
   }
+  return { v, h };
+}
+
+/** warpImageByMesh without the checks (morph.ts checks once and warps twice). */
+export function warpMeshRaw(image: Image2D, from: Float64Array, to: Float64Array, cols: number, rows: number, out: Image2D): Image2D {
+  const { width: W, height: H } = image, nx = cols + 1;
+  scratch.image = grow(scratch.image, 4 * W * H, (m) => new Float32Array(m));
+  const mid = scratch.image;
+  const { v, h } = passCurves(from, to, cols, rows);
+  pass(image.data, mid, H, W, 4, 4 * W, v, nx, rows);
   pass(mid, out.data, W, H, 4 * W, 4, h, rows + 1, cols);
   return out;
 }
