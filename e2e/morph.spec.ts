@@ -30,9 +30,14 @@ test('the morph workspace opens on the fox and the owl; the GPU in-between agree
     await page.getByTestId(`morph-mode-${mode}`).click();
     await page.getByTestId('morph-t').fill('0.5');
     await page.getByTestId('morph-t').press('Enter');
+    // the preview takes the change at its next frame
+    await expect.poll(() => check(page).then((c) => `${c?.mode} ${c?.t}`)).toBe(`${mode} 0.5`);
     const c = (await check(page))!;
     lines.push(`${mode}, t = ${c.t}: ${c.width} x ${c.height}, max ${c.maxDiff} levels, mean ${c.meanDiff.toFixed(4)}, ${(100 * c.overOne).toFixed(3)} % of pixels over 1 level (${(100 * c.overOneSmooth).toFixed(3)} % away from edges)`);
     console.log(lines.at(-1));
+    if (mode === 'features') expect(c.maxDiff).toBeLessThanOrEqual(1);
+    // the mesh: the same map, but the passes average by area where the GPU samples a point; that shows at edges only
+    else { expect(c.overOneSmooth).toBeLessThan(0.0005); expect(c.overOne).toBeLessThan(0.02); expect(c.meanDiff).toBeLessThan(0.3); }
   }
   await shoot(page, '71-morph-mesh');
   mkdirSync('reports', { recursive: true });
@@ -54,6 +59,7 @@ async function dragLine(page: Page, side: 'a' | 'b', from: [number, number], to:
 async function setT(page: Page, t: number): Promise<void> {
   await page.getByTestId('morph-t').fill(String(t));
   await page.getByTestId('morph-t').press('Enter');
+  await expect.poll(() => check(page).then((c) => c?.t)).toBe(t);
 }
 
 /** The in-between now, as the preview draws it (GPU) or the engine makes it (CPU): RGBA bytes. */

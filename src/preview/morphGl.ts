@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { packSourceLines, packTargetLines, type FeatureLine, type MorphSetup } from '../engine/index';
+import { meshSourcePoints, packSourceLines, packTargetLines, type FeatureLine, type MorphSetup } from '../engine/index';
 
 /**
  * The morph on the GPU (issue 13), as three.js shader materials: the same mappings as the
@@ -9,21 +9,26 @@ import { packSourceLines, packTargetLines, type FeatureLine, type MorphSetup } f
  *   its pixel centre (as featureSourcePoint), samples A and B bilinearly with the border
  *   clamped (texelFetch and the engine's arithmetic, not the texture unit's fixed-point
  *   filter) and cross-dissolves them.
- *   Mesh: the Catmull-Rom grid as a textured triangle mesh: each cell split into SUB x SUB
- *   quads, vertices on the in-between grid's bicubic Catmull-Rom surface (the grid lines with
- *   reflected ends, as the engine's), texture coordinates the same parameters on A's and on B's
- *   grid; the fragment samples both and dissolves. This is the one-pass 2D map the grid
- *   defines, not Smythe's two 1D passes: the two agree where the warp is gentle and differ by
- *   up to a pixel or so of position where a cell shears strongly, and the texture is sampled
- *   (bilinear), not averaged by area, where it is compressed.
+ *   Mesh: a textured triangle mesh over the in-between, a vertex every MESH_STEP pixels, whose
+ *   texture coordinates on A and on B are where the engine's two passes take that point from
+ *   (meshSourcePoints: the Catmull-Rom grid curves' crossings, the auxiliary grid, as
+ *   warpImageByMesh does); the fragment samples both bilinearly and dissolves. Drawing the
+ *   grid's own bicubic surface as the mesh instead (gridSurface: vertices on the in-between
+ *   grid, texture coordinates on A's and B's) is the one-pass map the grid defines, which is
+ *   not Smythe's two passes: on the demo it put edges up to a pixel or two off the engine's
+ *   (81 levels at worst, 3.8 % of pixels over one level). What remains is sampling: the passes
+ *   average the step function by area, the GPU samples it at a point, which differs at edges
+ *   where the warp stretches or compresses.
  * Geometry is in image pixels (x right, y down); the object is flipped and scaled to world
  * units by its parent (the preview) or drawn 1:1 by an orthographic camera (readMorphPixels).
  */
 
 /** The most feature-line pairs the GPU path takes (a uniform array: 5 vec4 a pair). */
 export const MAX_GPU_LINES = 64;
-/** Quads a grid cell is split into along each side for the textured mesh. */
+/** Steps a grid curve is drawn in, a cell (gridSurface). */
 export const SUB = 8;
+/** The textured mesh's vertex spacing, in pixels of the in-between. */
+export const MESH_STEP = 8;
 
 /** An 8-bit RGBA picture, rows from the top (ImageData's layout). */
 export interface Picture8 {
@@ -205,6 +210,7 @@ export class MorphGpu {
   private readonly quad = new THREE.BufferGeometry();
   private meshGeometry = new THREE.BufferGeometry();
   private meshKey = '';
+  private lattice = new Float64Array(0);
   private textures: THREE.Texture[] = [];
   width = 1;
   height = 1;
@@ -252,20 +258,23 @@ export class MorphGpu {
       this.object.material = this.featureMaterial;
       return;
     }
-    const [cols, rows] = setup.grid;
+    const [cols, rows] = setup.grid, W = this.width, H = this.height;
     const mid = setup.gridA.map((x, k) => (x === setup.gridB[k] ? x : (1 - t) * x + t * setup.gridB[k]!));
-    const key = `${cols}x${rows}`;
+    const nx = Math.ceil(W / MESH_STEP), ny = Math.ceil(H / MESH_STEP), key = `${W}x${H}`;
     if (key !== this.meshKey) {
       this.meshGeometry.dispose();
       this.meshGeometry = new THREE.BufferGeometry();
-      this.meshGeometry.setIndex(latticeIndices(SUB * cols, SUB * rows));
+      this.meshGeometry.setIndex(latticeIndices(nx, ny));
+      this.lattice = new Float64Array(2 * (nx + 1) * (ny + 1));
+      for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) this.lattice.set([Math.min(W, i * MESH_STEP), Math.min(H, j * MESH_STEP)], 2 * (j * (nx + 1) + i));
+      const positions = new Float32Array((this.lattice.length / 2) * 3);
+      for (let v = 0; v < this.lattice.length / 2; v++) { positions[3 * v] = this.lattice[2 * v]!; positions[3 * v + 1] = this.lattice[2 * v + 1]!; }
+      this.meshGeometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
       this.meshKey = key;
     }
-    const surface = gridSurface(mid, cols, rows), positions = new Float32Array((surface.length / 2) * 3);
-    for (let v = 0; v < surface.length / 2; v++) { positions[3 * v] = surface[2 * v]!; positions[3 * v + 1] = surface[2 * v + 1]!; }
-    this.meshGeometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-    this.meshGeometry.setAttribute('uvA', new THREE.BufferAttribute(gridSurface(setup.gridA, cols, rows), 2));
-    this.meshGeometry.setAttribute('uvB', new THREE.BufferAttribute(gridSurface(setup.gridB, cols, rows), 2));
+    const uv = (grid: Float64Array) => Float32Array.from(meshSourcePoints(grid, mid, [cols, rows], W, H, this.lattice, new Float64Array(this.lattice.length)));
+    this.meshGeometry.setAttribute('uvA', new THREE.BufferAttribute(uv(setup.gridA), 2));
+    this.meshGeometry.setAttribute('uvB', new THREE.BufferAttribute(uv(setup.gridB), 2));
     this.object.geometry = this.meshGeometry;
     this.object.material = this.meshMaterial;
   }
