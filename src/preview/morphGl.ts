@@ -37,7 +37,14 @@ export interface Picture8 {
   readonly data: Uint8Array | Uint8ClampedArray;
 }
 
-const bilinear = `
+/** What both fragment shaders start with: the two pictures, their sizes, the dissolve and bilinear sampling. */
+const fragmentHead = `
+precision highp float;
+precision highp int;
+uniform sampler2D imageA, imageB;
+uniform ivec2 sizeA, sizeB;
+uniform float dissolve;
+out vec4 colour;
 // the engine's sampleBilinearRaw: centres at half integers, the point clamped to the border
 vec4 sampleImage(sampler2D image, ivec2 size, vec2 at) {
   vec2 f = clamp(at - 0.5, vec2(0.0), vec2(size - 1));
@@ -57,17 +64,11 @@ void main() {
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position.x, -position.y, 0.0, 1.0);
 }`;
 
-const featureFragment = `
-precision highp float;
-precision highp int;
-uniform sampler2D imageA, imageB;
-uniform ivec2 sizeA, sizeB;
+const featureFragment = `${fragmentHead}
 uniform vec4 lines[${5 * MAX_GPU_LINES}];
 uniform int count;
-uniform float a, b, dissolve;
+uniform float a, b;
 in vec2 pixel;
-out vec4 colour;
-${bilinear}
 void main() {
   // the pixel centre (the varying interpolates pixel coordinates exactly at centres, to rounding)
   vec2 X = floor(pixel) + 0.5;
@@ -98,15 +99,8 @@ void main() {
   gl_Position = projectionMatrix * modelViewMatrix * vec4(position.x, -position.y, 0.0, 1.0);
 }`;
 
-const meshFragment = `
-precision highp float;
-precision highp int;
-uniform sampler2D imageA, imageB;
-uniform ivec2 sizeA, sizeB;
-uniform float dissolve;
+const meshFragment = `${fragmentHead}
 in vec2 atA, atB;
-out vec4 colour;
-${bilinear}
 void main() {
   colour = (1.0 - dissolve) * sampleImage(imageA, sizeA, atA) + dissolve * sampleImage(imageB, sizeB, atB);
 }`;
