@@ -139,8 +139,10 @@ test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pi
   await page.keyboard.press('Control+z');
   await expect(page.getByTestId('morph-status')).toContainText('3 line pairs');
   await page.getByTestId('morph-field').check();
-  await page.getByTestId('morph-end-a-2-1').click();
+  await expect(page.getByTestId('morph-field-a')).toBeVisible();
   await shoot(page, '73-morph-field');
+  await page.getByTestId('morph-end-a-0-1').click();
+  await shoot(page, '73-morph-field-selected');
   expect(errors).toEqual([]);
 });
 

@@ -6,7 +6,7 @@ import { gridSurface, SUB } from '../../../preview/morphGl';
 import { pictureUrl } from '../../../preview/morphPictures';
 import { useEditor, useSession } from '../../kit/editorContext';
 import { useGestureDrag } from '../../kit/useGestureDrag';
-import { drawInfluence } from './influence';
+import { drawInfluence, lineHue } from './influence';
 
 /** The family's id (its selections' `family`). */
 export const MORPH_FAMILY = 'morph';
@@ -123,10 +123,12 @@ export function PictureView({ morph, side, width, pending, setPending, showField
   const px = (p: readonly [number, number]) => [p[0] * scale, p[1] * scale] as const;
   const arrow = (s: Segment, className: string, key?: string, onDown?: (e: PointerEvent) => void, n?: number) => {
     const [x0, y0] = px(s[0]), [x1, y1] = px(s[1]);
+    // with the field shown, each line in its field's hue
+    const hue = showField && n !== undefined && !className.includes('selected') ? { stroke: `hsl(${lineHue(n - 1)} 100% 55%)` } : undefined;
     return (
-      <g key={key} className={className} onPointerDown={onDown}>
+      <g key={key} className={className} onPointerDown={onDown} style={hue}>
         <line x1={x0} y1={y0} x2={x1} y2={y1} className="hit" />
-        <line x1={x0} y1={y0} x2={x1} y2={y1} markerEnd="url(#morph-arrow)" />
+        <line x1={x0} y1={y0} x2={x1} y2={y1} markerEnd="url(#morph-arrow)" style={hue} />
         {n !== undefined && <text x={x0 + 6} y={y0 - 6}>{n}</text>}
       </g>
     );

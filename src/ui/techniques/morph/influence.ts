@@ -10,7 +10,7 @@ export const lineHue = (n: number) => (n * 137.508) % 360;
  * weight (|Q - P|^p / (a + dist))^b of every line of that side (the features.ts formula, the
  * side's own lines as the target), shown as the colour of the line that weighs most there, its
  * opacity that line's share of the sum; with a line selected, only its share (how much of the
- * picture moves with it).
+ * picture moves with it), in orange.
  */
 export function drawInfluence(canvas: HTMLCanvasElement, morph: MorphDoc, side: MorphSide, selected: string | null): void {
   const W = Math.max(1, Math.round(morph.width / COARSE)), H = Math.max(1, Math.round(morph.height / COARSE));
@@ -19,7 +19,8 @@ export function drawInfluence(canvas: HTMLCanvasElement, morph: MorphDoc, side: 
   const image = context.createImageData(W, H);
   const lines = morph.lines.map((l) => l[side]);
   const only = selected === null ? -1 : morph.lines.findIndex((l) => l.id === selected);
-  const rgb = lines.map((_, n) => hsl(lineHue(n)));
+  // the selected line's field in the selection's orange; else each line's own hue (the view draws the lines in it)
+  const rgb = lines.map((_, n) => (n === only ? [255, 146, 43] as [number, number, number] : hsl(lineHue(n))));
   for (let j = 0; j < H; j++) {
     for (let i = 0; i < W; i++) {
       const x = (i + 0.5) * COARSE, y = (j + 0.5) * COARSE;
