@@ -5,8 +5,37 @@ import type { LayerContext, PreviewLayer } from '../layer';
 import { MorphGpu, readMorphPixels, type Picture8 } from '../morphGl';
 import { loadPicture, pictureUrl, toImage2D, toPicture8 } from '../morphPictures';
 
-/** The view setting that picks the in-between's path: the GPU shaders (default) or the CPU engine. */
+/**
+ * The view setting that picks the in-between's path: 'auto' (default: the GPU shaders, unless
+ * WebGL runs on a software renderer, SwiftShader or llvmpipe, where the CPU engine is several
+ * times faster at this size), 'gpu' or 'cpu'.
+ */
 export const MORPH_PATH_SETTING = 'morph.path';
+export type MorphPathMode = 'auto' | 'gpu' | 'cpu';
+
+/** The path the layer draws with now, for the preview's button (a small store outside React). */
+export const morphPathShown = (() => {
+  let path: 'gpu' | 'cpu' = 'gpu', renderer = '';
+  const listeners = new Set<() => void>();
+  return {
+    get: () => path,
+    renderer: () => renderer,
+    set(next: 'gpu' | 'cpu', name: string) {
+      if (next === path && name === renderer) return;
+      path = next; renderer = name;
+      for (const l of listeners) l();
+    },
+    subscribe(l: () => void) { listeners.add(l); return () => { listeners.delete(l); }; },
+  };
+})();
+
+/** The WebGL renderer's name (WEBGL_debug_renderer_info), and whether it is a software one. */
+function rendererOf(renderer: THREE.WebGLRenderer): { name: string; software: boolean } {
+  const gl = renderer.getContext();
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+  return { name, software: /swiftshader|llvmpipe|software/i.test(name) };
+}
 /** The world size of the picture's longer side in the preview. */
 const SIDE = 4;
 
@@ -26,6 +55,8 @@ export interface MorphComparison {
 
 type Hooks = {
   inbetweenMorphCheck?: () => MorphComparison | null;
+  /** ms a frame of the GPU morph at side x side (the pictures and the setup scaled up), `frames` frames each finished before the next. */
+  inbetweenMorphGpuTiming?: (side: number, frames: number) => { side: number; frames: number; msPerFrame: number; mode: string } | null;
   /** The in-between now, RGBA bytes as base64 (a million numbers would be slow to hand over one by one). */
   inbetweenMorphPixels?: (path?: 'gpu' | 'cpu') => { width: number; height: number; base64: string } | null;
 };
@@ -39,6 +70,14 @@ const keyOf = (m: MorphDoc) => `${m.width}x${m.height} ${pictureUrl(m.imageA).sl
 export function morphOnCpu(a: Image2D, b: Image2D, frame: MorphFrame): Picture8 {
   const out = { width: a.width, height: a.height, data: new Float32Array(a.data.length) };
   return toPicture8(morphImages(a, b, frame.setup, frame.t, out, { dissolve: frame.dissolve }));
+}
+
+/** A setup's grid points or line ends scaled by (sx, sy) (the same morph on a larger picture). */
+export function scaleSetup(setup: MorphFrame['setup'], sx: number, sy: number): MorphFrame['setup'] {
+  const scaled = (g: Float64Array) => g.map((v, k) => v * (k % 2 === 0 ? sx : sy));
+  if (setup.kind === 'mesh') return { ...setup, gridA: scaled(setup.gridA), gridB: scaled(setup.gridB) };
+  const line = (l: { p: readonly [number, number]; q: readonly [number, number] }) => ({ p: [l.p[0] * sx, l.p[1] * sy] as const, q: [l.q[0] * sx, l.q[1] * sy] as const });
+  return { ...setup, linesA: setup.linesA.map(line), linesB: setup.linesB.map(line) };
 }
 
 /** Per channel differences of two RGBA byte pictures (see MorphComparison). */
@@ -63,7 +102,7 @@ export function comparePictures(gpu: ArrayLike<number>, cpu: ArrayLike<number>, 
 /**
  * The in-between at the playhead as a picture standing on the floor of the preview (x-y
  * plane, 4 units across): drawn by the GPU shaders (morphGl.ts) while dragging and playing,
- * or by the CPU engine when the view setting says so. The pictures are decoded when the morph
+ * or by the CPU engine (MORPH_PATH_SETTING). The pictures are decoded when the morph
  * names new ones; until then the last in-between stays.
  */
 export function morphLayer({ scene }: LayerContext): PreviewLayer {
@@ -73,6 +112,7 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
   let project: Project | null = null, morph: MorphDoc | null = null, path: 'gpu' | 'cpu' = 'gpu', timeSec = 0;
   let loaded: Loaded | null = null, loading = '';
   const hooks = globalThis as Hooks;
+  const gl = rendererOf(scene.renderer);
 
   const place = (m: MorphDoc) => {
     const s = SIDE / Math.max(m.width, m.height);
@@ -119,6 +159,38 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
     for (let k = 0; k < picture.data.length; k += 0x8000) text += String.fromCharCode(...picture.data.subarray(k, k + 0x8000));
     return { width: picture.width, height: picture.height, base64: btoa(text) };
   };
+  hooks.inbetweenMorphGpuTiming = (side, count) => {
+    const frame = frameNow();
+    if (!frame || !loaded || loaded.key !== keyOf(frame.morph)) return null;
+    const big = new MorphGpu(), scaleUp = (p: Picture8) => {
+      const c = document.createElement('canvas'), d = document.createElement('canvas');
+      c.width = p.width; c.height = p.height; d.width = d.height = side;
+      c.getContext('2d')!.putImageData(new ImageData(new Uint8ClampedArray(p.data), p.width, p.height), 0, 0);
+      const g = d.getContext('2d')!;
+      g.drawImage(c, 0, 0, side, side);
+      return { width: side, height: side, data: g.getImageData(0, 0, side, side).data };
+    };
+    big.setImages(scaleUp(loaded.a), scaleUp(loaded.b));
+    big.setSetup(scaleSetup(frame.setup, side / frame.morph.width, side / frame.morph.height), frame.t, frame.dissolve);
+    const target = new THREE.WebGLRenderTarget(side, side, { depthBuffer: false });
+    const camera = new THREE.OrthographicCamera(0, side, 0, -side, -1, 1), one = new THREE.Scene();
+    one.add(big.object);
+    const renderer = scene.renderer, before = renderer.getRenderTarget(), pixel = new Uint8Array(4);
+    renderer.setRenderTarget(target);
+    renderer.render(one, camera);
+    renderer.readRenderTargetPixels(target, 0, 0, 1, 1, pixel);          // compiled and warm
+    const start = performance.now();
+    for (let f = 0; f < count; f++) {
+      big.setSetup(scaleSetup(frame.setup, side / frame.morph.width, side / frame.morph.height), frame.t, frame.dissolve);
+      renderer.render(one, camera);
+      renderer.readRenderTargetPixels(target, 0, 0, 1, 1, pixel);        // waits for the frame to be drawn
+    }
+    const ms = (performance.now() - start) / count;
+    renderer.setRenderTarget(before);
+    target.dispose();
+    big.dispose();
+    return { side, frames: count, msPerFrame: ms, mode: frame.morph.mode };
+  };
   hooks.inbetweenMorphCheck = () => {
     const frame = frameNow();
     if (!frame || !loaded || loaded.key !== keyOf(frame.morph)) return null;
@@ -131,7 +203,9 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
     update(evaluated: EvaluatedProject, state: SessionState) {
       project = evaluated.project;
       morph = firstMorph(project) ?? null;
-      path = state.view[MORPH_PATH_SETTING] === 'cpu' ? 'cpu' : 'gpu';
+      const mode = state.view[MORPH_PATH_SETTING];
+      path = mode === 'cpu' || mode === 'gpu' ? mode : gl.software ? 'cpu' : 'gpu';
+      morphPathShown.set(path, gl.name);
       timeSec = state.playback.timeSec;
       if (morph) { place(morph); load(morph); }
       draw();
@@ -151,6 +225,7 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
       cpuView.dispose();
       delete hooks.inbetweenMorphCheck;
       delete hooks.inbetweenMorphPixels;
+      delete hooks.inbetweenMorphGpuTiming;
     },
   };
 }
