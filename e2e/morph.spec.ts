@@ -1,4 +1,4 @@
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { shoot, waitForSave } from './helpers';
 
@@ -40,6 +40,25 @@ test('the morph workspace opens on the fox and the owl; the GPU in-between agree
     else { expect(c.overOneSmooth).toBeLessThan(0.0005); expect(c.overOne).toBeLessThan(0.02); expect(c.meanDiff).toBeLessThan(0.3); }
   }
   await shoot(page, '71-morph-mesh');
+  // SwiftShader is a software renderer: auto draws the in-between on the CPU; the button forces the GPU
+  await expect(page.getByTestId('morph-path')).toHaveAttribute('data-path', 'cpu');
+  await page.getByTestId('morph-path').click();
+  await expect(page.getByTestId('morph-path')).toHaveAttribute('data-path', 'gpu');
+  // the GPU path's frame time at 1024 x 1024 (the issue's goal is 60 a second on a GPU; here the "GPU" is SwiftShader on
+  // the same two cores, some seconds for the lot): reported, never asserted, with MORPH_GPU_TIMING=1
+  for (const mode of process.env.MORPH_GPU_TIMING === '1' ? ['features', 'mesh'] as const : []) {
+    await page.getByTestId(`morph-mode-${mode}`).click();
+    await expect.poll(() => check(page).then((c) => c?.mode)).toBe(mode);
+    const timing = await page.evaluate(() => (globalThis as unknown as { inbetweenMorphGpuTiming: (s: number, f: number) => { msPerFrame: number } }).inbetweenMorphGpuTiming(1024, 5));
+    lines.push(`GPU frame time, ${mode}, 1024 x 1024: ${timing.msPerFrame.toFixed(1)} ms (${(1000 / timing.msPerFrame).toFixed(1)} frames a second)`);
+    console.log(lines.at(-1));
+  }
+  const renderer = await page.evaluate(() => {
+    const gl = (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement).getContext('webgl2')!;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    return info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : 'unknown';
+  });
+  lines.push(`renderer: ${renderer}`);
   mkdirSync('reports', { recursive: true });
   writeFileSync('reports/morph-gpu.txt', `${lines.join('\n')}\n`);
   expect(errors).toEqual([]);
@@ -204,6 +223,12 @@ test('a file that is not a picture is refused in words, the project kept; an ope
 
 test('exports a WebM that plays for the project\'s duration, with progress; an export can be cancelled', async ({ page }) => {
   const errors = await openMorph(page);
+  // the sample project file, made 1 s long (25 frames) so the export is short, opened as a person opens a file
+  const sample = JSON.parse(readFileSync('public/samples/fox-into-owl.inbetween.json', 'utf8'));
+  sample.durationSec = 1;
+  sample.tracks.a1.keys[1].timeSec = 1;
+  await page.getByTestId('open-file').setInputFiles({ name: 'short.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(sample)) });
+  await expect(page.getByTestId('morph-export')).toContainText('Export 25 frames');
   const downloading = page.waitForEvent('download', { timeout: 60_000 });
   await page.getByTestId('morph-export-webm').click();
   await expect(page.getByTestId('morph-export-progress')).toBeVisible();
@@ -218,8 +243,8 @@ test('exports a WebM that plays for the project\'s duration, with progress; an e
     return { duration: video.duration, width: video.videoWidth, height: video.videoHeight };
   }, bytes.toString('base64'));
   console.log(`WebM: ${bytes.length} bytes, ${duration.duration} s, ${duration.width} x ${duration.height}`);
-  expect(duration.duration).toBeGreaterThan(2.9);
-  expect(duration.duration).toBeLessThan(3.2);
+  expect(duration.duration).toBeGreaterThan(0.95);
+  expect(duration.duration).toBeLessThan(1.1);
   expect([duration.width, duration.height]).toEqual([512, 512]);
   // a PNG export cancelled part way: nothing downloaded, said so
   await page.getByTestId('morph-export-png').click();

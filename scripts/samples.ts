@@ -1,7 +1,7 @@
 // Writes the sample projects in public/samples from the code that makes them (npm run samples).
 // tests/document/samples.test.ts checks the files are up to date.
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { cameraDemos, drawMorphSample, MESH_DEMOS, MESH_SAMPLES, MORPH_SAMPLES, objText, sampleMesh, sampleProject, serializeProject } from '../src/document/index';
+import { cameraDemos, drawMorphSample, MESH_DEMOS, MESH_SAMPLES, MORPH_SAMPLES, morphSampleProject, objText, sampleMesh, sampleProject, serializeProject } from '../src/document/index';
 import { encodePng } from './png';
 
 export const SAMPLE_FILES: Record<string, () => string | Uint8Array> = {
@@ -11,7 +11,9 @@ export const SAMPLE_FILES: Record<string, () => string | Uint8Array> = {
   // the sample meshes as OBJ files, to import into the deform workspace or anywhere else
   // the dense tube is the tube made finer (for the GPU preview): no file of its own
   ...Object.fromEntries(MESH_SAMPLES.filter((name) => name !== 'dense').map((name) => [`meshes/${name}.obj`, () => objText(sampleMesh(name, 1), name)])),
-  // the morph workspace's pictures, drawn in code (document/morphSample.ts) at the working size
+  // the morph workspace's sample project (its pictures are the samples, by name) and its pictures, drawn in code
+  // (document/morphSample.ts) at the working size
+  'fox-into-owl.inbetween.json': () => serializeProject(morphSampleProject()),
   ...Object.fromEntries(MORPH_SAMPLES.map((name) => [`morph/${name}.png`, () => encodePng(512, 512, drawMorphSample(name, 512, 512))])),
 };
 
