@@ -165,10 +165,11 @@ function Picture({ kind }: { kind: GalleryCard['picture'] }) {
       return (
         <svg width={W} height={H} aria-hidden="true">
           {[0, 0.5, 1].map((t, n) => (
-            <g key={t} transform={`translate(${8 + 70 * n} 8) scale(0.2)`}>
-              <rect x={0} y={0} width={512} height={512} rx={40} className="pic-ghost" style={{ strokeWidth: 6 }} />
+            <g key={t} transform={`translate(${12 + 72 * n} 10) scale(0.125)`}>
+              <rect x={0} y={0} width={512} height={512} rx={48} className="pic-ghost" style={{ strokeWidth: 8 }} />
               <path d={interpolateLines(a, b, t).map((l) => `M${l.p[0].toFixed(0)},${l.p[1].toFixed(0)}L${l.q[0].toFixed(0)},${l.q[1].toFixed(0)}`).join('')}
-                className="pic-curve" style={{ strokeWidth: 14, opacity: n === 1 ? 1 : 0.5 }} />
+                className="pic-curve" style={{ strokeWidth: 20, opacity: n === 1 ? 1 : 0.6 }} />
+              <text x={256} y={660} textAnchor="middle" className="pic-label" style={{ fontSize: 96, fill: '#9aa3b2' }}>{['fox', 't = ½', 'owl'][n]}</text>
             </g>
           ))}
         </svg>
