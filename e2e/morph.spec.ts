@@ -22,7 +22,7 @@ async function openMorph(page: Page): Promise<string[]> {
   return errors;
 }
 
-test('the morph workspace opens on the fox and the owl; the GPU in-between agrees with the engine', async ({ page }) => {
+test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags move it, a border point stays on its border, one drag one undo step', async ({ page }) => {
   const errors = await openMorph(page);
   await shoot(page, '70-morph-features');
   const lines: string[] = [];
@@ -61,6 +61,36 @@ test('the morph workspace opens on the fox and the owl; the GPU in-between agree
   lines.push(`renderer: ${renderer}`);
   mkdirSync('reports', { recursive: true });
   writeFileSync('reports/morph-gpu.txt', `${lines.join('\n')}\n`);
+  // mesh mode: a grid point dragged on A moves the in-between, a border point stays on its border, one drag one undo step
+  await setT(page, 0.5);
+  const point = page.getByTestId('morph-point-a-2-2'), border = page.getByTestId('morph-point-b-2-0');
+  const before = await pixels(page, 'cpu');
+  const [cx, cy] = [Number(await point.getAttribute('cx')), Number(await point.getAttribute('cy'))];
+  const box = await boxOf(page, 'a');
+  await page.mouse.move(box.x + cx, box.y + cy);
+  await page.mouse.down();
+  await page.mouse.move(box.x + cx + 25, box.y + cy + 15, { steps: 6 });
+  await page.mouse.up();
+  await expect.poll(async () => Number(await point.getAttribute('cx'))).toBeCloseTo(cx + 25, 0);
+  const after = await pixels(page, 'cpu');
+  let changed = 0;
+  for (let k = 0; k < after.data.length; k += 4) if (Math.abs(after.data[k]! - before.data[k]!) > 8) changed++;
+  expect(changed).toBeGreaterThan(500);
+  // the top border point of B dragged down and sideways: it slides along y = 0
+  const bx = Number(await border.getAttribute('cx')), bbox = await boxOf(page, 'b');
+  await page.mouse.move(bbox.x + bx, bbox.y + 1);
+  await page.mouse.down();
+  await page.mouse.move(bbox.x + bx - 20, bbox.y + 60, { steps: 4 });
+  await page.mouse.up();
+  await expect.poll(async () => Number(await border.getAttribute('cx'))).toBeCloseTo(bx - 20, 0);
+  expect(Number(await border.getAttribute('cy'))).toBe(0);
+  await shoot(page, '74-morph-mesh-drag');
+  const c = (await check(page))!;
+  console.log(`mesh after the drags: GPU vs CPU max ${c.maxDiff}, mean ${c.meanDiff.toFixed(3)}, ${(100 * c.overOne).toFixed(2)} % over 1 level`);
+  await page.keyboard.press('Control+z');
+  expect(Number(await border.getAttribute('cx'))).toBeCloseTo(bx, 3);
+  await page.keyboard.press('Control+z');
+  expect(Number(await point.getAttribute('cx'))).toBeCloseTo(cx, 3);
   expect(errors).toEqual([]);
 });
 
@@ -165,42 +195,7 @@ test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pi
   expect(errors).toEqual([]);
 });
 
-test('mesh mode: a grid point dragged on A moves the in-between, a border point stays on its border, one drag one undo step', async ({ page }) => {
-  const errors = await openMorph(page);
-  await page.getByTestId('morph-mode-mesh').click();
-  await setT(page, 0.5);
-  const point = page.getByTestId('morph-point-a-2-2'), border = page.getByTestId('morph-point-b-2-0');
-  const before = await pixels(page, 'cpu');
-  const [cx, cy] = [Number(await point.getAttribute('cx')), Number(await point.getAttribute('cy'))];
-  const box = await boxOf(page, 'a');
-  await page.mouse.move(box.x + cx, box.y + cy);
-  await page.mouse.down();
-  await page.mouse.move(box.x + cx + 25, box.y + cy + 15, { steps: 6 });
-  await page.mouse.up();
-  await expect.poll(async () => Number(await point.getAttribute('cx'))).toBeCloseTo(cx + 25, 0);
-  const after = await pixels(page, 'cpu');
-  let changed = 0;
-  for (let k = 0; k < after.data.length; k += 4) if (Math.abs(after.data[k]! - before.data[k]!) > 8) changed++;
-  expect(changed).toBeGreaterThan(500);
-  // the top border point of B dragged down and sideways: it slides along y = 0
-  const bx = Number(await border.getAttribute('cx')), bbox = await boxOf(page, 'b');
-  await page.mouse.move(bbox.x + bx, bbox.y + 1);
-  await page.mouse.down();
-  await page.mouse.move(bbox.x + bx - 20, bbox.y + 60, { steps: 4 });
-  await page.mouse.up();
-  await expect.poll(async () => Number(await border.getAttribute('cx'))).toBeCloseTo(bx - 20, 0);
-  expect(Number(await border.getAttribute('cy'))).toBe(0);
-  await shoot(page, '74-morph-mesh-drag');
-  const c = (await check(page))!;
-  console.log(`mesh after the drags: GPU vs CPU max ${c.maxDiff}, mean ${c.meanDiff.toFixed(3)}, ${(100 * c.overOne).toFixed(2)} % over 1 level`);
-  await page.keyboard.press('Control+z');
-  expect(Number(await border.getAttribute('cx'))).toBeCloseTo(bx, 3);
-  await page.keyboard.press('Control+z');
-  expect(Number(await point.getAttribute('cx'))).toBeCloseTo(cx, 3);
-  expect(errors).toEqual([]);
-});
-
-test('a file that is not a picture is refused in words, the project kept; an opened picture comes back after a reload', async ({ page }) => {
+test('a file that is not a picture is refused, the project kept; an opened picture comes back after a reload; a WebM export plays for the shot\'s duration; an export cancelled', async ({ page }) => {
   const errors = await openMorph(page);
   const srcA = await page.getByTestId('morph-view-a').locator('img').getAttribute('src');
   await page.getByTestId('morph-file-a').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('not a picture at all') });
@@ -218,11 +213,7 @@ test('a file that is not a picture is refused in words, the project kept; an ope
   await expect(page.getByTestId('morph-view-a').locator('img')).toHaveAttribute('src', srcA!);
   await expect.poll(() => check(page).then((c) => c !== null), { timeout: 15_000 }).toBe(true);
   await shoot(page, '75-morph-opened-b');
-  expect(errors).toEqual([]);
-});
-
-test('exports a WebM that plays for the project\'s duration, with progress; an export can be cancelled', async ({ page }) => {
-  const errors = await openMorph(page);
+  // the export: a WebM that plays for the project's duration, with progress; an export cancelled
   // the sample project file, made 1 s long (25 frames) so the export is short, opened as a person opens a file
   const sample = JSON.parse(readFileSync('public/samples/fox-into-owl.inbetween.json', 'utf8'));
   sample.durationSec = 1;
