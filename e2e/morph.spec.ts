@@ -1,4 +1,6 @@
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { readFile } from 'node:fs/promises';
+import { unzipSync } from 'fflate';
 import { expect, test, type Page } from '@playwright/test';
 import { shoot, waitForSave } from './helpers';
 
@@ -195,7 +197,7 @@ test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pi
   expect(errors).toEqual([]);
 });
 
-test('a file that is not a picture is refused, the project kept; an opened picture comes back after a reload; a WebM export plays for the shot\'s duration; an export cancelled', async ({ page }) => {
+test('a file that is not a picture is refused, the project kept; an opened picture comes back after a reload; a WebM export plays for the shot\'s duration, the PNG zip\'s first and last frames are A and B; an export cancelled', async ({ page }) => {
   const errors = await openMorph(page);
   const srcA = await page.getByTestId('morph-view-a').locator('img').getAttribute('src');
   await page.getByTestId('morph-file-a').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('not a picture at all') });
@@ -225,7 +227,7 @@ test('a file that is not a picture is refused, the project kept; an opened pictu
   await expect(page.getByTestId('morph-export-progress')).toBeVisible();
   const file = await downloading;
   expect(file.suggestedFilename()).toBe('Fox_into_owl.webm');
-  const bytes = await (await import('node:fs/promises')).readFile((await file.path())!);
+  const bytes = await readFile((await file.path())!);
   const duration = await page.evaluate(async (b64) => {
     const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
     const video = document.createElement('video');
@@ -237,6 +239,31 @@ test('a file that is not a picture is refused, the project kept; an opened pictu
   expect(duration.duration).toBeGreaterThan(0.95);
   expect(duration.duration).toBeLessThan(1.1);
   expect([duration.width, duration.height]).toEqual([512, 512]);
+  // PNG frames in a zip: 25 of them, the first the fox itself (t = 0), the last the owl (t = 1)
+  const zipping = page.waitForEvent('download', { timeout: 60_000 });
+  await page.getByTestId('morph-export-png').click();
+  const zip = await zipping;
+  expect(zip.suggestedFilename()).toBe('Fox_into_owl-frames.zip');
+  const files = unzipSync(new Uint8Array(await readFile((await zip.path())!)));
+  const names = Object.keys(files).sort();
+  expect(names).toHaveLength(25);
+  expect([names[0], names[24]]).toEqual(['frame-0001.png', 'frame-0025.png']);
+  const same = await page.evaluate(async ([first, last]) => {
+    const pixelsOf = async (src: string) => {
+      const image = new Image();
+      image.src = src;
+      await image.decode();
+      const c = document.createElement('canvas');
+      c.width = image.width; c.height = image.height;
+      const g = c.getContext('2d')!;
+      g.drawImage(image, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+    const differ = (x: Uint8ClampedArray, y: Uint8ClampedArray) => x.length === y.length ? x.reduce((n, v, k) => Math.max(n, Math.abs(v - y[k]!)), 0) : Infinity;
+    return [differ(await pixelsOf(`data:image/png;base64,${first}`), await pixelsOf('samples/morph/fox.png')),
+      differ(await pixelsOf(`data:image/png;base64,${last}`), await pixelsOf('samples/morph/owl.png'))];
+  }, [Buffer.from(files[names[0]!]!).toString('base64'), Buffer.from(files[names[24]!]!).toString('base64')]);
+  expect(same).toEqual([0, 0]);
   // a PNG export cancelled part way: nothing downloaded, said so
   await page.getByTestId('morph-export-png').click();
   await expect(page.getByTestId('morph-export-progress')).toBeVisible();
