@@ -109,7 +109,7 @@ export function MorphPanel() {
   const status = morph.mode === 'mesh'
     ? `Mesh ${morph.cols} x ${morph.rows}: drag a grid point on A or on B (border points slide along the border).`
     : pending ? `Now draw its partner on ${pending.side === 'a' ? 'B' : 'A'} (Escape: forget it).`
-      : `${morph.lines.length} line pairs: drag on A to draw a line, then its partner on B; click a line to select it, drag its ends, Delete removes it.`;
+      : `${morph.lines.length} line pairs: drag a line on A, then its partner on B; click one to select it, drag its ends; Delete.`;
   return (
     <section className="panel morph-panel" aria-label="Morph">
       <header className="panel-header">
