@@ -1,6 +1,6 @@
-import { useRef, useState } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import type { MorphDoc } from '../../../document/index';
-import { exportPngZip, exportWebm, frameCount } from '../../../preview/morphExport';
+import { canExportWebm, exportPngZip, exportWebm, frameCount } from '../../../preview/morphExport';
 import { download, fileBase } from '../../kit/download';
 import { useEditor, useProject } from '../../kit/editorContext';
 
@@ -13,6 +13,13 @@ export function MorphExport({ morph }: { morph: MorphDoc }) {
   const [running, setRunning] = useState<{ kind: Kind; done: number; total: number } | null>(null);
   const abort = useRef<AbortController | null>(null);
   const total = frameCount(project);
+  // WebCodecs' VP8 encoder is not in every browser: the WebM button says so instead of failing
+  const [webm, setWebm] = useState<boolean | null>(null);
+  useEffect(() => {
+    let live = true;
+    void canExportWebm(morph.width - (morph.width % 2), morph.height - (morph.height % 2)).then((ok) => live && setWebm(ok));
+    return () => { live = false; };
+  }, [morph.width, morph.height]);
 
   const run = async (kind: Kind) => {
     const controller = new AbortController();
@@ -39,7 +46,8 @@ export function MorphExport({ morph }: { morph: MorphDoc }) {
     <div className="morph-export" data-testid="morph-export">
       <span className="muted">Export {total} frames ({morph.width} x {morph.height}, {project.fps} fps):</span>
       <button type="button" data-testid="morph-export-png" disabled={running !== null} onClick={() => void run('png')}>PNG frames (zip)</button>
-      <button type="button" data-testid="morph-export-webm" disabled={running !== null} onClick={() => void run('webm')}>WebM video</button>
+      <button type="button" data-testid="morph-export-webm" disabled={running !== null || webm === false} onClick={() => void run('webm')}
+        title={webm === false ? 'This browser has no VP8 video encoder (WebCodecs): export PNG frames instead' : 'A VP8 WebM video of every frame'}>WebM video</button>
       {running && (
         <>
           <progress data-testid="morph-export-progress" max={running.total} value={running.done} />
