@@ -22,8 +22,10 @@ export const morphImageSchema = z.discriminatedUnion('kind', [
   z.object({
     kind: z.literal('embedded'),
     fileName: z.string().max(200),
+    // the head only: every edit of the morph is checked, and a picture is megabytes of base64 (a damaged body is
+    // found by the browser's decoder, which says so)
     dataUrl: z.string().max(MAX_IMAGE_DATA_URL, 'is too large a picture to keep in the project')
-      .regex(/^data:image\/(png|jpeg);base64,[A-Za-z0-9+/=]+$/, 'must be a PNG or JPEG data URL'),
+      .refine((url) => /^data:image\/(png|jpeg);base64,[A-Za-z0-9+/]/.test(url.slice(0, 40)), 'must be a PNG or JPEG data URL'),
   }),
 ]);
 
