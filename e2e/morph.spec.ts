@@ -13,6 +13,23 @@ import { shoot, waitForSave } from './helpers';
 type Comparison = { mode: string; width: number; height: number; t: number; maxDiff: number; meanDiff: number; overOne: number; overOneSmooth: number };
 const check = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenMorphCheck: () => Comparison | null }).inbetweenMorphCheck());
 
+type Decoded = (src: string) => Promise<Uint8ClampedArray>;
+/** Puts `decodePicture(src)` on the page: an image URL's RGBA bytes as the browser decodes them. */
+async function installDecoder(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    (globalThis as unknown as { decodePicture: Decoded }).decodePicture = async (src) => {
+      const image = new Image();
+      image.src = src;
+      await image.decode();
+      const c = document.createElement('canvas');
+      c.width = image.width; c.height = image.height;
+      const g = c.getContext('2d')!;
+      g.drawImage(image, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+  });
+}
+
 async function openMorph(page: Page): Promise<string[]> {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
@@ -21,6 +38,7 @@ async function openMorph(page: Page): Promise<string[]> {
   await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100);
   // the pictures decoded and the in-between drawn
   await expect.poll(() => check(page).then((c) => c !== null), { timeout: 15_000 }).toBe(true);
+  await installDecoder(page);
   return errors;
 }
 
@@ -140,17 +158,8 @@ test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pi
   await shoot(page, '72-morph-three-pairs');
   // expected at pixel (i, j): 3/4 of A at x - shift/2 and 1/4 of B at x + shift/2 (bilinear, clamped), from the PNGs themselves
   const result = await page.evaluate(async ({ shift }) => {
-    const load = async (name: string) => {
-      const image = new Image();
-      image.src = `samples/morph/${name}.png`;
-      await image.decode();
-      const c = document.createElement('canvas');
-      c.width = 512; c.height = 512;
-      const g = c.getContext('2d')!;
-      g.drawImage(image, 0, 0);
-      return g.getImageData(0, 0, 512, 512).data;
-    };
-    const [A, B] = [await load('fox'), await load('owl')];
+    const decode = (globalThis as unknown as { decodePicture: Decoded }).decodePicture;
+    const [A, B] = [await decode('samples/morph/fox.png'), await decode('samples/morph/owl.png')];
     const sample = (img: Uint8ClampedArray, x: number, y: number, c: number) => {
       const fx = Math.min(511, Math.max(0, x - 0.5)), fy = Math.min(511, Math.max(0, y - 0.5));
       const i0 = Math.floor(fx), j0 = Math.floor(fy), i1 = Math.min(511, i0 + 1), j1 = Math.min(511, j0 + 1), ax = fx - i0, ay = fy - j0;
@@ -214,6 +223,7 @@ test('a file that is not a picture is refused, the project kept; an opened pictu
   await expect(page.getByTestId('morph-view-b').locator('img')).toHaveAttribute('src', /^data:image\/png;base64,/);
   await expect(page.getByTestId('morph-view-a').locator('img')).toHaveAttribute('src', srcA!);
   await expect.poll(() => check(page).then((c) => c !== null), { timeout: 15_000 }).toBe(true);
+  await installDecoder(page);                                 // a new page since the reload
   await shoot(page, '75-morph-opened-b');
   // the export: a WebM that plays for the project's duration, with progress; an export cancelled
   // the sample project file, made 1 s long (25 frames) so the export is short, opened as a person opens a file
@@ -249,16 +259,7 @@ test('a file that is not a picture is refused, the project kept; an opened pictu
   expect(names).toHaveLength(25);
   expect([names[0], names[24]]).toEqual(['frame-0001.png', 'frame-0025.png']);
   const same = await page.evaluate(async ([first, last]) => {
-    const pixelsOf = async (src: string) => {
-      const image = new Image();
-      image.src = src;
-      await image.decode();
-      const c = document.createElement('canvas');
-      c.width = image.width; c.height = image.height;
-      const g = c.getContext('2d')!;
-      g.drawImage(image, 0, 0);
-      return g.getImageData(0, 0, c.width, c.height).data;
-    };
+    const pixelsOf = (globalThis as unknown as { decodePicture: Decoded }).decodePicture;
     const differ = (x: Uint8ClampedArray, y: Uint8ClampedArray) => x.length === y.length ? x.reduce((n, v, k) => Math.max(n, Math.abs(v - y[k]!)), 0) : Infinity;
     return [differ(await pixelsOf(`data:image/png;base64,${first}`), await pixelsOf('samples/morph/fox.png')),
       differ(await pixelsOf(`data:image/png;base64,${last}`), await pixelsOf('samples/morph/owl.png'))];
