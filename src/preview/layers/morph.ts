@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { morphImages, type Image2D } from '../../engine/index';
+import { InvalidInputError, morphImages, type Image2D } from '../../engine/index';
 import { firstMorph, morphFrameAt, type EvaluatedProject, type MorphDoc, type MorphFrame, type Project, type SessionState } from '../../document/index';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { MorphGpu, readMorphPixels, type Picture8 } from '../morphGl';
@@ -126,14 +126,20 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
     holder.visible = !!frame && !!loaded && loaded.key === keyOf(frame.morph);
     if (!frame || !holder.visible || !loaded) return;
     holder.clear();
-    if (path === 'gpu') {
-      gpu.setSetup(frame.setup, frame.t, frame.dissolve);
-      holder.add(gpu.object);
-    } else {
-      const picture = morphOnCpu(loaded.a2d, loaded.b2d, frame);
-      cpuView.setImages(picture, picture);
-      cpuView.setSetup({ kind: 'features', linesA: [], linesB: [], a: 1, b: 1, p: 0 }, 0, 0);
-      holder.add(cpuView.object);
+    try {
+      if (path === 'gpu') {
+        gpu.setSetup(frame.setup, frame.t, frame.dissolve);
+        holder.add(gpu.object);
+      } else {
+        const picture = morphOnCpu(loaded.a2d, loaded.b2d, frame);
+        cpuView.setImages(picture, picture);
+        cpuView.setSetup({ kind: 'features', linesA: [], linesB: [], a: 1, b: 1, p: 0 }, 0, 0);
+        holder.add(cpuView.object);
+      }
+    } catch (error) {
+      // a grid the engine refuses at this time (a keyed point that crossed its neighbour): nothing to show then
+      if (!(error instanceof InvalidInputError)) throw error;
+      holder.visible = false;
     }
   };
 
