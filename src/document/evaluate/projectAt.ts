@@ -3,15 +3,16 @@ import type { Project, TrackDoc, TrackTarget } from '../schema/index';
 import { memoize } from './memo';
 import { trackCurve } from './track';
 
-/** The collections whose records `projectAt` sets from their tracks (a deformer's are applied by its mesh's evaluation). */
-type RecordCollection = Exclude<TrackTarget['collection'], 'deformers'>;
+/** The collections whose records `projectAt` sets from their tracks (a deformer's and a morph's are applied by their own evaluation). */
+type RecordCollection = Exclude<TrackTarget['collection'], 'deformers' | 'morphs'>;
+const appliesItself = (collection: TrackTarget['collection']): collection is 'deformers' | 'morphs' => collection === 'deformers' || collection === 'morphs';
 
 /** The tracks that animate whole records, by collection and record id; memoized on the project's tracks. */
 const recordTracks = memoize((tracks: Project['tracks']): ReadonlyMap<RecordCollection, ReadonlyMap<string, TrackDoc[]>> => {
   const byCollection = new Map<RecordCollection, Map<string, TrackDoc[]>>();
   for (const track of Object.values(tracks)) {
     const { collection, recordId } = track.target;
-    if (collection === 'deformers') continue;
+    if (appliesItself(collection)) continue;
     let records = byCollection.get(collection);
     if (!records) byCollection.set(collection, (records = new Map()));
     let list = records.get(recordId);
