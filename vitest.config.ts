@@ -1,8 +1,18 @@
+import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 
 export default defineConfig({
+  // the package's own names resolve to the sources (its exports point at the built dist-lib/)
+  resolve: {
+    alias: {
+      'inbetween/engine': fileURLToPath(new URL('./src/engine/index.ts', import.meta.url)),
+      'inbetween/document': fileURLToPath(new URL('./src/document/index.ts', import.meta.url)),
+    },
+  },
   test: {
     include: ['tests/**/*.test.ts', 'tests/**/*.test.tsx'],
+    // the packed package's test (npm pack, an install, builds) runs on its own: npm run test:pack
+    exclude: ['tests/package/**', '**/node_modules/**'],
     environment: 'node',
   },
 });

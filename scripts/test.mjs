@@ -1,5 +1,6 @@
 #!/usr/bin/env node
-// npm test: type check, unit tests, production build, browser tests; then one line
+// npm test: type check, unit tests, the packed package's tests, production build,
+// browser tests; then one line
 // `total: N passed, N failed, N skipped` summed from the Vitest and Playwright JSON reports
 // (the type check and the build count as one test each).
 import { spawnSync } from 'node:child_process';
@@ -31,21 +32,28 @@ function step(label, ok) {
 }
 
 mkdirSync('reports', { recursive: true });
-for (const file of ['reports/unit.json', 'reports/e2e.json']) rmSync(file, { force: true });
+for (const file of ['reports/unit.json', 'reports/pack.json', 'reports/e2e.json']) rmSync(file, { force: true });
 
 step('typecheck', run('typecheck', 'npx', ['tsc', '--noEmit']));
 
-const unitOk = run('unit tests', 'npx', ['vitest', 'run', '--reporter=default', '--reporter=json', '--outputFile=reports/unit.json']);
-const unit = readJson('reports/unit.json');
-if (unit) {
-  totals.passed += unit.numPassedTests;
-  totals.failed += unit.numFailedTests;
-  totals.skipped += unit.numPendingTests + unit.numTodoTests;
-  if (unit.numFailedTests > 0 || (!unitOk && unit.numFailedTests === 0)) failures.push('unit tests');
-  if (!unitOk && unit.numFailedTests === 0) totals.failed += 1; // a suite failed to load
-} else {
-  step('unit tests (no report)', false);
+/** A Vitest run, its JSON report summed into the totals. */
+function vitest(label, report, extra = []) {
+  const ok = run(label, 'npx', ['vitest', 'run', ...extra, '--reporter=default', '--reporter=json', `--outputFile=${report}`]);
+  const result = readJson(report);
+  if (result) {
+    totals.passed += result.numPassedTests;
+    totals.failed += result.numFailedTests;
+    totals.skipped += result.numPendingTests + result.numTodoTests;
+    if (result.numFailedTests > 0 || (!ok && result.numFailedTests === 0)) failures.push(label);
+    if (!ok && result.numFailedTests === 0) totals.failed += 1; // a suite failed to load
+  } else {
+    step(`${label} (no report)`, false);
+  }
 }
+
+vitest('unit tests', 'reports/unit.json');
+// the packed package installed in a scratch folder, used from Node, TypeScript and a vite build
+vitest('package tests', 'reports/pack.json', ['-c', 'vitest.pack.config.ts']);
 
 const built = run('build', 'npx', ['vite', 'build']);
 step('build', built);
