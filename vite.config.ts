@@ -8,6 +8,8 @@ export default defineConfig({
   build: {
     outDir: 'dist',
     sourcemap: true,
+    // which files each page loads, for scripts/sizes.mjs
+    manifest: true,
     chunkSizeWarningLimit: 1500,
     // the editor, and a host page that embeds it as <inbetween-editor>
     rollupOptions: { input: { editor: 'index.html', widget: 'widget.html' } },

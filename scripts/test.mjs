@@ -1,6 +1,6 @@
 #!/usr/bin/env node
-// npm test: type check, unit tests, the packed package's tests, production build,
-// browser tests; then one line
+// npm test: type check, unit tests, the packed package's tests, production build (with its
+// bundle sizes), browser tests; then one line
 // `total: N passed, N failed, N skipped` summed from the Vitest and Playwright JSON reports
 // (the type check and the build count as one test each).
 import { spawnSync } from 'node:child_process';
@@ -55,7 +55,7 @@ vitest('unit tests', 'reports/unit.json');
 // the packed package installed in a scratch folder, used from Node, TypeScript and a vite build
 vitest('package tests', 'reports/pack.json', ['-c', 'vitest.pack.config.ts']);
 
-const built = run('build', 'npx', ['vite', 'build']);
+const built = run('build', 'npm', ['run', 'build']);
 step('build', built);
 
 if (built) {
