@@ -1,3 +1,5 @@
+// first: zod's code generation is off before any schema is made (see noEval.ts)
+import './noEval';
 import { z } from 'zod';
 
 export const finite = z.number().refine(Number.isFinite, 'must be a finite number');
