@@ -14,5 +14,7 @@ export default defineConfig({
     // the packed package's test (npm pack, an install, builds) runs on its own: npm run test:pack
     exclude: ['tests/package/**', '**/node_modules/**'],
     environment: 'node',
+    // the editor's stylesheets as text (src/ui/shell/styles.ts imports them ?inline)
+    css: { include: [/src\/ui\/.+\.css/] },
   },
 });

@@ -25,7 +25,8 @@ export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (r
   };
   const onKey = (event: KeyboardEvent) => {
     if (event.key === 'Escape' && armed && !box) { disarm(); return; }
-    const target = event.target as HTMLElement | null;
+    // the focused control itself, also inside a shadow root (where event.target is the host)
+    const target = (event.composedPath()[0] ?? event.target) as HTMLElement | null;
     if (event.key.toLowerCase() !== 'b' || event.ctrlKey || event.metaKey || event.altKey || !allowed()) return;
     if (target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')) return;
     armed = true;

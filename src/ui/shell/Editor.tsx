@@ -11,7 +11,6 @@ import { PreviewPanel } from './PreviewPanel';
 import { useShortcuts } from './shortcuts';
 import { usePlayback } from './usePlayback';
 import type { Workspace } from './workspace';
-import './styles.css';
 
 /** What the shell shows of the autosave, and the two ways out of a conflict with another tab. */
 export interface AutosaveStatus {
@@ -67,7 +66,8 @@ export function Editor({ store, session, workspace, families, autosave, initialN
   useEffect(() => {
     if (keyboard === 'page') return;
     const onPointer = (event: PointerEvent) => {
-      active.current = root.current?.contains(event.target as Node) ?? false;
+      // the path, not the target: in a shadow root (the widget) a window listener sees the host as target
+      active.current = root.current !== null && event.composedPath().includes(root.current);
     };
     window.addEventListener('pointerdown', onPointer, true);
     return () => window.removeEventListener('pointerdown', onPointer, true);

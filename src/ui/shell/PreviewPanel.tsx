@@ -20,9 +20,10 @@ const PRESETS: { preset: ViewPreset; label: string; title: string }[] = [
  * gizmos), the families' tools in the header, any second view a layer draws (the shot
  * through the camera), and the transport. Layers hear the project and the session
  * directly, outside React, and the picture is drawn once a frame at most; time is the
- * session's, so playback, scrubbing and tests all drive it the same way.
+ * session's, so playback, scrubbing and tests all drive it the same way. Without `chrome`
+ * (the read-only player) it is the views and the transport only: no header, no tool hints.
  */
-export function PreviewPanel({ families }: { families: readonly TechniqueFamily[] }) {
+export function PreviewPanel({ families, chrome = true }: { families: readonly TechniqueFamily[]; chrome?: boolean }) {
   const editor = useEditor();
   const { store, session } = editor;
   const canvas = useRef<HTMLCanvasElement>(null);
@@ -77,7 +78,7 @@ export function PreviewPanel({ families }: { families: readonly TechniqueFamily[
 
   return (
     <section className="panel preview-panel" aria-label="Preview">
-      <header className="panel-header">
+      {chrome && <header className="panel-header">
         <h2>Preview</h2>
         <div className="segmented" role="group" aria-label="Overview">
           {PRESETS.map(({ preset: p, label, title }) => (
@@ -88,7 +89,7 @@ export function PreviewPanel({ families }: { families: readonly TechniqueFamily[
         <span className="spacer" />
         {families.map((f) => (f.previewTools ? <f.previewTools key={f.id} /> : null))}
         <button type="button" data-testid="preview-frame" onClick={() => stage.current?.frame()} title="Frame the whole scene">Frame</button>
-      </header>
+      </header>}
       <div className={`preview-views${shownViews.length > 0 ? ' split' : ''}`}>
         {shownViews.map((view) => <ExtraCanvas key={view.id} view={view} evaluated={evaluated} onDrawn={() => stage.current?.scene.render()} />)}
         <div className="preview-canvas" ref={holder}>
@@ -101,7 +102,7 @@ export function PreviewPanel({ families }: { families: readonly TechniqueFamily[
             {failure && <p className="error">{failure}</p>}
             {still && !failure && <p className="muted nothing">Nothing moves: {still}</p>}
           </div>
-          {families.map((f) => (f.previewHint ? <f.previewHint key={f.id} /> : null))}
+          {chrome && families.map((f) => (f.previewHint ? <f.previewHint key={f.id} /> : null))}
         </div>
       </div>
       <Transport />

@@ -7,6 +7,8 @@ import {
 import { familiesOf } from '../registry';
 import { Editor, type AutosaveStatus } from './Editor';
 import { PanelBoundary } from './PanelBoundary';
+import { Player, readOnlySession, readOnlyStore } from './Player';
+import { adoptEditorStyles } from './styles';
 import { loadView, saveView } from './viewState';
 import type { Workspace } from './workspace';
 
@@ -26,6 +28,10 @@ export interface MountEditorOptions {
   keyboard?: 'page' | 'focus';
   /** Remember view settings in localStorage (default true; a host's widget may not want to). */
   rememberView?: boolean;
+  /** The read-only player: the preview and its transport, no editing (default false). */
+  readonly?: boolean;
+  /** Tell other tabs of each save, to catch two tabs editing one project (default true; not for memory storage). */
+  shareAcrossTabs?: boolean;
 }
 
 export interface MountedEditor {
@@ -38,9 +44,11 @@ export interface MountedEditor {
  * Opens the editor in `element`: the autosaved project if there is one (else the given
  * or sample project), saved again on every change and when the page is hidden, with a
  * check that another tab has not saved in between. The editor's own DOM events (a
- * checkbox's change, a field's input) stay inside it: a host hears only onChange/onInput.
+ * checkbox's change, a field's input, a text selection) stay inside it: a host hears only
+ * onChange/onInput. Its stylesheet is adopted where `element` is (the document, or the
+ * widget's shadow root); unmount takes away all it added, WebGL contexts included.
  */
-export async function mountEditor(element: HTMLElement, options: MountEditorOptions): Promise<MountedEditor> {
+export async function mountEditor(element: HTMLElement | ShadowRoot, options: MountEditorOptions): Promise<MountedEditor> {
   const { workspace } = options;
   const families = familiesOf(workspace.families);
   // each workspace its own saved project; the path workspace under the keys it always had
@@ -77,6 +85,7 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
   const refreshCopies = () => void listCopies(storage).then((copies) => setStatus({ copies }), () => {});
   const autosave: Autosave = startAutosave(store, storage, {
     revision,
+    ...(options.shareAcrossTabs === false ? { channel: null } : {}),
     onState: (state) => setStatus({ state, conflict: state === 'conflict' ? autosave?.conflict ?? status.conflict : null }),
     onConflict: (conflict) => setStatus({ state: 'conflict', conflict }),
   });
@@ -106,11 +115,11 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
   // the editor's native change and input events end here, not in the host's handlers
   const container = document.createElement('div');
   container.className = 'inbetween-root';
-  container.style.height = '100%';
   element.append(container);
+  const releaseStyles = adoptEditorStyles(container);
   const keepInside = (event: Event) => event.stopPropagation();
-  container.addEventListener('change', keepInside);
-  container.addEventListener('input', keepInside);
+  const inside = ['change', 'input', 'select'] as const;
+  for (const type of inside) container.addEventListener(type, keepInside);
 
   const showSaveState = options.showSaveState !== false;
   function Root() {
@@ -132,8 +141,18 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
       </PanelBoundary>
     );
   }
+  // the player's panels and layers get stores that refuse edits and selections (the host's setProject uses the real one)
+  const shownStore = readOnlyStore(store), shownSession = readOnlySession(session);
+  function PlayerRoot() {
+    const version = useSyncExternalStore(store.subscribeCommits, () => store.historyVersion);
+    return (
+      <PanelBoundary resetKey={version} onUndo={() => {}} onSample={() => {}}>
+        <Player store={shownStore} session={shownSession} families={families} />
+      </PanelBoundary>
+    );
+  }
   const root = createRoot(container);
-  root.render(<StrictMode><Root /></StrictMode>);
+  root.render(<StrictMode>{options.readonly ? <PlayerRoot /> : <Root />}</StrictMode>);
   return {
     store,
     session,
@@ -145,8 +164,22 @@ export async function mountEditor(element: HTMLElement, options: MountEditorOpti
       stopRemembering();
       window.removeEventListener('pagehide', flush);
       document.removeEventListener('visibilitychange', onVisibility);
+      // a canvas keeps its WebGL context until it is garbage, and a page has room for 16:
+      // each one goes back as the editor does
+      const canvases = [...container.querySelectorAll('canvas')];
       root.unmount();
+      for (const canvas of canvases) loseWebGlContext(canvas);
+      for (const type of inside) container.removeEventListener(type, keepInside);
+      releaseStyles();
       container.remove();
     },
   };
+}
+
+/** Loses the canvas's WebGL context if it has one, without making one where there was none. */
+function loseWebGlContext(canvas: HTMLCanvasElement): void {
+  // getContext('2d') is null exactly when the canvas already has another kind of context
+  if (canvas.getContext('2d')) return;
+  const gl = canvas.getContext('webgl2') ?? canvas.getContext('webgl');
+  gl?.getExtension('WEBGL_lose_context')?.loseContext();
 }

@@ -16,7 +16,8 @@ export function useShortcuts(editor: EditorContextValue, families: readonly Tech
   useEffect(() => {
     const { store, session } = editor;
     const onKey = (event: KeyboardEvent) => {
-      if (!active.current || keyBelongsToControl(event.target, event.key)) return;
+      // the focused control itself, also inside a shadow root (where event.target is the host)
+      if (!active.current || keyBelongsToControl(event.composedPath()[0] ?? event.target, event.key)) return;
       const mod = event.ctrlKey || event.metaKey;
       const key = event.key.toLowerCase();
       const { durationSec, fps } = store.project;

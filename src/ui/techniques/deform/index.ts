@@ -8,7 +8,6 @@ import { deformerFieldLabel } from './fields';
 import { FfdGpuTool } from './FfdGpuTool';
 import { ProfilePanel } from './ProfilePanel';
 import { WarpHint } from './WarpHint';
-import './deform.css';
 
 /** Deformers on a mesh: the stack, its values and keys; the deformed mesh, regions and the warp's pull in 3D. */
 export const deformFamily: TechniqueFamily = {

@@ -1,7 +1,6 @@
 import { shapeLayer } from '../../../preview/layers/shape';
 import type { TechniqueFamily } from '../../kit/family';
 import { OUTLINE_TOOL, ShapePanel } from './ShapePanel';
-import './shapes.css';
 
 /** 2D shapes keyed as outlines (curve-to-curve keys): drawn at key times, in-betweens by arc-length correspondence. */
 export const shapesFamily: TechniqueFamily = {

@@ -1,6 +1,5 @@
 import type { TechniqueFamily } from '../../kit/family';
 import { SmoothPanel } from './SmoothPanel';
-import './smooth.css';
 
 /** Paths drawn by hand (the chapter's digitized paths): smoothing them and fitting keys to them. The Draw tool is the Path panel's. */
 export const smoothFamily: TechniqueFamily = {

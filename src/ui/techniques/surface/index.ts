@@ -3,7 +3,6 @@ import { surfaceLayer } from '../../../preview/layers/surface';
 import type { TechniqueFamily } from '../../kit/family';
 import { SurfaceHint } from './SurfaceHint';
 import { SurfacePanel } from './SurfacePanel';
-import './surface.css';
 
 /** Paths on a surface: across it between two vertices, downhill from a dropped ball; either made the motion path, riding the surface. */
 export const surfaceFamily: TechniqueFamily = {

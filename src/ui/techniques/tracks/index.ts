@@ -2,7 +2,6 @@ import { lanesOf } from '../../../document/index';
 import type { TechniqueFamily } from '../../kit/family';
 import { DopeSheetPanel } from './DopeSheetPanel';
 import { GraphEditorPanel } from './GraphEditorPanel';
-import './tracks.css';
 
 /** Keyframe tracks (avars): every keyed number, orientation key and key outline of the project on one time axis (the dope sheet), the numbers as value curves too (the graph editor). */
 export const tracksFamily: TechniqueFamily = {
