@@ -11,7 +11,8 @@ export default defineConfig({
     // which files each page loads, for scripts/sizes.mjs
     manifest: true,
     chunkSizeWarningLimit: 1500,
-    // the editor, and a host page that embeds it as <inbetween-editor>
-    rollupOptions: { input: { editor: 'index.html', widget: 'widget.html' } },
+    // the editor, and host pages that embed it as <inbetween-editor>: one editor, and two
+    // editors with a player (the page the browser tests serve under a strict CSP)
+    rollupOptions: { input: { editor: 'index.html', widget: 'widget.html', embed: 'embed.html' } },
   },
 });

@@ -166,3 +166,13 @@ export async function dopePoint(page: Page, rowTestId: string, frame: number): P
   const box = (await canvas.boundingBox())!;
   return { x: box.x + x0 + (frame / projectFps) * pxPerSec, y: box.y + rulerPx + index * rowPx + rowPx / 2 - scrollTop };
 }
+
+/** Opens a page with one <inbetween-editor> (widget.html) and waits for its path and its 3D preview, inside its shadow root. */
+export async function openWidget(page: Page, url = '/widget.html'): Promise<void> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto(url);
+  await expect(page.getByTestId('curve-xz')).toHaveAttribute('d', /M.*L/);
+  await page.waitForFunction(() => (document.querySelector('inbetween-editor')!.shadowRoot!.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement).width > 100);
+  expect(errors).toEqual([]);
+}
