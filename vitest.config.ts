@@ -7,6 +7,7 @@ export default defineConfig({
     alias: {
       'inbetween/engine': fileURLToPath(new URL('./src/engine/index.ts', import.meta.url)),
       'inbetween/document': fileURLToPath(new URL('./src/document/index.ts', import.meta.url)),
+      'inbetween/widget': fileURLToPath(new URL('./src/widget/index.ts', import.meta.url)),
     },
   },
   test: {

@@ -1,8 +1,9 @@
 #!/usr/bin/env node
 // Bundle sizes, minified and gzipped, after `vite build` and `build:lib` (npm run build runs
 // all three): what the editor page and the widget page load (dist/, from vite's manifest:
-// the entry's chunks and CSS, the ones it loads later apart), and what a user's bundler
-// takes from the library (dist-lib/) for the whole engine, the whole document, and slerp alone.
+// the entry's chunks and CSS, the ones it loads later apart), what a user's bundler takes
+// from the library (dist-lib/) for the whole engine, the whole document, and slerp alone, and
+// the widget's one file.
 import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -63,6 +64,8 @@ if (existsSync(lib('engine'))) {
   rows.push(['inbetween/engine, all of it', await bundled(`export * from ${JSON.stringify(lib('engine'))};`), 'with gl-matrix']);
   rows.push(['inbetween/engine, slerp alone', await bundled(`export { slerp } from ${JSON.stringify(lib('engine'))};`), 'what tree-shaking leaves']);
   rows.push(['inbetween/document, all of it', await bundled(`export * from ${JSON.stringify(lib('document'))};`), 'with the engine, gl-matrix, zod']);
+  const widget = readFileSync(lib('widget'));
+  rows.push(['inbetween/widget', { raw: widget.length, gzip: gzipSync(widget).length }, 'one file: editor, player, React, three']);
 } else {
   console.log('sizes: no dist-lib/ (run npm run build:lib first)');
 }

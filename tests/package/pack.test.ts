@@ -1,12 +1,16 @@
 import { execFileSync } from 'node:child_process';
 import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { extname, join, normalize, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
+import { chromium } from '@playwright/test';
 import { publint } from 'publint';
 import { formatMessage } from 'publint/utils';
 import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+// the browser tests' Chromium and its flags (CHROMIUM_PATH, Debian's, or Playwright's own)
+import e2e from '../../e2e/playwright.config';
 // the same evaluation in the repository: here 'inbetween/document' resolves to src/
 import { evaluateAt, TIMES_SEC } from './fixtures/evaluate.mjs';
 
@@ -24,7 +28,9 @@ let tarball = '';
 let installed = '';
 
 function run(command: string, args: string[], cwd: string): string {
-  return execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, npm_config_update_notifier: 'false' } });
+  // as a user runs it: not with vitest's NODE_ENV=test
+  const { NODE_ENV: _, ...env } = process.env;
+  return execFileSync(command, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], env: { ...env, npm_config_update_notifier: 'false' } });
 }
 
 beforeAll(() => {
@@ -70,7 +76,9 @@ describe('package', () => {
       expect(files).toContain('dist-lib/engine/index.js');
       expect(files).toContain('dist-lib/engine/index.d.ts');
       expect(files).toContain('dist-lib/document/index.js');
-      expect(files.filter((f) => !/^(dist-lib\/(engine|document)\/.+\.(js|d\.ts)|package\.json|README\.md)$/.test(f))).toEqual([]);
+      expect(files).toContain('dist-lib/widget/index.js');
+      expect(files).toContain('dist-lib/widget/index.d.ts');
+      expect(files.filter((f) => !/^(dist-lib\/(engine|document)\/.+\.(js|d\.ts)|dist-lib\/(widget|ui)\/.+\.d\.ts|dist-lib\/widget\/index\.js|package\.json|README\.md)$/.test(f))).toEqual([]);
     });
 
     it('depends on gl-matrix and zod only (no three, no React)', () => {
@@ -138,6 +146,64 @@ describe('package', () => {
       console.log(`slerp alone from inbetween/engine: ${code.length} B minified, ${gzip} B gzip`);
       expect(code).not.toMatch(/createCurve|catmull|InvalidInputError\b.*arcLength/);
       expect(gzip).toBeLessThan(4096);
+    });
+  });
+
+  describe('widget', () => {
+    it('runs from the installed file in a page with no bundler, under a strict CSP: an editor and a player, no violation', async () => {
+      const user = join(scratch, 'user');
+      writeFileSync(join(user, 'host.html'), `<!doctype html><title>a user's page</title><link rel="stylesheet" href="/host.css">
+<script type="module" src="/node_modules/inbetween/dist-lib/widget/index.js"></script>
+<inbetween-editor id="editor" project="/${PROJECTS[0]}"></inbetween-editor>
+<inbetween-editor id="player" readonly project="/${PROJECTS[1]}"></inbetween-editor>`);
+      writeFileSync(join(user, 'host.css'), 'inbetween-editor { height: 640px; }');
+      const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json' };
+      const server = createServer((request, response) => {
+        const file = join(user, normalize(decodeURIComponent(new URL(request.url!, 'http://x').pathname)));
+        try {
+          const body = readFileSync(file);
+          response.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream',
+            'content-security-policy': "default-src 'self'; script-src 'self'; style-src 'self'" });
+          response.end(body);
+        } catch {
+          response.writeHead(404).end();
+        }
+      });
+      await new Promise<void>((done) => server.listen(0, '127.0.0.1', done));
+      const browser = await chromium.launch(e2e.use?.launchOptions);
+      try {
+        const page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
+        const errors: string[] = [];
+        page.on('pageerror', (error) => errors.push(error.message));
+        await page.addInitScript(() => {
+          const seen: string[] = [];
+          Object.assign(window, { violations: seen });
+          document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.violatedDirective} ${e.blockedURI}`), true);
+        });
+        const { port } = server.address() as { port: number };
+        await page.goto(`http://127.0.0.1:${port}/host.html`);
+        for (const id of ['editor', 'player']) {
+          await page.waitForFunction((which) => (document.getElementById(which)?.shadowRoot?.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100, id, { timeout: 30_000 });
+        }
+        const seen = await page.evaluate(async () => {
+          const editor = document.getElementById('editor') as HTMLElementTagNameMap['inbetween-editor'];
+          const player = document.getElementById('player') as HTMLElementTagNameMap['inbetween-editor'];
+          const times: number[] = [];
+          player.addEventListener('time', (e) => times.push((e as CustomEvent<{ timeSec: number }>).detail.timeSec));
+          player.seek(1.5);
+          return {
+            editor: [editor.getProject()?.name, !!editor.shadowRoot!.querySelector('.topbar')],
+            player: [player.getProject()?.name, !!player.shadowRoot!.querySelector('[data-testid=player]'), !!player.shadowRoot!.querySelector('.topbar')],
+            times,
+            violations: (window as unknown as { violations: string[] }).violations,
+          };
+        });
+        expect(seen).toEqual({ editor: ['Sample flight', true], player: [expect.any(String), true, false], times: [1.5], violations: [] });
+        expect(errors).toEqual([]);
+      } finally {
+        await browser.close();
+        server.close();
+      }
     });
   });
 });
