@@ -14,18 +14,17 @@ function files(dir: string, ending: RegExp): string[] {
 
 describe('ui/shell/styles', () => {
   describe('editorCss', () => {
-    it('holds every stylesheet under src/ui, the reset and the shell first', () => {
+    it('holds every stylesheet under src/ui, after the reset', () => {
       const css = editorCss();
       const sheets = files(UI, /\.css$/);
       expect(sheets.length).toBeGreaterThan(3);
       for (const sheet of sheets) expect(css, sheet).toContain(readFileSync(sheet, 'utf8').trim().split('\n')[0]!);
       expect(css.indexOf('.inbetween-root { all: initial')).toBe(0);
-      expect(css.indexOf('src/ui/shell/styles.css')).toBeLessThan(Math.min(...sheets.filter((s) => !s.endsWith('shell/styles.css')).map((s) => css.indexOf(s.slice(s.indexOf('src/ui/'))))));
     });
 
-    it('orders the shell\'s styles.css first, then by path, whatever order the files come in', () => {
+    it('orders the families\' sheets by path, then the shell\'s styles.css, then its others, whatever order the files come in', () => {
       const css = editorCss({ '../techniques/b/b.css': 'B', './player.css': 'P', './styles.css': 'S', '../techniques/a/a.css': 'A' });
-      expect(css.split('\n').filter((l) => /^[ABPS]$/.test(l))).toEqual(['S', 'P', 'A', 'B']);
+      expect(css.split('\n').filter((l) => /^[ABPS]$/.test(l))).toEqual(['A', 'B', 'S', 'P']);
     });
   });
 

@@ -18,10 +18,13 @@ const ROOT_RESET = '.inbetween-root { all: initial; display: block; height: 100%
 /** A glob key (relative to this file, in src/ui/shell) as the file's path from the repository root. */
 const pathOf = (key: string) => (key.startsWith('./') ? `src/ui/shell/${key.slice(2)}` : `src/ui/${key.replace(/^\.\.\//, '')}`);
 
-/** The editor's CSS in the order the cascade needs: the reset, the shell's styles.css, then the rest by path. */
+/**
+ * The editor's CSS in the order its imports used to give: the reset, the families' sheets by
+ * path (the registry imported them before the shell), the shell's styles.css, then the shell's others.
+ */
 export function editorCss(sheets: Readonly<Record<string, string>> = SHEETS): string {
-  const first = (path: string) => Number(path === 'src/ui/shell/styles.css');
-  const paths = Object.keys(sheets).map((key) => [pathOf(key), key] as const).sort(([a], [b]) => first(b) - first(a) || a.localeCompare(b));
+  const rank = (path: string) => (!path.startsWith('src/ui/shell/') ? 0 : path === 'src/ui/shell/styles.css' ? 1 : 2);
+  const paths = Object.keys(sheets).map((key) => [pathOf(key), key] as const).sort(([a], [b]) => rank(a) - rank(b) || a.localeCompare(b));
   return [ROOT_RESET, ...paths.map(([path, key]) => `/* ${path} */\n${sheets[key]}`)].join('\n');
 }
 
