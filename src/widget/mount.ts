@@ -26,7 +26,7 @@ export interface MountOptions {
   readonly?: boolean;
   /** 'browser' keeps the project in IndexedDB across reloads; default 'memory' (the host keeps it). */
   storage?: 'browser' | 'memory' | ProjectStorage;
-  /** With storage 'browser': the name this editor's project is kept under (one a page's editor). */
+  /** With storage 'browser': the name this editor's project is kept under (one for each editor of a site that keeps its project). */
   storageKey?: string;
   /** Every finished change of the project by the user: an edit, a whole drag, undo, redo, an opened file. */
   onChange?: (project: Project) => void;
@@ -94,7 +94,8 @@ export async function mountInShadow(shadow: ShadowRoot, options: MountOptions, o
   const initialProject = options.project === undefined ? undefined : checkedProject(options.project, 'mount()');
   const browser = options.storage === 'browser';
   const given = options.storage;
-  const storage = given === 'browser' ? scopedStorage(indexedDbStorage(), options.storageKey ? `widget:${options.storageKey}` : null)
+  // a widget's saved projects apart from the editor app's (on the same site) and from each other's
+  const storage = given === 'browser' ? scopedStorage(indexedDbStorage(), options.storageKey ? `widget:${options.storageKey}` : 'widget')
     : given === 'memory' || !given ? memoryStorage() : given;
   // the host's own setProject is not the user's change: no change or input event for it
   let quiet = false;
