@@ -4,7 +4,6 @@ import type { TechniqueFamily } from '../../kit/family';
 import { MorphPanel } from './MorphPanel';
 import { MorphPathTool } from './MorphPathTool';
 import { MORPH_FAMILY } from './PictureView';
-import './morph.css';
 
 /** Image morphing (the chapter's "Morphing"): two pictures, a mesh or feature lines, t keyed over time. */
 export const morphFamily: TechniqueFamily = {
