@@ -1,6 +1,6 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { canvasImage, openMeshWorkspace, redPixel, shoot } from './helpers';
+import { type Decoded, canvasImage, installDecoder, openMeshWorkspace, redPixel, shoot } from './helpers';
 
 /**
  * The GPU path of the lattice (issue 10): the vertex shader's deformation agrees with the
@@ -78,18 +78,10 @@ const summary = (steps: Step[]) => {
 };
 
 /** The share of pixels of two canvas pictures that differ by more than 24 in some channel. */
-function differing(page: Page, a: string, b: string): Promise<number> {
+async function differing(page: Page, a: string, b: string): Promise<number> {
+  await installDecoder(page);
   return page.evaluate(async ([a, b]) => {
-    const load = async (url: string) => {
-      const image = new Image();
-      image.src = url;
-      await image.decode();
-      const canvas = document.createElement('canvas');
-      canvas.width = image.width; canvas.height = image.height;
-      const context = canvas.getContext('2d')!;
-      context.drawImage(image, 0, 0);
-      return context.getImageData(0, 0, image.width, image.height).data;
-    };
+    const load = (globalThis as unknown as { decodePicture: Decoded }).decodePicture;
     const [x, y] = [await load(a!), await load(b!)];
     let count = 0;
     for (let i = 0; i < x.length; i += 4) {

@@ -176,3 +176,20 @@ export async function openWidget(page: Page, url = '/widget.html'): Promise<void
   await page.waitForFunction(() => (document.querySelector('inbetween-editor')!.shadowRoot!.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement).width > 100);
   expect(errors).toEqual([]);
 }
+
+export type Decoded = (src: string) => Promise<Uint8ClampedArray>;
+/** Puts `decodePicture(src)` on the page: an image URL's RGBA bytes as the browser decodes them. */
+export async function installDecoder(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    (globalThis as unknown as { decodePicture: Decoded }).decodePicture = async (src) => {
+      const image = new Image();
+      image.src = src;
+      await image.decode();
+      const c = document.createElement('canvas');
+      c.width = image.width; c.height = image.height;
+      const g = c.getContext('2d')!;
+      g.drawImage(image, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+  });
+}

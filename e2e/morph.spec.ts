@@ -2,7 +2,7 @@ import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { unzipSync } from 'fflate';
 import { expect, test, type Page } from '@playwright/test';
-import { shoot, waitForSave } from './helpers';
+import { type Decoded, installDecoder, shoot, waitForSave } from './helpers';
 
 /**
  * The morph workspace (issue 13): the fox and the owl, feature lines drawn by dragging, t
@@ -12,23 +12,6 @@ import { shoot, waitForSave } from './helpers';
 
 type Comparison = { mode: string; width: number; height: number; t: number; maxDiff: number; meanDiff: number; overOne: number; overOneSmooth: number };
 const check = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenMorphCheck: () => Comparison | null }).inbetweenMorphCheck());
-
-type Decoded = (src: string) => Promise<Uint8ClampedArray>;
-/** Puts `decodePicture(src)` on the page: an image URL's RGBA bytes as the browser decodes them. */
-async function installDecoder(page: Page): Promise<void> {
-  await page.evaluate(() => {
-    (globalThis as unknown as { decodePicture: Decoded }).decodePicture = async (src) => {
-      const image = new Image();
-      image.src = src;
-      await image.decode();
-      const c = document.createElement('canvas');
-      c.width = image.width; c.height = image.height;
-      const g = c.getContext('2d')!;
-      g.drawImage(image, 0, 0);
-      return g.getImageData(0, 0, c.width, c.height).data;
-    };
-  });
-}
 
 async function openMorph(page: Page): Promise<string[]> {
   const errors: string[] = [];

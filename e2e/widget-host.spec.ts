@@ -127,4 +127,37 @@ test.describe('widget in a host page', () => {
     // the hostile sheet did apply to the page itself
     expect(await page.evaluate(() => getComputedStyle(document.body).textTransform)).toBe('uppercase');
   });
+
+  test('two lattice editors on one page: B arms the box select of the one clicked last only', async ({ page }) => {
+    await page.goto('/widget.html');
+    await page.evaluate(() => {
+      document.querySelector('inbetween-editor')!.remove();
+      for (const id of ['one', 'two']) {
+        const e = document.createElement('inbetween-editor');
+        e.id = id;
+        e.setAttribute('workspace', 'ffd');
+        e.setAttribute('project', '/samples/bulge-then-bend.inbetween.json');
+        e.style.height = '640px';
+        document.body.append(e);
+      }
+    });
+    const one = page.locator('#one'), two = page.locator('#two');
+    for (const editor of [one, two]) {
+      await expect(editor.getByTestId('stack-row-0')).toBeVisible();
+      await editor.getByTestId('stack-row-0').click();
+    }
+    const cursor = (editor: typeof one) => editor.getByTestId('preview-canvas').evaluate((c) => (c as HTMLElement).style.cursor);
+    // a click in the first editor's stack gives it the keyboard; B arms its box, not the second's
+    await one.getByTestId('stack-row-0').click();
+    await page.keyboard.press('b');
+    await expect.poll(() => cursor(one)).toBe('crosshair');
+    expect(await cursor(two)).toBe('');
+    await page.keyboard.press('Escape');
+    await expect.poll(() => cursor(one)).toBe('');
+    await two.getByTestId('stack-row-0').click();
+    await page.keyboard.press('b');
+    await expect.poll(() => cursor(two)).toBe('crosshair');
+    expect(await cursor(one)).toBe('');
+  });
 });
+

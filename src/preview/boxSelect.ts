@@ -9,9 +9,11 @@ export const CLICK_SLOP_PX = 4;
 /**
  * Blender's box select in the preview: B arms it (while `armed()` allows, outside text
  * fields), the next drag on the canvas draws a dashed box (orbiting paused) and hands it to
- * `onBox` on release, with whether Shift was held (add to the selection). Returns its removal.
+ * `onBox` on release, with whether Shift was held (add to the selection). B is heard only
+ * while `hasKeyboard()` (the editor clicked last, of several on a page). Returns its removal.
  */
-export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (rect: CanvasRect, additive: boolean) => void): (() => void) & { arm(): void; disarm(): void } {
+export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (rect: CanvasRect, additive: boolean) => void,
+  hasKeyboard: () => boolean = () => true): (() => void) & { arm(): void; disarm(): void } {
   const canvas = scene.renderer.domElement;
   let armed = false;
   let box: { x0: number; y0: number; element: HTMLDivElement } | null = null;
@@ -27,7 +29,7 @@ export function boxSelect(scene: PreviewScene, allowed: () => boolean, onBox: (r
     if (event.key === 'Escape' && armed && !box) { disarm(); return; }
     // the focused control itself, also inside a shadow root (where event.target is the host)
     const target = (event.composedPath()[0] ?? event.target) as HTMLElement | null;
-    if (event.key.toLowerCase() !== 'b' || event.ctrlKey || event.metaKey || event.altKey || !allowed()) return;
+    if (event.key.toLowerCase() !== 'b' || event.ctrlKey || event.metaKey || event.altKey || !allowed() || !hasKeyboard()) return;
     if (target && (target.tagName === 'INPUT' || target.tagName === 'SELECT' || target.tagName === 'TEXTAREA')) return;
     armed = true;
     canvas.style.cursor = 'crosshair';

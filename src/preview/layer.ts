@@ -9,6 +9,8 @@ export interface LayerContext {
   readonly session: EditorSession;
   /** What every layer keeps out of the shot through the camera (see PreviewLayer.hiddenInShot). */
   hiddenInShot(): readonly THREE.Object3D[];
+  /** Whether this editor has the keyboard: with several on a page, a key is for the one clicked last. */
+  hasKeyboard(): boolean;
 }
 
 /**

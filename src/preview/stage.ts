@@ -21,10 +21,10 @@ export class PreviewStage {
 
   /** `framePoints` adds what families want in view beyond the layers' own bounds (flat xyz). */
   constructor(canvas: HTMLCanvasElement, factories: readonly LayerFactory[], private readonly store: ProjectStore,
-    private readonly session: EditorSession, private readonly framePoints: () => ArrayLike<number>) {
+    private readonly session: EditorSession, private readonly framePoints: () => ArrayLike<number>, hasKeyboard: () => boolean = () => true) {
     this.scene = new PreviewScene(canvas);
     const layers: PreviewLayer[] = [];
-    const context = { scene: this.scene, store, session, hiddenInShot: () => layers.flatMap((l) => l.hiddenInShot?.() ?? []) };
+    const context = { scene: this.scene, store, session, hasKeyboard, hiddenInShot: () => layers.flatMap((l) => l.hiddenInShot?.() ?? []) };
     for (const make of factories) layers.push(make(context));
     this.layers = layers;
     this.extraViews = layers.flatMap((l) => (l.extraView ? [l.extraView] : []));

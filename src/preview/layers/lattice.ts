@@ -63,7 +63,7 @@ function edgesOf(d: LatticeDoc): Array<readonly [number, number]> {
  * B and a drag box-selects, and a gizmo at the selection's centre moves every selected point
  * together (one undo step a drag; Escape puts them back; keyed where animated).
  */
-export function latticeLayer({ scene, store, session }: LayerContext): PreviewLayer {
+export function latticeLayer({ scene, store, session, hasKeyboard }: LayerContext): PreviewLayer {
   const lines = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.selected, transparent: true, opacity: 0.7, depthTest: false }));
   const points = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ size: 10, sizeAttenuation: false, vertexColors: true, depthTest: false }));
   // the other lattice of a joined pair, fainter: where the shared face carries the edit
@@ -107,10 +107,10 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
     session.setTool('none');
     const id = lattice.id, turnDeg = Number(session.view['lattice.turnDeg'] ?? 0);
     store.apply('Fit lattice to the boxed part', (p) => fitLattice(p, id, { min: min as [number, number, number], max: max as [number, number, number] }, turnDeg));
-  });
+  }, hasKeyboard);
   // Escape puts the tool down and does nothing else (captured before the shell clears the selection)
   const onEscape = (event: KeyboardEvent) => {
-    if (event.key !== 'Escape' || tool !== LATTICE_PART_TOOL) return;
+    if (event.key !== 'Escape' || tool !== LATTICE_PART_TOOL || !hasKeyboard()) return;
     event.stopImmediatePropagation();
     partBox.disarm();
     session.setTool('none');
@@ -124,7 +124,7 @@ export function latticeLayer({ scene, store, session }: LayerContext): PreviewLa
       if (v.x >= rect.left && v.x <= rect.right && v.y >= rect.top && v.y <= rect.bottom && v.z <= 1) inside.push(i);
     }
     select(additive ? [...picked, ...inside] : inside);
-  });
+  }, hasKeyboard);
   // a click picks the nearest point within 12 px (Shift toggles it); a drag orbits
   let pressed: { x: number; y: number } | null = null;
   const canvas = scene.renderer.domElement;

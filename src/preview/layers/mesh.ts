@@ -23,7 +23,7 @@ const PULL_COLOR = new THREE.Color(PREVIEW_COLORS.selected);
  * fall-off drawn as a colour ramp, and with the Warp tool a gizmo that pulls the seeds (a
  * click on the mesh picks the seed, Shift+click adds one).
  */
-export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
+export function meshLayer({ scene, store, hasKeyboard }: LayerContext): PreviewLayer {
   const geometry = new THREE.BufferGeometry();
   const material = new THREE.MeshStandardMaterial({ color: 0xffffff, vertexColors: true, roughness: 0.55, metalness: 0.05, side: THREE.DoubleSide });
   const mesh = new THREE.Mesh(geometry, material);
@@ -82,7 +82,7 @@ export function meshLayer({ scene, store }: LayerContext): PreviewLayer {
     if (inside.length === 0) return;
     const seedsNow = additive ? [...new Set([...warp.seeds, ...inside])] : inside;
     store.apply(`Seeds of ${warp.name}: ${seedsNow.length} vertices`, (q) => updateDeformer(q, warp.id, (d) => (d.kind === 'warp' ? { ...d, seeds: seedsNow } : d)));
-  });
+  }, hasKeyboard);
   const onPointerDown = (event: PointerEvent) => { pressed = event.button === 0 ? { x: event.clientX, y: event.clientY } : null; };
   const onPointerUp = (event: PointerEvent) => {
     const start = pressed;

@@ -25,7 +25,7 @@ const TUBE_FRACTION = 0.0075, BALL_FRACTION = 0.02;
  * where the ray meets the mesh. A click that misses, or a path the engine refuses, leaves a
  * message in the picks (the panel and the hint say it).
  */
-export function surfaceLayer({ scene, session }: LayerContext): PreviewLayer {
+export function surfaceLayer({ scene, session, hasKeyboard }: LayerContext): PreviewLayer {
   const picks = surfacePicks(session);
   const geometry = new THREE.BufferGeometry();
   const material = new THREE.MeshStandardMaterial({ color: 0xffffff, vertexColors: true, roughness: 0.8, metalness: 0, side: THREE.DoubleSide, flatShading: false });
@@ -136,7 +136,7 @@ export function surfaceLayer({ scene, session }: LayerContext): PreviewLayer {
   // Escape lets go of a first vertex picked (as it clears a selection), and of the last message
   const onKeyDown = (event: KeyboardEvent) => {
     const state = picks.getSnapshot();
-    if (event.key === 'Escape' && (state.from !== null || state.message !== null)) picks.set({ from: null, message: null });
+    if (event.key === 'Escape' && hasKeyboard() && (state.from !== null || state.message !== null)) picks.set({ from: null, message: null });
   };
   window.addEventListener('keydown', onKeyDown);
   const stopPicks = picks.subscribe(() => {

@@ -32,6 +32,8 @@ export interface EditorContextValue {
   readonly familyIds: readonly string[];
   /** A keyed number in words, as the family that owns it names it (else its field). */
   fieldLabel(project: Project, target: TrackTarget): string;
+  /** Whether this editor has the keyboard (always in the app; embedded, after a click in it): the preview's keys (B, Escape) ask too. */
+  hasKeyboard(): boolean;
 }
 
 export const EditorContext = createContext<EditorContextValue | null>(null);

@@ -94,7 +94,7 @@ export function Editor({ store, session, workspace, families, autosave, initialN
     return target.field;
   }, [families]);
   const editor: EditorContextValue = useMemo(() => ({
-    store, session, notify: setNotice, reframe, frameRequest, orthoOverlays, framePoints, familyIds, fieldLabel,
+    store, session, notify: setNotice, reframe, frameRequest, orthoOverlays, framePoints, familyIds, fieldLabel, hasKeyboard: () => active.current,
   }), [store, session, reframe, frameRequest, orthoOverlays, framePoints, familyIds, fieldLabel]);
   useShortcuts(editor, families, active);
 

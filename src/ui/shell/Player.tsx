@@ -37,6 +37,7 @@ export function Player({ store, session, families }: PlayerProps) {
   const fieldLabel = useCallback((_: Project, target: TrackTarget) => target.field, []);
   const editor: EditorContextValue = useMemo(() => ({
     store, session, notify: () => {}, reframe, frameRequest, orthoOverlays: [], framePoints, familyIds: families.map((f) => f.id), fieldLabel,
+    hasKeyboard: () => active.current,
   }), [store, session, reframe, frameRequest, framePoints, families, fieldLabel]);
   // the shell's keys only (time and playback): no family's
   useShortcuts(editor, [], active);

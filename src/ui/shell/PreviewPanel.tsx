@@ -42,7 +42,7 @@ export function PreviewPanel({ families, chrome = true }: { families: readonly T
     let created: PreviewStage;
     try {
       created = new PreviewStage(canvas.current!, families.flatMap((f) => f.previewLayers), store, session,
-        () => framePoints.current(evaluateProject(store.project)));
+        () => framePoints.current(evaluateProject(store.project)), editor.hasKeyboard);
     } catch (error) {
       setFailure(`The 3D preview needs WebGL, which this browser could not start (${(error as Error).message}).`);
       return;

@@ -41,15 +41,15 @@ export function MorphPanel() {
   const [holder, [width, height]] = useElementSize<HTMLDivElement>();
   const files = { a: useRef<HTMLInputElement>(null), b: useRef<HTMLInputElement>(null) };
   // the in-between is a flat picture: the preview looks at it from the front (the user may turn away after)
-  const { session } = useEditor();
+  const { session, hasKeyboard } = useEditor();
   useEffect(() => { session.setView({ 'preview.preset': 'front' }); }, [session]);
   // Escape forgets a line that waits for its partner
   useEffect(() => {
     if (!pending) return;
-    const onKey = (e: KeyboardEvent) => { if (e.key === 'Escape') setPending(null); };
+    const onKey = (e: KeyboardEvent) => { if (e.key === 'Escape' && hasKeyboard()) setPending(null); };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
-  }, [pending]);
+  }, [pending, hasKeyboard]);
   if (!morph) return <section className="panel morph-panel"><p className="status-line muted">This project has no morph: Sample opens the fox and the owl.</p></section>;
 
   const apply = (label: string, change: (p: Project) => MorphResult) => {
