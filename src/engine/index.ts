@@ -138,13 +138,15 @@ export { downhillPath } from './paths/downhill';
 export type { DownhillOptions } from './paths/downhill';
 
 // shape: 3D shape interpolation (the chapter's matching topology, blend shapes, radial and
-// axial resampling to one topology)
+// axial resampling to one topology, Kent-Carlson-Parent's merge on the sphere)
 export { interpolateVertices, blendShapes } from './shape/blend';
 export { radialResample, uvSphereDirection, uvSphereIndices, MAX_RADIAL_DIVISIONS } from './shape/radial';
 export type { RadialOptions } from './shape/radial';
 export { findKernelPoint, kernelMargin } from './shape/kernel';
 export { axialResample, axialFrames, tubeIndices, MAX_AXIAL_DIVISIONS } from './shape/axial';
 export type { AxialOptions } from './shape/axial';
+export { mergeOnSphere, sphericalCorrespondence } from './shape/spherical';
+export type { SphericalOptions, SphericalMerge } from './shape/spherical';
 
 // images and morphing: RGBA Float32 images (pixel centres at half integers), Smythe's two-pass
 // mesh warp, Beier and Neely's feature lines, and the morph of two images

@@ -206,3 +206,71 @@ export function cPrism(h: number, arcPoints: number): TriangleMesh {
   }
   return { positions: Float64Array.from(points.flat()), indices: Uint32Array.from(tris) };
 }
+
+/**
+ * A cube's surface cut n x n a face, every point pushed out to radius r from the center: a
+ * sphere-like mesh whose directions include the cube's corners and whose edges lie along the
+ * great circles of the cube's edges and face diagonals (degenerate against cube()).
+ */
+export function cubeSphere(n: number, r = 1): TriangleMesh {
+  const index = new Map<string, number>();
+  const points: V3[] = [];
+  const at = (p: V3): number => {
+    const key = p.join(',');
+    let i = index.get(key);
+    if (i === undefined) { i = points.length; index.set(key, i); points.push(p); }
+    return i;
+  };
+  const tris: number[] = [];
+  for (let a = 0; a < 3; a++) for (const s of [1, -1]) {
+    const b = (a + 1) % 3, c = (a + 2) % 3;
+    const point = (u: number, v: number): number => {
+      const p: V3 = [0, 0, 0];
+      p[a] = s * n; p[b] = u; p[c] = v;
+      return at(p);
+    };
+    for (let u = -n; u < n; u += 2) for (let v = -n; v < n; v += 2) {
+      const p00 = point(u, v), p10 = point(u + 2, v), p11 = point(u + 2, v + 2), p01 = point(u, v + 2);
+      if (s > 0) tris.push(p00, p10, p11, p00, p11, p01);
+      else tris.push(p00, p11, p10, p00, p01, p11);
+    }
+  }
+  const positions = new Float64Array(3 * points.length);
+  points.forEach((p, i) => {
+    const l = Math.hypot(...p);
+    for (let d = 0; d < 3; d++) positions[3 * i + d] = (r * p[d]!) / l;
+  });
+  return { positions, indices: Uint32Array.from(tris) };
+}
+
+/** The octahedron with corners at +-r on the axes, counter-clockwise outside. */
+export function octahedron(r = 1): TriangleMesh {
+  const positions = Float64Array.from([r, 0, 0, -r, 0, 0, 0, r, 0, 0, -r, 0, 0, 0, r, 0, 0, -r]);
+  const tris: number[] = [];
+  for (const x of [0, 1]) for (const y of [2, 3]) for (const z of [4, 5]) {
+    // corners x, y, z of one octant: (+x, +y, +z) runs counter-clockwise outside, and each sign flipped reverses it
+    const sx = x === 0 ? 1 : -1, sy = y === 2 ? 1 : -1, sz = z === 4 ? 1 : -1;
+    if (sx * sy * sz > 0) tris.push(x, y, z); else tris.push(x, z, y);
+  }
+  return { positions, indices: Uint32Array.from(tris) };
+}
+
+/** A copy of `mesh` turned by `angle` about the unit `axis` through `about` (Rodrigues' formula). */
+export function rotated(mesh: TriangleMesh, axis: V3, angle: number, about: V3 = [0, 0, 0]): TriangleMesh {
+  const l = Math.hypot(...axis), k = axis.map((x) => x / l) as V3, c = Math.cos(angle), s = Math.sin(angle);
+  const positions = new Float64Array(mesh.positions.length);
+  for (let i = 0; i < positions.length; i += 3) {
+    const v: V3 = [mesh.positions[i]! - about[0], mesh.positions[i + 1]! - about[1], mesh.positions[i + 2]! - about[2]];
+    const kv = (k[0] * v[0] + k[1] * v[1] + k[2] * v[2]) * (1 - c);
+    const kx: V3 = [k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0]];
+    for (let d = 0; d < 3; d++) positions[i + d] = about[d]! + v[d]! * c + kx[d]! * s + k[d]! * kv;
+  }
+  return { positions, indices: mesh.indices.slice() };
+}
+
+/** The regular tetrahedron with corners r (1, 1, 1) / sqrt 3 and its sign flips of two coordinates, counter-clockwise outside. */
+export function tetrahedron(r = 1): TriangleMesh {
+  const k = r / Math.sqrt(3);
+  const positions = Float64Array.from([k, k, k, k, -k, -k, -k, k, -k, -k, -k, k]);
+  return { positions, indices: Uint32Array.from([0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2]) };
+}
