@@ -8,7 +8,7 @@
  * force takes half a minute at these counts, so it is checked and timed once at 16 x 32 rays and
  * scaled by the ray count; the grid is timed by interleaved rounds.
  */
-import { axialResample, blendShapes, radialResample, type TriangleMesh } from '../src/engine/index';
+import { axialResample, blendShapes, mergeOnSphere, radialResample, type TriangleMesh } from '../src/engine/index';
 import { compareMany, cpuNow, met, mulberry32, printGrid, times } from './harness';
 
 const RADIAL_GOAL_MS = 200;
@@ -20,10 +20,12 @@ const AXIAL = { axis: [[0, 0, 0.05], [0, 0, 3.95]], orientation: [1, 0, 0], slic
 const BRUTE_RAYS = { latitudes: 16, longitudes: 32 };
 const BRUTE_AXIAL = { ...AXIAL, slices: 16, rays: 32 };
 
+type Radius = (x: number, y: number, z: number) => number;
+const BLOB: Radius = (x, y, z) => 1 + 0.25 * Math.sin(3 * x + 1) * Math.cos(2 * y) + 0.15 * z * z;
+
 /** A closed latitude-longitude surface r(direction) direction, 2 segments x rings triangles. */
-function blob(rings: number, segments: number): TriangleMesh {
+function blob(rings: number, segments: number, r: Radius = BLOB): TriangleMesh {
   const positions = new Float64Array(3 * (2 + rings * segments));
-  const r = (x: number, y: number, z: number) => 1 + 0.25 * Math.sin(3 * x + 1) * Math.cos(2 * y) + 0.15 * z * z;
   positions.set([0, 0, r(0, 0, 1)], 0);
   for (let k = 1; k <= rings; k++) for (let j = 0; j < segments; j++) {
     const th = (Math.PI * k) / (rings + 1), ph = (2 * Math.PI * j) / segments;
@@ -116,5 +118,100 @@ export function shapeBench(): void {
   ], [
     'grid: median of 5 interleaved rounds of process CPU time after warm-up (bench/harness.ts); brute force: one call at',
     `16 x 32 rays, times ${radialScale.toFixed(1)} (radial) and ${axialScale.toFixed(1)} (axial), the ratio of ray counts.`,
+  ]);
+  shapeMergeBench();
+}
+
+const MERGE_GOAL_MS = 2000;   // the issue's goal: two 5 000-triangle genus-0 meshes under 2 s
+
+/** `mesh` turned by `angle` about the axis (0.36, 0.48, 0.8) through the origin (no direction shared with an unturned blob). */
+function turned(mesh: TriangleMesh, angle: number): TriangleMesh {
+  const k = [0.36, 0.48, 0.8], c = Math.cos(angle), s = Math.sin(angle), p = new Float64Array(mesh.positions.length);
+  for (let i = 0; i < p.length; i += 3) {
+    const x = mesh.positions[i]!, y = mesh.positions[i + 1]!, z = mesh.positions[i + 2]!;
+    const kv = (k[0]! * x + k[1]! * y + k[2]! * z) * (1 - c);
+    p[i] = x * c + (k[1]! * z - k[2]! * y) * s + k[0]! * kv;
+    p[i + 1] = y * c + (k[2]! * x - k[0]! * z) * s + k[1]! * kv;
+    p[i + 2] = z * c + (k[0]! * y - k[1]! * x) * s + k[2]! * kv;
+  }
+  return { positions: p, indices: mesh.indices };
+}
+
+/**
+ * The brute force the chapter's candidate lists avoid: every arc of A against every arc of B
+ * on the unit sphere (directions from the origin), counting crossings (the planes of two
+ * great circles meet along n_a x n_b; +-that is a crossing when within both arcs).
+ */
+function allPairsCrossings(a: TriangleMesh, b: TriangleMesh): number {
+  const arcs = (m: TriangleMesh): Float64Array => {
+    const seen = new Set<number>(), out: number[] = [], p = m.positions, n = p.length / 3;
+    const unit = (v: number) => { const l = Math.hypot(p[3 * v]!, p[3 * v + 1]!, p[3 * v + 2]!); return [p[3 * v]! / l, p[3 * v + 1]! / l, p[3 * v + 2]! / l]; };
+    for (let t = 0; t < m.indices.length; t += 3) for (let e = 0; e < 3; e++) {
+      const u = m.indices[t + e]!, w = m.indices[t + ((e + 1) % 3)]!, key = Math.min(u, w) * n + Math.max(u, w);
+      if (seen.has(key)) continue;
+      seen.add(key);
+      const [px, py, pz] = unit(u), [qx, qy, qz] = unit(w);
+      out.push(px!, py!, pz!, qx!, qy!, qz!, py! * qz! - pz! * qy!, pz! * qx! - px! * qz!, px! * qy! - py! * qx!);   // p, q, p x q
+    }
+    return Float64Array.from(out);
+  };
+  const A = arcs(a), B = arcs(b);
+  let count = 0;
+  for (let i = 0; i < A.length; i += 9) {
+    const px = A[i]!, py = A[i + 1]!, pz = A[i + 2]!, qx = A[i + 3]!, qy = A[i + 4]!, qz = A[i + 5]!;
+    const nx = A[i + 6]!, ny = A[i + 7]!, nz = A[i + 8]!;
+    for (let j = 0; j < B.length; j += 9) {
+      const rx = B[j]!, ry = B[j + 1]!, rz = B[j + 2]!, sx = B[j + 3]!, sy = B[j + 4]!, sz = B[j + 5]!;
+      // B's ends on one side of A's great circle: no crossing (most pairs stop here)
+      if ((rx * nx + ry * ny + rz * nz) * (sx * nx + sy * ny + sz * nz) >= 0) continue;
+      const mx = B[j + 6]!, my = B[j + 7]!, mz = B[j + 8]!;
+      let x = ny * mz - nz * my, y = nz * mx - nx * mz, z = nx * my - ny * mx;
+      if (x * (px + qx) + y * (py + qy) + z * (pz + qz) < 0) { x = -x; y = -y; z = -z; }
+      // x within arc p q: (p x x) . n >= 0 and (x x q) . n >= 0; then within arc r s likewise
+      if ((py * z - pz * y) * nx + (pz * x - px * z) * ny + (px * y - py * x) * nz < 0) continue;
+      if ((y * qz - z * qy) * nx + (z * qx - x * qz) * ny + (x * qy - y * qx) * nz < 0) continue;
+      if ((ry * z - rz * y) * mx + (rz * x - rx * z) * my + (rx * y - ry * x) * mz < 0) continue;
+      if ((y * sz - z * sy) * mx + (z * sx - x * sz) * my + (x * sy - y * sx) * mz < 0) continue;
+      count++;
+    }
+  }
+  return count;
+}
+
+const LUMP: Radius = (x, y, z) => 1.3 + 0.2 * Math.cos(2 * x - y) - 0.1 * z;
+
+/**
+ * The sphere merge (mergeOnSphere) of two blobs in general position: 5 000 triangles each
+ * (the issue's goal, with the all-pairs brute force beside it: the same crossings, or the run
+ * fails) and 10 000 each; what each method makes, vertices and triangles.
+ */
+export function shapeMergeBench(): void {
+  const a5 = blob(50, 50), b5 = turned(blob(49, 51, LUMP), 0.7);
+  const a10 = blob(70, 72), b10 = turned(blob(69, 73, LUMP), 0.7);
+  const centers = { centerA: [0, 0, 0], centerB: [0, 0, 0] };
+  const m5 = mergeOnSphere(a5, b5, centers), m10 = mergeOnSphere(a10, b10, centers);
+  let brute = 0;
+  const tBrute = once(() => { brute = allPairsCrossings(a5, b5); });
+  const same = brute === m5.crossings && m5.perturbations === 0;
+  printGrid('19b. Same crossings (correctness; a NO fails the run)', ['measure', 'merge', 'all pairs', 'met?'], [
+    [`crossings of ${a5.indices.length / 3} and ${b5.indices.length / 3}-triangle blobs`, String(m5.crossings), String(brute), met(same)],
+  ]);
+  if (!same) {
+    console.error('\nFAIL (section 19b): the merge and the all-pairs brute force do not find the same crossings.');
+    process.exitCode = 1;
+    return;
+  }
+  const TIMING = { warmupMs: 400, roundMs: 400, rounds: 5 };
+  const [t5, t10] = compareMany([
+    { ops: 1, run: () => mergeOnSphere(a5, b5, centers).crossings },
+    { ops: 1, run: () => mergeOnSphere(a10, b10, centers).crossings },
+  ], TIMING).map((x) => x / 1e6);
+  const tri = (m: TriangleMesh) => String(m.indices.length / 3), ver = (m: TriangleMesh) => String(m.positions.length / 3);
+  printGrid('19c. Sphere merge (ms, CPU time; counts)', ['meshes', 'A verts / tris', 'B verts / tris', 'merged verts / tris', 'new verts', 'merge', 'all-pairs crossings', 'goal', 'met?'], [
+    ['5k + 5k blobs', `${ver(a5)} / ${tri(a5)}`, `${ver(b5)} / ${tri(b5)}`, `${ver(m5.a)} / ${tri(m5.a)}`, String(m5.crossings), ms(t5!), ms(tBrute), `<= ${MERGE_GOAL_MS} ms`, met(t5! <= MERGE_GOAL_MS)],
+    ['10k + 10k blobs', `${ver(a10)} / ${tri(a10)}`, `${ver(b10)} / ${tri(b10)}`, `${ver(m10.a)} / ${tri(m10.a)}`, String(m10.crossings), ms(t10!), '-', 'info', '-'],
+  ], [
+    'merge: projection and checks of both meshes, the union, the map back; median of 5 interleaved rounds. all pairs: one call,',
+    'counting crossings only (no union, no map back). new verts: the crossings (every vertex of A and of B is kept as it is).',
   ]);
 }
