@@ -147,6 +147,8 @@ export { axialResample, axialFrames, tubeIndices, MAX_AXIAL_DIVISIONS } from './
 export type { AxialOptions } from './shape/axial';
 export { mergeOnSphere, sphericalCorrespondence } from './shape/spherical';
 export type { SphericalOptions, SphericalMerge } from './shape/spherical';
+export { sphericalEmbedding } from './shape/sphereEmbed';
+export type { SphericalEmbeddingOptions } from './shape/sphereEmbed';
 
 // images and morphing: RGBA Float32 images (pixel centres at half integers), Smythe's two-pass
 // mesh warp, Beier and Neely's feature lines, and the morph of two images

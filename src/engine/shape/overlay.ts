@@ -25,7 +25,11 @@
  * overlapping arcs) throws DegenerateOnSphere, and spherical.ts perturbs and starts again.
  */
 import { PairTable } from './pairTable';
-import { DegenerateOnSphere, NEAR_ZERO, orient, type Adjacency } from './sphere';
+import { DegenerateOnSphere, NEAR_ZERO as importedNEAR_ZERO, orient as importedOrient, type Adjacency } from './sphere';
+
+// local copies: run by tsx (the bench), an imported binding is read through a getter at every use in the loops
+const NEAR_ZERO = importedNEAR_ZERO;
+const orient = importedOrient;
 
 /** A triangulation of the unit sphere: unit directions 3 a vertex, counter-clockwise triangles. */
 export interface SphereTriangulation {

@@ -118,6 +118,15 @@ export function sphericalArea(p: Float64Array, i: number, j: number, k: number):
   return 2 * Math.atan2(orient(p, i, p, j, p, k), 1 + ab + bc + ca);
 }
 
+/** How many triangles of `indices` are not counter-clockwise on the sphere by more than NEAR_ZERO. */
+export function flipCount(directions: Float64Array, indices: Uint32Array): number {
+  let flipped = 0;
+  for (let t = 0; t < indices.length; t += 3) {
+    if (!(orient(directions, indices[t]!, directions, indices[t + 1]!, directions, indices[t + 2]!) > NEAR_ZERO)) flipped++;
+  }
+  return flipped;
+}
+
 /**
  * How many triangles of `indices` are not turned counter-clockwise on the sphere by more
  * than NEAR_ZERO (flipped, or edge-on), and the total signed spherical area.

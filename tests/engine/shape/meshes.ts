@@ -274,3 +274,29 @@ export function tetrahedron(r = 1): TriangleMesh {
   const positions = Float64Array.from([k, k, k, k, -k, -k, -k, k, -k, -k, -k, k]);
   return { positions, indices: Uint32Array.from([0, 1, 2, 0, 3, 1, 0, 2, 3, 1, 3, 2]) };
 }
+
+/**
+ * A mug without a handle, genus 0 and not star-shaped: a thick-walled cup turned about z
+ * (outer radius R, height H, wall w, bottom b), its profile from the outer bottom's center
+ * out, up the outside, across the rim, down the inside to the inner bottom's center, `steps`
+ * points a stretch of the profile, n around. The two profile ends on the axis are poles.
+ */
+export function mug(n: number, steps: number, { R = 1, H = 2, w = 0.25, b = 0.3 } = {}): TriangleMesh {
+  const profile: Array<[number, number]> = [];
+  const stretch = (r0: number, z0: number, r1: number, z1: number) => {
+    for (let i = 1; i <= steps; i++) profile.push([r0 + ((r1 - r0) * i) / steps, z0 + ((z1 - z0) * i) / steps]);
+  };
+  stretch(0, 0, R, 0); stretch(R, 0, R, H); stretch(R, H, R - w, H); stretch(R - w, H, R - w, b);
+  stretch(R - w, b, 0, b);
+  profile.pop();   // the inner bottom's center is the second pole
+  const positions: number[] = [0, 0, 0];
+  for (const [r, z] of profile) for (let j = 0; j < n; j++) positions.push(r * Math.cos((2 * Math.PI * j) / n), r * Math.sin((2 * Math.PI * j) / n), z);
+  positions.push(0, 0, b);
+  const rings = profile.length, last = 1 + rings * n, at = (k: number, j: number) => 1 + k * n + (j % n);
+  const tris: number[] = [];
+  // the profile runs outward along the bottom, so the outer bottom's fan faces -z: (pole, j + 1, j)
+  for (let j = 0; j < n; j++) tris.push(0, at(0, j + 1), at(0, j));
+  for (let k = 0; k + 1 < rings; k++) for (let j = 0; j < n; j++) tris.push(at(k, j), at(k, j + 1), at(k + 1, j + 1), at(k, j), at(k + 1, j + 1), at(k + 1, j));
+  for (let j = 0; j < n; j++) tris.push(last, at(rings - 1, j), at(rings - 1, j + 1));
+  return { positions: Float64Array.from(positions), indices: Uint32Array.from(tris) };
+}
