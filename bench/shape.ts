@@ -8,7 +8,9 @@
  * force takes half a minute at these counts, so it is checked and timed once at 16 x 32 rays and
  * scaled by the ray count; the grid is timed by interleaved rounds.
  */
-import { axialResample, blendShapes, mergeOnSphere, radialResample, type TriangleMesh } from '../src/engine/index';
+import {
+  axialResample, blendShapes, mergeBySheets, mergeOnSphere, radialResample, sphericalEmbedding, type TriangleMesh,
+} from '../src/engine/index';
 import { compareMany, cpuNow, met, mulberry32, printGrid, times } from './harness';
 
 const RADIAL_GOAL_MS = 200;
@@ -213,5 +215,60 @@ export function shapeMergeBench(): void {
   ], [
     'merge: projection and checks of both meshes, the union, the map back; median of 5 interleaved rounds. all pairs: one call,',
     'counting crossings only (no union, no map back). new verts: the crossings (every vertex of A and of B is kept as it is).',
+  ]);
+  methodsBench(a5, b5, a10, b10);
+}
+
+/** A handle-less mug about z (genus 0, not star-shaped): outer radius 1, height 2, wall 0.25, bottom 0.3; n around, `steps` a stretch of its profile. */
+function mug(n: number, steps: number): TriangleMesh {
+  const profile: Array<[number, number]> = [];
+  const stretch = (r0: number, z0: number, r1: number, z1: number) => { for (let i = 1; i <= steps; i++) profile.push([r0 + ((r1 - r0) * i) / steps, z0 + ((z1 - z0) * i) / steps]); };
+  stretch(0, 0, 1, 0); stretch(1, 0, 1, 2); stretch(1, 2, 0.75, 2); stretch(0.75, 2, 0.75, 0.3); stretch(0.75, 0.3, 0, 0.3);
+  profile.pop();
+  const positions: number[] = [0, 0, 0];
+  for (const [r, z] of profile) for (let j = 0; j < n; j++) positions.push(r * Math.cos((2 * Math.PI * j) / n), r * Math.sin((2 * Math.PI * j) / n), z);
+  positions.push(0, 0, 0.3);
+  const rings = profile.length, last = 1 + rings * n, at = (k: number, j: number) => 1 + k * n + (j % n), tris: number[] = [];
+  for (let j = 0; j < n; j++) tris.push(0, at(0, j + 1), at(0, j), last, at(rings - 1, j), at(rings - 1, j + 1));
+  for (let k = 0; k + 1 < rings; k++) for (let j = 0; j < n; j++) tris.push(at(k, j), at(k, j + 1), at(k + 1, j + 1), at(k, j), at(k + 1, j + 1), at(k + 1, j));
+  return { positions: Float64Array.from(positions), indices: Uint32Array.from(tris) };
+}
+
+/**
+ * What each correspondence method makes of the same pairs, vertices and triangles (the issue's
+ * counter), and its CPU time for one call: radial resampling (a UV sphere of rays, the same for
+ * any pair), the sphere merge (every vertex of both kept, one more a crossing of their arcs),
+ * recursive sheets (vertices paired along matched paths, new ones only where the counts or the
+ * edges differ); for the mug, which is not star-shaped, the sphere merge of its relaxed
+ * embedding.
+ */
+function methodsBench(a5: TriangleMesh, b5: TriangleMesh, a10: TriangleMesh, b10: TriangleMesh): void {
+  const centers = { centerA: [0, 0, 0], centerB: [0, 0, 0] };
+  const rows: string[][] = [];
+  const row = (pair: string, method: string, a: TriangleMesh, b: TriangleMesh, out: TriangleMesh, t: number) => {
+    const n = out.positions.length / 3;
+    rows.push([pair, method, `${n} / ${out.indices.length / 3}`, `${n - a.positions.length / 3} / ${n - b.positions.length / 3}`, ms(t)]);
+  };
+  let radial!: TriangleMesh;
+  const tRadial = once(() => { radial = radialResample(a5, [0, 0, 0], RAYS); radialResample(b5, [0, 0, 0], RAYS); });
+  rows.push(['5k + 5k blobs', `radialResample, ${RAYS.latitudes} x ${RAYS.longitudes} rays (both)`, `${radial.positions.length / 3} / ${radial.indices.length / 3}`, 'all resampled', ms(tRadial)]);
+  for (const [pair, a, b] of [['5k + 5k blobs', a5, b5], ['10k + 10k blobs', a10, b10]] as const) {
+    let sphere!: TriangleMesh, sheets!: TriangleMesh;
+    const tSphere = once(() => { sphere = mergeOnSphere(a, b, centers).a; });
+    row(pair, 'mergeOnSphere', a, b, sphere, tSphere);
+    const tSheets = once(() => { sheets = mergeBySheets(a, b).a; });
+    row(pair, 'mergeBySheets', a, b, sheets, tSheets);
+  }
+  const cup = mug(64, 13), ball = a5;
+  let embedding!: Float64Array, cupSphere!: TriangleMesh, cupSheets!: TriangleMesh;
+  const tEmbed = once(() => { embedding = sphericalEmbedding(cup); });
+  const tCupSphere = once(() => { cupSphere = mergeOnSphere(cup, ball, { sphereA: embedding, centerB: [0, 0, 0] }).a; });
+  const cupPair = `mug ${cup.indices.length / 3} + blob ${ball.indices.length / 3}`;
+  row(cupPair, `sphericalEmbedding (${ms(tEmbed)}) + mergeOnSphere`, cup, ball, cupSphere, tEmbed + tCupSphere);
+  const tCupSheets = once(() => { cupSheets = mergeBySheets(cup, ball).a; });
+  row(cupPair, 'mergeBySheets', cup, ball, cupSheets, tCupSheets);
+  printGrid('19d. Correspondence methods side by side (counts; CPU time of one call)', ['pair', 'method', 'verts / tris', 'new verts (A / B)', 'time'], rows, [
+    `blobs as in 19c (A ${a5.positions.length / 3} and ${a10.positions.length / 3} vertices); the mug: ${cup.positions.length / 3} vertices, thick wall, no handle.`,
+    'new verts: vertices of the result less those of A (of B). Sheets pair vertices of A with vertices of B, so both counts are low.',
   ]);
 }

@@ -138,7 +138,7 @@ export { downhillPath } from './paths/downhill';
 export type { DownhillOptions } from './paths/downhill';
 
 // shape: 3D shape interpolation (the chapter's matching topology, blend shapes, radial and
-// axial resampling to one topology, Kent-Carlson-Parent's merge on the sphere)
+// axial resampling to one topology, Kent-Carlson-Parent's merge on the sphere, recursive sheets)
 export { interpolateVertices, blendShapes } from './shape/blend';
 export { radialResample, uvSphereDirection, uvSphereIndices, MAX_RADIAL_DIVISIONS } from './shape/radial';
 export type { RadialOptions } from './shape/radial';
@@ -149,6 +149,9 @@ export { mergeOnSphere, sphericalCorrespondence } from './shape/spherical';
 export type { SphericalOptions, SphericalMerge } from './shape/spherical';
 export { sphericalEmbedding } from './shape/sphereEmbed';
 export type { SphericalEmbeddingOptions } from './shape/sphereEmbed';
+export { mergeBySheets, sheetsCorrespondence } from './shape/sheets';
+export type { SheetsOptions, SheetsMerge } from './shape/sheets';
+export { matchBoundaryCounts } from './shape/boundaryMatch';
 
 // images and morphing: RGBA Float32 images (pixel centres at half integers), Smythe's two-pass
 // mesh warp, Beier and Neely's feature lines, and the morph of two images
