@@ -32,14 +32,14 @@ function extremes(mesh: PolyMesh, up: Vec3Like, right: Vec3Like, field: string):
   return out;
 }
 
-/** The four stretches of the loop, each a shortest path of edges kept off the loop so far. */
+/** The four stretches of the loop, each a shortest path of edges kept off the loop so far and off the other corners. */
 function loopStretches(mesh: PolyMesh, corners: number[], field: string): number[][] {
   const all = mesh.faces.map((_, f) => f);
-  const used = new Set<number>();
+  const used = new Set<number>(corners);
   const stretches: number[][] = [];
   for (let s = 0; s < 4; s++) {
     const from = corners[s]!, to = corners[(s + 1) % 4]!;
-    // a view of the whole surface whose "boundary" is what the path must stop at: its end and the loop so far
+    // a view of the whole surface whose "boundary" is what the path must stop at: its end, the corners, the loop so far
     const stops = [from, to, ...[...used].filter((v) => v !== from && v !== to)];
     const found = edgePathsFrom(new SheetView(mesh, all, stops), from).find((p) => p.to === to);
     if (!found) throw new InvalidInputError(field, `no path of edges joins its extreme vertices ${from} and ${to} off the loop so far: the front and back cannot be cut`);

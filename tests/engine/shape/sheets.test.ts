@@ -6,7 +6,7 @@ import {
 import { expectInvalidInput } from '../../helpers/invalid';
 import { seeded } from '../../helpers/seeded';
 import { expectCommonTopology } from './correspondence';
-import { cube, mug, radialMesh, rotated, torus } from './meshes';
+import { cube, cubeSphere, mug, octahedron, radialMesh, rotated, torus } from './meshes';
 
 const ball = radialMesh(() => 1, 5, 8);
 const lump = rotated(radialMesh((x, y, z) => 1.5 + 0.3 * x * y + 0.2 * z, 7, 11), [0.3, 0.8, -0.5], 0.7);
@@ -90,6 +90,26 @@ describe('shape/sheets', () => {
       expect(m.addedToA).toBe(0);
       expect(m.addedToB).toBe(0);
       expectCommonTopology(a, b, m.a, m.b);
+    });
+
+    it('keeps the front-back loop simple: a stretch never runs through a corner still to come (an octahedron turned so one would)', () => {
+      // turned like this, the shortest path from the octahedron's topmost to its rightmost vertex runs through its bottommost
+      const b = rotated(octahedron(1), [-0.9983960383744275, 0.3516289194162255, 0.3507552752851621], 2.058);
+      const m = mergeBySheets(cube(1), b);
+      expectCommonTopology(cube(1), b, m.a, m.b);
+    });
+
+    it('seeded: coarse solids, mugs and blobs turned at random keep the contract', () => {
+      const solids = [cube(1), octahedron(1), cubeSphere(2, 1.2), mug(5, 1), mug(8, 2), radialMesh(() => 1, 3, 5)];
+      fc.assert(fc.property(
+        fc.constantFrom(...solids), fc.constantFrom(...solids),
+        fc.tuple(fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: -1, max: 1, noNaN: true }), fc.double({ min: 0.1, max: 1, noNaN: true })),
+        fc.double({ min: 0.05, max: 3, noNaN: true }),
+        (a, b0, axis, angle) => {
+          const b = rotated(b0, axis, angle);
+          const m = mergeBySheets(a, b);
+          expectCommonTopology(a, b, m.a, m.b);
+        }), seeded(40));
     });
 
     it('seeded: random blob pairs of random resolutions keep the contract', () => {
