@@ -5,19 +5,20 @@
  * vertex, under which every triangle is counter-clockwise on the sphere and the sphere is
  * covered once.
  *
- * Start: Tutte's barycentric embedding (W. T. Tutte, "How to draw a graph", 1963): one vertex's
+ * Start: for a mesh star-shaped after all, the central projection from a point of its kernel;
+ * else Tutte's barycentric embedding (W. T. Tutte, "How to draw a graph", 1963): one vertex's
  * star cut away, its ring fixed on a convex polygon, every other vertex at the average of its
  * neighbours (a sparse linear system, solved by conjugate gradients); Tutte's theorem makes
  * that a planar embedding with no flipped triangle. The plane goes onto the southern
  * hemisphere by the inverse gnomonic projection (x, y) -> (x, -y, -1) / |.|, which takes
  * straight lines to great circles, so the triangles stay counter-clockwise; the cut vertex goes
  * to the north pole (its star, fanned over the north, is counter-clockwise as well).
- * Relaxation: the same barycentric rule on the sphere, each vertex moved toward the normalized
- * sum of its neighbours (Gauss-Seidel), a move taken only where no incident triangle ends up
- * turned over (halved up to three times otherwise); against the collapse of the spherical
- * iteration (all vertices drifting to one point, Gotsman, Gu and Sheffer 2003) a Moebius
- * re-centering every few sweeps moves the vertices' mean to the center (Saba et al. 2005),
- * kept only when it turns no triangle over. Refused when the embedding ends with flipped
+ * Relaxation: the same barycentric rule on the sphere, each vertex moved halfway toward the
+ * mean of its neighbours and back onto the sphere (Gauss-Seidel), a move taken only where no
+ * incident triangle ends up turned over (halved up to three times otherwise); against the
+ * collapse of the spherical iteration (all vertices drifting to one point, Gotsman, Gu and
+ * Sheffer 2003) a Moebius re-centering after every sweep moves the vertices' mean to the center
+ * (Saba et al. 2005), kept only when it turns no triangle over. Refused when the embedding ends with flipped
  * triangles (a start given by the caller may have some; the refusal names how many).
  * The limit: a barycentric (harmonic) map crowds a long part of the mesh, a tube few edges
  * around and many long, exponentially in its length over its girth (the conformal modulus of a
@@ -27,7 +28,8 @@
 import { InvalidInputError } from '../errors';
 import { requireMesh, type TriangleMesh } from '../mesh';
 import { requireInteger } from '../validate';
-import { flipCount as importedFlipCount, meshAdjacency, NEAR_ZERO as importedNEAR_ZERO, orient as importedOrient, sphereFlips } from './sphere';
+import { findKernelPoint } from './kernel';
+import { centralDirections, flipCount as importedFlipCount, meshAdjacency, NEAR_ZERO as importedNEAR_ZERO, orient as importedOrient, sphereFlips } from './sphere';
 
 // local copies: run by tsx (the bench), an imported binding is read through a getter at every use in the loops
 const NEAR_ZERO = importedNEAR_ZERO;
@@ -167,6 +169,21 @@ function solveTutte(h: Neighbourhoods, unknown: Int32Array, order: number[], x: 
   }
 }
 
+/**
+ * The start for a mesh that is star-shaped after all: the central projection from a point of
+ * its kernel (findKernelPoint, 200 steps), an embedding already, into out; false (out
+ * untouched) when no kernel point is found or the projection does not embed the mesh.
+ */
+function centralStart(mesh: TriangleMesh, out: Float64Array): boolean {
+  const kernel = findKernelPoint(mesh, { iterations: 200 });
+  if (!kernel) return false;
+  const directions = centralDirections(mesh.positions, kernel, new Float64Array(mesh.positions.length / 3), 'mesh');
+  const { flipped, area } = sphereFlips(directions, mesh.indices);
+  if (flipped > 0 || Math.abs(area - 4 * Math.PI) > 1e-6) return false;
+  out.set(directions);
+  return true;
+}
+
 /** Triangles at vertex v that are not counter-clockwise (det <= NEAR_ZERO) with v at (px, py, pz). */
 function flipsAround(v: number, px: number, py: number, pz: number, s: Float64Array, indices: Uint32Array, h: Neighbourhoods): number {
   const sx = s[3 * v]!, sy = s[3 * v + 1]!, sz = s[3 * v + 2]!;
@@ -195,16 +212,23 @@ function moebius(s: Float64Array, cx: number, cy: number, cz: number, out: Float
   }
 }
 
-/** One re-centering: T_c with c half the vertices' mean, halved until no more triangles are turned over. */
+/**
+ * Re-centering: T_c with c half the vertices' mean, halved until no more triangles are turned
+ * over (up to 5 halvings), repeated while the mean is off the center by 1e-3 (up to 4 times).
+ */
 function recenter(s: Float64Array, indices: Uint32Array, scratch: Float64Array, before: number): void {
-  let mx = 0, my = 0, mz = 0;
   const n = s.length / 3;
-  for (let i = 0; i < s.length; i += 3) { mx += s[i]!; my += s[i + 1]!; mz += s[i + 2]!; }
-  mx /= 2 * n; my /= 2 * n; mz /= 2 * n;
-  if (Math.hypot(mx, my, mz) < 1e-4) return;
-  for (let k = 0; k < 5; k++, mx /= 2, my /= 2, mz /= 2) {
-    moebius(s, mx, my, mz, scratch);
-    if (flipCount(scratch, indices) <= before) { s.set(scratch); return; }
+  for (let round = 0; round < 4; round++) {
+    let mx = 0, my = 0, mz = 0;
+    for (let i = 0; i < s.length; i += 3) { mx += s[i]!; my += s[i + 1]!; mz += s[i + 2]!; }
+    mx /= 2 * n; my /= 2 * n; mz /= 2 * n;
+    if (Math.hypot(mx, my, mz) < 5e-4) return;
+    let moved = false;
+    for (let k = 0; k < 5 && !moved; k++, mx /= 2, my /= 2, mz /= 2) {
+      moebius(s, mx, my, mz, scratch);
+      if (flipCount(scratch, indices) <= before) { s.set(scratch); moved = true; }
+    }
+    if (!moved) return;
   }
 }
 
@@ -237,7 +261,7 @@ export function sphericalEmbedding(mesh: TriangleMesh, options: SphericalEmbeddi
       if (!(l > 0) || !Number.isFinite(l)) throw new InvalidInputError('start', `vertex ${v} must be a finite, non-zero direction`, 'invalid', { vertex: v });
       for (let d = 0; d < 3; d++) s[3 * v + d] = start[3 * v + d]! / l;
     }
-  } else {
+  } else if (!centralStart(mesh, s)) {
     tutteStart(mesh.indices, n, h, s);
   }
   relax(s, mesh.indices, h, iterations);
@@ -254,14 +278,18 @@ export function sphericalEmbedding(mesh: TriangleMesh, options: SphericalEmbeddi
       'invalid', { flipped, thin, triangle: first });
   }
   const turns = sphereFlips(s, mesh.indices).area / (4 * Math.PI);
-  if (Math.abs(turns - 1) > 1e-6) throw new InvalidInputError('mesh', `the relaxed embedding covers the sphere ${Number(turns.toPrecision(4))} times, not once`);
+  if (Math.abs(turns - 1) > 1e-6) throw new InvalidInputError('mesh', `the relaxed embedding covers the sphere ${turns.toPrecision(10)} times, not once (its triangles collapsed toward a point)`);
   return s;
 }
 
 /**
- * The relaxation sweeps (module comment), re-centering every 4 sweeps; stops early once no
- * vertex moves by 1e-7. While no triangle is turned over (a Tutte start), a move is kept when
- * it turns none over; from a start with some, when it turns no more over at that vertex.
+ * The relaxation sweeps (module comment), each vertex moved halfway to the normalized mean of
+ * its neighbours, v <- (v + m) / |v + m| with m their mean (inside the ball: where the
+ * neighbours surround v evenly, m is near 0 and v stays, instead of jumping to wherever a
+ * tiny m points), halved back up to three times where that would turn a triangle over;
+ * re-centered after every sweep; stops early once no vertex moves by 1e-7. While no triangle is
+ * turned over (a Tutte start), a move is kept when it turns none over; from a start with some,
+ * when it turns no more over at that vertex.
  */
 function relax(s: Float64Array, indices: Uint32Array, h: Neighbourhoods, iterations: number): void {
   const n = s.length / 3, scratch = new Float64Array(s.length);
@@ -270,13 +298,14 @@ function relax(s: Float64Array, indices: Uint32Array, h: Neighbourhoods, iterati
   for (let sweep = 0; sweep < iterations; sweep++) {
     let moved = 0;
     for (let v = 0; v < n; v++) {
+      const vx = s[3 * v]!, vy = s[3 * v + 1]!, vz = s[3 * v + 2]!, count = h.first[v + 1]! - h.first[v]!;
       let tx = 0, ty = 0, tz = 0;
       for (let e = h.first[v]!; e < h.first[v + 1]!; e++) { const w = 3 * h.next[e]!; tx += s[w]!; ty += s[w + 1]!; tz += s[w + 2]!; }
-      const vx = s[3 * v]!, vy = s[3 * v + 1]!, vz = s[3 * v + 2]!;
-      const before = flipped === 0 ? 0 : flipsAround(v, vx, vy, vz, s, indices, h);
+      tx = vx + tx / count; ty = vy + ty / count; tz = vz + tz / count;
       let l = Math.hypot(tx, ty, tz);
       if (!(l > 0)) continue;
       tx /= l; ty /= l; tz /= l;
+      const before = flipped === 0 ? 0 : flipsAround(v, vx, vy, vz, s, indices, h);
       for (let k = 0; k < 4; k++) {
         if (flipsAround(v, tx, ty, tz, s, indices, h) <= before) {
           s[3 * v] = tx; s[3 * v + 1] = ty; s[3 * v + 2] = tz;
@@ -290,7 +319,7 @@ function relax(s: Float64Array, indices: Uint32Array, h: Neighbourhoods, iterati
       }
     }
     if (flipped > 0) flipped = flipCount(s, indices);
-    if (sweep % 4 === 3) recenter(s, indices, scratch, flipped);
+    recenter(s, indices, scratch, flipped);
     if (moved < 1e-7) break;
   }
 }

@@ -4,7 +4,7 @@ import { mergeOnSphere, sphericalCorrespondence, sphericalEmbedding, type Triang
 import { expectInvalidInput } from '../../helpers/invalid';
 import { seeded } from '../../helpers/seeded';
 import { expectCommonTopology, flippedSeenFrom } from './correspondence';
-import { cube, mug, radialMesh, torus } from './meshes';
+import { cube, mug, octahedron, radialMesh, torus } from './meshes';
 
 /** The total signed spherical area of the triangles (Van Oosterom-Strackee, written out here), over 4 pi: 1 when covered once. */
 function coverage(s: Float64Array, indices: Uint32Array): number {
@@ -50,6 +50,26 @@ describe('shape/sphereEmbed', () => {
       expect(Math.max(...relaxed) / Math.min(...relaxed)).toBeLessThan(100);
       const crowded = areas(start);
       expect(Math.max(...crowded) / Math.min(...crowded)).toBeGreaterThan(1000);
+    });
+
+    it('does not collapse low-valence meshes: an octahedron and a cube relaxed from an off-center start keep their vertices apart', () => {
+      const closest = (p: Float64Array) => {
+        let d = Infinity;
+        for (let i = 0; i < p.length; i += 3) for (let j = i + 3; j < p.length; j += 3) d = Math.min(d, Math.hypot(p[i]! - p[j]!, p[i + 1]! - p[j + 1]!, p[i + 2]! - p[j + 2]!));
+        return d;
+      };
+      for (const [m, spacing] of [[octahedron(1), Math.SQRT2], [cube(1), 2 / Math.sqrt(3)]] as const) {
+        // the central projection from (0.3, 0.2, 0.1): an embedding, crowded toward one side
+        const start = new Float64Array(m.positions.length);
+        for (let v = 0; v < start.length / 3; v++) {
+          const x = m.positions[3 * v]! - 0.3, y = m.positions[3 * v + 1]! - 0.2, z = m.positions[3 * v + 2]! - 0.1, l = Math.hypot(x, y, z);
+          start[3 * v] = x / l; start[3 * v + 1] = y / l; start[3 * v + 2] = z / l;
+        }
+        const s = sphericalEmbedding(m, { start });
+        // the regular solid's spacing, nearly: a relaxation that drifted to one point ended 1e-6 apart
+        expect(closest(s)).toBeGreaterThan(0.8 * spacing);
+        expect(flippedSeenFrom(onSphere(m, s), [0, 0, 0])).toBe(0);
+      }
     });
 
     it('feeds the sphere merge in place of central projection: a mug and a sphere, and two mugs, get one topology', () => {
