@@ -152,6 +152,8 @@ export type { SphericalEmbeddingOptions } from './shape/sphereEmbed';
 export { mergeBySheets, sheetsCorrespondence } from './shape/sheets';
 export type { SheetsOptions, SheetsMerge } from './shape/sheets';
 export { matchBoundaryCounts } from './shape/boundaryMatch';
+export { createShapeSequence, shapeSequenceAt } from './shape/sequence';
+export type { ShapeSequence, ShapeSequenceOptions } from './shape/sequence';
 
 // images and morphing: RGBA Float32 images (pixel centres at half integers), Smythe's two-pass
 // mesh warp, Beier and Neely's feature lines, and the morph of two images

@@ -278,7 +278,7 @@ function centroid(q: Float64Array, samples: number): Float64Array {
 }
 
 /** The Catmull-Rom tangents in time (per second) of every corresponding coordinate (createShapeKeys). */
-function catmullRomTangents(p: Float64Array, t: Float64Array, stride: number): Float64Array {
+export function catmullRomTangents(p: Float64Array, t: Float64Array, stride: number): Float64Array {
   const n = t.length, m = new Float64Array(p.length);
   for (let k = 0; k < n; k++) {
     const o = k * stride;
@@ -297,7 +297,7 @@ function catmullRomTangents(p: Float64Array, t: Float64Array, stride: number): F
   return m;
 }
 
-class TimeSpacePatch implements ShapeKeys {
+export class TimeSpacePatch implements ShapeKeys {
   readonly startTime: number;
   readonly endTime: number;
   private readonly stride: number;
