@@ -11,6 +11,7 @@
 import {
   axialResample, blendShapes, mergeBySheets, mergeOnSphere, radialResample, sphericalEmbedding, type TriangleMesh,
 } from '../src/engine/index';
+import { shapeSample } from '../src/document/index';
 import { compareMany, cpuNow, met, mulberry32, printGrid, times } from './harness';
 
 const RADIAL_GOAL_MS = 200;
@@ -219,21 +220,6 @@ export function shapeMergeBench(): void {
   methodsBench(a5, b5, a10, b10);
 }
 
-/** A handle-less mug about z (genus 0, not star-shaped): outer radius 1, height 2, wall 0.25, bottom 0.3; n around, `steps` a stretch of its profile. */
-function mug(n: number, steps: number): TriangleMesh {
-  const profile: Array<[number, number]> = [];
-  const stretch = (r0: number, z0: number, r1: number, z1: number) => { for (let i = 1; i <= steps; i++) profile.push([r0 + ((r1 - r0) * i) / steps, z0 + ((z1 - z0) * i) / steps]); };
-  stretch(0, 0, 1, 0); stretch(1, 0, 1, 2); stretch(1, 2, 0.75, 2); stretch(0.75, 2, 0.75, 0.3); stretch(0.75, 0.3, 0, 0.3);
-  profile.pop();
-  const positions: number[] = [0, 0, 0];
-  for (const [r, z] of profile) for (let j = 0; j < n; j++) positions.push(r * Math.cos((2 * Math.PI * j) / n), r * Math.sin((2 * Math.PI * j) / n), z);
-  positions.push(0, 0, 0.3);
-  const rings = profile.length, last = 1 + rings * n, at = (k: number, j: number) => 1 + k * n + (j % n), tris: number[] = [];
-  for (let j = 0; j < n; j++) tris.push(0, at(0, j + 1), at(0, j), last, at(rings - 1, j), at(rings - 1, j + 1));
-  for (let k = 0; k + 1 < rings; k++) for (let j = 0; j < n; j++) tris.push(at(k, j), at(k, j + 1), at(k + 1, j + 1), at(k, j), at(k + 1, j + 1), at(k + 1, j));
-  return { positions: Float64Array.from(positions), indices: Uint32Array.from(tris) };
-}
-
 /**
  * What each correspondence method makes of the same pairs, vertices and triangles (the issue's
  * counter), and its CPU time for one call: radial resampling (a UV sphere of rays, the same for
@@ -259,7 +245,7 @@ function methodsBench(a5: TriangleMesh, b5: TriangleMesh, a10: TriangleMesh, b10
     const tSheets = once(() => { sheets = mergeBySheets(a, b).a; });
     row(pair, 'mergeBySheets', a, b, sheets, tSheets);
   }
-  const cup = mug(64, 13), ball = a5;
+  const cup = shapeSample('mug', 3).mesh, ball = a5;
   let embedding!: Float64Array, cupSphere!: TriangleMesh, cupSheets!: TriangleMesh;
   const tEmbed = once(() => { embedding = sphericalEmbedding(cup); });
   const tCupSphere = once(() => { cupSphere = mergeOnSphere(cup, ball, { sphereA: embedding, centerB: [0, 0, 0] }).a; });

@@ -13,6 +13,7 @@ export * from './focus';
 export * from './meshes/samples';
 export * from './deformSample';
 export * from './meshes/obj';
+export * from './meshes/shapeSamples';
 export * from './pathToolsSample';
 export * from './shapeSample';
 export * from './morphSample';
