@@ -155,25 +155,18 @@ function clip(a: SphereTriangulation, ta: number, b: SphereTriangulation, tb: nu
   return n;
 }
 
-/** A growable Uint32Array / Float64Array pair of buffers without per-item allocation. */
-class Grow {
-  u = new Uint32Array(1024);
+/** A typed array that grows by doubling: amortized O(1) pushes, no allocation per item. */
+class Grow<A extends Uint32Array | Float64Array> {
   length = 0;
+  constructor(public data: A, private readonly make: (size: number) => A) {}
   push(x: number): void {
-    if (this.length === this.u.length) { const w = new Uint32Array(2 * this.u.length); w.set(this.u); this.u = w; }
-    this.u[this.length++] = x;
+    if (this.length === this.data.length) { const w = this.make(2 * this.data.length); w.set(this.data); this.data = w; }
+    this.data[this.length++] = x;
   }
-  take(): Uint32Array { return this.u.slice(0, this.length); }
+  take(): A { return this.data.slice(0, this.length) as A; }
 }
-class GrowF {
-  f = new Float64Array(1024);
-  length = 0;
-  push(x: number): void {
-    if (this.length === this.f.length) { const w = new Float64Array(2 * this.f.length); w.set(this.f); this.f = w; }
-    this.f[this.length++] = x;
-  }
-  take(): Float64Array { return this.f.slice(0, this.length); }
-}
+const growU32 = () => new Grow(new Uint32Array(1024), (n) => new Uint32Array(n));
+const growF64 = () => new Grow(new Float64Array(1024), (n) => new Float64Array(n));
 
 /** The first triangle of `m` that holds direction p (strictly, by more than NEAR_ZERO), or -1. */
 function locate(m: SphereTriangulation, p: Float64Array, i: number): number {
@@ -194,22 +187,22 @@ export function overlaySpheres(a: SphereTriangulation, b: SphereTriangulation): 
   const nA = a.directions.length / 3, nB = b.directions.length / 3;
   const aInB = new Int32Array(nA).fill(-1), bInA = new Int32Array(nB).fill(-1);
   const crossings = new PairTable(a.indices.length + b.indices.length);
-  const aFrom = new Grow(), aTo = new Grow(), bFrom = new Grow(), bTo = new Grow();
-  const aAt = new GrowF(), bAt = new GrowF(), sphere = new GrowF();
+  const aFrom = growU32(), aTo = growU32(), bFrom = growU32(), bTo = growU32();
+  const aAt = growF64(), bAt = growF64(), sphere = growF64();
   for (let v = 0; v < nA; v++) sphere.push(a.directions[3 * v]!), sphere.push(a.directions[3 * v + 1]!), sphere.push(a.directions[3 * v + 2]!);
   for (let v = 0; v < nB; v++) sphere.push(b.directions[3 * v]!), sphere.push(b.directions[3 * v + 1]!), sphere.push(b.directions[3 * v + 2]!);
-  const out = new Grow();
+  const out = growU32();
   // the chapter's start: A's first vertex, the B face that holds it, and a triangle of A at that vertex
   const tb0 = locate(b, a.directions, 0);
   if (tb0 < 0) degenerate('A\'s first vertex on an arc of B');
   let ta0 = 0;
   while (a.indices[3 * ta0] !== 0 && a.indices[3 * ta0 + 1] !== 0 && a.indices[3 * ta0 + 2] !== 0) ta0++;
-  const queueA = new Grow(), queueB = new Grow();
+  const queueA = growU32(), queueB = growU32();
   const seen = new PairTable(2 * (a.indices.length + b.indices.length));
   queueA.push(ta0); queueB.push(tb0); seen.set(ta0, tb0, 1);
   const ids = new Int32Array(16);
   for (let head = 0; head < queueA.length; head++) {
-    const ta = queueA.u[head]!, tb = queueB.u[head]!;
+    const ta = queueA.data[head]!, tb = queueB.data[head]!;
     const n = clip(a, ta, b, tb);
     if (n === 0) degenerate('a neighbouring pair that does not overlap');
     const oa = 3 * ta, ob = 3 * tb;
