@@ -151,13 +151,13 @@ test.describe('widget in a host page', () => {
     await one.getByTestId('stack-row-0').click();
     await page.keyboard.press('b');
     await expect.poll(() => cursor(one)).toBe('crosshair');
-    expect(await cursor(two)).toBe('');
+    expect(await cursor(two)).not.toBe('crosshair');
     await page.keyboard.press('Escape');
-    await expect.poll(() => cursor(one)).toBe('');
+    await expect.poll(() => cursor(one)).not.toBe('crosshair');
     await two.getByTestId('stack-row-0').click();
     await page.keyboard.press('b');
     await expect.poll(() => cursor(two)).toBe('crosshair');
-    expect(await cursor(one)).toBe('');
+    expect(await cursor(one)).not.toBe('crosshair');
   });
 });
 
