@@ -1,6 +1,6 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import { type Decoded, canvasImage, installDecoder, openMeshWorkspace, redPixel, shoot } from './helpers';
+import { canvasImage, type Decoded, installDecoder, openMeshWorkspace, redPixel, shoot } from './helpers';
 
 /**
  * The GPU path of the lattice (issue 10): the vertex shader's deformation agrees with the
