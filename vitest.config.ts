@@ -15,6 +15,10 @@ export default defineConfig({
     // the packed package's test (npm pack, an install, builds) runs on its own: npm run test:pack
     exclude: ['tests/package/**', '**/node_modules/**'],
     environment: 'node',
+    // the test files share each worker's modules instead of loading the engine and the document
+    // again for every file: 157 s -> 69 s here, of which imports 43 s -> 8 s. Every file passes
+    // both ways (a test may lean on no state another left; npx vitest run --isolate checks it)
+    isolate: false,
     // the editor's stylesheets as text (src/ui/shell/styles.ts imports them ?inline)
     css: { include: [/src\/ui\/.+\.css/] },
   },
