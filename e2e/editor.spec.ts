@@ -249,7 +249,11 @@ test.describe('editor details', () => {
     await openEditor(page);
     await page.getByTestId('curve-kind').selectOption('hermite');
     await page.getByTestId('key-xz-2').click();
+    // the selection drawn (the inspector shows the key, its handles are out) before the handle is found:
+    // under load the layout can settle after a first quiet read
+    await expect(page.getByTestId('key-inspector')).toContainText('Key 3');
     const handle = page.getByTestId('handle-xz-2-out');
+    await expect(handle).toBeVisible();
     const automatic = await pathSignature(page);
     const start = await centerOf(handle);
     await drag(page, start, { x: start.x + 40, y: start.y - 30 });
