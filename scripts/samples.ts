@@ -1,7 +1,7 @@
 // Writes the sample projects in public/samples from the code that makes them (npm run samples).
 // tests/document/samples.test.ts checks the files are up to date.
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { cameraDemos, drawMorphSample, MESH_DEMOS, MESH_SAMPLES, MORPH_SAMPLES, morphSampleProject, objText, sampleMesh, sampleProject, serializeProject, SHAPE_SAMPLES, shapeSample } from '../src/document/index';
+import { cameraDemos, drawMorphSample, MESH_DEMOS, MESH_SAMPLES, MORPH_SAMPLES, morphSampleProject, objText, sampleMesh, sampleProject, serializeProject, SHAPE_SAMPLES, shapeSample, solidSampleProject } from '../src/document/index';
 import { encodePng } from './png';
 
 export const SAMPLE_FILES: Record<string, () => string | Uint8Array> = {
@@ -15,6 +15,8 @@ export const SAMPLE_FILES: Record<string, () => string | Uint8Array> = {
   // (document/morphSample.ts) at the working size
   'fox-into-owl.inbetween.json': () => serializeProject(morphSampleProject()),
   ...Object.fromEntries(MORPH_SAMPLES.map((name) => [`morph/${name}.png`, () => encodePng(512, 512, drawMorphSample(name, 512, 512))])),
+  // the shape workspace's sample project (its shapes are the samples, by name)
+  'blob-into-cube.inbetween.json': () => serializeProject(solidSampleProject()),
   // the shape-interpolation objects (src/document/meshes/shapeSamples.ts), and the face's blend-shape targets (same vertices)
   ...Object.fromEntries(SHAPE_SAMPLES.map((name) => [`meshes/shape-${name}.obj`, () => objText(shapeSample(name, 1).mesh, `shape ${name}`)])),
   ...Object.fromEntries((shapeSample('face', 1).targets ?? []).map((target, k) => [`meshes/shape-face-${target.name}.obj`, () => {

@@ -9,7 +9,7 @@ import { PROJECT_VERSION, type DeformerDoc, type MeshSource, type Project, type 
 export function meshProject(name: string, source: MeshSource = { kind: 'sample', sample: 'tube', detail: 2 }): Project {
   const empty: Project = {
     version: PROJECT_VERSION, name, fps: 24, durationSec: 4,
-    objects: {}, paths: {}, cameras: {}, meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {},
+    objects: {}, paths: {}, cameras: {}, meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {}, solids: {},
   };
   return addMesh(empty, source.kind === 'sample' ? 'Tube' : source.fileName, source).project;
 }

@@ -17,3 +17,4 @@ export * from './meshes/shapeSamples';
 export * from './pathToolsSample';
 export * from './shapeSample';
 export * from './morphSample';
+export * from './solidSample';

@@ -114,7 +114,7 @@ export function sampleGrids(): [number[], number[]] {
 export function morphSampleProject(): Project {
   const base: Project = {
     version: PROJECT_VERSION, name: 'Fox into owl', fps: 24, durationSec: 3,
-    objects: {}, paths: {}, cameras: {}, meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {},
+    objects: {}, paths: {}, cameras: {}, meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {}, solids: {},
   };
   const [gridA, gridB] = sampleGrids();
   return addMorph(base, {

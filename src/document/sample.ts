@@ -87,7 +87,7 @@ export function flightProject(options: { name: string; path: Omit<PathDoc, 'id' 
     objects: { [objectId]: object },
     paths: { [pathId]: { id: pathId, name: 'Path', ...options.path } },
     cameras: { [cameraId]: { ...defaultCamera(objectId), ...options.camera, id: cameraId, rides: objectId } },
-    meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {},
+    meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {}, solids: {},
   };
 }
 

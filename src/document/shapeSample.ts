@@ -23,7 +23,7 @@ const egg = (cy: number) => outline(48, (t) => [0.45 * Math.sin(t) * (1 - 0.15 *
 export function eggSplatProject(): Project {
   let project: Project = {
     version: PROJECT_VERSION, name: 'Egg splat', fps: 24, durationSec: 1.5,
-    objects: {}, paths: {}, cameras: {}, meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {},
+    objects: {}, paths: {}, cameras: {}, meshes: {}, deformers: {}, tracks: {}, strokes: {}, shapes: {}, lattices: {}, morphs: {}, solids: {},
   };
   const added = addShape(project, 'Egg', true);
   project = added.project;

@@ -15,3 +15,4 @@ export * from './surface';
 export * from './shape';
 export * from './lanes';
 export * from './morph';
+export * from './solid';

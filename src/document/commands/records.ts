@@ -1,5 +1,5 @@
 import type { Id } from '../ids';
-import type { CameraDoc, DeformerDoc, MeshDoc, MorphDoc, ObjectDoc, PathDoc, Project, ShapeDoc, StrokeDoc, TrackDoc } from '../schema/index';
+import type { CameraDoc, DeformerDoc, MeshDoc, MorphDoc, ObjectDoc, PathDoc, Project, ShapeDoc, SolidDoc, StrokeDoc, TrackDoc } from '../schema/index';
 
 /**
  * Edits of the project are pure functions returning a new project that shares every part
@@ -7,7 +7,7 @@ import type { CameraDoc, DeformerDoc, MeshDoc, MorphDoc, ObjectDoc, PathDoc, Pro
  * and keys by id; an id that is not there leaves the project as it was (the same object),
  * so a stale selection can never edit the wrong key.
  */
-type Collections = { objects: ObjectDoc; paths: PathDoc; cameras: CameraDoc; meshes: MeshDoc; deformers: DeformerDoc; tracks: TrackDoc; strokes: StrokeDoc; shapes: ShapeDoc; morphs: MorphDoc };
+type Collections = { objects: ObjectDoc; paths: PathDoc; cameras: CameraDoc; meshes: MeshDoc; deformers: DeformerDoc; tracks: TrackDoc; strokes: StrokeDoc; shapes: ShapeDoc; morphs: MorphDoc; solids: SolidDoc };
 
 export function updateRecord<C extends keyof Collections>(project: Project, collection: C, id: Id, edit: (record: Collections[C]) => Collections[C]): Project {
   const records = project[collection] as Record<Id, Collections[C]>;

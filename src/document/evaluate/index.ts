@@ -17,3 +17,4 @@ export * from './shape';
 export { animatesRecords, projectAt } from './projectAt';
 export { cameraMoveOf, type CameraMove } from './cameraMove';
 export * from './morph';
+export * from './solid';

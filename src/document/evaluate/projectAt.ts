@@ -3,9 +3,10 @@ import type { Project, TrackDoc, TrackTarget } from '../schema/index';
 import { memoize } from './memo';
 import { trackCurve } from './track';
 
-/** The collections whose records `projectAt` sets from their tracks (a deformer's and a morph's are applied by their own evaluation). */
-type RecordCollection = Exclude<TrackTarget['collection'], 'deformers' | 'morphs'>;
-const appliesItself = (collection: TrackTarget['collection']): collection is 'deformers' | 'morphs' => collection === 'deformers' || collection === 'morphs';
+/** The collections whose records `projectAt` sets from their tracks (a deformer's, a morph's and a solid's are applied by their own evaluation). */
+type RecordCollection = Exclude<TrackTarget['collection'], 'deformers' | 'morphs' | 'solids'>;
+const appliesItself = (collection: TrackTarget['collection']): collection is 'deformers' | 'morphs' | 'solids' =>
+  collection === 'deformers' || collection === 'morphs' || collection === 'solids';
 
 /** The tracks that animate whole records, by collection and record id; memoized on the project's tracks. */
 const recordTracks = memoize((tracks: Project['tracks']): ReadonlyMap<RecordCollection, ReadonlyMap<string, TrackDoc[]>> => {

@@ -5,6 +5,7 @@ import { v3ToV4 } from './v3ToV4';
 import { v4ToV5 } from './v4ToV5';
 import { v5ToV6 } from './v5ToV6';
 import { v6ToV7 } from './v6ToV7';
+import { v7ToV8 } from './v7ToV8';
 
 export { V3_IDS } from './v3ToV4';
 
@@ -20,6 +21,7 @@ const MIGRATIONS: Record<number, (project: Record<string, unknown>) => Record<st
   4: v4ToV5,
   5: v5ToV6,
   6: v6ToV7,
+  7: v7ToV8,
 };
 
 export class MigrationError extends Error {

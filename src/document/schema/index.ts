@@ -10,5 +10,6 @@ export * from './track';
 export * from './stroke';
 export * from './shape';
 export * from './morph';
+export * from './solid';
 export * from './fields';
 export * from './project';

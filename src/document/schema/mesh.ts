@@ -11,6 +11,19 @@ export const MAX_MESH_VERTICES = 150_000;
 
 const vertexIndex = z.number().int('must be a whole number').nonnegative('must not be negative');
 
+/** A mesh the user imported (OBJ or glTF), kept in the project: 3 numbers a vertex, 3 indices a triangle. */
+export const importedMeshSchema = z.object({
+  kind: z.literal('imported'),
+  fileName: z.string().max(200),
+  positions: z.array(coordinate).max(3 * MAX_MESH_VERTICES, `must have at most ${MAX_MESH_VERTICES} vertices`)
+    .refine((p) => p.length % 3 === 0 && p.length >= 9, 'must hold 3 numbers a vertex, at least 3 vertices'),
+  indices: z.array(vertexIndex).refine((i) => i.length % 3 === 0 && i.length >= 3, 'must hold 3 vertex indices a triangle, at least one triangle'),
+}).superRefine((source, ctx) => {
+  const count = source.positions.length / 3;
+  const bad = source.indices.findIndex((i) => i >= count);
+  if (bad >= 0) ctx.addIssue({ code: 'custom', path: ['indices', bad], message: `names vertex ${source.indices[bad]}, but there are ${count}` });
+});
+
 export const meshSourceSchema = z.discriminatedUnion('kind', [
   /** One of the project's own procedural meshes (meshes/samples.ts), rebuilt from its name. */
   z.object({
@@ -18,18 +31,7 @@ export const meshSourceSchema = z.discriminatedUnion('kind', [
     sample: z.enum(MESH_SAMPLES),
     detail: z.number().int('must be a whole number').min(1).max(MAX_DETAIL),
   }),
-  /** A mesh the user imported (OBJ or glTF), kept in the project: 3 numbers a vertex, 3 indices a triangle. */
-  z.object({
-    kind: z.literal('imported'),
-    fileName: z.string().max(200),
-    positions: z.array(coordinate).max(3 * MAX_MESH_VERTICES, `must have at most ${MAX_MESH_VERTICES} vertices`)
-      .refine((p) => p.length % 3 === 0 && p.length >= 9, 'must hold 3 numbers a vertex, at least 3 vertices'),
-    indices: z.array(vertexIndex).refine((i) => i.length % 3 === 0 && i.length >= 3, 'must hold 3 vertex indices a triangle, at least one triangle'),
-  }).superRefine((source, ctx) => {
-    const count = source.positions.length / 3;
-    const bad = source.indices.findIndex((i) => i >= count);
-    if (bad >= 0) ctx.addIssue({ code: 'custom', path: ['indices', bad], message: `names vertex ${source.indices[bad]}, but there are ${count}` });
-  }),
+  importedMeshSchema,
 ]);
 
 /** A mesh to deform: where its vertices come from, and its deformer stack (ids of `deformers`, applied in this order). */

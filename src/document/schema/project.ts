@@ -7,12 +7,13 @@ import { finite, idSchema, recordsOf } from './common';
 import { objectSchema } from './object';
 import { pathSchema } from './path';
 import { shapeSchema } from './shape';
+import { solidSchema } from './solid';
 import { strokeSchema } from './stroke';
 import { trackSchema } from './track';
 import { fieldValue } from './fields';
 
 /** The version this editor writes. Older files are migrated on load (see migrations/). */
-export const PROJECT_VERSION = 7;
+export const PROJECT_VERSION = 8;
 
 /**
  * A family whose records have not landed yet (lattices): an empty collection now, so files
@@ -40,6 +41,8 @@ export const projectSchema = z.object({
   lattices: reserved,
   /** Image morphs: two pictures, a mesh or feature lines, t (issue 13). */
   morphs: recordsOf(morphSchema),
+  /** 3D shape interpolations: shapes given one topology by a method, t, blend-shape weights (issue 12). */
+  solids: recordsOf(solidSchema),
 }).superRefine((project, ctx) => {
   for (const object of Object.values(project.objects)) {
     if (object.pathId !== null && !project.paths[object.pathId]) {

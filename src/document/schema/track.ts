@@ -3,13 +3,13 @@ import { finite, idSchema, refineUniqueIds } from './common';
 import { FIELD_PATH } from './fields';
 
 /**
- * The records whose numbers can be animated: a deformer's and a morph's (applied by their own
- * evaluation: a mesh keeps its binding across time, a morph its pictures), a path's and a
- * camera's (applied to the whole record at a time by `projectAt`). An object's speed and
- * orientation are not: their keys are keys in time already (a distance-time key, an
- * orientation key).
+ * The records whose numbers can be animated: a deformer's, a morph's and a solid's (applied by
+ * their own evaluation: a mesh keeps its binding across time, a morph its pictures, a solid its
+ * correspondence), a path's and a camera's (applied to the whole record at a time by
+ * `projectAt`). An object's speed and orientation are not: their keys are keys in time already
+ * (a distance-time key, an orientation key).
  */
-export const TRACK_COLLECTIONS = ['deformers', 'paths', 'cameras', 'morphs'] as const;
+export const TRACK_COLLECTIONS = ['deformers', 'paths', 'cameras', 'morphs', 'solids'] as const;
 
 export const KEY_INTERPOLATIONS = ['constant', 'linear', 'bezier'] as const;
 export const HANDLE_TYPES = ['free', 'aligned', 'vector', 'auto', 'auto-clamped'] as const;

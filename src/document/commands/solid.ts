@@ -1,0 +1,113 @@
+import { nextId, type Id } from '../ids';
+import { solidResultOf, solidTargetNames } from '../evaluate/solid';
+import { solidSchema, type Project, type SolidDoc, type SolidMethod, type SolidSource } from '../schema/index';
+
+/**
+ * Edits of 3D shape interpolations (solids). Every edit is checked by the schema; a refused
+ * one is said in words naming the field and leaves the project as it was.
+ */
+export type SolidEdit = { project: Project } | { refusal: string };
+
+function checked(project: Project, solid: SolidDoc): SolidEdit {
+  const result = solidSchema.safeParse(solid);
+  if (!result.success) {
+    const issue = result.error.issues[0]!;
+    const [first, index, ...rest] = issue.path;
+    const where = first === 'shapes' && typeof index === 'number' ? [`shape ${index + 1}`, ...rest.map(String)].join(' ')
+      : first === 'weights' && typeof index === 'number' ? `weight ${index + 1}` : issue.path.map(String).join('.') || 'solid';
+    return { refusal: `${where} ${issue.message}` };
+  }
+  // the record itself, not zod's copy: its shapes stay the same object, and so does its memoized correspondence
+  return { project: { ...project, solids: { ...project.solids, [solid.id]: solid } } };
+}
+
+const edit = (project: Project, id: Id, change: (s: SolidDoc) => SolidDoc): SolidEdit => {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  const next = change(solid);
+  return next === solid ? { project } : checked(project, next);
+};
+
+/** The project after an edit, or as it was when the edit was refused (for drags, where a refused step is simply not taken). */
+export const orKeepSolid = (project: Project, result: SolidEdit): Project => ('project' in result ? result.project : project);
+
+/**
+ * The edit's result when its solid's method accepts its shapes, else the method's reason in
+ * words (radial rays on the mug: no kernel point): for edits of the shapes and the method,
+ * which the editor refuses rather than keep a solid it cannot show. Runs the correspondence
+ * (memoized: the evaluation after it finds it done).
+ */
+export function withCorrespondence(result: SolidEdit, id: Id): SolidEdit {
+  if ('refusal' in result) return result;
+  const solid = result.project.solids[id];
+  const made = solid ? solidResultOf(solid) : null;
+  return made && !made.ok ? { refusal: made.refusal } : result;
+}
+
+export interface NewSolid {
+  name: string;
+  sources: SolidSource[];
+  method: SolidMethod;
+  /** Key t from 0 at the start to 1 at the end (an interpolation that plays); else t stays at 1/2. */
+  keyT: boolean;
+}
+
+/** Adds a solid (ids s1, s2, ...) with the rays and slices the workspace starts with; with keyT, a track keys t 0 -> 1 over the duration. */
+export function addSolid(project: Project, spec: NewSolid): { project: Project; solidId: Id } {
+  const solidId = nextId('s', Object.keys(project.solids));
+  const solid: SolidDoc = {
+    id: solidId, name: spec.name, shapes: spec.sources.map((source) => ({ source, center: null, axis: null })), method: spec.method,
+    latitudes: 24, longitudes: 48, slices: 32, rays: 48, t: 0.5, weights: spec.sources[0] ? solidTargetNames(spec.sources[0]).map(() => 0) : [],
+  };
+  const result = checked(project, solid);
+  if ('refusal' in result) throw new Error(`addSolid: ${result.refusal}`);
+  let next = result.project;
+  if (spec.keyT) {
+    const trackId = nextId('a', Object.keys(next.tracks));
+    const key = (kid: string, timeSec: number, value: number) => ({ id: kid, timeSec, value, interpolation: 'linear' as const, handleType: 'vector' as const, inHandle: null, outHandle: null });
+    next = { ...next, tracks: { ...next.tracks, [trackId]: { id: trackId, target: { collection: 'solids', recordId: solidId, field: 't' }, keys: [key('a1', 0, 0), key('a2', next.durationSec, 1)] } } };
+  }
+  return { project: next, solidId };
+}
+
+/**
+ * Shape k from `source` (its center and axis automatic again); a new first shape brings its
+ * blend-shape targets, one weight each at 0. The tracks of weights it no longer has go.
+ */
+export function setSolidShape(project: Project, id: Id, k: number, source: SolidSource): SolidEdit {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  if (!Number.isInteger(k) || k < 0 || k > solid.shapes.length) return { refusal: `shape ${k + 1} is not there (the solid has ${solid.shapes.length})` };
+  const shapes = solid.shapes.slice();
+  shapes[k] = { source, center: null, axis: null };
+  const weights = k === 0 ? solidTargetNames(source).map(() => 0) : solid.weights;
+  const result = edit(project, id, (s) => ({ ...s, shapes, weights }));
+  if ('refusal' in result || weights.length >= solid.weights.length) return result;
+  const tracks = Object.fromEntries(Object.entries(result.project.tracks).filter(([, t]) => {
+    const w = /^weights\.(\d+)$/.exec(t.target.field);
+    return !(t.target.collection === 'solids' && t.target.recordId === id && w && Number(w[1]) >= weights.length);
+  }));
+  return { project: { ...result.project, tracks } };
+}
+
+/** Removes the last shape (a solid keeps at least one; the method may then refuse). */
+export function removeLastSolidShape(project: Project, id: Id): SolidEdit {
+  return edit(project, id, (s) => ({ ...s, shapes: s.shapes.slice(0, -1) }));
+}
+
+/** The method that gives the shapes one topology. */
+export function setSolidMethod(project: Project, id: Id, method: SolidMethod): SolidEdit {
+  return edit(project, id, (s) => (s.method === method ? s : { ...s, method }));
+}
+
+/** Rays, slices, t, the name; refused in words when out of range. */
+export function setSolidOptions(project: Project, id: Id, change: Partial<Pick<SolidDoc, 'latitudes' | 'longitudes' | 'slices' | 'rays' | 't' | 'name'>>): SolidEdit {
+  return edit(project, id, (s) => ({ ...s, ...change }));
+}
+
+/** Weight i of the first shape's blend-shape targets. */
+export function setSolidWeight(project: Project, id: Id, i: number, value: number): SolidEdit {
+  const solid = project.solids[id];
+  if (solid && !(Number.isInteger(i) && i >= 0 && i < solid.weights.length)) return { refusal: `weight ${i + 1} is not there (the first shape has ${solid.weights.length} blend-shape targets)` };
+  return edit(project, id, (s) => ({ ...s, weights: s.weights.map((w, j) => (j === i ? value : w)) }));
+}

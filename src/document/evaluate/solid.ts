@@ -1,0 +1,178 @@
+import {
+  axialResample, blendShapes, createShapeSequence, findKernelPoint, interpolateVertices, InvalidInputError, mergeBySheets, mergeOnSphere,
+  radialResample, sphericalEmbedding, type ShapeSequence, type TriangleMesh,
+} from '../../engine/index';
+import { SHAPE_SAMPLE_LABELS, shapeSample } from '../meshes/shapeSamples';
+import { withFieldValues } from '../schema/fields';
+import type { Project, SolidDoc, SolidMethod, SolidShapeDoc, SolidSource } from '../schema/index';
+import { memoize } from './memo';
+import { trackCurve, tracksOfRecord } from './track';
+
+export const SOLID_METHOD_LABELS: Record<SolidMethod, string> = {
+  blend: 'Blend shapes', radial: 'Radial rays', axial: 'Axial slices', sphere: 'Sphere merge', sheets: 'Recursive sheets',
+};
+
+/** A shape's mesh as it is loaded, with what the methods need from it. */
+export interface SolidShapeMesh {
+  readonly label: string;
+  readonly mesh: TriangleMesh;
+  /** The sample's kernel point, or one found (findKernelPoint); null where the shape has none. */
+  readonly kernel: Float64Array | null;
+  /** The sample's axis polyline (absent for most shapes: the methods then take a vertical one through the middle). */
+  readonly axis: ReadonlyArray<readonly [number, number, number]> | null;
+  readonly targets: ReadonlyArray<{ readonly name: string; readonly positions: Float64Array }>;
+}
+
+/** The mesh of a source, built once per source record. */
+export const solidSourceMesh = memoize((source: SolidSource): SolidShapeMesh => {
+  if (source.kind === 'sample') {
+    const made = shapeSample(source.sample, source.detail);
+    const kernel = made.center ? Float64Array.from(made.center) : findKernelPoint(made.mesh);
+    return { label: SHAPE_SAMPLE_LABELS[source.sample].replace(/ \(.*$/, ''), mesh: made.mesh, kernel, axis: made.axis ?? null, targets: made.targets ?? [] };
+  }
+  const mesh = { positions: Float64Array.from(source.positions), indices: Uint32Array.from(source.indices) };
+  return { label: source.fileName, mesh, kernel: findKernelPoint(mesh), axis: null, targets: [] };
+});
+
+/** The blend-shape target names of a source (the face sample's smile, brows, jaw), for the weights. */
+export const solidTargetNames = (source: SolidSource): string[] => solidSourceMesh(source).targets.map((t) => t.name);
+
+/** Shapes given one topology by the solid's method: what the preview draws and the counters count. */
+export interface SolidCorrespondence {
+  readonly method: SolidMethod;
+  /** Positions of every shape, one topology (3 numbers a vertex). */
+  readonly keys: readonly Float64Array[];
+  readonly indices: Uint32Array;
+  /** The shapes as loaded. */
+  readonly originals: readonly SolidShapeMesh[];
+  /** Vertices from this index on are new to the first shape (the sphere merge and sheets); null where every vertex is a sample. */
+  readonly firstNew: number | null;
+  /** The sphere merge's union on the unit sphere (3 numbers a vertex), else null. */
+  readonly sphere: Float64Array | null;
+  /** The kernel point each shape's rays start from (radial), the axis each is sliced along (axial). */
+  readonly centers: ReadonlyArray<Float64Array | null>;
+  readonly axes: ReadonlyArray<ReadonlyArray<readonly [number, number, number]> | null>;
+  /** The first shape's blend-shape targets, moved by the weights (blend only). */
+  readonly targets: readonly Float64Array[];
+  /** Two keys interpolate vertex by vertex; more run through a Catmull-Rom sequence at even times. */
+  readonly sequence: ShapeSequence | null;
+}
+
+export type SolidResult = { readonly ok: true; readonly value: SolidCorrespondence } | { readonly ok: false; readonly refusal: string };
+
+const shapeName = (k: number, shape: SolidShapeMesh) => `shape ${k + 1} (${shape.label})`;
+
+/** A vertical axis through the middle of the mesh's bounds, inset 2% from its ends (for shapes without an axis of their own). */
+function middleAxis(mesh: TriangleMesh): Array<[number, number, number]> {
+  const p = mesh.positions, lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i++) { lo[i % 3] = Math.min(lo[i % 3]!, p[i]!); hi[i % 3] = Math.max(hi[i % 3]!, p[i]!); }
+  const x = (lo[0]! + hi[0]!) / 2, z = (lo[2]! + hi[2]!) / 2, h = hi[1]! - lo[1]!;
+  return [[x, lo[1]! + 0.02 * h, z], [x, hi[1]! - 0.02 * h, z]];
+}
+
+/** fn's refusal said of shape k (field shapes.k, its name first). */
+function ofShape<T>(k: number, shape: SolidShapeMesh, fn: () => T): T {
+  try {
+    return fn();
+  } catch (error) {
+    if (error instanceof InvalidInputError) throw new InvalidInputError(`shapes.${k}`, `${shapeName(k, shape)}: ${error.message}`);
+    throw error;
+  }
+}
+
+function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidCorrespondence {
+  const originals = shapes.map((s) => solidSourceMesh(s.source));
+  const centers = shapes.map((s, k) => (s.center ? Float64Array.from(s.center) : originals[k]!.kernel));
+  const base = { method, originals, firstNew: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[], sequence: null };
+  const keysOf = (meshes: TriangleMesh[]): SolidCorrespondence => {
+    const keys = meshes.map((m) => m.positions);
+    const sequence = keys.length > 2 ? createShapeSequence(keys, keys.map((_, k) => k / (keys.length - 1))) : null;
+    return { ...base, keys, indices: meshes[0]!.indices, sequence };
+  };
+  switch (method) {
+    case 'blend': {
+      const first = originals[0]!.mesh;
+      originals.forEach((o, k) => {
+        const same = o.mesh.positions.length === first.positions.length && o.mesh.indices.length === first.indices.length && o.mesh.indices.every((v, i) => v === first.indices[i]);
+        if (!same) throw new InvalidInputError(`shapes.${k}`, `${shapeName(k, o)} has ${o.mesh.positions.length / 3} vertices and ${o.mesh.indices.length / 3} triangles, ${shapeName(0, originals[0]!)} ${first.positions.length / 3} and ${first.indices.length / 3}: blend shapes need one topology (pick radial, axial, sphere or sheets)`);
+      });
+      return { ...keysOf(originals.map((o) => o.mesh)), targets: originals[0]!.targets.map((t) => t.positions) };
+    }
+    case 'radial':
+      return keysOf(originals.map((o, k) => {
+        const c = centers[k];
+        if (!c) throw new InvalidInputError(`shapes.${k}.center`, `${shapeName(k, o)} has no kernel point (no center sees its whole surface), so rays from a center cannot sample it: pick the sphere merge (it embeds the shape by relaxation) or sheets`);
+        return ofShape(k, o, () => radialResample(o.mesh, c, { latitudes, longitudes }));
+      }));
+    case 'axial': {
+      const axes = shapes.map((s, k) => s.axis ?? originals[k]!.axis ?? middleAxis(originals[k]!.mesh));
+      return { ...keysOf(originals.map((o, k) => ofShape(k, o, () => axialResample(o.mesh, { axis: axes[k]!, slices, rays })))), axes };
+    }
+    case 'sphere': {
+      const [a, b] = originals as [SolidShapeMesh, SolidShapeMesh];
+      const side = (k: 0 | 1) => (centers[k] ? { [k ? 'centerB' : 'centerA']: centers[k]! } : { [k ? 'sphereB' : 'sphereA']: sphericalEmbedding(originals[k]!.mesh) });
+      const merge = mergeOnSphere(a.mesh, b.mesh, { ...side(0), ...side(1) });
+      return { ...keysOf([merge.a, merge.b]), firstNew: merge.aVertices, sphere: merge.sphere };
+    }
+    case 'sheets': {
+      const [a, b] = originals as [SolidShapeMesh, SolidShapeMesh];
+      const merge = mergeBySheets(a.mesh, b.mesh, { up: [0, 1, 0], right: [1, 0, 0] });
+      return { ...keysOf([merge.a, merge.b]), firstNew: a.mesh.positions.length / 3 };
+    }
+  }
+}
+
+/**
+ * The solid's correspondence, or the reason in words its method refuses these shapes;
+ * memoized on the shapes list (kept by edits of t, the weights and the name) and the method's
+ * numbers, so scrubbing t never computes it again.
+ */
+export const solidCorrespondence = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult => {
+  try {
+    return { ok: true, value: correspond(shapes, method, latitudes, longitudes, slices, rays) };
+  } catch (error) {
+    if (!(error instanceof InvalidInputError)) throw error;
+    // the shape the engine names: shapes.k (ours), centerA / sphereB / a (the pair's)
+    const pair = /^(?:center|sphere)?([AB])$/i.exec(error.field)?.[1];
+    const k = pair ? (pair.toUpperCase() === 'A' ? 0 : 1) : Number(/^shapes\.(\d+)/.exec(error.field)?.[1] ?? NaN);
+    const shape = shapes[k];
+    const who = shape && !error.field.startsWith('shapes.') ? `${shapeName(k, solidSourceMesh(shape.source))}: ` : '';
+    const text = error.field.startsWith('shapes.') ? error.message.replace(/^\S+\s*/, '') : error.message;
+    return { ok: false, refusal: `${SOLID_METHOD_LABELS[method]} refused: ${who}${text}` };
+  }
+});
+
+/** The correspondence of a solid record (see solidCorrespondence). */
+export const solidResultOf = (solid: SolidDoc): SolidResult =>
+  solidCorrespondence(solid.shapes, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays);
+
+/** The solid at `timeSec`: t and every weight as their tracks have them then (kept in [0, 1]). */
+export function solidAt(project: Project, solid: SolidDoc, timeSec: number): SolidDoc {
+  const tracks = tracksOfRecord(project.tracks, 'solids', solid.id);
+  if (tracks.size === 0) return solid;
+  const keyed = withFieldValues(solid, [...tracks].map(([field, track]) => [field, trackCurve(track).evaluate(timeSec)] as const));
+  const clamp = (x: number) => Math.min(1, Math.max(0, x));
+  return { ...keyed, t: clamp(keyed.t), weights: keyed.weights.map(clamp) };
+}
+
+let scratch = new Float64Array(0);
+
+/** The in-between at t with the weights of the first shape's targets, into out (3 numbers a vertex of the correspondence). */
+export function solidPositionsAt(c: SolidCorrespondence, t: number, weights: readonly number[], out: Float64Array): Float64Array {
+  if (c.sequence) c.sequence.at(t, out);
+  else if (c.keys.length === 2) interpolateVertices(c.keys[0]!, c.keys[1]!, t, out);
+  else out.set(c.keys[0]!);
+  if (c.targets.length === 0) return out;
+  // the targets' offsets from the first shape, added to wherever t has taken it
+  if (scratch.length !== out.length) scratch = new Float64Array(out.length);
+  const w = c.targets.map((_, i) => weights[i] ?? 0);
+  blendShapes(c.keys[0]!, c.targets, w, scratch);
+  const k0 = c.keys[0]!;
+  for (let i = 0; i < out.length; i++) out[i] += scratch[i]! - k0[i]!;
+  return out;
+}
+
+/** The first solid of the project (the workspace edits one), or undefined. */
+export function firstSolid(project: Project): SolidDoc | undefined {
+  return Object.values(project.solids)[0];
+}

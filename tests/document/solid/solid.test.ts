@@ -1,0 +1,147 @@
+import { describe, expect, it } from 'vitest';
+import {
+  addSolid, emptySolidProject, evaluateProject, firstSolid, migrate, PROJECT_VERSION, projectAt, sampleProject, serializeProject, setSolidMethod, setSolidOptions,
+  setSolidShape, setSolidWeight, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
+} from '../../../src/document/index';
+import { shapeSample } from '../../../src/document/meshes/shapeSamples';
+
+const project = (r: { project: Project } | { refusal: string }): Project => {
+  if ('refusal' in r) throw new Error(r.refusal);
+  return r.project;
+};
+
+describe('document/schema/solid', () => {
+  describe('solidSchema', () => {
+    const solid = firstSolid(solidSampleProject())!;
+    it('takes the sample solid, refuses bad numbers and too few shapes with the field named', () => {
+      expect(solidSchema.safeParse(solid).success).toBe(true);
+      const issue = (change: object) => {
+        const r = solidSchema.safeParse({ ...solid, ...change });
+        return r.success ? null : `${r.error.issues[0]!.path.join('.')}: ${r.error.issues[0]!.message}`;
+      };
+      expect(issue({ latitudes: 1 })).toBe('latitudes: must be at least 2');
+      expect(issue({ rays: 3.5 })).toBe('rays: must be a whole number');
+      expect(issue({ t: -0.1 })).toBe('t: must lie in [0, 1]');
+      expect(issue({ shapes: solid.shapes.slice(0, 1) })).toMatch(/^shapes: must hold two shapes or more for the radial method/);
+      expect(issue({ method: 'sphere', shapes: [...solid.shapes, solid.shapes[0]] })).toMatch(/^shapes: must hold exactly two shapes for the sphere method/);
+      expect(issue({ method: 'blend', shapes: solid.shapes.slice(0, 1) })).toBeNull();
+    });
+  });
+});
+
+describe('document/migrations', () => {
+  describe('migrate (7 -> 8)', () => {
+    it('opens a version-7 file with an empty solids collection, everything else as it was', () => {
+      const v8 = JSON.parse(serializeProject(sampleProject()));
+      expect(v8.version).toBe(PROJECT_VERSION);
+      const { solids: _, ...rest } = v8;
+      const v7 = { ...rest, version: 7 };
+      expect(migrate(v7)).toEqual({ ...v8, solids: {} });
+      expect(validateProject(v7).ok).toBe(true);
+    });
+  });
+});
+
+describe('document/commands/solid', () => {
+  const base = solidSampleProject();
+  const id = firstSolid(base)!.id;
+
+  describe('setSolidOptions', () => {
+    it('refuses out-of-range numbers in words naming the field, the project as it was', () => {
+      expect(setSolidOptions(base, id, { latitudes: 1000 })).toEqual({ refusal: 'latitudes must be at most 256' });
+      expect(setSolidOptions(base, id, { t: 2 })).toEqual({ refusal: 't must lie in [0, 1]' });
+      expect(setSolidOptions(base, 'nope', { t: 0.2 })).toEqual({ refusal: 'there is no solid "nope"' });
+    });
+  });
+
+  describe('withCorrespondence', () => {
+    it('refuses radial rays on the mug (no kernel point), naming the shape, and takes the sphere merge of it', () => {
+      const mug = setSolidShape(base, id, 1, { kind: 'sample', sample: 'mug', detail: 1 });
+      const refused = withCorrespondence(mug, id);
+      expect(refused).toEqual({ refusal: expect.stringMatching(/^Radial rays refused: shape 2 \(Mug\) has no kernel point/) });
+      const sphere = withCorrespondence(setSolidMethod(project(mug), id, 'sphere'), id);
+      expect('project' in sphere).toBe(true);
+    });
+
+    it('refuses blend shapes of two topologies, saying both counts', () => {
+      expect(withCorrespondence(setSolidMethod(base, id, 'blend'), id)).toEqual({ refusal: expect.stringMatching(/^Blend shapes refused: shape 2 \(Cube\) has \d+ vertices and \d+ triangles, shape 1 \(Blob\)/) });
+    });
+  });
+
+  describe('setSolidShape', () => {
+    it('a face first brings a weight per blend-shape target; dropping it drops the weights and their tracks', () => {
+      let p = project(setSolidShape(base, id, 0, { kind: 'sample', sample: 'face', detail: 1 }));
+      expect(firstSolid(p)!.weights).toEqual([0, 0, 0]);
+      p = project(setSolidWeight(p, id, 1, 0.7));
+      expect(firstSolid(p)!.weights).toEqual([0, 0.7, 0]);
+      expect(setSolidWeight(p, id, 3, 0.5)).toEqual({ refusal: 'weight 4 is not there (the first shape has 3 blend-shape targets)' });
+      expect(setSolidWeight(p, id, 0, 1.5)).toEqual({ refusal: 'weight 1 must lie in [0, 1]' });
+      const track = { id: 'w', target: { collection: 'solids' as const, recordId: id, field: 'weights.2' }, keys: [{ id: 'k', timeSec: 0, value: 1, interpolation: 'linear' as const, handleType: 'vector' as const, inHandle: null, outHandle: null }] };
+      p = { ...p, tracks: { ...p.tracks, w: track } };
+      expect(validateProject(JSON.parse(serializeProject(p))).ok).toBe(true);
+      p = project(setSolidShape(p, id, 0, { kind: 'sample', sample: 'sphere', detail: 1 }));
+      expect(firstSolid(p)!.weights).toEqual([]);
+      expect(p.tracks.w).toBeUndefined();
+      expect(validateProject(JSON.parse(serializeProject(p))).ok).toBe(true);
+    });
+  });
+});
+
+describe('document/evaluate/solid', () => {
+  describe('solidResultOf', () => {
+    it('radial: both shapes as one UV sphere of rays (2 + L M vertices, 2 L M triangles)', () => {
+      const solid = firstSolid(solidSampleProject())!;
+      const made = solidResultOf(solid);
+      if (!made.ok) throw new Error(made.refusal);
+      const { latitudes: L, longitudes: M } = solid;
+      expect(made.value.keys.map((k) => k.length)).toEqual([3 * (2 + L * M), 3 * (2 + L * M)]);
+      expect(made.value.indices.length).toBe(3 * 2 * L * M);
+    });
+
+    it('is memoized on the shapes: a new t is the same correspondence; a new method another', () => {
+      const p = solidSampleProject(), id = firstSolid(p)!.id;
+      const moved = project(setSolidOptions(p, id, { t: 0.9 }));
+      expect(solidResultOf(firstSolid(moved)!)).toBe(solidResultOf(firstSolid(p)!));
+      expect(solidResultOf(firstSolid(project(setSolidMethod(p, id, 'axial')))!)).not.toBe(solidResultOf(firstSolid(p)!));
+    });
+
+    it('sphere merge of the sphere and the cube: every original vertex kept, new vertices after the first shape\'s', () => {
+      const p = project(setSolidMethod(emptySolidProject(), firstSolid(emptySolidProject())!.id, 'sphere'));
+      const made = solidResultOf(firstSolid(p)!);
+      if (!made.ok) throw new Error(made.refusal);
+      const a = shapeSample('sphere', 2).mesh;
+      expect(made.value.firstNew).toBe(a.positions.length / 3);
+      expect(Array.from(made.value.keys[0]!.subarray(0, a.positions.length))).toEqual(Array.from(a.positions));
+      expect(made.value.keys[1]!.length).toBe(made.value.keys[0]!.length);
+    });
+  });
+
+  describe('solidAt and solidPositionsAt', () => {
+    it('t keyed 0 -> 1: the first shape at the start, the last at the end, halfway between in the middle', () => {
+      const p = solidSampleProject(), solid = firstSolid(p)!;
+      const made = solidResultOf(solid);
+      if (!made.ok) throw new Error(made.refusal);
+      const out = new Float64Array(made.value.keys[0]!.length);
+      const at = (sec: number) => { const s = solidAt(p, solid, sec); return Array.from(solidPositionsAt(made.value, s.t, s.weights, out)); };
+      expect(at(0)).toEqual(Array.from(made.value.keys[0]!));
+      expect(at(p.durationSec)).toEqual(Array.from(made.value.keys[1]!));
+      const mid = at(p.durationSec / 2);
+      mid.forEach((x, i) => expect(x).toBeCloseTo((made.value.keys[0]![i]! + made.value.keys[1]![i]!) / 2, 12));
+      // the solid's t is its own evaluation's, not projectAt's
+      expect(projectAt(p, 1).solids).toBe(p.solids);
+      expect(evaluateProject(p).project).toBe(p);
+    });
+
+    it('blend: the face with weight 1 of a target is that target', () => {
+      const face = { kind: 'sample' as const, sample: 'face' as const, detail: 1 };
+      let p = addSolid(emptySolidProject(), { name: 'Face', method: 'blend', keyT: false, sources: [face] }).project;
+      const id = Object.keys(p.solids)[1]!;
+      p = project(setSolidWeight(p, id, 0, 1));
+      const solid = p.solids[id]!, made = solidResultOf(solid);
+      if (!made.ok) throw new Error(made.refusal);
+      const target = shapeSample('face', 1).targets![0]!.positions;
+      const got = solidPositionsAt(made.value, solid.t, solid.weights, new Float64Array(target.length));
+      got.forEach((x, i) => expect(x).toBeCloseTo(target[i]!, 12));
+    });
+  });
+});
