@@ -50,14 +50,14 @@ test.describe('shell', () => {
     page.on('pageerror', (error) => errors.push(error.message));
     await page.goto('/');
     const cards = page.locator('[data-testid^=card-]');
-    await expect(cards).toHaveCount(10);
+    await expect(cards).toHaveCount(11);
     for (const card of await cards.all()) await expect(card.locator('svg path').first()).toHaveAttribute('d', /M.*L/);
     await shoot(page, '30-gallery');
     await page.getByTestId('card-rotation').click();
     await expect(page.getByTestId('tab-rotation')).toHaveAttribute('aria-selected', 'true');
     await expect(page.getByTestId('sphere-path')).toHaveAttribute('d', /M/);
     await page.getByRole('link', { name: 'inbetween' }).click();
-    await expect(cards).toHaveCount(10);
+    await expect(cards).toHaveCount(11);
     await page.getByTestId('card-camera').click();
     // the camera card opens the helix demo, as one undoable step
     await expect(page.getByTestId('tab-camera')).toHaveAttribute('aria-selected', 'true');

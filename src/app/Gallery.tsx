@@ -1,5 +1,5 @@
-import { eggSplatProject, evaluateShape, sampleMesh, SAMPLE_LINES, terrainHeight, TERRAIN_HALF_M } from '../document/index';
-import { createCurve, createFfd, downhillPath, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, interpolateLines, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
+import { eggSplatProject, evaluateShape, sampleMesh, SAMPLE_LINES, shapeSample, terrainHeight, TERRAIN_HALF_M } from '../document/index';
+import { createCurve, createFfd, downhillPath, createGlobalDeformation, createLattice, createQuaternionSpline, easeSinePiecewise, interpolateLines, interpolateVertices, radialResample, parameterizeByArcLength, quatFromAxisAngle, rotateVector } from '../engine/index';
 import { GALLERY, type GalleryCard } from './routes';
 
 const W = 220, H = 120;
@@ -172,6 +172,22 @@ function Picture({ kind }: { kind: GalleryCard['picture'] }) {
               <text x={256} y={660} textAnchor="middle" className="pic-label" style={{ fontSize: 96, fill: '#9aa3b2' }}>{['fox', 't = ½', 'owl'][n]}</text>
             </g>
           ))}
+        </svg>
+      );
+    }
+    case 'solid': {
+      // the blob into the cube by the engine's radial rays: each shape's ring of rays at its center's height (the
+      // equator of a UV sphere of 15 latitudes), the blob's, the in-between's at t = 1/2 and the cube's, front view
+      const rings = [shapeSample('blob', 1), shapeSample('cube', 1)].map((s) => radialResample(s.mesh, s.center!, { latitudes: 15, longitudes: 48 }).positions);
+      const mid = interpolateVertices(rings[0]!, rings[1]!, 0.5, new Float64Array(rings[0]!.length));
+      const ring = (p: Float64Array, cx: number) => {
+        const out = new Float64Array(3 * 49), first = 1 + 7 * 48, cy = p[3 * first + 1]!;
+        for (let j = 0; j <= 48; j++) { const v = 3 * (first + (j % 48)); out.set([cx + 26 * p[v]!, 60 - 26 * (p[v + 1]! - cy), 0], 3 * j); }
+        return out;
+      };
+      return (
+        <svg width={W} height={H} aria-hidden="true">
+          {[rings[0]!, mid, rings[1]!].map((p, n) => <path key={n} d={d(ring(p, 40 + 70 * n))} className={n === 1 ? 'pic-curve' : 'pic-ghost'} />)}
         </svg>
       );
     }

@@ -29,7 +29,7 @@ export interface GalleryCard {
   /** The route it opens. */
   readonly href: string;
   /** Which picture to draw (drawn in code from the engine: see Gallery.tsx). */
-  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd' | 'shapes' | 'surface' | 'morph';
+  readonly picture: 'curves' | 'arc-length' | 'speed' | 'rotation' | 'camera' | 'deform' | 'ffd' | 'shapes' | 'surface' | 'morph' | 'solid';
 }
 
 export const GALLERY: readonly GalleryCard[] = [
@@ -53,4 +53,6 @@ export const GALLERY: readonly GalleryCard[] = [
     sentence: 'Outlines drawn at key times, any number of points each, in-between by arc length (an egg splats); every keyed number in a dope sheet and a graph editor.' },
   { id: 'morph', title: 'Image morphing', picture: 'morph', href: '#/morph',
     sentence: 'A fox becomes an owl: pairs of feature lines (Beier and Neely) or a grid over both pictures (Smythe\'s two passes), t keyed over time, on the GPU while you drag; export PNG frames or a WebM.' },
+  { id: 'shape', title: '3D shape interpolation', picture: 'solid', href: '#/shape',
+    sentence: 'A blob becomes a cube, a vase a bent tube, a sphere a mug: rays, slices, the merge on a sphere or recursive sheets give both one topology; blend shapes on a face, weights keyed.' },
 ];

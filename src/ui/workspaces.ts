@@ -1,4 +1,4 @@
-import { deformSampleProject, eggSplatProject, emptyMorphProject, ffdSampleProject, meshProject, morphSampleProject, pathToolsSampleProject, sampleProject } from '../document/index';
+import { deformSampleProject, eggSplatProject, emptyMorphProject, ffdSampleProject, meshProject, morphSampleProject, pathToolsSampleProject, sampleProject, emptySolidProject, solidSampleProject } from '../document/index';
 import type { Workspace } from './shell/workspace';
 
 /**
@@ -54,6 +54,15 @@ export const WORKSPACES = {
     families: ['morph', 'tracks'],
     sampleProject: morphSampleProject,
     emptyProject: emptyMorphProject,
+    defaultTab: 'dopesheet',
+  },
+  shape: {
+    id: 'shape',
+    label: '3D shape interpolation: blend shapes, rays, slices, sphere merge, sheets',
+    // t and the blend-shape weights keyed over time: the dope sheet and the graph editor show their tracks
+    families: ['solid', 'tracks'],
+    sampleProject: solidSampleProject,
+    emptyProject: emptySolidProject,
     defaultTab: 'dopesheet',
   },
 } as const satisfies Record<string, Workspace>;

@@ -56,6 +56,8 @@ export interface SolidCorrespondence {
   readonly targets: readonly Float64Array[];
   /** Two keys interpolate vertex by vertex; more run through a Catmull-Rom sequence at even times. */
   readonly sequence: ShapeSequence | null;
+  /** How long making it took (milliseconds, for the counter; never compared in a test). */
+  readonly ms: number;
 }
 
 export type SolidResult = { readonly ok: true; readonly value: SolidCorrespondence } | { readonly ok: false; readonly refusal: string };
@@ -83,7 +85,7 @@ function ofShape<T>(k: number, shape: SolidShapeMesh, fn: () => T): T {
 function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidCorrespondence {
   const originals = shapes.map((s) => solidSourceMesh(s.source));
   const centers = shapes.map((s, k) => (s.center ? Float64Array.from(s.center) : originals[k]!.kernel));
-  const base = { method, originals, firstNew: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[], sequence: null };
+  const base = { ms: 0, method, originals, firstNew: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[], sequence: null };
   const keysOf = (meshes: TriangleMesh[]): SolidCorrespondence => {
     const keys = meshes.map((m) => m.positions);
     const sequence = keys.length > 2 ? createShapeSequence(keys, keys.map((_, k) => k / (keys.length - 1))) : null;
@@ -129,7 +131,9 @@ function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latit
  */
 export const solidCorrespondence = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult => {
   try {
-    return { ok: true, value: correspond(shapes, method, latitudes, longitudes, slices, rays) };
+    const start = performance.now();
+    const value = correspond(shapes, method, latitudes, longitudes, slices, rays);
+    return { ok: true, value: { ...value, ms: performance.now() - start } };
   } catch (error) {
     if (!(error instanceof InvalidInputError)) throw error;
     // the shape the engine names: shapes.k (ours), centerA / sphereB / a (the pair's)

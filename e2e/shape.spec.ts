@@ -1,0 +1,57 @@
+import { expect, test, type Page } from '@playwright/test';
+import { shoot } from './helpers';
+
+/**
+ * The shape workspace (issue 12): the blob into the cube by radial rays, its counter, the
+ * in-between changing with t, another method (the sphere merge: new vertices) undone in one
+ * step, and radial rays refused on the mug in words with the project kept.
+ */
+
+type Shown = { vertices: number; triangles: number; newVertices: number; sum: number; t: number };
+const shown = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenSolidShown?: () => Shown | null }).inbetweenSolidShown?.() ?? null);
+
+test('two samples, a method, t scrubbed, undo; radial refused on the mug with the reason in words', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto('/#/shape');
+  await expect(page.getByTestId('solid-shape-0')).toHaveValue('blob');
+  await expect(page.getByTestId('solid-shape-1')).toHaveValue('cube');
+  await expect.poll(() => shown(page).then((s) => s?.vertices ?? 0), { timeout: 15_000 }).toBe(2 + 24 * 48);
+  // the counter: radial rays of 24 latitudes x 48 longitudes, and the originals
+  await expect(page.getByTestId('solid-count-radial')).toContainText('1,154');
+  await expect(page.getByTestId('solid-count-radial')).toContainText('2,304');
+
+  // t (keyed: a typed value keys it at the playhead) moves the in-between
+  const sumAt = async (t: string) => {
+    await page.getByTestId('solid-t').fill(t);
+    await page.getByTestId('solid-t').press('Enter');
+    await expect.poll(() => shown(page).then((s) => s?.t.toFixed(2))).toBe(Number(t).toFixed(2));
+    return (await shown(page))!.sum;
+  };
+  const low = await sumAt('0.1'), high = await sumAt('0.9');
+  expect(Math.abs(high - low)).toBeGreaterThan(1);
+  await shoot(page, '80-shape-radial');
+
+  // the sphere merge of the same two: a working state, then more vertices, some new to the blob
+  await page.getByTestId('solid-method-sphere').click();
+  await expect(page.getByTestId('solid-method-sphere')).toHaveAttribute('aria-pressed', 'true', { timeout: 20_000 });
+  await expect(page.getByTestId('solid-count-sphere')).toBeVisible();
+  const merged = (await shown(page))!;
+  expect(merged.newVertices).toBeGreaterThan(0);
+  expect(merged.vertices).toBeGreaterThan(1154);
+  await page.getByTestId('solid-correspondence').check();
+  await shoot(page, '81-shape-sphere');
+  await page.getByTestId('solid-correspondence').uncheck();
+  // one undo step brings radial back
+  await page.keyboard.press('Control+z');
+  await expect(page.getByTestId('solid-method-radial')).toHaveAttribute('aria-pressed', 'true');
+  await expect.poll(() => shown(page).then((s) => s?.vertices)).toBe(1154);
+
+  // the mug is not star-shaped: radial rays refuse it, the cube stays
+  await page.getByTestId('solid-shape-1').selectOption('mug');
+  await expect(page.getByTestId('solid-refusal')).toContainText('Radial rays refused: shape 2 (Mug) has no kernel point', { timeout: 20_000 });
+  await expect(page.getByTestId('solid-shape-1')).toHaveValue('cube');
+  expect((await shown(page))!.vertices).toBe(1154);
+  await shoot(page, '82-shape-refused');
+  expect(errors).toEqual([]);
+});

@@ -1,0 +1,182 @@
+import * as THREE from 'three';
+import {
+  firstSolid, solidAt, solidPositionsAt, solidResultOf, type EvaluatedProject, type Project, type SessionState, type SolidCorrespondence,
+} from '../../document/index';
+import type { LayerContext, PreviewLayer } from '../layer';
+import { PREVIEW_COLORS } from '../scene';
+
+/** View settings of the shape workspace: the two originals beside the in-between, and the correspondence drawn on it. */
+export const SOLID_SIDE_VIEW = 'solid.sideBySide';
+export const SOLID_CORRESPONDENCE_VIEW = 'solid.correspondence';
+/** How far apart the originals stand from the in-between (world units: the samples are about 2 across). */
+const GAP = 3.2;
+/** The most rays drawn (every k-th vertex's ray), so the radial view stays a picture and not a blot. */
+const MAX_RAYS = 600;
+
+type Hooks = { inbetweenSolidShown?: () => { vertices: number; triangles: number; newVertices: number; sum: number; t: number } | null };
+
+/** A new geometry of the mesh, the mesh's old one disposed (a new vertex count needs new buffers). */
+const geometryOf = (positions: Float64Array, indices: Uint32Array, mesh: THREE.Mesh | THREE.Points): THREE.BufferGeometry => {
+  mesh.geometry.dispose();
+  const into = new THREE.BufferGeometry();
+  mesh.geometry = into;
+  into.setAttribute('position', new THREE.BufferAttribute(new Float32Array(positions), 3));
+  into.setIndex(new THREE.BufferAttribute(indices, 1));
+  into.computeVertexNormals();
+  into.computeBoundingBox();
+  return into;
+};
+
+/**
+ * The shape family in 3D: the in-between of the first solid at the playhead (its method's
+ * correspondence interpolated to t, the weights' targets added), and beside it the two
+ * originals as they were loaded; on demand the correspondence over the in-between: rays from
+ * the kernel point (radial), the slices' rings and the axis (axial), the merged edges on a
+ * sphere view above it (sphere merge), and the vertices new to the first shape highlighted
+ * (sphere merge, sheets).
+ */
+export function solidLayer({ scene }: LayerContext): PreviewLayer {
+  const material = new THREE.MeshStandardMaterial({ color: 0xc9b28f, roughness: 0.55, metalness: 0.05, side: THREE.DoubleSide, flatShading: false });
+  const ghost = new THREE.MeshStandardMaterial({ color: 0x8fa6c9, roughness: 0.7, metalness: 0, side: THREE.DoubleSide });
+  const wire = new THREE.MeshBasicMaterial({ color: 0x303848, wireframe: true, transparent: true, opacity: 0.35 });
+  const holder = new THREE.Group();
+  holder.name = 'solid';
+  const inbetween = new THREE.Mesh(new THREE.BufferGeometry(), material);
+  const inbetweenWire = new THREE.Mesh(inbetween.geometry, wire);
+  const originals = [new THREE.Mesh(new THREE.BufferGeometry(), ghost), new THREE.Mesh(new THREE.BufferGeometry(), ghost)] as const;
+  originals[0].position.x = -GAP; originals[1].position.x = GAP;
+  const newPoints = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: PREVIEW_COLORS.selected, size: 4, sizeAttenuation: false }));
+  const guides = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x2f7fd0, transparent: true, opacity: 0.6 }));
+  const sphereView = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ color: 0x2f7fd0, wireframe: true, transparent: true, opacity: 0.5 }));
+  holder.add(inbetween, inbetweenWire, ...originals, newPoints, guides, sphereView);
+  scene.scene.add(holder);
+
+  let project: Project | null = null;
+  let shown: SolidCorrespondence | null = null;
+  let positions = new Float64Array(0);
+  let timeSec = 0;
+  let sideBySide = true;
+  let correspondence = false;
+  let sphereTop = 0;
+
+  /** Lines of the correspondence at the in-between's positions now. */
+  const drawGuides = (c: SolidCorrespondence, t: number) => {
+    const lines: number[] = [];
+    const n = positions.length / 3;
+    if (c.method === 'radial') {
+      const a = c.centers[0], b = c.centers[c.centers.length - 1];
+      if (a && b) {
+        const cx = a[0]! + t * (b[0]! - a[0]!), cy = a[1]! + t * (b[1]! - a[1]!), cz = a[2]! + t * (b[2]! - a[2]!);
+        const step = Math.max(1, Math.ceil(n / MAX_RAYS));
+        for (let v = 0; v < n; v += step) lines.push(cx, cy, cz, positions[3 * v]!, positions[3 * v + 1]!, positions[3 * v + 2]!);
+      }
+    } else if (c.method === 'axial') {
+      // vertex k rays + j: ring k closes from its last ray back to its first
+      const rays = c.indices.length > 0 ? ringLength(c) : 0;
+      for (let k = 0; rays > 0 && k < n / rays; k += 2) {
+        for (let j = 0; j < rays; j++) {
+          const p = 3 * (k * rays + j), q = 3 * (k * rays + ((j + 1) % rays));
+          lines.push(positions[p]!, positions[p + 1]!, positions[p + 2]!, positions[q]!, positions[q + 1]!, positions[q + 2]!);
+        }
+      }
+      const axis = c.axes[0];
+      for (let i = 0; axis && i + 1 < axis.length; i++) lines.push(...axis[i]!, ...axis[i + 1]!);
+    }
+    guides.geometry.setAttribute('position', new THREE.Float32BufferAttribute(lines, 3));
+    guides.geometry.computeBoundingSphere();
+    guides.visible = correspondence && lines.length > 0;
+  };
+
+  const place = () => {
+    const solid = project && firstSolid(project);
+    const made = solid ? solidResultOf(solid) : null;
+    const c = made?.ok ? made.value : null;
+    holder.visible = !!c;
+    if (!c || !solid || !project) { shown = null; return; }
+    const now = solidAt(project, solid, timeSec);
+    if (c !== shown) {
+      shown = c;
+      positions = new Float64Array(c.keys[0]!.length);
+      solidPositionsAt(c, now.t, now.weights, positions);
+      inbetweenWire.geometry = geometryOf(positions, c.indices, inbetween);
+      c.originals.slice(0, 2).forEach((o, k) => {
+        const last = k === 1 ? c.originals[c.originals.length - 1]! : o;
+        geometryOf(last.mesh.positions, last.mesh.indices, originals[k]);
+      });
+      // the vertices new to the first shape, on the in-between
+      const fresh = c.firstNew === null ? 0 : positions.length / 3 - c.firstNew;
+      newPoints.geometry.setDrawRange(c.firstNew ?? 0, fresh);
+      if (c.sphere) {
+        geometryOf(c.sphere, c.indices, sphereView);
+        const box = inbetween.geometry.boundingBox!;
+        sphereTop = box.max.y + 1.4;
+        sphereView.position.set(0, sphereTop, 0);
+      }
+    } else {
+      solidPositionsAt(c, now.t, now.weights, positions);
+      const attr = inbetween.geometry.getAttribute('position') as THREE.BufferAttribute;
+      (attr.array as Float32Array).set(positions);
+      attr.needsUpdate = true;
+      inbetween.geometry.computeVertexNormals();
+      inbetween.geometry.computeBoundingBox();
+      inbetween.geometry.computeBoundingSphere();
+    }
+    newPoints.geometry.setAttribute('position', inbetween.geometry.getAttribute('position'));
+    newPoints.visible = correspondence && c.firstNew !== null;
+    inbetweenWire.visible = correspondence;
+    sphereView.visible = correspondence && !!c.sphere;
+    for (const o of originals) o.visible = sideBySide;
+    drawGuides(c, now.t);
+  };
+
+  const hooks = globalThis as Hooks;
+  hooks.inbetweenSolidShown = () => {
+    if (!shown || !holder.visible) return null;
+    let sum = 0;
+    for (let i = 0; i < positions.length; i++) sum += positions[i]! * ((i % 7) + 1);
+    const solid = project && firstSolid(project);
+    return {
+      vertices: positions.length / 3, triangles: shown.indices.length / 3,
+      newVertices: shown.firstNew === null ? 0 : positions.length / 3 - shown.firstNew, sum, t: solid && project ? solidAt(project, solid, timeSec).t : NaN,
+    };
+  };
+
+  return {
+    update(evaluated: EvaluatedProject, state: SessionState) {
+      project = evaluated.project;
+      sideBySide = state.view[SOLID_SIDE_VIEW] !== false;
+      correspondence = state.view[SOLID_CORRESPONDENCE_VIEW] === true;
+      timeSec = state.playback.timeSec;
+      place();
+      scene.render();
+    },
+    setTime(t: number) {
+      timeSec = t;
+      place();
+      scene.render();
+    },
+    expandBounds(box) {
+      if (!shown) return;
+      const b = inbetween.geometry.boundingBox;
+      if (!b) return;
+      box.union(b);
+      if (sideBySide) box.expandByPoint(new THREE.Vector3(b.min.x - GAP, b.min.y, b.min.z)).expandByPoint(new THREE.Vector3(b.max.x + GAP, b.max.y, b.max.z));
+      if (correspondence && shown.sphere) box.expandByPoint(new THREE.Vector3(0, sphereTop + 1, 0));
+    },
+    dispose() {
+      scene.scene.remove(holder);
+      for (const m of [inbetween, ...originals, sphereView]) m.geometry.dispose();
+      newPoints.geometry.dispose(); guides.geometry.dispose();
+      for (const m of [material, ghost, wire]) m.dispose();
+      delete hooks.inbetweenSolidShown;
+    },
+  };
+}
+
+/** Rays a slice of an axial correspondence: its tube's first triangle joins vertex 0 to its neighbour in the next ring. */
+function ringLength(c: SolidCorrespondence): number {
+  // tubeIndices(slices, rays): (slices - 1) rays quads, 2 triangles each, over slices rays vertices
+  const vertices = c.keys[0]!.length / 3, quads = c.indices.length / 6;
+  // slices rays = V and (slices - 1) rays = Q, so rays = V - Q
+  return vertices - quads;
+}

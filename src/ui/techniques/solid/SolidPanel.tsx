@@ -1,0 +1,173 @@
+import { useEffect, useRef, useState } from 'react';
+import {
+  firstSolid, MAX_MESH_VERTICES, setAnimatedField, setSolidMethod, setSolidOptions, setSolidShape, setSolidWeight, SHAPE_SAMPLE_LABELS, SHAPE_SAMPLES,
+  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultOf, solidTargetNames, orKeepSolid, type Project, type ShapeSample, type SolidEdit,
+  type SolidSource,
+} from '../../../document/index';
+import { MeshFileError, readMeshFile } from '../../../preview/meshIO';
+import { SOLID_CORRESPONDENCE_VIEW, SOLID_SIDE_VIEW } from '../../../preview/layers/solid';
+import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editorContext';
+import { KeyButton } from '../../kit/KeyButton';
+import { NumberField } from '../../kit/NumberField';
+import { SolidCounts } from './SolidCounts';
+import { runCorrespondence, type SolidJob } from './runSolid';
+
+const METHOD_HINTS: Record<(typeof SOLID_METHODS)[number], string> = {
+  blend: 'shapes of one topology vertex by vertex, the first shape\'s targets by weight',
+  radial: 'rays from a kernel point: for star-shaped shapes',
+  axial: 'slices along an axis, rays in each: for cylinder-like shapes',
+  sphere: 'both onto the unit sphere, edges intersected and merged (Kent, Carlson and Parent)',
+  sheets: 'front and back sheets split recursively: far fewer new vertices than the sphere merge',
+};
+
+/**
+ * The shape workspace's panel: the shapes (samples or the user's OBJ/glTF), the method that
+ * gives them one topology and its rays or slices, a counter of what each method made, t
+ * (keyable) and the face's blend-shape weights (keyable). A change of shapes or method runs
+ * the correspondence first (the working bar meanwhile, Cancel stops it): a method that refuses
+ * the shapes says why in words and the project stays as it was.
+ */
+export function SolidPanel() {
+  const { store, notify, session } = useEditor();
+  const project = useProject();
+  const playhead = usePlayhead();
+  const view = useSession().view;
+  const solid = firstSolid(project);
+  const [job, setJob] = useState<{ label: string; run: SolidJob } | null>(null);
+  const [refusal, setRefusal] = useState<string | null>(null);
+  const files = [useRef<HTMLInputElement>(null), useRef<HTMLInputElement>(null)];
+  useEffect(() => () => job?.run.cancel(), [job]);
+  if (!solid) return <section className="panel solid-panel"><p className="status-line muted">This project has no shape interpolation: Sample opens the blob and the cube.</p></section>;
+
+  /** Edits that change the correspondence: run it first, keep the project when the method refuses. */
+  const change = (label: string, edit: (p: Project) => SolidEdit) => {
+    const result = edit(store.project);
+    if ('refusal' in result) { setRefusal(result.refusal); notify({ kind: 'error', text: `${label}: ${result.refusal}. The project was not changed.` }); return; }
+    job?.run.cancel();
+    const run = runCorrespondence(result, solid.id, (done) => {
+      setJob(null);
+      if ('refusal' in done) {
+        setRefusal(done.refusal);
+        notify({ kind: 'error', text: `${done.refusal}. The project was not changed.` });
+      } else {
+        setRefusal(null);
+        store.apply(label, () => done.project);
+      }
+    });
+    setJob({ label, run });
+  };
+  const made = solidResultOf(solid);
+  const current = made.ok ? made.value : null;
+  const now = solidAt(project, solid, playhead);
+  const tTarget = { collection: 'solids' as const, recordId: solid.id, field: 't' };
+  const setT = (v: number) => {
+    if (!(v >= 0 && v <= 1)) return 't must lie in [0, 1]';
+    store.edit('Set t', (p) => setAnimatedField(p, tTarget, v, playhead) ?? orKeepSolid(p, setSolidOptions(p, solid.id, { t: v })));
+  };
+  const setWeight = (i: number, name: string, v: number) => {
+    const target = { collection: 'solids' as const, recordId: solid.id, field: `weights.${i}` };
+    store.edit(`Set the ${name} weight`, (p) => setAnimatedField(p, target, v, playhead) ?? orKeepSolid(p, setSolidWeight(p, solid.id, i, v)));
+  };
+  const importFile = async (file: File, k: number) => {
+    try {
+      const arrays = await readMeshFile(file.name, new Uint8Array(await file.arrayBuffer()), MAX_MESH_VERTICES);
+      const source: SolidSource = { kind: 'imported', fileName: file.name.slice(0, 200), positions: Array.from(arrays.positions), indices: Array.from(arrays.indices) };
+      change(`Import ${file.name} as shape ${k + 1}`, (p) => setSolidShape(p, solid.id, k, source));
+    } catch (error) {
+      const why = error instanceof MeshFileError ? error.message : `could not be read (${error instanceof Error ? error.message : String(error)})`;
+      notify({ kind: 'error', text: `Could not import ${file.name}: it ${why}. The project was not changed.` });
+    }
+  };
+  const shapeLabel = (source: SolidSource) => (source.kind === 'sample' ? source.sample : 'imported');
+  const detail = solid.shapes[0]!.source.kind === 'sample' ? solid.shapes[0]!.source.detail : 2;
+  const names = solidTargetNames(solid.shapes[0]!.source);
+
+  return (
+    <section className="panel solid-panel" aria-label="Shape">
+      <header className="panel-header">
+        <h2>Shape</h2>
+        {solid.shapes.slice(0, 2).map((shape, k) => (
+          <label key={k}>{k === 0 ? 'from' : 'to'}{' '}
+            <select data-testid={`solid-shape-${k}`} value={shapeLabel(shape.source)} disabled={!!job}
+              onChange={(e) => {
+                if (e.target.value === 'imported') return;
+                const sample = e.target.value as ShapeSample;
+                change(`Shape ${k + 1}: ${sample}`, (p) => setSolidShape(p, solid.id, k, { kind: 'sample', sample, detail }));
+              }}>
+              {SHAPE_SAMPLES.map((s) => <option key={s} value={s}>{SHAPE_SAMPLE_LABELS[s]}</option>)}
+              {shape.source.kind === 'imported' && <option value="imported">{shape.source.fileName}</option>}
+            </select>
+            <button type="button" data-testid={`solid-open-${k}`} disabled={!!job} title={`Open an OBJ or glTF file as shape ${k + 1}`} onClick={() => files[k]!.current?.click()}>Open…</button>
+            <input ref={files[k]} type="file" accept=".obj,.gltf,.glb" hidden data-testid={`solid-file-${k}`}
+              onChange={(e) => { const f = e.target.files?.[0]; e.target.value = ''; if (f) void importFile(f, k); }} />
+          </label>
+        ))}
+        <NumberField label="detail" value={detail} step={1} min={1} max={6} digits={0} testId="solid-detail"
+          onChange={(v) => {
+            const d = Math.round(v);
+            change('Change the detail', (p) => {
+              let r: SolidEdit = { project: p };
+              solid.shapes.forEach((shape, k) => { if ('project' in r && shape.source.kind === 'sample') r = setSolidShape(r.project, solid.id, k, { ...shape.source, detail: d }); });
+              return r;
+            });
+          }} />
+      </header>
+      <div className="solid-row">
+        <span className="segmented" role="group" aria-label="Method">
+          {SOLID_METHODS.map((method) => (
+            <button key={method} type="button" data-testid={`solid-method-${method}`} className={solid.method === method ? 'active' : ''} aria-pressed={solid.method === method}
+              title={METHOD_HINTS[method]} disabled={!!job} onClick={() => change(`${SOLID_METHOD_LABELS[method]}`, (p) => setSolidMethod(p, solid.id, method))}>
+              {SOLID_METHOD_LABELS[method]}
+            </button>
+          ))}
+        </span>
+        {solid.method === 'radial' && (
+          <>
+            <NumberField label="latitudes" value={solid.latitudes} step={1} min={2} max={256} digits={0} testId="solid-latitudes"
+              onChange={(v) => change('Change the latitudes', (p) => setSolidOptions(p, solid.id, { latitudes: Math.round(v) }))} />
+            <NumberField label="longitudes" value={solid.longitudes} step={1} min={3} max={512} digits={0} testId="solid-longitudes"
+              onChange={(v) => change('Change the longitudes', (p) => setSolidOptions(p, solid.id, { longitudes: Math.round(v) }))} />
+          </>
+        )}
+        {solid.method === 'axial' && (
+          <>
+            <NumberField label="slices" value={solid.slices} step={1} min={2} max={256} digits={0} testId="solid-slices"
+              onChange={(v) => change('Change the slices', (p) => setSolidOptions(p, solid.id, { slices: Math.round(v) }))} />
+            <NumberField label="rays" value={solid.rays} step={1} min={3} max={512} digits={0} testId="solid-rays"
+              onChange={(v) => change('Change the rays', (p) => setSolidOptions(p, solid.id, { rays: Math.round(v) }))} />
+          </>
+        )}
+        <span className="spacer" />
+        <label><input type="checkbox" data-testid="solid-side" checked={view[SOLID_SIDE_VIEW] !== false} onChange={(e) => session.setView({ [SOLID_SIDE_VIEW]: e.target.checked })} /> originals</label>
+        <label><input type="checkbox" data-testid="solid-correspondence" checked={view[SOLID_CORRESPONDENCE_VIEW] === true} onChange={(e) => session.setView({ [SOLID_CORRESPONDENCE_VIEW]: e.target.checked })} /> correspondence</label>
+      </div>
+      <p className="status-line muted">{METHOD_HINTS[solid.method]}.</p>
+      {job && (
+        <div className="solid-working" role="status" data-testid="solid-working">
+          <span>Working: {job.label}…</span>
+          <progress data-testid="solid-progress" {...(job.run.progress() === null ? {} : { value: job.run.progress()!, max: 1 })} />
+          <button type="button" data-testid="solid-cancel" onClick={() => { job.run.cancel(); setJob(null); notify({ kind: 'info', text: `${job.label} cancelled. The project was not changed.` }); }}>Cancel</button>
+        </div>
+      )}
+      {(refusal || !made.ok) && <p className="status-line error" role="alert" data-testid="solid-refusal">{refusal ?? (made.ok ? '' : made.refusal)}</p>}
+      <div className="solid-row">
+        <span className="solid-t">
+          <KeyButton target={tTarget} value={now.t} label="t" testId="solid-t-key" />
+          <input type="range" min={0} max={1} step={0.001} value={now.t} aria-label="t" data-testid="solid-t-slider"
+            onPointerDown={() => store.beginGesture('Set t')} onPointerUp={() => store.endGesture()} onChange={(e) => setT(Number(e.target.value))} />
+          <NumberField label="t" value={now.t} step={0.01} min={0} max={1} digits={3} testId="solid-t" onChange={setT} />
+        </span>
+        {names.map((name, i) => (
+          <span className="solid-t" key={name}>
+            <KeyButton target={{ collection: 'solids', recordId: solid.id, field: `weights.${i}` }} value={now.weights[i] ?? 0} label={`${name} weight`} testId={`solid-weight-${i}-key`} />
+            <input type="range" min={0} max={1} step={0.001} value={now.weights[i] ?? 0} aria-label={`${name} weight`} data-testid={`solid-weight-${i}`}
+              onPointerDown={() => store.beginGesture(`Set the ${name} weight`)} onPointerUp={() => store.endGesture()} onChange={(e) => setWeight(i, name, Number(e.target.value))} />
+            <span className="muted">{name} {(now.weights[i] ?? 0).toFixed(2)}</span>
+          </span>
+        ))}
+        {solid.method === 'blend' && names.length === 0 && <span className="muted">the first shape has no blend-shape targets (the face has three)</span>}
+      </div>
+      <SolidCounts shapes={solid.shapes} current={current} />
+    </section>
+  );
+}
