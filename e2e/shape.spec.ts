@@ -4,7 +4,8 @@ import { shoot } from './helpers';
 /**
  * The shape workspace (issue 12): the blob into the cube by radial rays, its counter, the
  * in-between changing with t, another method (the sphere merge: new vertices) undone in one
- * step, and radial rays refused on the mug in words with the project kept.
+ * step, recursive sheets started in the worker and cancelled, and radial rays refused on the
+ * mug in words with the project kept.
  */
 
 type Shown = { vertices: number; triangles: number; newVertices: number; sum: number; t: number };
@@ -46,6 +47,25 @@ test('two samples, a method, t scrubbed, undo; radial refused on the mug with th
   await page.keyboard.press('Control+z');
   await expect(page.getByTestId('solid-method-radial')).toHaveAttribute('aria-pressed', 'true');
   await expect.poll(() => shown(page).then((s) => s?.vertices)).toBe(1154);
+
+  // recursive sheets run in a worker: the working bar, and Cancel keeps the project as it was
+  // (at detail 3 the sheets of the blob and the cube take long enough to cancel)
+  await page.getByTestId('solid-detail').fill('3');
+  await page.getByTestId('solid-detail').press('Enter');
+  await expect(page.getByTestId('solid-count-radial')).toContainText('1,154');
+  await expect(page.getByTestId('solid-working')).toHaveCount(0);
+  await page.getByTestId('solid-method-sheets').click();
+  await expect(page.getByTestId('solid-working')).toBeVisible();
+  await expect(page.getByTestId('solid-progress')).toBeVisible();
+  // the editor keeps answering meanwhile: the originals toggle takes effect while the work goes on
+  await page.getByTestId('solid-side').uncheck();
+  await expect(page.getByTestId('solid-side')).not.toBeChecked();
+  await shoot(page, '83-shape-working');
+  await page.getByTestId('solid-cancel').click();
+  await page.getByTestId('solid-side').check();
+  await expect(page.getByTestId('solid-working')).toHaveCount(0);
+  await expect(page.getByTestId('solid-method-radial')).toHaveAttribute('aria-pressed', 'true');
+  expect((await shown(page))!.vertices).toBe(1154);
 
   // the mug is not star-shaped: radial rays refuse it, the cube stays
   await page.getByTestId('solid-shape-1').selectOption('mug');

@@ -124,12 +124,8 @@ function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latit
   }
 }
 
-/**
- * The solid's correspondence, or the reason in words its method refuses these shapes;
- * memoized on the shapes list (kept by edits of t, the weights and the name) and the method's
- * numbers, so scrubbing t never computes it again.
- */
-export const solidCorrespondence = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult => {
+/** The correspondence made here, once per shapes list and numbers. */
+const made = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult => {
   try {
     const start = performance.now();
     const value = correspond(shapes, method, latitudes, longitudes, slices, rays);
@@ -145,6 +141,48 @@ export const solidCorrespondence = memoize((shapes: readonly SolidShapeDoc[], me
     return { ok: false, refusal: `${SOLID_METHOD_LABELS[method]} refused: ${who}${text}` };
   }
 });
+
+/** Correspondences made elsewhere (a worker), by shapes list and the method's numbers. */
+const primed = new WeakMap<readonly SolidShapeDoc[], Map<string, SolidResult>>();
+const keyOf = (method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number) => `${method} ${latitudes} ${longitudes} ${slices} ${rays}`;
+
+/**
+ * The solid's correspondence, or the reason in words its method refuses these shapes;
+ * memoized on the shapes list (kept by edits of t, the weights and the name) and the method's
+ * numbers, so scrubbing t never computes it again. One a worker made is taken as it is.
+ */
+export function solidCorrespondence(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult {
+  return primed.get(shapes)?.get(keyOf(method, latitudes, longitudes, slices, rays)) ?? made(shapes, method, latitudes, longitudes, slices, rays);
+}
+
+/** What a worker sends back of a correspondence: its arrays (transferable), no meshes of the originals or sequence. */
+export type SolidTransfer = { ok: false; refusal: string }
+  | { ok: true; keys: Float64Array[]; indices: Uint32Array; firstNew: number | null; sphere: Float64Array | null; centers: Array<Float64Array | null>;
+    axes: SolidCorrespondence['axes']; targets: Float64Array[]; ms: number };
+
+/** A correspondence as a worker sends it (see solidFromTransfer for the way back). */
+export function solidToTransfer(result: SolidResult): SolidTransfer {
+  if (!result.ok) return result;
+  const c = result.value;
+  return { ok: true, keys: [...c.keys], indices: c.indices, firstNew: c.firstNew, sphere: c.sphere, centers: [...c.centers], axes: c.axes, targets: [...c.targets], ms: c.ms };
+}
+
+/** Takes a correspondence a worker made of these shapes: solidCorrespondence gives it from now on. */
+export function primeSolidCorrespondence(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number,
+  sent: SolidTransfer): SolidResult {
+  const result: SolidResult = !sent.ok ? sent : {
+    ok: true,
+    value: {
+      method, originals: shapes.map((s) => solidSourceMesh(s.source)), keys: sent.keys, indices: sent.indices, firstNew: sent.firstNew, sphere: sent.sphere,
+      centers: sent.centers, axes: sent.axes, targets: sent.targets, ms: sent.ms,
+      sequence: sent.keys.length > 2 ? createShapeSequence(sent.keys, sent.keys.map((_, k) => k / (sent.keys.length - 1))) : null,
+    },
+  };
+  let byKey = primed.get(shapes);
+  if (!byKey) primed.set(shapes, (byKey = new Map()));
+  byKey.set(keyOf(method, latitudes, longitudes, slices, rays), result);
+  return result;
+}
 
 /** The correspondence of a solid record (see solidCorrespondence). */
 export const solidResultOf = (solid: SolidDoc): SolidResult =>

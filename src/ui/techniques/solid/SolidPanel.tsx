@@ -12,6 +12,13 @@ import { NumberField } from '../../kit/NumberField';
 import { SolidCounts } from './SolidCounts';
 import { runCorrespondence, type SolidJob } from './runSolid';
 
+/** Seconds since `since`, ticking. */
+function Elapsed({ since }: { since: number }) {
+  const [, tick] = useState(0);
+  useEffect(() => { const t = setInterval(() => tick((n) => n + 1), 100); return () => clearInterval(t); }, []);
+  return <span className="muted" data-testid="solid-elapsed">{((performance.now() - since) / 1000).toFixed(1)} s</span>;
+}
+
 const METHOD_HINTS: Record<(typeof SOLID_METHODS)[number], string> = {
   blend: 'shapes of one topology vertex by vertex, the first shape\'s targets by weight',
   radial: 'rays from a kernel point: for star-shaped shapes',
@@ -145,7 +152,9 @@ export function SolidPanel() {
       {job && (
         <div className="solid-working" role="status" data-testid="solid-working">
           <span>Working: {job.label}…</span>
-          <progress data-testid="solid-progress" {...(job.run.progress() === null ? {} : { value: job.run.progress()!, max: 1 })} />
+          {/* the engine's merges say nothing of how far they are: a bar that runs, and the seconds so far */}
+          <progress data-testid="solid-progress" />
+          <Elapsed since={job.run.startedAt} />
           <button type="button" data-testid="solid-cancel" onClick={() => { job.run.cancel(); setJob(null); notify({ kind: 'info', text: `${job.label} cancelled. The project was not changed.` }); }}>Cancel</button>
         </div>
       )}

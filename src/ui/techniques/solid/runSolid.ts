@@ -1,24 +1,59 @@
-import { withCorrespondence, type Id, type SolidEdit } from '../../../document/index';
+import { primeSolidCorrespondence, withCorrespondence, type Id, type SolidEdit, type SolidTransfer } from '../../../document/index';
+import type { SolidRequest } from './solid.worker';
 
-/** A correspondence being made: how far it is (null: unknown), and a way to stop it. */
+/** A correspondence being made: when it started (for the elapsed time), and a way to stop it. */
 export interface SolidJob {
-  progress(): number | null;
+  readonly startedAt: number;
   cancel(): void;
 }
 
+/** The worker, made at the first job (null where workers are not to be had: the job then runs here). */
+let worker: Worker | null | undefined;
+const workerOf = (): Worker | null => {
+  if (worker !== undefined) return worker;
+  try {
+    worker = new Worker(new URL('./solid.worker.ts', import.meta.url), { type: 'module' });
+  } catch {
+    worker = null;
+  }
+  return worker;
+};
+
 /**
- * Makes the correspondence of solid `id` in `result`'s project, then calls `done` with the
- * project, or the method's refusal. The work waits two frames first, so the working bar is on
- * screen before the main thread is busy (the sphere merge of the samples takes a tenth of a
- * second to one, sheets one to five); Cancel before then stops it.
+ * Makes the correspondence of solid `id` in `result`'s project in a Web Worker (the sphere
+ * merge of the samples takes a tenth of a second to one, sheets one to five: the editor keeps
+ * drawing meanwhile), then calls `done` with the project, or the method's refusal. Cancel
+ * ends the worker (a new one takes the next job) and `done` is never called.
  */
 export function runCorrespondence(result: SolidEdit, id: Id, done: (result: SolidEdit) => void): SolidJob {
-  let cancelled = false;
-  const run = () => {
-    if (cancelled) return;
-    const checked = withCorrespondence(result, id);
-    if (!cancelled) done(checked);
+  const solid = 'project' in result ? result.project.solids[id] : undefined;
+  const startedAt = performance.now();
+  const w = solid ? workerOf() : null;
+  if (!solid || !w) {
+    // no worker: here, after two frames (the working bar on screen first)
+    let cancelled = false;
+    requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(() => { if (!cancelled) done(withCorrespondence(result, id)); }, 0)));
+    return { startedAt, cancel: () => { cancelled = true; } };
+  }
+  let live = true;
+  const onMessage = (event: MessageEvent<SolidTransfer>) => {
+    if (!live) return;
+    live = false;
+    w.removeEventListener('message', onMessage);
+    primeSolidCorrespondence(solid.shapes, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, event.data);
+    done(withCorrespondence(result, id));
   };
-  requestAnimationFrame(() => requestAnimationFrame(() => setTimeout(run, 0)));
-  return { progress: () => null, cancel: () => { cancelled = true; } };
+  w.addEventListener('message', onMessage);
+  const request: SolidRequest = { shapes: solid.shapes, method: solid.method, latitudes: solid.latitudes, longitudes: solid.longitudes, slices: solid.slices, rays: solid.rays };
+  w.postMessage(request);
+  return {
+    startedAt,
+    cancel() {
+      if (!live) return;
+      live = false;
+      w.removeEventListener('message', onMessage);
+      w.terminate();
+      if (worker === w) worker = undefined;
+    },
+  };
 }
