@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addSolid, emptySolidProject, evaluateProject, firstSolid, migrate, PROJECT_VERSION, projectAt, sampleProject, serializeProject, setSolidMethod, setSolidOptions,
-  setSolidShape, setSolidWeight, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
+  setSolidShape, setSolidWeight, primeSolidCorrespondence, solidToTransfer, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
 } from '../../../src/document/index';
 import { shapeSample } from '../../../src/document/meshes/shapeSamples';
 
@@ -113,6 +113,22 @@ describe('document/evaluate/solid', () => {
       expect(made.value.firstNew).toBe(a.positions.length / 3);
       expect(Array.from(made.value.keys[0]!.subarray(0, a.positions.length))).toEqual(Array.from(a.positions));
       expect(made.value.keys[1]!.length).toBe(made.value.keys[0]!.length);
+    });
+  });
+
+  describe('primeSolidCorrespondence', () => {
+    it('takes what a worker sent (a structured clone of solidToTransfer) as the shapes\' correspondence: the same positions at every t', () => {
+      const p = solidSampleProject(), solid = firstSolid(p)!;
+      const here = solidResultOf(solid);
+      const copy = structuredClone(solid.shapes);      // the worker's own records
+      const sent = structuredClone(solidToTransfer(here));
+      const taken = primeSolidCorrespondence(copy, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, sent);
+      const solid2 = { ...solid, shapes: copy };
+      expect(solidResultOf(solid2)).toBe(taken);
+      if (!here.ok || !taken.ok) throw new Error('refused');
+      const a = new Float64Array(here.value.keys[0]!.length), b = new Float64Array(a.length);
+      for (const t of [0, 0.3, 1]) expect(Array.from(solidPositionsAt(taken.value, t, [], b))).toEqual(Array.from(solidPositionsAt(here.value, t, [], a)));
+      expect(primeSolidCorrespondence(copy, 'radial', 2, 3, 2, 3, { ok: false, refusal: 'no' })).toEqual({ ok: false, refusal: 'no' });
     });
   });
 
