@@ -45,8 +45,8 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
   const inbetweenWire = new THREE.Mesh(inbetween.geometry, wire);
   const originals = [new THREE.Mesh(new THREE.BufferGeometry(), ghost), new THREE.Mesh(new THREE.BufferGeometry(), ghost)] as const;
   originals[0].position.x = -GAP; originals[1].position.x = GAP;
-  const newPoints = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: PREVIEW_COLORS.selected, size: 4, sizeAttenuation: false }));
-  const guides = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x2f7fd0, transparent: true, opacity: 0.6 }));
+  const newPoints = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: PREVIEW_COLORS.selected, size: 2.5, sizeAttenuation: false }));
+  const guides = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x2f7fd0, transparent: true, opacity: 0.7, depthTest: false }));
   const sphereView = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ color: 0x2f7fd0, wireframe: true, transparent: true, opacity: 0.5 }));
   holder.add(inbetween, inbetweenWire, ...originals, newPoints, guides, sphereView);
   scene.scene.add(holder);
@@ -124,6 +124,8 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
     newPoints.geometry.setAttribute('position', inbetween.geometry.getAttribute('position'));
     newPoints.visible = correspondence && c.firstNew !== null;
     inbetweenWire.visible = correspondence;
+    // the rays and the axis run inside: the in-between turns see-through while they are drawn
+    material.transparent = correspondence; material.opacity = correspondence ? 0.45 : 1; material.depthWrite = !correspondence;
     sphereView.visible = correspondence && !!c.sphere;
     for (const o of originals) o.visible = sideBySide;
     drawGuides(c, now.t);

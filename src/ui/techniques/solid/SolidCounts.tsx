@@ -24,7 +24,7 @@ export function SolidCounts({ shapes, current }: { shapes: readonly SolidShapeDo
   const rows = [...byMethod].sort(([a], [b]) => (a === current?.method ? -1 : b === current?.method ? 1 : 0));
   return (
     <table className="solid-counts" data-testid="solid-counts">
-      <thead><tr><th /><th>vertices</th><th>triangles</th><th>new vertices</th><th>time</th></tr></thead>
+      <thead><tr><th /><th>vertices</th><th>triangles</th><th>added to shape 1</th><th>time</th></tr></thead>
       <tbody>
         {current?.originals.map((o, k) => (
           <tr key={`o${k}`} className="muted"><th>shape {k + 1}: {o.label}</th><td>{n(o.mesh.positions.length / 3)}</td><td>{n(o.mesh.indices.length / 3)}</td><td /><td /></tr>

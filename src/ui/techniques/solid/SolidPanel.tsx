@@ -35,7 +35,7 @@ const METHOD_HINTS: Record<(typeof SOLID_METHODS)[number], string> = {
  * the shapes says why in words and the project stays as it was.
  */
 export function SolidPanel() {
-  const { store, notify, session } = useEditor();
+  const { store, notify, session, reframe } = useEditor();
   const project = useProject();
   const playhead = usePlayhead();
   const view = useSession().view;
@@ -44,6 +44,9 @@ export function SolidPanel() {
   const [refusal, setRefusal] = useState<string | null>(null);
   const files = [useRef<HTMLInputElement>(null), useRef<HTMLInputElement>(null)];
   useEffect(() => () => job?.run.cancel(), [job]);
+  // the preview frames the originals and the in-between whenever the shapes change (another size, another place)
+  const shapes = solid?.shapes;
+  useEffect(() => { if (shapes) requestAnimationFrame(() => reframe()); }, [shapes, reframe]);
   if (!solid) return <section className="panel solid-panel"><p className="status-line muted">This project has no shape interpolation: Sample opens the blob and the cube.</p></section>;
 
   /** Edits that change the correspondence: run it first, keep the project when the method refuses. */
