@@ -37,9 +37,9 @@ test('two samples, a method, t scrubbed, undo; radial refused on the mug with th
   await page.getByTestId('solid-method-sphere').click();
   await expect(page.getByTestId('solid-method-sphere')).toHaveAttribute('aria-pressed', 'true', { timeout: 20_000 });
   await expect(page.getByTestId('solid-count-sphere')).toBeVisible();
-  const merged = (await shown(page))!;
-  expect(merged.newVertices).toBeGreaterThan(0);
-  expect(merged.vertices).toBeGreaterThan(1154);
+  // the preview takes it at its next frame
+  await expect.poll(() => shown(page).then((s) => s?.newVertices ?? 0)).toBeGreaterThan(0);
+  expect((await shown(page))!.vertices).toBeGreaterThan(1154);
   await page.getByTestId('solid-correspondence').check();
   await shoot(page, '81-shape-sphere');
   await page.getByTestId('solid-correspondence').uncheck();

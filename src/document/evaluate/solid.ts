@@ -142,9 +142,28 @@ const made = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, lat
   }
 });
 
-/** Correspondences made elsewhere (a worker), by shapes list and the method's numbers. */
+/** Correspondences made so far, here or elsewhere (a worker), by shapes list and the method's numbers. */
 const primed = new WeakMap<readonly SolidShapeDoc[], Map<string, SolidResult>>();
 const keyOf = (method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number) => `${method} ${latitudes} ${longitudes} ${slices} ${rays}`;
+const remember = (shapes: readonly SolidShapeDoc[], key: string, result: SolidResult): SolidResult => {
+  let byKey = primed.get(shapes);
+  if (!byKey) primed.set(shapes, (byKey = new Map()));
+  byKey.set(key, result);
+  return result;
+};
+/** Who wants to know when a worker's correspondence arrives (the preview: it draws it then). */
+const arrivals = new Set<() => void>();
+
+/** Calls `listener` whenever primeSolidCorrespondence takes one; returns the unsubscribe. */
+export function onSolidCorrespondence(listener: () => void): () => void {
+  arrivals.add(listener);
+  return () => { arrivals.delete(listener); };
+}
+
+/** The solid's correspondence when it has been made (here or by a worker), else undefined: for views that must not make it themselves. */
+export function solidResultIfMade(solid: SolidDoc): SolidResult | undefined {
+  return primed.get(solid.shapes)?.get(keyOf(solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays));
+}
 
 /**
  * The solid's correspondence, or the reason in words its method refuses these shapes;
@@ -152,7 +171,8 @@ const keyOf = (method: SolidMethod, latitudes: number, longitudes: number, slice
  * numbers, so scrubbing t never computes it again. One a worker made is taken as it is.
  */
 export function solidCorrespondence(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult {
-  return primed.get(shapes)?.get(keyOf(method, latitudes, longitudes, slices, rays)) ?? made(shapes, method, latitudes, longitudes, slices, rays);
+  const key = keyOf(method, latitudes, longitudes, slices, rays);
+  return primed.get(shapes)?.get(key) ?? remember(shapes, key, made(shapes, method, latitudes, longitudes, slices, rays));
 }
 
 /** What a worker sends back of a correspondence: its arrays (transferable), no meshes of the originals or sequence. */
@@ -178,9 +198,8 @@ export function primeSolidCorrespondence(shapes: readonly SolidShapeDoc[], metho
       sequence: sent.keys.length > 2 ? createShapeSequence(sent.keys, sent.keys.map((_, k) => k / (sent.keys.length - 1))) : null,
     },
   };
-  let byKey = primed.get(shapes);
-  if (!byKey) primed.set(shapes, (byKey = new Map()));
-  byKey.set(keyOf(method, latitudes, longitudes, slices, rays), result);
+  remember(shapes, keyOf(method, latitudes, longitudes, slices, rays), result);
+  for (const listener of arrivals) listener();
   return result;
 }
 

@@ -1,6 +1,6 @@
 import * as THREE from 'three';
 import {
-  firstSolid, solidAt, solidPositionsAt, solidResultOf, type EvaluatedProject, type Project, type SessionState, type SolidCorrespondence,
+  firstSolid, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultIfMade, type EvaluatedProject, type Project, type SessionState, type SolidCorrespondence,
 } from '../../document/index';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS } from '../scene';
@@ -29,7 +29,7 @@ const geometryOf = (positions: Float64Array, indices: Uint32Array, mesh: THREE.M
 
 /**
  * The shape family in 3D: the in-between of the first solid at the playhead (its method's
- * correspondence interpolated to t, the weights' targets added), and beside it the two
+ * correspondence, once the panel's worker has made it, interpolated to t, the weights' targets added), and beside it the two
  * originals as they were loaded; on demand the correspondence over the in-between: rays from
  * the kernel point (radial), the slices' rings and the axis (axial), the merged edges on a
  * sphere view above it (sphere merge), and the vertices new to the first shape highlighted
@@ -89,7 +89,8 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
 
   const place = () => {
     const solid = project && firstSolid(project);
-    const made = solid ? solidResultOf(solid) : null;
+    // made by the panel's worker: until it arrives the layer draws nothing (never blocks the page making it here)
+    const made = solid ? solidResultIfMade(solid) : null;
     const c = made?.ok ? made.value : null;
     holder.visible = !!c;
     if (!c || !solid || !project) { shown = null; return; }
@@ -131,6 +132,7 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
     drawGuides(c, now.t);
   };
 
+  const stopArrivals = onSolidCorrespondence(() => { place(); scene.render(); });
   const hooks = globalThis as Hooks;
   hooks.inbetweenSolidShown = () => {
     if (!shown || !holder.visible) return null;
@@ -171,6 +173,7 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
       newPoints.geometry.dispose(); guides.geometry.dispose();
       for (const m of [material, ghost, wire]) m.dispose();
       delete hooks.inbetweenSolidShown;
+      stopArrivals();
     },
   };
 }

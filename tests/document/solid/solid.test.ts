@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addSolid, emptySolidProject, evaluateProject, firstSolid, migrate, PROJECT_VERSION, projectAt, sampleProject, serializeProject, setSolidMethod, setSolidOptions,
-  setSolidShape, setSolidWeight, primeSolidCorrespondence, solidToTransfer, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
+  setSolidShape, setSolidWeight, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
 } from '../../../src/document/index';
 import { shapeSample } from '../../../src/document/meshes/shapeSamples';
 
@@ -122,8 +122,14 @@ describe('document/evaluate/solid', () => {
       const here = solidResultOf(solid);
       const copy = structuredClone(solid.shapes);      // the worker's own records
       const sent = structuredClone(solidToTransfer(here));
-      const taken = primeSolidCorrespondence(copy, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, sent);
       const solid2 = { ...solid, shapes: copy };
+      expect(solidResultIfMade(solid2)).toBeUndefined();
+      let heard = 0;
+      const stop = onSolidCorrespondence(() => { heard++; });
+      const taken = primeSolidCorrespondence(copy, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, sent);
+      stop();
+      expect(heard).toBe(1);
+      expect(solidResultIfMade(solid2)).toBe(taken);
       expect(solidResultOf(solid2)).toBe(taken);
       if (!here.ok || !taken.ok) throw new Error('refused');
       const a = new Float64Array(here.value.keys[0]!.length), b = new Float64Array(a.length);

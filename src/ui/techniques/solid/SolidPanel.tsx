@@ -1,7 +1,7 @@
 import { useEffect, useRef, useState } from 'react';
 import {
   firstSolid, MAX_MESH_VERTICES, setAnimatedField, setSolidMethod, setSolidOptions, setSolidShape, setSolidWeight, SHAPE_SAMPLE_LABELS, SHAPE_SAMPLES,
-  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultOf, solidTargetNames, orKeepSolid, type Project, type ShapeSample, type SolidEdit,
+  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeepSolid, type Project, type ShapeSample, type SolidEdit,
   type SolidSource,
 } from '../../../document/index';
 import { MeshFileError, readMeshFile } from '../../../preview/meshIO';
@@ -42,8 +42,17 @@ export function SolidPanel() {
   const solid = firstSolid(project);
   const [job, setJob] = useState<{ label: string; run: SolidJob } | null>(null);
   const [refusal, setRefusal] = useState<string | null>(null);
+  // the shapes whose correspondence the user cancelled making (not started again by itself)
+  const [skipped, setSkipped] = useState<readonly unknown[] | null>(null);
   const files = [useRef<HTMLInputElement>(null), useRef<HTMLInputElement>(null)];
   useEffect(() => () => job?.run.cancel(), [job]);
+  // a solid opened (a file, the autosave) whose correspondence is not made yet: the worker makes it, the working bar meanwhile
+  const pending = solid && !solidResultIfMade(solid) && !job && skipped !== solid.shapes;
+  useEffect(() => {
+    if (!pending || !solid) return;
+    const run = runCorrespondence({ project: store.project }, solid.id, () => setJob(null));
+    setJob({ label: `Making the ${SOLID_METHOD_LABELS[solid.method].toLowerCase()} correspondence`, run });
+  }, [pending, solid, store]);
   // the preview frames the originals and the in-between whenever the shapes change (another size, another place)
   const shapes = solid?.shapes;
   useEffect(() => { if (shapes) requestAnimationFrame(() => reframe()); }, [shapes, reframe]);
@@ -66,8 +75,8 @@ export function SolidPanel() {
     });
     setJob({ label, run });
   };
-  const made = solidResultOf(solid);
-  const current = made.ok ? made.value : null;
+  const made = solidResultIfMade(solid);
+  const current = made?.ok ? made.value : null;
   const now = solidAt(project, solid, playhead);
   const tTarget = { collection: 'solids' as const, recordId: solid.id, field: 't' };
   const setT = (v: number) => {
@@ -158,10 +167,11 @@ export function SolidPanel() {
           {/* the engine's merges say nothing of how far they are: a bar that runs, and the seconds so far */}
           <progress data-testid="solid-progress" />
           <Elapsed since={job.run.startedAt} />
-          <button type="button" data-testid="solid-cancel" onClick={() => { job.run.cancel(); setJob(null); notify({ kind: 'info', text: `${job.label} cancelled. The project was not changed.` }); }}>Cancel</button>
+          <button type="button" data-testid="solid-cancel" onClick={() => { job.run.cancel(); setJob(null); setSkipped(solid.shapes); notify({ kind: 'info', text: `${job.label} cancelled. The project was not changed.` }); }}>Cancel</button>
         </div>
       )}
-      {(refusal || !made.ok) && <p className="status-line error" role="alert" data-testid="solid-refusal">{refusal ?? (made.ok ? '' : made.refusal)}</p>}
+      {!made && !job && <p className="status-line muted" data-testid="solid-not-made">Not made yet (cancelled): pick a method to make it.</p>}
+      {(refusal || made?.ok === false) && <p className="status-line error" role="alert" data-testid="solid-refusal">{refusal ?? (made?.ok === false ? made.refusal : '')}</p>}
       <div className="solid-row">
         <span className="solid-t">
           <KeyButton target={tTarget} value={now.t} label="t" testId="solid-t-key" />
