@@ -5,13 +5,13 @@ import { shoot } from './helpers';
  * The shape workspace (issue 12): the blob into the cube by radial rays, its counter, the
  * in-between changing with t, another method (the sphere merge: new vertices) undone in one
  * step, recursive sheets started in the worker and cancelled, and radial rays refused on the
- * mug in words with the project kept.
+ * mug in words with the project kept; the face's blend shapes, a weight moving it.
  */
 
 type Shown = { vertices: number; triangles: number; newVertices: number; sum: number; t: number };
 const shown = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenSolidShown?: () => Shown | null }).inbetweenSolidShown?.() ?? null);
 
-test('two samples, a method, t scrubbed, undo; radial refused on the mug with the reason in words', async ({ page }) => {
+test('two samples, a method, t scrubbed, undo; radial refused on the mug with the reason in words; a blend-shape weight', async ({ page }) => {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
   await page.goto('/#/shape');
@@ -73,5 +73,18 @@ test('two samples, a method, t scrubbed, undo; radial refused on the mug with th
   await expect(page.getByTestId('solid-shape-1')).toHaveValue('cube');
   expect((await shown(page))!.vertices).toBe(1154);
   await shoot(page, '82-shape-refused');
+
+  // blend shapes: the face to the face, its smile weight (keyable) moves the in-between
+  await page.getByTestId('solid-shape-0').selectOption('face');
+  await expect(page.getByTestId('solid-weight-0')).toBeVisible({ timeout: 20_000 });
+  await page.getByTestId('solid-shape-1').selectOption('face');
+  await expect(page.getByTestId('solid-shape-1')).toHaveValue('face', { timeout: 20_000 });
+  await page.getByTestId('solid-method-blend').click();
+  await expect(page.getByTestId('solid-method-blend')).toHaveAttribute('aria-pressed', 'true', { timeout: 20_000 });
+  await expect.poll(() => shown(page).then((s) => s?.newVertices === 0 && s.vertices > 1154)).toBe(true);
+  const still = (await shown(page))!.sum;
+  await page.getByTestId('solid-weight-0').fill('1');
+  await page.getByTestId('solid-weight-0').press('Enter');
+  await expect.poll(() => shown(page).then((s) => Math.abs(s!.sum - still) > 1e-3)).toBe(true);
   expect(errors).toEqual([]);
 });

@@ -2,15 +2,33 @@ import { useEffect, useRef, useState } from 'react';
 import {
   firstSolid, MAX_MESH_VERTICES, setAnimatedField, setSolidMethod, setSolidOptions, setSolidShape, setSolidWeight, SHAPE_SAMPLE_LABELS, SHAPE_SAMPLES,
   SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeepSolid, type Project, type ShapeSample, type SolidEdit,
-  type SolidSource,
+  type SolidSource, type TrackTarget,
 } from '../../../document/index';
 import { MeshFileError, readMeshFile } from '../../../preview/meshIO';
 import { SOLID_CORRESPONDENCE_VIEW, SOLID_SIDE_VIEW } from '../../../preview/layers/solid';
 import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editorContext';
-import { KeyButton } from '../../kit/KeyButton';
+import { KeyedNumberField } from '../../kit/KeyedNumberField';
 import { NumberField } from '../../kit/NumberField';
 import { SolidCounts } from './SolidCounts';
 import { runCorrespondence, type SolidJob } from './runSolid';
+
+/**
+ * A keyable number in [0, 1] as a slider and a keyed field (its key button beside it): `set`
+ * keys it at the playhead once it is animated, else sets the record's own number; a drag of
+ * the slider is one undo step.
+ */
+function KeyedSlider({ target, label, value, record, testId, set }: {
+  target: TrackTarget; label: string; value: number; record: number; testId: string; set: (v: number) => string | void;
+}) {
+  const { store } = useEditor();
+  return (
+    <span className="solid-t">
+      <input type="range" min={0} max={1} step={0.001} value={value} aria-label={label} data-testid={`${testId}-slider`}
+        onPointerDown={() => store.beginGesture(`Set ${label}`)} onPointerUp={() => store.endGesture()} onChange={(e) => set(Number(e.target.value))} />
+      <KeyedNumberField target={target} label={label} value={record} step={0.01} min={0} max={1} digits={3} testId={testId} keyTestId={`${testId}-key`} onChange={set} />
+    </span>
+  );
+}
 
 /** Seconds since `since`, ticking. */
 function Elapsed({ since }: { since: number }) {
@@ -84,6 +102,7 @@ export function SolidPanel() {
     store.edit('Set t', (p) => setAnimatedField(p, tTarget, v, playhead) ?? orKeepSolid(p, setSolidOptions(p, solid.id, { t: v })));
   };
   const setWeight = (i: number, name: string, v: number) => {
+    if (!(v >= 0 && v <= 1)) return `the ${name} weight must lie in [0, 1]`;
     const target = { collection: 'solids' as const, recordId: solid.id, field: `weights.${i}` };
     store.edit(`Set the ${name} weight`, (p) => setAnimatedField(p, target, v, playhead) ?? orKeepSolid(p, setSolidWeight(p, solid.id, i, v)));
   };
@@ -173,19 +192,10 @@ export function SolidPanel() {
       {!made && !job && <p className="status-line muted" data-testid="solid-not-made">Not made yet (cancelled): pick a method to make it.</p>}
       {(refusal || made?.ok === false) && <p className="status-line error" role="alert" data-testid="solid-refusal">{refusal ?? (made?.ok === false ? made.refusal : '')}</p>}
       <div className="solid-row">
-        <span className="solid-t">
-          <KeyButton target={tTarget} value={now.t} label="t" testId="solid-t-key" />
-          <input type="range" min={0} max={1} step={0.001} value={now.t} aria-label="t" data-testid="solid-t-slider"
-            onPointerDown={() => store.beginGesture('Set t')} onPointerUp={() => store.endGesture()} onChange={(e) => setT(Number(e.target.value))} />
-          <NumberField label="t" value={now.t} step={0.01} min={0} max={1} digits={3} testId="solid-t" onChange={setT} />
-        </span>
+        <KeyedSlider target={tTarget} label="t" value={now.t} record={solid.t} testId="solid-t" set={setT} />
         {names.map((name, i) => (
-          <span className="solid-t" key={name}>
-            <KeyButton target={{ collection: 'solids', recordId: solid.id, field: `weights.${i}` }} value={now.weights[i] ?? 0} label={`${name} weight`} testId={`solid-weight-${i}-key`} />
-            <input type="range" min={0} max={1} step={0.001} value={now.weights[i] ?? 0} aria-label={`${name} weight`} data-testid={`solid-weight-${i}`}
-              onPointerDown={() => store.beginGesture(`Set the ${name} weight`)} onPointerUp={() => store.endGesture()} onChange={(e) => setWeight(i, name, Number(e.target.value))} />
-            <span className="muted">{name} {(now.weights[i] ?? 0).toFixed(2)}</span>
-          </span>
+          <KeyedSlider key={name} target={{ collection: 'solids', recordId: solid.id, field: `weights.${i}` }} label={name} value={now.weights[i] ?? 0}
+            record={solid.weights[i] ?? 0} testId={`solid-weight-${i}`} set={(v) => setWeight(i, name, v)} />
         ))}
         {solid.method === 'blend' && names.length === 0 && <span className="muted">the first shape has no blend-shape targets (the face has three)</span>}
       </div>
