@@ -116,6 +116,33 @@ describe('document/evaluate/solid', () => {
     });
   });
 
+  describe('solidResultOf (axial, sheets)', () => {
+    const pair = (a: 'vase' | 'sphere', b: 'bent-tube' | 'cube', method: 'axial' | 'sheets') => {
+      const base = emptySolidProject(), id = firstSolid(base)!.id;
+      let p = project(setSolidShape(base, id, 0, { kind: 'sample', sample: a, detail: 1 }));
+      p = project(setSolidShape(p, id, 1, { kind: 'sample', sample: b, detail: 1 }));
+      const made = solidResultOf(firstSolid(project(setSolidMethod(p, id, method)))!);
+      if (!made.ok) throw new Error(made.refusal);
+      return made.value;
+    };
+    it('axial: the vase and the bent tube along their own axes, slices x rays vertices each, the axes kept for the view', () => {
+      const c = pair('vase', 'bent-tube', 'axial');
+      expect(c.keys.map((k) => k.length)).toEqual([3 * 32 * 48, 3 * 32 * 48]);
+      expect(c.axes[0]).toEqual(shapeSample('vase', 1).axis);
+      expect(c.axes[1]).toEqual(shapeSample('bent-tube', 1).axis);
+    });
+    it('sheets: one topology, the first shape\'s vertices first and unchanged, fewer vertices than the sphere merge', () => {
+      const c = pair('sphere', 'cube', 'sheets');
+      const a = shapeSample('sphere', 1).mesh;
+      expect(c.firstNew).toBe(a.positions.length / 3);
+      expect(Array.from(c.keys[0]!.subarray(0, a.positions.length))).toEqual(Array.from(a.positions));
+      expect(c.keys[1]!.length).toBe(c.keys[0]!.length);
+      const merged = solidResultOf({ ...firstSolid(emptySolidProject())!, method: 'sphere', shapes: firstSolid(emptySolidProject())!.shapes.map((s) => ({ ...s, source: { ...s.source, detail: 1 } as typeof s.source })) });
+      if (!merged.ok) throw new Error(merged.refusal);
+      expect(c.keys[0]!.length).toBeLessThan(merged.value.keys[0]!.length);
+    });
+  });
+
   describe('primeSolidCorrespondence', () => {
     it('takes what a worker sent (a structured clone of solidToTransfer) as the shapes\' correspondence: the same positions at every t', () => {
       const p = solidSampleProject(), solid = firstSolid(p)!;
