@@ -6,7 +6,7 @@ export type DopeRow =
   | { readonly kind: 'lane'; readonly lane: Lane; readonly label: string };
 
 /** What a group's record is, before its name: the family that owns it. */
-const COLLECTION_LABELS: Record<string, string> = { deformers: 'Deformer', paths: 'Path', cameras: 'Camera', objects: 'Object', shapes: 'Shape', morphs: 'Morph' };
+const COLLECTION_LABELS: Record<string, string> = { deformers: 'Deformer', paths: 'Path', cameras: 'Camera', objects: 'Object', shapes: 'Shape', morphs: 'Morph', solids: 'Solid' };
 
 /**
  * The project's lanes grouped by the record they animate, records in collection and id
