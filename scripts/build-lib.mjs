@@ -46,6 +46,8 @@ await build({
   plugins: [react()],
   mode: 'production',
   define: { 'process.env.NODE_ENV': '"production"' },
+  // the widget's worker (the 3D shape merge) found beside the widget file wherever a page serves the package
+  base: './',
   build: {
     // an app's build of one entry (lib mode would keep the whitespace), its exports kept
     outDir: out, emptyOutDir: false, minify: true, sourcemap: false, target: 'es2022', modulePreload: { polyfill: false },

@@ -78,7 +78,8 @@ describe('package', () => {
       expect(files).toContain('dist-lib/document/index.js');
       expect(files).toContain('dist-lib/widget/index.js');
       expect(files).toContain('dist-lib/widget/index.d.ts');
-      expect(files.filter((f) => !/^(dist-lib\/(engine|document)\/.+\.(js|d\.ts)|dist-lib\/(widget|ui)\/.+\.d\.ts|dist-lib\/widget\/index\.js|package\.json|README\.md)$/.test(f))).toEqual([]);
+      // and the widget's workers (the 3D shape merge runs in one), beside it as its own script
+      expect(files.filter((f) => !/^(dist-lib\/(engine|document)\/.+\.(js|d\.ts)|dist-lib\/(widget|ui)\/.+\.d\.ts|dist-lib\/widget\/index\.js|dist-lib\/assets\/[\w-]+\.worker-[\w-]+\.js|package\.json|README\.md)$/.test(f))).toEqual([]);
     });
 
     it('depends on gl-matrix and zod only (no three, no React)', () => {
@@ -150,12 +151,13 @@ describe('package', () => {
   });
 
   describe('widget', () => {
-    it('runs from the installed file in a page with no bundler, under a strict CSP: an editor and a player, no violation', async () => {
+    it('runs from the installed file in a page with no bundler, under a strict CSP: an editor, a player and the 3D shape editor with its worker, no violation', async () => {
       const user = join(scratch, 'user');
       writeFileSync(join(user, 'host.html'), `<!doctype html><title>a user's page</title><link rel="stylesheet" href="/host.css">
 <script type="module" src="/node_modules/inbetween/dist-lib/widget/index.js"></script>
 <inbetween-editor id="editor" project="/${PROJECTS[0]}"></inbetween-editor>
-<inbetween-editor id="player" readonly project="/${PROJECTS[1]}"></inbetween-editor>`);
+<inbetween-editor id="player" readonly project="/${PROJECTS[1]}"></inbetween-editor>
+<inbetween-editor id="shape" workspace="shape"></inbetween-editor>`);
       writeFileSync(join(user, 'host.css'), 'inbetween-editor { height: 640px; }');
       const types: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json' };
       const server = createServer((request, response) => {
@@ -175,6 +177,9 @@ describe('package', () => {
         const page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
         const errors: string[] = [];
         page.on('pageerror', (error) => errors.push(error.message));
+        // every file the widget asks for is there (its worker script beside it, found from the installed file)
+        const missing: string[] = [];
+        page.on('response', (response) => { if (response.status() >= 400) missing.push(`${response.status()} ${response.url()}`); });
         await page.addInitScript(() => {
           const seen: string[] = [];
           Object.assign(window, { violations: seen });
@@ -199,6 +204,10 @@ describe('package', () => {
           };
         });
         expect(seen).toEqual({ editor: ['Sample flight', true], player: [expect.any(String), true, false], times: [1.5], violations: [] });
+        // the 3D shape editor's correspondences come from its worker: the blob into the cube, 1,154 vertices by rays
+        await page.waitForFunction(() => /1,154/.test(document.getElementById('shape')?.shadowRoot?.querySelector('[data-testid=solid-count-radial]')?.textContent ?? ''), undefined, { timeout: 30_000 });
+        expect(await page.evaluate(() => (window as unknown as { violations: string[] }).violations)).toEqual([]);
+        expect(missing).toEqual([]);
         expect(errors).toEqual([]);
       } finally {
         await browser.close();

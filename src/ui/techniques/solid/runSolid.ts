@@ -36,22 +36,36 @@ export function runCorrespondence(result: SolidEdit, id: Id, done: (result: Soli
     return { startedAt, cancel: () => { cancelled = true; } };
   }
   let live = true;
-  const onMessage = (event: MessageEvent<SolidTransfer>) => {
-    if (!live) return;
+  const stop = () => {
     live = false;
     w.removeEventListener('message', onMessage);
+    w.removeEventListener('error', onError);
+  };
+  const onMessage = (event: MessageEvent<SolidTransfer>) => {
+    if (!live) return;
+    stop();
     primeSolidCorrespondence(solid.shapes, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, event.data);
     done(withCorrespondence(result, id));
   };
+  // a worker that cannot run (its script not found where the page serves it, a policy that
+  // refuses it): this job and the next ones are made here instead
+  const onError = (event: Event) => {
+    if (!live) return;
+    event.preventDefault();
+    stop();
+    w.terminate();
+    worker = null;
+    setTimeout(() => done(withCorrespondence(result, id)), 0);
+  };
   w.addEventListener('message', onMessage);
+  w.addEventListener('error', onError);
   const request: SolidRequest = { shapes: solid.shapes, method: solid.method, latitudes: solid.latitudes, longitudes: solid.longitudes, slices: solid.slices, rays: solid.rays };
   w.postMessage(request);
   return {
     startedAt,
     cancel() {
       if (!live) return;
-      live = false;
-      w.removeEventListener('message', onMessage);
+      stop();
       w.terminate();
       if (worker === w) worker = undefined;
     },
