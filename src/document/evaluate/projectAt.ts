@@ -1,12 +1,12 @@
 import { withFieldValues } from '../schema/fields';
-import type { Project, TrackDoc, TrackTarget } from '../schema/index';
+import { SELF_APPLIED_COLLECTIONS, type Project, type TrackDoc, type TrackTarget } from '../schema/index';
 import { memoize } from './memo';
 import { trackCurve } from './track';
 
-/** The collections whose records `projectAt` sets from their tracks (a deformer's, a morph's and a solid's are applied by their own evaluation). */
-type RecordCollection = Exclude<TrackTarget['collection'], 'deformers' | 'morphs' | 'solids'>;
-const appliesItself = (collection: TrackTarget['collection']): collection is 'deformers' | 'morphs' | 'solids' =>
-  collection === 'deformers' || collection === 'morphs' || collection === 'solids';
+/** The collections whose records `projectAt` sets from their tracks (the others apply their own: SELF_APPLIED_COLLECTIONS). */
+type SelfApplied = (typeof SELF_APPLIED_COLLECTIONS)[number];
+type RecordCollection = Exclude<TrackTarget['collection'], SelfApplied>;
+const appliesItself = (collection: TrackTarget['collection']): collection is SelfApplied => (SELF_APPLIED_COLLECTIONS as readonly string[]).includes(collection);
 
 /** The tracks that animate whole records, by collection and record id; memoized on the project's tracks. */
 const recordTracks = memoize((tracks: Project['tracks']): ReadonlyMap<RecordCollection, ReadonlyMap<string, TrackDoc[]>> => {

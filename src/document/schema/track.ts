@@ -11,6 +11,9 @@ import { FIELD_PATH } from './fields';
  */
 export const TRACK_COLLECTIONS = ['deformers', 'paths', 'cameras', 'morphs', 'solids'] as const;
 
+/** The collections whose own evaluation applies their tracks (the rest `projectAt` applies): one list, so a new family says it once. */
+export const SELF_APPLIED_COLLECTIONS = ['deformers', 'morphs', 'solids'] as const satisfies readonly (typeof TRACK_COLLECTIONS)[number][];
+
 export const KEY_INTERPOLATIONS = ['constant', 'linear', 'bezier'] as const;
 export const HANDLE_TYPES = ['free', 'aligned', 'vector', 'auto', 'auto-clamped'] as const;
 

@@ -50,7 +50,8 @@ export function GraphEditorPanel() {
     const listener = (event: WheelEvent) => wheelNow.current(event);
     element.addEventListener('wheel', listener, { passive: false });
     return () => element.removeEventListener('wheel', listener);
-  });
+    // again only when the view's element is another (the panel showed its empty message in between)
+  }, [holder.current]);
   // the selected record's curves (a deformer, a path, a camera), else every one
   const recordId = selection?.recordId ?? null;
   const all = Object.values(project.tracks);

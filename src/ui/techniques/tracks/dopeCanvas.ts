@@ -143,23 +143,16 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
   const dpr = ctx.getTransform().a || 1;
   const plain = sprite(colours.key, colours.outline, 5, dpr), picked = sprite(colours.selected, colours.outline, 5, dpr);
   const summary = sprite(colours.summary, colours.outline, 6, dpr), summaryPicked = sprite(colours.selected, colours.outline, 6, dpr);
-  // keys stamp after the lines, in one pass: their places first
-  const stamps: Array<{ s: Sprite; x: number; y: number }> = [];
   const lines = new Path2D();
   // keys left of the label column or past the axis are not drawn (a zoomed axis)
   const left = LABEL_PX, right = widthPx;
+  // first the labels and the rows' lines, then the keys over them: two passes, nothing kept between
   for (let i = first; i < end; i++) {
     const row = rows[i]!, y = rowY(layout, i);
     if (row.kind === 'group') {
       ctx.fillStyle = colours.group;
       ctx.font = '600 11px system-ui, sans-serif';
       ctx.fillText(row.label, 6, y, LABEL_PX - 10);
-      const whole = scene.summaryPicked(row);
-      for (const timeSec of scene.summaries(row).keys()) {
-        const x = axis.xOf(timeSec);
-        if (x < left - 6 || x > right + 6) continue;
-        stamps.push({ s: whole.has(timeSec) ? summaryPicked : summary, x, y });
-      }
       continue;
     }
     ctx.fillStyle = colours.label;
@@ -167,16 +160,26 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
     ctx.fillText(row.label, 16, y, LABEL_PX - 20);
     lines.moveTo(Math.max(left, xStart), Math.round(y) + 0.5);
     lines.lineTo(Math.min(right, xEnd), Math.round(y) + 0.5);
-    for (const k of row.lane.keys) {
-      const x = axis.xOf(k.timeSec);
-      if (x < left - 5 || x > right + 5) continue;
-      stamps.push({ s: scene.isPicked(row.lane.id, k.id) ? picked : plain, x, y });
-    }
   }
   ctx.strokeStyle = colours.line;
   ctx.stroke(lines);
   // whole pixels: a blit, not a resampling
-  for (const { s, x, y } of stamps) ctx.drawImage(s.image, Math.round(x - s.halfPx), Math.round(y - s.halfPx), 2 * s.halfPx, 2 * s.halfPx);
+  const stamp = (s: Sprite, x: number, y: number) => ctx.drawImage(s.image, Math.round(x - s.halfPx), Math.round(y - s.halfPx), 2 * s.halfPx, 2 * s.halfPx);
+  for (let i = first; i < end; i++) {
+    const row = rows[i]!, y = rowY(layout, i);
+    if (row.kind === 'group') {
+      const whole = scene.summaryPicked(row);
+      for (const timeSec of scene.summaries(row).keys()) {
+        const x = axis.xOf(timeSec);
+        if (x >= left - 6 && x <= right + 6) stamp(whole.has(timeSec) ? summaryPicked : summary, x, y);
+      }
+      continue;
+    }
+    for (const k of row.lane.keys) {
+      const x = axis.xOf(k.timeSec);
+      if (x >= left - 5 && x <= right + 5) stamp(scene.isPicked(row.lane.id, k.id) ? picked : plain, x, y);
+    }
+  }
   ctx.restore();
   // the ruler
   ctx.fillStyle = colours.background;
