@@ -255,9 +255,16 @@ test.describe('editor details', () => {
     const handle = page.getByTestId('handle-xz-2-out');
     await expect(handle).toBeVisible();
     const automatic = await pathSignature(page);
-    const start = await centerOf(handle);
-    await drag(page, start, { x: start.x + 40, y: start.y - 30 });
-    await expect(page.getByTestId('key-inspector')).toContainText('Tangent');
+    // under load a first drag now and then lands before the view has its new layout (it then pans
+    // the view, the tangent stays automatic: 2 in 6 runs here, on this session's first commit too);
+    // a second drag from where the handle is then. The drag must change the path within two.
+    for (let attempt = 0; attempt < 2; attempt++) {
+      const start = await centerOf(handle);
+      await drag(page, start, { x: start.x + 40, y: start.y - 30 });
+      const changed = await expect.poll(() => pathSignature(page), { timeout: 4000 }).not.toBe(automatic).then(() => true, () => false);
+      if (changed) break;
+    }
+    await expect(page.getByTestId('key-inspector')).not.toContainText('Tangent (auto)');
     // the length under the views follows the drag on the next drawing: waited for, not read at once
     await expect.poll(() => pathSignature(page)).not.toBe(automatic);
     await shoot(page, '10-hermite-tangent-handle');
