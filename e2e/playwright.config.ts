@@ -29,6 +29,7 @@ export default defineConfig({
         '--no-sandbox',
         '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic',
         '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
+        ...(process.env.E2E_GPU_COMPOSITING === '1' ? [] : ['--disable-gpu-compositing']),
       ],
     },
   },
