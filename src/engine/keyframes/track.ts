@@ -43,11 +43,21 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
   const { inHandle, outHandle } = resolveHandles(checked);
   const n = times.length;
   const segments = new Float64Array(Math.max(0, n - 1) * STRIDE);
-  for (let k = 0; k + 1 < n; k++) {
-    const ok = writeSegment(segments, k, interpolation[k]!, times[k]!, times[k + 1]!, values[k]!, values[k + 1]!,
-      outHandle[2 * k]!, outHandle[2 * k + 1]!, inHandle[2 * k + 2]!, inHandle[2 * k + 3]!);
-    if (!ok) {
-      throw new InvalidInputError(`keys[${k}]`, 'and the key after it make a segment whose numbers overflow a double (keep values and handles well below 1e300)');
+  const built = new Uint8Array(Math.max(0, n - 1));
+  const build = (k: number): boolean => writeSegment(segments, k, interpolation[k]!, times[k]!, times[k + 1]!, values[k]!,
+    values[k + 1]!, outHandle[2 * k]!, outHandle[2 * k + 1]!, inHandle[2 * k + 2]!, inHandle[2 * k + 3]!);
+  // A segment is written when first evaluated: playback at the playhead reads one segment of
+  // a track, and an editor rebuilding 100 tracks of 100 keys every drag step would otherwise
+  // write 10 000. The refusal stays at construction: with every value and handle dv within
+  // SAFE_MAGNITUDE no segment number can overflow (writeSegment's control values are sums of
+  // a few of them, its times in [0, 1], 1 / span finite by checkKeys), so only tracks beyond
+  // it are written whole here, to refuse them as before.
+  if (!withinSafeMagnitude(values) || !withinSafeMagnitude(inHandle) || !withinSafeMagnitude(outHandle)) {
+    for (let k = 0; k + 1 < n; k++) {
+      if (!build(k)) {
+        throw new InvalidInputError(`keys[${k}]`, 'and the key after it make a segment whose numbers overflow a double (keep values and handles well below 1e300)');
+      }
+      built[k] = 1;
     }
   }
   // the reported keys are made when first read: sampling never needs them, and an editor
@@ -56,7 +66,15 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
     time: times[i]!, value: values[i]!, interpolation: interpolation[i]!, handleType: handleType[i]!,
     inHandle: handleAt(inHandle, i), outHandle: handleAt(outHandle, i),
   }));
-  return new KeyframeTrack(report, times, values, segments);
+  return new KeyframeTrack(report, times, values, segments, built, build);
+}
+
+/** Values and handle offsets within this keep every segment number finite (see createTrack). */
+const SAFE_MAGNITUDE = 1e300;
+
+function withinSafeMagnitude(xs: Float64Array): boolean {
+  for (let i = 0; i < xs.length; i++) if (!(Math.abs(xs[i]!) <= SAFE_MAGNITUDE)) return false;
+  return true;
 }
 
 function refuseTime(time: number, field: string): never {
@@ -78,6 +96,9 @@ class KeyframeTrack implements Track {
     private readonly times: Float64Array,
     values: Float64Array,
     private readonly segments: Float64Array,
+    /** 1 where segment k is written (createTrack leaves them to the first read). */
+    private readonly built: Uint8Array,
+    private readonly build: (k: number) => boolean,
   ) {
     const n = times.length;
     this.startTime = times[0]!;
@@ -117,6 +138,7 @@ class KeyframeTrack implements Track {
     let k: number, s: number;
     if (time === this.endTime) {
       k = this.lastSegment;
+      this.ensure(k);
       s = 1;
     } else {
       k = this.cursor.locate(time);
@@ -144,8 +166,16 @@ class KeyframeTrack implements Track {
 
   /** s of segment k at `time` (in the segment): tau = (time - t_k) / span, solved for s where the handles are not at thirds. */
   private localParameter(k: number, time: number): number {
+    this.ensure(k);
     const seg = this.segments, o = k * STRIDE;
     return segmentParameter(seg, o, Math.min(1, (time - this.times[k]!) * seg[o + INV_SPAN]!));
   }
 
+  /** Writes segment k if it is not yet (its numbers are finite: see createTrack). */
+  private ensure(k: number): void {
+    if (this.built[k] === 0) {
+      this.build(k);
+      this.built[k] = 1;
+    }
+  }
 }

@@ -117,6 +117,24 @@ describe('keyframes/track', () => {
   });
 
   describe('sampleInto', () => {
+    it('gives the same values whatever order the segments are first read in (they are written when first read)', () => {
+      const keys: ScalarKey[] = Array.from({ length: 40 }, (_, k) => ({
+        time: k * 0.5 + (k % 3) * 0.1, value: Math.sin(k), handleType: k % 4 === 0 ? 'free' : 'auto-clamped',
+        ...(k % 4 === 0 ? { inHandle: [-0.05, 0.3] as [number, number], outHandle: [0.3, -0.2] as [number, number] } : {}),
+      }));
+      const times = [...Array.from({ length: 400 }, (_, i) => -0.2 + i * 0.05), keys[keys.length - 1]!.time];
+      const forwards = createTrack(keys).sampleInto(times, new Float64Array(times.length));
+      // a fresh track read from the end back, its slopes first
+      const backwards = createTrack(keys);
+      const slopes = [...times].reverse().map((t) => backwards.derivative(t)).reverse();
+      const reversed = backwards.sampleInto([...times].reverse(), new Float64Array(times.length)).reverse();
+      expect(Array.from(reversed)).toEqual(Array.from(forwards));
+      const read = createTrack(keys);
+      read.sampleInto(times, new Float64Array(times.length));
+      expect(slopes).toEqual(times.map((t) => read.derivative(t)));
+      expect(forwards.some((v, i) => v !== forwards[0] && i > 0)).toBe(true);
+    });
+
     it('writes evaluate at each time into out and returns it', () => {
       const track = createTrack([{ time: 0, value: 0 }, { time: 1, value: 2 }, { time: 3, value: -1 }]);
       const times = [2, -1, 0.5, 3, 1, 0.25];
