@@ -32,7 +32,13 @@ export interface ExtraView {
  * what moves at a time (setTime), and takes everything away again (dispose).
  */
 export interface PreviewLayer {
-  update(evaluated: EvaluatedProject, state: SessionState): void;
+  /**
+   * Redraws from the project and the session; returns false when nothing it shows changed
+   * (the stage then leaves the picture as it is when no layer changed: a software-rendered
+   * preview costs tens of ms a draw, and a dope-sheet drag of tracks no layer shows must
+   * not pay it every step).
+   */
+  update(evaluated: EvaluatedProject, state: SessionState): void | false;
   setTime(timeSec: number): void;
   /** Grows `box` by what this layer shows, for Frame. */
   expandBounds?(box: THREE.Box3): void;

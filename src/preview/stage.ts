@@ -39,7 +39,7 @@ export class PreviewStage {
   /** Brings every layer up to the project and the session now, and draws. */
   refresh(): void {
     this.pending = 0;
-    this.sync();
+    const changed = this.sync();
     // the first time there is something with an extent to see, the overview frames it
     if (!this.framed) {
       const box = this.bounds();
@@ -49,22 +49,27 @@ export class PreviewStage {
         return;
       }
     }
-    this.scene.render();
+    if (changed) this.scene.render();
   }
 
-  /** Brings the layers up to the project and the session as they are now. */
-  private sync(): void {
+  /** Brings the layers up to the project and the session as they are now; false when nothing drawn changed. */
+  private sync(): boolean {
     const state = this.session.getSnapshot();
     // animated paths and cameras are drawn as they are at the playhead
     const evaluated = evaluateProject(projectAt(this.store.project, Math.min(this.store.project.durationSec, Math.max(0, state.playback.timeSec))));
     const last = this.shown.state;
     const version = this.store.historyVersion;
-    if (evaluated !== this.shown.evaluated || version !== this.shown.version || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view) {
-      for (const layer of this.layers) layer.update(evaluated, state);
-    } else if (last.playback.timeSec !== state.playback.timeSec) {
+    // a new selection, tool, view or history step is drawn whatever the layers say (the
+    // first draw too); a new project only if a layer shows something of it that changed
+    let changed = version !== this.shown.version || !last || last.selection !== state.selection || last.tool !== state.tool || last.view !== state.view;
+    if (changed || evaluated !== this.shown.evaluated) {
+      for (const layer of this.layers) if (layer.update(evaluated, state) !== false) changed = true;
+    } else if (last!.playback.timeSec !== state.playback.timeSec) {
       for (const layer of this.layers) layer.setTime(state.playback.timeSec);
+      changed = true;
     }
     this.shown = { evaluated, state, version };
+    return changed;
   }
 
   private bounds(): THREE.Box3 {

@@ -9,6 +9,7 @@ export function shapeLayer({ scene }: LayerContext): PreviewLayer {
   const keys = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xffa94d, transparent: true, opacity: 0.35 }));
   scene.scene.add(fill, line, keys);
   let shape: EvaluatedShape | null = null;
+  let shown: { doc: unknown; timeSec: number } | null = null;
   const bounds = new THREE.Box3();
 
   const draw = (timeSec: number) => {
@@ -25,6 +26,9 @@ export function shapeLayer({ scene }: LayerContext): PreviewLayer {
   return {
     update(evaluated: EvaluatedProject, state: SessionState) {
       const doc = Object.values(evaluated.project.shapes)[0];
+      // edits elsewhere in the project (another family's tracks) leave the outline as drawn
+      if (shown && shown.doc === doc && shown.timeSec === state.playback.timeSec) return false;
+      shown = { doc, timeSec: state.playback.timeSec };
       shape = doc ? evaluateShape(doc) : null;
       const segments: number[] = [];
       bounds.makeEmpty();
