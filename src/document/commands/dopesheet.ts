@@ -18,8 +18,13 @@ export interface CopiedKey {
 
 const snap = (timeSec: number, fps: number) => Math.max(0, Math.round(timeSec * fps) / fps);
 
+/** byLane's last answer for a selection: a drag retimes the same keys of the same project every step. */
+const grouped = new WeakMap<readonly LaneKeyRef[], { project: Project; byLane: Map<LaneId, Set<Id>> }>();
+
 /** The selected keys grouped by lane (unknown lanes and keys left out). */
 function byLane(project: Project, refs: readonly LaneKeyRef[]): Map<LaneId, Set<Id>> {
+  const last = grouped.get(refs);
+  if (last?.project === project) return last.byLane;
   const out = new Map<LaneId, Set<Id>>();
   const ids = new Map<LaneId, Set<Id> | null>();
   for (const { laneId, keyId } of refs) {
@@ -28,8 +33,11 @@ function byLane(project: Project, refs: readonly LaneKeyRef[]): Map<LaneId, Set<
     if (!out.has(laneId)) out.set(laneId, new Set());
     out.get(laneId)!.add(keyId);
   }
+  grouped.set(refs, { project, byLane: out });
   return out;
 }
+
+const byTime = (a: { timeSec: number }, b: { timeSec: number }) => a.timeSec - b.timeSec;
 
 /**
  * The selected keys retimed by `map` and snapped to frames. Where two keys of one lane
@@ -41,7 +49,9 @@ function retime(project: Project, refs: readonly LaneKeyRef[], map: (timeSec: nu
   let next = project;
   for (const [laneId, ids] of byLane(project, refs)) {
     const lane = laneOf(project, laneId)!;
-    const keys = lane.keys.map((k) => (ids.has(k.id) ? { ...k, timeSec: snap(map(k.timeSec), fps) } : k)).sort((a, b) => a.timeSec - b.timeSec);
+    const keys = lane.keys.map((k) => (ids.has(k.id) ? { ...k, timeSec: snap(map(k.timeSec), fps) } : k));
+    // a shift of a whole lane keeps its order: sorted only where keys passed others
+    if (keys.some((k, i) => i > 0 && k.timeSec < keys[i - 1]!.timeSec)) keys.sort(byTime);
     if (keys.some((k, i) => !Number.isFinite(k.timeSec) || (i > 0 && !(k.timeSec - keys[i - 1]!.timeSec > TRACK_KEY_MERGE_SEC)))) return project;
     if (keys.every((k, i) => k === lane.keys[i])) continue;
     next = lane.withKeys(next, keys);

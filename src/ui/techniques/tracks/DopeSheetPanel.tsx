@@ -1,7 +1,7 @@
-import { useEffect, useLayoutEffect, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { memo, useDeferredValue, useEffect, useLayoutEffect, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   copyKeys, deleteKeys, pasteKeys, scaleKeys, shiftKeys,
-  type CopiedKey, type LaneKeyRef, type Project,
+  type CopiedKey, type Lane, type LaneKeyRef, type Project,
 } from '../../../document/index';
 import { useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
 import { formatNumber } from '../../kit/format';
@@ -38,16 +38,38 @@ export function DopeSheetPanel() {
   const [span, setSpan] = useState<readonly [number, number] | null>(null);
   const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
   const [clipboard, setClipboard] = useState<CopiedKey[]>([]);
-  const drag = useRef<{ x0: number; base: Project; refs: LaneKeyRef[] } | null>(null);
+  const drag = useRef<{ x0: number; base: Project; refs: LaneKeyRef[]; frames: number } | null>(null);
   const rows = useMemo(() => trackRows(project, fieldLabel), [project, fieldLabel]);
+  // the rows in words follow at a lower priority: a drag's steps draw the canvas first
+  const listRows = useDeferredValue(rows);
   const lanes = useMemo(() => rows.filter((r): r is Extract<DopeRow, { kind: 'lane' }> => r.kind === 'lane'), [rows]);
+  // a group's summary made when first drawn or pressed: groups scrolled out of view cost nothing
   const summaries = useMemo(() => {
-    const byGroup = new Map(rows.flatMap((r) => (r.kind === 'group' ? [[r.id, summaryOf(r.lanes)] as const] : [])));
-    return (row: Extract<DopeRow, { kind: 'group' }>) => byGroup.get(row.id)!;
+    const byGroup = new Map<string, Map<number, LaneKeyRef[]>>();
+    return (row: Extract<DopeRow, { kind: 'group' }>) => {
+      let summary = byGroup.get(row.id);
+      if (!summary) byGroup.set(row.id, (summary = summaryOf(row.lanes)));
+      return summary;
+    };
   }, [rows]);
-  // keys gone with an undo are no longer selected; a set, so 10 000 keys look up in O(1)
-  const keyIds = useMemo(() => new Map(lanes.map(({ lane }) => [lane.id, new Set(lane.keys.map((k) => k.id))])), [lanes]);
-  const live = useMemo(() => picked.filter((r) => keyIds.get(r.laneId)?.has(r.keyId)), [picked, keyIds]);
+  // keys gone with an undo are no longer selected; a set a lane, so 10 000 keys look up in O(1),
+  // kept while a lane's keys keep their ids (a drag moves keys in time, every step)
+  const idSets = useRef(new Map<string, { keys: readonly { id: string }[]; ids: Set<string> }>());
+  const keyIds = useMemo(() => {
+    const out = new Map<string, Set<string>>();
+    for (const { lane } of lanes) {
+      const last = idSets.current.get(lane.id);
+      const same = last && (last.keys === lane.keys || (last.keys.length === lane.keys.length && lane.keys.every((k) => last.ids.has(k.id))));
+      const ids = same ? last.ids : new Set(lane.keys.map((k) => k.id));
+      idSets.current.set(lane.id, { keys: lane.keys, ids });
+      out.set(lane.id, ids);
+    }
+    return out;
+  }, [lanes]);
+  const live = useMemo(() => {
+    const kept = picked.filter((r) => keyIds.get(r.laneId)?.has(r.keyId));
+    return kept.length === picked.length ? picked : kept;
+  }, [picked, keyIds]);
   const pickedByTrack = useMemo(() => {
     const byTrack = new Map<string, Set<string>>();
     for (const r of live) {
@@ -61,14 +83,14 @@ export function DopeSheetPanel() {
   // a summary is drawn selected where every key under it is: worked out once a selection, not once a frame
   const summaryPicked = useMemo(() => {
     const byGroup = new Map<string, Set<number>>();
-    for (const row of rows) {
-      if (row.kind !== 'group') continue;
-      const whole = new Set<number>();
+    return (row: Extract<DopeRow, { kind: 'group' }>) => {
+      let whole = byGroup.get(row.id);
+      if (whole) return whole;
+      byGroup.set(row.id, (whole = new Set<number>()));
       for (const [timeSec, refs] of summaries(row)) if (refs.every((r) => pickedByTrack.get(r.laneId)?.has(r.keyId))) whole.add(timeSec);
-      byGroup.set(row.id, whole);
-    }
-    return (row: Extract<DopeRow, { kind: 'group' }>) => byGroup.get(row.id)!;
-  }, [rows, summaries, pickedByTrack]);
+      return whole;
+    };
+  }, [summaries, pickedByTrack]);
   const shownSpan = span && span[1] <= project.durationSec ? span : ([0, project.durationSec] as const);
   const axis = timeAxis(project.durationSec, project.fps, LABEL_PX + 8, Math.max(60, width - LABEL_PX - 8 - TIME_MARGIN.right), 'frames', shownSpan);
   const contentPx = RULER_PX + rows.length * ROW_PX + 4;
@@ -115,14 +137,18 @@ export function DopeSheetPanel() {
     setPicked(refs);
     if (event.shiftKey || refs.length === 0) return;
     store.beginGesture(refs.length === 1 ? 'Move a key' : `Move ${refs.length} keys`);
-    drag.current = { x0: x, base: store.project, refs };
+    drag.current = { x0: x, base: store.project, refs, frames: 0 };
   };
   const onMove = (event: PointerEvent<HTMLCanvasElement>) => {
     const [x, y] = localPx(event);
     const d = drag.current;
     if (d) {
       if (!store.inGesture) { drag.current = null; return; }
-      store.updateGesture(() => shiftKeys(d.base, d.refs, axis.timeAt(x) - axis.timeAt(d.x0), project.fps));
+      // the move in whole frames: a pointer move within the same frame changes nothing, and costs nothing
+      const frames = Math.round((axis.timeAt(x) - axis.timeAt(d.x0)) * project.fps);
+      if (frames === d.frames) return;
+      d.frames = frames;
+      store.updateGesture(() => shiftKeys(d.base, d.refs, frames / project.fps, project.fps));
     } else if (box) setBox({ ...box, x1: x, y1: y });
   };
   const onUp = (event: PointerEvent<HTMLCanvasElement>) => {
@@ -216,7 +242,7 @@ export function DopeSheetPanel() {
           data-x0={axis.xOf(0)} data-px-per-sec={axis.xOf(1) - axis.xOf(0)} data-fps={project.fps} data-row-px={ROW_PX} data-ruler-px={RULER_PX}
           onPointerDown={onDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp} />
         <div style={{ height: Math.max(0, contentPx - canvasPx) }} />
-        <DopeRowList rows={rows} fps={project.fps} />
+        <DopeRowList rows={listRows} fps={project.fps} />
       </div>
     </section>
   );
@@ -228,14 +254,21 @@ export function DopeSheetPanel() {
  * the canvas's order. Not drawn; a text that changes with every key moved of 10 000 would
  * cost a layout a drag step.
  */
-function DopeRowList({ rows, fps }: { rows: readonly DopeRow[]; fps: number }) {
+const DopeRowList = memo(function DopeRowList({ rows, fps }: { rows: readonly DopeRow[]; fps: number }) {
   return (
     <ol className="visually-hidden" data-testid="dope-rows">
       {rows.map((row) => (row.kind === 'group'
         ? <li key={row.id} data-testid={`dope-group-${row.id}`}>{row.label}</li>
-        : <li key={row.lane.id} data-testid={`dope-row-${row.lane.id}`} data-key-frames={row.lane.keys.map((k) => k.timeSec).join(' ')}>
-            {row.label}: {plural(row.lane.keys.length, 'key')}{row.lane.keys.length <= 12 ? ` at frames ${row.lane.keys.map((k) => formatNumber(k.timeSec * fps, 1)).join(', ')}` : ''}
-          </li>))}
+        : <DopeRowItem key={row.lane.id} laneId={row.lane.id} label={row.label} keys={row.lane.keys} fps={fps} />))}
     </ol>
   );
-}
+});
+
+/** One lane's line, made again only when its keys change (a drag of a few rows leaves the rest). */
+const DopeRowItem = memo(function DopeRowItem({ laneId, label, keys, fps }: { laneId: string; label: string; keys: Lane['keys']; fps: number }) {
+  return (
+    <li data-testid={`dope-row-${laneId}`} data-key-frames={keys.map((k) => k.timeSec).join(' ')}>
+      {label}: {plural(keys.length, 'key')}{keys.length <= 12 ? ` at frames ${keys.map((k) => formatNumber(k.timeSec * fps, 1)).join(', ')}` : ''}
+    </li>
+  );
+});

@@ -8,6 +8,9 @@ export type DopeRow =
 /** What a group's record is, before its name: the family that owns it. */
 const COLLECTION_LABELS: Record<string, string> = { deformers: 'Deformer', paths: 'Path', cameras: 'Camera', objects: 'Object', shapes: 'Shape', morphs: 'Morph', solids: 'Solid' };
 
+/** points.2 before points.10, keys.k2 before keys.k10: one collator (localeCompare with options makes one a call). */
+const NUMERIC = new Intl.Collator('en', { numeric: true });
+
 /**
  * The project's lanes grouped by the record they animate, records in collection and id
  * order: each record's tracks (in field order), an object's orientation keys, a shape's
@@ -26,11 +29,10 @@ export function trackRows(project: Project, fieldLabel: (project: Project, targe
   for (const id of Object.keys(project.objects)) add(`objects/${id}`, laneOf(project, rotationLaneId(id)), 'orientation', '~');
   for (const id of Object.keys(project.shapes)) add(`shapes/${id}`, laneOf(project, shapeLaneId(id)), 'outline', '~');
   const rows: DopeRow[] = [];
-  for (const [key, lanes] of [...groups].sort(([a], [b]) => a.localeCompare(b, 'en', { numeric: true }))) {
+  for (const [key, lanes] of [...groups].sort(([a], [b]) => NUMERIC.compare(a, b))) {
     const [collection, recordId] = key.split('/') as [keyof Project, string];
     const record = (project[collection] as Record<string, { name?: string }>)[recordId];
-    // points.2 before points.10, keys.k2 before keys.k10
-    lanes.sort((a, b) => a.order.localeCompare(b.order, 'en', { numeric: true }));
+    lanes.sort((a, b) => NUMERIC.compare(a.order, b.order));
     rows.push({ kind: 'group', id: key, label: `${COLLECTION_LABELS[collection] ?? collection}: ${record?.name ?? recordId}`, lanes: lanes.map((l) => l.lane) });
     for (const { lane, label } of lanes) rows.push({ kind: 'lane', lane, label });
   }
