@@ -32,10 +32,14 @@ async function frameTimes(page: Page, frames: number, step: string): Promise<num
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
 
-// a measurement of a minute or more on this machine: there only with KEYS10K=1 (the timings are reported, not asserted)
-if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling and dragging them all, frame times reported', async ({ page }) => {
-  test.setTimeout(240_000);
-  await openMeshWorkspace(page, '/#/ffd');
+/**
+ * One workspace's measurement: `#/ffd` shows the lattice's mesh in the 3D preview, which
+ * follows every step (drawn in software here, SwiftShader: see the floor); `#/timeline` has
+ * the dope sheet and the graph editor without a 3D view.
+ */
+async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
+  if (route === '/#/ffd') await openMeshWorkspace(page, route);
+  else await page.goto(route);
   await page.getByTestId('open-file').setInputFiles({ name: 'keys.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(serializeProject(tenThousandKeys())) });
   await page.getByTestId('tab-dopesheet').click();
   await expect(page.getByTestId('dopesheet-count')).toContainText('100 rows, 10000 keys');
@@ -58,19 +62,20 @@ if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling 
   await page.evaluate(() => document.getElementById('floor-box')!.remove());
   await cdp.send('Profiler.start');
   const scroll = await frameTimes(page, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
-  await hot('a scroll frame', 60);
+  await hot(`${route}: a scroll frame`, 60);
   await page.evaluate(() => { document.querySelector('.dopesheet')!.scrollTop = 0; });
-  // every key selected, then dragged 20 steps of 4 px, a step a frame
+  // every key selected, then dragged 20 steps of one frame (in px), a step a browser frame: each moves every key
   await page.getByTestId('dopesheet').press('Control+a');
   await expect(page.getByTestId('dopesheet-count')).toContainText('10000 selected');
   // a key of the sixth row (a key a frame: frame 10's)
   const at = await dopePoint(page, (await page.locator('[data-testid^="dope-row-"]').nth(5).getAttribute('data-testid'))!, 10);
+  const framePx = (await dopePoint(page, (await page.locator('[data-testid^="dope-row-"]').nth(5).getAttribute('data-testid'))!, 11)).x - at.x;
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
   // the moves dispatched in the page, one a frame (no round trip to Playwright): the frames the drag takes
   await cdp.send('Profiler.start');
-  const steps = await frameTimes(page, 20, `document.querySelector('[data-testid=dopesheet]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${at.x} + 4 * (i + 1), clientY: ${at.y} }));`);
-  await hot('a drag step', 20);
+  const steps = await frameTimes(page, 20, `document.querySelector('[data-testid=dopesheet]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${at.x} + ${framePx} * (i + 1), clientY: ${at.y} }));`);
+  await hot(`${route}: a drag step`, 20);
   await page.mouse.up();
   const moved = await page.locator('[data-testid^="dope-row-"]').first().getAttribute('data-key-frames');
   expect(moved!.split(' ')[0]).not.toBe('0');
@@ -79,16 +84,26 @@ if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling 
   await page.getByTestId('tab-graph').click();
   await expect(page.getByTestId('graph-count')).toContainText('the first 16 of 100 curves');
   const graph = (await page.getByTestId('graph').boundingBox())!;
+  await cdp.send('Profiler.start');
   const zoom = await frameTimes(page, 40, `document.querySelector('.graph-view').dispatchEvent(new WheelEvent('wheel', { bubbles: true, cancelable: true, ctrlKey: true, deltaY: i % 20 < 10 ? -60 : 60, clientX: ${graph.x + graph.width / 2}, clientY: ${graph.y + graph.height / 2} }));`);
+  await hot(`${route}: a graph zoom frame`, 40);
+  await cdp.detach();
   const report = {
-    keys: 10000,
+    route,
     floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text), fixedBoxTextFrameMs: median(box) },
     scroll: { medianFrameMs: median(scroll), fps: 1000 / median(scroll), worstFrameMs: Math.max(...scroll) },
-    drag: { medianFrameMs: median(steps), fps: 1000 / median(steps), worstFrameMs: Math.max(...steps), note: 'a pointer move dispatched a frame while all 10 000 keys are dragged' },
+    drag: { medianFrameMs: median(steps), fps: 1000 / median(steps), worstFrameMs: Math.max(...steps), note: 'a pointer move of one frame dispatched a browser frame while all 10 000 keys are dragged' },
     graphZoom: { medianFrameMs: median(zoom), fps: 1000 / median(zoom), worstFrameMs: Math.max(...zoom), note: 'Ctrl+wheel a frame over 16 curves of 100 keys' },
   };
-  console.log(`the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing`);
-  console.log(`10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.fps.toFixed(0)} fps (median frame ${report.drag.medianFrameMs.toFixed(1)} ms, worst ${report.drag.worstFrameMs.toFixed(0)} ms); zooming the graph editor ${report.graphZoom.fps.toFixed(0)} fps (median frame ${report.graphZoom.medianFrameMs.toFixed(1)} ms)`);
+  console.log(`${route}: the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing`);
+  console.log(`${route}: 10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.fps.toFixed(0)} fps (median frame ${report.drag.medianFrameMs.toFixed(1)} ms, worst ${report.drag.worstFrameMs.toFixed(0)} ms); zooming the graph editor ${report.graphZoom.fps.toFixed(0)} fps (median frame ${report.graphZoom.medianFrameMs.toFixed(1)} ms)`);
+  return report;
+}
+
+// a measurement of a minute or more on this machine: there only with KEYS10K=1 (the timings are reported, not asserted)
+if (process.env.KEYS10K === '1') test('10 000 keys in the dope sheet: scrolling and dragging them all, frame times reported', async ({ page }) => {
+  test.setTimeout(300_000);
+  const reports = [await measureIn(page, '/#/timeline'), await measureIn(page, '/#/ffd')];
   mkdirSync('reports', { recursive: true });
-  writeFileSync('reports/keys10k.json', JSON.stringify(report, null, 2));
+  writeFileSync('reports/keys10k.json', JSON.stringify({ keys: 10000, reports }, null, 2));
 });
