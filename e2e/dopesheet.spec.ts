@@ -117,16 +117,21 @@ test.describe('graph editor', () => {
     await expect(page.getByTestId(id)).toHaveCount(1);
     await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeCloseTo(before!.y, 0);
     // Ctrl+wheel zooms the time about the pointer: the key under it stays, keys far from it leave the view; Home shows all again
-    const keys = page.locator('[data-testid^="graph-key-"]');
+    // the keys whose centre is inside the plot (the others are clipped away)
+    const inPlot = () => page.evaluate(() => {
+      const svg = document.querySelector('[data-testid=graph]')!, clip = svg.querySelector('clipPath rect') as SVGRectElement;
+      const left = svg.getBoundingClientRect().left + clip.x.baseVal.value, right = left + clip.width.baseVal.value;
+      return [...svg.querySelectorAll('[data-testid^="graph-key-"]')].filter((k) => { const x = k.getBoundingClientRect().x; return x >= left && x <= right; }).length;
+    });
     const under = await centerOf(page.getByTestId(id));
-    const shownBefore = await keys.count();
+    const shownBefore = await inPlot();
     await page.mouse.move(under.x, under.y);
     await page.keyboard.down('Control');
     await page.mouse.wheel(0, -300);
     await page.keyboard.up('Control');
     await expect.poll(async () => Math.abs((await centerOf(page.getByTestId(id))).x - under.x)).toBeLessThan(3);
-    // keys far in time left the view (they are not drawn there)
-    expect(await keys.count()).toBeLessThan(shownBefore);
+    // keys far in time left the view
+    expect(await inPlot()).toBeLessThan(shownBefore);
     // the plain wheel zooms the values about the pointer: the key under it stays at its height
     await page.mouse.wheel(0, 300);
     await expect.poll(async () => Math.abs((await centerOf(page.getByTestId(id))).y - under.y)).toBeLessThan(3);

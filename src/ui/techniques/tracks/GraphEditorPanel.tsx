@@ -1,4 +1,4 @@
-import { useEffect, useId, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { useCallback, useEffect, useId, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   HANDLE_TYPES, KEY_INTERPOLATIONS, moveGraphKey, setKeyHandle, setKeysHandleType, setKeysInterpolation, trackCurve,
   deleteKeys, type KeyRef, type Project, type TrackDoc,
@@ -7,13 +7,23 @@ import { useEditor, usePlayhead, useProject, useSession, useViewSetting } from '
 import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
+import { GraphKeys, type KeyPress } from './GraphKeys';
 import { plural } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
 
-/** Each curve's own value range, for Normalize (each drawn in [-1, 1]) and for framing. */
+/** Each curve's own value range, for Normalize (each drawn in [-1, 1]) and for framing; kept a track (a zoom keeps every track). */
+const rangeCache = new WeakMap<TrackDoc, { durationSec: number; range: [number, number] }>();
 function rangeOf(track: TrackDoc, durationSec: number): [number, number] {
+  const kept = rangeCache.get(track);
+  if (kept?.durationSec === durationSec) return kept.range;
+  const range = valueRange(track, durationSec);
+  rangeCache.set(track, { durationSec, range });
+  return range;
+}
+
+function valueRange(track: TrackDoc, durationSec: number): [number, number] {
   const curve = trackCurve(track);
   const times = Array.from({ length: 201 }, (_, i) => (durationSec * i) / 200);
   const values = curve.sampleInto(times, new Float64Array(201));
@@ -42,6 +52,18 @@ export function GraphEditorPanel() {
   const [span, setSpan] = useState<readonly [number, number] | null>(null);
   const clipId = `graph-plot-${useId().replace(/:/g, '')}`;
   const drag = useRef<{ kind: 'key' | 'in' | 'out'; ref: KeyRef; base: Project } | null>(null);
+  // the selection a curve: a curve's keys are made again only when its own selection changes
+  const pickedByTrack = useMemo(() => {
+    const byTrack = new Map<string, Set<string>>();
+    for (const r of picked) {
+      let ids = byTrack.get(r.trackId);
+      if (!ids) byTrack.set(r.trackId, (ids = new Set()));
+      ids.add(r.keyId);
+    }
+    return byTrack;
+  }, [picked]);
+  const pressNow = useRef<KeyPress>(() => {});
+  const pressKey = useCallback<KeyPress>((event, kind, ref) => pressNow.current(event, kind, ref), []);
   // the wheel: its own listener (React's is passive); the handler of the last render
   const wheelNow = useRef<(event: WheelEvent) => void>(() => {});
   useEffect(() => {
@@ -61,7 +83,7 @@ export function GraphEditorPanel() {
     return <EmptyGraph />;
   }
   const live = picked.filter((r) => project.tracks[r.trackId]?.keys.some((k) => k.id === r.keyId));
-  const isPicked = (trackId: string, keyId: string) => live.some((r) => r.trackId === trackId && r.keyId === keyId);
+  const isPicked = (trackId: string, keyId: string) => pickedByTrack.get(trackId)?.has(keyId) === true;
   const ranges = new Map(shown.map((t) => [t.id, rangeOf(t, project.durationSec)] as const));
   // the value axis: each curve in [-1, 1] when normalized, else all of them (or the framed range)
   const norm = (t: TrackDoc, v: number) => { const [lo, hi] = ranges.get(t.id)!; return normalize ? (2 * (v - lo)) / (hi - lo) - 1 : v; };
@@ -97,6 +119,7 @@ export function GraphEditorPanel() {
       store.updateGesture(() => setKeyHandle(d.base, track.id, key.id, d.kind as 'in' | 'out', [axis.timeAt(x) - key.timeSec, value - key.value]));
     }
   };
+  pressNow.current = press;
   const up = () => { if (drag.current) { store.endGesture(); drag.current = null; } };
   /** The wheel zooms the values about the pointer, Ctrl+wheel the time, Shift+wheel pans in time (Blender's graph editor, its Ctrl for time). */
   wheelNow.current = (event: WheelEvent) => {
@@ -150,7 +173,7 @@ export function GraphEditorPanel() {
   // a sample every 2 px across the time on show
   const samples = Math.max(2, Math.round(axis.widthPx / 2));
   const times = Array.from({ length: samples }, (_, i) => shownSpan[0] + ((shownSpan[1] - shownSpan[0]) * i) / (samples - 1));
-  const inView = (x: number) => x >= axis.leftPx - 4 && x <= axis.leftPx + axis.widthPx + 4;
+  const samplesOut = new Float64Array(samples);
   return (
     <section className="panel graph-panel" aria-label="Graph editor" onKeyDown={onKeys}>
       <header className="panel-header">
@@ -186,36 +209,46 @@ export function GraphEditorPanel() {
             <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
             {/* every curve first, then every key and handle over them, so no curve hides a key */}
             {shown.map((track, c) => {
-              const values = trackCurve(track).sampleInto(times, new Float64Array(times.length));
-              const d = times.map((t, i) => `${i ? 'L' : 'M'}${axis.xOf(t).toFixed(1)} ${yOf(norm(track, values[i]!)).toFixed(1)}`).join('');
+              const values = trackCurve(track).sampleInto(times, samplesOut);
+              // tenths of a pixel by rounding (toFixed a number costs several times more, 16 curves of 700 points a zoom step)
+              let d = '';
+              for (let i = 0; i < times.length; i++) d += `${i ? 'L' : 'M'}${Math.round(axis.xOf(times[i]!) * 10) / 10} ${Math.round(yOf(norm(track, values[i]!)) * 10) / 10}`;
               return <path key={track.id} className="graph-curve" clipPath={`url(#${clipId})`} d={d} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}><title>{fieldLabel(project, track.target)}</title></path>;
             })}
+            {/* each curve's keys in its own units, mapped to pixels by its group (GraphKeys) */}
             {shown.map((track) => {
+              // x = x0 + pxPerSec t; y = yOf(norm(v)), linear in v: y(0) + (y(1) - y(0)) v
+              const y0 = yOf(norm(track, 0)), y1 = yOf(norm(track, 1));
+              return (
+                <g key={track.id} clipPath={`url(#${clipId})`}>
+                  <g transform={`matrix(${axis.xOf(1) - axis.xOf(0)} 0 0 ${y1 - y0} ${axis.xOf(0)} ${y0})`}>
+                    <GraphKeys track={track} picked={pickedByTrack.get(track.id)} label={fieldLabel(project, track.target)} fps={project.fps} onPress={pressKey} />
+                  </g>
+                </g>
+              );
+            })}
+            {/* the selected Bezier keys' handles, over every key */}
+            {shown.map((track) => {
+              const ids = pickedByTrack.get(track.id);
+              if (!ids) return null;
               const curve = trackCurve(track);
               return (
                 <g key={track.id}>
                   {track.keys.map((k, i) => {
-                    const r = curve.keys[i]!, x = axis.xOf(k.timeSec), y = yOf(norm(track, k.value)), on = isPicked(track.id, k.id);
-                    if (!inView(x) && !on) return null;
+                    if (!ids.has(k.id) || k.interpolation !== 'bezier') return null;
+                    const r = curve.keys[i]!, x = axis.xOf(k.timeSec), y = yOf(norm(track, k.value));
                     const ref = { trackId: track.id, keyId: k.id };
-                    const handles = on && k.interpolation === 'bezier' ? (['in', 'out'] as const).map((side) => {
+                    return (['in', 'out'] as const).map((side) => {
                       const h = side === 'in' ? r.inHandle : r.outHandle;
                       if ((side === 'in' && i === 0) || (side === 'out' && i === track.keys.length - 1)) return null;
                       const hx = axis.xOf(k.timeSec + h[0]), hy = yOf(norm(track, k.value + h[1]));
                       return (
-                        <g key={side} className="graph-handle">
+                        <g key={`${k.id}-${side}`} className="graph-handle">
                           <line x1={x} y1={y} x2={hx} y2={hy} />
                           <circle cx={hx} cy={hy} r={4} data-testid={`graph-handle-${track.id}-${k.id}-${side}`} onPointerDown={(e) => press(e, side, ref)} />
                         </g>
                       );
-                    }) : null;
-                    return (
-                      <g key={k.id}>
-                        {handles}
-                        <rect className={`graph-key${on ? ' selected' : ''}`} x={x - 4} y={y - 4} width={8} height={8} data-testid={`graph-key-${track.id}-${k.id}`}
-                          onPointerDown={(e) => press(e, 'key', ref)}><title>{`${fieldLabel(project, track.target)}: ${formatNumber(k.value, 4)} at frame ${formatNumber(k.timeSec * project.fps, 1)} (${k.handleType}, ${k.interpolation})`}</title></rect>
-                      </g>
-                    );
+                    });
                   })}
                 </g>
               );
