@@ -19,6 +19,9 @@ export default defineConfig({
     // again for every file: 157 s -> 69 s here, of which imports 43 s -> 8 s. Every file passes
     // both ways (a test may lean on no state another left; npx vitest run --isolate checks it)
     isolate: false,
+    // a guard against a hang, not a measure: the big samples (the dense tube, the morph pictures)
+    // take 1-2 s alone and over 5 s with the machine's two cores shared by four jobs
+    testTimeout: 20_000,
     // the editor's stylesheets as text (src/ui/shell/styles.ts imports them ?inline)
     css: { include: [/src\/ui\/.+\.css/] },
   },

@@ -1,5 +1,5 @@
 import { nextId, type Id } from '../ids';
-import type { Project } from '../schema/index';
+import type { Project, TrackDoc } from '../schema/index';
 import { laneOf, type LaneId, type LaneKey } from './lanes';
 import { TRACK_KEY_MERGE_SEC } from './track';
 
@@ -47,6 +47,9 @@ const byTime = (a: { timeSec: number }, b: { timeSec: number }) => a.timeSec - b
  */
 function retime(project: Project, refs: readonly LaneKeyRef[], map: (timeSec: number) => number, fps: number): Project {
   let next = project;
+  // the tracks retimed, put in with one copy of the project's tracks (a copy a lane is quadratic in the lanes)
+  const tracks: Record<Id, TrackDoc> = {};
+  let trackCount = 0;
   for (const [laneId, ids] of byLane(project, refs)) {
     const lane = laneOf(project, laneId)!;
     const keys = lane.keys.map((k) => (ids.has(k.id) ? { ...k, timeSec: snap(map(k.timeSec), fps) } : k));
@@ -54,9 +57,13 @@ function retime(project: Project, refs: readonly LaneKeyRef[], map: (timeSec: nu
     if (keys.some((k, i) => i > 0 && k.timeSec < keys[i - 1]!.timeSec)) keys.sort(byTime);
     if (keys.some((k, i) => !Number.isFinite(k.timeSec) || (i > 0 && !(k.timeSec - keys[i - 1]!.timeSec > TRACK_KEY_MERGE_SEC)))) return project;
     if (keys.every((k, i) => k === lane.keys[i])) continue;
-    next = lane.withKeys(next, keys);
+    const track = project.tracks[laneId];
+    if (track && track.keys === lane.keys) {
+      tracks[laneId] = { ...track, keys: keys as TrackDoc['keys'] };
+      trackCount++;
+    } else next = lane.withKeys(next, keys);
   }
-  return next;
+  return trackCount === 0 ? next : { ...next, tracks: { ...next.tracks, ...tracks } };
 }
 
 /** The selected keys moved by `deltaSec` (snapped to frames, never before 0). */

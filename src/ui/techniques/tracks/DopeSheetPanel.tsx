@@ -43,15 +43,6 @@ export function DopeSheetPanel() {
   // the rows in words follow at a lower priority: a drag's steps draw the canvas first
   const listRows = useDeferredValue(rows);
   const lanes = useMemo(() => rows.filter((r): r is Extract<DopeRow, { kind: 'lane' }> => r.kind === 'lane'), [rows]);
-  // a group's summary made when first drawn or pressed: groups scrolled out of view cost nothing
-  const summaries = useMemo(() => {
-    const byGroup = new Map<string, Map<number, LaneKeyRef[]>>();
-    return (row: Extract<DopeRow, { kind: 'group' }>) => {
-      let summary = byGroup.get(row.id);
-      if (!summary) byGroup.set(row.id, (summary = summaryOf(row.lanes)));
-      return summary;
-    };
-  }, [rows]);
   // keys gone with an undo are no longer selected; a set a lane, so 10 000 keys look up in O(1),
   // kept while a lane's keys keep their ids (a drag moves keys in time, every step)
   const idSets = useRef(new Map<string, { keys: readonly { id: string }[]; ids: Set<string> }>());
@@ -67,8 +58,8 @@ export function DopeSheetPanel() {
     return out;
   }, [lanes]);
   const live = useMemo(() => {
-    const kept = picked.filter((r) => keyIds.get(r.laneId)?.has(r.keyId));
-    return kept.length === picked.length ? picked : kept;
+    const there = (r: LaneKeyRef) => keyIds.get(r.laneId)?.has(r.keyId) === true;
+    return picked.every(there) ? picked : picked.filter(there);
   }, [picked, keyIds]);
   const pickedByTrack = useMemo(() => {
     const byTrack = new Map<string, Set<string>>();
@@ -80,23 +71,22 @@ export function DopeSheetPanel() {
     return byTrack;
   }, [live]);
   const isPicked = (laneId: string, keyId: string) => pickedByTrack.get(laneId)?.has(keyId) === true;
-  // a summary is drawn selected where every key under it is: worked out once a selection, not once a frame
-  const summaryPicked = useMemo(() => {
-    const byGroup = new Map<string, Set<number>>();
+  // a group's summary made when first drawn or pressed (groups scrolled out of view cost nothing), once a selection
+  const summary = useMemo(() => {
+    const byGroup = new Map<string, Map<number, boolean>>();
+    const on = (laneId: string, keyId: string) => pickedByTrack.get(laneId)?.has(keyId) === true;
     return (row: Extract<DopeRow, { kind: 'group' }>) => {
-      let whole = byGroup.get(row.id);
-      if (whole) return whole;
-      byGroup.set(row.id, (whole = new Set<number>()));
-      for (const [timeSec, refs] of summaries(row)) if (refs.every((r) => pickedByTrack.get(r.laneId)?.has(r.keyId))) whole.add(timeSec);
-      return whole;
+      let made = byGroup.get(row.id);
+      if (!made) byGroup.set(row.id, (made = summaryOf(row.lanes, on)));
+      return made;
     };
-  }, [summaries, pickedByTrack]);
+  }, [rows, pickedByTrack]);
   const shownSpan = span && span[1] <= project.durationSec ? span : ([0, project.durationSec] as const);
   const axis = timeAxis(project.durationSec, project.fps, LABEL_PX + 8, Math.max(60, width - LABEL_PX - 8 - TIME_MARGIN.right), 'frames', shownSpan);
   const contentPx = RULER_PX + rows.length * ROW_PX + 4;
   const canvasPx = Math.max(0, Math.min(boxHeight, contentPx));
   const layoutNow = (): DopeLayout => ({ widthPx: width, heightPx: canvasPx, scrollTopPx: holder.current?.scrollTop ?? 0, axis });
-  const scene: DopeScene = { rows, summaries, summaryPicked, isPicked, playheadSec: playhead, box };
+  const scene: DopeScene = { rows, summary, isPicked, playheadSec: playhead, box };
   // what a scroll redraws with, without React: the scene of the last render
   const drawn = useRef<() => void>(() => {});
   drawn.current = () => {
@@ -125,7 +115,7 @@ export function DopeSheetPanel() {
     const [x, y] = localPx(event);
     const layout = layoutNow();
     const index = rowAt(layout, y, rows.length);
-    const pressed = index >= 0 && x >= LABEL_PX ? keysAt(layout, rows[index]!, x, summaries) : [];
+    const pressed = index >= 0 && x >= LABEL_PX ? keysAt(layout, rows[index]!, x, summary) : [];
     event.currentTarget.setPointerCapture(event.pointerId);
     // between keys the press is a box select
     if (pressed.length === 0) { setBox({ x0: x, y0: y, x1: x, y1: y }); return; }

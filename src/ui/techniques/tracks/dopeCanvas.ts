@@ -33,21 +33,23 @@ export function rowAt(layout: DopeLayout, yInPx: number, count: number): number 
   return index < count ? index : -1;
 }
 
-/** A group's summary: every time any of its lanes has a key, and those keys (one pass over the keys). */
-export function summaryOf(lanes: readonly Lane[]): Map<number, LaneKeyRef[]> {
-  const out = new Map<number, LaneKeyRef[]>();
+/**
+ * A group's summary: every time any of its lanes has a key, and whether every key there is
+ * selected (one pass over the keys, no object a key: a drag makes it again every step).
+ */
+export function summaryOf(lanes: readonly Lane[], isPicked: (laneId: string, keyId: string) => boolean): Map<number, boolean> {
+  const out = new Map<number, boolean>();
   for (const lane of lanes) {
     for (const k of lane.keys) {
-      let refs = out.get(k.timeSec);
-      if (!refs) out.set(k.timeSec, (refs = []));
-      refs.push({ laneId: lane.id, keyId: k.id });
+      const picked = isPicked(lane.id, k.id), before = out.get(k.timeSec);
+      out.set(k.timeSec, before === undefined ? picked : before && picked);
     }
   }
   return out;
 }
 
 /** The keys a press at x on row `row` takes: the nearest key of a track within HIT_PX, or a summary's keys there; empty between keys. */
-export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, LaneKeyRef[]>): LaneKeyRef[] {
+export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summary: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlyMap<number, boolean>): LaneKeyRef[] {
   let best: LaneKeyRef[] = [], bestPx = HIT_PX;
   if (row.kind === 'lane') {
     for (const k of row.lane.keys) {
@@ -56,10 +58,13 @@ export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summarie
     }
     return best;
   }
-  for (const [timeSec, refs] of summaries(row)) {
+  let bestSec: number | null = null;
+  for (const timeSec of summary(row).keys()) {
     const d = Math.abs(layout.axis.xOf(timeSec) - xInPx);
-    if (d <= bestPx) { bestPx = d; best = refs; }
+    if (d <= bestPx) { bestPx = d; bestSec = timeSec; }
   }
+  if (bestSec === null) return best;
+  for (const lane of row.lanes) for (const k of lane.keys) if (k.timeSec === bestSec) best.push({ laneId: lane.id, keyId: k.id });
   return best;
 }
 
@@ -81,11 +86,9 @@ export function dopeColours(element: Element): DopeColours {
 
 export interface DopeScene {
   readonly rows: readonly DopeRow[];
-  /** Each group's summary (summaryOf its tracks), made once a project. */
-  readonly summaries: (row: Extract<DopeRow, { kind: 'group' }>) => Map<number, LaneKeyRef[]>;
+  /** Each group's summary (summaryOf its lanes): its key times, true where every key there is selected. */
+  readonly summary: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlyMap<number, boolean>;
   readonly isPicked: (laneId: string, keyId: string) => boolean;
-  /** The times of a group's summary whose keys are all selected. */
-  readonly summaryPicked: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlySet<number>;
   readonly playheadSec: number;
   readonly box: { x0: number; y0: number; x1: number; y1: number } | null;
 }
@@ -168,10 +171,9 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
   for (let i = first; i < end; i++) {
     const row = rows[i]!, y = rowY(layout, i);
     if (row.kind === 'group') {
-      const whole = scene.summaryPicked(row);
-      for (const timeSec of scene.summaries(row).keys()) {
+      for (const [timeSec, whole] of scene.summary(row)) {
         const x = axis.xOf(timeSec);
-        if (x >= left - 6 && x <= right + 6) stamp(whole.has(timeSec) ? summaryPicked : summary, x, y);
+        if (x >= left - 6 && x <= right + 6) stamp(whole ? summaryPicked : summary, x, y);
       }
       continue;
     }
