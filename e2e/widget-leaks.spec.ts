@@ -3,8 +3,9 @@ import { expect, test, type Page } from '@playwright/test';
 /**
  * What an editor leaves behind when it goes: the page's event listeners, timers, animation
  * frames, WebGL contexts, resize observers and broadcast channels are counted by wrapping
- * the browser's own functions before the page loads; editors are mounted and destroyed 20
- * times (mount() and <inbetween-editor>, editors and players), each once it has drawn.
+ * the browser's own functions before the page loads; editors are mounted and destroyed 12
+ * times (mount() and <inbetween-editor>, editors and players, the deform and path workspaces),
+ * each once it has drawn.
  */
 function instrument(): void {
   type Listener = { target: EventTarget; type: string; listener: unknown; capture: boolean };
@@ -78,7 +79,10 @@ function instrument(): void {
 
 const leftBehind = (page: Page) => page.evaluate(() => (window as unknown as { leftBehind: () => Record<string, unknown> }).leftBehind());
 
-test('20 editors and players mounted and destroyed leave no listener, timer, frame or WebGL context behind', async ({ page }) => {
+/** mount() or the element (i mod 2), read-only (i mod 4 = 3), the deform workspace (i mod 6 = 0): the loop's pattern repeats every 12. */
+const MOUNTS = 12;
+
+test('12 editors and players mounted and destroyed leave no listener, timer, frame or WebGL context behind', async ({ page }) => {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
   await page.addInitScript(instrument);
@@ -86,7 +90,7 @@ test('20 editors and players mounted and destroyed leave no listener, timer, fra
   await page.waitForFunction(() => typeof (window as unknown as { inbetweenMount?: unknown }).inbetweenMount === 'function');
   await page.waitForTimeout(500);
   const before = await leftBehind(page);
-  const made = await page.evaluate(async () => {
+  const made = await page.evaluate(async (MOUNTS) => {
     type Mount = (element: HTMLElement, options?: object) => Promise<{ destroy(): void; play(): void }>;
     const mount = (window as unknown as { inbetweenMount: Mount }).inbetweenMount;
     const drawn = (root: ShadowRoot | null | undefined) => new Promise<void>((resolve) => {
@@ -101,7 +105,7 @@ test('20 editors and players mounted and destroyed leave no listener, timer, fra
     box.style.height = '700px';
     document.body.append(box);
     let count = 0;
-    for (let i = 0; i < 20; i++) {
+    for (let i = 0; i < MOUNTS; i++) {
       const readonly = i % 4 === 3;
       if (i % 2 === 0) {
         // mount(): a box of its own in the element, with its shadow root
@@ -126,13 +130,13 @@ test('20 editors and players mounted and destroyed leave no listener, timer, fra
     }
     box.remove();
     return count;
-  });
-  expect(made).toBe(20);
+  }, MOUNTS);
+  expect(made).toBe(MOUNTS);
   // a moment for what is still settling (the autosave's last write, React's scheduler)
   await page.waitForTimeout(1000);
   const after = await leftBehind(page);
-  console.log(`before: ${JSON.stringify(before)}\nafter 20 mounts: ${JSON.stringify(after)}`);
-  expect(after.webglContextsMade).toBeGreaterThanOrEqual(20);
+  console.log(`before: ${JSON.stringify(before)}\nafter ${MOUNTS} mounts: ${JSON.stringify(after)}`);
+  expect(after.webglContextsMade).toBeGreaterThanOrEqual(MOUNTS);
   expect({ ...after, webglContextsMade: 0 }).toEqual({ ...before, webglContextsMade: 0 });
   expect(after.webglContexts).toBe(0);
   // and nothing in the page: no element with a shadow root, no stylesheet adopted by the document
