@@ -38,9 +38,8 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
     const c = (await check(page))!;
     lines.push(`${mode}, t = ${c.t}: ${c.width} x ${c.height}, max ${c.maxDiff} levels, mean ${c.meanDiff.toFixed(4)}, ${(100 * c.overOne).toFixed(3)} % of pixels over 1 level (${(100 * c.overOneSmooth).toFixed(3)} % away from edges)`);
     console.log(lines.at(-1));
-    if (mode === 'features') expect(c.maxDiff).toBeLessThanOrEqual(1);
-    // the mesh: the same map, but the passes average by area where the GPU samples a point; that shows at edges only
-    else { expect(c.overOneSmooth).toBeLessThan(0.0005); expect(c.overOne).toBeLessThan(0.02); expect(c.meanDiff).toBeLessThan(0.3); }
+    // both shaders within one 8-bit level of the engine everywhere (the mesh's passes average by area on the GPU too)
+    expect(c.maxDiff).toBeLessThanOrEqual(1);
   }
   await shoot(page, '71-morph-mesh');
   // SwiftShader is a software renderer: auto draws the in-between on the CPU; the button forces the GPU
@@ -90,6 +89,7 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   await shoot(page, '74-morph-mesh-drag');
   const c = (await check(page))!;
   console.log(`mesh after the drags: GPU vs CPU max ${c.maxDiff}, mean ${c.meanDiff.toFixed(3)}, ${(100 * c.overOne).toFixed(2)} % over 1 level`);
+  expect(c.maxDiff).toBeLessThanOrEqual(1);
   await page.keyboard.press('Control+z');
   expect(Number(await border.getAttribute('cx'))).toBeCloseTo(bx, 3);
   await page.keyboard.press('Control+z');

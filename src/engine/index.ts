@@ -161,7 +161,7 @@ export { createImage, requireImage, requireOutImage, sampleBilinear, MAX_IMAGE_S
 export type { Image2D } from './image';
 export { featureSourcePoint, warpImageByFeatures, requireFeatureLines, requireFeatureOptions, packSourceLines, packTargetLines } from './morph/features';
 export type { FeatureLine, FeatureOptions } from './morph/features';
-export { warpImageByMesh, requireMeshGrid, requireGridSize, uniformMeshGrid } from './morph/mesh';
+export { warpImageByMesh, requireMeshGrid, requireGridSize, uniformMeshGrid, meshPassCrossings } from './morph/mesh';
 export { meshSourcePoints } from './morph/meshMap';
 export { morphImages, interpolateGrid, interpolateLines } from './morph/morph';
 export type { MorphSetup, MeshMorphSetup, FeatureMorphSetup, MorphOptions } from './morph/morph';

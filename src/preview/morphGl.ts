@@ -1,5 +1,6 @@
 import * as THREE from 'three';
-import { meshSourcePoints, packSourceLines, packTargetLines, type FeatureLine, type MorphSetup } from '../engine/index';
+import { meshPassCrossings, packSourceLines, packTargetLines, type FeatureLine, type MorphSetup } from '../engine/index';
+import { fillCrossings, floatTexture, passVertex, xPassFragment, yPassFragment } from './morphGlPasses';
 
 /**
  * The morph on the GPU (issue 13), as three.js shader materials: the same mappings as the
@@ -9,17 +10,17 @@ import { meshSourcePoints, packSourceLines, packTargetLines, type FeatureLine, t
  *   its pixel centre (as featureSourcePoint), samples A and B bilinearly with the border
  *   clamped (texelFetch and the engine's arithmetic, not the texture unit's fixed-point
  *   filter) and cross-dissolves them.
- *   Mesh: a textured triangle mesh over the in-between, a vertex every MESH_STEP pixels, whose
- *   texture coordinates on A and on B are where the engine's two passes take that point from
- *   (meshSourcePoints: the Catmull-Rom grid curves' crossings, the auxiliary grid, as
- *   warpImageByMesh does); the fragment samples both bilinearly and dissolves. Drawing the
- *   grid's own bicubic surface as the mesh instead (gridSurface: vertices on the in-between
- *   grid, texture coordinates on A's and B's) is the one-pass map the grid defines, which is
- *   not Smythe's two passes: on the demo it put edges up to a pixel or two off the engine's
- *   (81 levels at worst, 3.8 % of pixels over one level). What remains is sampling: the passes
- *   average the step function by area, the GPU samples it at a point, which differs at edges
- *   where the warp stretches or compresses.
- * Geometry is in image pixels (x right, y down); the object is flipped and scaled to world
+ *   Mesh: Smythe's two passes as the engine does them (warpImageByMesh), each output pixel the
+ *   box average of its scan line's input over the pixel's preimage. The CPU finds where the
+ *   Catmull-Rom grid curves cross every scan line (meshPassCrossings: a few numbers a line) into
+ *   float textures; pass 1 (x) draws A and B into float render targets, each fragment solving
+ *   the line's Catmull-Rom map for its two pixel boundaries (Newton in a bracket, as the engine)
+ *   and averaging the input row between them (the end pixels in part, the whole ones between
+ *   summed, the border pixels continued outside: the engine's step function); pass 2 (y), the
+ *   object's own shader, does the same down the intermediate images' columns and dissolves.
+ *   (Before, a textured triangle mesh sampled A and B at a point of the two passes' composed
+ *   map: up to 17 levels off the engine at sharp edges, where the passes average by area.)
+ * Geometry is in image pixels * Geometry is in image pixels (x right, y down); the object is flipped and scaled to world
  * units by its parent (the preview) or drawn 1:1 by an orthographic camera (readMorphPixels).
  */
 
@@ -27,8 +28,6 @@ import { meshSourcePoints, packSourceLines, packTargetLines, type FeatureLine, t
 export const MAX_GPU_LINES = 64;
 /** Steps a grid curve is drawn in, a cell (gridSurface). */
 export const SUB = 8;
-/** The textured mesh's vertex spacing, in pixels of the in-between. */
-export const MESH_STEP = 8;
 
 /** An 8-bit RGBA picture, rows from the top (ImageData's layout). */
 export interface Picture8 {
@@ -89,20 +88,6 @@ void main() {
   float inv = wsum > 0.0 ? 1.0 / wsum : 0.0;
   vec4 ca = sampleImage(imageA, sizeA, X + sumA * inv), cb = sampleImage(imageB, sizeB, X + sumB * inv);
   colour = (1.0 - dissolve) * ca + dissolve * cb;
-}`;
-
-const meshVertex = `
-in vec2 uvA, uvB;
-out vec2 atA, atB;
-void main() {
-  atA = uvA; atB = uvB;
-  gl_Position = projectionMatrix * modelViewMatrix * vec4(position.x, -position.y, 0.0, 1.0);
-}`;
-
-const meshFragment = `${fragmentHead}
-in vec2 atA, atB;
-void main() {
-  colour = (1.0 - dissolve) * sampleImage(imageA, sizeA, atA) + dissolve * sampleImage(imageB, sizeB, atB);
 }`;
 
 /** A picture as a texture read by texelFetch (no filtering, no flip, no colour conversion). */
@@ -175,22 +160,11 @@ export function gridSurface(grid: ArrayLike<number>, cols: number, rows: number,
   return out;
 }
 
-/** Triangles of a (W+1) x (H+1) vertex lattice, row by row, counter-clockwise seen with y up. */
-function latticeIndices(W: number, H: number): number[] {
-  const out: number[] = [];
-  for (let j = 0; j < H; j++) {
-    for (let i = 0; i < W; i++) {
-      const k = j * (W + 1) + i;
-      out.push(k, k + W + 1, k + 1, k + 1, k + W + 1, k + W + 2);
-    }
-  }
-  return out;
-}
-
 /**
  * The morph object: a THREE.Mesh in image pixels whose material is the feature or the mesh
  * shader, kept up to date by setImages and setSetup. The same object can be shown in the
- * preview and read back by readMorphPixels.
+ * preview and read back by readMorphPixels. The mesh's first pass is drawn by setSetup with
+ * `renderer` into float targets the object's shader reads.
  */
 export class MorphGpu {
   readonly object: THREE.Mesh;
@@ -198,23 +172,40 @@ export class MorphGpu {
     imageA: { value: null as THREE.Texture | null }, imageB: { value: null as THREE.Texture | null },
     sizeA: { value: new THREE.Vector2(1, 1) }, sizeB: { value: new THREE.Vector2(1, 1) },
     lines: { value: new Float32Array(20 * MAX_GPU_LINES) }, count: { value: 0 }, a: { value: 1 }, b: { value: 1 }, dissolve: { value: 0 },
+    middleA: { value: null as THREE.Texture | null }, middleB: { value: null as THREE.Texture | null },
+    cross: { value: null as THREE.Texture | null }, curves: { value: 2 },
+  };
+  private readonly xUniforms = {
+    image: { value: null as THREE.Texture | null }, size: { value: new THREE.Vector2(1, 1) }, side: { value: 0 },
+    cross: { value: null as THREE.Texture | null }, curves: { value: 2 },
   };
   private readonly featureMaterial: THREE.ShaderMaterial;
   private readonly meshMaterial: THREE.ShaderMaterial;
   private readonly quad = new THREE.BufferGeometry();
-  private meshGeometry = new THREE.BufferGeometry();
-  private meshKey = '';
-  private lattice = new Float64Array(0);
+  /** Pass 1: a quad over the whole target, its material, the scene and camera it is drawn with. */
+  private readonly xPass: THREE.Mesh;
+  private readonly xScene = new THREE.Scene();
+  private readonly xCamera = new THREE.OrthographicCamera(-1, 1, 1, -1, -1, 1);
+  private middles: THREE.WebGLRenderTarget[] = [];
+  private crossX: THREE.DataTexture | null = null;
+  private crossY: THREE.DataTexture | null = null;
   private textures: THREE.Texture[] = [];
   width = 1;
   height = 1;
 
-  constructor() {
+  constructor(private readonly renderer: THREE.WebGLRenderer) {
     const common = { uniforms: this.uniforms, glslVersion: THREE.GLSL3, side: THREE.DoubleSide, depthWrite: false };
     this.featureMaterial = new THREE.ShaderMaterial({ ...common, vertexShader: featureVertex, fragmentShader: featureFragment });
-    this.meshMaterial = new THREE.ShaderMaterial({ ...common, vertexShader: meshVertex, fragmentShader: meshFragment });
+    this.meshMaterial = new THREE.ShaderMaterial({ ...common, vertexShader: featureVertex, fragmentShader: yPassFragment });
     this.object = new THREE.Mesh(this.quad, this.featureMaterial);
     this.object.frustumCulled = false;
+    const full = new THREE.BufferGeometry();
+    full.setAttribute('position', new THREE.Float32BufferAttribute([-1, -1, 0, 3, -1, 0, -1, 3, 0], 3));
+    this.xPass = new THREE.Mesh(full, new THREE.ShaderMaterial({
+      uniforms: this.xUniforms, glslVersion: THREE.GLSL3, vertexShader: passVertex, fragmentShader: xPassFragment, depthTest: false, depthWrite: false,
+    }));
+    this.xPass.frustumCulled = false;
+    this.xScene.add(this.xPass);
   }
 
   /** The two pictures (A's size is the morph's; B is sampled in its own pixels, so it must be that size too). */
@@ -224,6 +215,10 @@ export class MorphGpu {
     this.textures = [ta, tb];
     this.uniforms.imageA.value = ta; this.uniforms.imageB.value = tb;
     this.uniforms.sizeA.value.set(a.width, a.height); this.uniforms.sizeB.value.set(b.width, b.height);
+    if (a.width !== this.width || a.height !== this.height) {
+      for (const m of this.middles) m.dispose();
+      this.middles = [];
+    }
     this.width = a.width; this.height = a.height;
     const W = a.width, H = a.height;
     this.quad.setAttribute('position', new THREE.Float32BufferAttribute([0, 0, 0, W, 0, 0, W, H, 0, 0, H, 0], 3));
@@ -232,8 +227,8 @@ export class MorphGpu {
 
   /**
    * The morph at warp parameter t with the cross-dissolve `dissolve` (the engine's morphImages
-   * with its own dissolve): uniforms for lines; for a mesh, the in-between grid's surface with
-   * A's and B's as texture coordinates.
+   * with its own dissolve): uniforms for lines; for a mesh, the crossing tables of the
+   * in-between grid with A's and B's, and pass 1 drawn.
    */
   setSetup(setup: MorphSetup, t: number, dissolve: number): void {
     this.uniforms.dissolve.value = dissolve;
@@ -254,29 +249,50 @@ export class MorphGpu {
     }
     const [cols, rows] = setup.grid, W = this.width, H = this.height;
     const mid = setup.gridA.map((x, k) => (x === setup.gridB[k] ? x : (1 - t) * x + t * setup.gridB[k]!));
-    const nx = Math.ceil(W / MESH_STEP), ny = Math.ceil(H / MESH_STEP), key = `${W}x${H}`;
-    if (key !== this.meshKey) {
-      this.meshGeometry.dispose();
-      this.meshGeometry = new THREE.BufferGeometry();
-      this.meshGeometry.setIndex(latticeIndices(nx, ny));
-      this.lattice = new Float64Array(2 * (nx + 1) * (ny + 1));
-      for (let j = 0; j <= ny; j++) for (let i = 0; i <= nx; i++) this.lattice.set([Math.min(W, i * MESH_STEP), Math.min(H, j * MESH_STEP)], 2 * (j * (nx + 1) + i));
-      const positions = new Float32Array((this.lattice.length / 2) * 3);
-      for (let v = 0; v < this.lattice.length / 2; v++) { positions[3 * v] = this.lattice[2 * v]!; positions[3 * v + 1] = this.lattice[2 * v + 1]!; }
-      this.meshGeometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
-      this.meshKey = key;
+    const ca = meshPassCrossings(setup.gridA, mid, [cols, rows], W, H), cb = meshPassCrossings(setup.gridB, mid, [cols, rows], W, H);
+    const sized = (texture: THREE.DataTexture | null, w: number, h: number) => {
+      if (texture && texture.image.width === w && texture.image.height === h) return texture;
+      texture?.dispose();
+      return floatTexture(w, h);
+    };
+    this.crossX = sized(this.crossX, cols + 1, H);
+    this.crossY = sized(this.crossY, rows + 1, W);
+    fillCrossings(this.crossX, ca.x, cb.x);
+    fillCrossings(this.crossY, ca.y, cb.y);
+    if (this.middles.length === 0) {
+      this.middles = [0, 1].map(() => new THREE.WebGLRenderTarget(W, H, {
+        type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, depthBuffer: false, generateMipmaps: false,
+      }));
     }
-    const uv = (grid: Float64Array) => Float32Array.from(meshSourcePoints(grid, mid, [cols, rows], W, H, this.lattice, new Float64Array(this.lattice.length)));
-    this.meshGeometry.setAttribute('uvA', new THREE.BufferAttribute(uv(setup.gridA), 2));
-    this.meshGeometry.setAttribute('uvB', new THREE.BufferAttribute(uv(setup.gridB), 2));
-    this.object.geometry = this.meshGeometry;
+    // pass 1 (x) of A and of B into the float targets
+    const r = this.renderer, before = r.getRenderTarget();
+    this.xUniforms.cross.value = this.crossX;
+    this.xUniforms.curves.value = cols + 1;
+    this.xUniforms.size.value.set(W, H);
+    for (const side of [0, 1]) {
+      this.xUniforms.image.value = side === 0 ? this.uniforms.imageA.value : this.uniforms.imageB.value;
+      this.xUniforms.side.value = side;
+      r.setRenderTarget(this.middles[side]!);
+      r.render(this.xScene, this.xCamera);
+    }
+    r.setRenderTarget(before);
+    // pass 2 (y) and the dissolve: the object's own shader
+    this.uniforms.middleA.value = this.middles[0]!.texture;
+    this.uniforms.middleB.value = this.middles[1]!.texture;
+    this.uniforms.cross.value = this.crossY;
+    this.uniforms.curves.value = rows + 1;
+    this.object.geometry = this.quad;
     this.object.material = this.meshMaterial;
   }
 
   dispose(): void {
     for (const t of this.textures) t.dispose();
+    for (const m of this.middles) m.dispose();
+    this.crossX?.dispose();
+    this.crossY?.dispose();
     this.quad.dispose();
-    this.meshGeometry.dispose();
+    this.xPass.geometry.dispose();
+    (this.xPass.material as THREE.Material).dispose();
     this.featureMaterial.dispose();
     this.meshMaterial.dispose();
   }

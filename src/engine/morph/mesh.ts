@@ -124,10 +124,37 @@ const unit = (v: number): number => (v > 0 ? (v < 1 ? v : 1) : 0);
 /** Scratch reused between calls (grown as needed): no allocation per scan line or pixel. */
 const scratch = {
   image: new Float32Array(0),
-  crossSrc: new Float64Array(0), crossDst: new Float64Array(0), lineCoef: new Float64Array(0), segment: new Int32Array(0),
+  cross: new Float64Array(0), lineCoef: new Float64Array(0), segment: new Int32Array(0),
 };
 function grow<T extends Float32Array | Float64Array | Int32Array>(a: T, n: number, make: (n: number) => T): T {
   return a.length >= n ? a : make(n);
+}
+
+/**
+ * Where each of the C grid curves (E segments each, 12 numbers a segment as passCurves lays
+ * them) crosses the line at `at` (a coordinate across the lines): out[o + 2c] is the position
+ * along the line in the input, out[o + 2c + 1] in the output. `segment` (C numbers) is where
+ * each curve's search starts and is left at the segment found (curves are monotone across the
+ * lines, so a caller walking the lines in order walks on); zeros start from the first segment.
+ */
+export function crossLine(curves: Float64Array, C: number, E: number, at: number, segment: Int32Array, out: Float64Array, o: number): void {
+  for (let c = 0; c < C; c++) {
+    let e = segment[c]!;
+    while (e < E - 1 && curves[12 * (c * E + e + 1)]! <= at) e++;
+    segment[c] = e;
+    const k = 12 * (c * E + e), u = solveCubic(curves, k, at);
+    out[o + 2 * c] = cubicAt(curves, k + 4, u);
+    out[o + 2 * c + 1] = cubicAt(curves, k + 8, u);
+  }
+}
+
+/** crossLine for every scan line L = 0..lines-1 at its centre L + 1/2: 2C numbers a line, from out[2 C L]. */
+function crossLines(curves: Float64Array, C: number, E: number, lines: number, out: Float64Array): Float64Array {
+  scratch.segment = grow(scratch.segment, C, (m) => new Int32Array(m));
+  const seg = scratch.segment;
+  seg.fill(0, 0, C);
+  for (let L = 0; L < lines; L++) crossLine(curves, C, E, L + 0.5, seg, out, 2 * C * L);
+  return out;
 }
 
 /**
@@ -140,27 +167,17 @@ function grow<T extends Float32Array | Float64Array | Int32Array>(a: T, n: numbe
 function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pixelStride: number, lineStride: number,
               curveCoef: Float64Array, C: number, E: number): void {
   const s = scratch;
-  s.crossSrc = grow(s.crossSrc, C, (m) => new Float64Array(m));
-  s.crossDst = grow(s.crossDst, C, (m) => new Float64Array(m));
+  s.cross = grow(s.cross, 2 * C * lines, (m) => new Float64Array(m));
   s.lineCoef = grow(s.lineCoef, 8 * C, (m) => new Float64Array(m));
-  s.segment = grow(s.segment, C, (m) => new Int32Array(m));
-  const { crossSrc: xs, crossDst: xd, lineCoef: lc, segment: seg } = s;
-  seg.fill(0, 0, C);
+  const { cross, lineCoef: lc } = s;
+  // where each grid curve crosses each line: input and output positions, interleaved
+  crossLines(curveCoef, C, E, lines, cross);
   for (let L = 0; L < lines; L++) {
-    const centre = L + 0.5, base = L * lineStride;
-    // where each grid curve crosses this line (curves are monotone across lines: walk on)
-    for (let c = 0; c < C; c++) {
-      let e = seg[c]!;
-      while (e < E - 1 && curveCoef[12 * (c * E + e + 1)]! <= centre) e++;
-      seg[c] = e;
-      const o = 12 * (c * E + e), u = solveCubic(curveCoef, o, centre);
-      xs[c] = cubicAt(curveCoef, o + 4, u);
-      xd[c] = cubicAt(curveCoef, o + 8, u);
-    }
+    const base = L * lineStride, xo = 2 * C * L;
     // the Catmull-Rom curves through the crossings, in the curve index: output x_d(k), input x_s(k)
     for (let k = 0; k < C - 1; k++) {
-      crCoefficients(xd, 0, 1, C - 1, k, lc, 8 * k);
-      crCoefficients(xs, 0, 1, C - 1, k, lc, 8 * k + 4);
+      crCoefficients(cross, xo + 1, 2, C - 1, k, lc, 8 * k);
+      crCoefficients(cross, xo, 2, C - 1, k, lc, 8 * k + 4);
     }
     // F at every output pixel boundary b = 0..n (Newton on the segment's cubic, kept in a
     // bracket), the integral of the input step function up to F(b), and output pixel
@@ -170,8 +187,8 @@ function pass(src: Float32Array, dst: Float32Array, lines: number, n: number, pi
     const last = base + (n - 1) * pixelStride;
     let q = 0, i0 = 0, i1 = 0, i2 = 0, i3 = 0;
     for (let b = 0; b <= n; b++) {
-      if (k < C - 2 && xd[k + 1]! <= b) {
-        do k++; while (k < C - 2 && xd[k + 1]! <= b);
+      if (k < C - 2 && cross[xo + 2 * k + 3]! <= b) {
+        do k++; while (k < C - 2 && cross[xo + 2 * k + 3]! <= b);
         o = 8 * k; s = 0;
         d0 = lc[o]!; d1 = lc[o + 1]!; d2 = lc[o + 2]!; d3 = lc[o + 3]!;
         e0 = lc[o + 4]!; e1 = lc[o + 5]!; e2 = lc[o + 6]!; e3 = lc[o + 7]!;
@@ -287,4 +304,24 @@ export function warpMeshRaw(image: Image2D, from: Float64Array, to: Float64Array
   pass(image.data, mid, H, W, 4, 4 * W, v, nx, rows);
   pass(mid, out.data, W, H, 4 * W, 4, h, rows + 1, cols);
   return out;
+}
+
+/**
+ * The two passes' scan-line maps as tables (what a renderer needs to do the passes itself, as
+ * morphGl.ts does on the GPU): x, for each pixel row L = 0..height-1, where the cols + 1
+ * vertical curves cross its centre line, 2 numbers a curve (input x, output x), 2 (cols + 1)
+ * a row; y, for each pixel column of the intermediate image, where the rows + 1 horizontal
+ * curves cross it (input y, output y). On each line the map from output to input is the
+ * uniform Catmull-Rom curve through these pairs in the curve index, ends reflected, as
+ * warpImageByMesh resamples it. Grids as requireMeshGrid checks them.
+ */
+export function meshPassCrossings(from: Float64Array, to: Float64Array, grid: [cols: number, rows: number], width: number, height: number): { x: Float64Array; y: Float64Array } {
+  const [cols, rows] = requireGridSize(grid);
+  requireMeshGrid(from, grid, width, height, 'from');
+  requireMeshGrid(to, grid, width, height, 'to');
+  const { v, h } = passCurves(from, to, cols, rows);
+  return {
+    x: crossLines(v, cols + 1, rows, height, new Float64Array(2 * (cols + 1) * height)),
+    y: crossLines(h, rows + 1, cols, width, new Float64Array(2 * (rows + 1) * width)),
+  };
 }

@@ -10,29 +10,24 @@
  */
 import { InvalidInputError } from '../errors';
 import { requireFlatPoints } from '../mesh';
-import { crCoefficients, cubicAt, passCurves, requireGridSize, requireMeshGrid, solveCubic } from './mesh';
+import { crCoefficients, crossLine, cubicAt, passCurves, requireGridSize, requireMeshGrid, solveCubic } from './mesh';
 
-/** Scratch for one line's crossings and its curves (grown as needed). */
-let xs = new Float64Array(0), xd = new Float64Array(0), lc = new Float64Array(0);
+/** Scratch for one line's crossings (input and output, interleaved), its curves, the segment search (grown as needed). */
+let cross = new Float64Array(0), lc = new Float64Array(8), seg = new Int32Array(0);
 
 /**
  * One line of one pass at `at` (a coordinate across the lines): where each of the C curves
- * (E segments each, 12 numbers a segment as passCurves lays them) crosses it, in the input
- * (xs) and the output (xd), then the input position of output position `value` along it.
+ * (E segments each, as passCurves lays them) crosses it (crossLine), then the input position
+ * of output position `value` along it.
  */
 function lineMap(curves: Float64Array, C: number, E: number, at: number, value: number): number {
-  for (let c = 0; c < C; c++) {
-    let e = 0;
-    while (e < E - 1 && curves[12 * (c * E + e + 1)]! <= at) e++;
-    const o = 12 * (c * E + e), u = solveCubic(curves, o, at);
-    xs[c] = cubicAt(curves, o + 4, u);
-    xd[c] = cubicAt(curves, o + 8, u);
-  }
+  seg.fill(0, 0, C);
+  crossLine(curves, C, E, at, seg, cross, 0);
   // the segment whose output span holds value (the last one whose start is at or before it, as pass() walks)
   let k = 0;
-  while (k < C - 2 && xd[k + 1]! <= value) k++;
-  crCoefficients(xd, 0, 1, C - 1, k, lc, 0);
-  crCoefficients(xs, 0, 1, C - 1, k, lc, 4);
+  while (k < C - 2 && cross[2 * k + 3]! <= value) k++;
+  crCoefficients(cross, 1, 2, C - 1, k, lc, 0);
+  crCoefficients(cross, 0, 2, C - 1, k, lc, 4);
   return cubicAt(lc, 4, solveCubic(lc, 0, value));
 }
 
@@ -49,7 +44,7 @@ export function meshSourcePoints(from: Float64Array, to: Float64Array, grid: [co
   requireFlatPoints(points, 2, 'points');
   if (!(out instanceof Float64Array) || out.length !== points.length) throw new InvalidInputError('out', `must be a Float64Array of ${points.length} numbers`);
   const C = Math.max(cols, rows) + 1;
-  if (xs.length < C) { xs = new Float64Array(C); xd = new Float64Array(C); lc = new Float64Array(8); }
+  if (seg.length < C) { cross = new Float64Array(2 * C); seg = new Int32Array(C); }
   const { v, h } = passCurves(from, to, cols, rows);
   for (let k = 0; k < points.length; k += 2) {
     const x = points[k]!, y = points[k + 1]!;

@@ -106,7 +106,7 @@ export function comparePictures(gpu: ArrayLike<number>, cpu: ArrayLike<number>, 
  * names new ones; until then the last in-between stays.
  */
 export function morphLayer({ scene }: LayerContext): PreviewLayer {
-  const gpu = new MorphGpu(), cpuView = new MorphGpu();
+  const gpu = new MorphGpu(scene.renderer), cpuView = new MorphGpu(scene.renderer);
   const holder = new THREE.Group();
   scene.scene.add(holder);
   let project: Project | null = null, morph: MorphDoc | null = null, path: 'gpu' | 'cpu' = 'gpu', timeSec = 0;
@@ -168,7 +168,7 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
   hooks.inbetweenMorphGpuTiming = (side, count) => {
     const frame = frameNow();
     if (!frame || !loaded || loaded.key !== keyOf(frame.morph)) return null;
-    const big = new MorphGpu(), scaleUp = (p: Picture8) => {
+    const big = new MorphGpu(scene.renderer), scaleUp = (p: Picture8) => {
       const c = document.createElement('canvas'), d = document.createElement('canvas');
       c.width = p.width; c.height = p.height; d.width = d.height = side;
       c.getContext('2d')!.putImageData(new ImageData(new Uint8ClampedArray(p.data), p.width, p.height), 0, 0);
