@@ -94,8 +94,43 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   expect(Number(await border.getAttribute('cx'))).toBeCloseTo(bx, 3);
   await page.keyboard.press('Control+z');
   expect(Number(await point.getAttribute('cx'))).toBeCloseTo(cx, 3);
+  // a grid sequence: the grid keyed at frame 0, a point dragged at the last frame (which keys the grid there); half way
+  // the point is between, the in-between drawn from that grid (the GPU still within a level); undo takes the keys back
+  const times = page.getByTestId('morph-key-grid-times');
+  await page.getByTestId('morph-key-grid').click();
+  await expect(times).toHaveText('grid keyed at frame 0');
+  await setFrame(page, 72);
+  await page.mouse.move(box.x + cx, box.y + cy);
+  await page.mouse.down();
+  await page.mouse.move(box.x + cx + 40, box.y + cy, { steps: 4 });
+  await page.mouse.up();
+  await expect(times).toHaveText('grid keyed at frames 0, 72');
+  await expect(page.getByTestId('morph-key-grid')).toHaveAttribute('data-state', 'key');
+  await setFrame(page, 36);
+  await expect(page.getByTestId('morph-key-grid')).toHaveAttribute('data-state', 'animated');
+  const half = Number(await point.getAttribute('cx'));
+  expect(half).toBeGreaterThan(cx + 5);
+  expect(half).toBeLessThan(cx + 35);
+  await shoot(page, '76-morph-grid-sequence');
+  // the preview takes the frame at its next draw: its t then is the panel's (t is keyed too)
+  const tNow = Number(await page.getByTestId('morph-t').inputValue());
+  await expect.poll(() => check(page).then((c) => c?.t.toFixed(3))).toBe(tNow.toFixed(3));
+  const sequenced = (await check(page))!;
+  console.log(`grid sequence, frame 36: GPU vs CPU max ${sequenced.maxDiff} levels, point at ${((half - cx) / 40).toFixed(3)} of the way`);
+  expect(sequenced.maxDiff).toBeLessThanOrEqual(1);
+  await page.keyboard.press('Control+z');
+  await expect(times).toHaveText('grid keyed at frame 0');
+  await page.keyboard.press('Control+z');
+  await expect(times).toHaveText('key grid');
   expect(errors).toEqual([]);
 });
+
+async function setFrame(page: Page, frame: number): Promise<void> {
+  await page.getByTestId('frame').fill(String(frame));
+  await page.getByTestId('frame').press('Enter');
+  await expect(page.getByTestId('frame')).toHaveValue(String(frame));
+  await expect(page.getByTestId('time-readout')).toHaveText(`${Number((frame / 24).toFixed(2))} s`);
+}
 
 /** The box of picture `side`'s svg overlay, in page pixels. */
 const boxOf = async (page: Page, side: 'a' | 'b') => (await page.getByTestId(`morph-svg-${side}`).boundingBox())!;

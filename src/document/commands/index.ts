@@ -15,4 +15,5 @@ export * from './surface';
 export * from './shape';
 export * from './lanes';
 export * from './morph';
+export * from './morphKeys';
 export * from './solid';

@@ -101,8 +101,10 @@ export function setMorphMode(project: Project, id: Id, mode: MorphDoc['mode']): 
   return edit(project, id, (m) => (m.mode === mode ? m : { ...m, mode }));
 }
 
-/** A new grid size: both grids start again evenly spaced (the points dragged so far go; undo brings them back). */
+/** A new grid size: both grids start again evenly spaced (the points dragged so far go, and their keys; undo brings them back). */
 export function setMorphGridSize(project: Project, id: Id, cols: number, rows: number): MorphResult {
+  const m = project.morphs[id];
+  if (m && (m.cols !== cols || m.rows !== rows)) project = dropMorphTracks(project, id, (f) => /^grid[AB]\./.test(f));
   return edit(project, id, (m) => {
     if (!Number.isInteger(cols) || !Number.isInteger(rows) || cols < 1 || rows < 1) return { ...m, cols, rows };
     if (m.cols === cols && m.rows === rows) return m;
@@ -112,21 +114,37 @@ export function setMorphGridSize(project: Project, id: Id, cols: number, rows: n
 }
 
 /**
- * Grid point (i, j) of picture `side` moved towards (x, y): a border point slides along its
- * border (a corner stays), and every point stays GRID_GAP inside its neighbours along its row
- * and its column, so the grid stays one the warp takes. Returns the project (unchanged when
- * there is no such point).
+ * Where grid point (i, j) of picture `side` goes when moved towards (x, y): a border point
+ * slides along its border (a corner stays), and every point stays GRID_GAP inside its
+ * neighbours along its row and its column, so the grid stays one the warp takes. Null when
+ * there is no such point or it stays where it is.
  */
-export function moveMorphGridPoint(project: Project, id: Id, side: MorphSide, i: number, j: number, x: number, y: number): Project {
-  const m = project.morphs[id];
-  if (!m || i < 0 || j < 0 || i > m.cols || j > m.rows || !Number.isFinite(x) || !Number.isFinite(y)) return project;
-  const grid = (side === 'a' ? m.gridA : m.gridB).slice(), nx = m.cols + 1, k = 2 * (j * nx + i);
+export function clampMorphGridPoint(m: MorphDoc, side: MorphSide, i: number, j: number, x: number, y: number): [number, number] | null {
+  if (i < 0 || j < 0 || i > m.cols || j > m.rows || !Number.isFinite(x) || !Number.isFinite(y)) return null;
+  const grid = side === 'a' ? m.gridA : m.gridB, nx = m.cols + 1, k = 2 * (j * nx + i);
   const xOf = (ii: number) => grid[2 * (j * nx + ii)]!, yOf = (jj: number) => grid[2 * (jj * nx + i) + 1]!;
   const nx0 = i === 0 ? 0 : i === m.cols ? m.width : Math.min(xOf(i + 1) - GRID_GAP, Math.max(xOf(i - 1) + GRID_GAP, x));
   const ny0 = j === 0 ? 0 : j === m.rows ? m.height : Math.min(yOf(j + 1) - GRID_GAP, Math.max(yOf(j - 1) + GRID_GAP, y));
-  if (grid[k] === nx0 && grid[k + 1] === ny0) return project;
-  grid[k] = nx0; grid[k + 1] = ny0;
+  return grid[k] === nx0 && grid[k + 1] === ny0 ? null : [nx0, ny0];
+}
+
+/** Grid point (i, j) of picture `side` moved towards (x, y) as clampMorphGridPoint has it; the project (unchanged when there is no such point). */
+export function moveMorphGridPoint(project: Project, id: Id, side: MorphSide, i: number, j: number, x: number, y: number): Project {
+  const m = project.morphs[id];
+  const moved = m ? clampMorphGridPoint(m, side, i, j, x, y) : null;
+  if (!m || !moved) return project;
+  const grid = (side === 'a' ? m.gridA : m.gridB).slice(), k = 2 * (j * (m.cols + 1) + i);
+  grid[k] = moved[0]; grid[k + 1] = moved[1];
   return orKeep(project, edit(project, id, (mm) => (side === 'a' ? { ...mm, gridA: grid } : { ...mm, gridB: grid })));
+}
+
+/** The project without the morph's tracks whose field `keep` refuses (its grid's when the grid starts again, a line pair's when it goes). */
+export function dropMorphTracks(project: Project, id: Id, gone: (field: string) => boolean): Project {
+  const ids = Object.values(project.tracks).filter((t) => t.target.collection === 'morphs' && t.target.recordId === id && gone(t.target.field)).map((t) => t.id);
+  if (ids.length === 0) return project;
+  const tracks = { ...project.tracks };
+  for (const t of ids) delete tracks[t];
+  return { ...project, tracks };
 }
 
 type Segment = MorphDoc['lines'][number]['a'];
@@ -151,9 +169,11 @@ export function moveMorphLineEnd(project: Project, id: Id, lineId: Id, side: Mor
   return orKeep(project, edit(project, id, (mm) => ({ ...mm, lines: mm.lines.map((l) => (l.id === lineId ? { ...l, [side]: segment } : l)) })));
 }
 
-/** Removes a line pair (both its lines). */
+/** Removes a line pair (both its lines, and the keys of their ends). */
 export function removeMorphLinePair(project: Project, id: Id, lineId: Id): Project {
-  return orKeep(project, edit(project, id, (m) => (m.lines.some((l) => l.id === lineId) ? { ...m, lines: m.lines.filter((l) => l.id !== lineId) } : m)));
+  if (!project.morphs[id]?.lines.some((l) => l.id === lineId)) return project;
+  const without = dropMorphTracks(project, id, (f) => f.startsWith(`lines.${lineId}.`));
+  return orKeep(project, edit(without, id, (m) => ({ ...m, lines: m.lines.filter((l) => l.id !== lineId) })));
 }
 
 /** Beier and Neely's a, b, p, the cross-dissolve's ease, the name; refused in words when out of range. */

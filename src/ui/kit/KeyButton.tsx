@@ -61,11 +61,18 @@ export function KeyButton({ target, value, label, testId }: { target: TrackTarge
   return (
     <button ref={button} type="button" className={`key-button ${state}`} title={title} aria-label={title} data-testid={testId} data-state={state}
       onClick={(event) => onClick(event.shiftKey)}>
-      <svg width="12" height="12" viewBox="0 0 12 12" aria-hidden="true">
-        <path d="M6 1 L11 6 L6 11 L1 6 Z" className="key-outline" />
-        {state === 'animated' && <path d="M6 1 L6 11 L1 6 Z" className="key-fill" />}
-        {state === 'key' && <path d="M6 1 L11 6 L6 11 L1 6 Z" className="key-fill" />}
-      </svg>
+      <KeyDiamond state={state} />
     </button>
+  );
+}
+
+/** The key's diamond: hollow (static), half (animated, no key here), filled (a key here). */
+export function KeyDiamond({ state }: { state: 'static' | 'animated' | 'key' }) {
+  return (
+    <svg width="12" height="12" viewBox="0 0 12 12" aria-hidden="true">
+      <path d="M6 1 L11 6 L6 11 L1 6 Z" className="key-outline" />
+      {state === 'animated' && <path d="M6 1 L6 11 L1 6 Z" className="key-fill" />}
+      {state === 'key' && <path d="M6 1 L11 6 L6 11 L1 6 Z" className="key-fill" />}
+    </svg>
   );
 }

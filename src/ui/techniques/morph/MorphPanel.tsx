@@ -1,14 +1,16 @@
 import { useEffect, useRef, useState } from 'react';
 import {
-  DISSOLVE_EASES, firstMorph, MAX_MORPH_GRID, morphFrameAt, orKeep, setAnimatedField, setMorphGridSize, setMorphImage, setMorphMode,
-  setMorphOptions, type MorphDoc, type MorphImageSource, type MorphResult, type MorphSide, type Project,
+  DISSOLVE_EASES, firstMorph, MAX_MORPH_GRID, morphFeatureTracks, morphFrameAt, orKeep, setAnimatedField, setMorphGridSize, setMorphImage,
+  setMorphMode, setMorphOptions, type MorphDoc, type MorphImageSource, type MorphResult, type MorphSide, type Project,
 } from '../../../document/index';
+import { InvalidInputError, requireMeshGrid } from '../../../engine/index';
 import { decodePicture } from '../../../preview/morphPictures';
 import { useEditor, usePlayhead, useProject } from '../../kit/editorContext';
 import { KeyButton } from '../../kit/KeyButton';
 import { NumberField } from '../../kit/NumberField';
 import { useElementSize } from '../../kit/useElementSize';
 import { MorphExport } from './MorphExport';
+import { MorphFeatureKeys } from './MorphKeys';
 import { PictureView, type PendingLine } from './PictureView';
 
 /** The working size of a new picture A: its proportions, the longer side this many pixels. */
@@ -58,6 +60,12 @@ export function MorphPanel() {
     store.apply(label, () => result.project);
   };
   const frame = morphFrameAt(project, morph, playhead);
+  const resize = (cols: number, rows: number) => {
+    const keyed = morphFeatureTracks(store.project, morph.id, 'grid').length;
+    const refusal = apply('Change the grid size', (p) => setMorphGridSize(p, morph.id, cols, rows));
+    if (!refusal && keyed > 0 && (cols !== morph.cols || rows !== morph.rows)) notify({ kind: 'info', text: `The grid starts again evenly spaced, so its keys (${keyed} tracks) were let go. Undo (Ctrl+Z) brings them back.` });
+    return refusal;
+  };
   const tTarget = { collection: 'morphs' as const, recordId: morph.id, field: 't' };
   const setT = (v: number) => {
     if (!(v >= 0 && v <= 1)) return 't must lie in [0, 1]';
@@ -106,8 +114,9 @@ export function MorphPanel() {
 
   // two pictures side by side, as large as the panel lets them be
   const viewWidth = Math.max(120, Math.floor(Math.min((width - 30) / 2, ((height - 24) * morph.width) / morph.height)));
+  const now = frame.morph;
   const status = morph.mode === 'mesh'
-    ? `Mesh ${morph.cols} x ${morph.rows}: drag a grid point on A or on B (border points slide along the border).`
+    ? crossedAt(now) ?? `Mesh ${morph.cols} x ${morph.rows}: drag a grid point on A or on B (border points slide along the border).`
     : pending ? `Now draw its partner on ${pending.side === 'a' ? 'B' : 'A'} (Escape: forget it).`
       : `${morph.lines.length} line pairs: drag a line on A, then its partner on B; click one to select it, drag its ends; Delete.`;
   return (
@@ -125,9 +134,10 @@ export function MorphPanel() {
         {morph.mode === 'mesh' ? (
           <>
             <NumberField label="cols" value={morph.cols} step={1} min={1} max={MAX_MORPH_GRID} digits={0} testId="morph-cols"
-              onChange={(v) => apply('Change the grid size', (p) => setMorphGridSize(p, morph.id, Math.round(v), morph.rows))} />
+              onChange={(v) => resize(Math.round(v), morph.rows)} />
             <NumberField label="rows" value={morph.rows} step={1} min={1} max={MAX_MORPH_GRID} digits={0} testId="morph-rows"
-              onChange={(v) => apply('Change the grid size', (p) => setMorphGridSize(p, morph.id, morph.cols, Math.round(v)))} />
+              onChange={(v) => resize(morph.cols, Math.round(v))} />
+            <MorphFeatureKeys morph={morph} features="grid" />
           </>
         ) : (
           <>
@@ -135,6 +145,7 @@ export function MorphPanel() {
             {option('b', 'b (falloff)', 0, 4, 0.05)}
             {option('p', 'p (length)', 0, 2, 0.05)}
             <label><input type="checkbox" data-testid="morph-field" checked={showField} onChange={(e) => setShowField(e.target.checked)} /> field</label>
+            <MorphFeatureKeys morph={morph} features="lines" />
           </>
         )}
       </header>
@@ -163,10 +174,21 @@ export function MorphPanel() {
       <p className="status-line muted" data-testid="morph-status">{status}</p>
       <div className="morph-views" ref={holder}>
         {width > 0 && (['a', 'b'] as const).map((side) => (
-          <PictureView key={side} morph={morph} side={side} width={viewWidth} pending={pending} setPending={setPending} showField={showField} onFile={(f, s) => void open(f, s)} />
+          <PictureView key={side} morph={now} side={side} width={viewWidth} pending={pending} setPending={setPending} showField={showField} onFile={(f, s) => void open(f, s)} />
         ))}
       </div>
       <MorphExport morph={morph} />
     </section>
   );
+}
+
+/** Where the keyed grids cross a point over its neighbour at this time (the curve between keys overshoots): said in words, or null. */
+function crossedAt(now: MorphDoc): string | null {
+  try {
+    for (const name of ['gridA', 'gridB'] as const) requireMeshGrid(Float64Array.from(now[name]), [now.cols, now.rows], now.width, now.height, name);
+    return null;
+  } catch (error) {
+    if (!(error instanceof InvalidInputError)) throw error;
+    return `Between its keys the grid crosses itself here (${error.message}): the in-between cannot be drawn at this frame. Drag its points at a keyed frame, or take a key away.`;
+  }
 }

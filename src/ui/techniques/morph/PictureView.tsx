@@ -1,10 +1,10 @@
 import { useEffect, useRef, useState, type DragEvent, type PointerEvent } from 'react';
 import {
-  addMorphLinePair, moveMorphGridPoint, moveMorphLineEnd, type MorphDoc, type MorphSide,
+  addMorphLinePair, moveMorphGridPointAt, moveMorphLineEndAt, type MorphDoc, type MorphSide,
 } from '../../../document/index';
 import { gridSurface, SUB } from '../../../preview/morphGl';
 import { pictureUrl } from '../../../preview/morphPictures';
-import { useEditor, useSession } from '../../kit/editorContext';
+import { useEditor, usePlayhead, useSession } from '../../kit/editorContext';
 import { useGestureDrag } from '../../kit/useGestureDrag';
 import { drawInfluence, lineHue } from './influence';
 
@@ -16,6 +16,7 @@ type Segment = MorphDoc['lines'][number]['a'];
 export interface PendingLine { side: MorphSide; segment: Segment }
 
 interface Props {
+  /** The morph as it is at the playhead (its keyed grids and lines applied). */
   morph: MorphDoc;
   side: MorphSide;
   /** The view's width in CSS pixels (the picture keeps its proportions). */
@@ -40,12 +41,14 @@ function gridPaths(morph: MorphDoc, grid: readonly number[], scale: number): str
  * One of the two pictures with what the morph has on it: the mesh's grid (Catmull-Rom curves
  * through its points, each point dragged; the border ones along their border) or the feature
  * lines (a drag on the picture draws a line, then its partner on the other picture; a line
- * is selected by a click, its ends dragged). A picture file dropped on it opens as that picture.
+ * is selected by a click, its ends dragged). Where the grids or lines are keyed over time, a
+ * drag keys them at the playhead. A picture file dropped on it opens as that picture.
  */
 export function PictureView({ morph, side, width, pending, setPending, showField, onFile }: Props) {
   const { store, session, notify } = useEditor();
   const selection = useSession().selection;
   const drag = useGestureDrag(store);
+  const playhead = usePlayhead();
   const [live, setLive] = useState<Segment | null>(null);
   const [dropping, setDropping] = useState(false);
   const field = useRef<HTMLCanvasElement>(null);
@@ -70,7 +73,7 @@ export function PictureView({ morph, side, width, pending, setPending, showField
     session.select({ family: MORPH_FAMILY, recordId: morph.id, part: `grid-${side}`, keyId: null, items: [j * (morph.cols + 1) + i] });
     drag.start(e, `Move a grid point on ${label}`, (ev) => {
       const [x, y] = toPicture(ev);
-      store.updateGesture((p) => moveMorphGridPoint(p, morph.id, side, i, j, x, y));
+      store.updateGesture((p) => moveMorphGridPointAt(p, morph.id, side, i, j, x, y, playhead));
     });
   };
 
@@ -80,7 +83,7 @@ export function PictureView({ morph, side, width, pending, setPending, showField
     session.select({ family: MORPH_FAMILY, recordId: morph.id, part: 'line', keyId: lineId });
     drag.start(e, `Move a line end on ${label}`, (ev) => {
       const point = toPicture(ev);
-      store.updateGesture((p) => moveMorphLineEnd(p, morph.id, lineId, side, end, point));
+      store.updateGesture((p) => moveMorphLineEndAt(p, morph.id, lineId, side, end, point, playhead));
     });
   };
 

@@ -1,6 +1,7 @@
 import { removeMorphLinePair } from '../../../document/index';
 import { morphLayer } from '../../../preview/layers/morph';
 import type { TechniqueFamily } from '../../kit/family';
+import { morphFieldLabel } from './MorphKeys';
 import { MorphPanel } from './MorphPanel';
 import { MorphPathTool } from './MorphPathTool';
 import { MORPH_FAMILY } from './PictureView';
@@ -21,5 +22,5 @@ export const morphFamily: TechniqueFamily = {
     session.select(null);
     return true;
   },
-  fieldLabel: (project, target) => (target.collection === 'morphs' && project.morphs[target.recordId] ? `${project.morphs[target.recordId]!.name} ${target.field}` : undefined),
+  fieldLabel: (project, target) => (target.collection === 'morphs' && project.morphs[target.recordId] ? morphFieldLabel(project.morphs[target.recordId]!, target.field) : undefined),
 };
