@@ -12,6 +12,11 @@ import { type Decoded, installDecoder, shoot, waitForSave } from './helpers';
 
 type Comparison = { mode: string; width: number; height: number; t: number; maxDiff: number; meanDiff: number; overOne: number; overOneSmooth: number };
 const check = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenMorphCheck: () => Comparison | null }).inbetweenMorphCheck());
+/** What the preview draws now ("mode t", or null before the pictures are in): cheap to poll, where check draws and compares. */
+const shown = (page: Page) => page.evaluate(() => {
+  const now = (globalThis as unknown as { inbetweenMorphShown?: () => { mode: string; t: number } | null }).inbetweenMorphShown?.();
+  return now ? `${now.mode} ${now.t}` : null;
+});
 
 async function openMorph(page: Page): Promise<string[]> {
   const errors: string[] = [];
@@ -20,13 +25,23 @@ async function openMorph(page: Page): Promise<string[]> {
   await expect(page.getByTestId('morph-view-a')).toBeVisible();
   await page.waitForFunction(() => (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement | null)?.width! > 100);
   // the pictures decoded and the in-between drawn
-  await expect.poll(() => check(page).then((c) => c !== null), { timeout: 15_000 }).toBe(true);
+  await expect.poll(() => shown(page), { timeout: 15_000 }).not.toBeNull();
   await installDecoder(page);
   return errors;
 }
 
-test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags move it, a border point stays on its border, one drag one undo step', async ({ page }) => {
-  const errors = await openMorph(page);
+// one page for the lot (each load decodes the pictures and starts WebGL in software: seconds); the tests run in order
+test.describe.configure({ mode: 'serial' });
+let page: Page;
+let errors: string[];
+test.beforeAll(async ({ browser }, info) => {
+  const { baseURL, viewport, userAgent, deviceScaleFactor } = info.project.use;
+  page = await (await browser.newContext({ baseURL, viewport, userAgent, deviceScaleFactor })).newPage();
+  errors = await openMorph(page);
+});
+test.afterAll(async () => { await page.context().close(); });
+
+test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags move it, a border point stays on its border, one drag one undo step', async () => {
   await shoot(page, '70-morph-features');
   const lines: string[] = [];
   for (const mode of ['features', 'mesh'] as const) {
@@ -34,7 +49,7 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
     await page.getByTestId('morph-t').fill('0.5');
     await page.getByTestId('morph-t').press('Enter');
     // the preview takes the change at its next frame
-    await expect.poll(() => check(page).then((c) => `${c?.mode} ${c?.t}`)).toBe(`${mode} 0.5`);
+    await expect.poll(() => shown(page)).toBe(`${mode} 0.5`);
     const c = (await check(page))!;
     lines.push(`${mode}, t = ${c.t}: ${c.width} x ${c.height}, max ${c.maxDiff} levels, mean ${c.meanDiff.toFixed(4)}, ${(100 * c.overOne).toFixed(3)} % of pixels over 1 level (${(100 * c.overOneSmooth).toFixed(3)} % away from edges)`);
     console.log(lines.at(-1));
@@ -46,15 +61,6 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   await expect(page.getByTestId('morph-path')).toHaveAttribute('data-path', 'cpu');
   await page.getByTestId('morph-path').click();
   await expect(page.getByTestId('morph-path')).toHaveAttribute('data-path', 'gpu');
-  // the GPU path's frame time at 1024 x 1024 (the issue's goal is 60 a second on a GPU; here the "GPU" is SwiftShader on
-  // the same two cores, some seconds for the lot): reported, never asserted, with MORPH_GPU_TIMING=1
-  for (const mode of process.env.MORPH_GPU_TIMING === '1' ? ['features', 'mesh'] as const : []) {
-    await page.getByTestId(`morph-mode-${mode}`).click();
-    await expect.poll(() => check(page).then((c) => c?.mode)).toBe(mode);
-    const timing = await page.evaluate(() => (globalThis as unknown as { inbetweenMorphGpuTiming: (s: number, f: number) => { msPerFrame: number } }).inbetweenMorphGpuTiming(1024, 5));
-    lines.push(`GPU frame time, ${mode}, 1024 x 1024: ${timing.msPerFrame.toFixed(1)} ms (${(1000 / timing.msPerFrame).toFixed(1)} frames a second)`);
-    console.log(lines.at(-1));
-  }
   const renderer = await page.evaluate(() => {
     const gl = (document.querySelector('[data-testid=preview-canvas]') as HTMLCanvasElement).getContext('webgl2')!;
     const info = gl.getExtension('WEBGL_debug_renderer_info');
@@ -63,6 +69,10 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   lines.push(`renderer: ${renderer}`);
   mkdirSync('reports', { recursive: true });
   writeFileSync('reports/morph-gpu.txt', `${lines.join('\n')}\n`);
+  // back to auto (the CPU on SwiftShader: the GPU's two passes take a good part of a second a draw in software here)
+  await page.getByTestId('morph-path').click();
+  await page.getByTestId('morph-path').click();
+  await expect(page.getByTestId('morph-path')).toHaveAttribute('data-mode', 'auto');
   // mesh mode: a grid point dragged on A moves the in-between, a border point stays on its border, one drag one undo step
   await setT(page, 0.5);
   const point = page.getByTestId('morph-point-a-2-2'), border = page.getByTestId('morph-point-b-2-0');
@@ -71,7 +81,7 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   const box = await boxOf(page, 'a');
   await page.mouse.move(box.x + cx, box.y + cy);
   await page.mouse.down();
-  await page.mouse.move(box.x + cx + 25, box.y + cy + 15, { steps: 6 });
+  await page.mouse.move(box.x + cx + 25, box.y + cy + 15, { steps: 3 });
   await page.mouse.up();
   await expect.poll(async () => Number(await point.getAttribute('cx'))).toBeCloseTo(cx + 25, 0);
   const after = await pixels(page, 'cpu');
@@ -82,7 +92,7 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   const bx = Number(await border.getAttribute('cx')), bbox = await boxOf(page, 'b');
   await page.mouse.move(bbox.x + bx, bbox.y + 1);
   await page.mouse.down();
-  await page.mouse.move(bbox.x + bx - 20, bbox.y + 60, { steps: 4 });
+  await page.mouse.move(bbox.x + bx - 20, bbox.y + 60, { steps: 2 });
   await page.mouse.up();
   await expect.poll(async () => Number(await border.getAttribute('cx'))).toBeCloseTo(bx - 20, 0);
   expect(Number(await border.getAttribute('cy'))).toBe(0);
@@ -102,7 +112,7 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   await setFrame(page, 72);
   await page.mouse.move(box.x + cx, box.y + cy);
   await page.mouse.down();
-  await page.mouse.move(box.x + cx + 40, box.y + cy, { steps: 4 });
+  await page.mouse.move(box.x + cx + 40, box.y + cy, { steps: 2 });
   await page.mouse.up();
   await expect(times).toHaveText('grid keyed at frames 0, 72');
   await expect(page.getByTestId('morph-key-grid')).toHaveAttribute('data-state', 'key');
@@ -114,7 +124,7 @@ test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags
   await shoot(page, '76-morph-grid-sequence');
   // the preview takes the frame at its next draw: its t then is the panel's (t is keyed too)
   const tNow = Number(await page.getByTestId('morph-t').inputValue());
-  await expect.poll(() => check(page).then((c) => c?.t.toFixed(3))).toBe(tNow.toFixed(3));
+  await expect.poll(() => shown(page).then((c) => Number(c?.split(' ')[1]).toFixed(3))).toBe(tNow.toFixed(3));
   const sequenced = (await check(page))!;
   console.log(`grid sequence, frame 36: GPU vs CPU max ${sequenced.maxDiff} levels, point at ${((half - cx) / 40).toFixed(3)} of the way`);
   expect(sequenced.maxDiff).toBeLessThanOrEqual(1);
@@ -146,7 +156,7 @@ async function dragLine(page: Page, side: 'a' | 'b', from: [number, number], to:
 async function setT(page: Page, t: number): Promise<void> {
   await page.getByTestId('morph-t').fill(String(t));
   await page.getByTestId('morph-t').press('Enter');
-  await expect.poll(() => check(page).then((c) => c?.t)).toBe(t);
+  await expect.poll(() => shown(page).then((c) => Number(c?.split(' ')[1]))).toBe(t);
 }
 
 /** The in-between now, as the preview draws it (GPU) or the engine makes it (CPU): RGBA bytes. */
@@ -155,8 +165,7 @@ const pixels = async (page: Page, path: 'gpu' | 'cpu') => {
   return { width: got.width, data: new Uint8Array(Buffer.from(got.base64, 'base64')) };
 };
 
-test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pixel comes from half the pairs\' shift', async ({ page }) => {
-  const errors = await openMorph(page);
+test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pixel comes from half the pairs\' shift', async () => {
   await page.getByTestId('new').click();
   await expect(page.getByTestId('morph-status')).toContainText('0 line pairs');
   // three lines on A (the eyes, the nose line) and partners on B all shifted by the same k CSS pixels: B's lines are A's
@@ -224,8 +233,7 @@ test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pi
   expect(errors).toEqual([]);
 });
 
-test('a file that is not a picture is refused, the project kept; an opened picture comes back after a reload; a WebM export plays for the shot\'s duration, the PNG zip\'s first and last frames are A and B; an export cancelled', async ({ page }) => {
-  const errors = await openMorph(page);
+test('a file that is not a picture is refused, the project kept; an opened picture comes back after a reload; a WebM export plays for the shot\'s duration, the PNG zip\'s first and last frames are A and B; an export cancelled', async () => {
   const srcA = await page.getByTestId('morph-view-a').locator('img').getAttribute('src');
   await page.getByTestId('morph-file-a').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('not a picture at all') });
   await expect(page.getByTestId('notice')).toContainText('notes.txt is not a PNG or JPEG picture');
@@ -240,16 +248,16 @@ test('a file that is not a picture is refused, the project kept; an opened pictu
   await page.reload();
   await expect(page.getByTestId('morph-view-b').locator('img')).toHaveAttribute('src', /^data:image\/png;base64,/);
   await expect(page.getByTestId('morph-view-a').locator('img')).toHaveAttribute('src', srcA!);
-  await expect.poll(() => check(page).then((c) => c !== null), { timeout: 15_000 }).toBe(true);
+  await expect.poll(() => shown(page), { timeout: 15_000 }).not.toBeNull();
   await installDecoder(page);                                 // a new page since the reload
   await shoot(page, '75-morph-opened-b');
   // the export: a WebM that plays for the project's duration, with progress; an export cancelled
-  // the sample project file, made 1 s long (25 frames) so the export is short, opened as a person opens a file
+  // the sample project file, made half a second long (13 frames) so the export is short, opened as a person opens a file
   const sample = JSON.parse(readFileSync('public/samples/fox-into-owl.inbetween.json', 'utf8'));
-  sample.durationSec = 1;
-  sample.tracks.a1.keys[1].timeSec = 1;
+  sample.durationSec = 0.5;
+  sample.tracks.a1.keys[1].timeSec = 0.5;
   await page.getByTestId('open-file').setInputFiles({ name: 'short.inbetween.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(sample)) });
-  await expect(page.getByTestId('morph-export')).toContainText('Export 25 frames');
+  await expect(page.getByTestId('morph-export')).toContainText('Export 13 frames');
   const downloading = page.waitForEvent('download', { timeout: 60_000 });
   await page.getByTestId('morph-export-webm').click();
   await expect(page.getByTestId('morph-export-progress')).toBeVisible();
@@ -264,24 +272,24 @@ test('a file that is not a picture is refused, the project kept; an opened pictu
     return { duration: video.duration, width: video.videoWidth, height: video.videoHeight };
   }, bytes.toString('base64'));
   console.log(`WebM: ${bytes.length} bytes, ${duration.duration} s, ${duration.width} x ${duration.height}`);
-  expect(duration.duration).toBeGreaterThan(0.95);
-  expect(duration.duration).toBeLessThan(1.1);
+  expect(duration.duration).toBeGreaterThan(0.45);
+  expect(duration.duration).toBeLessThan(0.6);
   expect([duration.width, duration.height]).toEqual([512, 512]);
-  // PNG frames in a zip: 25 of them, the first the fox itself (t = 0), the last the owl (t = 1)
+  // PNG frames in a zip: 13 of them, the first the fox itself (t = 0), the last the owl (t = 1)
   const zipping = page.waitForEvent('download', { timeout: 60_000 });
   await page.getByTestId('morph-export-png').click();
   const zip = await zipping;
   expect(zip.suggestedFilename()).toBe('Fox_into_owl-frames.zip');
   const files = unzipSync(new Uint8Array(await readFile((await zip.path())!)));
   const names = Object.keys(files).sort();
-  expect(names).toHaveLength(25);
-  expect([names[0], names[24]]).toEqual(['frame-0001.png', 'frame-0025.png']);
+  expect(names).toHaveLength(13);
+  expect([names[0], names[12]]).toEqual(['frame-0001.png', 'frame-0013.png']);
   const same = await page.evaluate(async ([first, last]) => {
     const pixelsOf = (globalThis as unknown as { decodePicture: Decoded }).decodePicture;
     const differ = (x: Uint8ClampedArray, y: Uint8ClampedArray) => x.length === y.length ? x.reduce((n, v, k) => Math.max(n, Math.abs(v - y[k]!)), 0) : Infinity;
     return [differ(await pixelsOf(`data:image/png;base64,${first}`), await pixelsOf('samples/morph/fox.png')),
       differ(await pixelsOf(`data:image/png;base64,${last}`), await pixelsOf('samples/morph/owl.png'))];
-  }, [Buffer.from(files[names[0]!]!).toString('base64'), Buffer.from(files[names[24]!]!).toString('base64')]);
+  }, [Buffer.from(files[names[0]!]!).toString('base64'), Buffer.from(files[names[12]!]!).toString('base64')]);
   expect(same).toEqual([0, 0]);
   // a PNG export cancelled part way: nothing downloaded, said so
   await page.getByTestId('morph-export-png').click();

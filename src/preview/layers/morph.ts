@@ -57,6 +57,8 @@ type Hooks = {
   inbetweenMorphCheck?: () => MorphComparison | null;
   /** ms a frame of the GPU morph at side x side (the pictures and the setup scaled up), `frames` frames each finished before the next. */
   inbetweenMorphGpuTiming?: (side: number, frames: number) => { side: number; frames: number; msPerFrame: number; mode: string } | null;
+  /** What the layer would draw now (its pictures loaded), without drawing it: for a test to wait on cheaply. */
+  inbetweenMorphShown?: () => { mode: string; t: number; dissolve: number } | null;
   /** The in-between now, RGBA bytes as base64 (a million numbers would be slow to hand over one by one). */
   inbetweenMorphPixels?: (path?: 'gpu' | 'cpu') => { width: number; height: number; base64: string } | null;
 };
@@ -157,6 +159,10 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
     }, () => { if (loading === key) loading = ''; });
   };
 
+  hooks.inbetweenMorphShown = () => {
+    const frame = frameNow();
+    return frame && loaded && loaded.key === keyOf(frame.morph) ? { mode: frame.morph.mode, t: frame.t, dissolve: frame.dissolve } : null;
+  };
   hooks.inbetweenMorphPixels = (which = path) => {
     const frame = frameNow();
     if (!frame || !loaded || loaded.key !== keyOf(frame.morph)) return null;
@@ -230,6 +236,7 @@ export function morphLayer({ scene }: LayerContext): PreviewLayer {
       gpu.dispose();
       cpuView.dispose();
       delete hooks.inbetweenMorphCheck;
+      delete hooks.inbetweenMorphShown;
       delete hooks.inbetweenMorphPixels;
       delete hooks.inbetweenMorphGpuTiming;
     },
