@@ -5,7 +5,7 @@ import { expect, test } from '@playwright/test';
  * The morph's GPU frame time at 1024 x 1024 (issue 13's goal: 60 frames a second in Chromium),
  * reported, never asserted: the fox and the owl scaled up to 1024 x 1024, the feature-line
  * shader and the mesh's two passes each drawn into a target and finished (a one-pixel read)
- * frame after frame, after one frame to warm up. Here WebGL is SwiftShader, a software
+ * a frame after one to warm up (two frames each: a software renderer takes seconds). Here WebGL is SwiftShader, a software
  * renderer on the machine's two shared cores, so the numbers say what this machine does, not
  * what a GPU does. Written to reports/morph-gpu-timing.txt.
  */
@@ -24,9 +24,9 @@ test('the morph\'s GPU frame time at 1024 x 1024, feature lines and mesh (report
     await expect.poll(shown).toBe(mode);
     const timing = await page.evaluate(() => (globalThis as unknown as {
       inbetweenMorphGpuTiming: (side: number, frames: number) => { msPerFrame: number; frames: number } | null;
-    }).inbetweenMorphGpuTiming(1024, 2));
+    }).inbetweenMorphGpuTiming(1024, 1));
     expect(timing).not.toBeNull();
-    lines.push(`GPU frame time, ${mode}, 1024 x 1024: ${timing!.msPerFrame.toFixed(0)} ms a frame (${(1000 / timing!.msPerFrame).toFixed(2)} frames a second; goal 60), mean of ${timing!.frames} frames`);
+    lines.push(`GPU frame time, ${mode}, 1024 x 1024: ${timing!.msPerFrame.toFixed(0)} ms a frame (${(1000 / timing!.msPerFrame).toFixed(2)} frames a second; goal 60), one frame after one to warm up`);
     console.log(lines.at(-1));
   }
   const renderer = await page.evaluate(() => {
