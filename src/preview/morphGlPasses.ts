@@ -52,7 +52,8 @@ float lineMap(int L, int side, float b) {
     s = -g0 / (g1 - g0);
     for (int it = 0; it < 40; it++) {
       float f = g0 + s * (d.y + s * (d.z + s * d.w));
-      if (f == 0.0) break;
+      // a hundred-thousandth of a pixel: below what float32 holds of a position here, and 0.003 of a level at most
+      if (abs(f) < 1e-5) break;
       if (f < 0.0) lo = s; else hi = s;
       float next = s - f / (d.y + s * (2.0 * d.z + 3.0 * s * d.w));
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
