@@ -6,8 +6,9 @@ import { type Decoded, installDecoder, shoot, waitForSave } from './helpers';
 
 /**
  * The morph workspace (issue 13): the fox and the owl, feature lines drawn by dragging, t
- * scrubbed, the mesh's points dragged, the GPU's in-between against the CPU engine's, a file
- * that is not a picture refused, pictures kept over a reload, a short WebM export.
+ * scrubbed, the mesh's points dragged, the GPU's in-between against the CPU engine's (within
+ * one 8-bit level for both shaders), grids and lines keyed at two frames (grid sequences), a
+ * file that is not a picture refused, pictures kept over a reload, a short WebM export.
  */
 
 type Comparison = { mode: string; width: number; height: number; t: number; maxDiff: number; meanDiff: number; overOne: number; overOneSmooth: number };
@@ -41,7 +42,7 @@ test.beforeAll(async ({ browser }, info) => {
 });
 test.afterAll(async () => { await page.context().close(); });
 
-test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags move it, a border point stays on its border, one drag one undo step', async () => {
+test('the fox and the owl: the GPU in-between agrees with the engine; mesh drags move it, a border point stays on its border, one drag one undo step; the grid keyed at two frames runs between them', async () => {
   await shoot(page, '70-morph-features');
   const lines: string[] = [];
   for (const mode of ['features', 'mesh'] as const) {
@@ -165,7 +166,7 @@ const pixels = async (page: Page, path: 'gpu' | 'cpu') => {
   return { width: got.width, data: new Uint8Array(Buffer.from(got.base64, 'base64')) };
 };
 
-test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pixel comes from half the pairs\' shift', async () => {
+test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pixel comes from half the pairs\' shift; the lines keyed at two frames run between them', async () => {
   await page.getByTestId('new').click();
   await expect(page.getByTestId('morph-status')).toContainText('0 line pairs');
   // three lines on A (the eyes, the nose line) and partners on B all shifted by the same k CSS pixels: B's lines are A's
@@ -230,6 +231,29 @@ test('three line pairs drawn by dragging carry the pictures: at t = 1/2 every pi
   await shoot(page, '73-morph-field');
   await page.getByTestId('morph-end-a-0-1').click();
   await shoot(page, '73-morph-field-selected');
+  await page.getByTestId('morph-field').uncheck();
+  // the lines keyed over time: keyed at frame 12, an end dragged at frame 0 keys them there; at frame 6 the end is between
+  const times = page.getByTestId('morph-key-lines-times'), end = page.getByTestId('morph-end-b-1-1');
+  await setFrame(page, 12);
+  await page.getByTestId('morph-key-lines').click();
+  await expect(times).toHaveText('lines keyed at frame 12');
+  await setFrame(page, 0);
+  const [ex, ey] = [Number(await end.getAttribute('cx')), Number(await end.getAttribute('cy'))], bbox = await boxOf(page, 'b');
+  await page.mouse.move(bbox.x + ex, bbox.y + ey);
+  await page.mouse.down();
+  await page.mouse.move(bbox.x + ex, bbox.y + ey + 40, { steps: 2 });
+  await page.mouse.up();
+  await expect(times).toHaveText('lines keyed at frames 0, 12');
+  const moved = Number(await end.getAttribute('cy')) - ey;
+  expect(moved).toBeGreaterThan(30);
+  await setFrame(page, 6);
+  const between = Number(await end.getAttribute('cy')) - ey;
+  expect(between).toBeGreaterThan(0.3 * moved);
+  expect(between).toBeLessThan(0.7 * moved);
+  await page.keyboard.press('Control+z');
+  await expect(times).toHaveText('lines keyed at frame 12');
+  await page.keyboard.press('Control+z');
+  await expect(times).toHaveText('key lines');
   expect(errors).toEqual([]);
 });
 
