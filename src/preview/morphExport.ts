@@ -1,5 +1,6 @@
 import { zipSync } from 'fflate';
 import { ArrayBufferTarget, Muxer } from 'webm-muxer';
+import { InvalidInputError } from '../engine/index';
 import { morphFrameAt, type MorphDoc, type Project } from '../document/index';
 import { morphOnCpu } from './layers/morph';
 import { loadPicture, toImage2D } from './morphPictures';
@@ -33,7 +34,15 @@ async function* frames(project: Project, morph: MorphDoc, options: ExportOptions
   const A = toImage2D(a), B = toImage2D(b), total = frameCount(project);
   for (let f = 0; f < total; f++) {
     await breathe(options.signal);
-    yield [f, morphOnCpu(A, B, morphFrameAt(project, morph, f / project.fps))];
+    let picture: Picture8;
+    try {
+      picture = morphOnCpu(A, B, morphFrameAt(project, morph, f / project.fps));
+    } catch (error) {
+      // a grid keyed at several frames that crosses itself between keys: say which frame
+      if (!(error instanceof InvalidInputError)) throw error;
+      throw new Error(`at frame ${f} the keyed grids cross themselves (${error.message}); drag their points at a keyed frame or take a key away`);
+    }
+    yield [f, picture];
     options.onProgress?.(f + 1, total);
   }
 }

@@ -260,8 +260,10 @@ export class MorphGpu {
     fillCrossings(this.crossX, ca.x, cb.x);
     fillCrossings(this.crossY, ca.y, cb.y);
     if (this.middles.length === 0) {
+      // float32 targets where the GPU draws into them (nearly every WebGL 2 one); else half floats (0.12 of a level at most)
+      const type = this.renderer.extensions.has('EXT_color_buffer_float') ? THREE.FloatType : THREE.HalfFloatType;
       this.middles = [0, 1].map(() => new THREE.WebGLRenderTarget(W, H, {
-        type: THREE.FloatType, format: THREE.RGBAFormat, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, depthBuffer: false, generateMipmaps: false,
+        type, format: THREE.RGBAFormat, minFilter: THREE.NearestFilter, magFilter: THREE.NearestFilter, depthBuffer: false, generateMipmaps: false,
       }));
     }
     // pass 1 (x) of A and of B into the float targets
