@@ -34,34 +34,51 @@ vec2 crossing(int L, int c, int side) {
 vec4 crSegment(float p0, float p1, float p2, float p3) {
   return vec4(0.0, 0.5 * (p2 - p0), 0.5 * (2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3), 0.5 * (-p0 + 3.0 * p1 - 3.0 * p2 + p3));
 }
-// the input position of output position b along line L: the segment whose output span holds b
-// (the last whose start is at or before it), d(s) = b solved on [0, 1] (clamped), then x(s)
-float lineMap(int L, int side, float b) {
-  int n = curves - 1, k = 0;
-  while (k < n - 1 && crossing(L, k + 1, side).y <= b) k++;
-  vec2 c1 = crossing(L, k, side), c2 = crossing(L, k + 1, side);
+// d(s) = b solved on [0, 1] for the cubic d (offsets from the segment's start p_k = dk; clamped), as the engine's pass()
+float solveSegment(vec4 d, float dk, float b) {
+  float g0 = dk - b, g1 = g0 + d.y + d.z + d.w;
+  if (g0 >= 0.0) return 0.0;
+  if (g1 <= 0.0) return 1.0;
+  float lo = 0.0, hi = 1.0, s = -g0 / (g1 - g0);
+  for (int it = 0; it < 40; it++) {
+    float f = g0 + s * (d.y + s * (d.z + s * d.w));
+    // a hundred-thousandth of a pixel: below what float32 holds of a position here, and 0.003 of a level at most
+    if (abs(f) < 1e-5) break;
+    if (f < 0.0) lo = s; else hi = s;
+    float next = s - f / (d.y + s * (2.0 * d.z + 3.0 * s * d.w));
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (abs(next - s) < 1e-7 || hi - lo < 1e-7) return next;
+    s = next;
+  }
+  return s;
+}
+// segment k of line L's map: its start (input, output) and its input and output cubics, in offsets from the start
+// (float32 keeps a hundredth of a thousandth of a pixel so)
+void segmentAt(int L, int side, int k, out vec2 c1, out vec4 d, out vec4 e) {
+  int n = curves - 1;
+  c1 = crossing(L, k, side);
+  vec2 c2 = crossing(L, k + 1, side);
   vec2 c0 = k > 0 ? crossing(L, k - 1, side) : 2.0 * c1 - c2;
   vec2 c3 = k + 1 < n ? crossing(L, k + 2, side) : 2.0 * c2 - c1;
-  // in offsets from the segment's start (float32 keeps a hundredth of a thousandth of a pixel so)
-  vec4 d = crSegment(c0.y - c1.y, 0.0, c2.y - c1.y, c3.y - c1.y), e = crSegment(c0.x - c1.x, 0.0, c2.x - c1.x, c3.x - c1.x);
-  float g0 = c1.y - b, g1 = g0 + d.y + d.z + d.w, s;
-  if (g0 >= 0.0) s = 0.0;
-  else if (g1 <= 0.0) s = 1.0;
-  else {
-    float lo = 0.0, hi = 1.0;
-    s = -g0 / (g1 - g0);
-    for (int it = 0; it < 40; it++) {
-      float f = g0 + s * (d.y + s * (d.z + s * d.w));
-      // a hundred-thousandth of a pixel: below what float32 holds of a position here, and 0.003 of a level at most
-      if (abs(f) < 1e-5) break;
-      if (f < 0.0) lo = s; else hi = s;
-      float next = s - f / (d.y + s * (2.0 * d.z + 3.0 * s * d.w));
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      if (abs(next - s) < 1e-7 || hi - lo < 1e-7) { s = next; break; }
-      s = next;
-    }
-  }
-  return c1.x + s * (e.y + s * (e.z + s * e.w));
+  d = crSegment(c0.y - c1.y, 0.0, c2.y - c1.y, c3.y - c1.y);
+  e = crSegment(c0.x - c1.x, 0.0, c2.x - c1.x, c3.x - c1.x);
+}
+// the input positions of output positions b and b + 1 (an output pixel's two boundaries) along line L: for each, the
+// segment whose output span holds it (the last whose start is at or before it; b + 1's search goes on from b's, and
+// b's curves serve unless it lies in a later segment), the output cubic solved there, the input cubic at that s
+vec2 lineMap(int L, int side, float b) {
+  int n = curves - 1, k = 0;
+  while (k < n - 1 && crossing(L, k + 1, side).y <= b) k++;
+  vec2 c1;
+  vec4 d, e;
+  segmentAt(L, side, k, c1, d, e);
+  float s = solveSegment(d, c1.y, b);
+  float x0 = c1.x + s * (e.y + s * (e.z + s * e.w));
+  int k1 = k;
+  while (k1 < n - 1 && crossing(L, k1 + 1, side).y <= b + 1.0) k1++;
+  if (k1 != k) segmentAt(L, side, k1, c1, d, e);
+  s = solveSegment(d, c1.y, b + 1.0);
+  return vec2(x0, c1.x + s * (e.y + s * (e.z + s * e.w)));
 }
 // pixel q of line L of an image n pixels along the line (clamped: the border pixels continue outside)
 vec4 pixelOf(sampler2D image, bool alongX, int L, int q, int n) {
@@ -92,8 +109,8 @@ uniform int side;
 out vec4 colour;
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  float b = float(p.x);
-  colour = boxMean(image, true, p.y, size.x, lineMap(p.y, side, b), lineMap(p.y, side, b + 1.0));
+  vec2 x = lineMap(p.y, side, float(p.x));
+  colour = boxMean(image, true, p.y, size.x, x.x, x.y);
 }`;
 
 /** Pass 2 (y) of both intermediate pictures down the columns, then the dissolve: the object's shader. */
@@ -105,9 +122,9 @@ in vec2 pixel;
 out vec4 colour;
 void main() {
   ivec2 p = ivec2(floor(pixel));
-  float b = float(p.y);
-  vec4 ca = boxMean(middleA, false, p.x, sizeA.y, lineMap(p.x, 0, b), lineMap(p.x, 0, b + 1.0));
-  vec4 cb = boxMean(middleB, false, p.x, sizeA.y, lineMap(p.x, 1, b), lineMap(p.x, 1, b + 1.0));
+  vec2 ya = lineMap(p.x, 0, float(p.y)), yb = lineMap(p.x, 1, float(p.y));
+  vec4 ca = boxMean(middleA, false, p.x, sizeA.y, ya.x, ya.y);
+  vec4 cb = boxMean(middleB, false, p.x, sizeA.y, yb.x, yb.y);
   colour = (1.0 - dissolve) * ca + dissolve * cb;
 }`;
 
