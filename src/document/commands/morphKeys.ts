@@ -74,7 +74,7 @@ export function keyMorphFeatures(project: Project, morphId: Id, features: MorphF
   const byField = new Map(morphFeatureTracks(project, morphId, features).map((t) => [t.target.field, t]));
   const tracks = { ...project.tracks };
   const changes: Array<[string, number]> = [];
-  let trackIds = Object.keys(tracks);
+  let trackIds = Object.keys(tracks), changed = false;
   for (const field of fields) {
     const value = values.get(field) ?? fieldValue(now, field)!;
     changes.push([field, value]);
@@ -83,17 +83,19 @@ export function keyMorphFeatures(project: Project, morphId: Id, features: MorphF
       const id = nextId('a', trackIds);
       trackIds = [...trackIds, id];
       tracks[id] = { id, target: { collection: 'morphs', recordId: morphId, field }, keys: [autoKey('a1', timeSec, value)] };
+      changed = true;
       continue;
     }
     const at = track.keys.findIndex((k) => Math.abs(k.timeSec - timeSec) <= TRACK_KEY_MERGE_SEC);
     if (at >= 0 && track.keys[at]!.value === value) continue;
+    changed = true;
     const keys = at >= 0 ? track.keys.map((k, n) => (n === at ? { ...k, value } : k))
       : [...track.keys, autoKey(nextId('a', track.keys), timeSec, value)].sort((a, b) => a.timeSec - b.timeSec);
     tracks[track.id] = { ...track, keys };
   }
   // the keyed grid must be one the warp takes (a curve between keys can cross a point over its neighbour: not keyed then)
   const next = withFieldValues(m, changes);
-  if (!morphSchema.safeParse(next).success) return project;
+  if (!changed || !morphSchema.safeParse(next).success) return project;
   return { ...project, tracks, morphs: { ...project.morphs, [morphId]: next } };
 }
 

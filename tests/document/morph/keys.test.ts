@@ -71,7 +71,8 @@ describe('document/commands/morphKeys', () => {
       const edited: Project = { ...p, tracks: { ...p.tracks, [track.id]: { ...track, keys: track.keys.map((key) => (key.timeSec === 2 ? { ...key, value: 600 } : key)) } } };
       expect(gridsAt(edited, 1).a[2 * (2 * 5 + 2)]).toBeGreaterThan(384);
       expect(keyMorphFeatures(edited, id, 'grid', 1)).toBe(edited);
-      expect(keyMorphFeatures(edited, id, 'grid', 0)).not.toBe(edited);      // where it does not cross, keying works
+      expect(keyMorphFeatures(edited, id, 'grid', 0)).toBe(edited);          // keyed there already with these values: nothing to do
+      expect(morphFeatureKeyTimes(keyMorphFeatures(edited, id, 'grid', 0.5), id, 'grid')).toEqual([0, 0.5, 2]);   // where it does not cross, keying works
     });
   });
 
