@@ -11,11 +11,12 @@ import { TRACK_KEY_MERGE_SEC } from './track';
  * lines, keyed as a whole at several times, so that the warp at any time follows the curve
  * through the keyed grids. The keys are the project's keyframe tracks, one a number (the
  * `gridA.12` of a point's x, the `lines.l2.b.0.1` of a line end's y), all keyed at the same
- * times, with 'auto' handles: Catmull-Rom's slope (v_next - v_prev) / (t_next - t_prev) at
- * every inner key, a third of each interval long, so between evenly spaced keys each number
- * runs on the uniform Catmull-Rom curve through its keyed values, as the engine's gridAtTime
- * has it (it reflects the end keys where a track is flat at its first and last key; a
- * sequence eases in and out at its ends). A border coordinate that cannot move (x on the left
+ * times: 'auto' handles at the inner keys, Catmull-Rom's slope (v_next - v_prev) / (t_next -
+ * t_prev), and 'vector' ones at the first and last, the chord to the neighbouring key, which is
+ * Catmull-Rom's slope with the end key reflected (2 P_0 - P_1); every handle a third of its
+ * interval long. So between evenly spaced keys each number runs on the uniform Catmull-Rom
+ * curve through its keyed values, exactly as the engine's gridAtTime has it (two keys: the
+ * straight line). A border coordinate that cannot move (x on the left
  * and right border, y on the top and bottom) is not keyed, so it stays exactly on the border.
  * morphAt (evaluate/morph.ts) applies the tracks as it does t's.
  */
@@ -60,6 +61,14 @@ export function morphFeatureKeyTimes(project: Project, morphId: Id, features: Mo
 
 const autoKey = (id: Id, timeSec: number, value: number): TrackKeyDoc => ({ id, timeSec, value, interpolation: 'bezier', handleType: 'auto', inHandle: null, outHandle: null });
 
+/** A sequence's keys with their handles as the module's comment has them: 'vector' at the ends, 'auto' between. */
+function sequenceHandles(keys: TrackKeyDoc[]): TrackKeyDoc[] {
+  return keys.map((k, n) => {
+    const handleType = n === 0 || n === keys.length - 1 ? 'vector' : 'auto';
+    return k.handleType === handleType && k.interpolation === 'bezier' ? k : { ...k, handleType, interpolation: 'bezier', inHandle: null, outHandle: null };
+  });
+}
+
 /**
  * Keys the morph's grids or lines as a whole at `timeSec`: every number of morphFeatureFields
  * with its value then (the tracks applied), a key changed where one is there, else added in
@@ -82,7 +91,7 @@ export function keyMorphFeatures(project: Project, morphId: Id, features: MorphF
     if (!track) {
       const id = nextId('a', trackIds);
       trackIds = [...trackIds, id];
-      tracks[id] = { id, target: { collection: 'morphs', recordId: morphId, field }, keys: [autoKey('a1', timeSec, value)] };
+      tracks[id] = { id, target: { collection: 'morphs', recordId: morphId, field }, keys: sequenceHandles([autoKey('a1', timeSec, value)]) };
       changed = true;
       continue;
     }
@@ -91,7 +100,7 @@ export function keyMorphFeatures(project: Project, morphId: Id, features: MorphF
     changed = true;
     const keys = at >= 0 ? track.keys.map((k, n) => (n === at ? { ...k, value } : k))
       : [...track.keys, autoKey(nextId('a', track.keys), timeSec, value)].sort((a, b) => a.timeSec - b.timeSec);
-    tracks[track.id] = { ...track, keys };
+    tracks[track.id] = { ...track, keys: sequenceHandles(keys) };
   }
   // the keyed grid must be one the warp takes (a curve between keys can cross a point over its neighbour: not keyed then)
   const next = withFieldValues(m, changes);
@@ -110,7 +119,7 @@ export function unkeyMorphFeatures(project: Project, morphId: Id, features: Morp
   for (const track of morphFeatureTracks(project, morphId, features)) {
     const keys = track.keys.filter((k) => Math.abs(k.timeSec - timeSec) > TRACK_KEY_MERGE_SEC);
     if (keys.length === track.keys.length) continue;
-    if (keys.length > 0) { tracks[track.id] = { ...track, keys }; continue; }
+    if (keys.length > 0) { tracks[track.id] = { ...track, keys: sequenceHandles(keys) }; continue; }
     delete tracks[track.id];
     kept.push([track.target.field, track.keys[0]!.value]);
   }

@@ -31,30 +31,31 @@ describe('document/commands/morphKeys', () => {
       // 4 x 4: 9 interior points (x and y) and 12 border points that are not corners (one coordinate each), both grids
       expect(morphFeatureFields(m, 'grid')).toHaveLength(2 * (9 * 2 + 12));
       expect(morphFeatureTracks(keyed, m.id, 'grid')).toHaveLength(60);
-      expect(morphFeatureTracks(keyed, m.id, 'grid').every((t) => t.keys.length === 1 && t.keys[0]!.handleType === 'auto')).toBe(true);
+      expect(morphFeatureTracks(keyed, m.id, 'grid').every((t) => t.keys.length === 1 && t.keys[0]!.handleType === 'vector')).toBe(true);
       expect(morphFeatureKeyTimes(keyed, m.id, 'grid')).toEqual([1]);
       expect(morphFeatureFields(m, 'grid')).not.toContain('gridA.0');      // a corner is never keyed
       expect(validateProject(JSON.parse(JSON.stringify(keyed))).ok).toBe(true);
     });
 
-    it('keyed at two times, the grid runs between the keyed grids; at a key it is that key exactly, the border on the border', () => {
+    it('keyed at two times, the grid runs between the keyed grids (on the straight line, as gridAtTime); at a key it is that key exactly, the border on the border', () => {
       const p = sequence([[0, 256, 256], [2, 300, 220]]), k = 2 * (2 * 5 + 2);
       expect(gridsAt(p, 0).a.slice(k, k + 2)).toEqual([256, 256]);
       expect(gridsAt(p, 2).a.slice(k, k + 2)).toEqual([300, 220]);
       const mid = gridsAt(p, 1).a;
       expect(mid[k]).toBeGreaterThan(256); expect(mid[k]).toBeLessThan(300);
       expect(mid[k + 1]).toBeLessThan(256); expect(mid[k + 1]).toBeGreaterThan(220);
+      expect(mid[k]).toBeCloseTo(278, 9); expect(mid[k + 1]).toBeCloseTo(238, 9);      // half way: (256 + 300) / 2, (256 + 220) / 2
       // the right border's x and the bottom's y stay exactly (they are not keyed)
       for (let jj = 0; jj <= 4; jj++) expect(mid[2 * (jj * 5 + 4)]).toBe(512);
       for (let ii = 0; ii <= 4; ii++) expect(mid[2 * (4 * 5 + ii) + 1]).toBe(512);
     });
 
-    it('between evenly spaced inner keys every coordinate follows the uniform Catmull-Rom curve through the keyed grids (the engine\'s gridAtTime) to 1e-9', () => {
+    it('between evenly spaced keys every coordinate follows the uniform Catmull-Rom curve through the keyed grids, end keys reflected (the engine\'s gridAtTime) to 1e-9', () => {
       const p = sequence([[0, 256, 256], [1, 300, 220], [2, 210, 280], [3, 270, 300]]);
       const keys = [0, 1, 2, 3].map((time) => ({ time, points: Float64Array.from(gridsAt(p, time).a) }));
       let worst = 0, moved = 0;
-      for (let s = 0; s <= 20; s++) {
-        const time = 1 + s / 20, got = gridsAt(p, time).a, want = gridAtTime(keys, time);
+      for (let s = 0; s <= 60; s++) {
+        const time = s / 20, got = gridsAt(p, time).a, want = gridAtTime(keys, time);
         for (let n = 0; n < want.length; n++) { worst = Math.max(worst, Math.abs(got[n]! - want[n]!)); moved = Math.max(moved, Math.abs(got[n]! - keys[1]!.points[n]!)); }
       }
       expect(moved).toBeGreaterThan(30);          // the point travels
