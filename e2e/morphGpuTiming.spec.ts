@@ -7,9 +7,11 @@ import { expect, test } from '@playwright/test';
  * shader and the mesh's two passes each drawn into a target and finished (a one-pixel read)
  * a frame after one to warm up (two frames each: a software renderer takes seconds). Here WebGL is SwiftShader, a software
  * renderer on the machine's two shared cores, so the numbers say what this machine does, not
- * what a GPU does. Written to reports/morph-gpu-timing.txt.
+ * what a GPU does. Written to reports/morph-gpu-timing.txt. A measurement of 11-26 s here, so
+ * there only when asked (the GPU's agreement with the engine is morph.spec's, every run):
+ *   MORPH_GPU_TIMING=1 npx playwright test -c e2e/playwright.config.ts e2e/morphGpuTiming.spec.ts
  */
-test('the morph\'s GPU frame time at 1024 x 1024, feature lines and mesh (reported)', async ({ page }) => {
+if (process.env.MORPH_GPU_TIMING === '1') test('the morph\'s GPU frame time at 1024 x 1024, feature lines and mesh (reported)', async ({ page }) => {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
   await page.goto('/#/morph');
