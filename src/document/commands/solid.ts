@@ -111,3 +111,21 @@ export function setSolidWeight(project: Project, id: Id, i: number, value: numbe
   if (solid && !(Number.isInteger(i) && i >= 0 && i < solid.weights.length)) return { refusal: `weight ${i + 1} is not there (the first shape has ${solid.weights.length} blend-shape targets)` };
   return edit(project, id, (s) => ({ ...s, weights: s.weights.map((w, j) => (j === i ? value : w)) }));
 }
+
+/**
+ * The edit `before` -> `after` of solid `id` replayed on `current`, the project as it is now:
+ * for an edit whose correspondence a worker made while the user went on (t, a weight, a key
+ * typed meanwhile). Only the solid's fields the edit changed are taken from `after`, and only
+ * the tracks it removed go; everything else is `current`'s. Null when the solid is no longer
+ * in `current` (the job then has nothing to apply to).
+ */
+export function replaySolidEdit(current: Project, before: Project, after: Project, id: Id): Project | null {
+  const now = current.solids[id], was = before.solids[id], made = after.solids[id];
+  if (!now || !was || !made) return null;
+  const changed = (Object.keys(made) as Array<keyof SolidDoc>).filter((key) => made[key] !== was[key]);
+  if (changed.length === 0) return current;
+  const solid = { ...now, ...Object.fromEntries(changed.map((key) => [key, made[key]])) } as SolidDoc;
+  const dropped = Object.keys(before.tracks).filter((tid) => !after.tracks[tid] && current.tracks[tid]);
+  const tracks = dropped.length === 0 ? current.tracks : Object.fromEntries(Object.entries(current.tracks).filter(([tid]) => !dropped.includes(tid)));
+  return { ...current, solids: { ...current.solids, [id]: solid }, tracks };
+}

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addSolid, emptySolidProject, evaluateProject, firstSolid, migrate, PROJECT_VERSION, projectAt, sampleProject, serializeProject, setSolidMethod, setSolidOptions,
-  setSolidShape, setSolidWeight, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
+  setSolidShape, setSolidWeight, replaySolidEdit, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
 } from '../../../src/document/index';
 import { shapeSample } from '../../../src/document/meshes/shapeSamples';
 
@@ -83,6 +83,38 @@ describe('document/commands/solid', () => {
       expect(firstSolid(p)!.weights).toEqual([]);
       expect(p.tracks.w).toBeUndefined();
       expect(validateProject(JSON.parse(serializeProject(p))).ok).toBe(true);
+    });
+  });
+});
+
+describe('document/commands/solid (jobs)', () => {
+  describe('replaySolidEdit', () => {
+    const base = solidSampleProject();
+    const id = firstSolid(base)!.id;
+    it('applies only what the edit changed: t set while the job ran stays, the new method and shapes arrive', () => {
+      const after = project(setSolidShape(project(setSolidMethod(base, id, 'sphere')), id, 1, { kind: 'sample', sample: 'mug', detail: 2 }));
+      // meanwhile the user typed t = 0.8 and renamed it
+      const current = project(setSolidOptions(base, id, { t: 0.8, name: 'Mine' }));
+      const replayed = replaySolidEdit(current, base, after, id)!;
+      const solid = firstSolid(replayed)!;
+      expect(solid.t).toBe(0.8);
+      expect(solid.name).toBe('Mine');
+      expect(solid.method).toBe('sphere');
+      // the edit's own shapes list (the object its correspondence is remembered by)
+      expect(solid.shapes).toBe(firstSolid(after)!.shapes);
+      expect(replayed.tracks).toBe(current.tracks);
+      expect(validateProject(JSON.parse(serializeProject(replayed))).ok).toBe(true);
+    });
+    it('drops the tracks the edit dropped (a face\'s weights) and keeps a track keyed meanwhile; null when the solid is gone', () => {
+      const face = project(setSolidShape(base, id, 0, { kind: 'sample', sample: 'face', detail: 1 }));
+      const key = { id: 'k', timeSec: 0, value: 1, interpolation: 'linear' as const, handleType: 'vector' as const, inHandle: null, outHandle: null };
+      const withW = { ...face, tracks: { ...face.tracks, w: { id: 'w', target: { collection: 'solids' as const, recordId: id, field: 'weights.0' }, keys: [key] } } };
+      const after = project(setSolidShape(withW, id, 0, { kind: 'sample', sample: 'blob', detail: 2 }));
+      const current = { ...withW, tracks: { ...withW.tracks, n: { id: 'n', target: { collection: 'solids' as const, recordId: id, field: 't' }, keys: [key] } } };
+      const replayed = replaySolidEdit(current, withW, after, id)!;
+      expect(Object.keys(replayed.tracks).sort()).toEqual([...Object.keys(base.tracks), 'n'].sort());
+      expect(firstSolid(replayed)!.weights).toEqual([]);
+      expect(replaySolidEdit({ ...current, solids: {} }, withW, after, id)).toBeNull();
     });
   });
 });

@@ -1,7 +1,7 @@
 import { useEffect, useRef, useState } from 'react';
 import {
   firstSolid, MAX_MESH_VERTICES, setAnimatedField, setSolidMethod, setSolidOptions, setSolidShape, setSolidWeight, SHAPE_SAMPLE_LABELS, SHAPE_SAMPLES,
-  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeepSolid, type Project, type ShapeSample, type SolidEdit,
+  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeepSolid, replaySolidEdit, type Project, type ShapeSample, type SolidEdit,
   type SolidSource, type TrackTarget,
 } from '../../../document/index';
 import { MeshFileError, readMeshFile } from '../../../preview/meshIO';
@@ -78,7 +78,8 @@ export function SolidPanel() {
 
   /** Edits that change the correspondence: run it first, keep the project when the method refuses. */
   const change = (label: string, edit: (p: Project) => SolidEdit) => {
-    const result = edit(store.project);
+    const before = store.project;
+    const result = edit(before);
     if ('refusal' in result) { setRefusal(result.refusal); notify({ kind: 'error', text: `${label}: ${result.refusal}. The project was not changed.` }); return; }
     job?.run.cancel();
     const run = runCorrespondence(result, solid.id, (done) => {
@@ -88,7 +89,8 @@ export function SolidPanel() {
         notify({ kind: 'error', text: `${done.refusal}. The project was not changed.` });
       } else {
         setRefusal(null);
-        store.apply(label, () => done.project);
+        // the edit's own fields only: t, a weight or a key set while the job ran stay as they are now
+        store.apply(label, (p) => replaySolidEdit(p, before, done.project, solid.id) ?? p);
       }
     });
     setJob({ label, run });
