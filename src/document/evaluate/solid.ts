@@ -47,6 +47,14 @@ export interface SolidCorrespondence {
   readonly originals: readonly SolidShapeMesh[];
   /** Vertices from this index on are new to the first shape (the sphere merge and sheets); null where every vertex is a sample. */
   readonly firstNew: number | null;
+  /**
+   * Vertices none of the originals has (the true count of new ones): every vertex for radial and
+   * axial (samples, no original vertex kept), the crossings of the sphere merge, the vertices on
+   * an edge or face of both for sheets, none for blend shapes.
+   */
+  readonly created: number;
+  /** Vertices each shape gains (the merged count less its own; sphere merge and sheets), else null. */
+  readonly addedTo: readonly number[] | null;
   /** The sphere merge's union on the unit sphere (3 numbers a vertex), else null. */
   readonly sphere: Float64Array | null;
   /** The kernel point each shape's rays start from (radial), the axis each is sliced along (axial). */
@@ -85,11 +93,11 @@ function ofShape<T>(k: number, shape: SolidShapeMesh, fn: () => T): T {
 function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidCorrespondence {
   const originals = shapes.map((s) => solidSourceMesh(s.source));
   const centers = shapes.map((s, k) => (s.center ? Float64Array.from(s.center) : originals[k]!.kernel));
-  const base = { ms: 0, method, originals, firstNew: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[], sequence: null };
+  const base = { ms: 0, method, originals, firstNew: null, created: 0, addedTo: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[], sequence: null };
   const keysOf = (meshes: TriangleMesh[]): SolidCorrespondence => {
     const keys = meshes.map((m) => m.positions);
     const sequence = keys.length > 2 ? createShapeSequence(keys, keys.map((_, k) => k / (keys.length - 1))) : null;
-    return { ...base, keys, indices: meshes[0]!.indices, sequence };
+    return { ...base, keys, indices: meshes[0]!.indices, sequence, created: method === 'blend' ? 0 : keys[0]!.length / 3 };
   };
   switch (method) {
     case 'blend': {
@@ -114,12 +122,12 @@ function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latit
       const [a, b] = originals as [SolidShapeMesh, SolidShapeMesh];
       const side = (k: 0 | 1) => (centers[k] ? { [k ? 'centerB' : 'centerA']: centers[k]! } : { [k ? 'sphereB' : 'sphereA']: sphericalEmbedding(originals[k]!.mesh) });
       const merge = mergeOnSphere(a.mesh, b.mesh, { ...side(0), ...side(1) });
-      return { ...keysOf([merge.a, merge.b]), firstNew: merge.aVertices, sphere: merge.sphere };
+      return { ...keysOf([merge.a, merge.b]), firstNew: merge.aVertices, sphere: merge.sphere, created: merge.crossings, addedTo: [merge.bVertices + merge.crossings, merge.aVertices + merge.crossings] };
     }
     case 'sheets': {
       const [a, b] = originals as [SolidShapeMesh, SolidShapeMesh];
       const merge = mergeBySheets(a.mesh, b.mesh, { up: [0, 1, 0], right: [1, 0, 0] });
-      return { ...keysOf([merge.a, merge.b]), firstNew: a.mesh.positions.length / 3 };
+      return { ...keysOf([merge.a, merge.b]), firstNew: a.mesh.positions.length / 3, created: merge.created, addedTo: [merge.addedToA, merge.addedToB] };
     }
   }
 }
@@ -177,14 +185,14 @@ export function solidCorrespondence(shapes: readonly SolidShapeDoc[], method: So
 
 /** What a worker sends back of a correspondence: its arrays (transferable), no meshes of the originals or sequence. */
 export type SolidTransfer = { ok: false; refusal: string }
-  | { ok: true; keys: Float64Array[]; indices: Uint32Array; firstNew: number | null; sphere: Float64Array | null; centers: Array<Float64Array | null>;
+  | { ok: true; keys: Float64Array[]; indices: Uint32Array; firstNew: number | null; created: number; addedTo: readonly number[] | null; sphere: Float64Array | null; centers: Array<Float64Array | null>;
     axes: SolidCorrespondence['axes']; targets: Float64Array[]; ms: number };
 
 /** A correspondence as a worker sends it (see solidFromTransfer for the way back). */
 export function solidToTransfer(result: SolidResult): SolidTransfer {
   if (!result.ok) return result;
   const c = result.value;
-  return { ok: true, keys: [...c.keys], indices: c.indices, firstNew: c.firstNew, sphere: c.sphere, centers: [...c.centers], axes: c.axes, targets: [...c.targets], ms: c.ms };
+  return { ok: true, keys: [...c.keys], indices: c.indices, firstNew: c.firstNew, created: c.created, addedTo: c.addedTo, sphere: c.sphere, centers: [...c.centers], axes: c.axes, targets: [...c.targets], ms: c.ms };
 }
 
 /** Takes a correspondence a worker made of these shapes: solidCorrespondence gives it from now on. */
@@ -193,7 +201,7 @@ export function primeSolidCorrespondence(shapes: readonly SolidShapeDoc[], metho
   const result: SolidResult = !sent.ok ? sent : {
     ok: true,
     value: {
-      method, originals: shapes.map((s) => solidSourceMesh(s.source)), keys: sent.keys, indices: sent.indices, firstNew: sent.firstNew, sphere: sent.sphere,
+      method, originals: shapes.map((s) => solidSourceMesh(s.source)), keys: sent.keys, indices: sent.indices, firstNew: sent.firstNew, created: sent.created, addedTo: sent.addedTo, sphere: sent.sphere,
       centers: sent.centers, axes: sent.axes, targets: sent.targets, ms: sent.ms,
       sequence: sent.keys.length > 2 ? createShapeSequence(sent.keys, sent.keys.map((_, k) => k / (sent.keys.length - 1))) : null,
     },

@@ -49,6 +49,8 @@ export interface SheetsMerge {
   /** Vertices added to A and to B (the merged count less each original's). */
   readonly addedToA: number;
   readonly addedToB: number;
+  /** Vertices that are neither A's nor B's own (on an edge or face of both): the new ones proper, as the sphere merge's crossings. */
+  readonly created: number;
 }
 
 interface SheetPair { a: SheetView; b: SheetView }
@@ -260,8 +262,8 @@ export function mergeBySheets(meshA: TriangleMesh, meshB: TriangleMesh, options:
 /** The merged meshes from the triangles as (A vertex, B vertex) pairs: A's originals keep their numbers. */
 function assemble(A: PolyMesh, B: PolyMesh, pairs: number[]): SheetsMerge {
   const ids = new Map<number, number>(), partner = new Map<number, number>(), partnerB = new Map<number, number>();
-  const nA = A.originalCount;
-  let next = nA;
+  const nA = A.originalCount, nB = B.originalCount;
+  let next = nA, created = 0;
   const indices = new Uint32Array(pairs.length / 2);
   for (let k = 0; k < pairs.length; k += 2) {
     const va = pairs[k]!, vb = pairs[k + 1]!, key = va * 0x4000000 + vb;
@@ -270,6 +272,7 @@ function assemble(A: PolyMesh, B: PolyMesh, pairs: number[]): SheetsMerge {
       if (partner.has(va) || partnerB.has(vb)) throw new Error('recursive sheets: a vertex matched to two of the other mesh');
       partner.set(va, vb); partnerB.set(vb, va);
       id = va < nA ? va : next++;
+      if (va >= nA && vb >= nB) created++;
       ids.set(key, id);
     }
     indices[k / 2] = id;
@@ -279,7 +282,7 @@ function assemble(A: PolyMesh, B: PolyMesh, pairs: number[]): SheetsMerge {
     const va = Math.floor(key / 0x4000000), vb = key - va * 0x4000000;
     for (let d = 0; d < 3; d++) { pa[3 * id + d] = A.positions[3 * va + d]!; pb[3 * id + d] = B.positions[3 * vb + d]!; }
   }
-  return { a: { positions: pa, indices }, b: { positions: pb, indices }, addedToA: next - nA, addedToB: next - B.originalCount };
+  return { a: { positions: pa, indices }, b: { positions: pb, indices }, addedToA: next - nA, addedToB: next - nB, created };
 }
 
 /** The contract's form: [A, B] cut alike by recursive sheets, one index buffer (mergeBySheets). */

@@ -145,6 +145,16 @@ describe('document/evaluate/solid', () => {
       expect(made.value.firstNew).toBe(a.positions.length / 3);
       expect(Array.from(made.value.keys[0]!.subarray(0, a.positions.length))).toEqual(Array.from(a.positions));
       expect(made.value.keys[1]!.length).toBe(made.value.keys[0]!.length);
+      // the new ones proper are the crossings: the merged count less both originals' (the first gains the second's and them)
+      const b = shapeSample('cube', 2).mesh, total = made.value.keys[0]!.length / 3;
+      expect(made.value.created).toBe(total - a.positions.length / 3 - b.positions.length / 3);
+      expect(made.value.created).toBeGreaterThan(0);
+      expect(made.value.addedTo).toEqual([total - a.positions.length / 3, total - b.positions.length / 3]);
+      // rays: every vertex a sample, none an original's
+      const radial = solidResultOf(firstSolid(emptySolidProject())!);
+      if (!radial.ok) throw new Error(radial.refusal);
+      expect(radial.value.created).toBe(radial.value.keys[0]!.length / 3);
+      expect(radial.value.addedTo).toBeNull();
     });
   });
 
@@ -169,9 +179,13 @@ describe('document/evaluate/solid', () => {
       expect(c.firstNew).toBe(a.positions.length / 3);
       expect(Array.from(c.keys[0]!.subarray(0, a.positions.length))).toEqual(Array.from(a.positions));
       expect(c.keys[1]!.length).toBe(c.keys[0]!.length);
+      const b = shapeSample('cube', 1).mesh, total = c.keys[0]!.length / 3;
+      expect(c.addedTo).toEqual([total - a.positions.length / 3, total - b.positions.length / 3]);
+      expect(c.created).toBeLessThanOrEqual(Math.min(...c.addedTo!));
       const merged = solidResultOf({ ...firstSolid(emptySolidProject())!, method: 'sphere', shapes: firstSolid(emptySolidProject())!.shapes.map((s) => ({ ...s, source: { ...s.source, detail: 1 } as typeof s.source })) });
       if (!merged.ok) throw new Error(merged.refusal);
       expect(c.keys[0]!.length).toBeLessThan(merged.value.keys[0]!.length);
+      expect(c.created).toBeLessThan(merged.value.created);
     });
   });
 

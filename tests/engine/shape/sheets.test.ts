@@ -70,6 +70,17 @@ describe('shape/sheets', () => {
         expect(Array.from(m.a.positions.subarray(0, a.positions.length))).toEqual(Array.from(a.positions));
         expect(m.addedToA).toBe(vertices(m.a) - vertices(a));
         expect(m.addedToB).toBe(vertices(m.a) - vertices(b));
+        // the new ones proper: merged vertices at none of A's positions on A and none of B's on B (counted by position)
+        const keysOf = (p: Float64Array) => new Set(Array.from({ length: p.length / 3 }, (_, i) => `${p[3 * i]},${p[3 * i + 1]},${p[3 * i + 2]}`));
+        const ownA = keysOf(a.positions), ownB = keysOf(b.positions);
+        let neither = 0;
+        for (let i = 0; i < vertices(m.a); i++) {
+          const at = (q: Float64Array) => `${q[3 * i]},${q[3 * i + 1]},${q[3 * i + 2]}`;
+          if (!ownA.has(at(m.a.positions)) && !ownB.has(at(m.b.positions))) neither++;
+        }
+        expect(m.created).toBe(neither);
+        expect(m.created).toBeGreaterThan(0);
+        expect(m.created).toBeLessThanOrEqual(Math.min(m.addedToA, m.addedToB));
       }
     });
 
