@@ -1,6 +1,6 @@
 import { nextId, type Id } from '../ids';
 import { solidResultOf, solidTargetNames } from '../evaluate/solid';
-import { solidSchema, type Project, type SolidDoc, type SolidMethod, type SolidSource } from '../schema/index';
+import { solidSchema, type Project, type SolidDoc, type SolidMethod, type SolidShapeDoc, type SolidSource } from '../schema/index';
 
 /**
  * Edits of 3D shape interpolations (solids). Every edit is checked by the schema; a refused
@@ -14,7 +14,8 @@ function checked(project: Project, solid: SolidDoc): SolidEdit {
     const issue = result.error.issues[0]!;
     const [first, index, ...rest] = issue.path;
     const where = first === 'shapes' && typeof index === 'number' ? [`shape ${index + 1}`, ...rest.map(String)].join(' ')
-      : first === 'weights' && typeof index === 'number' ? `weight ${index + 1}` : issue.path.map(String).join('.') || 'solid';
+      : first === 'weights' && typeof index === 'number' ? `weight ${index + 1}`
+      : first === 'keyTimes' && typeof index === 'number' ? `shape ${index + 1}'s key time` : issue.path.map(String).join('.') || 'solid';
     return { refusal: `${where} ${issue.message}` };
   }
   // the record itself, not zod's copy: its shapes stay the same object, and so does its memoized correspondence
@@ -58,6 +59,7 @@ export function addSolid(project: Project, spec: NewSolid): { project: Project; 
   const solid: SolidDoc = {
     id: solidId, name: spec.name, shapes: spec.sources.map((source) => ({ source, center: null, axis: null })), method: spec.method,
     latitudes: 24, longitudes: 48, slices: 32, rays: 48, t: 0.5, weights: spec.sources[0] ? solidTargetNames(spec.sources[0]).map(() => 0) : [],
+    keyTimes: [], temporal: 'catmull-rom',
   };
   const result = checked(project, solid);
   if ('refusal' in result) throw new Error(`addSolid: ${result.refusal}`);
@@ -71,18 +73,17 @@ export function addSolid(project: Project, spec: NewSolid): { project: Project; 
 }
 
 /**
- * Shape k from `source` (its center and axis automatic again); a new first shape brings its
- * blend-shape targets, one weight each at 0. The tracks of weights it no longer has go.
+ * The solid with `shapes` and `keyTimes` in place of its own: a first shape of another source
+ * brings its blend-shape targets, one weight each at 0, and the tracks of weights it no longer
+ * has go; a first shape of the same source keeps the weights and their tracks.
  */
-export function setSolidShape(project: Project, id: Id, k: number, source: SolidSource): SolidEdit {
+function withShapes(project: Project, id: Id, shapes: SolidShapeDoc[], keyTimes: Array<number | null>): SolidEdit {
   const solid = project.solids[id];
   if (!solid) return { refusal: `there is no solid "${id}"` };
-  if (!Number.isInteger(k) || k < 0 || k > solid.shapes.length) return { refusal: `shape ${k + 1} is not there (the solid has ${solid.shapes.length})` };
-  const shapes = solid.shapes.slice();
-  shapes[k] = { source, center: null, axis: null };
-  const weights = k === 0 ? solidTargetNames(source).map(() => 0) : solid.weights;
-  const result = edit(project, id, (s) => ({ ...s, shapes, weights }));
-  if ('refusal' in result || weights.length >= solid.weights.length) return result;
+  const sameFirst = solid.shapes[0]?.source === shapes[0]?.source;
+  const weights = sameFirst ? solid.weights : shapes[0] ? solidTargetNames(shapes[0].source).map(() => 0) : [];
+  const result = edit(project, id, (s) => ({ ...s, shapes, weights, keyTimes }));
+  if ('refusal' in result || sameFirst) return result;
   const tracks = Object.fromEntries(Object.entries(result.project.tracks).filter(([, t]) => {
     const w = /^weights\.(\d+)$/.exec(t.target.field);
     return !(t.target.collection === 'solids' && t.target.recordId === id && w && Number(w[1]) >= weights.length);
@@ -90,9 +91,62 @@ export function setSolidShape(project: Project, id: Id, k: number, source: Solid
   return { project: { ...result.project, tracks } };
 }
 
-/** Removes the last shape (a solid keeps at least one; the method may then refuse). */
+/** Shape k from `source` (its center and axis automatic again; k = the count appends one, see addSolidShape). */
+export function setSolidShape(project: Project, id: Id, k: number, source: SolidSource): SolidEdit {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  if (!Number.isInteger(k) || k < 0 || k > solid.shapes.length) return { refusal: `shape ${k + 1} is not there (the solid has ${solid.shapes.length})` };
+  if (k === solid.shapes.length) return addSolidShape(project, id, source);
+  const shapes = solid.shapes.slice();
+  shapes[k] = { source, center: null, axis: null };
+  return withShapes(project, id, shapes, solid.keyTimes);
+}
+
+/**
+ * A shape appended from `source`, the last key; every key time automatic again (even along t:
+ * a set time of the old last key would otherwise sit where the new one goes).
+ */
+export function addSolidShape(project: Project, id: Id, source: SolidSource): SolidEdit {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  return withShapes(project, id, [...solid.shapes, { source, center: null, axis: null }], []);
+}
+
+/** Removes shape k and its key time (a solid keeps at least one; the method may then refuse). */
+export function removeSolidShape(project: Project, id: Id, k: number): SolidEdit {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  if (!Number.isInteger(k) || k < 0 || k >= solid.shapes.length) return { refusal: `shape ${k + 1} is not there (the solid has ${solid.shapes.length})` };
+  return withShapes(project, id, solid.shapes.filter((_, j) => j !== k), solid.keyTimes.filter((_, j) => j !== k));
+}
+
+/** Removes the last shape (removeSolidShape). */
 export function removeLastSolidShape(project: Project, id: Id): SolidEdit {
-  return edit(project, id, (s) => ({ ...s, shapes: s.shapes.slice(0, -1) }));
+  const solid = project.solids[id];
+  return removeSolidShape(project, id, solid ? solid.shapes.length - 1 : 0);
+}
+
+/** Shape k moved to place `to` in the sequence; the key times stay with the places (the k-th key is at the k-th time). */
+export function moveSolidShape(project: Project, id: Id, k: number, to: number): SolidEdit {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  const n = solid.shapes.length;
+  if (!Number.isInteger(k) || k < 0 || k >= n) return { refusal: `shape ${k + 1} is not there (the solid has ${n})` };
+  if (!Number.isInteger(to) || to < 0 || to >= n) return { refusal: `place ${to + 1} is not in the sequence (1 to ${n})` };
+  const shapes = solid.shapes.slice();
+  shapes.splice(to, 0, ...shapes.splice(k, 1));
+  return withShapes(project, id, shapes, solid.keyTimes);
+}
+
+/** Shape k's key time along t (null: automatic); refused in words when out of [0, 1] or out of order. */
+export function setSolidKeyTime(project: Project, id: Id, k: number, time: number | null): SolidEdit {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  if (!Number.isInteger(k) || k < 0 || k >= solid.shapes.length) return { refusal: `shape ${k + 1} is not there (the solid has ${solid.shapes.length})` };
+  const keyTimes = Array.from({ length: Math.max(solid.keyTimes.length, k + 1) }, (_, j) => (j === k ? time : solid.keyTimes[j] ?? null));
+  // trailing automatic entries say nothing: dropped, so all-automatic is [] as a new solid's
+  while (keyTimes.length > 0 && keyTimes[keyTimes.length - 1] === null) keyTimes.pop();
+  return edit(project, id, (s) => ({ ...s, keyTimes }));
 }
 
 /** The method that gives the shapes one topology. */
@@ -100,8 +154,8 @@ export function setSolidMethod(project: Project, id: Id, method: SolidMethod): S
   return edit(project, id, (s) => (s.method === method ? s : { ...s, method }));
 }
 
-/** Rays, slices, t, the name; refused in words when out of range. */
-export function setSolidOptions(project: Project, id: Id, change: Partial<Pick<SolidDoc, 'latitudes' | 'longitudes' | 'slices' | 'rays' | 't' | 'name'>>): SolidEdit {
+/** Rays, slices, t, the curve through the keys, the name; refused in words when out of range. */
+export function setSolidOptions(project: Project, id: Id, change: Partial<Pick<SolidDoc, 'latitudes' | 'longitudes' | 'slices' | 'rays' | 't' | 'temporal' | 'name'>>): SolidEdit {
   return edit(project, id, (s) => ({ ...s, ...change }));
 }
 

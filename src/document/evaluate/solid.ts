@@ -4,7 +4,7 @@ import {
 } from '../../engine/index';
 import { SHAPE_SAMPLE_LABELS, shapeSample } from '../meshes/shapeSamples';
 import { withFieldValues } from '../schema/fields';
-import type { Project, SolidDoc, SolidMethod, SolidShapeDoc, SolidSource } from '../schema/index';
+import { resolveKeyTimes, type Project, type SolidDoc, type SolidMethod, type SolidShapeDoc, type SolidSource, type SolidTemporal } from '../schema/index';
 import { memoize } from './memo';
 import { trackCurve, tracksOfRecord } from './track';
 
@@ -62,8 +62,6 @@ export interface SolidCorrespondence {
   readonly axes: ReadonlyArray<ReadonlyArray<readonly [number, number, number]> | null>;
   /** The first shape's blend-shape targets, moved by the weights (blend only). */
   readonly targets: readonly Float64Array[];
-  /** Two keys interpolate vertex by vertex; more run through a Catmull-Rom sequence at even times. */
-  readonly sequence: ShapeSequence | null;
   /** How long making it took (milliseconds, for the counter; never compared in a test). */
   readonly ms: number;
 }
@@ -93,11 +91,10 @@ function ofShape<T>(k: number, shape: SolidShapeMesh, fn: () => T): T {
 function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidCorrespondence {
   const originals = shapes.map((s) => solidSourceMesh(s.source));
   const centers = shapes.map((s, k) => (s.center ? Float64Array.from(s.center) : originals[k]!.kernel));
-  const base = { ms: 0, method, originals, firstNew: null, created: 0, addedTo: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[], sequence: null };
+  const base = { ms: 0, method, originals, firstNew: null, created: 0, addedTo: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[] };
   const keysOf = (meshes: TriangleMesh[]): SolidCorrespondence => {
     const keys = meshes.map((m) => m.positions);
-    const sequence = keys.length > 2 ? createShapeSequence(keys, keys.map((_, k) => k / (keys.length - 1))) : null;
-    return { ...base, keys, indices: meshes[0]!.indices, sequence, created: method === 'blend' ? 0 : keys[0]!.length / 3 };
+    return { ...base, keys, indices: meshes[0]!.indices, created: method === 'blend' ? 0 : keys[0]!.length / 3 };
   };
   switch (method) {
     case 'blend': {
@@ -183,7 +180,7 @@ export function solidCorrespondence(shapes: readonly SolidShapeDoc[], method: So
   return primed.get(shapes)?.get(key) ?? remember(shapes, key, made(shapes, method, latitudes, longitudes, slices, rays));
 }
 
-/** What a worker sends back of a correspondence: its arrays (transferable), no meshes of the originals or sequence. */
+/** What a worker sends back of a correspondence: its arrays (transferable), no meshes of the originals. */
 export type SolidTransfer = { ok: false; refusal: string }
   | { ok: true; keys: Float64Array[]; indices: Uint32Array; firstNew: number | null; created: number; addedTo: readonly number[] | null; sphere: Float64Array | null; centers: Array<Float64Array | null>;
     axes: SolidCorrespondence['axes']; targets: Float64Array[]; ms: number };
@@ -203,7 +200,6 @@ export function primeSolidCorrespondence(shapes: readonly SolidShapeDoc[], metho
     value: {
       method, originals: shapes.map((s) => solidSourceMesh(s.source)), keys: sent.keys, indices: sent.indices, firstNew: sent.firstNew, created: sent.created, addedTo: sent.addedTo, sphere: sent.sphere,
       centers: sent.centers, axes: sent.axes, targets: sent.targets, ms: sent.ms,
-      sequence: sent.keys.length > 2 ? createShapeSequence(sent.keys, sent.keys.map((_, k) => k / (sent.keys.length - 1))) : null,
     },
   };
   remember(shapes, keyOf(method, latitudes, longitudes, slices, rays), result);
@@ -226,11 +222,36 @@ export function solidAt(project: Project, solid: SolidDoc, timeSec: number): Sol
 
 let scratch = new Float64Array(0);
 
-/** The in-between at t with the weights of the first shape's targets, into out (3 numbers a vertex of the correspondence). */
-export function solidPositionsAt(c: SolidCorrespondence, t: number, weights: readonly number[], out: Float64Array): Float64Array {
-  if (c.sequence) c.sequence.at(t, out);
-  else if (c.keys.length === 2) interpolateVertices(c.keys[0]!, c.keys[1]!, t, out);
-  else out.set(c.keys[0]!);
+/** Where the keys sit along t and the curve through them (the solid's keyTimes resolved, its temporal). */
+export interface SolidTiming { readonly times: readonly number[]; readonly temporal: SolidTemporal }
+
+/** The timing of a solid record: its key times resolved (even by default), its curve. */
+export const solidTiming = (solid: SolidDoc): SolidTiming => ({ times: resolveKeyTimes(solid.keyTimes, solid.shapes.length), temporal: solid.temporal });
+
+/** The sequence last made of a correspondence and its timing (one: a drag of a key time makes one a step and keeps none of the old). */
+const sequences = new WeakMap<SolidCorrespondence, { key: string; sequence: ShapeSequence }>();
+function sequenceOf(c: SolidCorrespondence, timing: SolidTiming): ShapeSequence {
+  const key = `${timing.temporal} ${timing.times.join(' ')}`;
+  const last = sequences.get(c);
+  if (last?.key === key) return last.sequence;
+  const sequence = createShapeSequence(c.keys, timing.times, { temporal: timing.temporal });
+  sequences.set(c, { key, sequence });
+  return sequence;
+}
+
+/**
+ * The in-between at t with the weights of the first shape's targets, into out (3 numbers a
+ * vertex of the correspondence): the keys at `timing`'s times along t (default: even, the
+ * first at 0 and the last at 1, Catmull-Rom through three or more), before the first key
+ * the first shape, after the last the last.
+ */
+export function solidPositionsAt(c: SolidCorrespondence, t: number, weights: readonly number[], out: Float64Array, timing?: SolidTiming): Float64Array {
+  const times = timing?.times;
+  const even = !times || times.every((time, k) => time === k / (times.length - 1));
+  // two keys at 0 and 1 are a straight line whatever the curve: vertex by vertex
+  if (c.keys.length === 1) out.set(c.keys[0]!);
+  else if (c.keys.length === 2 && even) interpolateVertices(c.keys[0]!, c.keys[1]!, t, out);
+  else sequenceOf(c, timing && times && times.length === c.keys.length ? timing : { times: c.keys.map((_, k) => k / (c.keys.length - 1)), temporal: 'catmull-rom' }).at(t, out);
   if (c.targets.length === 0) return out;
   // the targets' offsets from the first shape, added to wherever t has taken it
   if (scratch.length !== out.length) scratch = new Float64Array(out.length);

@@ -14,6 +14,28 @@ export type SolidMethod = (typeof SOLID_METHODS)[number];
 /** The most shapes a solid interpolates through, and the most blend-shape weights. */
 export const MAX_SOLID_SOURCES = 8;
 export const MAX_SOLID_WEIGHTS = 16;
+/** How the in-between runs through three or more key shapes (createShapeSequence's temporal). */
+export const SOLID_TEMPORALS = ['linear', 'catmull-rom'] as const;
+export type SolidTemporal = (typeof SOLID_TEMPORALS)[number];
+
+/**
+ * Where each shape is a key along t: entry k is shape k's (null or missing: automatic, the
+ * first at 0, the last at 1, the ones between evenly between their set neighbours).
+ */
+export function resolveKeyTimes(keyTimes: ReadonlyArray<number | null>, count: number): number[] {
+  const times: Array<number | null> = Array.from({ length: count }, (_, k) => keyTimes[k] ?? null);
+  if (count === 1) return [times[0] ?? 0];
+  if (times[0] === null) times[0] = 0;
+  if (times[count - 1] === null) times[count - 1] = 1;
+  for (let k = 1; k < count; k++) {
+    if (times[k] !== null) continue;
+    let j = k;
+    while (times[j] === null) j++;
+    const from = times[k - 1]!, to = times[j]!;
+    for (let i = k; i < j; i++) times[i] = from + ((to - from) * (i - k + 1)) / (j - k + 1);
+  }
+  return times as number[];
+}
 
 const whole = (min: number, max: number) => z.number().int('must be a whole number').min(min, `must be at least ${min}`).max(max, `must be at most ${max}`);
 
@@ -48,7 +70,22 @@ export const solidSchema = z.object({
   rays: whole(3, 512),
   t: unit,
   weights: z.array(unit).max(MAX_SOLID_WEIGHTS, `must have at most ${MAX_SOLID_WEIGHTS} weights`),
+  /** Shape k's place along t (resolveKeyTimes; null: automatic); files before key times have none, all automatic. */
+  keyTimes: z.array(unit.nullable()).max(MAX_SOLID_SOURCES, `must have at most ${MAX_SOLID_SOURCES} key times`).default([]),
+  /** Through three or more keys: 'catmull-rom' (C1 in t) or 'linear' (key to key). */
+  temporal: z.enum(SOLID_TEMPORALS).default('catmull-rom'),
 }).superRefine((solid, ctx) => {
+  if (solid.keyTimes.length > solid.shapes.length) {
+    ctx.addIssue({ code: 'custom', path: ['keyTimes'], message: `must have at most one key time a shape (${solid.shapes.length})` });
+  } else {
+    const times = resolveKeyTimes(solid.keyTimes, solid.shapes.length);
+    for (let k = 1; k < times.length; k++) {
+      if (!(times[k]! > times[k - 1]!)) {
+        ctx.addIssue({ code: 'custom', path: ['keyTimes', k], message: `(${+times[k]!.toFixed(3)}) must come after shape ${k}'s (${+times[k - 1]!.toFixed(3)}): the keys run in their order along t` });
+        break;
+      }
+    }
+  }
   if (solid.method !== 'blend' && solid.shapes.length < 2) {
     ctx.addIssue({ code: 'custom', path: ['shapes'], message: `must hold two shapes or more for the ${solid.method} method (one is enough for blend shapes alone)` });
   }

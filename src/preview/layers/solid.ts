@@ -1,11 +1,11 @@
 import * as THREE from 'three';
 import {
-  firstSolid, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultIfMade, type EvaluatedProject, type Project, type SessionState, type SolidCorrespondence,
+  firstSolid, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultIfMade, solidTiming, type EvaluatedProject, type SolidTiming, type Project, type SessionState, type SolidCorrespondence,
 } from '../../document/index';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS } from '../scene';
 
-/** View settings of the shape workspace: the two originals beside the in-between, and the correspondence drawn on it. */
+/** View settings of the shape workspace: the originals beside the in-between, and the correspondence drawn on it. */
 export const SOLID_SIDE_VIEW = 'solid.sideBySide';
 export const SOLID_CORRESPONDENCE_VIEW = 'solid.correspondence';
 /** How far apart the originals stand from the in-between (world units: the samples are about 2 across). */
@@ -13,7 +13,7 @@ const GAP = 3.2;
 /** The most rays drawn (every k-th vertex's ray), so the radial view stays a picture and not a blot. */
 const MAX_RAYS = 600;
 
-type Hooks = { inbetweenSolidShown?: () => { vertices: number; triangles: number; newVertices: number; sum: number; t: number } | null };
+type Hooks = { inbetweenSolidShown?: () => { vertices: number; triangles: number; newVertices: number; sum: number; t: number; keys: number; originals: number } | null };
 
 /** A new geometry of the mesh, the mesh's old one disposed (a new vertex count needs new buffers). */
 const geometryOf = (positions: Float64Array, indices: Uint32Array, mesh: THREE.Mesh | THREE.Points): THREE.BufferGeometry => {
@@ -43,12 +43,15 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
   holder.name = 'solid';
   const inbetween = new THREE.Mesh(new THREE.BufferGeometry(), material);
   const inbetweenWire = new THREE.Mesh(inbetween.geometry, wire);
-  const originals = [new THREE.Mesh(new THREE.BufferGeometry(), ghost), new THREE.Mesh(new THREE.BufferGeometry(), ghost)] as const;
-  originals[0].position.x = -GAP; originals[1].position.x = GAP;
+  // the keys between which t is now, drawn warmer than the other originals
+  const near = new THREE.MeshStandardMaterial({ color: 0xd9a066, roughness: 0.7, metalness: 0, side: THREE.DoubleSide });
+  const originals: THREE.Mesh[] = [];
+  /** Where the originals stand: two on either side; three or more in a row under the in-between, in key order. */
+  let rowY = 0;
   const newPoints = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: PREVIEW_COLORS.selected, size: 2.5, sizeAttenuation: false }));
   const guides = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x2f7fd0, transparent: true, opacity: 0.7, depthTest: false }));
   const sphereView = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ color: 0x2f7fd0, wireframe: true, transparent: true, opacity: 0.5 }));
-  holder.add(inbetween, inbetweenWire, ...originals, newPoints, guides, sphereView);
+  holder.add(inbetween, inbetweenWire, newPoints, guides, sphereView);
   scene.scene.add(holder);
 
   let project: Project | null = null;
@@ -58,6 +61,19 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
   let sideBySide = true;
   let correspondence = false;
   let sphereTop = 0;
+  let timing: SolidTiming | null = null;
+
+  /** An original a key shape: as many meshes as keys, the ones there already reused. */
+  const layOriginals = (c: SolidCorrespondence) => {
+    while (originals.length < c.originals.length) { const m = new THREE.Mesh(new THREE.BufferGeometry(), ghost); originals.push(m); holder.add(m); }
+    while (originals.length > c.originals.length) { const m = originals.pop()!; holder.remove(m); m.geometry.dispose(); }
+    const n = originals.length, box = inbetween.geometry.boundingBox!;
+    rowY = n > 2 ? box.min.y - (box.max.y - box.min.y) - 0.8 : 0;
+    c.originals.forEach((o, k) => {
+      geometryOf(o.mesh.positions, o.mesh.indices, originals[k]!);
+      originals[k]!.position.set(n > 2 ? (k - (n - 1) / 2) * GAP : k === 0 ? -GAP : GAP, rowY, 0);
+    });
+  };
 
   /** Lines of the correspondence at the in-between's positions now. */
   const drawGuides = (c: SolidCorrespondence, t: number) => {
@@ -95,15 +111,15 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
     holder.visible = !!c;
     if (!c || !solid || !project) { shown = null; return; }
     const now = solidAt(project, solid, timeSec);
+    const timed = solidTiming(solid);
+    const retimed = !timing || timing.temporal !== timed.temporal || timing.times.join() !== timed.times.join();
+    if (retimed) timing = timed;
     if (c !== shown) {
       shown = c;
       positions = new Float64Array(c.keys[0]!.length);
-      solidPositionsAt(c, now.t, now.weights, positions);
+      solidPositionsAt(c, now.t, now.weights, positions, timing!);
       inbetweenWire.geometry = geometryOf(positions, c.indices, inbetween);
-      c.originals.slice(0, 2).forEach((o, k) => {
-        const last = k === 1 ? c.originals[c.originals.length - 1]! : o;
-        geometryOf(last.mesh.positions, last.mesh.indices, originals[k]);
-      });
+      layOriginals(c);
       // the vertices new to the first shape, on the in-between
       const fresh = c.firstNew === null ? 0 : positions.length / 3 - c.firstNew;
       newPoints.geometry.setDrawRange(c.firstNew ?? 0, fresh);
@@ -114,7 +130,7 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
         sphereView.position.set(0, sphereTop, 0);
       }
     } else {
-      solidPositionsAt(c, now.t, now.weights, positions);
+      solidPositionsAt(c, now.t, now.weights, positions, timing!);
       const attr = inbetween.geometry.getAttribute('position') as THREE.BufferAttribute;
       (attr.array as Float32Array).set(positions);
       attr.needsUpdate = true;
@@ -128,7 +144,11 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
     // the rays and the axis run inside: the in-between turns see-through while they are drawn
     material.transparent = correspondence; material.opacity = correspondence ? 0.45 : 1; material.depthWrite = !correspondence;
     sphereView.visible = correspondence && !!c.sphere;
-    for (const o of originals) o.visible = sideBySide;
+    // the keys on either side of t (one when t is at a key or beyond the ends)
+    const times = timing!.times;
+    let after = times.findIndex((x) => x > now.t);
+    if (after < 0) after = times.length;
+    originals.forEach((o, k) => { o.visible = sideBySide; o.material = originals.length > 2 && (k === after - 1 || k === after) ? near : ghost; });
     drawGuides(c, now.t);
   };
 
@@ -142,6 +162,7 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
     return {
       vertices: positions.length / 3, triangles: shown.indices.length / 3,
       newVertices: shown.firstNew === null ? 0 : positions.length / 3 - shown.firstNew, sum, t: solid && project ? solidAt(project, solid, timeSec).t : NaN,
+      keys: shown.keys.length, originals: originals.filter((o) => o.visible).length,
     };
   };
 
@@ -164,14 +185,17 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
       const b = inbetween.geometry.boundingBox;
       if (!b) return;
       box.union(b);
-      if (sideBySide) box.expandByPoint(new THREE.Vector3(b.min.x - GAP, b.min.y, b.min.z)).expandByPoint(new THREE.Vector3(b.max.x + GAP, b.max.y, b.max.z));
+      if (sideBySide) {
+        const reach = originals.length > 2 ? ((originals.length - 1) / 2) * GAP : GAP;
+        box.expandByPoint(new THREE.Vector3(b.min.x - reach, b.min.y + rowY, b.min.z)).expandByPoint(new THREE.Vector3(b.max.x + reach, b.max.y, b.max.z));
+      }
       if (correspondence && shown.sphere) box.expandByPoint(new THREE.Vector3(0, sphereTop + 1, 0));
     },
     dispose() {
       scene.scene.remove(holder);
       for (const m of [inbetween, ...originals, sphereView]) m.geometry.dispose();
       newPoints.geometry.dispose(); guides.geometry.dispose();
-      for (const m of [material, ghost, wire]) m.dispose();
+      for (const m of [material, ghost, near, wire]) m.dispose();
       delete hooks.inbetweenSolidShown;
       stopArrivals();
     },

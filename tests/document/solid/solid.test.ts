@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addSolid, emptySolidProject, evaluateProject, firstSolid, migrate, PROJECT_VERSION, projectAt, sampleProject, serializeProject, setSolidMethod, setSolidOptions,
-  setSolidShape, setSolidWeight, replaySolidEdit, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
+  setSolidShape, setSolidWeight, replaySolidEdit, addSolidShape, removeSolidShape, moveSolidShape, setSolidKeyTime, resolveKeyTimes, solidTiming, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
 } from '../../../src/document/index';
 import { shapeSample } from '../../../src/document/meshes/shapeSamples';
 
@@ -237,6 +237,96 @@ describe('document/evaluate/solid', () => {
       const target = shapeSample('face', 1).targets![0]!.positions;
       const got = solidPositionsAt(made.value, solid.t, solid.weights, new Float64Array(target.length));
       got.forEach((x, i) => expect(x).toBeCloseTo(target[i]!, 12));
+    });
+  });
+});
+
+describe('document/schema/solid (key shapes)', () => {
+  describe('resolveKeyTimes', () => {
+    it('automatic: the first at 0, the last at 1, the ones between evenly between their set neighbours', () => {
+      expect(resolveKeyTimes([], 3)).toEqual([0, 0.5, 1]);
+      expect(resolveKeyTimes([], 1)).toEqual([0]);
+      expect(resolveKeyTimes([null, 0.8], 4)).toEqual([0, 0.8, 0.9, 1]);
+      expect(resolveKeyTimes([0.2, null, null, 0.5], 4).map((x) => +x.toFixed(12))).toEqual([0.2, 0.3, 0.4, 0.5]);
+    });
+  });
+  describe('solidSchema', () => {
+    it('opens a solid written before key times (no keyTimes, no temporal): all automatic, Catmull-Rom', () => {
+      const p = JSON.parse(serializeProject(solidSampleProject()));
+      for (const s of Object.values(p.solids) as Array<Record<string, unknown>>) { delete s.keyTimes; delete s.temporal; }
+      const opened = validateProject(p);
+      if (!opened.ok) throw new Error('refused');
+      expect(firstSolid(opened.project)!.keyTimes).toEqual([]);
+      expect(firstSolid(opened.project)!.temporal).toBe('catmull-rom');
+    });
+  });
+});
+
+describe('document/commands/solid (key shapes)', () => {
+  const base = solidSampleProject();
+  const id = firstSolid(base)!.id;
+  const vase = { kind: 'sample' as const, sample: 'vase' as const, detail: 1 };
+  const three = project(addSolidShape(base, id, vase));
+
+  describe('addSolidShape, removeSolidShape, moveSolidShape', () => {
+    it('appends a key, removes one with its key time, moves one while the key times stay with the places', () => {
+      expect(firstSolid(three)!.shapes.map((s) => s.source.kind === 'sample' && s.source.sample)).toEqual(['blob', 'cube', 'vase']);
+      let p = project(setSolidKeyTime(three, id, 1, 0.3));
+      p = project(moveSolidShape(p, id, 2, 0));
+      expect(firstSolid(p)!.shapes.map((s) => s.source.kind === 'sample' && s.source.sample)).toEqual(['vase', 'blob', 'cube']);
+      expect(firstSolid(p)!.keyTimes).toEqual([null, 0.3]);
+      p = project(removeSolidShape(p, id, 1));
+      expect(firstSolid(p)!.shapes.length).toBe(2);
+      expect(firstSolid(p)!.keyTimes).toEqual([null]);
+      expect(moveSolidShape(p, id, 0, 2)).toEqual({ refusal: 'place 3 is not in the sequence (1 to 2)' });
+      expect(removeSolidShape(p, id, 5)).toEqual({ refusal: 'shape 6 is not there (the solid has 2)' });
+    });
+    it('a face moved from first place takes its weights with it; the sphere merge refuses a third shape in words', () => {
+      const face = { kind: 'sample' as const, sample: 'face' as const, detail: 1 };
+      const p = project(addSolidShape(project(setSolidShape(base, id, 0, face)), id, face));
+      expect(firstSolid(p)!.weights).toEqual([0, 0, 0]);
+      // face, cube, face: the cube first has no targets; the face back first has its three
+      const moved = project(moveSolidShape(p, id, 0, 1));
+      expect(firstSolid(moved)!.weights).toEqual([]);
+      expect(firstSolid(project(moveSolidShape(moved, id, 1, 0)))!.weights).toEqual([0, 0, 0]);
+      expect(setSolidMethod(three, id, 'sphere')).toEqual({ refusal: 'shapes must hold exactly two shapes for the sphere method (it merges a pair)' });
+    });
+  });
+
+  describe('setSolidKeyTime', () => {
+    it('refuses a key time out of [0, 1] or out of order in words naming the shape; null is automatic again', () => {
+      expect(setSolidKeyTime(three, id, 1, 1.5)).toEqual({ refusal: "shape 2's key time must lie in [0, 1]" });
+      expect(setSolidKeyTime(three, id, 1, 1)).toEqual({ refusal: "shape 3's key time (1) must come after shape 2's (1): the keys run in their order along t" });
+      expect(setSolidKeyTime(project(setSolidKeyTime(three, id, 2, 0.6)), id, 1, 0.7)).toEqual({ refusal: "shape 3's key time (0.6) must come after shape 2's (0.7): the keys run in their order along t" });
+      const set = project(setSolidKeyTime(three, id, 1, 0.25));
+      expect(firstSolid(set)!.keyTimes).toEqual([null, 0.25]);
+      expect(firstSolid(project(setSolidKeyTime(set, id, 1, null)))!.keyTimes).toEqual([]);
+    });
+  });
+});
+
+describe('document/evaluate/solid (key shapes)', () => {
+  describe('solidPositionsAt', () => {
+    const base = solidSampleProject();
+    const id = firstSolid(base)!.id;
+    const three = project(setSolidKeyTime(project(addSolidShape(base, id, { kind: 'sample', sample: 'sphere', detail: 2 })), id, 1, 0.25));
+    const solid = firstSolid(three)!;
+    const made = solidResultOf(solid);
+    if (!made.ok) throw new Error(made.refusal);
+    const c = made.value, out = new Float64Array(c.keys[0]!.length);
+    it('runs through every key at its key time, the ends before and after', () => {
+      const timing = solidTiming(solid);
+      expect(timing.times).toEqual([0, 0.25, 1]);
+      for (const [t, k] of [[0, 0], [0.25, 1], [1, 2]] as const) {
+        solidPositionsAt(c, t, [], out, timing).forEach((x, i) => expect(x).toBeCloseTo(c.keys[k]![i]!, 12));
+      }
+    });
+    it('linear: halfway between two keys is their average; Catmull-Rom there is not (the third key bends it)', () => {
+      const lin = Array.from(solidPositionsAt(c, 0.125, [], out, { ...solidTiming(solid), temporal: 'linear' }));
+      lin.forEach((x, i) => expect(x).toBeCloseTo((c.keys[0]![i]! + c.keys[1]![i]!) / 2, 12));
+      const cr = solidPositionsAt(c, 0.125, [], out, solidTiming(solid));
+      const off = Math.max(...lin.map((x, i) => Math.abs(x - cr[i]!)));
+      expect(off).toBeGreaterThan(1e-3);
     });
   });
 });

@@ -1,15 +1,15 @@
-import { useEffect, useRef, useState } from 'react';
+import { useEffect, useState } from 'react';
 import {
-  firstSolid, MAX_MESH_VERTICES, setAnimatedField, setSolidMethod, setSolidOptions, setSolidShape, setSolidWeight, SHAPE_SAMPLE_LABELS, SHAPE_SAMPLES,
-  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeepSolid, replaySolidEdit, type Project, type ShapeSample, type SolidEdit,
-  type SolidSource, type TrackTarget,
+  firstSolid, setAnimatedField, setSolidMethod, setSolidOptions, setSolidShape, setSolidWeight,
+  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeepSolid, replaySolidEdit, type Project, type SolidEdit,
+  type TrackTarget,
 } from '../../../document/index';
-import { MeshFileError, readMeshFile } from '../../../preview/meshIO';
 import { SOLID_CORRESPONDENCE_VIEW, SOLID_SIDE_VIEW } from '../../../preview/layers/solid';
 import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editorContext';
 import { KeyedNumberField } from '../../kit/KeyedNumberField';
 import { NumberField } from '../../kit/NumberField';
 import { SolidCounts } from './SolidCounts';
+import { SolidShapes } from './SolidShapes';
 import { runCorrespondence, type SolidJob } from './runSolid';
 
 /**
@@ -62,7 +62,6 @@ export function SolidPanel() {
   const [refusal, setRefusal] = useState<string | null>(null);
   // the shapes whose correspondence the user cancelled making (not started again by itself)
   const [skipped, setSkipped] = useState<readonly unknown[] | null>(null);
-  const files = [useRef<HTMLInputElement>(null), useRef<HTMLInputElement>(null)];
   useEffect(() => () => job?.run.cancel(), [job]);
   // a solid opened (a file, the autosave) whose correspondence is not made yet: the worker makes it, the working bar meanwhile
   const pending = solid && !solidResultIfMade(solid) && !job && skipped !== solid.shapes;
@@ -108,17 +107,6 @@ export function SolidPanel() {
     const target = { collection: 'solids' as const, recordId: solid.id, field: `weights.${i}` };
     store.edit(`Set the ${name} weight`, (p) => setAnimatedField(p, target, v, playhead) ?? orKeepSolid(p, setSolidWeight(p, solid.id, i, v)));
   };
-  const importFile = async (file: File, k: number) => {
-    try {
-      const arrays = await readMeshFile(file.name, new Uint8Array(await file.arrayBuffer()), MAX_MESH_VERTICES);
-      const source: SolidSource = { kind: 'imported', fileName: file.name.slice(0, 200), positions: Array.from(arrays.positions), indices: Array.from(arrays.indices) };
-      change(`Import ${file.name} as shape ${k + 1}`, (p) => setSolidShape(p, solid.id, k, source));
-    } catch (error) {
-      const why = error instanceof MeshFileError ? error.message : `could not be read (${error instanceof Error ? error.message : String(error)})`;
-      notify({ kind: 'error', text: `Could not import ${file.name}: it ${why}. The project was not changed.` });
-    }
-  };
-  const shapeLabel = (source: SolidSource) => (source.kind === 'sample' ? source.sample : 'imported');
   const detail = solid.shapes[0]!.source.kind === 'sample' ? solid.shapes[0]!.source.detail : 2;
   const names = solidTargetNames(solid.shapes[0]!.source);
 
@@ -126,22 +114,6 @@ export function SolidPanel() {
     <section className="panel solid-panel" aria-label="Shape">
       <header className="panel-header">
         <h2>Shape</h2>
-        {solid.shapes.slice(0, 2).map((shape, k) => (
-          <label key={k}>{k === 0 ? 'from' : 'to'}{' '}
-            <select data-testid={`solid-shape-${k}`} value={shapeLabel(shape.source)} disabled={!!job}
-              onChange={(e) => {
-                if (e.target.value === 'imported') return;
-                const sample = e.target.value as ShapeSample;
-                change(`Shape ${k + 1}: ${sample}`, (p) => setSolidShape(p, solid.id, k, { kind: 'sample', sample, detail }));
-              }}>
-              {SHAPE_SAMPLES.map((s) => <option key={s} value={s}>{SHAPE_SAMPLE_LABELS[s]}</option>)}
-              {shape.source.kind === 'imported' && <option value="imported">{shape.source.fileName}</option>}
-            </select>
-            <button type="button" data-testid={`solid-open-${k}`} disabled={!!job} title={`Open an OBJ or glTF file as shape ${k + 1}`} onClick={() => files[k]!.current?.click()}>Open…</button>
-            <input ref={files[k]} type="file" accept=".obj,.gltf,.glb" hidden data-testid={`solid-file-${k}`}
-              onChange={(e) => { const f = e.target.files?.[0]; e.target.value = ''; if (f) void importFile(f, k); }} />
-          </label>
-        ))}
         <NumberField label="detail" value={detail} step={1} min={1} max={6} digits={0} testId="solid-detail"
           onChange={(v) => {
             const d = Math.round(v);
@@ -152,6 +124,7 @@ export function SolidPanel() {
             });
           }} />
       </header>
+      <SolidShapes solid={solid} busy={!!job} change={change} />
       <div className="solid-row">
         <span className="segmented" role="group" aria-label="Method">
           {SOLID_METHODS.map((method) => (
