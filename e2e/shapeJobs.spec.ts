@@ -148,3 +148,64 @@ test('an OBJ made here imported as shape 2 (rays from its found kernel point), a
   await expect(page.getByTestId('solid-shape-1')).toHaveValue('cube');
   expect(errors).toEqual([]);
 });
+
+test('a center typed for the rays (one the shape is not star-shaped from refused in words, the project kept), an axis typed for the slices', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto('/#/shape');
+  await expect.poll(() => shown(page).then((s) => s?.vertices ?? 0), { timeout: 15_000 }).toBe(1154);
+  await expect(page.getByTestId('solid-center-auto-1-is')).toHaveText('automatic');
+  // t 0.5 (keyed at 0 s): the in-between half the cube's
+  await page.getByTestId('solid-t').fill('0.5');
+  await page.getByTestId('solid-t').press('Enter');
+  await expect.poll(() => shown(page).then((s) => s?.t)).toBe(0.5);
+  const automatic = (await shown(page))!.sum;
+  // outside the cube: no ray from there crosses it once
+  await page.getByTestId('solid-center-1-x').fill('5');
+  await page.getByTestId('solid-center-1-x').press('Enter');
+  await expect(page.getByTestId('solid-refusal')).toContainText('Radial rays refused: shape 2 (Cube)', { timeout: 20_000 });
+  await expect(page.getByTestId('solid-center-auto-1-is')).toBeVisible();
+  expect((await shown(page))!.sum).toBe(automatic);
+  // inside, off the middle: taken, the rays start there
+  await page.getByTestId('solid-center-1-x').fill('0.3');
+  await page.getByTestId('solid-center-1-x').press('Enter');
+  await expect(page.getByTestId('solid-center-auto-1')).toBeVisible({ timeout: 20_000 });
+  await expect(page.getByTestId('solid-refusal')).toHaveCount(0);
+  await expect.poll(() => shown(page).then((s) => Math.abs(s!.sum - automatic) > 1e-3)).toBe(true);
+  await page.getByTestId('solid-correspondence').check();
+  await shoot(page, '87-shape-center');
+  await page.getByTestId('solid-correspondence').uncheck();
+  await page.keyboard.press('Control+z');
+  await expect(page.getByTestId('solid-center-auto-1-is')).toBeVisible();
+  await expect.poll(() => shown(page).then((s) => s?.sum), { timeout: 20_000 }).toBe(automatic);
+
+  // the vase and the cube by axial slices: the vase's axis shortened, its orientation set
+  await page.getByTestId('solid-method-axial').click();
+  await expect(page.getByTestId('solid-method-axial')).toHaveAttribute('aria-pressed', 'true', { timeout: 20_000 });
+  await page.getByTestId('solid-shape-0').selectOption('vase');
+  await expect(page.getByTestId('solid-shape-0')).toHaveValue('vase', { timeout: 20_000 });
+  await expect(page.getByTestId('solid-refusal')).toHaveCount(0);
+  await expect(page.getByTestId('solid-axis-end-0-y')).toHaveValue('2.95');
+  const before = (await shown(page))!.sum;
+  await page.getByTestId('solid-axis-end-0-y').fill('2');
+  await page.getByTestId('solid-axis-end-0-y').press('Enter');
+  await expect(page.getByTestId('solid-axis-auto-0')).toBeVisible({ timeout: 20_000 });
+  await expect.poll(() => shown(page).then((s) => Math.abs(s!.sum - before) > 1e-3)).toBe(true);
+  await page.getByTestId('solid-orientation-set-0').click();
+  await expect(page.getByTestId('solid-orientation-0-z')).toBeVisible({ timeout: 20_000 });
+  await page.getByTestId('solid-orientation-0-x').fill('0');
+  await page.getByTestId('solid-orientation-0-x').press('Enter');
+  await expect(page.getByTestId('solid-refusal')).toHaveText('shape 1 orientation must not be the zero vector');
+  await expect(page.getByTestId('solid-orientation-0-x')).toHaveValue('1');
+  // toward +z: ray 0 turns a quarter round, the in-between with it
+  const along = (await shown(page))!.sum;
+  await page.getByTestId('solid-orientation-0-z').fill('1');
+  await page.getByTestId('solid-orientation-0-z').press('Enter');
+  await page.getByTestId('solid-orientation-0-x').fill('0');
+  await page.getByTestId('solid-orientation-0-x').press('Enter');
+  await expect(page.getByTestId('solid-orientation-0-x')).toHaveValue('0', { timeout: 20_000 });
+  await expect(page.getByTestId('solid-refusal')).toHaveCount(0);
+  await expect.poll(() => shown(page).then((s) => s && Math.abs(s.sum - along) > 1e-3)).toBe(true);
+  await shoot(page, '88-shape-axis');
+  expect(errors).toEqual([]);
+});

@@ -45,6 +45,9 @@ export function withCorrespondence(result: SolidEdit, id: Id): SolidEdit {
   return made && !made.ok ? { refusal: made.refusal } : result;
 }
 
+/** A shape from `source`, its center, axis and orientation automatic. */
+const freshShape = (source: SolidSource): SolidShapeDoc => ({ source, center: null, axis: null, orientation: null });
+
 export interface NewSolid {
   name: string;
   sources: SolidSource[];
@@ -57,7 +60,7 @@ export interface NewSolid {
 export function addSolid(project: Project, spec: NewSolid): { project: Project; solidId: Id } {
   const solidId = nextId('s', Object.keys(project.solids));
   const solid: SolidDoc = {
-    id: solidId, name: spec.name, shapes: spec.sources.map((source) => ({ source, center: null, axis: null })), method: spec.method,
+    id: solidId, name: spec.name, shapes: spec.sources.map((source) => (freshShape(source))), method: spec.method,
     latitudes: 24, longitudes: 48, slices: 32, rays: 48, t: 0.5, weights: spec.sources[0] ? solidTargetNames(spec.sources[0]).map(() => 0) : [],
     keyTimes: [], temporal: 'catmull-rom',
   };
@@ -98,7 +101,7 @@ export function setSolidShape(project: Project, id: Id, k: number, source: Solid
   if (!Number.isInteger(k) || k < 0 || k > solid.shapes.length) return { refusal: `shape ${k + 1} is not there (the solid has ${solid.shapes.length})` };
   if (k === solid.shapes.length) return addSolidShape(project, id, source);
   const shapes = solid.shapes.slice();
-  shapes[k] = { source, center: null, axis: null };
+  shapes[k] = freshShape(source);
   return withShapes(project, id, shapes, solid.keyTimes);
 }
 
@@ -109,7 +112,7 @@ export function setSolidShape(project: Project, id: Id, k: number, source: Solid
 export function addSolidShape(project: Project, id: Id, source: SolidSource): SolidEdit {
   const solid = project.solids[id];
   if (!solid) return { refusal: `there is no solid "${id}"` };
-  return withShapes(project, id, [...solid.shapes, { source, center: null, axis: null }], []);
+  return withShapes(project, id, [...solid.shapes, freshShape(source)], []);
 }
 
 /** Removes shape k and its key time (a solid keeps at least one; the method may then refuse). */
@@ -147,6 +150,36 @@ export function setSolidKeyTime(project: Project, id: Id, k: number, time: numbe
   // trailing automatic entries say nothing: dropped, so all-automatic is [] as a new solid's
   while (keyTimes.length > 0 && keyTimes[keyTimes.length - 1] === null) keyTimes.pop();
   return edit(project, id, (s) => ({ ...s, keyTimes }));
+}
+
+/** Shape k's own fields changed (its center, axis, orientation): a new shapes list, so the correspondence is made again. */
+function setShapeFields(project: Project, id: Id, k: number, change: Partial<Omit<SolidShapeDoc, 'source'>>): SolidEdit {
+  const solid = project.solids[id];
+  if (!solid) return { refusal: `there is no solid "${id}"` };
+  if (!Number.isInteger(k) || k < 0 || k >= solid.shapes.length) return { refusal: `shape ${k + 1} is not there (the solid has ${solid.shapes.length})` };
+  return edit(project, id, (s) => ({ ...s, shapes: s.shapes.map((shape, j) => (j === k ? { ...shape, ...change } : shape)) }));
+}
+
+/**
+ * Shape k's center for radial rays and the sphere merge (null: automatic, the sample's or a
+ * kernel point found). The schema checks the numbers; a center from which the shape is not
+ * star-shaped is the method's refusal (withCorrespondence), naming the ray.
+ */
+export function setSolidCenter(project: Project, id: Id, k: number, center: [number, number, number] | null): SolidEdit {
+  return setShapeFields(project, id, k, { center });
+}
+
+/**
+ * Shape k's axis for axial slices, its start and end (null: automatic, the sample's polyline or
+ * a vertical one through the middle), and its orientation vector (null: the default direction;
+ * left out: as it was). A slice that is not star-shaped from its axis point is the method's refusal.
+ */
+export function setSolidAxis(project: Project, id: Id, k: number, axis: Array<[number, number, number]> | null,
+  orientation?: [number, number, number] | null): SolidEdit {
+  if (axis && axis.length >= 2 && axis.every((p, i) => i === 0 || p.every((x, d) => x === axis[i - 1]![d]))) {
+    return { refusal: `shape ${k + 1} axis must not start where it ends` };
+  }
+  return setShapeFields(project, id, k, orientation === undefined ? { axis } : { axis, orientation });
 }
 
 /** The method that gives the shapes one topology. */

@@ -60,6 +60,8 @@ export interface SolidCorrespondence {
   /** The kernel point each shape's rays start from (radial), the axis each is sliced along (axial). */
   readonly centers: ReadonlyArray<Float64Array | null>;
   readonly axes: ReadonlyArray<ReadonlyArray<readonly [number, number, number]> | null>;
+  /** Each shape's orientation vector for axial slices as given (null: the default direction). */
+  readonly orientations: ReadonlyArray<readonly [number, number, number] | null>;
   /** The first shape's blend-shape targets, moved by the weights (blend only). */
   readonly targets: readonly Float64Array[];
   /** How long making it took (milliseconds, for the counter; never compared in a test). */
@@ -78,6 +80,15 @@ function middleAxis(mesh: TriangleMesh): Array<[number, number, number]> {
   return [[x, lo[1]! + 0.02 * h, z], [x, hi[1]! - 0.02 * h, z]];
 }
 
+/** The center radial rays and the sphere merge use when the shape has none of its own: the sample's, or a kernel point found (null: none). */
+export const solidAutoCenter = (source: SolidSource): Float64Array | null => solidSourceMesh(source).kernel;
+
+/** The axis axial slices take when the shape has none of its own: the sample's, else a vertical one through the middle. */
+export const solidAutoAxis = (source: SolidSource): ReadonlyArray<readonly [number, number, number]> => {
+  const made = solidSourceMesh(source);
+  return made.axis ?? middleAxis(made.mesh);
+};
+
 /** fn's refusal said of shape k (field shapes.k, its name first). */
 function ofShape<T>(k: number, shape: SolidShapeMesh, fn: () => T): T {
   try {
@@ -91,7 +102,7 @@ function ofShape<T>(k: number, shape: SolidShapeMesh, fn: () => T): T {
 function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidCorrespondence {
   const originals = shapes.map((s) => solidSourceMesh(s.source));
   const centers = shapes.map((s, k) => (s.center ? Float64Array.from(s.center) : originals[k]!.kernel));
-  const base = { ms: 0, method, originals, firstNew: null, created: 0, addedTo: null, sphere: null, centers, axes: shapes.map(() => null), targets: [] as Float64Array[] };
+  const base = { ms: 0, method, originals, firstNew: null, created: 0, addedTo: null, sphere: null, centers, axes: shapes.map(() => null), orientations: shapes.map(() => null), targets: [] as Float64Array[] };
   const keysOf = (meshes: TriangleMesh[]): SolidCorrespondence => {
     const keys = meshes.map((m) => m.positions);
     return { ...base, keys, indices: meshes[0]!.indices, created: method === 'blend' ? 0 : keys[0]!.length / 3 };
@@ -112,8 +123,11 @@ function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latit
         return ofShape(k, o, () => radialResample(o.mesh, c, { latitudes, longitudes }));
       }));
     case 'axial': {
-      const axes = shapes.map((s, k) => s.axis ?? originals[k]!.axis ?? middleAxis(originals[k]!.mesh));
-      return { ...keysOf(originals.map((o, k) => ofShape(k, o, () => axialResample(o.mesh, { axis: axes[k]!, slices, rays })))), axes };
+      const axes = shapes.map((s) => s.axis ?? solidAutoAxis(s.source));
+      return {
+        ...keysOf(originals.map((o, k) => ofShape(k, o, () => axialResample(o.mesh, { axis: axes[k]!, slices, rays, ...(shapes[k]!.orientation ? { orientation: shapes[k]!.orientation! } : {}) })))),
+        axes, orientations: shapes.map((s) => s.orientation),
+      };
     }
     case 'sphere': {
       const [a, b] = originals as [SolidShapeMesh, SolidShapeMesh];
@@ -183,13 +197,13 @@ export function solidCorrespondence(shapes: readonly SolidShapeDoc[], method: So
 /** What a worker sends back of a correspondence: its arrays (transferable), no meshes of the originals. */
 export type SolidTransfer = { ok: false; refusal: string }
   | { ok: true; keys: Float64Array[]; indices: Uint32Array; firstNew: number | null; created: number; addedTo: readonly number[] | null; sphere: Float64Array | null; centers: Array<Float64Array | null>;
-    axes: SolidCorrespondence['axes']; targets: Float64Array[]; ms: number };
+    axes: SolidCorrespondence['axes']; orientations: SolidCorrespondence['orientations']; targets: Float64Array[]; ms: number };
 
 /** A correspondence as a worker sends it (see solidFromTransfer for the way back). */
 export function solidToTransfer(result: SolidResult): SolidTransfer {
   if (!result.ok) return result;
   const c = result.value;
-  return { ok: true, keys: [...c.keys], indices: c.indices, firstNew: c.firstNew, created: c.created, addedTo: c.addedTo, sphere: c.sphere, centers: [...c.centers], axes: c.axes, targets: [...c.targets], ms: c.ms };
+  return { ok: true, keys: [...c.keys], indices: c.indices, firstNew: c.firstNew, created: c.created, addedTo: c.addedTo, sphere: c.sphere, centers: [...c.centers], axes: c.axes, orientations: c.orientations, targets: [...c.targets], ms: c.ms };
 }
 
 /** Takes a correspondence a worker made of these shapes: solidCorrespondence gives it from now on. */
@@ -199,7 +213,7 @@ export function primeSolidCorrespondence(shapes: readonly SolidShapeDoc[], metho
     ok: true,
     value: {
       method, originals: shapes.map((s) => solidSourceMesh(s.source)), keys: sent.keys, indices: sent.indices, firstNew: sent.firstNew, created: sent.created, addedTo: sent.addedTo, sphere: sent.sphere,
-      centers: sent.centers, axes: sent.axes, targets: sent.targets, ms: sent.ms,
+      centers: sent.centers, axes: sent.axes, orientations: sent.orientations, targets: sent.targets, ms: sent.ms,
     },
   };
   remember(shapes, keyOf(method, latitudes, longitudes, slices, rays), result);

@@ -1,6 +1,6 @@
 import { z } from 'zod';
 import { SHAPE_SAMPLES } from '../meshes/shapeSamples';
-import { idSchema, unit, vec3 } from './common';
+import { idSchema, nonZeroVec3, unit, vec3 } from './common';
 import { importedMeshSchema } from './mesh';
 
 /**
@@ -51,6 +51,8 @@ export const solidShapeSchema = z.object({
   source: solidSourceSchema,
   center: vec3.nullable(),
   axis: z.array(vec3).min(2, 'must have at least 2 points').max(64, 'must have at most 64 points').nullable(),
+  /** Where the axial slices' ray 0 points (made perpendicular to the axis); null: the chapter's default direction. */
+  orientation: nonZeroVec3.nullable().default(null),
 });
 
 /**

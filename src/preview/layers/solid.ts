@@ -51,7 +51,10 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
   const newPoints = new THREE.Points(new THREE.BufferGeometry(), new THREE.PointsMaterial({ color: PREVIEW_COLORS.selected, size: 2.5, sizeAttenuation: false }));
   const guides = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0x2f7fd0, transparent: true, opacity: 0.7, depthTest: false }));
   const sphereView = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.MeshBasicMaterial({ color: 0x2f7fd0, wireframe: true, transparent: true, opacity: 0.5 }));
-  holder.add(inbetween, inbetweenWire, newPoints, guides, sphereView);
+  // each original's center (a cross) or axis (its polyline, the orientation from its start), drawn over it
+  const marks = new THREE.LineSegments(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: 0xe05050, depthTest: false, transparent: true }));
+  marks.renderOrder = 2;
+  holder.add(inbetween, inbetweenWire, newPoints, guides, sphereView, marks);
   scene.scene.add(holder);
 
   let project: Project | null = null;
@@ -73,6 +76,28 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
       geometryOf(o.mesh.positions, o.mesh.indices, originals[k]!);
       originals[k]!.position.set(n > 2 ? (k - (n - 1) / 2) * GAP : k === 0 ? -GAP : GAP, rowY, 0);
     });
+  };
+
+  /** The centers (radial, sphere) or axes (axial) on the originals where they stand. */
+  const drawMarks = (c: SolidCorrespondence) => {
+    const lines: number[] = [], r = 0.3;
+    originals.forEach((o, k) => {
+      const at = o.position;
+      const center = c.method === 'axial' ? null : c.centers[k];
+      if (center) for (let d = 0; d < 3; d++) {
+        const e = [0, 0, 0]; e[d] = r;
+        lines.push(center[0]! + at.x - e[0]!, center[1]! + at.y - e[1]!, center[2]! + at.z - e[2]!, center[0]! + at.x + e[0]!, center[1]! + at.y + e[1]!, center[2]! + at.z + e[2]!);
+      }
+      const axis = c.method === 'axial' ? c.axes[k] : null;
+      for (let i = 0; axis && i + 1 < axis.length; i++) lines.push(axis[i]![0] + at.x, axis[i]![1] + at.y, axis[i]![2] + at.z, axis[i + 1]![0] + at.x, axis[i + 1]![1] + at.y, axis[i + 1]![2] + at.z);
+      const o3 = c.orientations[k];
+      if (axis && o3) {
+        const len = Math.hypot(...o3) || 1, s0 = axis[0]!;
+        lines.push(s0[0] + at.x, s0[1] + at.y, s0[2] + at.z, s0[0] + at.x + (0.5 * o3[0]) / len, s0[1] + at.y + (0.5 * o3[1]) / len, s0[2] + at.z + (0.5 * o3[2]) / len);
+      }
+    });
+    marks.geometry.setAttribute('position', new THREE.Float32BufferAttribute(lines, 3));
+    marks.geometry.computeBoundingSphere();
   };
 
   /** Lines of the correspondence at the in-between's positions now. */
@@ -120,6 +145,7 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
       solidPositionsAt(c, now.t, now.weights, positions, timing!);
       inbetweenWire.geometry = geometryOf(positions, c.indices, inbetween);
       layOriginals(c);
+      drawMarks(c);
       // the vertices new to the first shape, on the in-between
       const fresh = c.firstNew === null ? 0 : positions.length / 3 - c.firstNew;
       newPoints.geometry.setDrawRange(c.firstNew ?? 0, fresh);
@@ -149,6 +175,7 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
     let after = times.findIndex((x) => x > now.t);
     if (after < 0) after = times.length;
     originals.forEach((o, k) => { o.visible = sideBySide; o.material = originals.length > 2 && (k === after - 1 || k === after) ? near : ghost; });
+    marks.visible = sideBySide;
     drawGuides(c, now.t);
   };
 
@@ -194,7 +221,7 @@ export function solidLayer({ scene }: LayerContext): PreviewLayer {
     dispose() {
       scene.scene.remove(holder);
       for (const m of [inbetween, ...originals, sphereView]) m.geometry.dispose();
-      newPoints.geometry.dispose(); guides.geometry.dispose();
+      newPoints.geometry.dispose(); guides.geometry.dispose(); marks.geometry.dispose();
       for (const m of [material, ghost, near, wire]) m.dispose();
       delete hooks.inbetweenSolidShown;
       stopArrivals();

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addSolid, emptySolidProject, evaluateProject, firstSolid, migrate, PROJECT_VERSION, projectAt, sampleProject, serializeProject, setSolidMethod, setSolidOptions,
-  setSolidShape, setSolidWeight, replaySolidEdit, addSolidShape, removeSolidShape, moveSolidShape, setSolidKeyTime, resolveKeyTimes, solidTiming, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
+  setSolidShape, setSolidWeight, replaySolidEdit, addSolidShape, removeSolidShape, moveSolidShape, setSolidKeyTime, resolveKeyTimes, solidTiming, setSolidCenter, setSolidAxis, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
 } from '../../../src/document/index';
 import { shapeSample } from '../../../src/document/meshes/shapeSamples';
 
@@ -327,6 +327,51 @@ describe('document/evaluate/solid (key shapes)', () => {
       const cr = solidPositionsAt(c, 0.125, [], out, solidTiming(solid));
       const off = Math.max(...lin.map((x, i) => Math.abs(x - cr[i]!)));
       expect(off).toBeGreaterThan(1e-3);
+    });
+  });
+});
+
+describe('document/commands/solid (center and axis)', () => {
+  const base = solidSampleProject();
+  const id = firstSolid(base)!.id;
+
+  describe('setSolidCenter', () => {
+    it('rays from a typed center: the +z pole sample straight above it; a center outside refused in words naming the shape and the ray', () => {
+      const moved = withCorrespondence(setSolidCenter(base, id, 1, [0.2, 1.1, -0.1]), id);
+      const p = project(moved), made = solidResultOf(firstSolid(p)!);
+      if (!made.ok) throw new Error(made.refusal);
+      // vertex 0 is the ray along +z from the center: x and y are the center's
+      expect(made.value.keys[1]![0]).toBeCloseTo(0.2, 12);
+      expect(made.value.keys[1]![1]).toBeCloseTo(1.1, 12);
+      expect(Array.from(made.value.centers[1]!)).toEqual([0.2, 1.1, -0.1]);
+      const outside = withCorrespondence(setSolidCenter(base, id, 0, [6, 1, 0]), id);
+      expect(outside).toEqual({ refusal: expect.stringMatching(/^Radial rays refused: shape 1 \(Blob\): .*ray/) });
+      expect(firstSolid(project(setSolidCenter(p, id, 1, null)))!.shapes[1]!.center).toBeNull();
+      expect(setSolidCenter(base, id, 4, [0, 0, 0])).toEqual({ refusal: 'shape 5 is not there (the solid has 2)' });
+    });
+  });
+
+  describe('setSolidAxis', () => {
+    const vase = { kind: 'sample' as const, sample: 'vase' as const, detail: 1 };
+    const axial = project(setSolidMethod(project(setSolidShape(project(setSolidShape(base, id, 0, vase)), id, 1, vase)), id, 'axial'));
+    it('slices along a typed axis; the orientation turns ray 0 of the first slice toward it', () => {
+      for (const [orientation, zero] of [[[0, 0, 1], 0], [[1, 0, 0], 2]] as const) {
+        const p = project(withCorrespondence(setSolidAxis(axial, id, 1, [[0, 0.3, 0], [0, 2.7, 0]], [...orientation]), id));
+        const made = solidResultOf(firstSolid(p)!);
+        if (!made.ok) throw new Error(made.refusal);
+        expect(made.value.axes[1]).toEqual([[0, 0.3, 0], [0, 2.7, 0]]);
+        const v0 = made.value.keys[1]!;
+        // the first slice at the axis start, ray 0 along the orientation: the other horizontal coordinate 0
+        expect(v0[1]).toBeCloseTo(0.3, 9);
+        expect(Math.abs(v0[zero]!)).toBeLessThan(1e-9);
+        expect(Math.abs(v0[2 - zero]!)).toBeGreaterThan(0.3);
+      }
+    });
+    it('refuses an axis that starts where it ends and a zero orientation in words; a slice not star-shaped from the axis is the method\'s refusal', () => {
+      expect(setSolidAxis(axial, id, 0, [[0, 1, 0], [0, 1, 0]])).toEqual({ refusal: 'shape 1 axis must not start where it ends' });
+      expect(setSolidAxis(axial, id, 0, null, [0, 0, 0])).toEqual({ refusal: 'shape 1 orientation must not be the zero vector' });
+      // an axis outside the vase: its slices do not hold their axis point
+      expect(withCorrespondence(setSolidAxis(axial, id, 1, [[3, 0.3, 0], [3, 2.7, 0]]), id)).toEqual({ refusal: expect.stringMatching(/^Axial slices refused: shape 2 \(Vase\)/) });
     });
   });
 });

@@ -6,6 +6,7 @@ import {
 import { MeshFileError, readMeshFile } from '../../../preview/meshIO';
 import { useEditor } from '../../kit/editorContext';
 import { NumberField } from '../../kit/NumberField';
+import { SolidPlacement } from './SolidPlacement';
 
 const TEMPORAL_LABELS: Record<(typeof SOLID_TEMPORALS)[number], string> = { linear: 'Linear', 'catmull-rom': 'Catmull-Rom' };
 /** Methods that merge a pair, so take exactly two shapes. */
@@ -77,6 +78,7 @@ export function SolidShapes({ solid, busy, change }: {
               <button type="button" data-testid={`solid-shape-remove-${k}`} aria-label={`Remove shape ${k + 1}`} title="Remove this shape" disabled={busy || n === 1}
                 onClick={() => change(`Remove shape ${k + 1}`, (p) => removeSolidShape(p, solid.id, k))}>×</button>
             </span>
+            <SolidPlacement solid={solid} k={k} busy={busy} change={change} />
           </li>
         ))}
       </ol>
