@@ -11,7 +11,7 @@ import { shoot } from './helpers';
 type Shown = { vertices: number; triangles: number; newVertices: number; sum: number; t: number; keys: number; originals: number };
 const shown = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenSolidShown?: () => Shown | null }).inbetweenSolidShown?.() ?? null);
 
-test('t typed while recursive sheets are being made is still t when they arrive', async ({ page }) => {
+test('recursive sheets in the worker: a percentage as they go; t typed meanwhile is still t when they arrive', async ({ page }) => {
   const errors: string[] = [];
   page.on('pageerror', (error) => errors.push(error.message));
   await page.goto('/#/shape');
@@ -21,8 +21,19 @@ test('t typed while recursive sheets are being made is still t when they arrive'
   await expect(page.getByTestId('solid-working')).toBeVisible();
   await page.getByTestId('solid-t').fill('0.2');
   await page.getByTestId('solid-t').press('Enter');
-  // typed while the job runs: the job has not ended yet
+  // typed while the job runs: the job has not ended yet; the worker says how far it is
   await expect(page.getByTestId('solid-working')).toBeVisible();
+  await expect(page.getByTestId('solid-percent')).toHaveText(/^\d+ %$/);
+  await expect(page.getByTestId('solid-working')).toContainText('dividing the sheets');
+  // the bar and the number at one moment: the number is the bar's value in whole percent
+  const [percent, value] = await page.evaluate(() => [
+    Number(document.querySelector('[data-testid=solid-percent]')?.textContent?.split(' ')[0] ?? NaN),
+    (document.querySelector('[data-testid=solid-progress]') as HTMLProgressElement | null)?.value ?? NaN,
+  ]);
+  expect(percent).toBe(Math.floor(100 * value!));
+  expect(value).toBeGreaterThan(0);
+  expect(value).toBeLessThan(1);
+  await shoot(page, '89-shape-progress');
   await expect(page.getByTestId('solid-working')).toHaveCount(0, { timeout: 30_000 });
   await expect(page.getByTestId('solid-method-sheets')).toHaveAttribute('aria-pressed', 'true');
   await expect.poll(() => shown(page).then((s) => s && s.vertices > 1154 && s.t.toFixed(3))).toBe('0.200');

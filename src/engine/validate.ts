@@ -82,3 +82,17 @@ export function perPoint(value: number | ReadonlyArray<number> | undefined, coun
   for (let i = 0; i < count; i++) out[i] = requireFinite(value[i] as number, `${field}[${i}]`);
   return out;
 }
+
+/**
+ * How far a long computation is (the sphere merge, its embedding, recursive sheets): `done` of
+ * `total` units of its own (faces walked, sweeps, sheets reduced), called from inside it at
+ * points it names; never after it returns or throws.
+ */
+export type ProgressCallback = (done: number, total: number) => void;
+
+/** An onProgress option: undefined, or a function (else refused naming the field). */
+export function requireProgress(value: unknown, field = 'onProgress'): ProgressCallback | undefined {
+  if (value === undefined) return undefined;
+  if (typeof value !== 'function') throw new InvalidInputError(field, 'must be a function (done, total) or left out');
+  return value as ProgressCallback;
+}

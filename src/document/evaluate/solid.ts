@@ -99,8 +99,21 @@ function ofShape<T>(k: number, shape: SolidShapeMesh, fn: () => T): T {
   }
 }
 
-function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidCorrespondence {
+/**
+ * How far making a correspondence is: what it does now ('embedding shape 2 on the sphere') and
+ * the fraction of the whole job done, in [0, 1] (each stage an equal share, within it the
+ * engine's own count: faces walked, sweeps, sheets reduced, shapes sampled).
+ */
+export type SolidProgress = (stage: string, fraction: number) => void;
+
+/** The engine's (done, total) of stage i of `count` as the job's fraction. */
+const stageOf = (progress: SolidProgress | undefined, stage: string, i: number, count: number) =>
+  progress && ((done: number, total: number) => progress(stage, (i + (total > 0 ? Math.min(1, done / total) : 1)) / count));
+
+function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number,
+  progress?: SolidProgress): SolidCorrespondence {
   const originals = shapes.map((s) => solidSourceMesh(s.source));
+  const sampled = (k: number) => { progress?.(`sampling shape ${k + 1} of ${shapes.length}`, (k + 1) / shapes.length); };
   const centers = shapes.map((s, k) => (s.center ? Float64Array.from(s.center) : originals[k]!.kernel));
   const base = { ms: 0, method, originals, firstNew: null, created: 0, addedTo: null, sphere: null, centers, axes: shapes.map(() => null), orientations: shapes.map(() => null), targets: [] as Float64Array[] };
   const keysOf = (meshes: TriangleMesh[]): SolidCorrespondence => {
@@ -120,34 +133,45 @@ function correspond(shapes: readonly SolidShapeDoc[], method: SolidMethod, latit
       return keysOf(originals.map((o, k) => {
         const c = centers[k];
         if (!c) throw new InvalidInputError(`shapes.${k}.center`, `${shapeName(k, o)} has no kernel point (no center sees its whole surface), so rays from a center cannot sample it: pick the sphere merge (it embeds the shape by relaxation) or sheets`);
-        return ofShape(k, o, () => radialResample(o.mesh, c, { latitudes, longitudes }));
+        const made = ofShape(k, o, () => radialResample(o.mesh, c, { latitudes, longitudes }));
+        sampled(k);
+        return made;
       }));
     case 'axial': {
       const axes = shapes.map((s) => s.axis ?? solidAutoAxis(s.source));
       return {
-        ...keysOf(originals.map((o, k) => ofShape(k, o, () => axialResample(o.mesh, { axis: axes[k]!, slices, rays, ...(shapes[k]!.orientation ? { orientation: shapes[k]!.orientation! } : {}) })))),
+        ...keysOf(originals.map((o, k) => {
+          const made = ofShape(k, o, () => axialResample(o.mesh, { axis: axes[k]!, slices, rays, ...(shapes[k]!.orientation ? { orientation: shapes[k]!.orientation! } : {}) }));
+          sampled(k);
+          return made;
+        })),
         axes, orientations: shapes.map((s) => s.orientation),
       };
     }
     case 'sphere': {
       const [a, b] = originals as [SolidShapeMesh, SolidShapeMesh];
-      const side = (k: 0 | 1) => (centers[k] ? { [k ? 'centerB' : 'centerA']: centers[k]! } : { [k ? 'sphereB' : 'sphereA']: sphericalEmbedding(originals[k]!.mesh) });
-      const merge = mergeOnSphere(a.mesh, b.mesh, { ...side(0), ...side(1) });
+      // stages: the embedding of each shape without a kernel point, then the merge
+      const embedded = ([0, 1] as const).filter((k) => !centers[k]), count = embedded.length + 1;
+      const side = (k: 0 | 1) => (centers[k] ? { [k ? 'centerB' : 'centerA']: centers[k]! } : {
+        [k ? 'sphereB' : 'sphereA']: sphericalEmbedding(originals[k]!.mesh, { onProgress: stageOf(progress, `embedding shape ${k + 1} on the sphere`, embedded.indexOf(k), count) }),
+      });
+      const merge = mergeOnSphere(a.mesh, b.mesh, { ...side(0), ...side(1), onProgress: stageOf(progress, 'merging on the sphere', count - 1, count) });
       return { ...keysOf([merge.a, merge.b]), firstNew: merge.aVertices, sphere: merge.sphere, created: merge.crossings, addedTo: [merge.bVertices + merge.crossings, merge.aVertices + merge.crossings] };
     }
     case 'sheets': {
       const [a, b] = originals as [SolidShapeMesh, SolidShapeMesh];
-      const merge = mergeBySheets(a.mesh, b.mesh, { up: [0, 1, 0], right: [1, 0, 0] });
+      const merge = mergeBySheets(a.mesh, b.mesh, { up: [0, 1, 0], right: [1, 0, 0], onProgress: stageOf(progress, 'dividing the sheets', 0, 1) });
       return { ...keysOf([merge.a, merge.b]), firstNew: a.mesh.positions.length / 3, created: merge.created, addedTo: [merge.addedToA, merge.addedToB] };
     }
   }
 }
 
-/** The correspondence made here, once per shapes list and numbers. */
-const made = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult => {
+/** The correspondence made here, or the method's refusal in words. */
+function compute(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number,
+  progress?: SolidProgress): SolidResult {
   try {
     const start = performance.now();
-    const value = correspond(shapes, method, latitudes, longitudes, slices, rays);
+    const value = correspond(shapes, method, latitudes, longitudes, slices, rays, progress);
     return { ok: true, value: { ...value, ms: performance.now() - start } };
   } catch (error) {
     if (!(error instanceof InvalidInputError)) throw error;
@@ -159,7 +183,11 @@ const made = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, lat
     const text = error.field.startsWith('shapes.') ? error.message.replace(/^\S+\s*/, '') : error.message;
     return { ok: false, refusal: `${SOLID_METHOD_LABELS[method]} refused: ${who}${text}` };
   }
-});
+}
+
+/** compute once per shapes list and numbers. */
+const made = memoize((shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult =>
+  compute(shapes, method, latitudes, longitudes, slices, rays));
 
 /** Correspondences made so far, here or elsewhere (a worker), by shapes list and the method's numbers. */
 const primed = new WeakMap<readonly SolidShapeDoc[], Map<string, SolidResult>>();
@@ -188,10 +216,15 @@ export function solidResultIfMade(solid: SolidDoc): SolidResult | undefined {
  * The solid's correspondence, or the reason in words its method refuses these shapes;
  * memoized on the shapes list (kept by edits of t, the weights and the name) and the method's
  * numbers, so scrubbing t never computes it again. One a worker made is taken as it is.
+ * `progress` hears how far it is while it is made (SolidProgress).
  */
-export function solidCorrespondence(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number): SolidResult {
+export function solidCorrespondence(shapes: readonly SolidShapeDoc[], method: SolidMethod, latitudes: number, longitudes: number, slices: number, rays: number,
+  progress?: SolidProgress): SolidResult {
   const key = keyOf(method, latitudes, longitudes, slices, rays);
-  return primed.get(shapes)?.get(key) ?? remember(shapes, key, made(shapes, method, latitudes, longitudes, slices, rays));
+  const known = primed.get(shapes)?.get(key);
+  if (known) return known;
+  // with a progress callback (a worker's job): made here and remembered, not through the memo (its key has no callback)
+  return remember(shapes, key, progress ? compute(shapes, method, latitudes, longitudes, slices, rays, progress) : made(shapes, method, latitudes, longitudes, slices, rays));
 }
 
 /** What a worker sends back of a correspondence: its arrays (transferable), no meshes of the originals. */

@@ -24,6 +24,7 @@
  * sign nearer zero (a degenerate input: shared directions, a vertex on the other's arc,
  * overlapping arcs) throws DegenerateOnSphere, and spherical.ts perturbs and starts again.
  */
+import type { ProgressCallback } from '../validate';
 import { PairTable } from './pairTable';
 import { DegenerateOnSphere, NEAR_ZERO as importedNEAR_ZERO, orient as importedOrient, type Adjacency } from './sphere';
 
@@ -183,8 +184,11 @@ function locate(m: SphereTriangulation, p: Float64Array, i: number): number {
  * A's directions and B's in one frame. Throws DegenerateOnSphere where a decision rests on a
  * sign within NEAR_ZERO of zero.
  */
-export function overlaySpheres(a: SphereTriangulation, b: SphereTriangulation): SphereOverlay {
+export function overlaySpheres(a: SphereTriangulation, b: SphereTriangulation, onProgress?: ProgressCallback): SphereOverlay {
   const nA = a.directions.length / 3, nB = b.directions.length / 3;
+  // progress: A's triangles the walk has reached, of all of them (every one is reached once the union is whole)
+  const trianglesA = a.indices.length / 3, reached = new Uint8Array(trianglesA);
+  let reachedCount = 0;
   const aInB = new Int32Array(nA).fill(-1), bInA = new Int32Array(nB).fill(-1);
   const crossings = new PairTable(a.indices.length + b.indices.length);
   const aFrom = growU32(), aTo = growU32(), bFrom = growU32(), bTo = growU32();
@@ -203,6 +207,8 @@ export function overlaySpheres(a: SphereTriangulation, b: SphereTriangulation): 
   const ids = new Int32Array(16);
   for (let head = 0; head < queueA.length; head++) {
     const ta = queueA.data[head]!, tb = queueB.data[head]!;
+    if (!reached[ta]) { reached[ta] = 1; reachedCount++; }
+    if (onProgress && (head & 1023) === 0) onProgress(reachedCount, trianglesA);
     const n = clip(a, ta, b, tb);
     if (n === 0) degenerate('a neighbouring pair that does not overlap');
     const oa = 3 * ta, ob = 3 * tb;
@@ -246,6 +252,7 @@ export function overlaySpheres(a: SphereTriangulation, b: SphereTriangulation): 
   }
   const vertexCount = nA + nB + crossings.size;
   const indices = out.take();
+  onProgress?.(reachedCount, trianglesA);
   // Euler's formula on the sphere, V - E + F = 2 with E = 3F / 2, and every vertex located: a cheap check of the walk
   if (2 * vertexCount - indices.length / 3 !== 4 || aInB.includes(-1) || bInA.includes(-1)) {
     degenerate('a union that is not a sphere');

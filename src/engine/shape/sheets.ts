@@ -28,7 +28,7 @@
  */
 import { InvalidInputError } from '../errors';
 import { requireMesh, type TriangleMesh } from '../mesh';
-import type { Vec3Like } from '../validate';
+import { requireProgress, type ProgressCallback, type Vec3Like } from '../validate';
 import { PolyMesh } from './polyMesh';
 import { crossingPath, edgePathsFrom, SheetView } from './sheetPaths';
 import { meshAdjacency } from './sphere';
@@ -40,6 +40,12 @@ export interface SheetsOptions {
   up?: Vec3Like;
   /** What "right" means; default +x. */
   right?: Vec3Like;
+  /**
+   * How far the recursion is: pairs reduced to single faces (leaves done) of those and the
+   * leaves the pairs still to divide will give at least (the more faces of each pair's two
+   * sheets: a path across a sheet may cut a face in two, so the total can grow as it goes).
+   */
+  onProgress?: ProgressCallback;
 }
 
 export interface SheetsMerge {
@@ -244,18 +250,30 @@ export function mergeBySheets(meshA: TriangleMesh, meshB: TriangleMesh, options:
   requireGenusZero(meshB, 'b');
   const A = new PolyMesh(meshA.positions, meshA.indices), B = new PolyMesh(meshB.positions, meshB.indices);
 
+  const onProgress = requireProgress(options.onProgress);
   const stack: SheetPair[] = cutFrontBack(A, B, options.up ?? [0, 0, 1], options.right ?? [1, 0, 0]);
   const pairs: number[] = [];
-  let work = 0;
+  let work = 0, leaves = 0, waiting = 0;
+  // a pair of |a| and |b| faces ends as max(|a|, |b|) leaves or more (each leaf one face of each)
+  const leavesOf = (pair: SheetPair) => Math.max(pair.a.faces.size, pair.b.faces.size);
+  for (const pair of stack) waiting += leavesOf(pair);
   const limit = 8 * (meshA.indices.length + meshB.indices.length) + 64;
   while (stack.length > 0) {
     const { a, b } = stack.pop()!;
     if (++work > limit) throw new InvalidInputError('b', 'recursive sheets did not reduce the meshes to triangles (the pairs keep dividing)');
-    if (a.faces.size === 1 && b.faces.size === 1) { triangulateBoth(a, b, pairs); continue; }
+    waiting -= Math.max(a.faces.size, b.faces.size);
+    if (a.faces.size === 1 && b.faces.size === 1) {
+      triangulateBoth(a, b, pairs);
+      leaves++;
+      if (onProgress && (leaves & 63) === 0) onProgress(leaves, leaves + waiting);
+      continue;
+    }
     const halves = divide(a, b);
     if (!halves) throw new InvalidInputError('b', `recursive sheets found no pair of paths across two matched sheets (${a.faces.size} and ${b.faces.size} faces)`);
     stack.push({ a: halves[0], b: halves[2] }, { a: halves[1], b: halves[3] });
+    waiting += leavesOf(stack[stack.length - 1]!) + leavesOf(stack[stack.length - 2]!);
   }
+  onProgress?.(leaves, leaves);
   return assemble(A, B, pairs);
 }
 

@@ -27,7 +27,7 @@
  */
 import { InvalidInputError } from '../errors';
 import { requireMesh, type TriangleMesh } from '../mesh';
-import { requireInteger } from '../validate';
+import { requireInteger, requireProgress, type ProgressCallback } from '../validate';
 import { findKernelPoint } from './kernel';
 import { centralDirections, flipCount as importedFlipCount, meshAdjacency, NEAR_ZERO as importedNEAR_ZERO, orient as importedOrient, sphereFlips } from './sphere';
 
@@ -41,6 +41,8 @@ export interface SphericalEmbeddingOptions {
   iterations?: number;
   /** Start from these unit positions (3 numbers a vertex) instead of Tutte's embedding. */
   start?: Float64Array;
+  /** How far the relaxation is: sweeps done of `iterations` (all of them at once when it settles early). */
+  onProgress?: ProgressCallback;
 }
 
 interface Neighbourhoods {
@@ -264,7 +266,7 @@ export function sphericalEmbedding(mesh: TriangleMesh, options: SphericalEmbeddi
   } else if (!centralStart(mesh, s)) {
     tutteStart(mesh.indices, n, h, s);
   }
-  relax(s, mesh.indices, h, iterations);
+  relax(s, mesh.indices, h, iterations, requireProgress(options.onProgress));
   // turned over (det < -NEAR_ZERO) and too thin to tell (|det| <= NEAR_ZERO: what a long thin part crowds into)
   let flipped = 0, thin = 0, first = -1;
   for (let t = 0; t < mesh.indices.length; t += 3) {
@@ -291,7 +293,7 @@ export function sphericalEmbedding(mesh: TriangleMesh, options: SphericalEmbeddi
  * turned over (a Tutte start), a move is kept when it turns none over; from a start with some,
  * when it turns no more over at that vertex.
  */
-function relax(s: Float64Array, indices: Uint32Array, h: Neighbourhoods, iterations: number): void {
+function relax(s: Float64Array, indices: Uint32Array, h: Neighbourhoods, iterations: number, onProgress?: ProgressCallback): void {
   const n = s.length / 3, scratch = new Float64Array(s.length);
   let flipped = flipCount(s, indices);
   if (iterations > 0) recenter(s, indices, scratch, flipped);
@@ -320,6 +322,7 @@ function relax(s: Float64Array, indices: Uint32Array, h: Neighbourhoods, iterati
     }
     if (flipped > 0) flipped = flipCount(s, indices);
     recenter(s, indices, scratch, flipped);
+    onProgress?.(moved < 1e-7 ? iterations : sweep + 1, iterations);
     if (moved < 1e-7) break;
   }
 }

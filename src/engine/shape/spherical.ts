@@ -23,7 +23,7 @@ import { overlaySpheres, type SphereTriangulation } from './overlay';
 import {
   centralDirections, DegenerateOnSphere, meshAdjacency, orient, requireSphereEmbedding,
 } from './sphere';
-import type { Vec3Like } from '../validate';
+import { requireProgress, type ProgressCallback, type Vec3Like } from '../validate';
 
 export interface SphericalOptions {
   /** A point in A's kernel: A goes onto the sphere by central projection from it (or give sphereA). */
@@ -32,6 +32,8 @@ export interface SphericalOptions {
   /** A's vertices on the unit sphere, 3 numbers each, embedding it (sphericalEmbedding); instead of centerA. */
   sphereA?: Float64Array;
   sphereB?: Float64Array;
+  /** How far the union is: A's triangles the walk has reached of all of them (again from 0 when a perturbation starts it over). */
+  onProgress?: ProgressCallback;
 }
 
 export interface SphericalMerge {
@@ -146,11 +148,12 @@ export function mergeOnSphere(meshA: TriangleMesh, meshB: TriangleMesh, options:
   if (!options || typeof options !== 'object') throw new InvalidInputError('options', 'must be { centerA or sphereA, centerB or sphereB }');
   const a = toSphere(meshA, options.centerA, options.sphereA, 'A');
   const b = toSphere(meshB, options.centerB, options.sphereB, 'B');
+  const onProgress = requireProgress(options.onProgress);
   for (let k = 0; k <= MAX_PERTURBATIONS; k++) {
     const turned: OnSphere = k === 0 ? b : { ...b, directions: rotate(b.directions, AXES[k - 1]!, k * ANGLE) };
     let overlay;
     try {
-      overlay = overlaySpheres(a, turned);
+      overlay = overlaySpheres(a, turned, onProgress);
     } catch (e) {
       if (e instanceof DegenerateOnSphere) continue;
       throw e;

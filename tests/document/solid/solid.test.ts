@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import {
   addSolid, emptySolidProject, evaluateProject, firstSolid, migrate, PROJECT_VERSION, projectAt, sampleProject, serializeProject, setSolidMethod, setSolidOptions,
-  setSolidShape, setSolidWeight, replaySolidEdit, addSolidShape, removeSolidShape, moveSolidShape, setSolidKeyTime, resolveKeyTimes, solidTiming, setSolidCenter, setSolidAxis, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidSchema, validateProject, withCorrespondence, type Project,
+  setSolidShape, setSolidWeight, replaySolidEdit, addSolidShape, removeSolidShape, moveSolidShape, setSolidKeyTime, resolveKeyTimes, solidTiming, setSolidCenter, setSolidAxis, primeSolidCorrespondence, solidToTransfer, solidResultIfMade, onSolidCorrespondence, solidAt, solidPositionsAt, solidResultOf, solidSampleProject, solidCorrespondence, solidSchema, validateProject, withCorrespondence, type Project,
 } from '../../../src/document/index';
 import { shapeSample } from '../../../src/document/meshes/shapeSamples';
 
@@ -372,6 +372,26 @@ describe('document/commands/solid (center and axis)', () => {
       expect(setSolidAxis(axial, id, 0, null, [0, 0, 0])).toEqual({ refusal: 'shape 1 orientation must not be the zero vector' });
       // an axis outside the vase: its slices do not hold their axis point
       expect(withCorrespondence(setSolidAxis(axial, id, 1, [[3, 0.3, 0], [3, 2.7, 0]]), id)).toEqual({ refusal: expect.stringMatching(/^Axial slices refused: shape 2 \(Vase\)/) });
+    });
+  });
+});
+
+describe('document/evaluate/solid (progress)', () => {
+  describe('solidCorrespondence', () => {
+    it('the sphere merge of the mug: its embedding, then the merge, the fraction rising to 1; remembered like one made without', () => {
+      const base = emptySolidProject(), id = firstSolid(base)!.id;
+      const p = project(setSolidMethod(project(setSolidShape(base, id, 0, { kind: 'sample', sample: 'mug', detail: 1 })), id, 'sphere'));
+      const solid = structuredClone(firstSolid(p)!);
+      const heard: Array<[string, number]> = [];
+      const made = solidCorrespondence(solid.shapes, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, (stage, f) => heard.push([stage, f]));
+      expect(made.ok).toBe(true);
+      expect(solidResultOf(solid)).toBe(made);
+      const stages = [...new Set(heard.map(([stage]) => stage))];
+      expect(stages).toEqual(['embedding shape 1 on the sphere', 'merging on the sphere']);
+      heard.forEach(([, f], k) => { expect(f).toBeGreaterThanOrEqual(k > 0 ? heard[k - 1]![1] : 0); expect(f).toBeLessThanOrEqual(1); });
+      // the embedding is the first half, the merge the second
+      expect(Math.max(...heard.filter(([s]) => s.startsWith('embedding')).map(([, f]) => f))).toBeCloseTo(0.5, 12);
+      expect(heard[heard.length - 1]![1]).toBe(1);
     });
   });
 });

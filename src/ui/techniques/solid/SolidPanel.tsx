@@ -60,6 +60,9 @@ export function SolidPanel() {
   const solid = firstSolid(project);
   const [job, setJob] = useState<{ label: string; run: SolidJob } | null>(null);
   const [refusal, setRefusal] = useState<string | null>(null);
+  // how far the job is, as the worker last said (never backwards within a job: a restarted merge keeps the bar where it was)
+  const [progress, setProgress] = useState<{ stage: string; fraction: number } | null>(null);
+  const heard = (stage: string, fraction: number) => setProgress((p) => ({ stage, fraction: Math.max(p?.fraction ?? 0, fraction) }));
   // the shapes whose correspondence the user cancelled making (not started again by itself)
   const [skipped, setSkipped] = useState<readonly unknown[] | null>(null);
   useEffect(() => () => job?.run.cancel(), [job]);
@@ -67,7 +70,8 @@ export function SolidPanel() {
   const pending = solid && !solidResultIfMade(solid) && !job && skipped !== solid.shapes;
   useEffect(() => {
     if (!pending || !solid) return;
-    const run = runCorrespondence({ project: store.project }, solid.id, () => setJob(null));
+    setProgress(null);
+    const run = runCorrespondence({ project: store.project }, solid.id, () => setJob(null), heard);
     setJob({ label: `Making the ${SOLID_METHOD_LABELS[solid.method].toLowerCase()} correspondence`, run });
   }, [pending, solid, store]);
   // the preview frames the originals and the in-between whenever the shapes change (another size, another place)
@@ -81,6 +85,7 @@ export function SolidPanel() {
     const result = edit(before);
     if ('refusal' in result) { setRefusal(result.refusal); notify({ kind: 'error', text: `${label}: ${result.refusal}. The project was not changed.` }); return; }
     job?.run.cancel();
+    setProgress(null);
     const run = runCorrespondence(result, solid.id, (done) => {
       setJob(null);
       if ('refusal' in done) {
@@ -91,7 +96,7 @@ export function SolidPanel() {
         // the edit's own fields only: t, a weight or a key set while the job ran stay as they are now
         store.apply(label, (p) => replaySolidEdit(p, before, done.project, solid.id) ?? p);
       }
-    });
+    }, heard);
     setJob({ label, run });
   };
   const made = solidResultIfMade(solid);
@@ -158,8 +163,10 @@ export function SolidPanel() {
       {job && (
         <div className="solid-working" role="status" data-testid="solid-working">
           <span>Working: {job.label}…</span>
-          {/* the engine's merges say nothing of how far they are: a bar that runs, and the seconds so far */}
-          <progress data-testid="solid-progress" />
+          {/* the engine's count of how far it is (faces walked, sweeps, sheets reduced) as the worker last said; a bar that runs until it says */}
+          {progress
+            ? <><progress data-testid="solid-progress" value={progress.fraction} max={1} /><span data-testid="solid-percent">{Math.floor(100 * progress.fraction)} %</span><span className="muted">{progress.stage}</span></>
+            : <progress data-testid="solid-progress" />}
           <Elapsed since={job.run.startedAt} />
           <button type="button" data-testid="solid-cancel" onClick={() => { job.run.cancel(); setJob(null); setSkipped(solid.shapes); notify({ kind: 'info', text: `${job.label} cancelled. The project was not changed.` }); }}>Cancel</button>
         </div>

@@ -1,5 +1,5 @@
-import { primeSolidCorrespondence, withCorrespondence, type Id, type SolidEdit, type SolidTransfer } from '../../../document/index';
-import type { SolidRequest } from './solid.worker';
+import { primeSolidCorrespondence, withCorrespondence, type Id, type SolidEdit } from '../../../document/index';
+import type { SolidReply, SolidRequest } from './solid.worker';
 
 /** A correspondence being made: when it started (for the elapsed time), and a way to stop it. */
 export interface SolidJob {
@@ -22,10 +22,12 @@ const workerOf = (): Worker | null => {
 /**
  * Makes the correspondence of solid `id` in `result`'s project in a Web Worker (the sphere
  * merge of the samples takes a tenth of a second to one, sheets one to five: the editor keeps
- * drawing meanwhile), then calls `done` with the project, or the method's refusal. Cancel
+ * drawing meanwhile), telling `progress` how far it is, then calls `done` with the project,
+ * or the method's refusal (made here, where workers are not to be had, it says no progress). Cancel
  * ends the worker (a new one takes the next job) and `done` is never called.
  */
-export function runCorrespondence(result: SolidEdit, id: Id, done: (result: SolidEdit) => void): SolidJob {
+export function runCorrespondence(result: SolidEdit, id: Id, done: (result: SolidEdit) => void,
+  progress?: (stage: string, fraction: number) => void): SolidJob {
   const solid = 'project' in result ? result.project.solids[id] : undefined;
   const startedAt = performance.now();
   const w = solid ? workerOf() : null;
@@ -41,10 +43,12 @@ export function runCorrespondence(result: SolidEdit, id: Id, done: (result: Soli
     w.removeEventListener('message', onMessage);
     w.removeEventListener('error', onError);
   };
-  const onMessage = (event: MessageEvent<SolidTransfer>) => {
+  const onMessage = (event: MessageEvent<SolidReply>) => {
     if (!live) return;
+    const reply = event.data;
+    if (reply.kind === 'progress') { progress?.(reply.stage, reply.fraction); return; }
     stop();
-    primeSolidCorrespondence(solid.shapes, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, event.data);
+    primeSolidCorrespondence(solid.shapes, solid.method, solid.latitudes, solid.longitudes, solid.slices, solid.rays, reply.result);
     done(withCorrespondence(result, id));
   };
   // a worker that cannot run (its script not found where the page serves it, a policy that
