@@ -193,3 +193,8 @@ export async function installDecoder(page: Page): Promise<void> {
     };
   });
 }
+
+/** What the shape workspace's preview draws now (its test hook), or null before the first correspondence arrives. */
+export type SolidShown = { vertices: number; triangles: number; newVertices: number; sum: number; t: number; keys: number; originals: number };
+export const solidShown = (page: Page): Promise<SolidShown | null> =>
+  page.evaluate(() => (globalThis as unknown as { inbetweenSolidShown?: () => SolidShown | null }).inbetweenSolidShown?.() ?? null);

@@ -1,5 +1,5 @@
-import { expect, test, type Page } from '@playwright/test';
-import { shoot } from './helpers';
+import { expect, test } from '@playwright/test';
+import { shoot, solidShown as shown } from './helpers';
 
 /**
  * The shape workspace (issue 12): the blob into the cube by radial rays, its counter, the
@@ -8,8 +8,6 @@ import { shoot } from './helpers';
  * mug in words with the project kept; the face's blend shapes, a weight moving it.
  */
 
-type Shown = { vertices: number; triangles: number; newVertices: number; sum: number; t: number };
-const shown = (page: Page) => page.evaluate(() => (globalThis as unknown as { inbetweenSolidShown?: () => Shown | null }).inbetweenSolidShown?.() ?? null);
 
 test('two samples, a method, t scrubbed, undo; radial refused on the mug with the reason in words; a blend-shape weight', async ({ page }) => {
   const errors: string[] = [];
