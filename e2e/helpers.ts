@@ -198,3 +198,12 @@ export async function installDecoder(page: Page): Promise<void> {
 export type SolidShown = { vertices: number; triangles: number; newVertices: number; sum: number; t: number; keys: number; originals: number };
 export const solidShown = (page: Page): Promise<SolidShown | null> =>
   page.evaluate(() => (globalThis as unknown as { inbetweenSolidShown?: () => SolidShown | null }).inbetweenSolidShown?.() ?? null);
+
+/** Opens #/shape and waits for its sample's correspondence (the blob and the cube, radial: 1,154 vertices); returns the page errors heard from then on. */
+export async function openShapeWorkspace(page: Page): Promise<string[]> {
+  const errors: string[] = [];
+  page.on('pageerror', (error) => errors.push(error.message));
+  await page.goto('/#/shape');
+  await expect.poll(() => solidShown(page).then((s) => s?.vertices ?? 0), { timeout: 15_000 }).toBe(1154);
+  return errors;
+}

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { shoot, solidShown as shown } from './helpers';
+import { openShapeWorkspace, shoot, solidShown as shown } from './helpers';
 
 /**
  * The shape workspace's jobs and files (issue 12): the worker's percentage, an edit of t while
@@ -8,10 +8,7 @@ import { shoot, solidShown as shown } from './helpers';
  */
 
 test('recursive sheets in the worker: a percentage as they go; t typed meanwhile is still t when they arrive', async ({ page }) => {
-  const errors: string[] = [];
-  page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/#/shape');
-  await expect.poll(() => shown(page).then((s) => s?.vertices ?? 0), { timeout: 15_000 }).toBe(1154);
+  const errors = await openShapeWorkspace(page);
   // sheets of the blob and the cube take a second or more in the worker
   await page.getByTestId('solid-method-sheets').click();
   await expect(page.getByTestId('solid-working')).toBeVisible();
@@ -61,10 +58,7 @@ function sphereObj(r: number, rings: number, segments: number): string {
 }
 
 test('an OBJ made here imported as shape 2 (rays from its found kernel point), a file that is not a mesh refused with the project kept', async ({ page }) => {
-  const errors: string[] = [];
-  page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/#/shape');
-  await expect.poll(() => shown(page).then((s) => s?.vertices ?? 0), { timeout: 15_000 }).toBe(1154);
+  const errors = await openShapeWorkspace(page);
   const open = async (name: string, text: string) => {
     const chooser = page.waitForEvent('filechooser');
     await page.getByTestId('solid-open-1').click();

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { shoot, solidShown as shown } from './helpers';
+import { openShapeWorkspace, shoot, solidShown as shown } from './helpers';
 
 /**
  * The shape workspace's key shapes and placements (issue 12): three key shapes with a key time,
@@ -9,10 +9,7 @@ import { shoot, solidShown as shown } from './helpers';
  */
 
 test('three key shapes: added, a key time typed (a refused one said in words), the curve, moved, removed, each one undo step', async ({ page }) => {
-  const errors: string[] = [];
-  page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/#/shape');
-  await expect.poll(() => shown(page).then((s) => s?.keys ?? 0), { timeout: 15_000 }).toBe(2);
+  const errors = await openShapeWorkspace(page);
   await page.getByTestId('solid-add').click();
   await expect(page.getByTestId('solid-shape-2')).toHaveValue('sphere', { timeout: 20_000 });
   await expect.poll(() => shown(page).then((s) => s && `${s.keys} ${s.originals}`)).toBe('3 3');
@@ -68,10 +65,7 @@ test('three key shapes: added, a key time typed (a refused one said in words), t
 });
 
 test('a center typed for the rays (one the shape is not star-shaped from refused in words, the project kept), an axis typed for the slices', async ({ page }) => {
-  const errors: string[] = [];
-  page.on('pageerror', (error) => errors.push(error.message));
-  await page.goto('/#/shape');
-  await expect.poll(() => shown(page).then((s) => s?.vertices ?? 0), { timeout: 15_000 }).toBe(1154);
+  const errors = await openShapeWorkspace(page);
   await expect(page.getByTestId('solid-center-auto-1-is')).toHaveText('automatic');
   // t 0.5 (keyed at 0 s): the in-between half the cube's
   await page.getByTestId('solid-t').fill('0.5');
