@@ -17,7 +17,7 @@ const PAIR_METHODS = new Set(['sphere', 'sheets']);
  * time (automatic until typed), moved up or down, removed; a shape added at the end; the curve
  * through three or more keys. Edits of the shapes go through `change` (the correspondence is
  * made first, in the worker); key times and the curve are plain edits (the correspondence
- * stays, one undo step each).
+ * stays, one undo step each; a scrub of a key time is one).
  */
 export function SolidShapes({ solid, busy, change }: {
   solid: SolidDoc; busy: boolean; change: (label: string, edit: (p: Project) => SolidEdit) => void;
@@ -66,7 +66,7 @@ export function SolidShapes({ solid, busy, change }: {
             </select>
             <button type="button" data-testid={`solid-open-${k}`} disabled={busy} title={`Open an OBJ or glTF file as shape ${k + 1}`} onClick={() => openFor(k)}>Open…</button>
             <NumberField label="key at t" value={times[k]!} step={0.05} min={0} max={1} digits={3} testId={`solid-key-time-${k}`} disabled={n < 2}
-              onChange={(v) => setKeyTime(k, v)} />
+              onScrubStart={() => store.beginGesture(`Shape ${k + 1}'s key time`)} onScrubEnd={() => store.endGesture()} onChange={(v) => setKeyTime(k, v)} />
             {solid.keyTimes[k] != null
               ? <button type="button" data-testid={`solid-key-auto-${k}`} title="Make this key time automatic again (even between its set neighbours)" onClick={() => setKeyTime(k, null)}>reset</button>
               : <span className="muted solid-auto">auto</span>}
