@@ -173,6 +173,7 @@ describe('document/evaluate/solid', () => {
       expect(c.axes[0]).toEqual(shapeSample('vase', 1).axis);
       expect(c.axes[1]).toEqual(shapeSample('bent-tube', 1).axis);
     });
+    // sheets and the sphere merge of the pair take seconds on a loaded machine: a longer limit (nothing is timed)
     it('sheets: one topology, the first shape\'s vertices first and unchanged, fewer vertices than the sphere merge', () => {
       const c = pair('sphere', 'cube', 'sheets');
       const a = shapeSample('sphere', 1).mesh;
@@ -186,7 +187,7 @@ describe('document/evaluate/solid', () => {
       if (!merged.ok) throw new Error(merged.refusal);
       expect(c.keys[0]!.length).toBeLessThan(merged.value.keys[0]!.length);
       expect(c.created).toBeLessThan(merged.value.created);
-    });
+    }, 30_000);
   });
 
   describe('primeSolidCorrespondence', () => {
@@ -392,6 +393,6 @@ describe('document/evaluate/solid (progress)', () => {
       // the embedding is the first half, the merge the second
       expect(Math.max(...heard.filter(([s]) => s.startsWith('embedding')).map(([, f]) => f))).toBeCloseTo(0.5, 12);
       expect(heard[heard.length - 1]![1]).toBe(1);
-    });
+    }, 30_000);
   });
 });

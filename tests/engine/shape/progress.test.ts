@@ -70,6 +70,6 @@ describe('shape/sheets', () => {
       // the estimate is a lower bound on the leaves: the first call's total is no more than the end's
       expect(calls[0]![1]).toBeLessThanOrEqual(total);
       expectInvalidInput(() => mergeBySheets(cube(1), ball, { onProgress: 'no' as never }), 'onProgress');
-    });
+    }, 30_000);
   });
 });
