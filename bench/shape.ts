@@ -9,7 +9,7 @@
  * scaled by the ray count; the grid is timed by interleaved rounds.
  */
 import {
-  axialResample, blendShapes, mergeBySheets, mergeOnSphere, radialResample, sphericalEmbedding, type TriangleMesh,
+  axialResample, blendShapes, mergeBySheets, mergeOnSphere, radialResample, sphericalEmbedding, type SheetsMerge, type SphericalMerge, type TriangleMesh,
 } from '../src/engine/index';
 import { shapeSample } from '../src/document/index';
 import { compareMany, cpuNow, met, mulberry32, printGrid, times } from './harness';
@@ -231,30 +231,31 @@ export function shapeMergeBench(): void {
 function methodsBench(a5: TriangleMesh, b5: TriangleMesh, a10: TriangleMesh, b10: TriangleMesh): void {
   const centers = { centerA: [0, 0, 0], centerB: [0, 0, 0] };
   const rows: string[][] = [];
-  const row = (pair: string, method: string, a: TriangleMesh, b: TriangleMesh, out: TriangleMesh, t: number) => {
+  const row = (pair: string, method: string, a: TriangleMesh, b: TriangleMesh, out: TriangleMesh, created: number, t: number) => {
     const n = out.positions.length / 3;
-    rows.push([pair, method, `${n} / ${out.indices.length / 3}`, `${n - a.positions.length / 3} / ${n - b.positions.length / 3}`, ms(t)]);
+    rows.push([pair, method, `${n} / ${out.indices.length / 3}`, `${n - a.positions.length / 3} / ${n - b.positions.length / 3}`, String(created), ms(t)]);
   };
   let radial!: TriangleMesh;
   const tRadial = once(() => { radial = radialResample(a5, [0, 0, 0], RAYS); radialResample(b5, [0, 0, 0], RAYS); });
-  rows.push(['5k + 5k blobs', `radialResample, ${RAYS.latitudes} x ${RAYS.longitudes} rays (both)`, `${radial.positions.length / 3} / ${radial.indices.length / 3}`, 'all resampled', ms(tRadial)]);
+  rows.push(['5k + 5k blobs', `radialResample, ${RAYS.latitudes} x ${RAYS.longitudes} rays (both)`, `${radial.positions.length / 3} / ${radial.indices.length / 3}`, 'all resampled', String(radial.positions.length / 3), ms(tRadial)]);
   for (const [pair, a, b] of [['5k + 5k blobs', a5, b5], ['10k + 10k blobs', a10, b10]] as const) {
-    let sphere!: TriangleMesh, sheets!: TriangleMesh;
-    const tSphere = once(() => { sphere = mergeOnSphere(a, b, centers).a; });
-    row(pair, 'mergeOnSphere', a, b, sphere, tSphere);
-    const tSheets = once(() => { sheets = mergeBySheets(a, b).a; });
-    row(pair, 'mergeBySheets', a, b, sheets, tSheets);
+    let sphere!: SphericalMerge, sheets!: SheetsMerge;
+    const tSphere = once(() => { sphere = mergeOnSphere(a, b, centers); });
+    row(pair, 'mergeOnSphere', a, b, sphere.a, sphere.crossings, tSphere);
+    const tSheets = once(() => { sheets = mergeBySheets(a, b); });
+    row(pair, 'mergeBySheets', a, b, sheets.a, sheets.created, tSheets);
   }
   const cup = shapeSample('mug', 3).mesh, ball = a5;
-  let embedding!: Float64Array, cupSphere!: TriangleMesh, cupSheets!: TriangleMesh;
+  let embedding!: Float64Array, cupSphere!: SphericalMerge, cupSheets!: SheetsMerge;
   const tEmbed = once(() => { embedding = sphericalEmbedding(cup); });
-  const tCupSphere = once(() => { cupSphere = mergeOnSphere(cup, ball, { sphereA: embedding, centerB: [0, 0, 0] }).a; });
+  const tCupSphere = once(() => { cupSphere = mergeOnSphere(cup, ball, { sphereA: embedding, centerB: [0, 0, 0] }); });
   const cupPair = `mug ${cup.indices.length / 3} + blob ${ball.indices.length / 3}`;
-  row(cupPair, `sphericalEmbedding (${ms(tEmbed)}) + mergeOnSphere`, cup, ball, cupSphere, tEmbed + tCupSphere);
-  const tCupSheets = once(() => { cupSheets = mergeBySheets(cup, ball).a; });
-  row(cupPair, 'mergeBySheets', cup, ball, cupSheets, tCupSheets);
-  printGrid('19d. Correspondence methods side by side (counts; CPU time of one call)', ['pair', 'method', 'verts / tris', 'new verts (A / B)', 'time'], rows, [
+  row(cupPair, `sphericalEmbedding (${ms(tEmbed)}) + mergeOnSphere`, cup, ball, cupSphere.a, cupSphere.crossings, tEmbed + tCupSphere);
+  const tCupSheets = once(() => { cupSheets = mergeBySheets(cup, ball); });
+  row(cupPair, 'mergeBySheets', cup, ball, cupSheets.a, cupSheets.created, tCupSheets);
+  printGrid('19d. Correspondence methods side by side (counts; CPU time of one call)', ['pair', 'method', 'verts / tris', 'added to A / B', 'new to both', 'time'], rows, [
     `blobs as in 19c (A ${a5.positions.length / 3} and ${a10.positions.length / 3} vertices); the mug: ${cup.positions.length / 3} vertices, thick wall, no handle.`,
-    'new verts: vertices of the result less those of A (of B). Sheets pair vertices of A with vertices of B, so both counts are low.',
+    'added to A / B: vertices of the result less those of A (of B). Sheets pair vertices of A with vertices of B, so both counts are low.',
+    'new to both: vertices neither original has (the sphere merge\'s crossings; for sheets those on an edge or face of both; for rays every sample).',
   ]);
 }
