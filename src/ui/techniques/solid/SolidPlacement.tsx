@@ -1,9 +1,16 @@
 import {
-  setSolidAxis, setSolidCenter, solidAutoAxis, solidAutoCenter, type Project, type SolidDoc, type SolidEdit,
+  setSolidAxis, setSolidCenter, solidAutoAxis, solidAutoCenter, solidSourceMesh, type Project, type SolidDoc, type SolidEdit,
 } from '../../../document/index';
 import { NumberField } from '../../kit/NumberField';
 
 type Vec3 = [number, number, number];
+
+/** The middle of the bounding box of positions (3 numbers a vertex). */
+function boundsMiddle(p: ArrayLike<number>): Vec3 {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < p.length; i++) { lo[i % 3] = Math.min(lo[i % 3]!, p[i]!); hi[i % 3] = Math.max(hi[i % 3]!, p[i]!); }
+  return [(lo[0]! + hi[0]!) / 2, (lo[1]! + hi[1]!) / 2, (lo[2]! + hi[2]!) / 2];
+}
 
 /** Three number fields, x y z, after a label; a typed one changes that coordinate alone. */
 function VecFields({ label, value, testId, disabled, set }: {
@@ -40,13 +47,13 @@ export function SolidPlacement({ solid, k, busy, change }: {
   const shape = solid.shapes[k]!;
   if (solid.method === 'radial' || solid.method === 'sphere') {
     const auto = solidAutoCenter(shape.source);
-    const center = shape.center ?? (auto ? [auto[0]!, auto[1]!, auto[2]!] : null);
+    // no kernel point found: the fields start at the middle of its bounds, for the animator to try a center of their own
+    const center = shape.center ?? (auto ? [auto[0]!, auto[1]!, auto[2]!] : boundsMiddle(solidSourceMesh(shape.source).mesh.positions));
     return (
       <div className="solid-placement" data-testid={`solid-placement-${k}`}>
-        {center
-          ? <VecFields label="center" value={center} testId={`solid-center-${k}`} disabled={busy}
-            set={(v) => change(`Shape ${k + 1}'s center`, (p) => setSolidCenter(p, solid.id, k, v))} />
-          : <span className="muted">center: none found (no point sees the whole surface){solid.method === 'sphere' ? ': the sphere merge embeds it by relaxation' : ''}</span>}
+        <VecFields label="center" value={center} testId={`solid-center-${k}`} disabled={busy}
+          set={(v) => change(`Shape ${k + 1}'s center`, (p) => setSolidCenter(p, solid.id, k, v))} />
+        {!shape.center && !auto && <span className="muted">(no kernel point found: the middle of its bounds{solid.method === 'sphere' ? '; the sphere merge embeds it by relaxation' : ''})</span>}
         <Auto own={!!shape.center} testId={`solid-center-auto-${k}`} what="center" disabled={busy}
           reset={() => change(`Shape ${k + 1}'s center automatic`, (p) => setSolidCenter(p, solid.id, k, null))} />
       </div>

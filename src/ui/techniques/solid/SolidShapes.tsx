@@ -96,7 +96,7 @@ export function SolidShapes({ solid, busy, change }: {
             </button>
           ))}
         </span>
-        {pair && <span className="muted">the {solid.method === 'sphere' ? 'sphere merge' : 'sheets'} take a pair: more keys with rays, slices or blend shapes</span>}
+        {pair && <span className="muted">{solid.method === 'sphere' ? 'the sphere merge takes' : 'sheets take'} a pair: more keys with rays, slices or blend shapes</span>}
       </div>
       <input ref={file} type="file" accept=".obj,.gltf,.glb" hidden data-testid="solid-file"
         onChange={(e) => { const f = e.target.files?.[0]; e.target.value = ''; if (f) void importFile(f, fileFor); }} />
