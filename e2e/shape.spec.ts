@@ -58,7 +58,7 @@ test('two samples, a method, t scrubbed, undo; radial refused on the mug with th
   // the editor keeps answering meanwhile: the originals toggle takes effect while the work goes on
   await page.getByTestId('solid-side').uncheck();
   await expect(page.getByTestId('solid-side')).not.toBeChecked();
-  await shoot(page, '83-shape-working');
+  // cancelled at once: sheets at detail 3 take only a few seconds on an idle machine (shapeJobs.spec shoots the working bar)
   await page.getByTestId('solid-cancel').click();
   await page.getByTestId('solid-side').check();
   await expect(page.getByTestId('solid-working')).toHaveCount(0);

@@ -9,7 +9,11 @@ import { openShapeWorkspace, shoot, solidShown as shown } from './helpers';
 
 test('recursive sheets in the worker: a percentage as they go; t typed meanwhile is still t when they arrive', async ({ page }) => {
   const errors = await openShapeWorkspace(page);
-  // sheets of the blob and the cube take a second or more in the worker
+  // sheets of the blob and the cube at detail 3 take seconds in the worker (long enough to type t meanwhile)
+  await page.getByTestId('solid-detail').fill('3');
+  await page.getByTestId('solid-detail').press('Enter');
+  await expect(page.getByTestId('solid-count-radial')).toContainText('1,154');
+  await expect(page.getByTestId('solid-working')).toHaveCount(0);
   await page.getByTestId('solid-method-sheets').click();
   await expect(page.getByTestId('solid-working')).toBeVisible();
   await page.getByTestId('solid-t').fill('0.2');
@@ -29,11 +33,11 @@ test('recursive sheets in the worker: a percentage as they go; t typed meanwhile
   await shoot(page, '89-shape-progress');
   await expect(page.getByTestId('solid-working')).toHaveCount(0, { timeout: 30_000 });
   await expect(page.getByTestId('solid-method-sheets')).toHaveAttribute('aria-pressed', 'true');
-  await expect.poll(() => shown(page).then((s) => s && s.vertices > 1154 && s.t.toFixed(3))).toBe('0.200');
+  await expect.poll(() => shown(page).then((s) => s && s.vertices > 1154 && s.t.toFixed(3)), { timeout: 20_000 }).toBe('0.200');
   // one undo takes the method back, t stays as typed
   await page.keyboard.press('Control+z');
   await expect(page.getByTestId('solid-method-radial')).toHaveAttribute('aria-pressed', 'true');
-  await expect.poll(() => shown(page).then((s) => s && s.vertices === 1154 && s.t.toFixed(3))).toBe('0.200');
+  await expect.poll(() => shown(page).then((s) => s && s.vertices === 1154 && s.t.toFixed(3)), { timeout: 20_000 }).toBe('0.200');
   expect(errors).toEqual([]);
 });
 
