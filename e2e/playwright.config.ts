@@ -13,10 +13,12 @@ export default defineConfig({
   outputDir: '../test-results',
   timeout: 60_000,
   expect: { timeout: 10_000 },
-  // one file at a time: with two, the machine's two cores are shared by two browsers drawing in
-  // software, and tests that wait for a drawing by time flake (E2E_WORKERS=2 to try it anyway)
+  // two files at a time (E2E_WORKERS=1 for one): with the page composited in software (below) a
+  // frame costs what changed, not a read-back of the whole window, and two browsers share the
+  // machine's two cores without the timed waits flaking (the suite: 95 tests in 7 min at load 5;
+  // one at a time with GPU compositing it took 9.5-14.7 min)
   fullyParallel: false,
-  workers: Number(process.env.E2E_WORKERS ?? 1),
+  workers: Number(process.env.E2E_WORKERS ?? 2),
   retries: 0,
   reporter: [['list'], ['json', { outputFile: '../reports/e2e.json' }]],
   use: {
