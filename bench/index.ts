@@ -430,7 +430,24 @@ function constructionTable(cases: readonly Prepared[]): void {
 
 // ---------------------------------------------------------------------------------------------
 
+/**
+ * Sections by name: `npm run bench -- rotation samples` runs only those (the curve check of
+ * section 0 always runs first: the curve sections compare nothing without it); no names run all.
+ */
+const SECTIONS: ReadonlyArray<readonly [string, (cases: readonly Prepared[]) => void]> = [
+  ['length', lengthTable], ['steps', stepTable], ['samples', sampleTable], ['batch', batchTable],
+  ['construction', constructionTable], ['rotation', rotationBench], ['frames', framesBench],
+  ['deform', deformBench], ['ffd', ffdBench], ['keyframes', keyframesBench], ['paths', pathsBench],
+  ['shape', shapeBench], ['morph', morphBench],
+];
+
 function main(): void {
+  const chosen = process.argv.slice(2);
+  const unknown = chosen.filter((name) => !SECTIONS.some(([known]) => known === name));
+  if (unknown.length > 0) {
+    console.error(`unknown bench section(s) ${unknown.join(', ')}; known: ${SECTIONS.map(([name]) => name).join(', ')}`);
+    process.exit(2);
+  }
   console.log('inbetween bench: engine Catmull-Rom + arc length vs three.js CatmullRomCurve3 (three 0.187)');
   console.log(`node ${process.version}; cases: ${CASES.map((c) => `${c.name} (${c.points.length} points)`).join('; ')}`);
   const cases = CASES.map(prepare);
@@ -438,19 +455,7 @@ function main(): void {
     console.error('\nFAIL: the engine curve and three.js CatmullRomCurve3 differ, so no comparison below would be fair.');
     process.exit(1);
   }
-  lengthTable(cases);
-  stepTable(cases);
-  sampleTable(cases);
-  batchTable(cases);
-  constructionTable(cases);
-  rotationBench();
-  framesBench();
-  deformBench();
-  ffdBench();
-  keyframesBench();
-  pathsBench();
-  shapeBench();
-  morphBench();
+  for (const [name, section] of SECTIONS) if (chosen.length === 0 || chosen.includes(name)) section(cases);
   console.log(`\nbench done in ${((performance.now() - started) / 1000).toFixed(1)} s`);
 }
 
