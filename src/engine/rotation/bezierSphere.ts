@@ -1,7 +1,7 @@
 import { bisect, double } from './operators';
 import { dot, sphereAngle } from './quaternion';
 import { keyAt } from './keys';
-import { slerp, slerpUnchecked } from './slerp';
+import { slerp, slerpArc } from './slerp';
 import { PIO2_1, PIO2_1T, QUARTER_PI } from './trig';
 
 const scratch = new Float64Array(4);
@@ -99,10 +99,12 @@ export class BezierSphere {
       level1[k + 2] = c * arcs[o + 2]! + s * arcs[o + 6]!;
       level1[k + 3] = c * arcs[o + 3]! + s * arcs[o + 7]!;
     }
-    // the level-1 points are unit by construction: slerp's checks would only cost time
-    slerpUnchecked(p012, p01, p12, v);
-    slerpUnchecked(p123, p12, p23, v);
-    return slerpUnchecked(out, p012, p123, v);
+    // slerpArc, not slerp: at() is past V8's budget for inlining slerp, whose near-arc test
+    // would then only be done a second time, out of line (measured: 3.9 slerps a sample
+    // with slerp, 3.6 with slerpArc, in the bench's section 8)
+    slerpArc(p012, p01, p12, v);
+    slerpArc(p123, p12, p23, v);
+    return slerpArc(out, p012, p123, v);
   }
 }
 

@@ -5,14 +5,49 @@ import { atanKernel, sinQuadrant } from './trig';
 /** How far |q|^2 may be from 1 (|q| within UNIT_TOLERANCE of 1), as requireUnitQuat. */
 const UNIT_SQUARED = 2 * UNIT_TOLERANCE;
 
-/**
- * Below SERIES_LIMIT in |a - b|^2 (a 4D angle of 0.25 rad, a rotation of 0.5 rad) slerp takes
- * the series, nine terms (2.6e-7 x^10 < 3e-19 left at the limit); fewer terms below the
- * others: six (1.9e-5 x^7 < 4e-20) below 2^-7, four (3.6e-4 x^5 < 4e-19) below 2^-10.
+/*
+ * Near arcs. Where a and b are close, sin(t w) / sin w is a polynomial in x = |a - b|^2 and t
+ * (w the 4D angle, x = 4 sin^2(w / 2) = 2 (1 - cos w); b with the sign nearer a). With
+ * f(t) = sin(t w) / (t sin w) (D. Eberly, "A Fast and Accurate Algorithm for Computing SLERP",
+ * 2011: his series in 1 - cos w = x / 2, the same one),
+ *   f(t) = sum_k c_k(t) x^k,  c_0 = 1,  c_k = c_{k-1} (k^2 - t^2) / (2k (2k + 1)),
+ * analytic in x around x = 0 (cos w = 1): no trig and no division near a = b. Bound on what
+ * is left after K terms: for |t| <= 1, c_k(t) <= c_k(0) = prod_j j / (2 (2j + 1)): 1/6,
+ * 1/30, 1/140, 1/630, 1/2772 for k = 1..5, and each term is the one before times at most
+ * (k + 1) x / (2 (2k + 3)) < x / 4, so the tail after K terms is at most
+ * c_{K+1}(0) x^{K+1} / (1 - x / 4), of f (which is 1 + O(x / 6)):
+ *   - near arcs, |a . b| >= 1 - 2^-11 (x <= NEAR_LIMIT = 2^-10, a rotation of
+ *     4 asin(2^-6) = 0.0625 rad, about where three.js leaves its slerp for a linear blend at
+ *     dot >= 0.9995, 0.0632 rad), K = 4: x is at most 2^-10 + 4e-6 (unit lengths within
+ *     their tolerance), and the tail at most 3.3e-19, a 330th of a double's rounding
+ *     (1.1e-16). The terms kept are up to 1.6e-4, 3.2e-8, 6.7e-12 and 1.4e-15 of f there.
+ *   - below 2^-17 (a rotation of 5.5e-3 rad), K = 2: at most 2^-51 / 140 = 3.2e-18.
+ * The near arc's x is |a|^2 + |b|^2 - 2 |a . b|, from the squared lengths the unit check
+ * needs anyway and the dot product, fewer operations than |a -+ b|^2 (slerpArc's). Its
+ * absolute rounding error of a few 1e-16 moves f by at most 0.064 times that
+ * (df/dx <= (1 - t^2) / 6 + ...): under 1e-16. The direction of the result comes from a
+ * and b themselves, not from x.
+ *
+ * The near arc is written in slerp itself; everything else (wider arcs, the ends, a = +-b,
+ * bad input) is slerpArc's, called. V8 inlines a function of at most 460 bytes of bytecode
+ * into its caller, and only inlined does slerp keep its doubles unboxed (an out-of-line call
+ * boxes u): at a rotation of 1e-3 rad the one-function slerp (2300 bytes) took 1.4-1.55x
+ * three.js's time in the bench's section 7, this one 1.15-1.3x (about 1.0x timed alone). The
+ * price: a wider arc now loads a and b and takes their dot twice (here, then in slerpArc),
+ * measured 1.1-1.25x three's time there where the one function took 1.05-1.1x. nearRatio is
+ * a function of its own for the same budget (counted per function; both its calls inline
+ * into slerp).
  */
-const SERIES_LIMIT = 2 ** -4;
-const SERIES_LIMIT_6 = 2 ** -7;
-const SERIES_LIMIT_4 = 2 ** -10;
+
+/** sin(t w) / sin w for |t| <= 1, x = |a - b|^2 <= NEAR_LIMIT (+ 4e-6): t f(t), f's series to 2 or 4 terms (see above). */
+function nearRatio(t: number, x: number): number {
+  // c_k = c_{k-1} (k^2 - t^2) / (2k (2k + 1)): factors 1/6, 1/20, 1/42, 1/72 (products of
+  // t^2 alone, ready before x is); the four terms by Estrin's scheme
+  const t2 = t * t, c1 = (1 - t2) * 0.16666666666666666, c2 = c1 * (4 - t2) * 0.05;
+  if (x <= 0.00000762939453125) return t * (1 + x * (c1 + c2 * x)); // 2^-17
+  const xx = x * x, c3 = c2 * (9 - t2) * 0.023809523809523808, c4 = c3 * (16 - t2) * 0.013888888888888888;
+  return t * ((1 + c1 * x) + xx * ((c2 + c3 * x) + c4 * xx));
+}
 
 /**
  * Spherical linear interpolation along the shorter arc (Shoemake 1985):
@@ -20,30 +55,64 @@ const SERIES_LIMIT_4 = 2 ** -10;
  * b on the 4D sphere, b negated first when a . b < 0 (the dual representation: q and -q are
  * the same rotation). a and b must be unit quaternions.
  *
- * The angle comes from d = |a - b| and s = |a + b| (b with the sign taken), accurate at every
- * angle where acos(a . b) loses half the digits near 0: tan(w / 2) = d / s,
- * sin w = 2 d s / (d^2 + s^2) and tan(w / 4) = d / (s + 2) (the half-angle formula with
- * 2 = |a| + |b|, written 1 + (d^2 + s^2) / 4 so that it follows |a|^2 + |b|^2 to first order).
- * On the shorter arc tan(w / 4) <= tan(pi / 8), inside fdlibm's plain atan polynomial, and
- * both sines have arguments in [0, pi / 2]: one atan and two sines (three.js: one acos and
- * three sines), by the inline polynomials of trig.ts (Math's, without the calls into C).
- *
- * Below SERIES_LIMIT the two ratios are a polynomial instead: with x = d^2 = 4 sin^2(w / 2),
- *   sin(v w) / (v sin w) = sum_k x^k prod_{j=1..k} (j^2 - v^2) / (2k + 1)!
- * (the Taylor series of sin(v w) / sin w in sin(w / 2): each term is the one before times
- * (k^2 - v^2) x / (2k (2k + 1)) < x / 4, and the k-th coefficient is at most
- * (k!)^2 / (2k + 1)!, at v = 0). Nine terms leave under 3e-19 at the limit, fewer do below it
- * (see SERIES_LIMIT), and the sum is 1 + O(x / 6), so its rounding stays in its last place.
- * The series costs less than the angle, its atan and its sines, so shorter arcs (such as a
- * Bezier's inner de Casteljau steps) cost less. Either way there is no linear cut-off, where
- * three.js interpolates linearly (1e-6 rad of error) and gl-matrix does not renormalize
- * (2e-7 off unit length).
+ * Near arcs (rotations up to 0.0625 rad) take the series of nearRatio, here; the rest is
+ * slerpArc's (the accurate angle from |a - b| and |a + b|). There is no linear cut-off,
+ * where three.js interpolates linearly (4e-12 rad of error at a rotation of 1e-3 rad) and
+ * gl-matrix does not renormalize (2e-7 off unit length).
  */
 export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
   const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
   const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
-  // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short b),
-  // and u in [0, 1] (u (1 - u) >= 0 exactly there); NaN fails both. One test, then the
+  const dot = (ax * bx + ay * by) + (az * bz + aw * bw), near = Math.abs(dot);
+  // near arcs strictly inside (0 < u < 1); 0.99951171875 = 1 - 2^-11. NaN fails here, so
+  // slerpArc checks a, b and u for all other cases
+  if (!(near >= 0.99951171875 && u * (1 - u) > 0)) return slerpArc(out, a, b, u);
+  // each of a and b unit: (|q|^2 - 1)^2 <= UNIT_SQUARED^2 = 4e-12 (a check on |a|^2 + |b|^2
+  // alone would pass a long a with a short b)
+  const na = (ax * ax + ay * ay) + (az * az + aw * aw), nb = (bx * bx + by * by) + (bz * bz + bw * bw);
+  const ea = na - 1, eb = nb - 1, x = (na + nb) - 2 * near;
+  // not unit: slerpArc throws, naming the field; a = +-b exactly gives x = 0 to the bit:
+  // slerpArc returns a itself
+  if (!(ea * ea <= 4e-12 && eb * eb <= 4e-12 && x !== 0)) return slerpArc(out, a, b, u);
+  const ka = nearRatio(1 - u, x), kb = nearRatio(dot < 0 ? -u : u, x);
+  out[0] = ka * ax + kb * bx;
+  out[1] = ka * ay + kb * by;
+  out[2] = ka * az + kb * bz;
+  out[3] = ka * aw + kb * bw;
+  return out;
+}
+
+/**
+ * Below SERIES_LIMIT in |a - b|^2 (a 4D angle of 0.25 rad, a rotation of 0.5 rad) slerpArc
+ * takes the series too, nine terms (2.6e-7 x^10 < 3e-19 left at the limit); six
+ * (1.9e-5 x^7 < 4e-20) below 2^-7.
+ */
+const SERIES_LIMIT = 2 ** -4;
+const SERIES_LIMIT_6 = 2 ** -7;
+
+/**
+ * slerp past its near arcs, with the checks of a, b and u: arcs wider than near (or near
+ * only by rounding), the ends exactly, a = +-b; and every arc for callers that V8 would not
+ * inline slerp into anyway (the Bezier's at(), too large), where slerp's own near-arc test
+ * would only be done twice. Not exported from the engine: callers outside use slerp. The angle comes from d = |a - b| and
+ * s = |a + b| (b with the sign taken), accurate at every angle where acos(a . b) loses half
+ * the digits near 0: tan(w / 2) = d / s, sin w = 2 d s / (d^2 + s^2) and
+ * tan(w / 4) = d / (s + 2) (the half-angle formula with 2 = |a| + |b|, written
+ * 1 + (d^2 + s^2) / 4 so that it follows |a|^2 + |b|^2 to first order). On the shorter arc
+ * tan(w / 4) <= tan(pi / 8), inside fdlibm's plain atan polynomial, and both sines have
+ * arguments in [0, pi / 2]: one atan and two sines (three.js: one acos and three sines), by
+ * the inline polynomials of trig.ts (Math's, without the calls into C).
+ *
+ * Below SERIES_LIMIT the two ratios are nearRatio's series to more terms, with x = d^2 (each
+ * term is the one before times (k^2 - v^2) x / (2k (2k + 1)) < x / 4; the sum is
+ * 1 + O(x / 6), so its rounding stays in its last place): cheaper than the angle, its atan
+ * and its sines, so that shorter arcs (such as a Bezier's inner de Casteljau steps) cost less.
+ */
+export function slerpArc(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short
+  // b), and u in [0, 1] (u (1 - u) >= 0 exactly there); NaN fails both. One test, then the
   // throw names the field.
   const na = ax * ax + ay * ay + az * az + aw * aw, nb = bx * bx + by * by + bz * bz + bw * bw;
   if (!(Math.max(Math.abs(na - 1), Math.abs(nb - 1)) <= UNIT_SQUARED && u * (1 - u) >= 0)) throwBadSlerp(a, b, u);
@@ -65,16 +134,11 @@ export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): F
   }
   let ka: number, kb: number;
   if (d2 <= SERIES_LIMIT) {
-    // the series, nested, to as many terms as x needs (written out here, not called: V8
-    // inlines calls only up to a budget of bytecode per function, which the kernels below
-    // need). xk = x / (2k (2k + 1)) is term k over term k - 1, but for its (k^2 - v^2).
+    // the series, nested, to as many terms as x needs. xk = x / (2k (2k + 1)) is term k over
+    // term k - 1, but for its (k^2 - v^2).
     const v = 1 - u, v2 = v * v, u2 = u * u, x = d2;
-    const x1 = x * (1 / 6), x2 = x * (1 / 20), x3 = x * (1 / 42), x4 = x * (1 / 72);
-    if (x <= SERIES_LIMIT_4) {
-      ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4))));
-      kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4))));
-    } else if (x <= SERIES_LIMIT_6) {
-      const x5 = x * (1 / 110), x6 = x * (1 / 156);
+    const x1 = x * (1 / 6), x2 = x * (1 / 20), x3 = x * (1 / 42), x4 = x * (1 / 72), x5 = x * (1 / 110), x6 = x * (1 / 156);
+    if (x <= SERIES_LIMIT_6) {
       ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4
         * (1 + (25 - v2) * x5 * (1 + (36 - v2) * x6))))));
       kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4
@@ -83,80 +147,7 @@ export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): F
       // nine terms: the k-th is the product a1 ... ak of ak = (k^2 - v^2) xk (bk for u),
       // from prefix products (about half the nested form's chain of dependent operations)
       // and summed small terms first, so that 1 + (the rest) is the one rounding that counts
-      const x5 = x * (1 / 110), x6 = x * (1 / 156), x7 = x * (1 / 210), x8 = x * (1 / 272), x9 = x * (1 / 342);
-      const a1 = (1 - v2) * x1, a2 = (4 - v2) * x2, a3 = (9 - v2) * x3, a4 = (16 - v2) * x4, a5 = (25 - v2) * x5;
-      const a6 = (36 - v2) * x6, a7 = (49 - v2) * x7, a8 = (64 - v2) * x8, a9 = (81 - v2) * x9;
-      const a12 = a1 * a2, a14 = a12 * (a3 * a4), a56 = a5 * a6, a16 = a14 * a56, a18 = a14 * (a56 * (a7 * a8));
-      ka = v * (1 + ((a1 + a12 + a12 * a3) + ((a14 + a14 * a5) + (a16 + a16 * a7) + (a18 + a18 * a9))));
-      const b1 = (1 - u2) * x1, b2 = (4 - u2) * x2, b3 = (9 - u2) * x3, b4 = (16 - u2) * x4, b5 = (25 - u2) * x5;
-      const b6 = (36 - u2) * x6, b7 = (49 - u2) * x7, b8 = (64 - u2) * x8, b9 = (81 - u2) * x9;
-      const b12 = b1 * b2, b14 = b12 * (b3 * b4), b56 = b5 * b6, b16 = b14 * b56, b18 = b14 * (b56 * (b7 * b8));
-      kb = u * (1 + ((b1 + b12 + b12 * b3) + ((b14 + b14 * b5) + (b16 + b16 * b7) + (b18 + b18 * b9))));
-    }
-  } else {
-    const s2 = Math.max(e2, f2);
-    const d = Math.sqrt(d2), s = Math.sqrt(s2), n2 = d2 + s2;
-    const quarter = atanKernel(d / (s + (1 + 0.25 * n2))); // w / 4
-    const k = n2 / (2 * d * s); // 1 / sin w
-    ka = sinQuadrant(4 * (1 - u) * quarter) * k;
-    kb = sinQuadrant(4 * u * quarter) * k;
-  }
-  if (flip) kb = -kb;
-  out[0] = ka * ax + kb * bx;
-  out[1] = ka * ay + kb * by;
-  out[2] = ka * az + kb * bz;
-  out[3] = ka * aw + kb * bw;
-  return out;
-}
-
-/**
- * slerp without its checks of a, b and u, for the splines' inner steps, whose ends are unit
- * quaternions by construction (the Bezier's de Casteljau points): there the checks cost about
- * a tenth of a sample. The same code as slerp's after them, line for line (a test holds
- * the two to the same bits); a separate copy rather than a flag, because V8 compiles a
- * flag-dependent slerp more slowly, and a call from one to the other would cost more than
- * the checks. Not exported from the engine: callers outside must use slerp.
- */
-export function slerpUnchecked(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
-  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
-  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
-  // |a - b|^2 and |a + b|^2, summed in pairs (a shorter chain than left to right)
-  const e2 = ((ax - bx) * (ax - bx) + (ay - by) * (ay - by)) + ((az - bz) * (az - bz) + (aw - bw) * (aw - bw));
-  const f2 = ((ax + bx) * (ax + bx) + (ay + by) * (ay + by)) + ((az + bz) * (az + bz) + (aw + bw) * (aw + bw));
-  // -b when it is nearer: then d^2 = |a + b|^2 and s^2 = |a - b|^2
-  const flip = f2 < e2;
-  // the ends exactly: at u = 0 the first key, at u = 1 the second (with the sign it took)
-  if (u === 1) {
-    const k = flip ? -1 : 1;
-    out[0] = k * bx; out[1] = k * by; out[2] = k * bz; out[3] = k * bw;
-    return out;
-  }
-  const d2 = Math.min(e2, f2);
-  if (d2 === 0 || u === 0) {
-    out[0] = ax; out[1] = ay; out[2] = az; out[3] = aw;
-    return out;
-  }
-  let ka: number, kb: number;
-  if (d2 <= SERIES_LIMIT) {
-    // the series, nested, to as many terms as x needs (written out here, not called: V8
-    // inlines calls only up to a budget of bytecode per function, which the kernels below
-    // need). xk = x / (2k (2k + 1)) is term k over term k - 1, but for its (k^2 - v^2).
-    const v = 1 - u, v2 = v * v, u2 = u * u, x = d2;
-    const x1 = x * (1 / 6), x2 = x * (1 / 20), x3 = x * (1 / 42), x4 = x * (1 / 72);
-    if (x <= SERIES_LIMIT_4) {
-      ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4))));
-      kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4))));
-    } else if (x <= SERIES_LIMIT_6) {
-      const x5 = x * (1 / 110), x6 = x * (1 / 156);
-      ka = v * (1 + (1 - v2) * x1 * (1 + (4 - v2) * x2 * (1 + (9 - v2) * x3 * (1 + (16 - v2) * x4
-        * (1 + (25 - v2) * x5 * (1 + (36 - v2) * x6))))));
-      kb = u * (1 + (1 - u2) * x1 * (1 + (4 - u2) * x2 * (1 + (9 - u2) * x3 * (1 + (16 - u2) * x4
-        * (1 + (25 - u2) * x5 * (1 + (36 - u2) * x6))))));
-    } else {
-      // nine terms: the k-th is the product a1 ... ak of ak = (k^2 - v^2) xk (bk for u),
-      // from prefix products (about half the nested form's chain of dependent operations)
-      // and summed small terms first, so that 1 + (the rest) is the one rounding that counts
-      const x5 = x * (1 / 110), x6 = x * (1 / 156), x7 = x * (1 / 210), x8 = x * (1 / 272), x9 = x * (1 / 342);
+      const x7 = x * (1 / 210), x8 = x * (1 / 272), x9 = x * (1 / 342);
       const a1 = (1 - v2) * x1, a2 = (4 - v2) * x2, a3 = (9 - v2) * x3, a4 = (16 - v2) * x4, a5 = (25 - v2) * x5;
       const a6 = (36 - v2) * x6, a7 = (49 - v2) * x7, a8 = (64 - v2) * x8, a9 = (81 - v2) * x9;
       const a12 = a1 * a2, a14 = a12 * (a3 * a4), a56 = a5 * a6, a16 = a14 * a56, a18 = a14 * (a56 * (a7 * a8));

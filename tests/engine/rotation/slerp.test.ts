@@ -3,7 +3,7 @@ import { quat } from 'gl-matrix';
 import { Quaternion } from 'three';
 import { describe, expect, it } from 'vitest';
 import { nlerp, slerp } from '../../../src/engine/index';
-import { slerpAsGiven, slerpUnchecked } from '../../../src/engine/rotation/slerp';
+import { slerpArc, slerpAsGiven } from '../../../src/engine/rotation/slerp';
 import { maxDifference } from '../../helpers/numeric';
 import { expectInvalidInput } from '../../helpers/invalid';
 import { parameter, seeded } from '../../helpers/seeded';
@@ -157,10 +157,19 @@ describe('rotation/slerp', () => {
     });
 
     describe('below a rotation of 0.5 rad, where the ratios sin(u w) / sin w come from their series in |a - b|^2', () => {
-      // |a - b|^2 = 4 sin^2(w / 4) for a rotation of w: the series takes four terms below
-      // 2^-10, six below 2^-7 and nine below 2^-4, the angle and its sines above
+      // |a - b|^2 = 4 sin^2(phi / 4) for a rotation of phi. slerp's near arcs, |a . b| >=
+      // 1 - 2^-11 (phi up to 2 acos(1 - 2^-11) = 0.0625 rad), take two terms below 2^-17
+      // and four above; past them slerpArc takes six terms below 2^-7 and nine below 2^-4,
+      // the angle and its sines above
       const rotationAt = (x: number) => 4 * Math.asin(Math.sqrt(x) / 2);
-      const edges = [2 ** -10, 2 ** -7, 2 ** -4].flatMap((x) => [rotationAt(x) * (1 - 1e-6), rotationAt(x) * (1 + 1e-6)]);
+      const nearLimit = 2 * Math.acos(1 - 2 ** -11);
+      const limits = [rotationAt(2 ** -17), nearLimit, rotationAt(2 ** -7), rotationAt(2 ** -4)];
+      const edges = limits.flatMap((phi) => [phi * (1 - 1e-6), phi * (1 + 1e-6)]);
+      /** The 4D distance |q - reference|: the length error and the angle error together. */
+      const distance = (a: Quat, b: Quat, u: number) => {
+        const q = slerp(out(), a, b, u), r = quatToNumbers(referenceSlerp(a, b, u));
+        return Math.hypot(q[0]! - r[0], q[1]! - r[1], q[2]! - r[2], q[3]! - r[3]);
+      };
 
       it('is as accurate on both sides of each change in the number of terms: 6e-16 rad, 1e-15 of unit length', () => {
         for (const angle of edges) {
@@ -172,6 +181,33 @@ describe('rotation/slerp', () => {
         }
       });
 
+      it('lands within 6e-16 of the exact slerp in 4D just below each limit, where its last terms count most', () => {
+        // what the tolerance catches: at the near limit the four terms are 1.6e-4, 3.2e-8,
+        // 6.7e-12 and 1.4e-15 of the ratio, below 2^-17 the two are 1.3e-6 and 1.9e-12, so a
+        // first, second or third coefficient off by 1e-3 (of itself) moves q by up to 2e-15 or more
+        // (tried: 1/42 -> 1/43 and 1/20 -> 1/19.96 fail here); the fourth term is too small to
+        // pin its coefficient down (1/72 -> 1/50 passes). Measured worst about 4e-16 (inputs
+        // normalized in double are themselves 1e-16 off unit)
+        for (const phi of limits.slice(0, 2)) {
+          fc.assert(fc.property(pairAt(phi * 0.999, phi * (1 - 1e-9)), ({ a, b, u }) => {
+            expect(distance(a, b, u)).toBeLessThanOrEqual(6e-16);
+          }), seeded(200));
+        }
+      });
+
+      it('is within 1e-15 rad and of unit length from 1e-8 rad to pi, 40 angles log-spaced, 25 u each', () => {
+        const a = qnormalize([0.3, -0.5, 0.1, 0.8]);
+        for (let k = 0; k < 40; k++) {
+          const phi = 1e-8 * (Math.PI / 1e-8) ** (k / 39) * (k === 39 ? 1 - 1e-9 : 1);
+          const b = turned(a, [0.2, 0.9, -0.4], phi);
+          for (let j = 1; j <= 25; j++) {
+            const e = slerpError(a, b, j / 26);
+            expect(e.angle).toBeLessThanOrEqual(1e-15);
+            expect(e.unit).toBeLessThanOrEqual(1e-15);
+          }
+        }
+      });
+
       it('turns evenly across them: the angle from a is u of the whole, to 1e-15 rad (property)', () => {
         fc.assert(fc.property(pairAt(1e-4, 0.6), ({ a, b, u }) => {
           const total = rotationAngleDD(a, b);
@@ -179,7 +215,7 @@ describe('rotation/slerp', () => {
         }), seeded());
       });
 
-      it('has no step where the series hands over to the angle: u = 1/3 of nearly the same pair either side', () => {
+      it('has no step where the series hands over: u = 1/3 of nearly the same pair either side', () => {
         const a = qnormalize([0.2, -0.4, 0.1, 0.9]);
         for (const angle of edges) {
           const q = slerp(out(), a, turned(a, [1, -2, 0.5], angle), 1 / 3);
@@ -197,14 +233,34 @@ describe('rotation/slerp', () => {
     });
   });
 
-  describe('slerpUnchecked (the splines\' inner steps)', () => {
-    it('is slerp to the bit for unit quaternions, at every angle and u (property)', () => {
-      const pairs = fc.oneof(pairAt(0, Math.PI - 1e-9), pairAt(1e-9, 0.6), fc.tuple(unitQuat, unitQuat, parameter).map(([a, b, u]) => ({ a, b, u })));
+  describe('slerpArc (the Bezier\'s inner steps, and slerp past its near arcs)', () => {
+    const far = (a: Quat, b: Quat) => Math.abs(qdot(a, b)) < 1 - 2 ** -11;
+
+    it('is slerp to the bit past the near arcs and at the ends (property)', () => {
+      const pairs = fc.oneof(pairAt(0.07, Math.PI - 1e-9), fc.tuple(unitQuat, unitQuat, parameter).map(([a, b, u]) => ({ a, b, u })));
       fc.assert(fc.property(pairs, ({ a, b, u }) => {
-        expect(Array.from(slerpUnchecked(out(), a, b, u))).toEqual(Array.from(slerp(out(), a, b, u)));
+        fc.pre(far(a, b));
+        expect(Array.from(slerpArc(out(), a, b, u))).toEqual(Array.from(slerp(out(), a, b, u)));
       }), seeded(500));
       const a = qnormalize([0.3, 0.1, -0.2, 0.9]);
-      for (const u of [0, 1]) expect(Array.from(slerpUnchecked(out(), a, qneg(a), u))).toEqual(Array.from(slerp(out(), a, qneg(a), u)));
+      for (const b of [a, qneg(a), turned(a, [1, 0, 0], 1e-3)]) {
+        for (const u of [0, 1]) expect(Array.from(slerpArc(out(), a, b, u))).toEqual(Array.from(slerp(out(), a, b, u)));
+      }
+    });
+
+    it('is within 1e-15 rad and of unit length of the exact reference on near arcs too (its six-term series)', () => {
+      fc.assert(fc.property(pairAt(1e-9, 0.0625), ({ a, b, u }) => {
+        const q = slerpArc(out(), a, b, u);
+        expect(rotationAngleDD(q, referenceSlerp(a, b, u))).toBeLessThanOrEqual(1e-15);
+        expect(unitError(q)).toBeLessThanOrEqual(1e-15);
+      }), seeded(300));
+    });
+
+    it('checks its input as slerp does, naming the field', () => {
+      const unit: Quat = [0, 0, 0, 1];
+      expectInvalidInput(() => slerpArc(out(), [0, 0, 0, 2], unit, 0.5), 'a');
+      expectInvalidInput(() => slerpArc(out(), unit, [0, 0, NaN, 1], 0.5), 'b');
+      expectInvalidInput(() => slerpArc(out(), unit, unit, 1.5), 'u');
     });
   });
 
@@ -289,6 +345,12 @@ describe('rotation/slerp', () => {
         expectInvalidInput(() => fn(out(), [0, 0, 0, 1.2], [0, 0, Math.sqrt(0.56), 0], 0.5), 'a');
         // 1e-5 off unit length is too far (the tolerance is 1e-6, as everywhere)
         expectInvalidInput(() => fn(out(), unit, [0, 0, 0, 1 + 1e-5], 0.5), 'b');
+      });
+
+      it('refuses them on near arcs too (a and b within 1e-3 rad of each other)', () => {
+        expectInvalidInput(() => fn(out(), [0, 0, 0, 1 + 1e-5], unit, 0.5), 'a');
+        expectInvalidInput(() => fn(out(), unit, [0, 0, 1e-4, 0.99], 0.5), 'b');
+        expectInvalidInput(() => fn(out(), unit, [0, 0, 1e-4, 1], NaN), 'u');
       });
 
       it('refuses u outside [0, 1] or NaN', () => {
