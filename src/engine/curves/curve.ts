@@ -85,6 +85,21 @@ export function requireBatchOut(us: ArrayLike<number>, out: Float64Array): Float
 const located = { v: 0 };
 
 /**
+ * `values` as a plain array of numbers that V8 keeps as unboxed doubles (started from a
+ * double, so that whole numbers pushed later are stored as doubles too, not as small
+ * integers). V8 reads an element of such an array with one bounds check; an element of a
+ * Float64Array also with its buffer's detached bit and its base and external pointers, read
+ * again after every store into another typed array (the batch's `out`): about half the
+ * instructions a coefficient.
+ */
+function doubleArray(values: Float64Array): number[] {
+  const list = [0.5];
+  list.pop();
+  for (let i = 0; i < values.length; i++) list.push(values[i]!);
+  return list;
+}
+
+/**
  * A curve of n cubic segments in monomial form. Every piecewise formulation of the
  * chapter (Hermite, Catmull-Rom, blended parabolas, Bezier, B-spline, Kochanek-Bartels,
  * 4-point form, and the polyline as cubics with c2 = c3 = 0) reduces to this once its
@@ -93,20 +108,23 @@ const located = { v: 0 };
 export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
   readonly degree = 3;
   readonly segmentCount: number;
+  /** The coefficients as doubleArray's plain array, read by point() and pointsInto (the same numbers). */
+  private readonly values: number[];
 
   constructor(
     readonly kind: CurveKind,
     readonly interpolating: boolean,
-    /** 12 numbers per segment: c0, c1, c2, c3, each x y z. */
+    /** 12 numbers per segment: c0, c1, c2, c3, each x y z; not to be changed once the curve is made (point and pointsInto read a copy). */
     readonly coefficients: Float64Array,
   ) {
     this.segmentCount = coefficients.length / 12;
     requireFiniteCoefficients(coefficients);
+    this.values = doubleArray(coefficients);
   }
 
   point(u: number, out: Float64Array = new Float64Array(3)): Float64Array {
     const o = this.locate(u, out);
-    const c = this.coefficients, v = located.v;
+    const c = this.values, v = located.v;
     for (let d = 0; d < 3; d++) {
       out[d] = c[o + d]! + v * (c[o + 3 + d]! + v * (c[o + 6 + d]! + v * c[o + 9 + d]!));
     }
@@ -149,7 +167,7 @@ export class PiecewiseCubicCurve implements Curve, PolynomialSegments {
   pointsInto(us: ArrayLike<number>, out: Float64Array): Float64Array {
     requireBatchOut(us, out);
     const n = this.segmentCount, last = n - 1;
-    const c = this.coefficients;
+    const c = this.values;
     for (let k = 0, j = 0; k < us.length; k++, j += 3) {
       const u = us[k]!;
       if (!(u >= 0 && u <= 1)) requireParameter(u, `us[${k}]`);
