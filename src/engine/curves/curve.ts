@@ -92,7 +92,7 @@ const located = { v: 0 };
  * again after every store into another typed array (the batch's `out`): about half the
  * instructions a coefficient.
  */
-function doubleArray(values: Float64Array): number[] {
+export function doubleArray(values: Float64Array): number[] {
   const list = [0.5];
   list.pop();
   for (let i = 0; i < values.length; i++) list.push(values[i]!);

@@ -1,5 +1,6 @@
 import { bisect, double } from './operators';
 import { dot, sphereAngle } from './quaternion';
+import { doubleArray } from '../curves/curve';
 import { keyAt } from './keys';
 import { slerp, slerpArc } from './slerp';
 import { PIO2_1, PIO2_1T, QUARTER_PI } from './trig';
@@ -31,7 +32,7 @@ export class BezierSphere {
    * Per segment, for the arcs q_n -> a_n, a_n -> b_{n+1}, b_{n+1} -> q_{n+1}: start p (4),
    * tangent t (4), angle w (1); the arc's point at v is p cos(v w) + t sin(v w), v w in [0, pi/2].
    */
-  private readonly arcs: Float64Array;
+  private readonly arcs: number[];
 
   /**
    * `spacing`: per key the scales of its outgoing and incoming tangents (see
@@ -52,18 +53,20 @@ export class BezierSphere {
       slerp(outgoing.subarray(n * 4, n * 4 + 4), q, tangentPoint, (spacing ? spacing[n * 2]! : 1) / 3);
       slerp(incoming.subarray(n * 4, n * 4 + 4), q, double(scratch, tangentPoint, q), (spacing ? spacing[n * 2 + 1]! : 1) / 3);
     }
-    this.arcs = new Float64Array(this.segmentCount * 27);
+    const arcs = new Float64Array(this.segmentCount * 27);
     for (let n = 0; n < this.segmentCount; n++) {
       const points = [keyAt(keys, n), outgoing.subarray(n * 4, n * 4 + 4), incoming.subarray(n * 4 + 4, n * 4 + 8), keyAt(keys, n + 1)];
-      for (let k = 0; k < 3; k++) writeArc(this.arcs, n * 27 + k * 9, points[k]!, points[k + 1]!);
+      for (let k = 0; k < 3; k++) writeArc(arcs, n * 27 + k * 9, points[k]!, points[k + 1]!);
     }
+    // read by every sample, as a plain array of doubles (see doubleArray)
+    this.arcs = doubleArray(arcs);
   }
 
   /** The four control points of segment n: q_n, a_n, b_{n+1}, q_{n+1} (for drawing the construction). */
   controlPoints(n: number): Float64Array[] {
     // the three arcs start at q_n, a_n and b_{n+1}
     const o = n * 27;
-    return [keyAt(this.keys, n).slice(), this.arcs.slice(o + 9, o + 13), this.arcs.slice(o + 18, o + 22), keyAt(this.keys, n + 1).slice()];
+    return [keyAt(this.keys, n).slice(), Float64Array.from(this.arcs.slice(o + 9, o + 13)), Float64Array.from(this.arcs.slice(o + 18, o + 22)), keyAt(this.keys, n + 1).slice()];
   }
 
   at(segment: number, v: number, out: Float64Array): Float64Array {
