@@ -207,3 +207,13 @@ export async function openShapeWorkspace(page: Page): Promise<string[]> {
   await expect.poll(() => solidShown(page).then((s) => s?.vertices ?? 0), { timeout: 15_000 }).toBe(1154);
   return errors;
 }
+
+/** Recursive sheets of the sample's blob and cube at detail 3, started: seconds in the worker, its bar on show. */
+export async function startSheets(page: Page): Promise<void> {
+  await page.getByTestId('solid-detail').fill('3');
+  await page.getByTestId('solid-detail').press('Enter');
+  await expect(page.getByTestId('solid-count-radial')).toContainText('1,154');
+  await expect(page.getByTestId('solid-working')).toHaveCount(0);
+  await page.getByTestId('solid-method-sheets').click();
+  await expect(page.getByTestId('solid-working')).toBeVisible();
+}

@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { shoot, solidShown as shown } from './helpers';
+import { shoot, solidShown as shown, startSheets } from './helpers';
 
 /**
  * The shape workspace (issue 12): the blob into the cube by radial rays, its counter, the
@@ -48,12 +48,7 @@ test('two samples, a method, t scrubbed, undo; radial refused on the mug with th
 
   // recursive sheets run in a worker: the working bar, and Cancel keeps the project as it was
   // (at detail 3 the sheets of the blob and the cube take long enough to cancel)
-  await page.getByTestId('solid-detail').fill('3');
-  await page.getByTestId('solid-detail').press('Enter');
-  await expect(page.getByTestId('solid-count-radial')).toContainText('1,154');
-  await expect(page.getByTestId('solid-working')).toHaveCount(0);
-  await page.getByTestId('solid-method-sheets').click();
-  await expect(page.getByTestId('solid-working')).toBeVisible();
+  await startSheets(page);
   await expect(page.getByTestId('solid-progress')).toBeVisible();
   // the editor keeps answering meanwhile: the originals toggle takes effect while the work goes on
   await page.getByTestId('solid-side').uncheck();

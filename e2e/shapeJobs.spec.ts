@@ -1,5 +1,5 @@
 import { expect, test } from '@playwright/test';
-import { openShapeWorkspace, shoot, solidShown as shown } from './helpers';
+import { openShapeWorkspace, shoot, solidShown as shown, startSheets } from './helpers';
 
 /**
  * The shape workspace's jobs and files (issue 12): the worker's percentage, an edit of t while
@@ -10,12 +10,7 @@ import { openShapeWorkspace, shoot, solidShown as shown } from './helpers';
 test('recursive sheets in the worker: a percentage as they go; t typed meanwhile is still t when they arrive', async ({ page }) => {
   const errors = await openShapeWorkspace(page);
   // sheets of the blob and the cube at detail 3 take seconds in the worker (long enough to type t meanwhile)
-  await page.getByTestId('solid-detail').fill('3');
-  await page.getByTestId('solid-detail').press('Enter');
-  await expect(page.getByTestId('solid-count-radial')).toContainText('1,154');
-  await expect(page.getByTestId('solid-working')).toHaveCount(0);
-  await page.getByTestId('solid-method-sheets').click();
-  await expect(page.getByTestId('solid-working')).toBeVisible();
+  await startSheets(page);
   await page.getByTestId('solid-t').fill('0.2');
   await page.getByTestId('solid-t').press('Enter');
   // typed while the job runs: the job has not ended yet; the worker says how far it is

@@ -11,7 +11,7 @@ import { useElementSize } from '../../kit/useElementSize';
 import {
   dopeColours, drawDopeSheet, keysAt, LABEL_PX, rowAt, rowY, ROW_PX, RULER_PX, summaryOf, type DopeLayout, type DopeScene,
 } from './dopeCanvas';
-import { plural, trackRows, type DopeRow } from './rows';
+import { keyIdsByRow, plural, trackRows, type DopeRow } from './rows';
 import { TrackExport } from './TrackExport';
 
 /** The shortest span a zoom in time shows, in frames. */
@@ -61,15 +61,7 @@ export function DopeSheetPanel() {
     const there = (r: LaneKeyRef) => keyIds.get(r.laneId)?.has(r.keyId) === true;
     return picked.every(there) ? picked : picked.filter(there);
   }, [picked, keyIds]);
-  const pickedByTrack = useMemo(() => {
-    const byTrack = new Map<string, Set<string>>();
-    for (const r of live) {
-      let ids = byTrack.get(r.laneId);
-      if (!ids) byTrack.set(r.laneId, (ids = new Set()));
-      ids.add(r.keyId);
-    }
-    return byTrack;
-  }, [live]);
+  const pickedByTrack = useMemo(() => keyIdsByRow(live, (r) => r.laneId, (r) => r.keyId), [live]);
   const isPicked = (laneId: string, keyId: string) => pickedByTrack.get(laneId)?.has(keyId) === true;
   // a group's summary made when first drawn or pressed (groups scrolled out of view cost nothing), once a selection
   const summary = useMemo(() => {

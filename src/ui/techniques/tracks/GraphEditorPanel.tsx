@@ -8,7 +8,7 @@ import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { GraphKeys, type KeyPress } from './GraphKeys';
-import { plural } from './rows';
+import { keyIdsByRow, plural } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
@@ -53,15 +53,7 @@ export function GraphEditorPanel() {
   const clipId = `graph-plot-${useId().replace(/:/g, '')}`;
   const drag = useRef<{ kind: 'key' | 'in' | 'out'; ref: KeyRef; base: Project } | null>(null);
   // the selection a curve: a curve's keys are made again only when its own selection changes
-  const pickedByTrack = useMemo(() => {
-    const byTrack = new Map<string, Set<string>>();
-    for (const r of picked) {
-      let ids = byTrack.get(r.trackId);
-      if (!ids) byTrack.set(r.trackId, (ids = new Set()));
-      ids.add(r.keyId);
-    }
-    return byTrack;
-  }, [picked]);
+  const pickedByTrack = useMemo(() => keyIdsByRow(picked, (r) => r.trackId, (r) => r.keyId), [picked]);
   const pressNow = useRef<KeyPress>(() => {});
   const pressKey = useCallback<KeyPress>((event, kind, ref) => pressNow.current(event, kind, ref), []);
   // the wheel: its own listener (React's is passive); the handler of the last render

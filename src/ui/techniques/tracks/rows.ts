@@ -41,3 +41,14 @@ export function trackRows(project: Project, fieldLabel: (project: Project, targe
 
 /** "1 key", "3 keys". */
 export const plural = (n: number, word: string) => `${n} ${word}${n === 1 ? '' : 's'}`;
+
+/** Selected keys as a set of key ids a row (a track, a lane): a lookup in O(1) for 10 000 keys. */
+export function keyIdsByRow<R>(refs: readonly R[], row: (ref: R) => string, key: (ref: R) => string): Map<string, Set<string>> {
+  const byRow = new Map<string, Set<string>>();
+  for (const ref of refs) {
+    let ids = byRow.get(row(ref));
+    if (!ids) byRow.set(row(ref), (ids = new Set()));
+    ids.add(key(ref));
+  }
+  return byRow;
+}
