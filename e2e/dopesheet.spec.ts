@@ -119,8 +119,9 @@ test.describe('graph editor', () => {
     // Ctrl+wheel zooms the time about the pointer: the key under it stays, keys far from it leave the view; Home shows all again
     // the keys whose centre is inside the plot (the others are clipped away)
     const inPlot = () => page.evaluate(() => {
-      const svg = document.querySelector('[data-testid=graph]')!, clip = svg.querySelector('clipPath rect') as SVGRectElement;
-      const left = svg.getBoundingClientRect().left + clip.x.baseVal.value, right = left + clip.width.baseVal.value;
+      // the plot's viewport (its own attributes: a nested svg's box is its content's)
+      const svg = document.querySelector('[data-testid=graph]')!, plot = svg.querySelector('.graph-plot') as SVGSVGElement;
+      const left = svg.getBoundingClientRect().left + plot.x.baseVal.value, right = left + plot.width.baseVal.value;
       return [...svg.querySelectorAll('[data-testid^="graph-key-"]')].filter((k) => { const x = k.getBoundingClientRect().x; return x >= left && x <= right; }).length;
     });
     const under = await centerOf(page.getByTestId(id));

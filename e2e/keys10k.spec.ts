@@ -87,6 +87,20 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   await cdp.send('Profiler.start');
   const zoom = await frameTimes(page, 40, `document.querySelector('.graph-view').dispatchEvent(new WheelEvent('wheel', { bubbles: true, cancelable: true, ctrlKey: true, deltaY: i % 20 < 10 ? -60 : 60, clientX: ${graph.x + graph.width / 2}, clientY: ${graph.y + graph.height / 2} }));`);
   await hot(`${route}: a graph zoom frame`, 40);
+  // and one key of the first curve dragged up 20 steps of 3 px, a step a frame, over the 1 600 keys
+  await page.getByTestId('graph').press('Home');
+  const keyAt = await page.evaluate(() => {
+    const key = document.querySelectorAll('[data-testid^="graph-key-"]')[50]!.getBoundingClientRect();
+    return { x: key.x + key.width / 2, y: key.y + key.height / 2 };
+  });
+  await page.mouse.move(keyAt.x, keyAt.y);
+  await page.mouse.down();
+  await cdp.send('Profiler.start');
+  const graphDrag = await frameTimes(page, 20, `document.querySelector('[data-testid=graph]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${keyAt.x}, clientY: ${keyAt.y} - 3 * (i + 1) }));`);
+  await hot(`${route}: a graph key drag step`, 20);
+  await page.mouse.up();
+  await expect(page.locator('.graph-key.selected')).toHaveCount(1);
+  await page.keyboard.press('Control+z');
   await cdp.detach();
   const report = {
     route,
@@ -94,9 +108,10 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
     scroll: { medianFrameMs: median(scroll), fps: 1000 / median(scroll), worstFrameMs: Math.max(...scroll) },
     drag: { medianFrameMs: median(steps), fps: 1000 / median(steps), worstFrameMs: Math.max(...steps), note: 'a pointer move of one frame dispatched a browser frame while all 10 000 keys are dragged' },
     graphZoom: { medianFrameMs: median(zoom), fps: 1000 / median(zoom), worstFrameMs: Math.max(...zoom), note: 'Ctrl+wheel a frame over 16 curves of 100 keys' },
+    graphDrag: { medianFrameMs: median(graphDrag), fps: 1000 / median(graphDrag), worstFrameMs: Math.max(...graphDrag), note: 'one key dragged in value a frame, 16 curves of 100 keys shown' },
   };
   console.log(`${route}: the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing`);
-  console.log(`${route}: 10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.fps.toFixed(0)} fps (median frame ${report.drag.medianFrameMs.toFixed(1)} ms, worst ${report.drag.worstFrameMs.toFixed(0)} ms); zooming the graph editor ${report.graphZoom.fps.toFixed(0)} fps (median frame ${report.graphZoom.medianFrameMs.toFixed(1)} ms)`);
+  console.log(`${route}: 10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.fps.toFixed(0)} fps (median frame ${report.drag.medianFrameMs.toFixed(1)} ms, worst ${report.drag.worstFrameMs.toFixed(0)} ms); zooming the graph editor ${report.graphZoom.fps.toFixed(0)} fps (median frame ${report.graphZoom.medianFrameMs.toFixed(1)} ms); dragging a key there ${report.graphDrag.fps.toFixed(0)} fps (median frame ${report.graphDrag.medianFrameMs.toFixed(1)} ms)`);
   return report;
 }
 

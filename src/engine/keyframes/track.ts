@@ -28,6 +28,14 @@ export interface Track {
   derivative(time: number): number;
   /** evaluate at every time of `times`, into out[0 .. times.length - 1]; returns out. */
   sampleInto(times: ArrayLike<number>, out: Float64Array): Float64Array;
+  /**
+   * Segment k's 2D Bezier, from key k to key k + 1, as (time, value) control points
+   * t0 v0 t1 v1 t2 v2 t3 v3 into out[0 .. 7]: what evaluate follows there, an overlong pair
+   * of handles already scaled into its segment (a graph editor draws it exactly, as SVG's C).
+   * A constant segment's four points are all at key k's value (held until key k + 1's time);
+   * a linear one has its inner points at thirds. Returns out.
+   */
+  segmentInto(k: number, out: Float64Array): Float64Array;
 }
 
 /**
@@ -128,6 +136,22 @@ class KeyframeTrack implements Track {
       if (!(time >= -Infinity)) refuseTime(time, `times[${i}]`);
       out[i] = this.valueAt(time);
     }
+    return out;
+  }
+
+  segmentInto(k: number, out: Float64Array): Float64Array {
+    if (!Number.isInteger(k) || k < 0 || k >= this.times.length - 1) {
+      throw new InvalidInputError('k', `must be a segment index from 0 to ${this.times.length - 2}, got ${String(k)}`);
+    }
+    if (!(out instanceof Float64Array) || out.length < 8) throw new InvalidInputError('out', 'must be a Float64Array of at least 8 numbers');
+    this.ensure(k);
+    const seg = this.segments, o = k * STRIDE, ta = this.times[k]!, span = this.times[k + 1]! - ta;
+    // the control values from the Bernstein differences the segment keeps (bezierSegment.ts: D, E, F)
+    const v0 = seg[o + C0]!, v1 = v0 + seg[o + D]!, v2 = v1 + seg[o + E]!;
+    out[0] = ta; out[1] = v0;
+    out[2] = ta + seg[o + U1]! * span; out[3] = v1;
+    out[4] = ta + seg[o + U2]! * span; out[5] = v2;
+    out[6] = this.times[k + 1]!; out[7] = v2 + seg[o + F]!;
     return out;
   }
 

@@ -144,6 +144,51 @@ describe('keyframes/track', () => {
     });
   });
 
+  describe('segmentInto', () => {
+    // de Casteljau on the four (time, value) points: an evaluation independent of the track's own
+    const bezier = (p: Float64Array, s: number, d: 0 | 1) => {
+      const r = 1 - s;
+      return r * r * r * p[d]! + 3 * r * r * s * p[2 + d]! + 3 * r * s * s * p[4 + d]! + s * s * s * p[6 + d]!;
+    };
+
+    it('gives the Bezier the track follows, an overlong pair scaled into its segment', () => {
+      const keys: ScalarKey[] = [
+        { time: 0, value: 0, handleType: 'free', outHandle: [0.8, 2] },      // overlong with the next in handle: scaled
+        { time: 1, value: 1, handleType: 'free', inHandle: [-0.9, 1], outHandle: [0.1, -0.5] },
+        { time: 3, value: -1 },
+        { time: 4, value: 2, interpolation: 'linear' },
+        { time: 5, value: 0, interpolation: 'constant' },
+        { time: 6, value: 3 },
+      ];
+      const track = createTrack(keys);
+      const out = new Float64Array(8);
+      for (let k = 0; k < keys.length - 1; k++) {
+        const p = track.segmentInto(k, out);
+        expect([p[0], p[6]]).toEqual([keys[k]!.time, keys[k + 1]!.time]);
+        // time never runs backwards inside: t0 <= t1 <= t2 <= t3
+        expect(p[0]! <= p[2]! && p[2]! <= p[4]! && p[4]! <= p[6]!).toBe(true);
+        if (keys[k]!.interpolation === 'constant') {
+          expect(Array.from(p.filter((_, i) => i % 2 === 1))).toEqual([0, 0, 0, 0]);
+          continue;
+        }
+        expect([p[1], p[7]]).toEqual([keys[k]!.value, keys[k + 1]!.value]);
+        for (let s = 0.05; s < 1; s += 0.1) close(track.evaluate(bezier(p, s, 0)), bezier(p, s, 1), 1e-9);
+      }
+      // the first pair: out 0.8 + in 0.9 > the span 1, both scaled by 1 / 1.7 (Blender's correction), so they meet at 0.8 / 1.7
+      const first = track.segmentInto(0, out);
+      close(first[2]!, 0.8 / 1.7, 1e-12);
+      close(first[4]!, 0.8 / 1.7, 1e-12);
+      close(first[3]!, 2 / 1.7, 1e-12);
+    });
+
+    it('refuses a segment that is not there and an out too short', () => {
+      const track = createTrack([{ time: 0, value: 0 }, { time: 1, value: 1 }]);
+      expectInvalidInput(() => track.segmentInto(1, new Float64Array(8)), 'k');
+      expectInvalidInput(() => track.segmentInto(0.5, new Float64Array(8)), 'k');
+      expectInvalidInput(() => track.segmentInto(0, new Float64Array(4)), 'out');
+    });
+  });
+
   describe('createTrack (refusals)', () => {
     it('refuses no keys, keys that are not an array and a key that is not an object', () => {
       expectInvalidInput(() => createTrack([]), 'keys');

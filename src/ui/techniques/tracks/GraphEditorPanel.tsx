@@ -1,4 +1,4 @@
-import { useCallback, useEffect, useId, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { useCallback, useEffect, useMemo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import {
   HANDLE_TYPES, KEY_INTERPOLATIONS, moveGraphKey, setKeyHandle, setKeysHandleType, setKeysInterpolation, trackCurve,
   deleteKeys, type KeyRef, type Project, type TrackDoc,
@@ -14,6 +14,26 @@ const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
 
 /** Each curve's own value range, for Normalize (each drawn in [-1, 1]) and for framing; kept a track (a zoom keeps every track). */
+/**
+ * A curve as an SVG path in its own units (time, value), exactly: each segment the engine's
+ * Bezier (segmentInto) as a C, a constant one held then stepped, the first and last values
+ * held out to the shot's ends. Drawn in a group mapped to pixels with a stroke that does not
+ * scale, it is made once a track: zooming and panning only change the group's mapping.
+ */
+const curvePaths = new WeakMap<TrackDoc, { durationSec: number; d: string }>();
+function curvePath(track: TrackDoc, durationSec: number): string {
+  const kept = curvePaths.get(track);
+  if (kept?.durationSec === durationSec) return kept.d;
+  const curve = trackCurve(track), keys = track.keys, p = new Float64Array(8);
+  let d = `M${Math.min(0, keys[0]!.timeSec)} ${keys[0]!.value}H${keys[0]!.timeSec}`;
+  for (let k = 0; k + 1 < keys.length; k++) {
+    curve.segmentInto(k, p);
+    d += keys[k]!.interpolation === 'constant' ? `H${p[6]}V${keys[k + 1]!.value}` : `C${p[2]} ${p[3]} ${p[4]} ${p[5]} ${p[6]} ${p[7]}`;
+  }
+  d += `H${Math.max(durationSec, keys[keys.length - 1]!.timeSec)}`;
+  curvePaths.set(track, { durationSec, d });
+  return d;
+}
 const rangeCache = new WeakMap<TrackDoc, { durationSec: number; range: [number, number] }>();
 function rangeOf(track: TrackDoc, durationSec: number): [number, number] {
   const kept = rangeCache.get(track);
@@ -50,7 +70,6 @@ export function GraphEditorPanel() {
   const [picked, setPicked] = useState<KeyRef[]>([]);
   const [frame, setFrame] = useState<{ lo: number; hi: number } | null>(null);
   const [span, setSpan] = useState<readonly [number, number] | null>(null);
-  const clipId = `graph-plot-${useId().replace(/:/g, '')}`;
   const drag = useRef<{ kind: 'key' | 'in' | 'out'; ref: KeyRef; base: Project } | null>(null);
   // the selection a curve: a curve's keys are made again only when its own selection changes
   const pickedByTrack = useMemo(() => keyIdsByRow(picked, (r) => r.trackId, (r) => r.keyId), [picked]);
@@ -87,13 +106,13 @@ export function GraphEditorPanel() {
   const plotH = Math.max(40, height - TOP_PX - BOTTOM_PX);
   const yOf = (v: number) => TOP_PX + ((hi - v) / (hi - lo)) * plotH;
   const valueAt = (y: number) => hi - ((y - TOP_PX) / plotH) * (hi - lo);
-  const local = (e: PointerEvent) => { const r = (e.currentTarget as Element).closest('svg')!.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top] as const; };
+  const local = (e: PointerEvent) => { const r = (e.currentTarget as Element).closest('svg[data-testid=graph]')!.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top] as const; };
 
   const press = (event: PointerEvent, kind: 'key' | 'in' | 'out', ref: KeyRef) => {
     if (event.button !== 0) return;
     event.stopPropagation();
     if (kind === 'key') setPicked(event.shiftKey ? (isPicked(ref.trackId, ref.keyId) ? live.filter((r) => r.keyId !== ref.keyId || r.trackId !== ref.trackId) : [...live, ref]) : [ref]);
-    (event.currentTarget as Element).closest('svg')!.setPointerCapture(event.pointerId);
+    (event.currentTarget as Element).closest('svg[data-testid=graph]')!.setPointerCapture(event.pointerId);
     store.beginGesture(kind === 'key' ? 'Move a key' : 'Drag a handle');
     drag.current = { kind, ref, base: store.project };
   };
@@ -162,10 +181,11 @@ export function GraphEditorPanel() {
   const step = gridStep(plotH / (hi - lo), 30);
   const gridValues: number[] = [];
   for (let v = Math.ceil(lo / step) * step, n = 0; v <= hi && n < 60; v += step, n++) gridValues.push(v);
-  // a sample every 2 px across the time on show
-  const samples = Math.max(2, Math.round(axis.widthPx / 2));
-  const times = Array.from({ length: samples }, (_, i) => shownSpan[0] + ((shownSpan[1] - shownSpan[0]) * i) / (samples - 1));
-  const samplesOut = new Float64Array(samples);
+  // a curve's (time, value) to the view's pixels: x = x0 + pxPerSec t; y = yOf(norm(v)), linear in v: y(0) + (y(1) - y(0)) v
+  const unitsToPx = (track: TrackDoc) => {
+    const y0 = yOf(norm(track, 0)), y1 = yOf(norm(track, 1));
+    return `matrix(${axis.xOf(1) - axis.xOf(0)} 0 0 ${y1 - y0} ${axis.xOf(0)} ${y0})`;
+  };
   return (
     <section className="panel graph-panel" aria-label="Graph editor" onKeyDown={onKeys}>
       <header className="panel-header">
@@ -197,28 +217,22 @@ export function GraphEditorPanel() {
                 <text className="grid-label" x={4} y={yOf(v) + 3}>{formatNumber(v, Math.max(0, Math.ceil(-Math.log10(step))))}</text></g>
             ))}
             {axis.ticks.map((t) => <text key={t.timeSec} className="grid-label" x={t.xInPx + 2} y={height - 4}>{t.label}</text>)}
-            <clipPath id={clipId}><rect x={axis.leftPx} y={0} width={axis.widthPx} height={height} /></clipPath>
             <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
+            {/* the plot: a viewport of its own clips the curves and keys to it */}
+            <svg className="graph-plot" x={axis.leftPx} y={0} width={axis.widthPx} height={height}><g transform={`translate(${-axis.leftPx} 0)`}>
             {/* every curve first, then every key and handle over them, so no curve hides a key */}
-            {shown.map((track, c) => {
-              const values = trackCurve(track).sampleInto(times, samplesOut);
-              // tenths of a pixel by rounding (toFixed a number costs several times more, 16 curves of 700 points a zoom step)
-              let d = '';
-              for (let i = 0; i < times.length; i++) d += `${i ? 'L' : 'M'}${Math.round(axis.xOf(times[i]!) * 10) / 10} ${Math.round(yOf(norm(track, values[i]!)) * 10) / 10}`;
-              return <path key={track.id} className="graph-curve" clipPath={`url(#${clipId})`} d={d} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}><title>{fieldLabel(project, track.target)}</title></path>;
-            })}
+            {shown.map((track, c) => (
+              <g key={track.id} transform={unitsToPx(track)}>
+                <path className="graph-curve" d={curvePath(track, project.durationSec)} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}><title>{fieldLabel(project, track.target)}</title></path>
+              </g>
+            ))}
             {/* each curve's keys in its own units, mapped to pixels by its group (GraphKeys) */}
-            {shown.map((track) => {
-              // x = x0 + pxPerSec t; y = yOf(norm(v)), linear in v: y(0) + (y(1) - y(0)) v
-              const y0 = yOf(norm(track, 0)), y1 = yOf(norm(track, 1));
-              return (
-                <g key={track.id} clipPath={`url(#${clipId})`}>
-                  <g transform={`matrix(${axis.xOf(1) - axis.xOf(0)} 0 0 ${y1 - y0} ${axis.xOf(0)} ${y0})`}>
-                    <GraphKeys track={track} picked={pickedByTrack.get(track.id)} label={fieldLabel(project, track.target)} fps={project.fps} onPress={pressKey} />
-                  </g>
-                </g>
-              );
-            })}
+            {shown.map((track) => (
+              <g key={track.id} transform={unitsToPx(track)}>
+                <GraphKeys track={track} picked={pickedByTrack.get(track.id)} label={fieldLabel(project, track.target)} fps={project.fps} onPress={pressKey} />
+              </g>
+            ))}
+            </g></svg>
             {/* the selected Bezier keys' handles, over every key */}
             {shown.map((track) => {
               const ids = pickedByTrack.get(track.id);
