@@ -13,7 +13,6 @@ import { keyIdsByRow, plural } from './rows';
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
 
-/** Each curve's own value range, for Normalize (each drawn in [-1, 1]) and for framing; kept a track (a zoom keeps every track). */
 /**
  * A curve as an SVG path in its own units (time, value), exactly: each segment the engine's
  * Bezier (segmentInto) as a C, a constant one held then stepped, the first and last values
@@ -34,6 +33,8 @@ function curvePath(track: TrackDoc, durationSec: number): string {
   curvePaths.set(track, { durationSec, d });
   return d;
 }
+
+/** Each curve's own value range, for Normalize (each drawn in [-1, 1]) and for framing; kept a track (a zoom keeps every track). */
 const rangeCache = new WeakMap<TrackDoc, { durationSec: number; range: [number, number] }>();
 function rangeOf(track: TrackDoc, durationSec: number): [number, number] {
   const kept = rangeCache.get(track);
