@@ -7,27 +7,28 @@ import { useEditor, usePlayhead, useProject, useSession, useViewSetting } from '
 import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
-import { GraphKeys, type KeyPress } from './GraphKeys';
+import { GraphKeys, valueOrigin, type KeyPress } from './GraphKeys';
 import { keyIdsByRow, plural } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
 
 /**
- * A curve as an SVG path in its own units (time, value), exactly: each segment the engine's
- * Bezier (segmentInto) as a C, a constant one held then stepped, the first and last values
- * held out to the shot's ends. Drawn in a group mapped to pixels with a stroke that does not
- * scale, it is made once a track: zooming and panning only change the group's mapping.
+ * A curve as an SVG path in its own units (time, value from its first key's: valueOrigin),
+ * exactly: each segment the engine's Bezier (segmentInto) as a C, a constant one held then
+ * stepped, the first and last values held out to the shot's ends. Drawn in a group mapped to
+ * pixels with a stroke that does not scale, it is made once a track: zooming and panning only
+ * change the group's mapping.
  */
 const curvePaths = new WeakMap<TrackDoc, { durationSec: number; d: string }>();
 function curvePath(track: TrackDoc, durationSec: number): string {
   const kept = curvePaths.get(track);
   if (kept?.durationSec === durationSec) return kept.d;
-  const curve = trackCurve(track), keys = track.keys, p = new Float64Array(8);
-  let d = `M${Math.min(0, keys[0]!.timeSec)} ${keys[0]!.value}H${keys[0]!.timeSec}`;
+  const curve = trackCurve(track), keys = track.keys, p = new Float64Array(8), v0 = valueOrigin(track);
+  let d = `M${Math.min(0, keys[0]!.timeSec)} 0H${keys[0]!.timeSec}`;
   for (let k = 0; k + 1 < keys.length; k++) {
     curve.segmentInto(k, p);
-    d += keys[k]!.interpolation === 'constant' ? `H${p[6]}V${keys[k + 1]!.value}` : `C${p[2]} ${p[3]} ${p[4]} ${p[5]} ${p[6]} ${p[7]}`;
+    d += keys[k]!.interpolation === 'constant' ? `H${p[6]}V${keys[k + 1]!.value - v0}` : `C${p[2]} ${p[3] - v0} ${p[4]} ${p[5] - v0} ${p[6]} ${p[7] - v0}`;
   }
   d += `H${Math.max(durationSec, keys[keys.length - 1]!.timeSec)}`;
   curvePaths.set(track, { durationSec, d });
@@ -182,9 +183,10 @@ export function GraphEditorPanel() {
   const step = gridStep(plotH / (hi - lo), 30);
   const gridValues: number[] = [];
   for (let v = Math.ceil(lo / step) * step, n = 0; v <= hi && n < 60; v += step, n++) gridValues.push(v);
-  // a curve's (time, value) to the view's pixels: x = x0 + pxPerSec t; y = yOf(norm(v)), linear in v: y(0) + (y(1) - y(0)) v
+  // a curve's (time, value - valueOrigin) to the view's pixels: x = x0 + pxPerSec t; y = yOf(norm(v)),
+  // linear in v: y(v0) + (y(v0 + 1) - y(v0)) (v - v0), worked out here in double precision
   const unitsToPx = (track: TrackDoc) => {
-    const y0 = yOf(norm(track, 0)), y1 = yOf(norm(track, 1));
+    const v0 = valueOrigin(track), y0 = yOf(norm(track, v0)), y1 = yOf(norm(track, v0 + 1));
     return `matrix(${axis.xOf(1) - axis.xOf(0)} 0 0 ${y1 - y0} ${axis.xOf(0)} ${y0})`;
   };
   return (

@@ -8,8 +8,15 @@ export type KeyPress = (event: PointerEvent, kind: 'key', ref: KeyRef) => void;
 const NONE: ReadonlySet<string> = new Set();
 
 /**
- * One curve's keys, each at (its time, its value) in the curve's own units: the group around
- * them maps those to the view's pixels (`matrix(px a second, px a value, ...)`), and a key is
+ * The value a curve's path and keys are drawn from (its first key's): they hold value -
+ * valueOrigin, small numbers, since the browser keeps path numbers in single precision and
+ * 100 000 +- 0.01 drawn as itself would be off by pixels.
+ */
+export const valueOrigin = (track: TrackDoc) => track.keys[0]!.value;
+
+/**
+ * One curve's keys, each at (its time, its value less valueOrigin) in the curve's own units:
+ * the group around them maps those to the view's pixels (`matrix(px a second, px a value, ...)`), and a key is
  * a zero-length line with a square cap whose stroke does not scale (vector-effect), so it
  * stays an 8 px square at any zoom. Zooming and panning then change one attribute a curve,
  * and this list is made again only when the curve's keys or their selection change: 1 600
@@ -21,7 +28,7 @@ export const GraphKeys = memo(function GraphKeys({ track, picked = NONE, label, 
   return (
     <>
       {track.keys.map((k) => (
-        <path key={k.id} className={`graph-key${picked.has(k.id) ? ' selected' : ''}`} d={`M${k.timeSec} ${k.value}h0`}
+        <path key={k.id} className={`graph-key${picked.has(k.id) ? ' selected' : ''}`} d={`M${k.timeSec} ${k.value - valueOrigin(track)}h0`}
           data-testid={`graph-key-${track.id}-${k.id}`} onPointerDown={(e) => onPress(e, 'key', { trackId: track.id, keyId: k.id })}>
           <title>{`${label}: ${formatNumber(k.value, 4)} at frame ${formatNumber(k.timeSec * fps, 1)} (${k.handleType}, ${k.interpolation})`}</title>
         </path>
