@@ -1,4 +1,4 @@
-export { indexOfId, updateItem, updateRecord } from './records';
+export { editChecked, indexOfId, orKeep, updateItem, updateRecord, type CheckedEdit } from './records';
 export * from './path';
 export * from './timing';
 export * from './rotation';

@@ -1,13 +1,14 @@
 import { uniformMeshGrid } from '../../engine/index';
 import { nextId, type Id } from '../ids';
 import { morphSchema, type MorphDoc, type MorphImageSource, type Project } from '../schema/index';
+import { editChecked, orKeep, type CheckedEdit } from './records';
 
 /**
  * Edits of image morphs. Every edit is checked by the schema; a refused one is said in words
  * and leaves the project as it was. Grid points and line ends are in the morph's working
  * pixels (width x height).
  */
-export type MorphResult = { project: Project } | { refusal: string };
+export type MorphResult = CheckedEdit;
 
 /** Which picture: A (t = 0) or B (t = 1). */
 export type MorphSide = 'a' | 'b';
@@ -26,15 +27,7 @@ function checked(project: Project, morph: MorphDoc): MorphResult {
   return { project: { ...project, morphs: { ...project.morphs, [morph.id]: result.data } } };
 }
 
-const edit = (project: Project, id: Id, change: (m: MorphDoc) => MorphDoc): MorphResult => {
-  const morph = project.morphs[id];
-  if (!morph) return { refusal: `there is no morph "${id}"` };
-  const next = change(morph);
-  return next === morph ? { project } : checked(project, next);
-};
-
-/** The project after an edit, or as it was when the edit was refused (for drags, where a refused step is simply not taken). */
-export const orKeep = (project: Project, result: MorphResult): Project => ('project' in result ? result.project : project);
+const edit = (project: Project, id: Id, change: (m: MorphDoc) => MorphDoc): MorphResult => editChecked(project, 'morphs', id, 'morph', change, checked);
 
 export interface NewMorph {
   name: string;

@@ -1,12 +1,13 @@
 import { nextId, type Id } from '../ids';
 import { solidResultOf, solidTargetNames } from '../evaluate/solid';
 import { solidSchema, type Project, type SolidDoc, type SolidMethod, type SolidShapeDoc, type SolidSource } from '../schema/index';
+import { editChecked, type CheckedEdit } from './records';
 
 /**
  * Edits of 3D shape interpolations (solids). Every edit is checked by the schema; a refused
  * one is said in words naming the field and leaves the project as it was.
  */
-export type SolidEdit = { project: Project } | { refusal: string };
+export type SolidEdit = CheckedEdit;
 
 function checked(project: Project, solid: SolidDoc): SolidEdit {
   const result = solidSchema.safeParse(solid);
@@ -22,15 +23,7 @@ function checked(project: Project, solid: SolidDoc): SolidEdit {
   return { project: { ...project, solids: { ...project.solids, [solid.id]: solid } } };
 }
 
-const edit = (project: Project, id: Id, change: (s: SolidDoc) => SolidDoc): SolidEdit => {
-  const solid = project.solids[id];
-  if (!solid) return { refusal: `there is no solid "${id}"` };
-  const next = change(solid);
-  return next === solid ? { project } : checked(project, next);
-};
-
-/** The project after an edit, or as it was when the edit was refused (for drags, where a refused step is simply not taken). */
-export const orKeepSolid = (project: Project, result: SolidEdit): Project => ('project' in result ? result.project : project);
+const edit = (project: Project, id: Id, change: (s: SolidDoc) => SolidDoc): SolidEdit => editChecked(project, 'solids', id, 'solid', change, checked);
 
 /**
  * The edit's result when its solid's method accepts its shapes, else the method's reason in

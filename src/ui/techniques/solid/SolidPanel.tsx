@@ -1,7 +1,7 @@
 import { useEffect, useState } from 'react';
 import {
   firstSolid, setAnimatedField, setSolidMethod, setSolidOptions, setSolidShape, setSolidWeight,
-  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeepSolid, replaySolidEdit, type Project, type SolidEdit,
+  SOLID_METHOD_LABELS, SOLID_METHODS, solidAt, solidResultIfMade, solidTargetNames, orKeep, replaySolidEdit, type Project, type SolidEdit,
   type TrackTarget,
 } from '../../../document/index';
 import { SOLID_CORRESPONDENCE_VIEW, SOLID_SIDE_VIEW } from '../../../preview/layers/solid';
@@ -105,12 +105,12 @@ export function SolidPanel() {
   const tTarget = { collection: 'solids' as const, recordId: solid.id, field: 't' };
   const setT = (v: number) => {
     if (!(v >= 0 && v <= 1)) return 't must lie in [0, 1]';
-    store.edit('Set t', (p) => setAnimatedField(p, tTarget, v, playhead) ?? orKeepSolid(p, setSolidOptions(p, solid.id, { t: v })));
+    store.edit('Set t', (p) => setAnimatedField(p, tTarget, v, playhead) ?? orKeep(p, setSolidOptions(p, solid.id, { t: v })));
   };
   const setWeight = (i: number, name: string, v: number) => {
     if (!(v >= 0 && v <= 1)) return `the ${name} weight must lie in [0, 1]`;
     const target = { collection: 'solids' as const, recordId: solid.id, field: `weights.${i}` };
-    store.edit(`Set the ${name} weight`, (p) => setAnimatedField(p, target, v, playhead) ?? orKeepSolid(p, setSolidWeight(p, solid.id, i, v)));
+    store.edit(`Set the ${name} weight`, (p) => setAnimatedField(p, target, v, playhead) ?? orKeep(p, setSolidWeight(p, solid.id, i, v)));
   };
   const detail = solid.shapes[0]!.source.kind === 'sample' ? solid.shapes[0]!.source.detail : 2;
   const names = solidTargetNames(solid.shapes[0]!.source);

@@ -1,6 +1,6 @@
 import { useRef, useState } from 'react';
 import {
-  addSolidShape, MAX_MESH_VERTICES, MAX_SOLID_SOURCES, moveSolidShape, orKeepSolid, removeSolidShape, resolveKeyTimes, setSolidKeyTime, setSolidOptions,
+  addSolidShape, MAX_MESH_VERTICES, MAX_SOLID_SOURCES, moveSolidShape, orKeep, removeSolidShape, resolveKeyTimes, setSolidKeyTime, setSolidOptions,
   setSolidShape, SHAPE_SAMPLE_LABELS, SHAPE_SAMPLES, SOLID_TEMPORALS, type Project, type ShapeSample, type SolidDoc, type SolidEdit, type SolidSource,
 } from '../../../document/index';
 import { MeshFileError, readMeshFile } from '../../../preview/meshIO';
@@ -46,7 +46,7 @@ export function SolidShapes({ solid, busy, change }: {
   const setKeyTime = (k: number, time: number | null) => {
     const result = setSolidKeyTime(store.project, solid.id, k, time);
     if ('refusal' in result) return result.refusal;
-    store.edit(time === null ? `Shape ${k + 1}'s key time automatic` : `Shape ${k + 1}'s key time`, (p) => orKeepSolid(p, setSolidKeyTime(p, solid.id, k, time)));
+    store.edit(time === null ? `Shape ${k + 1}'s key time automatic` : `Shape ${k + 1}'s key time`, (p) => orKeep(p, setSolidKeyTime(p, solid.id, k, time)));
   };
 
   return (
@@ -91,7 +91,7 @@ export function SolidShapes({ solid, busy, change }: {
           {SOLID_TEMPORALS.map((temporal) => (
             <button key={temporal} type="button" data-testid={`solid-temporal-${temporal}`} className={solid.temporal === temporal ? 'active' : ''} aria-pressed={solid.temporal === temporal}
               title={temporal === 'linear' ? 'Key to key in straight lines' : 'Through every key, smooth in t (the same as linear with two keys)'}
-              onClick={() => store.edit(`Curve: ${TEMPORAL_LABELS[temporal]}`, (p) => orKeepSolid(p, setSolidOptions(p, solid.id, { temporal })))}>
+              onClick={() => store.edit(`Curve: ${TEMPORAL_LABELS[temporal]}`, (p) => orKeep(p, setSolidOptions(p, solid.id, { temporal })))}>
               {TEMPORAL_LABELS[temporal]}
             </button>
           ))}
