@@ -47,14 +47,16 @@ export function DopeSheetPanel() {
   // kept while a lane's keys keep their ids (a drag moves keys in time, every step)
   const idSets = useRef(new Map<string, { keys: readonly { id: string }[]; ids: Set<string> }>());
   const keyIds = useMemo(() => {
-    const out = new Map<string, Set<string>>();
+    const out = new Map<string, Set<string>>(), kept = new Map<string, { keys: readonly { id: string }[]; ids: Set<string> }>();
     for (const { lane } of lanes) {
       const last = idSets.current.get(lane.id);
       const same = last && (last.keys === lane.keys || (last.keys.length === lane.keys.length && lane.keys.every((k) => last.ids.has(k.id))));
       const ids = same ? last.ids : new Set(lane.keys.map((k) => k.id));
-      idSets.current.set(lane.id, { keys: lane.keys, ids });
+      kept.set(lane.id, { keys: lane.keys, ids });
       out.set(lane.id, ids);
     }
+    // lanes gone (a track removed) are not kept
+    idSets.current = kept;
     return out;
   }, [lanes]);
   const live = useMemo(() => {
