@@ -4,6 +4,20 @@ import { centerOf, dopePoint, openMeshWorkspace, picture, settledPicture, shoot 
 
 const count = (page: Page) => page.getByTestId('dopesheet-count').textContent();
 
+/** The pixels of the selection's orange in the 12 x 12 px around a point of the page (a key's diamond is about 60). */
+async function selectedPixels(page: Page, at: { x: number; y: number }): Promise<number> {
+  const png = await page.screenshot({ clip: { x: at.x - 6, y: at.y - 6, width: 12, height: 12 } });
+  return page.evaluate(async (data) => {
+    const image = await createImageBitmap(await (await fetch(`data:image/png;base64,${data}`)).blob());
+    const ctx = new OffscreenCanvas(image.width, image.height).getContext('2d')!;
+    ctx.drawImage(image, 0, 0);
+    const px = ctx.getImageData(0, 0, image.width, image.height).data;
+    let n = 0;
+    for (let i = 0; i < px.length; i += 4) if (px[i]! > 200 && px[i + 1]! > 120 && px[i + 1]! < 200 && px[i + 2]! < 130) n++;
+    return n;
+  }, png.toString('base64'));
+}
+
 test.describe('dope sheet', () => {
   test('the FFD sample\'s 64 keyed lattice coordinates: take every key at 2 s from the summary, drag them later, undo; box select, delete, paste', async ({ page }) => {
     await openMeshWorkspace(page, '/#/ffd');
@@ -22,13 +36,31 @@ test.describe('dope sheet', () => {
     await page.mouse.move(from.x, from.y);
     await page.mouse.down();
     await page.mouse.move(to.x, to.y, { steps: 6 });
+    // while the drag lasts the selected keys slide on a layer of their own: drawn at 3 s, gone from 2 s
+    await expect(page.getByTestId('dopesheet-slide')).toBeVisible();
+    expect(await selectedPixels(page, to)).toBeGreaterThan(20);
+    // (the playhead's 1 px line, orange too, crosses 2 s: 12 px of it)
+    expect(await selectedPixels(page, from)).toBeLessThanOrEqual(12);
     await page.mouse.up();
+    await expect(page.getByTestId('dopesheet-slide')).toBeHidden();
+    expect(await selectedPixels(page, to)).toBeGreaterThan(20);
     await expect(firstRow).toHaveAttribute('data-key-frames', '0 3');
     await expect.poll(() => picture(page)).not.toBe(bulged);
     await shoot(page, '61-dopesheet-moved');
     await page.keyboard.press('Control+z');
     await expect(firstRow).toHaveAttribute('data-key-frames', '0 2');
     await expect.poll(() => picture(page)).toBe(bulged);
+    // a key dragged onto its track's next key stops a step before it (two keys on one frame are refused), not back where it began
+    const rowId = (await firstRow.getAttribute('data-testid'))!;
+    const start = await dopePoint(page, rowId, 0), onNext = await dopePoint(page, rowId, 48);
+    await page.mouse.click(start.x, start.y);
+    await page.mouse.move(start.x, start.y);
+    await page.mouse.down();
+    await page.mouse.move(onNext.x, onNext.y, { steps: 6 });
+    await page.mouse.up();
+    await expect.poll(async () => (await firstRow.getAttribute('data-key-frames'))!.split(' ').map((t) => Math.round(Number(t) * 24))).toEqual([40, 48]);
+    await page.keyboard.press('Control+z');
+    await expect(firstRow).toHaveAttribute('data-key-frames', '0 2');
 
     // a box over the first three rows' keys at 0 s, then Delete: those tracks keep one key each
     const first = await dopePoint(page, (await firstRow.getAttribute('data-testid'))!, 0);

@@ -13,9 +13,9 @@ import { tenThousandKeys } from './perfProject';
  * and written to reports/keys10k.json), never asserted: the machines are shared and noisy.
  *   KEYS10K=1 npx playwright test -c e2e/playwright.config.ts e2e/keys10k.spec.ts
  */
-/** Frame intervals (ms) while `step` runs once a frame for `frames` frames, in the page. */
-async function frameTimes(page: Page, frames: number, step: string): Promise<number[]> {
-  return page.evaluate(([n, body]) => new Promise<number[]>((resolve) => {
+/** Frame intervals (ms) while `step` runs once a frame for `frames` frames, in the page, with i from `first`. */
+async function frameTimes(page: Page, frames: number, step: string, first = 0): Promise<number[]> {
+  return page.evaluate(([n, body, i0]) => new Promise<number[]>((resolve) => {
     const run = new Function('i', body as string) as (i: number) => void;
     const out: number[] = [];
     let last = performance.now(), i = 0;
@@ -23,11 +23,11 @@ async function frameTimes(page: Page, frames: number, step: string): Promise<num
       out.push(now - last);
       last = now;
       if (i >= (n as number)) { resolve(out.slice(1)); return; }
-      run(i++);
+      run((i0 as number) + i++);
       requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
-  }), [frames, step] as const);
+  }), [frames, step, first] as const);
 }
 
 const median = (xs: number[]) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)]!;
@@ -47,6 +47,18 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   await cdp.send('Profiler.enable');
   await cdp.send('Profiler.setSamplingInterval', { interval: 200 });
   const maps = new SourceMaps(fileURLToPath(new URL('../dist', import.meta.url)));
+  /**
+   * The frames of `frames` runs of `step`, timed with no profiler attached (sampling every
+   * 0.2 ms slows the page), then the same number again, continuing i, under the profiler:
+   * its hotspots are printed.
+   */
+  const measure = async (what: string, frames: number, step: string): Promise<number[]> => {
+    const times = await frameTimes(page, frames, step);
+    await cdp.send('Profiler.start');
+    await frameTimes(page, frames, step, frames);
+    await hot(what, frames);
+    return times;
+  };
   const hot = async (what: string, per: number) => {
     const { profile } = await cdp.send('Profiler.stop');
     const summary = summarizeProfile(profile as CpuProfile, maps, per);
@@ -60,9 +72,11 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   await page.evaluate(() => { const d = document.createElement('div'); d.id = 'floor-box'; d.style.cssText = 'position:fixed;left:0;top:0;width:40px;height:12px;font-size:9px;z-index:99;background:#000;color:#fff;contain:strict'; document.body.append(d); });
   const box = await frameTimes(page, 60, "document.getElementById('floor-box').textContent = String(i);");
   await page.evaluate(() => document.getElementById('floor-box')!.remove());
-  await cdp.send('Profiler.start');
-  const scroll = await frameTimes(page, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
-  await hot(`${route}: a scroll frame`, 60);
+  // and playing the shot, where the preview draws every frame: what a frame that the 3D view follows costs here, whatever the panels do
+  await page.getByTestId('play').click();
+  const playing = await frameTimes(page, 60, '');
+  await page.getByTestId('play').click();
+  const scroll = await measure(`${route}: a scroll frame`, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
   await page.evaluate(() => { document.querySelector('.dopesheet')!.scrollTop = 0; });
   // every key selected, then dragged 20 steps of one frame (in px), a step a browser frame: each moves every key
   await page.getByTestId('dopesheet').press('Control+a');
@@ -73,20 +87,16 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   await page.mouse.move(at.x, at.y);
   await page.mouse.down();
   // the moves dispatched in the page, one a frame (no round trip to Playwright): the frames the drag takes
-  await cdp.send('Profiler.start');
-  const steps = await frameTimes(page, 20, `document.querySelector('[data-testid=dopesheet]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${at.x} + ${framePx} * (i + 1), clientY: ${at.y} }));`);
-  await hot(`${route}: a drag step`, 20);
+  const steps = await measure(`${route}: a drag step`, 20, `document.querySelector('[data-testid=dopesheet]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${at.x} + ${framePx} * (i + 1), clientY: ${at.y} }));`);
   await page.mouse.up();
-  const moved = await page.locator('[data-testid^="dope-row-"]').first().getAttribute('data-key-frames');
-  expect(moved!.split(' ')[0]).not.toBe('0');
+  // the rows in words follow the drag at its end, at a lower priority than the canvas
+  await expect.poll(async () => (await page.locator('[data-testid^="dope-row-"]').first().getAttribute('data-key-frames'))!.split(' ')[0]).not.toBe('0');
   await page.keyboard.press('Control+z');
   // the graph editor: its first 16 curves (1 600 keys), zoomed in and out in time a frame at a time
   await page.getByTestId('tab-graph').click();
   await expect(page.getByTestId('graph-count')).toContainText('the first 16 of 100 curves');
   const graph = (await page.getByTestId('graph').boundingBox())!;
-  await cdp.send('Profiler.start');
-  const zoom = await frameTimes(page, 40, `document.querySelector('.graph-view').dispatchEvent(new WheelEvent('wheel', { bubbles: true, cancelable: true, ctrlKey: true, deltaY: i % 20 < 10 ? -60 : 60, clientX: ${graph.x + graph.width / 2}, clientY: ${graph.y + graph.height / 2} }));`);
-  await hot(`${route}: a graph zoom frame`, 40);
+  const zoom = await measure(`${route}: a graph zoom frame`, 40, `document.querySelector('.graph-view').dispatchEvent(new WheelEvent('wheel', { bubbles: true, cancelable: true, ctrlKey: true, deltaY: i % 20 < 10 ? -60 : 60, clientX: ${graph.x + graph.width / 2}, clientY: ${graph.y + graph.height / 2} }));`);
   // and one key of the first curve dragged up 20 steps of 3 px, a step a frame, over the 1 600 keys
   await page.getByTestId('graph').press('Home');
   const keyAt = await page.evaluate(() => {
@@ -95,22 +105,20 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   });
   await page.mouse.move(keyAt.x, keyAt.y);
   await page.mouse.down();
-  await cdp.send('Profiler.start');
-  const graphDrag = await frameTimes(page, 20, `document.querySelector('[data-testid=graph]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${keyAt.x}, clientY: ${keyAt.y} - 3 * (i + 1) }));`);
-  await hot(`${route}: a graph key drag step`, 20);
+  const graphDrag = await measure(`${route}: a graph key drag step`, 20, `document.querySelector('[data-testid=graph]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${keyAt.x}, clientY: ${keyAt.y} - 3 * (i + 1) }));`);
   await page.mouse.up();
   await expect(page.locator('.graph-key.selected')).toHaveCount(1);
   await page.keyboard.press('Control+z');
   await cdp.detach();
   const report = {
     route,
-    floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text), fixedBoxTextFrameMs: median(box) },
+    floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text), fixedBoxTextFrameMs: median(box), playingFrameMs: median(playing) },
     scroll: { medianFrameMs: median(scroll), fps: 1000 / median(scroll), worstFrameMs: Math.max(...scroll) },
     drag: { medianFrameMs: median(steps), fps: 1000 / median(steps), worstFrameMs: Math.max(...steps), note: 'a pointer move of one frame dispatched a browser frame while all 10 000 keys are dragged' },
     graphZoom: { medianFrameMs: median(zoom), fps: 1000 / median(zoom), worstFrameMs: Math.max(...zoom), note: 'Ctrl+wheel a frame over 16 curves of 100 keys' },
     graphDrag: { medianFrameMs: median(graphDrag), fps: 1000 / median(graphDrag), worstFrameMs: Math.max(...graphDrag), note: 'one key dragged in value a frame, 16 curves of 100 keys shown' },
   };
-  console.log(`${route}: the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing`);
+  console.log(`${route}: the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing, ${median(playing).toFixed(1)} ms playing the shot`);
   console.log(`${route}: 10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.fps.toFixed(0)} fps (median frame ${report.drag.medianFrameMs.toFixed(1)} ms, worst ${report.drag.worstFrameMs.toFixed(0)} ms); zooming the graph editor ${report.graphZoom.fps.toFixed(0)} fps (median frame ${report.graphZoom.medianFrameMs.toFixed(1)} ms); dragging a key there ${report.graphDrag.fps.toFixed(0)} fps (median frame ${report.graphDrag.medianFrameMs.toFixed(1)} ms)`);
   return report;
 }

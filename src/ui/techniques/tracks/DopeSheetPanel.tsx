@@ -9,7 +9,7 @@ import { NumberField } from '../../kit/NumberField';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import {
-  dopeColours, drawDopeSheet, keysAt, LABEL_PX, rowAt, rowY, ROW_PX, RULER_PX, summaryOf, type DopeLayout, type DopeScene,
+  dopeColours, drawDopeSheet, drawPickedKeys, keysAt, LABEL_PX, rowAt, rowY, ROW_PX, RULER_PX, summaryOf, type DopeLayout, type DopeScene,
 } from './dopeCanvas';
 import { keyIdsByRow, plural, trackRows, type DopeRow } from './rows';
 import { TrackExport } from './TrackExport';
@@ -38,10 +38,12 @@ export function DopeSheetPanel() {
   const [span, setSpan] = useState<readonly [number, number] | null>(null);
   const [factor, setFactor] = useViewSetting<number>('dopesheet.scale', 2);
   const [clipboard, setClipboard] = useState<CopiedKey[]>([]);
-  const drag = useRef<{ x0: number; base: Project; refs: LaneKeyRef[]; frames: number } | null>(null);
+  const drag = useRef<KeyDrag | null>(null);
+  const slider = useRef<HTMLCanvasElement>(null);
   const rows = useMemo(() => trackRows(project, fieldLabel), [project, fieldLabel]);
-  // the rows in words follow at a lower priority: a drag's steps draw the canvas first
-  const listRows = useDeferredValue(rows);
+  // the rows in words follow at a lower priority, and a drag's only at its end: its steps draw the canvas first
+  const [heldRows, setHeldRows] = useState<readonly DopeRow[] | null>(null);
+  const listRows = useDeferredValue(heldRows ?? rows);
   const lanes = useMemo(() => rows.filter((r): r is Extract<DopeRow, { kind: 'lane' }> => r.kind === 'lane'), [rows]);
   // keys gone with an undo are no longer selected; a set a lane, so 10 000 keys look up in O(1),
   // kept while a lane's keys keep their ids (a drag moves keys in time, every step)
@@ -67,7 +69,7 @@ export function DopeSheetPanel() {
   const isPicked = (laneId: string, keyId: string) => pickedByTrack.get(laneId)?.has(keyId) === true;
   // a group's summary made when first drawn or pressed (groups scrolled out of view cost nothing), once a selection
   const summary = useMemo(() => {
-    const byGroup = new Map<string, Map<number, boolean>>();
+    const byGroup = new Map<string, Map<number, number>>();
     const on = (laneId: string, keyId: string) => pickedByTrack.get(laneId)?.has(keyId) === true;
     return (row: Extract<DopeRow, { kind: 'group' }>) => {
       let made = byGroup.get(row.id);
@@ -84,16 +86,31 @@ export function DopeSheetPanel() {
   // what a scroll redraws with, without React: the scene of the last render
   const drawn = useRef<() => void>(() => {});
   drawn.current = () => {
-    const element = canvas.current;
-    const ctx = element?.getContext('2d', { willReadFrequently: true });
-    if (!element || !ctx || width === 0) return;
-    const dpr = window.devicePixelRatio || 1;
-    if (element.width !== Math.round(width * dpr) || element.height !== Math.round(canvasPx * dpr)) {
-      element.width = Math.round(width * dpr);
-      element.height = Math.round(canvasPx * dpr);
+    const element = canvas.current, layer = slider.current;
+    const ctx = element && context2d(element, width, canvasPx);
+    if (!element || !layer || !ctx || width === 0) return;
+    const layout = layoutNow(), d = drag.current;
+    const pxPerFrame = (axis.xOf(1) - axis.xOf(0)) / project.fps;
+    // a drag of whole frames that no key has stopped at 0 slides the selected keys' layer: no drawing a step
+    if (d && store.inGesture && d.shown !== 0 && d.earliestSec + d.shown / project.fps >= 0) {
+      const view = `${layout.scrollTopPx}|${width}|${canvasPx}|${axis.xOf(0)}|${pxPerFrame}|${rows.length}`;
+      const slidPx = d.layer ? (d.shown - d.layer.frames) * pxPerFrame : 0;
+      if (d.layer?.view === view && Math.abs(slidPx) <= width) {
+        layer.style.transform = `translateX(${slidPx - width}px)`;
+        return;
+      }
+      // drawn anew (the first step, a scroll or zoom, or slid past the layer's margin): the sheet without the selection, and the selection
+      const colours = dopeColours(element), layerWidthPx = 3 * width - LABEL_PX;
+      drawDopeSheet(ctx, layout, scene, colours, true);
+      drawPickedKeys(context2d(layer, layerWidthPx, canvasPx - RULER_PX)!, layout, scene, colours, LABEL_PX - width, layerWidthPx);
+      layer.style.transform = `translateX(${-width}px)`;
+      layer.style.display = 'block';
+      d.layer = { view, frames: d.shown };
+      return;
     }
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    drawDopeSheet(ctx, layoutNow(), scene, dopeColours(element));
+    if (d?.layer) d.layer = null;
+    layer.style.display = 'none';
+    drawDopeSheet(ctx, layout, scene, dopeColours(element));
   };
   useLayoutEffect(() => drawn.current());
 
@@ -121,7 +138,8 @@ export function DopeSheetPanel() {
     setPicked(refs);
     if (event.shiftKey || refs.length === 0) return;
     store.beginGesture(refs.length === 1 ? 'Move a key' : `Move ${refs.length} keys`);
-    drag.current = { x0: x, base: store.project, refs, frames: 0 };
+    drag.current = { x0: x, base: store.project, refs, frames: 0, shown: 0, earliestSec: earliest(lanes, refs), layer: null };
+    setHeldRows(rows);
   };
   const onMove = (event: PointerEvent<HTMLCanvasElement>) => {
     const [x, y] = localPx(event);
@@ -132,13 +150,20 @@ export function DopeSheetPanel() {
       const frames = Math.round((axis.timeAt(x) - axis.timeAt(d.x0)) * project.fps);
       if (frames === d.frames) return;
       d.frames = frames;
-      store.updateGesture(() => shiftKeys(d.base, d.refs, frames / project.fps, project.fps));
+      const next = shiftKeys(d.base, d.refs, frames / project.fps, project.fps);
+      // two keys of a track on one frame: the keys stay where the last step put them
+      if (next === d.base && frames !== 0) return;
+      d.shown = frames;
+      store.updateGesture(() => next);
     } else if (box) setBox({ ...box, x1: x, y1: y });
   };
   const onUp = (event: PointerEvent<HTMLCanvasElement>) => {
     if (drag.current) {
       if (store.inGesture) store.endGesture();
       drag.current = null;
+      // the sheet drawn whole again, and the rows in words brought up to the drag's end
+      setHeldRows(null);
+      drawn.current();
       return;
     }
     if (!box) return;
@@ -221,15 +246,58 @@ export function DopeSheetPanel() {
       </header>
       {lanes.length === 0 && <p className="muted hint panel-hint" data-testid="dopesheet-empty">Nothing is keyed yet: the diamond beside a number (or I over it) keys it at the playhead, and its track shows here.</p>}
       <div className="dopesheet" ref={holder} hidden={lanes.length === 0} onScroll={() => drawn.current()}>
-        <canvas ref={canvas} tabIndex={0} data-testid="dopesheet" style={{ width, height: canvasPx }}
-          aria-label={`Dope sheet: ${plural(lanes.length, 'row')}, ${plural(keyCount, 'key')}`}
-          data-x0={axis.xOf(0)} data-px-per-sec={axis.xOf(1) - axis.xOf(0)} data-fps={project.fps} data-row-px={ROW_PX} data-ruler-px={RULER_PX}
-          onPointerDown={onDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp} />
+        <div className="dope-stage" style={{ height: canvasPx }}>
+          <canvas ref={canvas} tabIndex={0} data-testid="dopesheet" style={{ width, height: canvasPx }}
+            aria-label={`Dope sheet: ${plural(lanes.length, 'row')}, ${plural(keyCount, 'key')}`}
+            data-x0={axis.xOf(0)} data-px-per-sec={axis.xOf(1) - axis.xOf(0)} data-fps={project.fps} data-row-px={ROW_PX} data-ruler-px={RULER_PX}
+            onPointerDown={onDown} onPointerMove={onMove} onPointerUp={onUp} onPointerCancel={onUp} />
+          <div className="dope-slide" style={{ left: LABEL_PX - 6, top: RULER_PX, width: Math.max(0, width - LABEL_PX + 6), height: Math.max(0, canvasPx - RULER_PX) }}>
+            <canvas ref={slider} data-testid="dopesheet-slide" style={{ display: 'none', left: 6, width: Math.max(0, 3 * width - LABEL_PX), height: Math.max(0, canvasPx - RULER_PX) }} />
+          </div>
+        </div>
         <div style={{ height: Math.max(0, contentPx - canvasPx) }} />
         <DopeRowList rows={listRows} fps={project.fps} />
       </div>
     </section>
   );
+}
+
+/** A drag of keys in time: where it started, the whole frames moved so far and shown, and the layer that slides them. */
+interface KeyDrag {
+  readonly x0: number;
+  readonly base: Project;
+  readonly refs: LaneKeyRef[];
+  /** The pointer's move in frames, and the move the project took (a move that puts two keys of a track on one frame is not taken). */
+  frames: number;
+  shown: number;
+  /** The earliest selected key's time: a move that puts it before 0 stops it there, and the sheet is drawn whole. */
+  readonly earliestSec: number;
+  /** The selected keys' layer: the view it was drawn for, and the move then. */
+  layer: { view: string; frames: number } | null;
+}
+
+/** The earliest time among the keys `refs` names. */
+function earliest(lanes: readonly Extract<DopeRow, { kind: 'lane' }>[], refs: readonly LaneKeyRef[]): number {
+  const ids = keyIdsByRow(refs, (r) => r.laneId, (r) => r.keyId);
+  let out = Infinity;
+  for (const { lane } of lanes) {
+    const picked = ids.get(lane.id);
+    if (picked) for (const k of lane.keys) if (picked.has(k.id) && k.timeSec < out) out = k.timeSec;
+  }
+  return out;
+}
+
+/** A canvas's 2D context sized to its CSS box at the screen's pixel ratio, drawing in CSS pixels; kept on the CPU (it is read back to stamp). */
+function context2d(element: HTMLCanvasElement, widthPx: number, heightPx: number): CanvasRenderingContext2D | null {
+  const ctx = element.getContext('2d', { willReadFrequently: true });
+  if (!ctx) return null;
+  const dpr = window.devicePixelRatio || 1;
+  if (element.width !== Math.round(widthPx * dpr) || element.height !== Math.round(heightPx * dpr)) {
+    element.width = Math.round(widthPx * dpr);
+    element.height = Math.round(heightPx * dpr);
+  }
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  return ctx;
 }
 
 /**

@@ -33,23 +33,23 @@ export function rowAt(layout: DopeLayout, yInPx: number, count: number): number 
   return index < count ? index : -1;
 }
 
+/** A summary time's flags: some key there is selected, some key there is not. */
+export const SOME_PICKED = 1, SOME_UNPICKED = 2;
+
 /**
- * A group's summary: every time any of its lanes has a key, and whether every key there is
- * selected (one pass over the keys, no object a key: a drag makes it again every step).
+ * A group's summary: every time any of its lanes has a key, and whether the keys there are
+ * selected, as SOME_PICKED | SOME_UNPICKED (one pass over the keys, no object a key).
  */
-export function summaryOf(lanes: readonly Lane[], isPicked: (laneId: string, keyId: string) => boolean): Map<number, boolean> {
-  const out = new Map<number, boolean>();
+export function summaryOf(lanes: readonly Lane[], isPicked: (laneId: string, keyId: string) => boolean): Map<number, number> {
+  const out = new Map<number, number>();
   for (const lane of lanes) {
-    for (const k of lane.keys) {
-      const picked = isPicked(lane.id, k.id), before = out.get(k.timeSec);
-      out.set(k.timeSec, before === undefined ? picked : before && picked);
-    }
+    for (const k of lane.keys) out.set(k.timeSec, (out.get(k.timeSec) ?? 0) | (isPicked(lane.id, k.id) ? SOME_PICKED : SOME_UNPICKED));
   }
   return out;
 }
 
 /** The keys a press at x on row `row` takes: the nearest key of a track within HIT_PX, or a summary's keys there; empty between keys. */
-export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summary: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlyMap<number, boolean>): LaneKeyRef[] {
+export function keysAt(layout: DopeLayout, row: DopeRow, xInPx: number, summary: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlyMap<number, number>): LaneKeyRef[] {
   let best: LaneKeyRef[] = [], bestPx = HIT_PX;
   if (row.kind === 'lane') {
     for (const k of row.lane.keys) {
@@ -86,8 +86,8 @@ export function dopeColours(element: Element): DopeColours {
 
 export interface DopeScene {
   readonly rows: readonly DopeRow[];
-  /** Each group's summary (summaryOf its lanes): its key times, true where every key there is selected. */
-  readonly summary: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlyMap<number, boolean>;
+  /** Each group's summary (summaryOf its lanes): its key times, each with SOME_PICKED | SOME_UNPICKED. */
+  readonly summary: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlyMap<number, number>;
   readonly isPicked: (laneId: string, keyId: string) => boolean;
   readonly playheadSec: number;
   readonly box: { x0: number; y0: number; x1: number; y1: number } | null;
@@ -121,11 +121,25 @@ function sprite(fill: string, outline: string, radiusPx: number, dpr: number): S
   return made;
 }
 
+/** The four key sprites at the canvas's pixel ratio. */
+function keySprites(ctx: CanvasRenderingContext2D, colours: DopeColours) {
+  const dpr = ctx.getTransform().a || 1;
+  return {
+    plain: sprite(colours.key, colours.outline, 5, dpr), picked: sprite(colours.selected, colours.outline, 5, dpr),
+    summary: sprite(colours.summary, colours.outline, 6, dpr), summaryPicked: sprite(colours.selected, colours.outline, 6, dpr),
+  };
+}
+
+/** A sprite stamped centred on (x, y) in whole pixels: a blit, not a resampling. */
+const stamp = (ctx: CanvasRenderingContext2D, s: Sprite, x: number, y: number) =>
+  ctx.drawImage(s.image, Math.round(x - s.halfPx), Math.round(y - s.halfPx), 2 * s.halfPx, 2 * s.halfPx);
+
 /**
- * Draws the rows on show only, their keys batched into one path a colour (so 10 000 keys cost
- * what the visible few hundred do), then the ruler over them and the playhead over all.
+ * Draws the rows on show only (so 10 000 keys cost what the visible few hundred do), each
+ * key a stamped sprite, then the ruler over them and the playhead over all. `withoutPicked`
+ * leaves the selected keys out (a drag draws them on a layer of their own: drawPickedKeys).
  */
-export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout, scene: DopeScene, colours: DopeColours): void {
+export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout, scene: DopeScene, colours: DopeColours, withoutPicked = false): void {
   const { widthPx, heightPx, axis } = layout;
   const { rows } = scene;
   ctx.fillStyle = colours.background;
@@ -143,9 +157,7 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
   const [first, end] = visibleRows(layout, rows.length);
   ctx.font = '11px system-ui, sans-serif';
   ctx.textBaseline = 'middle';
-  const dpr = ctx.getTransform().a || 1;
-  const plain = sprite(colours.key, colours.outline, 5, dpr), picked = sprite(colours.selected, colours.outline, 5, dpr);
-  const summary = sprite(colours.summary, colours.outline, 6, dpr), summaryPicked = sprite(colours.selected, colours.outline, 6, dpr);
+  const { plain, picked, summary, summaryPicked } = keySprites(ctx, colours);
   const lines = new Path2D();
   // keys left of the label column or past the axis are not drawn (a zoomed axis)
   const left = LABEL_PX, right = widthPx;
@@ -166,20 +178,22 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
   }
   ctx.strokeStyle = colours.line;
   ctx.stroke(lines);
-  // whole pixels: a blit, not a resampling
-  const stamp = (s: Sprite, x: number, y: number) => ctx.drawImage(s.image, Math.round(x - s.halfPx), Math.round(y - s.halfPx), 2 * s.halfPx, 2 * s.halfPx);
   for (let i = first; i < end; i++) {
     const row = rows[i]!, y = rowY(layout, i);
     if (row.kind === 'group') {
-      for (const [timeSec, whole] of scene.summary(row)) {
+      for (const [timeSec, flags] of scene.summary(row)) {
         const x = axis.xOf(timeSec);
-        if (x >= left - 6 && x <= right + 6) stamp(whole ? summaryPicked : summary, x, y);
+        if (x < left - 6 || x > right + 6) continue;
+        if (!withoutPicked) stamp(ctx, flags === SOME_PICKED ? summaryPicked : summary, x, y);
+        else if (flags & SOME_UNPICKED) stamp(ctx, summary, x, y);
       }
       continue;
     }
     for (const k of row.lane.keys) {
       const x = axis.xOf(k.timeSec);
-      if (x >= left - 5 && x <= right + 5) stamp(scene.isPicked(row.lane.id, k.id) ? picked : plain, x, y);
+      if (x < left - 5 || x > right + 5) continue;
+      const on = scene.isPicked(row.lane.id, k.id);
+      if (!(on && withoutPicked)) stamp(ctx, on ? picked : plain, x, y);
     }
   }
   ctx.restore();
@@ -215,5 +229,33 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
     ctx.strokeStyle = colours.accent;
     ctx.strokeRect(x + 0.5, y + 0.5, w, h);
     ctx.setLineDash([]);
+  }
+}
+
+/**
+ * The selected keys alone (and the group summaries' selected times), for the layer a drag
+ * slides: drawn on a transparent canvas whose left edge is the sheet's x `originXPx` and
+ * whose top is the ruler's foot, the keys out to `widthPx` from there (past the view, so
+ * keys from either side slide into it).
+ */
+export function drawPickedKeys(ctx: CanvasRenderingContext2D, layout: DopeLayout, scene: DopeScene, colours: DopeColours, originXPx: number, widthPx: number): void {
+  const { rows } = scene;
+  ctx.clearRect(0, 0, widthPx, layout.heightPx);
+  const { picked, summaryPicked } = keySprites(ctx, colours);
+  const [first, end] = visibleRows(layout, rows.length);
+  const x0 = originXPx - 6, x1 = originXPx + widthPx + 6;
+  for (let i = first; i < end; i++) {
+    const row = rows[i]!, y = rowY(layout, i) - RULER_PX;
+    if (row.kind === 'group') {
+      for (const [timeSec, flags] of scene.summary(row)) {
+        const x = layout.axis.xOf(timeSec);
+        if (flags & SOME_PICKED && x >= x0 && x <= x1) stamp(ctx, summaryPicked, x - originXPx, y);
+      }
+      continue;
+    }
+    for (const k of row.lane.keys) {
+      const x = layout.axis.xOf(k.timeSec);
+      if (x >= x0 && x <= x1 && scene.isPicked(row.lane.id, k.id)) stamp(ctx, picked, x - originXPx, y);
+    }
   }
 }
