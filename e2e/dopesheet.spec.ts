@@ -1,6 +1,6 @@
 import { readFile } from 'node:fs/promises';
 import { expect, test, type Page } from '@playwright/test';
-import { centerOf, dopePoint, openMeshWorkspace, picture, settledPicture, shoot } from './helpers';
+import { centerOf, dopePoint, graphKeys, openMeshWorkspace, picture, settledPicture, shoot } from './helpers';
 
 const count = (page: Page) => page.getByTestId('dopesheet-count').textContent();
 
@@ -117,12 +117,15 @@ test.describe('graph editor', () => {
     await expect(page.getByTestId('graph-count')).toContainText('the first 16 of 64 curves');
     await expect(page.getByTestId('graph-legend')).toContainText('point (0, 1, 0) x');
     // keys of several curves may sit on one another: click where one is, and take the one on top
-    const first = await centerOf(page.locator('[data-testid^="graph-key-"]').nth(1));
+    const first = (await graphKeys(page))[1]!;
     await page.mouse.click(first.x, first.y);
     const key = page.locator('.graph-key.selected');
     await expect(key).toHaveCount(1);
     const id = (await key.getAttribute('data-testid'))!;
-    const before = await page.getByTestId(id).boundingBox();
+    // the key as drawn, selected or not (the unselected keys have no element of their own)
+    const drawn = async () => (await graphKeys(page)).find((k) => `graph-key-${k.trackId}-${k.keyId}` === id) ?? null;
+    const before = (await drawn())!;
+    expect(Math.abs(before.x - first.x) + Math.abs(before.y - first.y)).toBeLessThan(6);
     await expect(page.getByTestId('graph-handle-type')).toHaveValue('auto-clamped');
     // the key moved up by 30 px: its value changes, one undo step
     const at = await centerOf(page.getByTestId(id));
@@ -130,7 +133,8 @@ test.describe('graph editor', () => {
     await page.mouse.down();
     await page.mouse.move(at.x, at.y - 30, { steps: 4 });
     await page.mouse.up();
-    await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeLessThan(before!.y - 20);
+    await expect.poll(async () => (await drawn())!.y).toBeLessThan(before.y - 20);
+    expect(Math.abs((await centerOf(key)).y - (await drawn())!.y)).toBeLessThan(1.5);
     // the in handle dragged: the key's handles become aligned
     const handle = page.getByTestId(`${id.replace('graph-key-', 'graph-handle-')}-in`);
     const h = await centerOf(handle);
@@ -144,31 +148,31 @@ test.describe('graph editor', () => {
     await page.getByTestId('graph').press('Delete');
     await expect(page.locator('[data-testid^=stack-row-]')).toHaveCount(2);
     await expect(page.getByTestId(id)).toHaveCount(0);
+    expect(await drawn()).toBeNull();
     await shoot(page, '62-graph-editor');
     for (let i = 0; i < 4; i++) await page.keyboard.press('Control+z');
-    await expect(page.getByTestId(id)).toHaveCount(1);
-    await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeCloseTo(before!.y, 0);
+    await expect.poll(async () => (await drawn())?.y).toBeCloseTo(before.y, 0);
     // Ctrl+wheel zooms the time about the pointer: the key under it stays, keys far from it leave the view; Home shows all again
     // the keys whose centre is inside the plot (the others are clipped away)
     const inPlot = () => page.evaluate(() => {
       // the plot's viewport (its own attributes: a nested svg's box is its content's)
       const svg = document.querySelector('[data-testid=graph]')!, plot = svg.querySelector('.graph-plot') as SVGSVGElement;
       const left = svg.getBoundingClientRect().left + plot.x.baseVal.value, right = left + plot.width.baseVal.value;
-      return [...svg.querySelectorAll('[data-testid^="graph-key-"]')].filter((k) => { const x = k.getBoundingClientRect().x; return x >= left && x <= right; }).length;
-    });
-    const under = await centerOf(page.getByTestId(id));
+      return [left, right] as const;
+    }).then(async ([left, right]) => (await graphKeys(page)).filter((k) => k.x >= left && k.x <= right).length);
+    const under = (await drawn())!;
     const shownBefore = await inPlot();
     await page.mouse.move(under.x, under.y);
     await page.keyboard.down('Control');
     await page.mouse.wheel(0, -300);
     await page.keyboard.up('Control');
-    await expect.poll(async () => Math.abs((await centerOf(page.getByTestId(id))).x - under.x)).toBeLessThan(3);
+    await expect.poll(async () => Math.abs((await drawn())!.x - under.x)).toBeLessThan(3);
     // keys far in time left the view
     expect(await inPlot()).toBeLessThan(shownBefore);
     // the plain wheel zooms the values about the pointer: the key under it stays at its height
     await page.mouse.wheel(0, 300);
-    await expect.poll(async () => Math.abs((await centerOf(page.getByTestId(id))).y - under.y)).toBeLessThan(3);
+    await expect.poll(async () => Math.abs((await drawn())!.y - under.y)).toBeLessThan(3);
     await page.getByTestId('graph').press('Home');
-    await expect.poll(async () => (await page.getByTestId(id).boundingBox())!.y).toBeCloseTo(before!.y, 0);
+    await expect.poll(async () => (await drawn())!.y).toBeCloseTo(before.y, 0);
   });
 });

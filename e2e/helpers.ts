@@ -217,3 +217,27 @@ export async function startSheets(page: Page): Promise<void> {
   await page.getByTestId('solid-method-sheets').click();
   await expect(page.getByTestId('solid-working')).toBeVisible();
 }
+
+/**
+ * The graph editor's keys as drawn (page px), each curve's from its data attributes (its keys
+ * in its own units, mapped by the curve's screen matrix): the unselected keys have no element
+ * of their own. In drawing order, the last curve's on top.
+ */
+export async function graphKeys(page: Page): Promise<{ trackId: string; keyId: string; x: number; y: number }[]> {
+  return page.evaluate(() => [...document.querySelectorAll<SVGPathElement>('[data-testid^="graph-curve-"]')].flatMap((curve) => {
+    const trackId = curve.getAttribute('data-testid')!.slice('graph-curve-'.length);
+    const ids = curve.getAttribute('data-key-ids')!.split(' '), units = curve.getAttribute('data-keys')!.split(' ').map(Number);
+    const m = curve.getScreenCTM()!;
+    return ids.map((keyId, i) => {
+      const p = new DOMPoint(units[2 * i], units[2 * i + 1]).matrixTransform(m);
+      return { trackId, keyId, x: p.x, y: p.y };
+    });
+  }));
+}
+
+/** One graph-editor key's centre (page px), by its track and key ids. */
+export async function graphKeyPoint(page: Page, trackId: string, keyId: string): Promise<{ x: number; y: number }> {
+  const key = (await graphKeys(page)).find((k) => k.trackId === trackId && k.keyId === keyId);
+  expect(key, `the graph shows key ${keyId} of ${trackId}`).toBeDefined();
+  return { x: key!.x, y: key!.y };
+}

@@ -3,7 +3,7 @@ import { expect, test, type Page } from '@playwright/test';
 import { serializeProject } from '../src/document/index';
 import { fileURLToPath } from 'node:url';
 import { summarizeProfile, SourceMaps, type CpuProfile } from './cpuProfile';
-import { dopePoint, openMeshWorkspace } from './helpers';
+import { dopePoint, graphKeys, openMeshWorkspace } from './helpers';
 import { tenThousandKeys } from './perfProject';
 
 /**
@@ -75,7 +75,11 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   // and playing the shot, where the preview draws every frame: what a frame that the 3D view follows costs here, whatever the panels do
   await page.getByTestId('play').click();
   const playing = await frameTimes(page, 60, '');
+  // and again with the 3D view's canvas hidden (drawn, not shown): what showing it costs, read back from SwiftShader a frame
+  await page.addStyleTag({ content: '[data-testid=preview-canvas] { visibility: hidden }' });
+  const playingUnseen = await frameTimes(page, 60, '');
   await page.getByTestId('play').click();
+  await page.evaluate(() => document.querySelector('style:last-of-type')!.remove());
   const scroll = await measure(`${route}: a scroll frame`, 60, "const el = document.querySelector('.dopesheet'); el.scrollTop = (i % 30) * 40;");
   await page.evaluate(() => { document.querySelector('.dopesheet')!.scrollTop = 0; });
   // every key selected, then dragged 20 steps of one frame (in px), a step a browser frame: each moves every key
@@ -99,10 +103,7 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   const zoom = await measure(`${route}: a graph zoom frame`, 40, `document.querySelector('.graph-view').dispatchEvent(new WheelEvent('wheel', { bubbles: true, cancelable: true, ctrlKey: true, deltaY: i % 20 < 10 ? -60 : 60, clientX: ${graph.x + graph.width / 2}, clientY: ${graph.y + graph.height / 2} }));`);
   // and one key of the first curve dragged up 20 steps of 3 px, a step a frame, over the 1 600 keys
   await page.getByTestId('graph').press('Home');
-  const keyAt = await page.evaluate(() => {
-    const key = document.querySelectorAll('[data-testid^="graph-key-"]')[50]!.getBoundingClientRect();
-    return { x: key.x + key.width / 2, y: key.y + key.height / 2 };
-  });
+  const keyAt = (await graphKeys(page))[50]!;
   await page.mouse.move(keyAt.x, keyAt.y);
   await page.mouse.down();
   const graphDrag = await measure(`${route}: a graph key drag step`, 20, `document.querySelector('[data-testid=graph]').dispatchEvent(new PointerEvent('pointermove', { bubbles: true, pointerId: 1, clientX: ${keyAt.x}, clientY: ${keyAt.y} - 3 * (i + 1) }));`);
@@ -112,13 +113,13 @@ async function measureIn(page: Page, route: '/#/ffd' | '/#/timeline') {
   await cdp.detach();
   const report = {
     route,
-    floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text), fixedBoxTextFrameMs: median(box), playingFrameMs: median(playing) },
+    floor: { idleFrameMs: median(idle), oneTextChangeFrameMs: median(text), fixedBoxTextFrameMs: median(box), playingFrameMs: median(playing), playingPreviewHiddenFrameMs: median(playingUnseen) },
     scroll: { medianFrameMs: median(scroll), fps: 1000 / median(scroll), worstFrameMs: Math.max(...scroll) },
     drag: { medianFrameMs: median(steps), fps: 1000 / median(steps), worstFrameMs: Math.max(...steps), note: 'a pointer move of one frame dispatched a browser frame while all 10 000 keys are dragged' },
     graphZoom: { medianFrameMs: median(zoom), fps: 1000 / median(zoom), worstFrameMs: Math.max(...zoom), note: 'Ctrl+wheel a frame over 16 curves of 100 keys' },
     graphDrag: { medianFrameMs: median(graphDrag), fps: 1000 / median(graphDrag), worstFrameMs: Math.max(...graphDrag), note: 'one key dragged in value a frame, 16 curves of 100 keys shown' },
   };
-  console.log(`${route}: the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing, ${median(playing).toFixed(1)} ms playing the shot`);
+  console.log(`${route}: the floor: a frame ${median(idle).toFixed(1)} ms with nothing changing, ${median(text).toFixed(1)} ms with one text changing, ${median(box).toFixed(1)} ms with only a fixed 40 x 12 px box's text changing, ${median(playing).toFixed(1)} ms playing the shot (${median(playingUnseen).toFixed(1)} ms with the 3D view hidden)`);
   console.log(`${route}: 10 000 keys: scrolling ${report.scroll.fps.toFixed(0)} fps (median frame ${report.scroll.medianFrameMs.toFixed(1)} ms, worst ${report.scroll.worstFrameMs.toFixed(0)} ms); dragging all of them ${report.drag.fps.toFixed(0)} fps (median frame ${report.drag.medianFrameMs.toFixed(1)} ms, worst ${report.drag.worstFrameMs.toFixed(0)} ms); zooming the graph editor ${report.graphZoom.fps.toFixed(0)} fps (median frame ${report.graphZoom.medianFrameMs.toFixed(1)} ms); dragging a key there ${report.graphDrag.fps.toFixed(0)} fps (median frame ${report.graphDrag.medianFrameMs.toFixed(1)} ms)`);
   return report;
 }

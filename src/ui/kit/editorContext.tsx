@@ -90,8 +90,14 @@ export function useFocus(): Focus {
 
 /** The playhead, kept within the scene. */
 export function usePlayhead(): number {
+  const { session } = useEditor();
   const duration = useProjectValue(durationOf);
-  return Math.min(duration, Math.max(0, useSession().playback.timeSec));
+  return Math.min(duration, Math.max(0, useSyncExternalStore(session.subscribe, () => session.getSnapshot().playback.timeSec)));
+}
+
+/** The playhead now, for a handler (paste at the playhead) in a panel that does not redraw with it. */
+export function playheadOf(store: ProjectStore, session: EditorSession): number {
+  return Math.min(store.project.durationSec, Math.max(0, session.getSnapshot().playback.timeSec));
 }
 
 const durationOf = (project: Project): number => project.durationSec;
@@ -104,7 +110,8 @@ type Widen<T> = T extends boolean ? boolean : T extends number ? number : T;
 
 export function useViewSetting<T extends string | number | boolean>(name: string, fallback: T): [Widen<T>, (value: Widen<T>) => void] {
   const { session } = useEditor();
-  const raw = useSession().view[name];
+  // its own value only: a view setting's panel is not drawn again at every frame of playback
+  const raw = useSyncExternalStore(session.subscribe, () => session.getSnapshot().view[name]);
   const value = (typeof raw === typeof fallback ? raw : fallback) as Widen<T>;
   const set = useCallback((next: Widen<T>) => session.setView({ [name]: next }), [session, name]);
   return [value, set];

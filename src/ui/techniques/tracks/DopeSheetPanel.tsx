@@ -3,7 +3,7 @@ import {
   copyKeys, deleteKeys, pasteKeys, scaleKeys, shiftKeys,
   type CopiedKey, type Lane, type LaneKeyRef, type Project,
 } from '../../../document/index';
-import { useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
+import { playheadOf, useEditor, usePlayhead, useProject, useViewSetting } from '../../kit/editorContext';
 import { formatNumber } from '../../kit/format';
 import { NumberField } from '../../kit/NumberField';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
@@ -28,9 +28,8 @@ const MIN_SPAN_FRAMES = 4;
  * not the project's.
  */
 export function DopeSheetPanel() {
-  const { store, notify, fieldLabel } = useEditor();
+  const { store, session, notify, fieldLabel } = useEditor();
   const project = useProject();
-  const playhead = usePlayhead();
   const [holder, [width, boxHeight]] = useElementSize<HTMLDivElement>();
   const canvas = useRef<HTMLCanvasElement>(null);
   const [picked, setPicked] = useState<LaneKeyRef[]>([]);
@@ -82,7 +81,7 @@ export function DopeSheetPanel() {
   const contentPx = RULER_PX + rows.length * ROW_PX + 4;
   const canvasPx = Math.max(0, Math.min(boxHeight, contentPx));
   const layoutNow = (): DopeLayout => ({ widthPx: width, heightPx: canvasPx, scrollTopPx: holder.current?.scrollTop ?? 0, axis });
-  const scene: DopeScene = { rows, summary, isPicked, playheadSec: playhead, box };
+  const scene: DopeScene = { rows, summary, isPicked, box };
   // what a scroll redraws with, without React: the scene of the last render
   const drawn = useRef<() => void>(() => {});
   drawn.current = () => {
@@ -206,13 +205,13 @@ export function DopeSheetPanel() {
   const copy = () => { const copied = copyKeys(store.project, live); setClipboard(copied); notify({ kind: 'info', text: `Copied ${plural(copied.length, 'key')}: Ctrl+V pastes them at the playhead.` }); };
   const paste = () => {
     if (clipboard.length === 0) { notify({ kind: 'info', text: 'Nothing copied yet: select keys and Ctrl+C first.' }); return; }
-    const result = pasteKeys(store.project, clipboard, playhead, project.fps);
+    const result = pasteKeys(store.project, clipboard, playheadOf(store, session), project.fps);
     apply(`Paste ${result.refs.length} keys`, () => result.project);
     setPicked(result.refs);
   };
   const scale = () => {
     if (live.length === 0) return;
-    const next = scaleKeys(store.project, live, factor, playhead, project.fps);
+    const next = scaleKeys(store.project, live, factor, playheadOf(store, session), project.fps);
     if (next === store.project) notify({ kind: 'info', text: `Not scaled by ${factor}: two keys of a track would land on one frame. Try a factor further from 1, or fewer keys.` });
     else apply(`Scale ${plural(live.length, 'key')} by ${factor}`, () => next);
   };
@@ -254,12 +253,22 @@ export function DopeSheetPanel() {
           <div className="dope-slide" style={{ left: LABEL_PX - 6, top: RULER_PX, width: Math.max(0, width - LABEL_PX + 6), height: Math.max(0, canvasPx - RULER_PX) }}>
             <canvas ref={slider} data-testid="dopesheet-slide" style={{ display: 'none', left: 6, width: Math.max(0, 3 * width - LABEL_PX), height: Math.max(0, canvasPx - RULER_PX) }} />
           </div>
+          <DopePlayhead xOf={axis.xOf} heightPx={canvasPx} />
         </div>
         <div style={{ height: Math.max(0, contentPx - canvasPx) }} />
         <DopeRowList rows={listRows} fps={project.fps} />
       </div>
     </section>
   );
+}
+
+/**
+ * The playhead's line over the sheet: an element of its own that follows the playhead, so
+ * playback moves a line and draws no sheet (10 000 keys drawn a frame cost 16 ms).
+ */
+function DopePlayhead({ xOf, heightPx }: { xOf: (timeSec: number) => number; heightPx: number }) {
+  const x = Math.round(xOf(usePlayhead()));
+  return <div className="dope-playhead" data-testid="dopesheet-playhead" style={{ height: heightPx, transform: `translateX(${x}px)`, display: x >= LABEL_PX - 1 ? 'block' : 'none' }} />;
 }
 
 /** A drag of keys in time: where it started, the whole frames moved so far and shown, and the layer that slides them. */

@@ -7,11 +7,14 @@ import { useEditor, usePlayhead, useProject, useSession, useViewSetting } from '
 import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
-import { GraphKeys, valueOrigin, type KeyPress } from './GraphKeys';
+import { GraphKeys, keyNear, keySquares, valueOrigin, type KeyPress } from './GraphKeys';
 import { keyIdsByRow, plural } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
+const NO_KEYS: ReadonlySet<string> = new Set();
+/** How far past the time axis's ends the plot shows: half a key and its edge. */
+const PLOT_PAD_PX = 5;
 
 /**
  * A curve as an SVG path in its own units (time, value from its first key's: valueOrigin),
@@ -33,6 +36,17 @@ function curvePath(track: TrackDoc, durationSec: number): string {
   d += `H${Math.max(durationSec, keys[keys.length - 1]!.timeSec)}`;
   curvePaths.set(track, { durationSec, d });
   return d;
+}
+
+/** A curve's keys in its own units (time, value less valueOrigin) and their ids, as the curve's data attributes: where tests and tools find a key. */
+const keyData = new WeakMap<TrackDoc, { ids: string; keys: string }>();
+function keysOf(track: TrackDoc): { ids: string; keys: string } {
+  let made = keyData.get(track);
+  if (!made) {
+    const v0 = valueOrigin(track);
+    keyData.set(track, (made = { ids: track.keys.map((k) => k.id).join(' '), keys: track.keys.map((k) => `${k.timeSec} ${k.value - v0}`).join(' ') }));
+  }
+  return made;
 }
 
 /** Each curve's own value range, for Normalize (each drawn in [-1, 1]) and for framing; kept a track (a zoom keeps every track). */
@@ -65,7 +79,6 @@ function valueRange(track: TrackDoc, durationSec: number): [number, number] {
 export function GraphEditorPanel() {
   const { store, fieldLabel } = useEditor();
   const project = useProject();
-  const playhead = usePlayhead();
   const selection = useSession().selection;
   const [holder, [width, height]] = useElementSize<HTMLDivElement>();
   const [normalize, setNormalize] = useViewSetting<boolean>('graph.normalize', false);
@@ -133,6 +146,14 @@ export function GraphEditorPanel() {
     }
   };
   pressNow.current = press;
+  // a press on the view: the key under it (the unselected ones have no element of their own), else the selection emptied
+  const pressView = (event: PointerEvent) => {
+    const [x, y] = local(event);
+    const inPlot = x >= axis.leftPx - 5 && x <= axis.leftPx + axis.widthPx + 5;
+    const hit = inPlot ? keyNear(shown, axis.xOf, (t, v) => yOf(norm(t, v)), x, y) : null;
+    if (hit) press(event, 'key', hit);
+    else if (event.button === 0) setPicked([]);
+  };
   const up = () => { if (drag.current) { store.endGesture(); drag.current = null; } };
   /** The wheel zooms the values about the pointer, Ctrl+wheel the time, Shift+wheel pans in time (Blender's graph editor, its Ctrl for time). */
   wheelNow.current = (event: WheelEvent) => {
@@ -214,22 +235,27 @@ export function GraphEditorPanel() {
       </ul>
       <div className="graph-view" ref={holder}>
         {width > 0 && height > 0 && (
-          <svg width={width} height={height} tabIndex={0} data-testid="graph" onPointerMove={move} onPointerUp={up} onPointerDown={() => setPicked([])}>
+          <svg width={width} height={height} tabIndex={0} data-testid="graph" onPointerMove={move} onPointerUp={up} onPointerDown={pressView}>
             {gridValues.map((v) => (
               <g key={v}><line className="grid" x1={axis.leftPx} x2={axis.leftPx + axis.widthPx} y1={yOf(v)} y2={yOf(v)} />
                 <text className="grid-label" x={4} y={yOf(v) + 3}>{formatNumber(v, Math.max(0, Math.ceil(-Math.log10(step))))}</text></g>
             ))}
             {axis.ticks.map((t) => <text key={t.timeSec} className="grid-label" x={t.xInPx + 2} y={height - 4}>{t.label}</text>)}
-            <line className="dope-playhead" x1={axis.xOf(playhead)} x2={axis.xOf(playhead)} y1={0} y2={height} />
-            {/* the plot: a viewport of its own clips the curves and keys to it */}
-            <svg className="graph-plot" x={axis.leftPx} y={0} width={axis.widthPx} height={height}><g transform={`translate(${-axis.leftPx} 0)`}>
+            <GraphPlayhead xOf={axis.xOf} heightPx={height} />
+            {/* the plot: a viewport of its own clips the curves and keys to it (and half a key more, so a key at either end shows whole) */}
+            <svg className="graph-plot" x={axis.leftPx - PLOT_PAD_PX} y={0} width={axis.widthPx + 2 * PLOT_PAD_PX} height={height}><g transform={`translate(${PLOT_PAD_PX - axis.leftPx} 0)`}>
             {/* every curve first, then every key and handle over them, so no curve hides a key */}
             {shown.map((track, c) => (
               <g key={track.id} transform={unitsToPx(track)}>
-                <path className="graph-curve" d={curvePath(track, project.durationSec)} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}><title>{fieldLabel(project, track.target)}</title></path>
+                <path className="graph-curve" d={curvePath(track, project.durationSec)} stroke={COLOURS[c % COLOURS.length]} data-testid={`graph-curve-${track.id}`}
+                  data-key-ids={keysOf(track).ids} data-keys={keysOf(track).keys}><title>{fieldLabel(project, track.target)}</title></path>
               </g>
             ))}
-            {/* each curve's keys in its own units, mapped to pixels by its group (GraphKeys) */}
+            {/* the unselected keys, a path of squares a curve in pixels; the selected ones over them, elements in the curve's units (GraphKeys) */}
+            {shown.map((track) => (
+              <path key={track.id} className="graph-keys" data-testid={`graph-keys-${track.id}`}
+                d={keySquares(track, pickedByTrack.get(track.id) ?? NO_KEYS, axis.xOf, (v) => yOf(norm(track, v)), axis.leftPx, axis.leftPx + axis.widthPx)} />
+            ))}
             {shown.map((track) => (
               <g key={track.id} transform={unitsToPx(track)}>
                 <GraphKeys track={track} picked={pickedByTrack.get(track.id)} label={fieldLabel(project, track.target)} fps={project.fps} onPress={pressKey} />
@@ -267,6 +293,12 @@ export function GraphEditorPanel() {
       </div>
     </section>
   );
+}
+
+/** The playhead's line: a component of its own, so playback moves a line and makes no curve again. */
+function GraphPlayhead({ xOf, heightPx }: { xOf: (timeSec: number) => number; heightPx: number }) {
+  const x = xOf(usePlayhead());
+  return <line className="dope-playhead" x1={x} x2={x} y1={0} y2={heightPx} />;
 }
 
 function EmptyGraph() {

@@ -89,7 +89,6 @@ export interface DopeScene {
   /** Each group's summary (summaryOf its lanes): its key times, each with SOME_PICKED | SOME_UNPICKED. */
   readonly summary: (row: Extract<DopeRow, { kind: 'group' }>) => ReadonlyMap<number, number>;
   readonly isPicked: (laneId: string, keyId: string) => boolean;
-  readonly playheadSec: number;
   readonly box: { x0: number; y0: number; x1: number; y1: number } | null;
 }
 
@@ -136,7 +135,7 @@ const stamp = (ctx: CanvasRenderingContext2D, s: Sprite, x: number, y: number) =
 
 /**
  * Draws the rows on show only (so 10 000 keys cost what the visible few hundred do), each
- * key a stamped sprite, then the ruler over them and the playhead over all. `withoutPicked`
+ * key a stamped sprite, then the ruler over them (the playhead is an element over the canvas). `withoutPicked`
  * leaves the selected keys out (a drag draws them on a layer of their own: drawPickedKeys).
  */
 export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout, scene: DopeScene, colours: DopeColours, withoutPicked = false): void {
@@ -212,14 +211,6 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
     ctx.lineTo(Math.round(t.xInPx) + 0.5, RULER_PX);
   }
   ctx.stroke();
-  const xPlay = axis.xOf(scene.playheadSec);
-  if (xPlay >= LABEL_PX - 1) {
-    ctx.strokeStyle = colours.accent;
-    ctx.beginPath();
-    ctx.moveTo(Math.round(xPlay) + 0.5, 0);
-    ctx.lineTo(Math.round(xPlay) + 0.5, heightPx);
-    ctx.stroke();
-  }
   const box = scene.box;
   if (box) {
     const x = Math.min(box.x0, box.x1), y = Math.min(box.y0, box.y1), w = Math.abs(box.x1 - box.x0), h = Math.abs(box.y1 - box.y0);
