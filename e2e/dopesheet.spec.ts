@@ -118,6 +118,9 @@ test.describe('graph editor', () => {
     await expect(page.getByTestId('graph-legend')).toContainText('point (0, 1, 0) x');
     // keys of several curves may sit on one another: click where one is, and take the one on top
     const first = (await graphKeys(page))[1]!;
+    // an unselected key under the pointer names itself in its curve's tooltip
+    await page.mouse.move(first.x, first.y);
+    await expect(page.locator('.graph-keys title', { hasText: 'at frame' })).toHaveCount(1);
     await page.mouse.click(first.x, first.y);
     const key = page.locator('.graph-key.selected');
     await expect(key).toHaveCount(1);

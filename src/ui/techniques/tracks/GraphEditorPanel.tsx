@@ -7,7 +7,7 @@ import { useEditor, usePlayhead, useProject, useSession, useViewSetting } from '
 import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
-import { GraphKeys, keyNear, keySquares, valueOrigin, type KeyPress } from './GraphKeys';
+import { GraphKeys, keyNear, keySquares, keyTitle, valueOrigin, type KeyPress } from './GraphKeys';
 import { keyIdsByRow, plural } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
@@ -83,6 +83,8 @@ export function GraphEditorPanel() {
   const [holder, [width, height]] = useElementSize<HTMLDivElement>();
   const [normalize, setNormalize] = useViewSetting<boolean>('graph.normalize', false);
   const [picked, setPicked] = useState<KeyRef[]>([]);
+  // the unselected key under the pointer, for its curve's tooltip (those keys have no element of their own)
+  const [hover, setHover] = useState<KeyRef | null>(null);
   const [frame, setFrame] = useState<{ lo: number; hi: number } | null>(null);
   const [span, setSpan] = useState<readonly [number, number] | null>(null);
   const drag = useRef<{ kind: 'key' | 'in' | 'out'; ref: KeyRef; base: Project } | null>(null);
@@ -133,8 +135,12 @@ export function GraphEditorPanel() {
   };
   const move = (event: PointerEvent) => {
     const d = drag.current;
-    if (!d) return;
     const [x, y] = local(event);
+    if (!d) {
+      const near = keyNear(shown, axis.xOf, (t, v) => yOf(norm(t, v)), x, y);
+      if (near?.keyId !== hover?.keyId || near?.trackId !== hover?.trackId) setHover(near);
+      return;
+    }
     const track = d.base.tracks[d.ref.trackId]!;
     const key = track.keys.find((k) => k.id === d.ref.keyId)!;
     const value = denorm(track, valueAt(y));
@@ -146,6 +152,10 @@ export function GraphEditorPanel() {
     }
   };
   pressNow.current = press;
+  const hoverTitle = (track: TrackDoc) => {
+    const k = hover?.trackId === track.id ? track.keys.find((key) => key.id === hover.keyId) : undefined;
+    return k ? keyTitle(fieldLabel(project, track.target), k, project.fps) : `${fieldLabel(project, track.target)}: keys`;
+  };
   // a press on the view: the key under it (the unselected ones have no element of their own), else the selection emptied
   const pressView = (event: PointerEvent) => {
     const [x, y] = local(event);
@@ -254,7 +264,9 @@ export function GraphEditorPanel() {
             {/* the unselected keys, a path of squares a curve in pixels; the selected ones over them, elements in the curve's units (GraphKeys) */}
             {shown.map((track) => (
               <path key={track.id} className="graph-keys" data-testid={`graph-keys-${track.id}`}
-                d={keySquares(track, pickedByTrack.get(track.id) ?? NO_KEYS, axis.xOf, (v) => yOf(norm(track, v)), axis.leftPx, axis.leftPx + axis.widthPx)} />
+                d={keySquares(track, pickedByTrack.get(track.id) ?? NO_KEYS, axis.xOf, (v) => yOf(norm(track, v)), axis.leftPx, axis.leftPx + axis.widthPx)}>
+                <title>{hoverTitle(track)}</title>
+              </path>
             ))}
             {shown.map((track) => (
               <g key={track.id} transform={unitsToPx(track)}>

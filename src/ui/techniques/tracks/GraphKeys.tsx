@@ -14,6 +14,10 @@ const NONE: ReadonlySet<string> = new Set();
  */
 export const valueOrigin = (track: TrackDoc) => track.keys[0]!.value;
 
+/** A key in words: its curve, value, frame, handle type and interpolation (a key's tooltip). */
+export const keyTitle = (label: string, k: TrackDoc['keys'][number], fps: number) =>
+  `${label}: ${formatNumber(k.value, 4)} at frame ${formatNumber(k.timeSec * fps, 1)} (${k.handleType}, ${k.interpolation})`;
+
 /** Half a key's square, in px. */
 const HALF_PX = 4;
 
@@ -61,7 +65,7 @@ export const GraphKeys = memo(function GraphKeys({ track, picked = NONE, label, 
       {track.keys.map((k) => (picked.has(k.id) && (
         <path key={k.id} className="graph-key selected" d={`M${k.timeSec} ${k.value - valueOrigin(track)}h0`}
           data-testid={`graph-key-${track.id}-${k.id}`} onPointerDown={(e) => onPress(e, 'key', { trackId: track.id, keyId: k.id })}>
-          <title>{`${label}: ${formatNumber(k.value, 4)} at frame ${formatNumber(k.timeSec * fps, 1)} (${k.handleType}, ${k.interpolation})`}</title>
+          <title>{keyTitle(label, k, fps)}</title>
         </path>
       )))}
     </>
