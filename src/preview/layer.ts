@@ -39,7 +39,8 @@ export interface PreviewLayer {
    * not pay it every step).
    */
   update(evaluated: EvaluatedProject, state: SessionState): void | false;
-  setTime(timeSec: number): void;
+  /** Places what moves at the playhead; false when nothing it shows moves with time (then playback redraws nothing for it). */
+  setTime(timeSec: number): void | false;
   /** Grows `box` by what this layer shows, for Frame. */
   expandBounds?(box: THREE.Box3): void;
   /** What must not be seen through the camera flying the path (it rides there). */

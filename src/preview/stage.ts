@@ -65,8 +65,7 @@ export class PreviewStage {
     if (changed || evaluated !== this.shown.evaluated) {
       for (const layer of this.layers) if (layer.update(evaluated, state) !== false) changed = true;
     } else if (last!.playback.timeSec !== state.playback.timeSec) {
-      for (const layer of this.layers) layer.setTime(state.playback.timeSec);
-      changed = true;
+      for (const layer of this.layers) if (layer.setTime(state.playback.timeSec) !== false) changed = true;
     }
     this.shown = { evaluated, state, version };
     return changed;

@@ -38,7 +38,7 @@ export function frameDotsLayer({ scene }: LayerContext): PreviewLayer {
       dots.instanceMatrix.needsUpdate = true;
       scene.scene.add(dots);
     },
-    setTime() {},
+    setTime: () => false,
     hiddenInShot: () => [dots],
     dispose() {
       scene.scene.remove(dots);

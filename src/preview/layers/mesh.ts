@@ -261,8 +261,9 @@ export function meshLayer({ scene, store, hasKeyboard }: LayerContext): PreviewL
       }
     },
     setTime(t) {
-      if (evaluatedMesh?.animated) place(t);
-      else timeSec = t;
+      timeSec = t;
+      if (!evaluatedMesh?.animated) return false;
+      place(t);
     },
     expandBounds(box) {
       if (mesh.visible) box.union(bounds);

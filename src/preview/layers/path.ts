@@ -84,7 +84,7 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
         scene.showGizmo(gizmo, null);
       }
     },
-    setTime() {},
+    setTime: () => false,
     expandBounds(box) {
       box.union(bounds);
     },

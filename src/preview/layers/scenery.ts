@@ -22,7 +22,7 @@ export function sceneryLayer({ scene }: LayerContext): PreviewLayer {
   scene.scene.add(group);
   return {
     update() {},
-    setTime() {},
+    setTime: () => false,
     dispose() {
       scene.scene.remove(group);
       group.traverse((node) => {

@@ -12,10 +12,12 @@ export function shapeLayer({ scene }: LayerContext): PreviewLayer {
   let shown: { doc: unknown; timeSec: number } | null = null;
   const bounds = new THREE.Box3();
 
-  const draw = (timeSec: number) => {
+  /** The outline at a time; false when there is none, and none was drawn before. */
+  const draw = (timeSec: number): void | false => {
     const p = shape?.at(timeSec) ?? null;
+    const was = line.visible;
     fill.visible = line.visible = p !== null;
-    if (!p) return;
+    if (!p) return was ? undefined : false;
     const points = Array.from({ length: p.length / 2 }, (_, i) => new THREE.Vector2(p[2 * i], p[2 * i + 1]));
     // a new attribute each time: the outline's point count changes with the shape (setFromPoints would keep the old length)
     line.geometry.setAttribute('position', new THREE.Float32BufferAttribute(points.flatMap((v) => [v.x, v.y, 0]), 3));

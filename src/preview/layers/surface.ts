@@ -163,7 +163,7 @@ export function surfaceLayer({ scene, session, hasKeyboard }: LayerContext): Pre
       draw(picked.result, picked.from);
       canvas.style.cursor = tool === ACROSS_TOOL || tool === DROP_TOOL ? 'crosshair' : '';
     },
-    setTime() {},
+    setTime: () => false,
     expandBounds(box) {
       if (mesh.visible) box.union(bounds);
     },
