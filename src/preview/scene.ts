@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { TransformControls } from 'three/examples/jsm/controls/TransformControls.js';
+import { FullScreenQuad } from 'three/examples/jsm/postprocessing/Pass.js';
 
 /** Where the overview looks from: orbiting in perspective, or straight down an axis in orthographic projection. */
 export type ViewPreset = 'perspective' | 'top' | 'front' | 'side';
@@ -43,10 +44,21 @@ export class PreviewScene {
   private aspect = 1;
   private readonly gizmos = new Set<TransformControls>();
   private readonly afterRender = new Set<() => void>();
+  private readonly pixelRatio = Math.min(2, globalThis.devicePixelRatio ?? 1);
+  /**
+   * WebGL drawn by the CPU here (SwiftShader, llvmpipe), where a frame costs what its pixels
+   * do: the canvas is made without multisampling, a still view is multisampled through a
+   * render target (the same picture as a GPU's), and a view in motion is drawn straight, at
+   * half the resolution each way (setMoving).
+   */
+  private readonly software = softwareWebGl();
+  private still: { target: THREE.WebGLRenderTarget; quad: FullScreenQuad } | null = null;
+  private readonly moving = new Set<string>();
+  private orbitSettle = 0;
 
   constructor(canvas: HTMLCanvasElement) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(Math.min(2, globalThis.devicePixelRatio ?? 1));
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !this.software, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(this.pixelRatio);
     this.scene.background = new THREE.Color(PREVIEW_COLORS.background);
     this.scene.add(new THREE.HemisphereLight(0xffffff, 0x303040, 1.6));
     const sun = new THREE.DirectionalLight(0xffffff, 1.6);
@@ -58,6 +70,12 @@ export class PreviewScene {
     this.controls.enableDamping = false;
     this.controls.minDistance = 0.5;
     this.controls.addEventListener('change', () => this.render());
+    // an orbit (a drag, a burst of wheel steps) is motion until it has rested a moment
+    this.controls.addEventListener('start', () => { clearTimeout(this.orbitSettle); this.setMoving('orbit', true); });
+    this.controls.addEventListener('end', () => {
+      clearTimeout(this.orbitSettle);
+      this.orbitSettle = window.setTimeout(() => { if (this.setMoving('orbit', false)) this.render(); }, ORBIT_SETTLE_MS);
+    });
   }
 
   get camera(): THREE.Camera {
@@ -188,16 +206,76 @@ export class PreviewScene {
     this.render();
   }
 
+  /**
+   * Whether the view changes every frame for `reason` (a drag, playback, an orbit). Only a
+   * software WebGL draws differently in motion (see `software`): Blender's and Maya's lower
+   * quality while navigating, here because a still frame costs 60-110 ms on SwiftShader and
+   * one in motion 15-30. Returns whether the picture must be drawn again (the caller draws).
+   */
+  setMoving(reason: string, on: boolean): boolean {
+    if (!this.software || this.moving.has(reason) === on) return false;
+    const before = this.moving.size > 0;
+    if (on) this.moving.add(reason);
+    else this.moving.delete(reason);
+    const now = this.moving.size > 0;
+    if (before === now) return false;
+    this.renderer.setPixelRatio(now ? this.pixelRatio / 2 : this.pixelRatio);
+    return true;
+  }
+
   render(): void {
-    this.renderer.render(this.scene, this.activeCamera);
+    if (this.software && this.moving.size === 0) this.renderStill();
+    else this.renderer.render(this.scene, this.activeCamera);
     for (const draw of this.afterRender) draw();
   }
 
+  /** The view multisampled into a render target, then copied onto the canvas (a software WebGL's still frame). */
+  private renderStill(): void {
+    const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    let still = this.still;
+    if (!still) {
+      // sRGB in the target as on the canvas: the copy decodes and encodes again, the same 8 bits
+      const target = new THREE.WebGLRenderTarget(size.x, size.y, { samples: 4, colorSpace: THREE.SRGBColorSpace });
+      still = this.still = { target, quad: new FullScreenQuad(new THREE.MeshBasicMaterial({ map: target.texture, toneMapped: false, depthTest: false })) };
+    } else if (still.target.width !== size.x || still.target.height !== size.y) {
+      still.target.setSize(size.x, size.y);
+    }
+    const before = this.renderer.getRenderTarget();
+    this.renderer.setRenderTarget(still.target);
+    this.renderer.render(this.scene, this.activeCamera);
+    this.renderer.setRenderTarget(before);
+    still.quad.render(this.renderer);
+  }
+
   dispose(): void {
+    clearTimeout(this.orbitSettle);
+    if (this.still) {
+      this.still.target.dispose();
+      this.still.quad.dispose();
+      (this.still.quad.material as THREE.Material).dispose();
+    }
     this.controls.dispose();
     for (const gizmo of this.gizmos) gizmo.dispose();
     this.renderer.dispose();
   }
+}
+
+/** How long an orbit rests before the view is drawn still again (a wheel turns in bursts of steps). */
+const ORBIT_SETTLE_MS = 150;
+
+let softwareHere: boolean | null = null;
+/**
+ * Whether WebGL here is drawn by the CPU (WEBGL_debug_renderer_info names SwiftShader,
+ * llvmpipe or a software rasterizer): asked once, of a context of its own, since the
+ * preview's multisampling is chosen when its context is made.
+ */
+export function softwareWebGl(): boolean {
+  if (softwareHere !== null) return softwareHere;
+  const gl = document.createElement('canvas').getContext('webgl2');
+  const info = gl?.getExtension('WEBGL_debug_renderer_info');
+  softwareHere = /swiftshader|llvmpipe|software/i.test(info ? String(gl!.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '');
+  gl?.getExtension('WEBGL_lose_context')?.loseContext();
+  return softwareHere;
 }
 
 /**

@@ -39,7 +39,10 @@ export class PreviewStage {
   /** Brings every layer up to the project and the session now, and draws. */
   refresh(): void {
     this.pending = 0;
-    const changed = this.sync();
+    // a drag or playback in progress is drawn as motion (PreviewScene.setMoving), and still again when it ends
+    const moving = this.store.inGesture || this.session.getSnapshot().playback.playing;
+    const redraw = this.scene.setMoving('edit', moving);
+    const changed = this.sync() || redraw;
     // the first time there is something with an extent to see, the overview frames it
     if (!this.framed) {
       const box = this.bounds();
