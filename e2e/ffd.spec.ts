@@ -17,6 +17,28 @@ test.describe('ffd', () => {
     await shoot(page, '50-ffd-sample');
   });
 
+  test('on a software WebGL the view plays at half resolution and stands still sharp again, the same picture as before', async ({ page }) => {
+    await openFfd(page);
+    const software = await page.evaluate(() => {
+      const gl = document.createElement('canvas').getContext('webgl2')!;
+      const info = gl.getExtension('WEBGL_debug_renderer_info');
+      return /swiftshader|llvmpipe|software/i.test(info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '');
+    });
+    const size = () => page.getByTestId('preview-canvas').evaluate((c: HTMLCanvasElement) => [c.width, Math.floor(c.clientWidth * devicePixelRatio)]);
+    const [full, css] = await size();
+    expect(full).toBe(css);
+    const still = await settledPicture(page);
+    await page.getByTestId('play').click();
+    // while it plays: half the pixels each way where the CPU draws WebGL, all of them on a GPU
+    await expect.poll(async () => (await size())[0]).toBe(software ? Math.floor(css / 2) : css);
+    await page.getByTestId('play').click();
+    await expect.poll(async () => (await size())[0]).toBe(css);
+    // back at the first frame, still: the multisampled picture it had
+    await page.getByTestId('frame').fill('0');
+    await page.getByTestId('frame').press('Enter');
+    await expect.poll(() => settledPicture(page)).toBe(still);
+  });
+
   test('select all, nudge, reset and undo; B and a box select points; the gizmo drags them, one undo step', async ({ page }) => {
     await openFfd(page);
     await page.getByTestId('stack-row-0').click();
