@@ -27,16 +27,21 @@ export function frameDotsLayer({ scene }: LayerContext): PreviewLayer {
       shown = { motion, fps };
       // one dot a frame, up to MAX_DOTS (a long shot at a high rate is drawn every few frames)
       const frames = motion ? Math.min(MAX_DOTS, Math.max(1, Math.round(motion.durationSec * fps))) : -1;
-      scene.scene.remove(dots);
-      dots.dispose();
-      dots = new THREE.InstancedMesh(geometry, material, frames + 1);
+      // the mesh kept while it has room: a drag moves the dots every frame, it does not make a new mesh each time
+      if (dots.instanceMatrix.count < frames + 1) {
+        scene.scene.remove(dots);
+        dots.dispose();
+        dots = new THREE.InstancedMesh(geometry, material, frames + 1);
+        scene.scene.add(dots);
+      }
+      dots.count = frames + 1;
       for (let f = 0; f <= frames; f++) {
         motion!.positionAt(Math.min(motion!.durationSec, (f * motion!.durationSec) / frames), position);
         place.makeTranslation(position[0]!, position[1]!, position[2]!);
         dots.setMatrixAt(f, place);
       }
       dots.instanceMatrix.needsUpdate = true;
-      scene.scene.add(dots);
+      dots.computeBoundingSphere();
     },
     setTime: () => false,
     hiddenInShot: () => [dots],

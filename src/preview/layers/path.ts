@@ -7,7 +7,10 @@ import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 /**
  * The path family in 3D: the curve as a line, its keys as balls (the selected one larger,
  * in the accent colour), and with the Move tool a translate gizmo on the selected key that
- * drags it (one drag, one undo step; Escape puts it back).
+ * drags it (one drag, one undo step; Escape puts it back). The balls that are not selected
+ * are one InstancedMesh, one draw call however many keys: as a Mesh each, 40 keys cost 40
+ * draws of a lit material a frame, most of the preview's script time in a drag (issue 16,
+ * defect 10).
  */
 export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   const line = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.path }));
@@ -15,6 +18,13 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   const keyGeometry = new THREE.SphereGeometry(0.12, 16, 12);
   const keyMaterial = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.key });
   const selectedMaterial = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.selected, emissive: 0x442200 });
+  // the unselected balls (room for `capacity`, `count` drawn) and the selected one
+  let balls = new THREE.InstancedMesh(keyGeometry, keyMaterial, 0);
+  const selectedBall = new THREE.Mesh(keyGeometry, selectedMaterial);
+  selectedBall.scale.setScalar(1.4);
+  keys.add(balls, selectedBall);
+  const place = new THREE.Matrix4();
+  const at = new THREE.Vector3();
   const bounds = new THREE.Box3();
   const moveTarget = new THREE.Object3D();
   scene.scene.add(line, keys, moveTarget);
@@ -48,19 +58,31 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
       }
       const selection = state.selection;
       const selectedKey = selection?.family === 'path' && selection.recordId === pathId ? selection.keyId : null;
-      // one ball a key, kept from update to update: a drag moves them, it does not make new ones
+      // the balls kept from update to update (room made in doublings): a drag moves them, it does not make new ones
       const list = path?.path.keys ?? [];
-      while (keys.children.length > list.length) keys.remove(keys.children[keys.children.length - 1]!);
-      while (keys.children.length < list.length) keys.add(new THREE.Mesh(keyGeometry, keyMaterial));
+      if (balls.instanceMatrix.count < list.length) {
+        keys.remove(balls);
+        balls.dispose();
+        balls = new THREE.InstancedMesh(keyGeometry, keyMaterial, Math.max(list.length, 2 * balls.instanceMatrix.count));
+        keys.add(balls);
+      }
       bounds.makeEmpty();
-      list.forEach((key, i) => {
-        const selected = key.id === selectedKey;
-        const mesh = keys.children[i] as THREE.Mesh;
-        mesh.material = selected ? selectedMaterial : keyMaterial;
-        mesh.position.set(...key.position);
-        mesh.scale.setScalar(selected ? 1.4 : 1);
-        bounds.expandByPoint(mesh.position);
-      });
+      let count = 0;
+      selectedBall.visible = false;
+      for (const key of list) {
+        at.set(...key.position);
+        bounds.expandByPoint(at);
+        if (key.id === selectedKey) {
+          selectedBall.visible = true;
+          selectedBall.position.copy(at);
+        } else {
+          balls.setMatrixAt(count++, place.makeTranslation(at));
+        }
+      }
+      balls.count = count;
+      balls.instanceMatrix.needsUpdate = true;
+      // the balls move: three's culling would use the bounding sphere of their first places
+      balls.computeBoundingSphere();
       const key = path?.path.keys.find((k) => k.id === selectedKey);
       if (state.tool === 'move' && key && pathId) {
         const keyId = key.id;
@@ -94,6 +116,7 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
       scene.showGizmo(gizmo, null);
       scene.scene.remove(line, keys, moveTarget);
       line.geometry.dispose();
+      balls.dispose();
       keyGeometry.dispose();
     },
   };
