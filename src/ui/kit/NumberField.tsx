@@ -1,7 +1,8 @@
-import { useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
+import { memo, useRef, useState, type KeyboardEvent, type PointerEvent } from 'react';
 import { releaseFocus } from './focus';
 import { formatNumber } from './format';
 import { useFleeting } from './useFleeting';
+import { useLatest } from './useLatest';
 
 /** A plain decimal, as typed: Number() alone would also take "0x20", "0b1" and "Infinity". */
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i;
@@ -46,6 +47,15 @@ export interface NumberFieldProps {
 let speaking: (() => void) | null = null;
 
 export function NumberField(props: NumberFieldProps) {
+  // the field is drawn again only when what it shows changes, not for each new closure a
+  // parent hands it: React sets an input's name and type again on every update it commits
+  // (three DOM mutations a field, and a style recalculation), for every field of a panel
+  // that a drag redraws (issue 16, defect 10)
+  const onChange = useLatest(props.onChange), onScrubStart = useLatest(props.onScrubStart), onScrubEnd = useLatest(props.onScrubEnd);
+  return <NumberFieldView {...props} onChange={onChange} onScrubStart={onScrubStart} onScrubEnd={onScrubEnd} />;
+}
+
+const NumberFieldView = memo(function NumberFieldView(props: NumberFieldProps) {
   const { label, value, onChange, step = 0.1, min = -Infinity, max = Infinity, digits = 3, unit, testId, disabled } = props;
   // what the user is typing; null when the field shows the value itself
   const [draft, setDraft] = useState<string | null>(null);
@@ -167,13 +177,22 @@ export function NumberField(props: NumberFieldProps) {
       {message && <span className={message.kind === 'error' ? 'field-error' : 'field-note'} role={message.kind === 'error' ? 'alert' : 'status'}>{message.text}</span>}
     </label>
   );
-}
+});
 
-/** A slider with its number beside it: drag either, type the number; one drag is one undo step. */
-export function RangeField({ label, value, onChange, scrub, min = 0, max = 1, step = 0.01, testId }: {
+interface RangeFieldProps {
   label: string; value: number; onChange: (v: number) => void; scrub: { onScrubStart: () => void; onScrubEnd: () => void };
   min?: number; max?: number; step?: number; testId?: string;
-}) {
+}
+
+/** A slider with its number beside it: drag either, type the number; one drag is one undo step. Drawn again only when what it shows changes (as NumberField). */
+export function RangeField({ scrub, ...props }: RangeFieldProps) {
+  const onChange = useLatest(props.onChange), onScrubStart = useLatest(scrub.onScrubStart), onScrubEnd = useLatest(scrub.onScrubEnd);
+  return <RangeFieldView {...props} onChange={onChange} onScrubStart={onScrubStart} onScrubEnd={onScrubEnd} />;
+}
+
+const RangeFieldView = memo(function RangeFieldView({ label, value, onChange, onScrubStart, onScrubEnd, min = 0, max = 1, step = 0.01, testId }:
+  Omit<RangeFieldProps, 'scrub'> & RangeFieldProps['scrub']) {
+  const scrub = { onScrubStart, onScrubEnd };
   return (
     <span className="range-field">
       <input
@@ -184,4 +203,4 @@ export function RangeField({ label, value, onChange, scrub, min = 0, max = 1, st
       <NumberField label={label} value={value} min={min} max={max} step={step} onChange={onChange} {...scrub} />
     </span>
   );
-}
+});

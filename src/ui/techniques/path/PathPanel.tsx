@@ -1,4 +1,4 @@
-import { useMemo, useRef, useState } from 'react';
+import { memo, useMemo, useRef, useState } from 'react';
 import {
   effectiveParameterization, isClosed, setClosed, setParameterization, setPathKind,
   type EvaluatedPath, type Id, type PathDoc,
@@ -64,11 +64,7 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
             {parameterizations?.map((kind) => <option key={kind} value={kind}>{kind}</option>)}
           </select>
         </label>
-        <label title={descriptor.closable ? 'Join the last key back to the first' : 'Only Catmull-Rom and Kochanek-Bartels paths close'}>
-          <input type="checkbox" checked={isClosed(path)} disabled={!descriptor.closable} data-testid="closed"
-            onChange={(e) => store.apply(e.target.checked ? 'Close path' : 'Open path', (p) => setClosed(p, pathId, e.target.checked))} />{' '}
-          Closed
-        </label>
+        <ClosedToggle pathId={pathId} closed={isClosed(path)} closable={descriptor.closable} />
         <span className="spacer" />
         <DrawToggle />
         <button type="button" data-testid="path-frame" onClick={() => setFramePresses((n) => n + 1)} title="Frame the whole path in both views">Frame</button>
@@ -89,9 +85,7 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
         <span><i className="swatch tick-swatch" />{' '}
           <NumberField label="Ticks" value={tickCount} step={1} min={0} max={200} digits={0} testId="tick-count" onChange={(v) => setTickCount(Math.round(v))} />
           {' '}at equal arc length</span>
-        <label title="Dots at equal steps in the curve parameter u: uneven where the speed along the curve varies, which is why motion is reparameterized by arc length">
-          <input type="checkbox" checked={showEqualU} onChange={(e) => setShowEqualU(e.target.checked)} /> <i className="swatch u-swatch" /> equal steps in u
-        </label>
+        <EqualUToggle checked={showEqualU} onChange={setShowEqualU} />
         {editor.orthoOverlays.map(({ id, legend: Legend }) => (Legend ? <Legend key={id} /> : null))}
         {evaluated.arcLength && <span data-testid="path-length">length {formatNumber(evaluated.arcLength.length, 4)}</span>}
       </div>
@@ -103,6 +97,30 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
     </section>
   );
 }
+
+/*
+ * The panel's checkboxes as components of their own, drawn again only when their value
+ * changes: React sets an input's name and type again on every update it commits (and the
+ * browser restyles it), and the panel is drawn on every step of a key's drag.
+ */
+const ClosedToggle = memo(function ClosedToggle({ pathId, closed, closable }: { pathId: Id; closed: boolean; closable: boolean }) {
+  const { store } = useEditor();
+  return (
+    <label title={closable ? 'Join the last key back to the first' : 'Only Catmull-Rom and Kochanek-Bartels paths close'}>
+      <input type="checkbox" checked={closed} disabled={!closable} data-testid="closed"
+        onChange={(e) => store.apply(e.target.checked ? 'Close path' : 'Open path', (p) => setClosed(p, pathId, e.target.checked))} />{' '}
+      Closed
+    </label>
+  );
+});
+
+const EqualUToggle = memo(function EqualUToggle({ checked, onChange }: { checked: boolean; onChange: (checked: boolean) => void }) {
+  return (
+    <label title="Dots at equal steps in the curve parameter u: uneven where the speed along the curve varies, which is why motion is reparameterized by arc length">
+      <input type="checkbox" checked={checked} onChange={(e) => onChange(e.target.checked)} /> <i className="swatch u-swatch" /> equal steps in u
+    </label>
+  );
+});
 
 function computeTicks(evaluated: EvaluatedPath, count: number, showEqualU: boolean): PathTicks | null {
   const { curve, arcLength: byLength } = evaluated;
