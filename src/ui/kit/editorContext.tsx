@@ -78,6 +78,25 @@ export function useEvaluated(): EvaluatedProject {
   return evaluateProject(useProjectAtPlayhead());
 }
 
+/**
+ * One value worked out from the project evaluated at the playhead; re-renders only when that
+ * value changes (compared with Object.is, so `select` should return a string or a number):
+ * for a panel that shows a line about the project (the preview's legend), which a drag that
+ * moves a key should not redraw with all it holds.
+ */
+export function useEvaluatedValue<T>(select: (evaluated: EvaluatedProject) => T): T {
+  const { store, session } = useEditor();
+  const subscribe = useCallback((changed: () => void) => {
+    const stops = [store.subscribe(changed), session.subscribe(changed)];
+    return () => stops.forEach((stop) => stop());
+  }, [store, session]);
+  return useSyncExternalStore(subscribe, () => {
+    const project = store.getSnapshot();
+    const at = animatesRecords(project) ? projectAt(project, Math.min(project.durationSec, Math.max(0, session.getSnapshot().playback.timeSec))) : project;
+    return select(evaluateProject(at));
+  });
+}
+
 export function useSession(): SessionState {
   const { session } = useEditor();
   return useSyncExternalStore(session.subscribe, session.getSnapshot);

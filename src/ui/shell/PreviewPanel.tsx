@@ -1,9 +1,9 @@
 import { useEffect, useLayoutEffect, useRef, useState } from 'react';
-import { evaluateProject, type EvaluatedProject } from '../../document/index';
+import { evaluateProject } from '../../document/index';
 import type { ExtraView } from '../../preview/layer';
 import type { ViewPreset } from '../../preview/scene';
 import { PreviewStage } from '../../preview/stage';
-import { useEditor, useEvaluated, useSession, useViewSetting } from '../kit/editorContext';
+import { useEditor, useEvaluated, useEvaluatedValue, useSession, useViewSetting } from '../kit/editorContext';
 import type { TechniqueFamily } from '../kit/family';
 import { releaseFocus } from '../kit/focus';
 import { Transport } from './Transport';
@@ -33,7 +33,12 @@ export function PreviewPanel({ families, chrome = true }: { families: readonly T
   const [extraViews, setExtraViews] = useState<ExtraView[]>([]);
   const [preset, setPreset] = useViewSetting<ViewPreset>('preview.preset', 'perspective');
   const state = useSession();
-  const evaluated = useEvaluated();
+  // the legend and the still note as one string: a drag that changes neither does not redraw the panel
+  const [legend, still] = useEvaluatedValue((evaluated) => {
+    const legends = families.map((f) => (typeof f.previewLegend === 'function' ? f.previewLegend(evaluated) : f.previewLegend ?? null));
+    const status = families.map((f) => f.previewStatus?.(evaluated) ?? null).find((s) => s !== null) ?? null;
+    return `${['drag: orbit', 'wheel: zoom', ...legends.filter((l): l is string => !!l)].join(' · ')}\u0000${status ?? ''}`;
+  }).split('\u0000') as [string, string];
   // read when framing, so a new context value (a reframe) never rebuilds the scene
   const framePoints = useRef(editor.framePoints);
   framePoints.current = editor.framePoints;
@@ -72,9 +77,6 @@ export function PreviewPanel({ families, chrome = true }: { families: readonly T
     stage.current?.frame();
   }, [shownViews.length]);
 
-  const legends = families.map((f) => (typeof f.previewLegend === 'function' ? f.previewLegend(evaluated) : f.previewLegend ?? null));
-  const legend = ['drag: orbit', 'wheel: zoom', ...legends.filter((l): l is string => !!l)].join(' · ');
-  const still = families.map((f) => f.previewStatus?.(evaluated) ?? null).find((s) => s !== null) ?? null;
 
   return (
     <section className="panel preview-panel" aria-label="Preview">
@@ -91,7 +93,7 @@ export function PreviewPanel({ families, chrome = true }: { families: readonly T
         <button type="button" data-testid="preview-frame" onClick={() => stage.current?.frame()} title="Frame the whole scene">Frame</button>
       </header>}
       <div className={`preview-views${shownViews.length > 0 ? ' split' : ''}`}>
-        {shownViews.map((view) => <ExtraCanvas key={view.id} view={view} evaluated={evaluated} onDrawn={() => stage.current?.scene.render()} />)}
+        {shownViews.map((view) => <ExtraCanvas key={view.id} view={view} onDrawn={() => stage.current?.scene.render()} />)}
         <div className="preview-canvas" ref={holder}>
           <canvas ref={canvas} data-testid="preview-canvas" onPointerDown={releaseFocus} />
           {/* the legend and what the preview lacks, one under the other however long the legend runs */}
@@ -111,7 +113,8 @@ export function PreviewPanel({ families, chrome = true }: { families: readonly T
 }
 
 /** A layer's second view (the shot through the camera), in a canvas of its own. */
-function ExtraCanvas({ view, evaluated, onDrawn }: { view: ExtraView; evaluated: EvaluatedProject; onDrawn: () => void }) {
+function ExtraCanvas({ view, onDrawn }: { view: ExtraView; onDrawn: () => void }) {
+  const evaluated = useEvaluated();
   const canvas = useRef<HTMLCanvasElement>(null);
   const holder = useRef<HTMLDivElement>(null);
   useLayoutEffect(() => {
