@@ -16,37 +16,37 @@ const UNIT_SQUARED = 2 * UNIT_TOLERANCE;
  * 1/30, 1/140, 1/630, 1/2772 for k = 1..5, and each term is the one before times at most
  * (k + 1) x / (2 (2k + 3)) < x / 4, so the tail after K terms is at most
  * c_{K+1}(0) x^{K+1} / (1 - x / 4), of f (which is 1 + O(x / 6)):
- *   - near arcs, |a . b| >= 1 - 2^-11 (x <= NEAR_LIMIT = 2^-10, a rotation of
- *     4 asin(2^-6) = 0.0625 rad, about where three.js leaves its slerp for a linear blend at
- *     dot >= 0.9995, 0.0632 rad), K = 4: x is at most 2^-10 + 4e-6 (unit lengths within
- *     their tolerance), and the tail at most 3.3e-19, a 330th of a double's rounding
- *     (1.1e-16). The terms kept are up to 1.6e-4, 3.2e-8, 6.7e-12 and 1.4e-15 of f there.
- *   - below 2^-17 (a rotation of 5.5e-3 rad), K = 2: at most 2^-51 / 140 = 3.2e-18.
+ *   - slerp's near arcs, x <= 2^-17 (a rotation of 5.5e-3 rad), K = 2: at most
+ *     2^-51 / 140 = 3.2e-18, a 35th of a double's rounding (1.1e-16);
+ *   - slerpArc's series past them (below), K = 6 and 9.
  * The near arc's x is |a|^2 + |b|^2 - 2 |a . b|, from the squared lengths the unit check
  * needs anyway and the dot product, fewer operations than |a -+ b|^2 (slerpArc's). Its
- * absolute rounding error of a few 1e-16 moves f by at most 0.064 times that
- * (df/dx <= (1 - t^2) / 6 + ...): under 1e-16. The direction of the result comes from a
- * and b themselves, not from x.
+ * absolute rounding error of a few 1e-16 moves f by at most (1 - t^2) / 6 times that: under
+ * 1e-16. The direction of the result comes from a and b themselves, not from x.
  *
  * The near arc is written in slerp itself; everything else (wider arcs, the ends, a = +-b,
- * bad input) is slerpArc's, called. V8 inlines a function of at most 460 bytes of bytecode
- * into its caller, and only inlined does slerp keep its doubles unboxed (an out-of-line call
- * boxes u): at a rotation of 1e-3 rad the one-function slerp (2300 bytes) took 1.4-1.55x
- * three.js's time in the bench's section 7, this one 1.15-1.3x (about 1.0x timed alone). The
- * price: a wider arc now loads a and b and takes their dot twice (here, then in slerpArc),
- * measured 1.1-1.25x three's time there where the one function took 1.05-1.1x. nearRatio is
- * a function of its own for the same budget (counted per function; both its calls inline
- * into slerp).
+ * bad input) is slerpArc's, called. V8 (node 20) inlines a function of at most 460 bytes of
+ * bytecode into its caller, and at most 920 bytes in all into one compiled function; an
+ * out-of-line call cost about 17 ns in the bench's loop (the same code inlined and not:
+ * 42-49 against 55-67 ns), a third of three.js's whole slerp. slerp is 365 bytes with its
+ * two-term series (unitGap and nearRatio inline into it: 2 x 36 + 2 x 66), so it inlines; the
+ * wide arcs' angle and two sines would not fit beside it (tried: 560-590 bytes with them
+ * written out, over 920 in all with them as functions), and stay in slerpArc, whose call
+ * they pay. The four-term series up to 2^-10 that slerp had went to slerpArc's six terms:
+ * slerp's bytes for two terms inline cost the rotation of 1e-3 rad 26-33 ns against
+ * three's 24-27 (bench section 7, 0.86-1.03 x), where the four-term branch took 33-35 ns
+ * (0.77-0.78 x).
  */
 
-/** sin(t w) / sin w for |t| <= 1, x = |a - b|^2 <= NEAR_LIMIT (+ 4e-6): t f(t), f's series to 2 or 4 terms (see above). */
+/** |q|^2 - 1, summed in pairs (a shorter chain than left to right). */
+function unitGap(x: number, y: number, z: number, w: number): number {
+  return ((x * x + y * y) + (z * z + w * w)) - 1;
+}
+
+/** sin(t w) / sin w for |t| <= 1 and x = |a - b|^2 <= 2^-17: t f(t), f's series to 2 terms (see above). */
 function nearRatio(t: number, x: number): number {
-  // c_k = c_{k-1} (k^2 - t^2) / (2k (2k + 1)): factors 1/6, 1/20, 1/42, 1/72 (products of
-  // t^2 alone, ready before x is); the four terms by Estrin's scheme
-  const t2 = t * t, c1 = (1 - t2) * 0.16666666666666666, c2 = c1 * (4 - t2) * 0.05;
-  if (x <= 0.00000762939453125) return t * (1 + x * (c1 + c2 * x)); // 2^-17
-  const xx = x * x, c3 = c2 * (9 - t2) * 0.023809523809523808, c4 = c3 * (16 - t2) * 0.013888888888888888;
-  return t * ((1 + c1 * x) + xx * ((c2 + c3 * x) + c4 * xx));
+  // c_1 = (1 - t^2) / 6, c_2 = c_1 (4 - t^2) / 20
+  return t * (1 + (1 - t * t) * x * 0.16666666666666666 * (1 + (4 - t * t) * x * 0.05));
 }
 
 /**
@@ -55,7 +55,7 @@ function nearRatio(t: number, x: number): number {
  * b on the 4D sphere, b negated first when a . b < 0 (the dual representation: q and -q are
  * the same rotation). a and b must be unit quaternions.
  *
- * Near arcs (rotations up to 0.0625 rad) take the series of nearRatio, here; the rest is
+ * Near arcs (rotations up to 5.5e-3 rad) take the series of nearRatio, here; the rest is
  * slerpArc's (the accurate angle from |a - b| and |a + b|). There is no linear cut-off,
  * where three.js interpolates linearly (4e-12 rad of error at a rotation of 1e-3 rad) and
  * gl-matrix does not renormalize (2e-7 off unit length).
@@ -63,18 +63,20 @@ function nearRatio(t: number, x: number): number {
 export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
   const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
   const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
-  const dot = (ax * bx + ay * by) + (az * bz + aw * bw), near = Math.abs(dot);
-  // near arcs strictly inside (0 < u < 1); 0.99951171875 = 1 - 2^-11. NaN fails here, so
-  // slerpArc checks a, b and u for all other cases
-  if (!(near >= 0.99951171875 && u * (1 - u) > 0)) return slerpArc(out, a, b, u);
-  // each of a and b unit: (|q|^2 - 1)^2 <= UNIT_SQUARED^2 = 4e-12 (a check on |a|^2 + |b|^2
-  // alone would pass a long a with a short b)
-  const na = (ax * ax + ay * ay) + (az * az + aw * aw), nb = (bx * bx + by * by) + (bz * bz + bw * bw);
-  const ea = na - 1, eb = nb - 1, x = (na + nb) - 2 * near;
-  // not unit: slerpArc throws, naming the field; a = +-b exactly gives x = 0 to the bit:
-  // slerpArc returns a itself
-  if (!(ea * ea <= 4e-12 && eb * eb <= 4e-12 && x !== 0)) return slerpArc(out, a, b, u);
-  const ka = nearRatio(1 - u, x), kb = nearRatio(dot < 0 ? -u : u, x);
+  // c = |a . b|, and b's weight takes the sign of a . b (both ratios are odd in it)
+  let c = (ax * bx + ay * by) + (az * bz + aw * bw), v = u;
+  if (c < 0) {
+    c = -c;
+    v = -u;
+  }
+  // each of a and b unit ((|q|^2 - 1)^2 summed within UNIT_SQUARED^2 = 4e-12: a check on
+  // |a|^2 + |b|^2 alone would pass a long a with a short b); x = |a -+ b|^2 from them
+  const ea = unitGap(ax, ay, az, aw), eb = unitGap(bx, by, bz, bw), n = 2 + (ea + eb), x = n - 2 * c, t = 1 - u;
+  // near arcs (0.00000762939453125 = 2^-17) strictly inside (0 < u < 1); NaN fails here, so
+  // slerpArc checks a, b and u for all other cases; a = +-b exactly gives x = 0 to the bit
+  // (slerpArc returns a itself)
+  if (!(x <= 0.00000762939453125 && x > 0 && ea * ea + eb * eb <= 4e-12 && u * t > 0)) return slerpArc(out, a, b, u);
+  const ka = nearRatio(t, x), kb = nearRatio(v, x);
   out[0] = ka * ax + kb * bx;
   out[1] = ka * ay + kb * by;
   out[2] = ka * az + kb * bz;

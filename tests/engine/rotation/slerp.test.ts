@@ -157,10 +157,11 @@ describe('rotation/slerp', () => {
     });
 
     describe('below a rotation of 0.5 rad, where the ratios sin(u w) / sin w come from their series in |a - b|^2', () => {
-      // |a - b|^2 = 4 sin^2(phi / 4) for a rotation of phi. slerp's near arcs, |a . b| >=
-      // 1 - 2^-11 (phi up to 2 acos(1 - 2^-11) = 0.0625 rad), take two terms below 2^-17
-      // and four above; past them slerpArc takes six terms below 2^-7 and nine below 2^-4,
-      // the angle and its sines above
+      // |a - b|^2 = 4 sin^2(phi / 4) for a rotation of phi. slerp's near arcs, below 2^-17
+      // (phi up to 5.5e-3 rad), take two terms; past them slerpArc takes six terms below
+      // 2^-7 and nine below 2^-4, the angle and its sines above. nearLimit (|a . b| =
+      // 1 - 2^-11, 0.0625 rad) was where slerp's four-term series ended: no branch now,
+      // kept as a point to check
       const rotationAt = (x: number) => 4 * Math.asin(Math.sqrt(x) / 2);
       const nearLimit = 2 * Math.acos(1 - 2 ** -11);
       const limits = [rotationAt(2 ** -17), nearLimit, rotationAt(2 ** -7), rotationAt(2 ** -4)];
@@ -182,12 +183,11 @@ describe('rotation/slerp', () => {
       });
 
       it('lands within 6e-16 of the exact slerp in 4D just below each limit, where its last terms count most', () => {
-        // what the tolerance catches: at the near limit the four terms are 1.6e-4, 3.2e-8,
-        // 6.7e-12 and 1.4e-15 of the ratio, below 2^-17 the two are 1.3e-6 and 1.9e-12, so a
-        // first, second or third coefficient off by 1e-3 (of itself) moves q by up to 2e-15 or more
-        // (tried: 1/42 -> 1/43 and 1/20 -> 1/19.96 fail here); the fourth term is too small to
-        // pin its coefficient down (1/72 -> 1/50 passes). Measured worst about 4e-16 (inputs
-        // normalized in double are themselves 1e-16 off unit)
+        // what the tolerance catches: below 2^-17 the two terms are 1.3e-6 and 1.9e-12 of the
+        // ratio, so a first or second coefficient off by 1e-3 (of itself) moves q by up to
+        // 2e-15 or more (tried when slerp took four terms to 0.0625 rad: 1/42 -> 1/43 and
+        // 1/20 -> 1/19.96 failed here). Measured worst about 4e-16 (inputs normalized in
+        // double are themselves 1e-16 off unit)
         for (const phi of limits.slice(0, 2)) {
           fc.assert(fc.property(pairAt(phi * 0.999, phi * (1 - 1e-9)), ({ a, b, u }) => {
             expect(distance(a, b, u)).toBeLessThanOrEqual(6e-16);
