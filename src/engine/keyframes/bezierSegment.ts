@@ -6,19 +6,24 @@ import type { KeyInterpolation } from './keys';
  * s in [0, 1] and in time units of its span, tau = (time - t_a) / span:
  *   X(s) = 3 (1-s)^2 s u1 + 3 (1-s) s^2 u2 + s^3        (time, control points 0, u1, u2, 1)
  *   V(s) = C0 + C1 s + C2 s^2 + C3 s^3                   (value, Bernstein V0..V3 in monomials)
- * INV_SPAN is 1 / span (a product on the sample's path instead of a quotient); SOLVE is 0
- * when u1 = 1/3 and u2 = 2/3, where X(s) = s and no time solve is needed
- * (constant, linear, and every Bezier between auto, auto-clamped or vector keys); LO, HI
- * bound the control values (the convex hull); D, E, F are V1 - V0, V2 - V1, V3 - V2, for
- * the slope at an end where dX/ds = 0; P1..P3 are X in monomials; TABLE holds the inverse
- * s(tau) and its slope at 17 points, where the solve starts.
+ * TA, TB are t_a and t_b (the track checks the segment found last against its own record,
+ * one cache line with everything an evaluation at thirds reads); INV_SPAN is 1 / span (a
+ * product on the sample's path instead of a quotient), never 0 in a written record (span is
+ * finite), so a record still all zeros is one not yet written (the track writes a segment
+ * when first read, and TA = TB = 0 holds no time); SOLVE is 0 when u1 = 1/3 and u2 = 2/3,
+ * where X(s) = s and no time solve is needed (constant, linear, and every Bezier between
+ * auto, auto-clamped or vector keys); LO, HI bound the control values (the convex hull); D,
+ * E, F are V1 - V0, V2 - V1, V3 - V2, for the slope at an end where dX/ds = 0; P1..P3 are X
+ * in monomials; TABLE holds the inverse s(tau) and its slope at 17 points, where the solve
+ * starts.
  */
-export const INV_SPAN = 0, U1 = 1, U2 = 2, SOLVE = 3, C0 = 4, C1 = 5, C2 = 6, C3 = 7, LO = 8, HI = 9, D = 10, E = 11, F = 12;
+export const TA = 0, TB = 1, INV_SPAN = 2, SOLVE = 3, C0 = 4, C1 = 5, C2 = 6, C3 = 7, LO = 8, HI = 9;
+export const U1 = 10, U2 = 11, D = 12, E = 13, F = 14;
 /** X(s) = P1 s + P2 s^2 + P3 s^3, the time in monomials for the solve. */
-export const P1 = 13, P2 = 14, P3 = 15;
+export const P1 = 15, P2 = 16, P3 = 17;
 /** TABLE .. TABLE + 33: s and ds/d(16 tau) at tau = 0, 1/16, .., 1, where the solve starts (segmentParameter). */
-export const TABLE = 16;
-export const STRIDE = 50;
+export const TABLE = 18;
+export const STRIDE = 52;
 
 /** Handles whose time lands within this of a third of the span run at s = tau (time error below 1e-15 of the span). */
 const THIRD_SNAP = 1e-15;
@@ -73,6 +78,8 @@ export function writeSegment(
     v1 = ontoRange(va + dvA, lo, hi, slack);
     v2 = ontoRange(vb + dvC, lo, hi, slack);
   }
+  seg[o + TA] = ta;
+  seg[o + TB] = tb;
   seg[o + INV_SPAN] = 1 / span;
   seg[o + U1] = u1;
   seg[o + U2] = u2;
@@ -133,7 +140,7 @@ export function solveTime(tau: number, u1: number, u2: number, start = tau): num
 }
 
 /** solveTime with X(s) = p1 s + p2 s^2 + p3 s^3 given in monomials (as the segments keep them). */
-function solveCubic(tau: number, p1: number, p2: number, p3: number, start: number): number {
+export function solveCubic(tau: number, p1: number, p2: number, p3: number, start: number): number {
   if (!(tau > 0)) return 0;
   if (tau >= 1) return 1;
   let lo = 0, hi = 1, s = start;
@@ -183,14 +190,23 @@ function writeInverseTable(seg: Float64Array, o: number): void {
  */
 export function segmentParameter(seg: Float64Array, o: number, tau: number): number {
   if (seg[o + SOLVE] === 0) return tau;
+  return solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, tableStart(seg, o, tau));
+}
+
+/**
+ * The solve's start at tau of the segment at offset o (its handles not at thirds): the cubic
+ * Hermite interpolation of its inverse table (segmentParameter). Apart from it so that the
+ * track's evaluation calls it and solveCubic directly: the engine inlines both there, not
+ * one function holding both.
+ */
+export function tableStart(seg: Float64Array, o: number, tau: number): number {
   const x = tau * TABLE_INTERVALS;
   const j = Math.min(TABLE_INTERVALS - 1, x | 0);
   const w = x - j, t = o + TABLE + 2 * j;
   const s0 = seg[t]!, m0 = seg[t + 1]!, s1 = seg[t + 2]!, m1 = seg[t + 3]!;
   // Hermite on the unit interval: s0 + m0 w + (3 ds - 2 m0 - m1) w^2 + (m0 + m1 - 2 ds) w^3
   const ds = s1 - s0;
-  const start = s0 + w * (m0 + w * (3 * ds - 2 * m0 - m1 + w * (m0 + m1 - 2 * ds)));
-  return solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, start);
+  return s0 + w * (m0 + w * (3 * ds - 2 * m0 - m1 + w * (m0 + m1 - 2 * ds)));
 }
 
 /**

@@ -1,7 +1,8 @@
-import { SegmentCursor } from './segmentCursor';
+import { findSegment } from './segmentCursor';
 import { InvalidInputError } from '../errors';
 import {
-  C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, SOLVE, segmentParameter, STRIDE, timeSlope, U1, U2, writeSegment,
+  C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, P1, P2, P3, SOLVE, segmentParameter, solveCubic, STRIDE, TA, TB,
+  tableStart, timeSlope, U1, U2, writeSegment,
 } from './bezierSegment';
 import { handleAt, resolveHandles } from './handles';
 import { checkKeys, type ResolvedKey, type ScalarKey } from './keys';
@@ -51,7 +52,6 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
   const { inHandle, outHandle } = resolveHandles(checked);
   const n = times.length;
   const segments = new Float64Array(Math.max(0, n - 1) * STRIDE);
-  const built = new Uint8Array(Math.max(0, n - 1));
   const build = (k: number): boolean => writeSegment(segments, k, interpolation[k]!, times[k]!, times[k + 1]!, values[k]!,
     values[k + 1]!, outHandle[2 * k]!, outHandle[2 * k + 1]!, inHandle[2 * k + 2]!, inHandle[2 * k + 3]!);
   // A segment is written when first evaluated: playback at the playhead reads one segment of
@@ -59,13 +59,13 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
   // write 10 000. The refusal stays at construction: with every value and handle dv within
   // SAFE_MAGNITUDE no segment number can overflow (writeSegment's control values are sums of
   // a few of them, its times in [0, 1], 1 / span finite by checkKeys), so only tracks beyond
-  // it are written whole here, to refuse them as before.
+  // it are written whole here, to refuse them as before. The records of the others stay
+  // zeros (bezierSegment.ts: INV_SPAN 0, no time inside TA = TB = 0), untouched memory.
   if (!withinSafeMagnitude(values) || !withinSafeMagnitude(inHandle) || !withinSafeMagnitude(outHandle)) {
     for (let k = 0; k + 1 < n; k++) {
       if (!build(k)) {
         throw new InvalidInputError(`keys[${k}]`, 'and the key after it make a segment whose numbers overflow a double (keep values and handles well below 1e300)');
       }
-      built[k] = 1;
     }
   }
   // the reported keys are made when first read: sampling never needs them, and an editor
@@ -74,7 +74,7 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
     time: times[i]!, value: values[i]!, interpolation: interpolation[i]!, handleType: handleType[i]!,
     inHandle: handleAt(inHandle, i), outHandle: handleAt(outHandle, i),
   }));
-  return new KeyframeTrack(report, times, values, segments, built, build);
+  return new KeyframeTrack(report, times, values, segments, build);
 }
 
 /** Values and handle offsets within this keep every segment number finite (see createTrack). */
@@ -95,17 +95,21 @@ class KeyframeTrack implements Track {
   private readonly firstValue: number;
   private readonly lastValue: number;
   private readonly lastSegment: number;
-  /** Playback samples in order: the next time is in the segment found last or the one after. */
-  private readonly cursor: SegmentCursor;
+  /**
+   * The offset (k STRIDE) of the segment found last: playback samples in order, so the next
+   * time is in it or in the one after (its record's TA, TB say), else findSegment bisects.
+   */
+  private last = 0;
+  /** Segments per unit of time, (n - 1) / (endTime - startTime), for locate's first probe. */
+  private readonly segmentsPerTime: number;
   private reported: ReadonlyArray<ResolvedKey> | null = null;
 
   constructor(
     private readonly report: () => ReadonlyArray<ResolvedKey>,
     private readonly times: Float64Array,
     values: Float64Array,
+    /** Segment records (bezierSegment.ts), all zeros until a segment is first read. */
     private readonly segments: Float64Array,
-    /** 1 where segment k is written (createTrack leaves them to the first read). */
-    private readonly built: Uint8Array,
     private readonly build: (k: number) => boolean,
   ) {
     const n = times.length;
@@ -114,7 +118,7 @@ class KeyframeTrack implements Track {
     this.firstValue = values[0]!;
     this.lastValue = values[n - 1]!;
     this.lastSegment = Math.max(0, n - 2);
-    this.cursor = new SegmentCursor(times);
+    this.segmentsPerTime = n > 1 ? (n - 1) / (this.endTime - this.startTime) : 0;
   }
 
   get keys(): ReadonlyArray<ResolvedKey> {
@@ -144,7 +148,7 @@ class KeyframeTrack implements Track {
       throw new InvalidInputError('k', `must be a segment index from 0 to ${this.times.length - 2}, got ${String(k)}`);
     }
     if (!(out instanceof Float64Array) || out.length < 8) throw new InvalidInputError('out', 'must be a Float64Array of at least 8 numbers');
-    this.ensure(k);
+    this.ensure(k * STRIDE);
     const seg = this.segments, o = k * STRIDE, ta = this.times[k]!, span = this.times[k + 1]! - ta;
     // the control values from the Bernstein differences the segment keeps (bezierSegment.ts: D, E, F)
     const v0 = seg[o + C0]!, v1 = v0 + seg[o + D]!, v2 = v1 + seg[o + E]!;
@@ -159,16 +163,15 @@ class KeyframeTrack implements Track {
     if (!(time >= -Infinity)) refuseTime(time, 'time');
     if (!(time >= this.startTime && time <= this.endTime) || this.times.length === 1) return 0;
     const seg = this.segments;
-    let k: number, s: number;
+    let o: number, s: number;
     if (time === this.endTime) {
-      k = this.lastSegment;
-      this.ensure(k);
+      o = this.lastSegment * STRIDE;
+      this.ensure(o);
       s = 1;
     } else {
-      k = this.cursor.locate(time);
-      s = this.localParameter(k, time);
+      o = this.segmentAt(time);
+      s = this.localParameter(o, time);
     }
-    const o = k * STRIDE;
     const inverseSpan = seg[o + INV_SPAN]!, u1 = seg[o + U1]!, u2 = seg[o + U2]!;
     const dv = seg[o + C1]! + s * (2 * seg[o + C2]! + 3 * s * seg[o + C3]!);
     const dx = seg[o + SOLVE] === 0 ? 1 : timeSlope(s, u1, u2);
@@ -179,27 +182,49 @@ class KeyframeTrack implements Track {
   private valueAt(time: number): number {
     if (!(time > this.startTime)) return this.firstValue;
     if (!(time < this.endTime)) return this.lastValue;
-    const k = this.cursor.locate(time);
-    const s = this.localParameter(k, time);
-    const seg = this.segments, o = k * STRIDE;
+    const seg = this.segments;
+    let o = this.last;
+    if (!(time >= seg[o + TA]! && time < seg[o + TB]!)) o = this.locate(time);
+    // min: the product may round past 1 just before t_b
+    const tau = Math.min(1, (time - seg[o + TA]!) * seg[o + INV_SPAN]!);
+    const s = seg[o + SOLVE] === 0 ? tau : solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, tableStart(seg, o, tau));
     const v = seg[o + C0]! + s * (seg[o + C1]! + s * (seg[o + C2]! + s * seg[o + C3]!));
     // the Bezier lies in the hull of its control values; rounding must not carry it out
     const lo = seg[o + LO]!, hi = seg[o + HI]!;
     return v < lo ? lo : v > hi ? hi : v;
   }
 
-  /** s of segment k at `time` (in the segment): tau = (time - t_k) / span, solved for s where the handles are not at thirds. */
-  private localParameter(k: number, time: number): number {
-    this.ensure(k);
-    const seg = this.segments, o = k * STRIDE;
-    return segmentParameter(seg, o, Math.min(1, (time - this.times[k]!) * seg[o + INV_SPAN]!));
+  /**
+   * The offset of the segment with t_k <= time < t_k+1 (time inside the keys) when it is not
+   * the one found last (valueAt checks that first), written if it is not yet: the next
+   * (playback; an unwritten record holds no time), else the segment where time would fall
+   * were the keys evenly spaced (one probe: keys on a regular grid of frames are found in
+   * O(1) in any order), else by bisection.
+   */
+  private locate(time: number): number {
+    const seg = this.segments, times = this.times, next = this.last + STRIDE;
+    if (next < seg.length && time >= seg[next + TA]! && time < seg[next + TB]!) return (this.last = next);
+    let k = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0);
+    if (!(time >= times[k]! && time < times[k + 1]!)) k = findSegment(times, time);
+    const o = k * STRIDE;
+    this.ensure(o);
+    return (this.last = o);
   }
 
-  /** Writes segment k if it is not yet (its numbers are finite: see createTrack). */
-  private ensure(k: number): void {
-    if (this.built[k] === 0) {
-      this.build(k);
-      this.built[k] = 1;
-    }
+  /** The offset of the segment with t_k <= time < t_k+1, for derivative. */
+  private segmentAt(time: number): number {
+    const seg = this.segments, o = this.last;
+    return time >= seg[o + TA]! && time < seg[o + TB]! ? o : this.locate(time);
+  }
+
+  /** s of the segment at offset o at `time` (in the segment): tau = (time - t_k) / span, solved for s where the handles are not at thirds. */
+  private localParameter(o: number, time: number): number {
+    const seg = this.segments;
+    return segmentParameter(seg, o, Math.min(1, (time - seg[o + TA]!) * seg[o + INV_SPAN]!));
+  }
+
+  /** Writes the segment at offset o if it is not yet (its numbers are finite: see createTrack). */
+  private ensure(o: number): void {
+    if (this.segments[o + INV_SPAN] === 0) this.build(o / STRIDE);
   }
 }

@@ -97,6 +97,21 @@ describe('keyframes/track (properties)', () => {
         for (const t of randomTimes) expect(inOrder.evaluate(t)).toBe(createTrack(keys).evaluate(t));
       }), seeded());
     });
+    it('finds the segment in any order on evenly spaced keys (the first probe) and on clustered ones (bisection) (property)', () => {
+      const times = fc.array(fc.double({ min: -1, max: 30, noNaN: true }), { minLength: 1, maxLength: 80 });
+      fc.assert(fc.property(keyList({ minLength: 5, maxLength: 12 }), fc.boolean(), times, (keys, even, randomTimes) => {
+        // even: one key a frame of 1/24 s; else gaps doubling from key to key after a cluster
+        // of three keys 1e-3 s apart, so that the even probe mostly lands on the wrong segment
+        const spaced = keys.map((k, i) => ({ ...k, time: even ? i / 24 : i < 3 ? i * 1e-3 : 2 ** i }));
+        const track = createTrack(spaced);
+        const scale = valueScale(track.keys);
+        const span = track.endTime - track.startTime;
+        for (const r of randomTimes) {
+          const t = track.startTime + (r / 30) * span;
+          expect(Math.abs(track.evaluate(t) - referenceValue(track.keys, t)), `at ${t}`).toBeLessThanOrEqual(1e-12 * scale);
+        }
+      }), seeded());
+    });
   });
 
   describe('sampleInto', () => {
