@@ -132,7 +132,12 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
   let { p, q, np, nq } = buffers;
   let last: DeformedMesh | null = null;
 
-  const deformersAt = (timeSec: number): DeformerDoc[] => withJoinsKept(stack.map((d, i) => withTracks(d, trackMaps[i]!, timeSec)));
+  // the last time's answer kept: the panels and the preview ask it of one time several times a frame
+  let at: { timeSec: number; deformers: DeformerDoc[] } | null = null;
+  const deformersAt = (timeSec: number): DeformerDoc[] => {
+    if (at?.timeSec !== timeSec) at = { timeSec, deformers: withJoinsKept(stack.map((d, i) => withTracks(d, trackMaps[i]!, timeSec))) };
+    return at.deformers;
+  };
   // the object the mesh travels with, if any: carried rigidly, p + P(t) - P(0), before its stack
   const rider = mesh.travel ? objects[mesh.travel.objectId] : undefined;
   const carrier = rider ? evaluateObject(rider, rider.pathId ? paths[rider.pathId] ?? null : null, durationSec) : null;

@@ -145,6 +145,23 @@ describe('document/deform', () => {
       expect(radius).toBeCloseTo(Math.hypot(...at(model.base.positions, v).filter((_, i) => i !== 1)), 12);
     });
 
+    it('gives the deformers at a time once for all who ask (the same answer again at that time, a new one at another)', () => {
+      let project = tubeWith(twist(0));
+      const target = { collection: 'deformers' as const, recordId: 'f1', field: 'angleMaxDeg' };
+      project = keyField(project, target, 0, 0).project;
+      project = keyField(project, target, 2, 180).project;
+      const model = evaluateMesh(project, project.meshes[MESH]!);
+      const atOne = model.deformersAt(1);
+      expect(model.deformersAt(1)).toBe(atOne);
+      // the track's value there, not the one kept from another time: 0 at 0 s, 180 at 2 s
+      const angle = (t: number) => { const d = model.deformersAt(t)[0]!; return d.kind === 'twist' ? d.angleMaxDeg : NaN; };
+      expect(angle(0)).toBe(0);
+      expect(angle(2)).toBe(180);
+      expect(angle(1)).toBeGreaterThan(0);
+      expect(angle(1)).toBeLessThan(180);
+      expect(model.deformersAt(1)).not.toBe(atOne);
+    });
+
     it('leaves out a deformer whose animated value is out of range at that time, and says why', () => {
       let project = tubeWith({ kind: 'taper', name: 'Taper', enabled: true, axis: 'y', zMin: 0, zMax: 4, scaleMin: 1, scaleMax: 0.5 });
       const target = { collection: 'deformers' as const, recordId: 'f1', field: 'zMax' };
