@@ -70,12 +70,14 @@ export class PreviewScene {
     this.controls.enableDamping = false;
     this.controls.minDistance = 0.5;
     this.controls.addEventListener('change', () => this.render());
-    // an orbit (a drag, a burst of wheel steps) is motion until it has rested a moment
-    this.controls.addEventListener('start', () => { clearTimeout(this.orbitSettle); this.setMoving('orbit', true); });
-    this.controls.addEventListener('end', () => {
-      clearTimeout(this.orbitSettle);
-      this.orbitSettle = window.setTimeout(() => { if (this.setMoving('orbit', false)) this.render(); }, ORBIT_SETTLE_MS);
-    });
+    // an orbit (a drag, a burst of wheel steps) is motion until it has rested a moment (only a software WebGL draws motion apart)
+    if (this.software) {
+      this.controls.addEventListener('start', () => { clearTimeout(this.orbitSettle); this.setMoving('orbit', true); });
+      this.controls.addEventListener('end', () => {
+        clearTimeout(this.orbitSettle);
+        this.orbitSettle = window.setTimeout(() => { if (this.setMoving('orbit', false)) this.render(); }, ORBIT_SETTLE_MS);
+      });
+    }
   }
 
   get camera(): THREE.Camera {
@@ -231,7 +233,7 @@ export class PreviewScene {
 
   /** The view multisampled into a render target, then copied onto the canvas (a software WebGL's still frame). */
   private renderStill(): void {
-    const size = this.renderer.getDrawingBufferSize(new THREE.Vector2());
+    const size = this.renderer.getDrawingBufferSize(DRAWING_SIZE);
     let still = this.still;
     if (!still) {
       // sRGB in the target as on the canvas: the copy decodes and encodes again, the same 8 bits
@@ -262,6 +264,13 @@ export class PreviewScene {
 
 /** How long an orbit rests before the view is drawn still again (a wheel turns in bursts of steps). */
 const ORBIT_SETTLE_MS = 150;
+const DRAWING_SIZE = new THREE.Vector2();
+
+/** What draws a context's WebGL, as WEBGL_debug_renderer_info names it ('' where the browser does not say). */
+export function webGlRendererName(gl: WebGLRenderingContext | WebGL2RenderingContext): string {
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  return info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+}
 
 let softwareHere: boolean | null = null;
 /**
@@ -272,8 +281,7 @@ let softwareHere: boolean | null = null;
 export function softwareWebGl(): boolean {
   if (softwareHere !== null) return softwareHere;
   const gl = document.createElement('canvas').getContext('webgl2');
-  const info = gl?.getExtension('WEBGL_debug_renderer_info');
-  softwareHere = /swiftshader|llvmpipe|software/i.test(info ? String(gl!.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '');
+  softwareHere = gl !== null && /swiftshader|llvmpipe|software/i.test(webGlRendererName(gl));
   gl?.getExtension('WEBGL_lose_context')?.loseContext();
   return softwareHere;
 }

@@ -34,8 +34,8 @@ export interface EvaluatedMesh {
   readonly animated: boolean;
   /** Whether the mesh travels along an object's path through its lattices (mesh.travel, with a path that moves). */
   readonly travelling: boolean;
-  /** The stack's deformers as they are at `timeSec` (their tracks applied). */
-  deformersAt(timeSec: number): DeformerDoc[];
+  /** The stack's deformers as they are at `timeSec` (their tracks applied); the same array again for the same time, so not to be changed. */
+  deformersAt(timeSec: number): readonly DeformerDoc[];
   deformedAt(timeSec: number): DeformedMesh;
 }
 
@@ -133,8 +133,8 @@ const evaluateMeshRecord = memoize((mesh: MeshDoc, deformers: Project['deformers
   let last: DeformedMesh | null = null;
 
   // the last time's answer kept: the panels and the preview ask it of one time several times a frame
-  let at: { timeSec: number; deformers: DeformerDoc[] } | null = null;
-  const deformersAt = (timeSec: number): DeformerDoc[] => {
+  let at: { timeSec: number; deformers: readonly DeformerDoc[] } | null = null;
+  const deformersAt = (timeSec: number): readonly DeformerDoc[] => {
     if (at?.timeSec !== timeSec) at = { timeSec, deformers: withJoinsKept(stack.map((d, i) => withTracks(d, trackMaps[i]!, timeSec))) };
     return at.deformers;
   };

@@ -3,7 +3,7 @@ import { InvalidInputError, morphImages, type Image2D } from '../../engine/index
 import { firstMorph, morphFrameAt, type EvaluatedProject, type MorphDoc, type MorphFrame, type Project, type SessionState } from '../../document/index';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { MorphGpu, readMorphPixels, type Picture8 } from '../morphGl';
-import { softwareWebGl } from '../scene';
+import { softwareWebGl, webGlRendererName } from '../scene';
 import { loadPicture, pictureUrl, toImage2D, toPicture8 } from '../morphPictures';
 
 /**
@@ -32,10 +32,7 @@ export const morphPathShown = (() => {
 
 /** The WebGL renderer's name (WEBGL_debug_renderer_info), and whether it is a software one. */
 function rendererOf(renderer: THREE.WebGLRenderer): { name: string; software: boolean } {
-  const gl = renderer.getContext();
-  const info = gl.getExtension('WEBGL_debug_renderer_info');
-  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
-  return { name, software: softwareWebGl() };
+  return { name: webGlRendererName(renderer.getContext()), software: softwareWebGl() };
 }
 /** The world size of the picture's longer side in the preview. */
 const SIDE = 4;

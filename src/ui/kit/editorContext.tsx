@@ -92,8 +92,7 @@ export function useEvaluatedValue<T>(select: (evaluated: EvaluatedProject) => T)
   }, [store, session]);
   return useSyncExternalStore(subscribe, () => {
     const project = store.getSnapshot();
-    const at = animatesRecords(project) ? projectAt(project, Math.min(project.durationSec, Math.max(0, session.getSnapshot().playback.timeSec))) : project;
-    return select(evaluateProject(at));
+    return select(evaluateProject(animatesRecords(project) ? projectAt(project, playheadOf(store, session)) : project));
   });
 }
 

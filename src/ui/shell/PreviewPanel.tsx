@@ -33,12 +33,11 @@ export function PreviewPanel({ families, chrome = true }: { families: readonly T
   const [extraViews, setExtraViews] = useState<ExtraView[]>([]);
   const [preset, setPreset] = useViewSetting<ViewPreset>('preview.preset', 'perspective');
   const state = useSession();
-  // the legend and the still note as one string: a drag that changes neither does not redraw the panel
-  const [legend, still] = useEvaluatedValue((evaluated) => {
-    const legends = families.map((f) => (typeof f.previewLegend === 'function' ? f.previewLegend(evaluated) : f.previewLegend ?? null));
-    const status = families.map((f) => f.previewStatus?.(evaluated) ?? null).find((s) => s !== null) ?? null;
-    return `${['drag: orbit', 'wheel: zoom', ...legends.filter((l): l is string => !!l)].join(' · ')}\u0000${status ?? ''}`;
-  }).split('\u0000') as [string, string];
+  // the legend and the still note, each a string: a drag that changes neither does not redraw the panel
+  const legend = useEvaluatedValue((evaluated) => ['drag: orbit', 'wheel: zoom', ...families
+    .map((f) => (typeof f.previewLegend === 'function' ? f.previewLegend(evaluated) : f.previewLegend ?? null))
+    .filter((l): l is string => !!l)].join(' · '));
+  const still = useEvaluatedValue((evaluated) => families.map((f) => f.previewStatus?.(evaluated) ?? null).find((s) => s !== null) ?? null);
   // read when framing, so a new context value (a reframe) never rebuilds the scene
   const framePoints = useRef(editor.framePoints);
   framePoints.current = editor.framePoints;

@@ -123,6 +123,9 @@ export function GraphEditorPanel() {
   const plotH = Math.max(40, height - TOP_PX - BOTTOM_PX);
   const yOf = (v: number) => TOP_PX + ((hi - v) / (hi - lo)) * plotH;
   const valueAt = (y: number) => hi - ((y - TOP_PX) / plotH) * (hi - lo);
+  /** The key drawn under (x, y) in the view's px, within the plot as it is clipped. */
+  const keyAt = (x: number, y: number) => (x >= axis.leftPx - PLOT_PAD_PX && x <= axis.leftPx + axis.widthPx + PLOT_PAD_PX
+    ? keyNear(shown, axis.xOf, (t, v) => yOf(norm(t, v)), x, y) : null);
   const local = (e: PointerEvent) => { const r = (e.currentTarget as Element).closest('svg[data-testid=graph]')!.getBoundingClientRect(); return [e.clientX - r.left, e.clientY - r.top] as const; };
 
   const press = (event: PointerEvent, kind: 'key' | 'in' | 'out', ref: KeyRef) => {
@@ -137,7 +140,7 @@ export function GraphEditorPanel() {
     const d = drag.current;
     const [x, y] = local(event);
     if (!d) {
-      const near = keyNear(shown, axis.xOf, (t, v) => yOf(norm(t, v)), x, y);
+      const near = keyAt(x, y);
       if (near?.keyId !== hover?.keyId || near?.trackId !== hover?.trackId) setHover(near);
       return;
     }
@@ -159,8 +162,7 @@ export function GraphEditorPanel() {
   // a press on the view: the key under it (the unselected ones have no element of their own), else the selection emptied
   const pressView = (event: PointerEvent) => {
     const [x, y] = local(event);
-    const inPlot = x >= axis.leftPx - 5 && x <= axis.leftPx + axis.widthPx + 5;
-    const hit = inPlot ? keyNear(shown, axis.xOf, (t, v) => yOf(norm(t, v)), x, y) : null;
+    const hit = keyAt(x, y);
     if (hit) press(event, 'key', hit);
     else if (event.button === 0) setPicked([]);
   };

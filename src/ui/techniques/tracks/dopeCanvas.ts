@@ -156,7 +156,6 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
   const [first, end] = visibleRows(layout, rows.length);
   ctx.font = '11px system-ui, sans-serif';
   ctx.textBaseline = 'middle';
-  const { plain, picked, summary, summaryPicked } = keySprites(ctx, colours);
   const lines = new Path2D();
   // keys left of the label column or past the axis are not drawn (a zoomed axis)
   const left = LABEL_PX, right = widthPx;
@@ -177,24 +176,7 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
   }
   ctx.strokeStyle = colours.line;
   ctx.stroke(lines);
-  for (let i = first; i < end; i++) {
-    const row = rows[i]!, y = rowY(layout, i);
-    if (row.kind === 'group') {
-      for (const [timeSec, flags] of scene.summary(row)) {
-        const x = axis.xOf(timeSec);
-        if (x < left - 6 || x > right + 6) continue;
-        if (!withoutPicked) stamp(ctx, flags === SOME_PICKED ? summaryPicked : summary, x, y);
-        else if (flags & SOME_UNPICKED) stamp(ctx, summary, x, y);
-      }
-      continue;
-    }
-    for (const k of row.lane.keys) {
-      const x = axis.xOf(k.timeSec);
-      if (x < left - 5 || x > right + 5) continue;
-      const on = scene.isPicked(row.lane.id, k.id);
-      if (!(on && withoutPicked)) stamp(ctx, on ? picked : plain, x, y);
-    }
-  }
+  stampKeys(ctx, layout, scene, colours, withoutPicked ? 'unpicked' : 'all', LABEL_PX, widthPx, 0, 0);
   ctx.restore();
   // the ruler
   ctx.fillStyle = colours.background;
@@ -230,23 +212,37 @@ export function drawDopeSheet(ctx: CanvasRenderingContext2D, layout: DopeLayout,
  * keys from either side slide into it).
  */
 export function drawPickedKeys(ctx: CanvasRenderingContext2D, layout: DopeLayout, scene: DopeScene, colours: DopeColours, originXPx: number, widthPx: number): void {
-  const { rows } = scene;
   ctx.clearRect(0, 0, widthPx, layout.heightPx);
-  const { picked, summaryPicked } = keySprites(ctx, colours);
+  stampKeys(ctx, layout, scene, colours, 'picked', originXPx, originXPx + widthPx, originXPx, RULER_PX);
+}
+
+/**
+ * The keys of the rows on show whose x is in [fromXPx, toXPx] (half a diamond more), `which`
+ * of them: every key, the unselected or the selected only (a summary's time counts as
+ * selected where some key there is, as unselected where some key is not); each stamped at
+ * its sheet position less (dxPx, dyPx).
+ */
+function stampKeys(ctx: CanvasRenderingContext2D, layout: DopeLayout, scene: DopeScene, colours: DopeColours,
+  which: 'all' | 'unpicked' | 'picked', fromXPx: number, toXPx: number, dxPx: number, dyPx: number): void {
+  const { rows } = scene, { axis } = layout;
+  const { plain, picked, summary, summaryPicked } = keySprites(ctx, colours);
   const [first, end] = visibleRows(layout, rows.length);
-  const x0 = originXPx - 6, x1 = originXPx + widthPx + 6;
   for (let i = first; i < end; i++) {
-    const row = rows[i]!, y = rowY(layout, i) - RULER_PX;
+    const row = rows[i]!, y = rowY(layout, i) - dyPx;
     if (row.kind === 'group') {
       for (const [timeSec, flags] of scene.summary(row)) {
-        const x = layout.axis.xOf(timeSec);
-        if (flags & SOME_PICKED && x >= x0 && x <= x1) stamp(ctx, summaryPicked, x - originXPx, y);
+        const x = axis.xOf(timeSec);
+        if (x < fromXPx - 6 || x > toXPx + 6) continue;
+        if (which === 'all') stamp(ctx, flags === SOME_PICKED ? summaryPicked : summary, x - dxPx, y);
+        else if (which === 'picked' ? flags & SOME_PICKED : flags & SOME_UNPICKED) stamp(ctx, which === 'picked' ? summaryPicked : summary, x - dxPx, y);
       }
       continue;
     }
     for (const k of row.lane.keys) {
-      const x = layout.axis.xOf(k.timeSec);
-      if (x >= x0 && x <= x1 && scene.isPicked(row.lane.id, k.id)) stamp(ctx, picked, x - originXPx, y);
+      const x = axis.xOf(k.timeSec);
+      if (x < fromXPx - 5 || x > toXPx + 5) continue;
+      const on = scene.isPicked(row.lane.id, k.id);
+      if (which === 'all' || on === (which === 'picked')) stamp(ctx, on ? picked : plain, x - dxPx, y);
     }
   }
 }
