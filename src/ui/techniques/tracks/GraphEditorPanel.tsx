@@ -8,7 +8,7 @@ import { formatNumber, gridStep } from '../../kit/format';
 import { timeAxis, TIME_MARGIN, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { GraphKeys, keyNear, keySquares, keyTitle, valueOrigin, type KeyPress } from './GraphKeys';
-import { keyIdsByRow, plural } from './rows';
+import { keyIdsByRow, keysStillThere, plural } from './rows';
 
 const COLOURS = ['#ff6b6b', '#4dabf7', '#69db7c', '#ffd43b', '#da77f2', '#ffa94d', '#63e6be', '#a9e34b'];
 const MAX_CURVES = 16, TOP_PX = 18, BOTTOM_PX = 16;
@@ -110,7 +110,7 @@ export function GraphEditorPanel() {
   if (shown.length === 0) {
     return <EmptyGraph />;
   }
-  const live = picked.filter((r) => project.tracks[r.trackId]?.keys.some((k) => k.id === r.keyId));
+  const { refs: live, keys: liveKeys } = keysStillThere(picked, (r) => r.trackId, (r) => r.keyId, (trackId) => project.tracks[trackId]?.keys);
   const isPicked = (trackId: string, keyId: string) => pickedByTrack.get(trackId)?.has(keyId) === true;
   const ranges = new Map(shown.map((t) => [t.id, rangeOf(t, project.durationSec)] as const));
   // the value axis: each curve in [-1, 1] when normalized, else all of them (or the framed range)
@@ -187,7 +187,7 @@ export function GraphEditorPanel() {
     }
   };
   const frameSelected = () => {
-    const values = live.flatMap((r) => { const t = project.tracks[r.trackId]!; const k = t.keys.find((x) => x.id === r.keyId)!; return [norm(t, k.value)]; });
+    const values = live.map((r, i) => norm(project.tracks[r.trackId]!, liveKeys[i]!.value));
     if (values.length === 0) return;
     const a = Math.min(...values), b = Math.max(...values), pad = Math.max(1e-3, 0.2 * (b - a || Math.abs(a) || 1));
     setFrame({ lo: a - pad, hi: b + pad });
@@ -210,7 +210,7 @@ export function GraphEditorPanel() {
   };
   // what the selected keys share, for the selects (blank when they differ)
   const common = <F extends 'interpolation' | 'handleType'>(field: F) => {
-    const values = new Set(live.map((r) => project.tracks[r.trackId]!.keys.find((k) => k.id === r.keyId)![field]));
+    const values = new Set(liveKeys.map((k) => k[field]));
     return values.size === 1 ? [...values][0]! : '';
   };
   const step = gridStep(plotH / (hi - lo), 30);

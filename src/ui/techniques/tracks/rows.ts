@@ -52,3 +52,28 @@ export function keyIdsByRow<R>(refs: readonly R[], row: (ref: R) => string, key:
   }
   return byRow;
 }
+
+/**
+ * The refs whose key is still in its row (an undo or a delete may have taken it), and those
+ * keys, in the refs' order: each row's keys indexed by id once, so O(refs + the keys of their
+ * rows), not O(refs x keys). `refs` is the refs themselves when all are there.
+ */
+export function keysStillThere<R, K extends { readonly id: string }>(refs: readonly R[], row: (ref: R) => string,
+  key: (ref: R) => string, keysOf: (row: string) => ReadonlyArray<K> | undefined): { refs: readonly R[]; keys: K[] } {
+  const byRow = new Map<string, Map<string, K> | null>();
+  const kept: R[] = [], keys: K[] = [];
+  for (const ref of refs) {
+    const id = row(ref);
+    let byId = byRow.get(id);
+    if (byId === undefined) {
+      const all = keysOf(id);
+      byRow.set(id, (byId = all ? new Map(all.map((k) => [k.id, k])) : null));
+    }
+    const found = byId?.get(key(ref));
+    if (found) {
+      kept.push(ref);
+      keys.push(found);
+    }
+  }
+  return { refs: kept.length === refs.length ? refs : kept, keys };
+}
