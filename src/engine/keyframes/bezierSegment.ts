@@ -144,7 +144,7 @@ export function solveCubic(tau: number, p1: number, p2: number, p3: number, star
   if (!(tau > 0)) return 0;
   if (tau >= 1) return 1;
   let lo = 0, hi = 1, s = start;
-  let r = s * (p1 + s * (p2 + s * p3)) - tau;
+  let r = (s * p1 - tau) + s * s * (p2 + s * p3); // Estrin's form, as tableStart's
   for (let step = 0; step < MAX_STEPS; step++) {
     if (r === 0) return s;
     if (r < 0) lo = s;
@@ -206,7 +206,8 @@ export function tableStart(seg: Float64Array, o: number, tau: number): number {
   const s0 = seg[t]!, m0 = seg[t + 1]!, s1 = seg[t + 2]!, m1 = seg[t + 3]!;
   // Hermite on the unit interval: s0 + m0 w + (3 ds - 2 m0 - m1) w^2 + (m0 + m1 - 2 ds) w^3
   const ds = s1 - s0;
-  return s0 + w * (m0 + w * (3 * ds - 2 * m0 - m1 + w * (m0 + m1 - 2 * ds)));
+  // in Estrin's form, (s0 + m0 w) + w^2 (..): two products apart, not three in a chain
+  return (s0 + w * m0) + w * w * ((3 * ds - 2 * m0 - m1) + w * (m0 + m1 - 2 * ds));
 }
 
 /**

@@ -196,16 +196,19 @@ class KeyframeTrack implements Track {
 
   /**
    * The offset of the segment with t_k <= time < t_k+1 (time inside the keys) when it is not
-   * the one found last (valueAt checks that first), written if it is not yet: the next
-   * (playback; an unwritten record holds no time), else the segment where time would fall
-   * were the keys evenly spaced (one probe: keys on a regular grid of frames are found in
-   * O(1) in any order), else by bisection.
+   * the one found last (valueAt checks that first), written if it is not yet: the segment
+   * where time would fall were the keys evenly spaced (one probe: keys on a regular grid of
+   * frames, as baked or captured motion has, are found in O(1) in any order), else the next
+   * (playback), else by bisection. Both checks read the track's times, a small array kept
+   * in cache, not the records: a probe that misses costs no record's cache line.
    */
   private locate(time: number): number {
-    const seg = this.segments, times = this.times, next = this.last + STRIDE;
-    if (next < seg.length && time >= seg[next + TA]! && time < seg[next + TB]!) return (this.last = next);
+    const times = this.times;
     let k = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0);
-    if (!(time >= times[k]! && time < times[k + 1]!)) k = findSegment(times, time);
+    if (!(time >= times[k]! && time < times[k + 1]!)) {
+      const next = this.last / STRIDE + 1;
+      k = next <= this.lastSegment && time >= times[next]! && time < times[next + 1]! ? next : findSegment(times, time);
+    }
     const o = k * STRIDE;
     this.ensure(o);
     return (this.last = o);
