@@ -1,11 +1,13 @@
 /**
- * sin and atan on the ranges slerp needs, the kernels the Bezier arcs write out, and a sine
- * and cosine of any angle together for the deformers' loops (sinCos, at the end), as
- * inline polynomials instead of calls to Math.sin and Math.atan, which V8 compiles to calls
- * into C (fdlibm's own code): inline they are scheduled with the rest of the slerp, which
- * then makes no call at all. The polynomials and their coefficients are fdlibm's, the
- * library behind V8's Math, so the accuracy is Math's: under one unit in the last place on
- * these ranges (tests/engine/rotation/trig.test.ts).
+ * sin and atan on the ranges slerp needed, the kernels the Bezier arcs write out, the wide
+ * arcs' asin polynomial (asinTail, slerp.ts arcSlerp), and a sine and cosine of any angle
+ * together for the deformers' loops (sinCos, at the end), as inline polynomials instead of
+ * calls to Math.sin and Math.atan, which V8 compiles to calls into C (fdlibm's own code):
+ * inline they are scheduled with the rest of the slerp, which then makes no call at all. The
+ * polynomials and their coefficients are fdlibm's (but asinTail's, fitted here), the library
+ * behind V8's Math, so the accuracy is Math's: under one unit in the last place on these
+ * ranges (tests/engine/rotation/trig.test.ts). atanKernel and sinQuadrant were slerp's wide
+ * arcs' until asinTail; nothing in src calls them now.
  *
  *   atanKernel: fdlibm s_atan.c, its polynomial for |x| < 7/16 (no argument reduction
  *     needed: slerp's argument is at most tan(pi/8)), evaluated by Estrin's scheme rather
@@ -46,6 +48,28 @@ export function atanKernel(x: number): number {
   const p4 = 4.97687799461593236017e-02 + z * -3.65315727442169155270e-02;
   const p = (p0 + w * p1) + w2 * ((p2 + w * p3) + w2 * (p4 + w * 1.62858201153657823623e-02));
   return x - x3 * p;
+}
+
+/**
+ * H(X) = (asin(sqrt X) / sqrt X - 1) / X for 1/64 <= X <= 1/2 (and a rounding beyond), so
+ * that asin(sqrt X) / sqrt X = 1 + X H(X) within one ulp: the wide arcs' angle from X = sin^2
+ * of half the 4D angle (slerp.ts arcSlerp). A polynomial of degree 18 in m = X - 1/4 by
+ * Estrin's scheme: no square root, division or atan before it, the chain slerp's wide arcs
+ * would otherwise wait on. It is the Chebyshev interpolant of H on [1/66, 0.50001] (mpmath
+ * chebyfit at 60 digits), within 1.4e-17 of H (about 0.2) there, so that 1 + X H is off by
+ * its rounding: 0.64 ulp at worst over 20001 evenly spaced X (tests/engine/rotation/trig.test.ts).
+ * H's nearest singularity, at X = 1 (asin at 1), sets the 19 terms. Summed as 1 + X H
+ * rather than as one polynomial with its constant first: each of Estrin's sums would round
+ * at the size of 1 (2.5 ulp in all, tried), where X H is at most 0.11.
+ */
+export function asinTail(X: number): number {
+  const m = X - 0.25, m2 = m * m, m4 = m2 * m2, m8 = m4 * m4;
+  const q0 = (0.18879020478639097 + m * 0.10486307831566694) + m2 * (0.07967743003166493 + m * 0.0703254260104261);
+  const q1 = (0.06774274873088122 + m * 0.06909194184569467) + m2 * (0.07335776745717774 + m * 0.0802409962855919);
+  const q2 = (0.08980578133030957 + m * 0.10235814630348292) + m2 * (0.11840810059603118 + m * 0.13856679776692396);
+  const q3 = (0.16368957292973488 + m * 0.19768812890366047) + m2 * (0.24227472373768683 + m * 0.2561960112516427);
+  const q4 = (0.2679337078595259 + m * 0.6545333553227869) + m2 * 0.9831471273898659;
+  return ((q0 + m4 * q1) + m8 * (q2 + m4 * q3)) + (m8 * m8) * q4;
 }
 
 /*

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { atanKernel, sinCos, sinQuadrant } from '../../../src/engine/rotation/trig';
-import { dd, ddAtan2, ddSinCos, type DD } from '../../reference/rotationReference';
+import { asinTail, atanKernel, sinCos, sinQuadrant } from '../../../src/engine/rotation/trig';
+import { dd, ddAdd, ddAtan2, ddDiv, ddSinCos, ddSqrt, type DD } from '../../reference/rotationReference';
 import { SEED } from '../../helpers/seeded';
 
 /** |y - exact| in units in the last place of the exact value (a double-double). */
@@ -50,6 +50,22 @@ describe('rotation/trig (the inline polynomials slerp uses in place of Math.atan
     // continuous across pi/4, where it changes from one kernel to the other
     const below = sinQuadrant(Math.PI / 4), above = sinQuadrant(Math.PI / 4 + 2 ** -53);
     expect(Math.abs(above - below)).toBeLessThan(4e-16);
+  });
+
+  it('1 + X asinTail(X) is within one ulp of asin(sqrt X) / sqrt X on [1/64, 1/2], the wide arcs\' X', () => {
+    // the exact: atan2(sqrt X, sqrt(1 - X)) / sqrt X in double-double (1 - X exact in it)
+    const exact = (X: number): DD => {
+      const r = ddSqrt(dd(X));
+      return ddDiv(ddAtan2(r, ddSqrt(ddAdd(dd(1), dd(-X)))), r);
+    };
+    let worst = 0;
+    // a hair past both ends too: X from slerp's d^2 / (2 n) rounds
+    for (const X of [...sample(1 / 64, 0.5, 3000), (1 / 64) * (1 - 1e-15), 0.5 * (1 + 1e-15)]) {
+      worst = Math.max(worst, ulps(1 + X * asinTail(X), exact(X)));
+    }
+    // measured 0.64 ulp over 20001 points; the second coefficient off by 1e-14 of itself, or the
+    // last by 1e-3, fails here (tried)
+    expect(worst).toBeLessThan(1);
   });
 
   describe('sinCos (sine, cosine and 1 - cosine of one angle together, for the deformers)', () => {
