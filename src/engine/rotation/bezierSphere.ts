@@ -2,7 +2,7 @@ import { bisect, double } from './operators';
 import { dot, sphereAngle } from './quaternion';
 import { doubleArray } from '../curves/curve';
 import { keyAt } from './keys';
-import { slerp, slerpArc } from './slerp';
+import { slerp, slerpUnit } from './slerp';
 import { PIO2_1, PIO2_1T, QUARTER_PI } from './trig';
 
 const scratch = new Float64Array(4);
@@ -102,12 +102,13 @@ export class BezierSphere {
       level1[k + 2] = c * arcs[o + 2]! + s * arcs[o + 6]!;
       level1[k + 3] = c * arcs[o + 3]! + s * arcs[o + 7]!;
     }
-    // slerpArc, not slerp: at() is past V8's budget for inlining slerp, whose near-arc test
-    // would then only be done a second time, out of line (measured: 3.9 slerps a sample
-    // with slerp, 3.6 with slerpArc, in the bench's section 8)
-    slerpArc(p012, p01, p12, v);
-    slerpArc(p123, p12, p23, v);
-    return slerpArc(out, p012, p123, v);
+    // slerpUnit, not slerp: at() is past V8's budget for inlining slerp, whose near-arc test
+    // would then only be done a second time, out of line (measured: 3.9 slerps a sample with
+    // slerp, 3.6 with slerpArc, in the bench's section 8); and not slerpArc, whose unit checks
+    // these points (the first level's, unit to rounding) need not pass again
+    slerpUnit(p012, p01, p12, v);
+    slerpUnit(p123, p12, p23, v);
+    return slerpUnit(out, p012, p123, v);
   }
 }
 

@@ -129,6 +129,18 @@ export function slerpArc(out: Float64Array, a: QuatLike, b: QuatLike, u: number)
 }
 
 /**
+ * slerpArc without its checks, for a and b known unit (to rounding) and u in [0, 1]: the
+ * Bezier's de Casteljau steps between points that are its own slerps' results.
+ */
+export function slerpUnit(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
+  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
+  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
+  ARC_U[0] = u;
+  ARC_U[1] = 2 + (unitGap(ax, ay, az, aw) + unitGap(bx, by, bz, bw));
+  return arcSlerp(out, a, b, (ax * bx + ay * by) + (az * bz + aw * bw) < 0 ? -1 : 1);
+}
+
+/**
  * slerp(a, k b, u) for u = ARC_U[0] in [0, 1], a and b unit, n = ARC_U[1] = |a|^2 + |b|^2 and
  * k = +-1 the sign of a . b, with no checks (slerp and slerpArc make them): the ends exactly,
  * a = k b, and the arcs past slerp's near ones. d^2 = |a - k b|^2 from the components (the
