@@ -5,7 +5,6 @@ import { asinTail } from './trig';
 /** How far |q|^2 may be from 1 (|q| within UNIT_TOLERANCE of 1), as requireUnitQuat. */
 const UNIT_SQUARED = 2 * UNIT_TOLERANCE;
 
-
 /*
  * Near arcs. Where a and b are close, sin(t w) / sin w is a polynomial in x = |a - b|^2 and t
  * (w the 4D angle, x = 4 sin^2(w / 2) = 2 (1 - cos w); b with the sign nearer a). With
@@ -62,7 +61,8 @@ function nearRatio(t: number, x: number): number {
  * the same rotation). a and b must be unit quaternions.
  *
  * Near arcs (rotations up to 5.5e-3 rad) take the series of nearRatio, here; the other arcs,
- * the ends and a = +-b are arcSlerp's, bad input slerpArc's. There is no linear cut-off, where three.js interpolates linearly (4e-12 rad of error at a rotation of 1e-3 rad) and
+ * the ends and a = +-b are arcSlerp's, bad input slerpArc's. There is no linear cut-off,
+ * where three.js interpolates linearly (4e-12 rad of error at a rotation of 1e-3 rad) and
  * gl-matrix does not renormalize (2e-7 off unit length).
  */
 export function slerp(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {

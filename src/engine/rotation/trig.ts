@@ -1,21 +1,12 @@
 /**
- * sin and atan on the ranges slerp needed, the kernels the Bezier arcs write out, the wide
- * arcs' asin polynomial (asinTail, slerp.ts arcSlerp), and a sine and cosine of any angle
- * together for the deformers' loops (sinCos, at the end), as inline polynomials instead of
- * calls to Math.sin and Math.atan, which V8 compiles to calls into C (fdlibm's own code):
- * inline they are scheduled with the rest of the slerp, which then makes no call at all. The
- * polynomials and their coefficients are fdlibm's (but asinTail's, fitted here), the library
- * behind V8's Math, so the accuracy is Math's: under one unit in the last place on these
- * ranges (tests/engine/rotation/trig.test.ts). atanKernel and sinQuadrant were slerp's wide
- * arcs' until asinTail; nothing in src calls them now.
- *
- *   atanKernel: fdlibm s_atan.c, its polynomial for |x| < 7/16 (no argument reduction
- *     needed: slerp's argument is at most tan(pi/8)), evaluated by Estrin's scheme rather
- *     than fdlibm's Horner: the same terms, a shorter chain of dependent operations.
- *   sinQuadrant: 0 <= x <= pi/2 by fdlibm's k_sin.c on [0, pi/4] (its polynomial by
- *     Estrin's scheme too) and, above, FreeBSD msun's k_cos.c (Bruce Evans' 2005 rewrite of
- *     fdlibm's, the same coefficients) on pi/2 - x in two parts (Cody and Waite; fdlibm
- *     e_rem_pio2.c's first step).
+ * The kernels the Bezier arcs and slerp's wide arcs write out, the wide arcs' asin
+ * polynomial (asinTail, slerp.ts arcSlerp), and a sine and cosine of any angle together for
+ * the deformers' loops (sinCos, at the end), as inline polynomials instead of calls to
+ * Math.sin and Math.cos, which V8 compiles to calls into C (fdlibm's own code): inline they
+ * are scheduled with the rest of the slerp, which then makes no call at all. The sine and
+ * cosine polynomials and their coefficients are fdlibm's, the library behind V8's Math, so
+ * the accuracy is Math's: under one unit in the last place on these ranges
+ * (tests/engine/rotation/trig.test.ts); asinTail's are fitted (scripts/fit-asin-tail.py).
  *
  * fdlibm's notice (its files name SunPro or SunSoft as the business):
  * ====================================================
@@ -37,26 +28,13 @@ export const QUARTER_PI = 0.7853981633974483;
 export const PIO2_1 = 1.57079632673412561417e+00;
 export const PIO2_1T = 6.07710050650619224932e-11;
 
-/** atan(x) for |x| <= 7/16 (fdlibm s_atan.c's polynomial, by Estrin's scheme). */
-export function atanKernel(x: number): number {
-  // atan(x) = x - x^3 P(z), z = x^2, P with fdlibm's aT[0..10]
-  const z = x * x, w = z * z, w2 = w * w, x3 = z * x;
-  const p0 = 3.33333333333329318027e-01 + z * -1.99999999998764832476e-01;
-  const p1 = 1.42857142725034663711e-01 + z * -1.11111104054623557880e-01;
-  const p2 = 9.09088713343650656196e-02 + z * -7.69187620504482999495e-02;
-  const p3 = 6.66107313738753120669e-02 + z * -5.83357013379057348645e-02;
-  const p4 = 4.97687799461593236017e-02 + z * -3.65315727442169155270e-02;
-  const p = (p0 + w * p1) + w2 * ((p2 + w * p3) + w2 * (p4 + w * 1.62858201153657823623e-02));
-  return x - x3 * p;
-}
-
 /**
  * H(X) = (asin(sqrt X) / sqrt X - 1) / X for 1/64 <= X <= 1/2 (and a rounding beyond), so
  * that asin(sqrt X) / sqrt X = 1 + X H(X) within one ulp: the wide arcs' angle from X = sin^2
  * of half the 4D angle (slerp.ts arcSlerp). A polynomial of degree 18 in m = X - 1/4 by
  * Estrin's scheme: no square root, division or atan before it, the chain slerp's wide arcs
  * would otherwise wait on. It is the Chebyshev interpolant of H on [1/66, 0.50001] (mpmath
- * chebyfit at 60 digits), within 1.4e-17 of H (about 0.2) there, so that 1 + X H is off by
+ * chebyfit at 60 digits; scripts/fit-asin-tail.py prints these coefficients), within 1.4e-17 of H (about 0.2) there, so that 1 + X H is off by
  * its rounding: 0.64 ulp at worst over 20001 evenly spaced X (tests/engine/rotation/trig.test.ts).
  * H's nearest singularity, at X = 1 (asin at 1), sets the 19 terms. Summed as 1 + X H
  * rather than as one polynomial with its constant first: each of Estrin's sums would round
@@ -83,26 +61,6 @@ export function asinTail(X: number): number {
  * of bytecode per compiled function, and counts a callee's own inlined callees again, so
  * that nested calls would leave slerp with an out-of-line kernel (and its doubles boxed).
  */
-
-/** sin(x) for 0 <= x <= pi/2 (and a rounding beyond): within one ulp, as Math.sin. */
-export function sinQuadrant(x: number): number {
-  if (x <= QUARTER_PI) {
-    // k_sin.c's x + v (S1 + z r), r by Estrin's scheme
-    const z = x * x, w = z * z, v = z * x;
-    const r = (8.33333333332248946124e-03 + z * -1.98412698298579493134e-04)
-      + w * ((2.75573137070700676789e-06 + z * -2.50507602534068634195e-08) + w * 1.58969099521155010221e-10);
-    return x + v * (-1.66666666666666324348e-01 + z * r);
-  }
-  // sin x = cos(y), y = pi/2 - x in two parts; PIO2_1 - x is exact (Sterbenz: x is within a
-  // factor 2 of PIO2_1), so y0 + y1 is pi/2 - x to 2^-86, ample where cos is flat
-  const t = PIO2_1 - x;
-  const y0 = t + PIO2_1T, y1 = (t - y0) + PIO2_1T;
-  const z = y0 * y0, w = z * z;
-  const r = z * (4.16666666666666019037e-02 + z * (-1.38888888888741095749e-03 + z * 2.48015872894767294178e-05))
-    + w * w * (-2.75573143513906633035e-07 + z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11));
-  const hz = 0.5 * z, c = 1 - hz;
-  return c + (((1 - c) - hz) + (z * r - y0 * y1));
-}
 
 /** 2 / pi, for the quadrant of an argument. */
 const TWO_OVER_PI = 0.6366197723675814;

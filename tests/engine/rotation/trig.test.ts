@@ -1,6 +1,6 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { asinTail, atanKernel, sinCos, sinQuadrant } from '../../../src/engine/rotation/trig';
+import { asinTail, sinCos } from '../../../src/engine/rotation/trig';
 import { dd, ddAdd, ddAtan2, ddDiv, ddSinCos, ddSqrt, type DD } from '../../reference/rotationReference';
 import { SEED } from '../../helpers/seeded';
 
@@ -18,40 +18,7 @@ function sample(lo: number, hi: number, count: number): number[] {
   return [lo, hi, lo + (hi - lo) * 1e-9, hi * (1 - 1e-15), ...steps.map((k) => lo + ((hi - lo) * k) / 2 ** 30)];
 }
 
-describe('rotation/trig (the inline polynomials slerp uses in place of Math.atan and Math.sin)', () => {
-  it('atanKernel is within one ulp of atan on [0, 7/16] (fdlibm is under one there too)', () => {
-    let worst = 0;
-    for (const x of sample(0, 7 / 16, 3000)) worst = Math.max(worst, x === 0 ? Math.abs(atanKernel(x)) : ulps(atanKernel(x), ddAtan2(dd(x), dd(1))));
-    // 0.69 ulp at worst over 2e5 points, where Math.atan reaches 0.64
-    expect(worst).toBeLessThan(1);
-  });
-
-  it('atanKernel keeps tiny arguments exact: atan(x) = x below 2^-27', () => {
-    for (const x of [5e-324, 1e-300, 1e-20, 2 ** -28]) expect(atanKernel(x)).toBe(x);
-    expect(atanKernel(0)).toBe(0);
-  });
-
-  it('sinQuadrant is within one ulp of sin on [0, pi/2], on both sides of pi/4', () => {
-    let worst = 0;
-    for (const [lo, hi] of [[0, Math.PI / 4], [Math.PI / 4, Math.PI / 2]] as const) {
-      for (const x of sample(lo, hi, 3000)) {
-        if (x === 0) continue;
-        worst = Math.max(worst, ulps(sinQuadrant(x), ddSinCos(dd(x)).sin));
-      }
-    }
-    // 0.77 ulp at worst over 2e5 points, where Math.sin reaches 0.83
-    expect(worst).toBeLessThan(1);
-  });
-
-  it('sinQuadrant is exact where sin is: sin 0 = 0, sin x = x for tiny x, sin of the double pi/2 = 1', () => {
-    expect(sinQuadrant(0)).toBe(0);
-    for (const x of [5e-324, 1e-300, 1e-12]) expect(sinQuadrant(x)).toBe(x);
-    expect(sinQuadrant(Math.PI / 2)).toBe(1);
-    // continuous across pi/4, where it changes from one kernel to the other
-    const below = sinQuadrant(Math.PI / 4), above = sinQuadrant(Math.PI / 4 + 2 ** -53);
-    expect(Math.abs(above - below)).toBeLessThan(4e-16);
-  });
-
+describe('rotation/trig (the inline polynomials slerp and the deformers use in place of Math.asin, Math.sin and Math.cos)', () => {
   it('1 + X asinTail(X) is within one ulp of asin(sqrt X) / sqrt X on [1/64, 1/2], the wide arcs\' X', () => {
     // the exact: atan2(sqrt X, sqrt(1 - X)) / sqrt X in double-double (1 - X exact in it)
     const exact = (X: number): DD => {
