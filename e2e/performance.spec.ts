@@ -13,9 +13,12 @@ import { projectWithKeys } from './perfProject';
  * which DevTools opens), never asserted: machines are shared and noisy. The test asserts only
  * that the drag moved the key. Goal (issue 16): at most 4 ms a move for 40 keys.
  *
- * How: each move is one page.mouse.move followed by an animation frame and a task (the React
- * commit, the preview's redraw in its requestAnimationFrame, and React's passive effects all
- * land in them). The DevTools protocol's Performance.getMetrics is read before and after, in
+ * How: each move is one mouse event sent to the browser's input (the DevTools protocol's
+ * Input.dispatchMouseEvent, as a real mouse's arrives) followed by an animation frame and a task
+ * (the React commit, the preview's redraw in its requestAnimationFrame, and React's passive
+ * effects all land in them). Not page.mouse.move: with the button down, Playwright's drag
+ * support runs two scripts of its own in the page per move (listeners for an HTML drag, a
+ * timer), about 1 ms a move of script that is not the app's. The DevTools protocol's Performance.getMetrics is read before and after, in
  * two sessions: thread time (CPU the main thread used: what the code costs; a loaded machine's
  * preemption does not count) and wall time (how long the main thread was busy, preempted or
  * blocked included). The same loop without a move gives the cost of the measuring itself.
@@ -39,6 +42,11 @@ async function metrics(cdp: CDPSession): Promise<Metrics> {
 /** Both clocks at once: thread time and wall time. */
 async function both(thread: CDPSession, wall: CDPSession): Promise<[Metrics, Metrics]> {
   return [await metrics(thread), await metrics(wall)];
+}
+
+/** One mouse event as the browser's input delivers it (the left button held from press to release). */
+async function mouse(cdp: CDPSession, type: 'mouseMoved' | 'mousePressed' | 'mouseReleased', x: number, y: number, held: boolean): Promise<void> {
+  await cdp.send('Input.dispatchMouseEvent', { type, x, y, button: 'left', buttons: held ? 1 : 0, clickCount: type === 'mouseMoved' ? 0 : 1, pointerType: 'mouse' });
 }
 
 /** Waits an animation frame and a task: what a move scheduled (React, the preview's redraw, effects) has run. */
@@ -124,10 +132,10 @@ test.describe('performance', () => {
       }
 
       let { x, y } = target;
-      await page.mouse.move(x, y);
+      await mouse(thread, 'mouseMoved', x, y, false);
       await settle(page);
       let [t0, w0] = await both(thread, wall);
-      await page.mouse.down();
+      await mouse(thread, 'mousePressed', x, y, true);
       await settle(page);
       const press = spent(t0, await metrics(thread));
 
@@ -138,7 +146,7 @@ test.describe('performance', () => {
         y += 1.5;
         [t0, w0] = await both(thread, wall);
         const started = performance.now();
-        await page.mouse.move(x, y);
+        await mouse(thread, 'mouseMoved', x, y, true);
         await settle(page);
         roundTripMs.push(performance.now() - started);
         const [t1, w1] = await both(thread, wall);
@@ -155,14 +163,14 @@ test.describe('performance', () => {
       for (let i = 0; i < profiled; i++) {
         x += 2;
         y += 1.5;
-        await page.mouse.move(x, y);
+        await mouse(thread, 'mouseMoved', x, y, true);
         await settle(page);
       }
       const underProfiler = spent(t0, await metrics(thread));
       const { profile } = await thread.send('Profiler.stop');
 
       [t0] = await both(thread, wall);
-      await page.mouse.up();
+      await mouse(thread, 'mouseReleased', x, y, false);
       await settle(page);
       const release = spent(t0, await metrics(thread));
 
@@ -179,14 +187,15 @@ test.describe('performance', () => {
       }));
       const app = summary.hotspots.filter((h) => h.where.startsWith('src/')).sort((a, b) => b.totalMs - a.totalMs);
       const perMove = summarize(moves), perMoveWall = summarize(movesWall);
-      const baselineTask = summarize(baseline).task;
+      const measuring = summarize(baseline);
+      const baselineTask = measuring.task;
       results[count] = {
         keys: count,
         draggedKey: target.testId,
         moves: MOVES,
         perMoveThread: perMove,
         perMoveWall,
-        measuringAloneThread: baselineTask,
+        measuringAloneThread: measuring,
         pressThread: press,
         releaseThread: release,
         moveAndFrameRoundTripMs: stats(roundTripMs),
@@ -205,7 +214,7 @@ test.describe('performance', () => {
         `\n${count} keys, ${MOVES} moves of ${target.testId}: main-thread ms per move (not asserted; goal <= 4 ms at 40 keys)`,
         `  thread task  median ${num(perMove.task.median)}  p90 ${num(perMove.task.p90)}  (script ${num(perMove.script.median)} / ${num(perMove.script.p90)}, layout ${num(perMove.layout.median)}, style ${num(perMove.style.median)})`,
         `  wall task    median ${num(perMoveWall.task.median)}  p90 ${num(perMoveWall.task.p90)}  (script ${num(perMoveWall.script.median)} / ${num(perMoveWall.script.p90)})`,
-        `  measuring alone ${num(baselineTask.median)}; press ${num(press.task)}; release ${num(release.task)}; move to frame round trip median ${num(stats(roundTripMs).median)}`,
+        `  measuring alone ${num(baselineTask.median)} (script ${num(measuring.script.median)}); press ${num(press.task)}; release ${num(release.task)}; move to frame round trip median ${num(stats(roundTripMs).median)}`,
         `  profile, ${profiled} moves: sampled ${summary.busyMs.toFixed(2)} ms/move for ${(underProfiler.task / profiled).toFixed(2)} ms thread time; scaled self ms/move by area:`,
         ...summary.byArea.slice(0, 10).map((a) => `    ${num(a.selfMs * scale)}  ${a.area}`),
         `  hottest functions, scaled self (total) ms/move:`,
