@@ -15,6 +15,7 @@ import { svgPolylineOf } from '../../kit/svgPath';
 import { useElementSize } from '../../kit/useElementSize';
 import { useGestureDrag } from '../../kit/useGestureDrag';
 import { DRAW_TOOL, useDrawTool } from './drawTool';
+import { KeyMarkGroup, keyGroups } from './KeyMarks';
 
 /** Ticks along the path: at equal arc length (with the tangent there) and at equal u. */
 export interface PathTicks {
@@ -256,30 +257,14 @@ export function PathView(props: PathViewProps) {
               );
             });
           })}
-          {path.keys.map((key, i) => {
-            const [x, y] = worldToPx(view, key.position);
-            return <KeyMark key={key.id} x={x} y={y} index={i} keyId={key.id} position={key.position} axes={axes} selected={key.id === selectedKey} onDown={stableKeyDown} />;
-          })}
+          {keyGroups(path.keys.length).map(([start, end]) => (
+            <KeyMarkGroup key={start} keys={path.keys} start={start} end={end} view={view} axes={axes} selectedKey={selectedKey} onDown={stableKeyDown} />
+          ))}
         </svg>
       )}
     </div>
   );
 }
-
-/** One key in a view: its dot, its number and its coordinates as a tooltip; drawn again only when it changes. */
-const KeyMark = memo(function KeyMark({ x, y, index, keyId, position, axes, selected, onDown }: {
-  x: number; y: number; index: number; keyId: Id; position: Vec3; axes: ViewAxes; selected: boolean;
-  onDown: (event: PointerEvent, keyId: Id, index: number) => void;
-}) {
-  return (
-    <g className={`key${selected ? ' selected' : ''}`}>
-      <circle cx={x} cy={y} r={selected ? 7 : 6} data-testid={`key-${axes}-${index}`} data-key-id={keyId} onPointerDown={(e) => onDown(e, keyId, index)}>
-        <title>{`Key ${index + 1}: (${position.map((c) => formatNumber(c, 2)).join(', ')})`}</title>
-      </circle>
-      <text x={x + 9} y={y - 8}>{index + 1}</text>
-    </g>
-  );
-});
 
 /** The sample of the drawn curve nearest (x, y) in the view: its u, distance and 3D point. */
 function nearestOnCurve(view: ViewTransform, samples: Float64Array | null, x: number, y: number): { u: number; distancePx: number; point: Vec3 } | null {
