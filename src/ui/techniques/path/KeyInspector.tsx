@@ -1,3 +1,4 @@
+import { memo } from 'react';
 import {
   focusOf, keyTangent, MAX_COORDINATE, removePathKey, setNumbersAt, setPathKeyShape, setPathKeyTangent, setPathKeyTime, setTimingMode,
   type Id, type PathDoc, type Project, type Vec3,
@@ -99,9 +100,10 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
 
 /**
  * When the object is at this key: pinned to a frame (the speed then follows the key times,
- * as position keys with times do in Blender and After Effects), or free.
+ * as position keys with times do in Blender and After Effects), or free. Drawn again only when
+ * one of those changes: not on every step of the key's drag.
  */
-function KeyTime({ pathId, keyId, n, timeSec, fps, playhead, keyTimes }: {
+const KeyTime = memo(function KeyTime({ pathId, keyId, n, timeSec, fps, playhead, keyTimes }: {
   pathId: Id; keyId: Id; n: number; timeSec: number | null; fps: number; playhead: number; keyTimes: boolean;
 }) {
   const { store, notify } = useEditor();
@@ -144,4 +146,4 @@ function KeyTime({ pathId, keyId, n, timeSec, fps, playhead, keyTimes }: {
       )}
     </div>
   );
-}
+});

@@ -1,4 +1,4 @@
-import { memo, useMemo, useRef, useState } from 'react';
+import { memo, useCallback, useMemo, useRef, useState } from 'react';
 import {
   effectiveParameterization, isClosed, setClosed, setParameterization, setPathKind,
   type EvaluatedPath, type Id, type PathDoc,
@@ -41,34 +41,13 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
   const [framePresses, setFramePresses] = useState(0);
   const frameRequest = framePresses + editor.frameRequest;
   const ticks = useMemo(() => computeTicks(evaluated, tickCount, showEqualU), [evaluated, tickCount, showEqualU]);
-  const descriptor = curveDescriptor(path.kind);
-  const parameterizations = descriptor.parameterizations;
+  const frame = useCallback(() => setFramePresses((n) => n + 1), []);
   const info = CURVE_INFO[path.kind];
   const problem = evaluated.error ? describeCurveProblem(path, evaluated.error) : null;
 
   return (
     <section className="panel path-panel" aria-label="Path">
-      <header className="panel-header">
-        <h2>Path</h2>
-        <label>
-          Curve{' '}
-          <select value={path.kind} data-testid="curve-kind" onChange={(e) => store.apply('Change curve kind', (p) => setPathKind(p, pathId, e.target.value as CurveKind))}>
-            {CURVE_KINDS.map((kind) => <option key={kind} value={kind}>{CURVE_INFO[kind].label}</option>)}
-          </select>
-        </label>
-        <label title={parameterizations ? 'How knots are spaced along the curve' : 'Only Catmull-Rom and blended parabolas have a knot spacing'}>
-          Spacing{' '}
-          <select value={effectiveParameterization(path) ?? ''} disabled={!parameterizations} data-testid="parameterization"
-            onChange={(e) => store.apply('Change knot spacing', (p) => setParameterization(p, pathId, e.target.value as PathDoc['parameterization']))}>
-            {!parameterizations && <option value="">—</option>}
-            {parameterizations?.map((kind) => <option key={kind} value={kind}>{kind}</option>)}
-          </select>
-        </label>
-        <ClosedToggle pathId={pathId} closed={isClosed(path)} closable={descriptor.closable} />
-        <span className="spacer" />
-        <DrawToggle />
-        <button type="button" data-testid="path-frame" onClick={() => setFramePresses((n) => n + 1)} title="Frame the whole path in both views">Frame</button>
-      </header>
+      <PathHeader pathId={pathId} kind={path.kind} parameterization={effectiveParameterization(path) ?? null} closed={isClosed(path)} onFrame={frame} />
       <p className="curve-summary">
         <strong>{info.label}.</strong> {info.summary}
       </p>
@@ -97,6 +76,42 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
     </section>
   );
 }
+
+/**
+ * The panel's header (the curve kind, its spacing, closed, Draw, Frame): its own component,
+ * drawn again only when one of those changes, not on every step of a key's drag (issue 16,
+ * defect 10).
+ */
+const PathHeader = memo(function PathHeader({ pathId, kind, parameterization, closed, onFrame }: {
+  pathId: Id; kind: CurveKind; parameterization: PathDoc['parameterization'] | null; closed: boolean; onFrame: () => void;
+}) {
+  const { store } = useEditor();
+  const descriptor = curveDescriptor(kind);
+  const parameterizations = descriptor.parameterizations;
+  return (
+    <header className="panel-header">
+      <h2>Path</h2>
+      <label>
+        Curve{' '}
+        <select value={kind} data-testid="curve-kind" onChange={(e) => store.apply('Change curve kind', (p) => setPathKind(p, pathId, e.target.value as CurveKind))}>
+          {CURVE_KINDS.map((kind) => <option key={kind} value={kind}>{CURVE_INFO[kind].label}</option>)}
+        </select>
+      </label>
+      <label title={parameterizations ? 'How knots are spaced along the curve' : 'Only Catmull-Rom and blended parabolas have a knot spacing'}>
+        Spacing{' '}
+        <select value={parameterization ?? ''} disabled={!parameterizations} data-testid="parameterization"
+          onChange={(e) => store.apply('Change knot spacing', (p) => setParameterization(p, pathId, e.target.value as PathDoc['parameterization']))}>
+          {!parameterizations && <option value="">—</option>}
+          {parameterizations?.map((kind) => <option key={kind} value={kind}>{kind}</option>)}
+        </select>
+      </label>
+      <ClosedToggle pathId={pathId} closed={closed} closable={descriptor.closable} />
+      <span className="spacer" />
+      <DrawToggle />
+      <button type="button" data-testid="path-frame" onClick={onFrame} title="Frame the whole path in both views">Frame</button>
+    </header>
+  );
+});
 
 /*
  * The panel's checkboxes as components of their own, drawn again only when their value
