@@ -1,34 +1,21 @@
-import { useEffect, useId, useMemo, useRef, useState, type PointerEvent } from 'react';
+import { useCallback, useEffect, useId, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
-  EASE_PRESETS, insertTimingKey, keyDistances, moveTimingKey, setDistanceSlopes, setDuration, setPathKeyTime, setFps, setPreset, setTimingMode, timingKeyBounds, timingKeysFromPreset, timingKeyValue,
-  type EasePreset, type EvaluatedObject, type Id, type TimingDoc, type TimingKeyList,
+  insertTimingKey, keyDistances, moveTimingKey, setPathKeyTime, timingKeyBounds, timingKeyValue,
+  type EvaluatedObject, type Id, type TimingDoc, type TimingKeyList,
 } from '../../../document/index';
 import type { SpeedCurve } from '../../../engine/index';
 import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { describeTimingProblem } from '../../kit/messages';
-import { NumberField, RangeField } from '../../kit/NumberField';
 import { svgPolyline } from '../../kit/svgPath';
 import { TIME_MARGIN, timeAxis, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { BlockedMark, TimingKeyInspector, type Blocked } from './TimingKeyInspector';
 import { PathKeyMarks } from './PathKeyMarks';
+import { SpeedHeader } from './SpeedHeader';
+import { TimeGrid } from './TimeGrid';
 import { useGestureDrag } from '../../kit/useGestureDrag';
-
-const PRESET_LABELS: Record<EasePreset, string> = {
-  linear: 'Linear (constant speed)',
-  sine: 'Sine ease-in/ease-out',
-  'sine-piecewise': 'Sine with constant-speed middle',
-  cubic: 'Single cubic',
-  'constant-acceleration': 'Constant acceleration',
-};
-const MODES: { mode: TimingDoc['mode']; label: string; hint: string }[] = [
-  { mode: 'preset', label: 'Ease', hint: 'One of the chapter\'s eases, shaped by its parameters' },
-  { mode: 'distance-time', label: 'Distance', hint: 'Drag (t, s) keys; click the graph to add one; the curve through them never runs backwards' },
-  { mode: 'velocity-time', label: 'Velocity', hint: 'Draw the speed over time; it is scaled so the whole path is covered in the duration' },
-  { mode: 'key-times', label: 'Key times', hint: 'Pin path keys to frames (select a key in the Path panel): the motion passes each timed key at its time' },
-];
 
 const MARGIN = { ...TIME_MARGIN, top: 22, gap: 26, bottom: 10 };
 const SAMPLES = 300;
@@ -81,7 +68,8 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   // the graph zooms and pans in time (wheel, Shift+wheel); a view of this panel, not of the project
   const [zoom, setZoom] = useState<[number, number] | null>(null);
   const shown: [number, number] = zoom && zoom[1] <= duration + 1e-9 ? zoom : [0, duration];
-  const axis = timeAxis(duration, fps, MARGIN.left, plotWidth, units, shown);
+  // the same axis (and ticks) while only the path changes: the ruler is not drawn again then
+  const axis = useMemo(() => timeAxis(duration, fps, MARGIN.left, plotWidth, units, shown), [duration, fps, plotWidth, units, shown[0], shown[1]]);
   const svg = useRef<SVGSVGElement>(null);
   const clipId = useId();
   const windowRef = useRef(shown);
@@ -212,67 +200,14 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const velocityPath = useMemo(() => (curve && !velocityMode ? svgPolyline(SAMPLES + 1, (i) => xOf(i / SAMPLES), (i) => vY(curve.v[i]!)) : ''), [curve, frameKey, velocityMode]);
   const relativePath = velocityMode ? relativeVelocityPath(timing, ease, xOf, vY) : '';
   const t = duration > 0 ? timeSec / duration : 0;
-  const preset = timing.preset;
-  const scrub = { onScrubStart: () => store.beginGesture('Drag ease parameter'), onScrubEnd: () => store.endGesture() };
-  const presetEdit = (label: string, change: Parameters<typeof setPreset>[2]) => store.edit(label, (p) => setPreset(p, objectId, change));
+  const wholeTime = useCallback(() => setZoom(null), []);
   const selectedList = selected?.part as TimingKeyList | undefined;
   const showingSelected = selected && selectedList && timing.mode === (selectedList === 'distanceKeys' ? 'distance-time' : 'velocity-time')
     && timing[selectedList].some((k) => k.id === selected.keyId);
 
   return (
     <section className="panel timing-panel" aria-label="Speed control">
-      <header className="panel-header">
-        <h2>Speed</h2>
-        <div className="segmented" role="tablist">
-          {MODES.map(({ mode, label, hint }) => (
-            <button key={mode} type="button" role="tab" title={hint} aria-selected={timing.mode === mode}
-              className={timing.mode === mode ? 'active' : ''} data-testid={`timing-mode-${mode}`}
-              onClick={() => store.apply('Change speed control', (p) => setTimingMode(p, objectId, mode))}>
-              {label}
-            </button>
-          ))}
-        </div>
-        {(timing.mode === 'distance-time' || timing.mode === 'velocity-time') && (
-          <button type="button" data-testid="keys-from-ease"
-            title={`Replace these keys by the ease you had (${PRESET_LABELS[preset.kind]}), to edit from there`}
-            onClick={() => {
-              const list = timing.mode === 'distance-time' ? 'distanceKeys' : 'velocityKeys';
-              store.apply('Keys from the ease', (p) => timingKeysFromPreset(p, objectId, list));
-              session.select(null);
-            }}>Keys from the ease</button>
-        )}
-        {timing.mode === 'distance-time' && (
-          <select value={timing.distanceSlopes.interior} data-testid="distance-slopes" aria-label="Slopes at the keys"
-            title="How the curve is sloped at each key: monotone (Fritsch-Carlson) never overshoots; parabolic follows the parabola through each key and its neighbours (limited as Hyman does), and gives back an ease from rest exactly"
-            onChange={(e) => store.apply('Change the slopes at the keys', (p) => setDistanceSlopes(p, objectId, { interior: e.target.value as 'harmonic' | 'parabolic' }))}>
-            <option value="harmonic">Monotone slopes</option>
-            <option value="parabolic">Parabolic slopes</option>
-          </select>
-        )}
-        {timing.mode === 'preset' && (
-          <select value={preset.kind} data-testid="ease-preset" onChange={(e) => presetEdit('Change ease', { kind: e.target.value as EasePreset })}>
-            {EASE_PRESETS.map((kind) => <option key={kind} value={kind}>{PRESET_LABELS[kind]}</option>)}
-          </select>
-        )}
-        {timing.mode === 'preset' && preset.kind === 'sine-piecewise' && (
-          <>
-            <RangeField label="k1" testId="ease-k1" value={preset.k1} onChange={(v) => presetEdit('Set k1', { k1: v })} scrub={scrub} />
-            <RangeField label="k2" testId="ease-k2" value={preset.k2} onChange={(v) => presetEdit('Set k2', { k2: v })} scrub={scrub} />
-          </>
-        )}
-        {timing.mode === 'preset' && preset.kind === 'constant-acceleration' && (
-          <>
-            <RangeField label="t1" testId="ease-t1" value={preset.t1} onChange={(v) => presetEdit('Set t1', { t1: v })} scrub={scrub} />
-            <RangeField label="t2" testId="ease-t2" value={preset.t2} onChange={(v) => presetEdit('Set t2', { t2: v })} scrub={scrub} />
-          </>
-        )}
-        <span className="spacer" />
-        {zoom && <button type="button" data-testid="speed-fit" onClick={() => setZoom(null)} title="Show the whole time again (the wheel zooms, Shift+wheel pans)">Whole time</button>}
-        <NumberField label="Duration" unit="s" value={duration} min={0.1} max={600} step={0.1} testId="duration"
-          onChange={(v) => store.apply('Set duration', (p) => setDuration(p, v))} />
-        <NumberField label="FPS" value={fps} min={1} max={240} step={1} digits={3} testId="fps"
-          onChange={(v) => store.apply('Set frame rate', (p) => setFps(p, v))} />
-      </header>
+      <SpeedHeader objectId={objectId} timing={timing} duration={duration} fps={fps} zoomed={zoom !== null} onWholeTime={wholeTime} />
       {/* the rows are always there, so a message or a selection never moves the graph under the pointer */}
       <p className={easeError ? 'error status-line' : 'muted status-line'} role={easeError ? 'alert' : undefined}>
         {easeError ? describeTimingProblem(easeError)
@@ -301,15 +236,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
               <clipPath id={`${clipId}-plot`}><rect x={MARGIN.left} y={0} width={plotWidth} height={height} /></clipPath>
             </defs>
             <rect className="ruler" x={MARGIN.left} y={0} width={plotWidth} height={MARGIN.top - 4}><title>Drag to scrub time</title></rect>
-            {axis.ticks.map((tick) => {
-              const nearEnd = tick.xInPx > MARGIN.left + plotWidth - 30;
-              return (
-                <g key={tick.label}>
-                  <line className="grid" x1={tick.xInPx} x2={tick.xInPx} y1={MARGIN.top} y2={velocityTop + VELOCITY_HEIGHT} />
-                  <text className="grid-label" x={nearEnd ? tick.xInPx - 2 : tick.xInPx + 2} y={12} textAnchor={nearEnd ? 'end' : 'start'}>{tick.label}</text>
-                </g>
-              );
-            })}
+            <TimeGrid ticks={axis.ticks} top={MARGIN.top} bottom={velocityTop + VELOCITY_HEIGHT} right={MARGIN.left + plotWidth} />
             {[0, 0.25, 0.5, 0.75, 1].map((s) => (
               <g key={s}>
                 <line className={s === 0 ? 'axis' : 'grid'} x1={MARGIN.left} x2={MARGIN.left + plotWidth} y1={sY(s)} y2={sY(s)} />
