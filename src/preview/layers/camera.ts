@@ -13,6 +13,7 @@ export function cameraLayer({ scene, store, hiddenInShot }: LayerContext): Previ
   const rig = new CameraRig(scene.scene);
   let shown: EvaluatedCamera | null = null;
   let shotAttached = false;
+  let steppedOut = false;
   const stopShot = scene.onRender(() => rig.renderShot(scene.scene, [...hiddenInShot(), ...scene.gizmoHelpers()]));
   const bounds = new THREE.Box3();
   return {
@@ -21,11 +22,14 @@ export function cameraLayer({ scene, store, hiddenInShot }: LayerContext): Previ
       const camera = cameraId ? evaluated.cameras[cameraId] ?? null : null;
       // mid-drag, with nobody looking through it, the camera steps out of the overview and its
       // move (frames along the whole path) is built once the drag ends, not at every step
+      // (stepped out once: the steps after it leave the rig alone, not clear it again each time)
       if (camera !== shown && store.inGesture && state.view[SHOT_VIEW] !== true) {
-        rig.setPath(null, 50, null, null);
+        if (!steppedOut) rig.setPath(null, 50, null, null);
+        steppedOut = true;
         shown = null;
         return;
       }
+      steppedOut = false;
       if (camera !== shown) {
         shown = camera;
         // the frustum and triads are drawn at a size that reads at the scene's scale
