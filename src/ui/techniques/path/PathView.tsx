@@ -11,7 +11,7 @@ import {
   clampZoom, distanceToSegmentPx, fitView, pxToWorld, verticalAxis, withViewCoordinates, worldToPx,
   type ViewAxes, type ViewTransform,
 } from '../../kit/orthoView';
-import { svgPolylineOf } from '../../kit/svgPath';
+import { SvgPolylineCache, svgPolylineOf } from '../../kit/svgPath';
 import { useElementSize } from '../../kit/useElementSize';
 import { useGestureDrag } from '../../kit/useGestureDrag';
 import { DRAW_TOOL, useDrawTool } from './drawTool';
@@ -211,7 +211,9 @@ export function PathView(props: PathViewProps) {
     return () => element.removeEventListener('wheel', onWheel);
   }, [axes, view !== null]);
 
-  const curveD = useMemo(() => (view && evaluatedPath.samples ? svgPolylineOf(evaluatedPath.samples, (p, o) => worldToPx(view, p, o)) : ''), [view, evaluatedPath.samples]);
+  // the curve's text made again only where a drag moved it (in the view it is drawn in)
+  const [curveText] = useState(() => new SvgPolylineCache());
+  const curveD = useMemo(() => (view && evaluatedPath.samples ? curveText.of(evaluatedPath.samples, view, (p, o) => worldToPx(view, p, o)) : ''), [view, evaluatedPath.samples]);
 
   const overlayProps: OrthoOverlayProps | null = view ? {
     view, axes, toWorld,
