@@ -1,4 +1,4 @@
-import type { PointerEvent } from 'react';
+import { useMemo, type PointerEvent } from 'react';
 import { moveCameraTarget } from '../../../document/index';
 import { useEditor, useEvaluated, useFocus } from '../../kit/editorContext';
 import { formatNumber } from '../../kit/format';
@@ -16,6 +16,9 @@ export function TargetOverlay({ view, axes, toWorld, startDrag }: OrthoOverlayPr
   const { cameraId } = useFocus();
   const evaluated = useEvaluated();
   const target = cameraId ? evaluated.cameras[cameraId]?.target : null;
+  // the target's line is drawn again when it or the view changes, not on every edit of the project (a path key's drag)
+  const line = target?.line ?? null;
+  const d = useMemo(() => (line ? svgPolylineOf(line, (points, o) => worldToPx(view, points, o)) : ''), [line, view]);
   if (!cameraId || !target) return null;
   const a = verticalAxis(axes);
   const onDown = (event: PointerEvent, keyId: string | null, index: number) => {
@@ -33,7 +36,6 @@ export function TargetOverlay({ view, axes, toWorld, startDrag }: OrthoOverlayPr
       store.updateGesture((project) => moveCameraTarget(project, cameraId, keyId, position));
     });
   };
-  const d = target.line ? svgPolylineOf(target.line, (points, o) => worldToPx(view, points, o)) : '';
   return (
     <g className="camera-target">
       {d && <path className="target-line" d={d} />}
