@@ -5,19 +5,21 @@ import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS } from '../scene';
 
 const MAX_DOTS = 2000;
+const DOT_RADIUS = 0.045;
 
 /**
  * The speed family in 3D: a dot where the object is on every frame, so their spacing is
  * the speed control made visible (bunched: slow; spread: fast).
  */
 export function frameDotsLayer({ scene }: LayerContext): PreviewLayer {
-  const geometry = new THREE.SphereGeometry(0.045, 8, 6);
+  const geometry = new THREE.SphereGeometry(DOT_RADIUS, 8, 6);
   const material = new THREE.MeshBasicMaterial({ color: PREVIEW_COLORS.frames });
   let dots = new THREE.InstancedMesh(geometry, material, 0);
   scene.scene.add(dots);
   let shown: { motion: PathMotion | null; fps: number } = { motion: null, fps: 0 };
   const position = new Float64Array(3);
   const place = new THREE.Matrix4();
+  const box = new THREE.Box3(), point = new THREE.Vector3(), dotBounds = new THREE.Sphere();
   return {
     update(evaluated: EvaluatedProject) {
       const { objectId } = focusOf(evaluated.project);
@@ -35,13 +37,18 @@ export function frameDotsLayer({ scene }: LayerContext): PreviewLayer {
         scene.scene.add(dots);
       }
       dots.count = frames + 1;
+      box.makeEmpty();
       for (let f = 0; f <= frames; f++) {
         motion!.positionAt(Math.min(motion!.durationSec, (f * motion!.durationSec) / frames), position);
         place.makeTranslation(position[0]!, position[1]!, position[2]!);
+        box.expandByPoint(point.set(position[0]!, position[1]!, position[2]!));
         dots.setMatrixAt(f, place);
       }
       dots.instanceMatrix.needsUpdate = true;
-      dots.computeBoundingSphere();
+      // the dots' box and a dot's radius bound them (computeBoundingSphere would read back every instance's matrix)
+      box.getBoundingSphere(dotBounds);
+      if (!box.isEmpty()) dotBounds.radius += DOT_RADIUS;
+      dots.boundingSphere = dotBounds;
     },
     setTime: () => false,
     hiddenInShot: () => [dots],

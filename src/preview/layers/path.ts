@@ -12,10 +12,13 @@ import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
  * draws of a lit material a frame, most of the preview's script time in a drag (issue 16,
  * defect 10).
  */
+/** A key's ball (the selected one is drawn 1.4 times larger, as a mesh of its own). */
+const KEY_RADIUS = 0.12;
+
 export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   const line = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.path }));
   const keys = new THREE.Group();
-  const keyGeometry = new THREE.SphereGeometry(0.12, 16, 12);
+  const keyGeometry = new THREE.SphereGeometry(KEY_RADIUS, 16, 12);
   const keyMaterial = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.key });
   const selectedMaterial = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.selected, emissive: 0x442200 });
   // the unselected balls (room for `capacity`, `count` drawn) and the selected one
@@ -26,6 +29,7 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   const place = new THREE.Matrix4();
   const at = new THREE.Vector3();
   const bounds = new THREE.Box3();
+  const ballBounds = new THREE.Sphere();
   const moveTarget = new THREE.Object3D();
   scene.scene.add(line, keys, moveTarget);
   let shownPath: EvaluatedProject['paths'][string] | null = null;
@@ -81,8 +85,12 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
       }
       balls.count = count;
       balls.instanceMatrix.needsUpdate = true;
-      // the balls move: three's culling would use the bounding sphere of their first places
-      balls.computeBoundingSphere();
+      // the balls move: three's culling would use the bounding sphere of their first places. The
+      // keys' box and a ball's radius bound them, without computeBoundingSphere's pass over every
+      // instance's matrix (400 keys: 400 matrices a step of a drag)
+      bounds.getBoundingSphere(ballBounds);
+      if (!bounds.isEmpty()) ballBounds.radius += KEY_RADIUS;
+      balls.boundingSphere = ballBounds;
       const key = path?.path.keys.find((k) => k.id === selectedKey);
       if (state.tool === 'move' && key && pathId) {
         const keyId = key.id;
