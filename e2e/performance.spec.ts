@@ -18,7 +18,8 @@ import { projectWithKeys } from './perfProject';
  * (the React commit, the preview's redraw in its requestAnimationFrame, and React's passive
  * effects all land in them). Not page.mouse.move: with the button down, Playwright's drag
  * support runs two scripts of its own in the page per move (listeners for an HTML drag, a
- * timer), about 1 ms a move of script that is not the app's. The DevTools protocol's Performance.getMetrics is read before and after, in
+ * timer), about 1 ms a move of script that is not the app's. The drag's first WARMUP_MOVES
+ * moves (V8 compiling what a move runs) are reported on their own, apart from the moves after. The DevTools protocol's Performance.getMetrics is read before and after, in
  * two sessions: thread time (CPU the main thread used: what the code costs; a loaded machine's
  * preemption does not count) and wall time (how long the main thread was busy, preempted or
  * blocked included). The same loop without a move gives the cost of the measuring itself.
@@ -28,6 +29,12 @@ import { projectWithKeys } from './perfProject';
 
 const COUNTS = [40, 400] as const;
 const MOVES = 30;
+/**
+ * The drag's first moves, measured on their own: the code a move runs is compiled and
+ * optimized by V8 over them (here the first moves cost 2-3 times a later one, and settle by
+ * about the tenth), so the MOVES after them are the cost of a move of a drag under way.
+ */
+const WARMUP_MOVES = 10;
 /** Moves under the profiler; PERF_PROFILED_MOVES=40 gives steadier hotspots in a longer run. */
 const PROFILED_MOVES: Record<number, number> = { 40: Number(process.env.PERF_PROFILED_MOVES) || 12, 400: Number(process.env.PERF_PROFILED_MOVES) || 5 };
 const results: Record<string, unknown> = {};
@@ -85,7 +92,7 @@ test.describe('performance', () => {
   test.afterAll(() => {
     mkdirSync('reports', { recursive: true });
     writeFileSync('reports/perf.json', `${JSON.stringify({
-      what: 'main-thread time per pointer move while dragging one path key in the Top view, in ms (not asserted)',
+      what: 'main-thread time per pointer move while dragging one path key in the Top view, in ms (not asserted): perMove* after the first moves of the drag, firstMovesThread those',
       goal: 'at most 4 ms a move for 40 keys (issue 16, defect 10)',
       clocks: 'thread: CPU time of the main thread (Performance.getMetrics, threadTicks); wall: time it was busy (timeTicks)',
       profile: 'V8 sampling profiler (100 us) over more moves of the same drag; selfMs/totalMs per move as sampled (wall, profiler overhead included); scaledSelfMs scales them to the thread time of those moves',
@@ -140,6 +147,15 @@ test.describe('performance', () => {
       const press = spent(t0, await metrics(thread));
 
       const moves: Spent[] = [], movesWall: Spent[] = [];
+      const firstMoves: Spent[] = [];
+      for (let i = 0; i < WARMUP_MOVES; i++) {
+        x += 2;
+        y += 1.5;
+        [t0] = await both(thread, wall);
+        await mouse(thread, 'mouseMoved', x, y, true);
+        await settle(page);
+        firstMoves.push(spent(t0, await metrics(thread)));
+      }
       const roundTripMs: number[] = [];
       for (let i = 0; i < MOVES; i++) {
         x += 2;
@@ -192,6 +208,7 @@ test.describe('performance', () => {
       results[count] = {
         keys: count,
         draggedKey: target.testId,
+        firstMovesThread: { moves: WARMUP_MOVES, ...summarize(firstMoves) },
         moves: MOVES,
         perMoveThread: perMove,
         perMoveWall,
@@ -211,9 +228,10 @@ test.describe('performance', () => {
       };
 
       console.log([
-        `\n${count} keys, ${MOVES} moves of ${target.testId}: main-thread ms per move (not asserted; goal <= 4 ms at 40 keys)`,
+        `\n${count} keys, ${MOVES} moves of ${target.testId} after its first ${WARMUP_MOVES}: main-thread ms per move (not asserted; goal <= 4 ms at 40 keys)`,
         `  thread task  median ${num(perMove.task.median)}  p90 ${num(perMove.task.p90)}  (script ${num(perMove.script.median)} / ${num(perMove.script.p90)}, layout ${num(perMove.layout.median)}, style ${num(perMove.style.median)})`,
         `  wall task    median ${num(perMoveWall.task.median)}  p90 ${num(perMoveWall.task.p90)}  (script ${num(perMoveWall.script.median)} / ${num(perMoveWall.script.p90)})`,
+        `  first ${WARMUP_MOVES} moves  task median ${num(summarize(firstMoves).task.median)} (script ${num(summarize(firstMoves).script.median)}, max ${num(summarize(firstMoves).script.max)})`,
         `  measuring alone ${num(baselineTask.median)} (script ${num(measuring.script.median)}); press ${num(press.task)}; release ${num(release.task)}; move to frame round trip median ${num(stats(roundTripMs).median)}`,
         `  profile, ${profiled} moves: sampled ${summary.busyMs.toFixed(2)} ms/move for ${(underProfiler.task / profiled).toFixed(2)} ms thread time; scaled self ms/move by area:`,
         ...summary.byArea.slice(0, 10).map((a) => `    ${num(a.selfMs * scale)}  ${a.area}`),
