@@ -1,4 +1,5 @@
 import * as THREE from 'three';
+import { mergeGeometries } from 'three/examples/jsm/utils/BufferGeometryUtils.js';
 import {
   focusOf, setRotationKeyAt, setRotationKeyQuat,
   type EvaluatedObject, type EvaluatedProject, type Id, type Quat, type SessionState,
@@ -92,24 +93,32 @@ function makePlane(): THREE.Group {
   const body = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.object, emissive: 0x330000 });
   const wing = new THREE.MeshStandardMaterial({ color: 0xf2f2f2 });
   const fin = new THREE.MeshStandardMaterial({ color: 0xffd166 });
-  const fuselage = new THREE.Mesh(new THREE.CylinderGeometry(0.07, 0.05, 0.7, 14), body);
-  fuselage.rotation.x = Math.PI / 2;
-  const nose = new THREE.Mesh(new THREE.ConeGeometry(0.07, 0.18, 14), body);
-  nose.rotation.x = Math.PI / 2;
-  nose.position.z = 0.44;
-  const wings = new THREE.Mesh(new THREE.BoxGeometry(0.9, 0.025, 0.16), wing);
-  wings.position.z = 0.06;
-  const tailplane = new THREE.Mesh(new THREE.BoxGeometry(0.34, 0.02, 0.1), wing);
-  tailplane.position.z = -0.3;
-  const rudder = new THREE.Mesh(new THREE.BoxGeometry(0.02, 0.18, 0.12), fin);
-  rudder.position.set(0, 0.09, -0.3);
+  // the parts of one material are one mesh (their places baked into one geometry): four draws
+  // a frame, not seven, on every frame of a drag (issue 16, defect 10)
+  const fuselage = placed(new THREE.CylinderGeometry(0.07, 0.05, 0.7, 14), (o) => { o.rotation.x = Math.PI / 2; });
+  const nose = placed(new THREE.ConeGeometry(0.07, 0.18, 14), (o) => { o.rotation.x = Math.PI / 2; o.position.z = 0.44; });
+  const wings = placed(new THREE.BoxGeometry(0.9, 0.025, 0.16), (o) => { o.position.z = 0.06; });
+  const tailplane = placed(new THREE.BoxGeometry(0.34, 0.02, 0.1), (o) => { o.position.z = -0.3; });
+  const rudder = placed(new THREE.BoxGeometry(0.02, 0.18, 0.12), (o) => { o.position.set(0, 0.09, -0.3); });
   // a dark canopy on top and a yellow belly stripe: upright and upside down look different
   const canopy = new THREE.Mesh(new THREE.SphereGeometry(0.055, 12, 8), new THREE.MeshStandardMaterial({ color: 0x1d3557, roughness: 0.2 }));
   canopy.scale.set(1, 0.8, 2);
   canopy.position.set(0, 0.06, 0.16);
-  const belly = new THREE.Mesh(new THREE.BoxGeometry(0.05, 0.02, 0.5), fin);
-  belly.position.set(0, -0.06, 0);
-  group.add(fuselage, nose, wings, tailplane, rudder, canopy, belly);
+  const belly = placed(new THREE.BoxGeometry(0.05, 0.02, 0.5), (o) => { o.position.set(0, -0.06, 0); });
+  group.add(
+    new THREE.Mesh(mergeGeometries([fuselage, nose]), body),
+    new THREE.Mesh(mergeGeometries([wings, tailplane]), wing),
+    new THREE.Mesh(mergeGeometries([rudder, belly]), fin),
+    canopy,
+  );
   group.scale.setScalar(2);
   return group;
+}
+
+/** `geometry` moved where `place` puts an object (its rotation and position baked into the vertices). */
+function placed(geometry: THREE.BufferGeometry, place: (object: THREE.Object3D) => void): THREE.BufferGeometry {
+  const object = new THREE.Object3D();
+  place(object);
+  object.updateMatrix();
+  return geometry.applyMatrix4(object.matrix);
 }
