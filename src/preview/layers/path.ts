@@ -4,6 +4,9 @@ import { cancelDragOnEscape } from '../escape';
 import type { LayerContext, PreviewLayer } from '../layer';
 import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
 
+/** A key's ball (the selected one is drawn 1.4 times larger, as a mesh of its own). */
+const KEY_RADIUS = 0.12;
+
 /**
  * The path family in 3D: the curve as a line, its keys as balls (the selected one larger,
  * in the accent colour), and with the Move tool a translate gizmo on the selected key that
@@ -12,9 +15,6 @@ import { PREVIEW_COLORS, type GizmoHandlers } from '../scene';
  * draws of a lit material a frame, most of the preview's script time in a drag (issue 16,
  * defect 10).
  */
-/** A key's ball (the selected one is drawn 1.4 times larger, as a mesh of its own). */
-const KEY_RADIUS = 0.12;
-
 export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   const line = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.path }));
   const keys = new THREE.Group();
