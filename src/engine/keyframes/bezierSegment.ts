@@ -14,16 +14,20 @@ import type { KeyInterpolation } from './keys';
  * where X(s) = s and no time solve is needed (constant, linear, and every Bezier between
  * auto, auto-clamped or vector keys); LO, HI bound the control values (the convex hull); D,
  * E, F are V1 - V0, V2 - V1, V3 - V2, for the slope at an end where dX/ds = 0; P1..P3 are X
- * in monomials; TABLE holds the inverse s(tau) and its slope at 17 points, where the solve
+ * in monomials; TABLE holds the inverse s(tau) as 16 cubic pieces, where the solve
  * starts.
  */
 export const TA = 0, TB = 1, INV_SPAN = 2, SOLVE = 3, C0 = 4, C1 = 5, C2 = 6, C3 = 7, LO = 8, HI = 9;
 export const U1 = 10, U2 = 11, D = 12, E = 13, F = 14;
 /** X(s) = P1 s + P2 s^2 + P3 s^3, the time in monomials for the solve. */
 export const P1 = 15, P2 = 16, P3 = 17;
-/** TABLE .. TABLE + 33: s and ds/d(16 tau) at tau = 0, 1/16, .., 1, where the solve starts (segmentParameter). */
+/**
+ * TABLE .. TABLE + 63: on each sixteenth of tau, j / 16 to (j + 1) / 16, the cubic Hermite
+ * piece of s(tau) in w = 16 tau - j as four coefficients (writeInverseTable), where the solve
+ * starts (tableStart).
+ */
 export const TABLE = 18;
-export const STRIDE = 52;
+export const STRIDE = 82;
 
 /** Handles whose time lands within this of a third of the span run at s = tau (time error below 1e-15 of the span). */
 const THIRD_SNAP = 1e-15;
@@ -163,22 +167,34 @@ export function solveCubic(tau: number, p1: number, p2: number, p3: number, star
 /** The inverse table's intervals: s(tau) and its slope at tau = j / 16, j = 0 .. 16, start the solve. */
 const TABLE_INTERVALS = 16;
 
+/** s and ds/dx at the table's 17 points, while writeInverseTable makes its pieces. */
+const NODES = new Float64Array(2 * (TABLE_INTERVALS + 1));
+
 /**
  * Fills segment o's inverse table: at x = 16 tau = j, s_j (solved from tau itself, at
  * construction) and ds/dx = 1 / (16 X'(s_j)), capped at 3 times the larger neighbouring
  * secant (Fritsch and Carlson's bound, which keeps each cubic piece monotone; it also
- * stands in for the infinite slope where a handle of dt 0 makes X' = 0 at an end).
+ * stands in for the infinite slope where a handle of dt 0 makes X' = 0 at an end); then
+ * each interval's Hermite piece on the unit interval, s0 + m0 w + (3 ds - 2 m0 - m1) w^2 +
+ * (m0 + m1 - 2 ds) w^3 with ds = s1 - s0, as its four coefficients: the sample's start is
+ * then four numbers read and a cubic (tableStart), not its coefficients made every time.
  */
 function writeInverseTable(seg: Float64Array, o: number): void {
   if (seg[o + SOLVE] === 0) return; // s = tau: no table needed
   const u1 = seg[o + U1]!, u2 = seg[o + U2]!;
-  const t = o + TABLE;
-  for (let j = 0; j <= TABLE_INTERVALS; j++) seg[t + 2 * j] = solveTime(j / TABLE_INTERVALS, u1, u2);
+  for (let j = 0; j <= TABLE_INTERVALS; j++) NODES[2 * j] = solveTime(j / TABLE_INTERVALS, u1, u2);
   for (let j = 0; j <= TABLE_INTERVALS; j++) {
-    const before = j > 0 ? seg[t + 2 * j]! - seg[t + 2 * j - 2]! : 0;
-    const after = j < TABLE_INTERVALS ? seg[t + 2 * j + 2]! - seg[t + 2 * j]! : 0;
-    const slope = 1 / (TABLE_INTERVALS * timeSlope(seg[t + 2 * j]!, u1, u2));
-    seg[t + 2 * j + 1] = Math.min(slope, 3 * Math.max(before, after));
+    const before = j > 0 ? NODES[2 * j]! - NODES[2 * j - 2]! : 0;
+    const after = j < TABLE_INTERVALS ? NODES[2 * j + 2]! - NODES[2 * j]! : 0;
+    const slope = 1 / (TABLE_INTERVALS * timeSlope(NODES[2 * j]!, u1, u2));
+    NODES[2 * j + 1] = Math.min(slope, 3 * Math.max(before, after));
+  }
+  for (let j = 0, t = o + TABLE; j < TABLE_INTERVALS; j++, t += 4) {
+    const s0 = NODES[2 * j]!, m0 = NODES[2 * j + 1]!, m1 = NODES[2 * j + 3]!, ds = NODES[2 * j + 2]! - s0;
+    seg[t] = s0;
+    seg[t + 1] = m0;
+    seg[t + 2] = 3 * ds - 2 * m0 - m1;
+    seg[t + 3] = m0 + m1 - 2 * ds;
   }
 }
 
@@ -202,12 +218,9 @@ export function segmentParameter(seg: Float64Array, o: number, tau: number): num
 export function tableStart(seg: Float64Array, o: number, tau: number): number {
   const x = tau * TABLE_INTERVALS;
   const j = Math.min(TABLE_INTERVALS - 1, x | 0);
-  const w = x - j, t = o + TABLE + 2 * j;
-  const s0 = seg[t]!, m0 = seg[t + 1]!, s1 = seg[t + 2]!, m1 = seg[t + 3]!;
-  // Hermite on the unit interval: s0 + m0 w + (3 ds - 2 m0 - m1) w^2 + (m0 + m1 - 2 ds) w^3
-  const ds = s1 - s0;
-  // in Estrin's form, (s0 + m0 w) + w^2 (..): two products apart, not three in a chain
-  return (s0 + w * m0) + w * w * ((3 * ds - 2 * m0 - m1) + w * (m0 + m1 - 2 * ds));
+  const w = x - j, t = o + TABLE + 4 * j;
+  // the piece's cubic in Estrin's form, (a + b w) + w^2 (c + d w): two products apart, not three in a chain
+  return (seg[t]! + w * seg[t + 1]!) + w * w * (seg[t + 2]! + w * seg[t + 3]!);
 }
 
 /**

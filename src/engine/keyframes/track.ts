@@ -184,7 +184,13 @@ class KeyframeTrack implements Track {
     if (!(time < this.endTime)) return this.lastValue;
     const seg = this.segments;
     let o = this.last;
-    if (!(time >= seg[o + TA]! && time < seg[o + TB]!)) o = this.locate(time);
+    if (!(time >= seg[o + TA]! && time < seg[o + TB]!)) {
+      // where evenly spaced keys put it (locate's first probe, here so that keys on a grid of
+      // frames sampled in any order make no call); a record not yet written holds no time
+      o = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0) * STRIDE;
+      if (time >= seg[o + TA]! && time < seg[o + TB]!) this.last = o;
+      else o = this.locate(time);
+    }
     // min: the product may round past 1 just before t_b
     const tau = Math.min(1, (time - seg[o + TA]!) * seg[o + INV_SPAN]!);
     const s = seg[o + SOLVE] === 0 ? tau : solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, tableStart(seg, o, tau));
