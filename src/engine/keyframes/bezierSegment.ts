@@ -1,9 +1,12 @@
 import type { KeyInterpolation } from './keys';
 
 /**
- * A track's segments, STRIDE numbers each in one Float64Array. Every segment, constant and
- * linear too, is the 2D cubic Bezier from (t_a, v_a) to (t_b, v_b) written in the local
- * s in [0, 1] and in time units of its span, tau = (time - t_a) / span:
+ * A track's segments, one record each in one Float64Array: RECORD numbers, followed where the
+ * track may need a time solve (a key with free or aligned handles) by the segment's inverse
+ * table, TABLE_SIZE more (the track's stride: RECORD or RECORD + TABLE_SIZE; a track of
+ * auto-clamped keys keeps no tables). Every segment, constant and linear too, is the 2D cubic
+ * Bezier from (t_a, v_a) to (t_b, v_b) written in the local s in [0, 1] and in time units of
+ * its span, tau = (time - t_a) / span:
  *   X(s) = 3 (1-s)^2 s u1 + 3 (1-s) s^2 u2 + s^3        (time, control points 0, u1, u2, 1)
  *   V(s) = C0 + C1 s + C2 s^2 + C3 s^3                   (value, Bernstein V0..V3 in monomials)
  * TA, TB are t_a and t_b (the track checks the segment found last against its own record,
@@ -12,28 +15,29 @@ import type { KeyInterpolation } from './keys';
  * finite), so a record still all zeros is one not yet written (the track writes a segment
  * when first read, and TA = TB = 0 holds no time); SOLVE is 0 when u1 = 1/3 and u2 = 2/3,
  * where X(s) = s and no time solve is needed (constant, linear, and every Bezier between
- * auto, auto-clamped or vector keys); LO, HI bound the control values (the convex hull); D,
- * E, F are V1 - V0, V2 - V1, V3 - V2, for the slope at an end where dX/ds = 0; P1..P3 are X
- * in monomials; TABLE holds the inverse s(tau) as 16 cubic pieces, where the solve
- * starts.
+ * auto, auto-clamped or vector keys), else 1; LO, HI bound the control values
+ * (the convex hull); D, E, F are V1 - V0, V2 - V1, V3 - V2, for the slope at an end where
+ * dX/ds = 0; P1..P3 are X in monomials. TABLE holds the inverse s(tau) as 16 cubic pieces,
+ * where the solve starts.
  */
 export const TA = 0, TB = 1, INV_SPAN = 2, SOLVE = 3, C0 = 4, C1 = 5, C2 = 6, C3 = 7, LO = 8, HI = 9;
 export const U1 = 10, U2 = 11, D = 12, E = 13, F = 14;
 /** X(s) = P1 s + P2 s^2 + P3 s^3, the time in monomials for the solve. */
 export const P1 = 15, P2 = 16, P3 = 17;
+export const RECORD = 18;
 /**
  * TABLE .. TABLE + 63: on each sixteenth of tau, j / 16 to (j + 1) / 16, the cubic Hermite
  * piece of s(tau) in w = 16 tau - j as four coefficients (writeInverseTable), where the solve
  * starts (tableStart).
  */
-export const TABLE = 18;
-export const STRIDE = 82;
+export const TABLE = 18, TABLE_SIZE = 64;
 
 /** Handles whose time lands within this of a third of the span run at s = tau (time error below 1e-15 of the span). */
 const THIRD_SNAP = 1e-15;
 
 /**
- * Writes segment k, from (ta, va) to (tb, vb), starting at a key of `interpolation`, with
+ * Writes the segment whose record is at offset o (and its table after it: `table` says the
+ * record has room for one), from (ta, va) to (tb, vb), starting at a key of `interpolation`, with
  * the first key's out handle (outDt >= 0, outDv) and the second's in handle (inDt <= 0,
  * inDv). Returns false when a number overflows (the caller refuses the keys).
  *
@@ -48,11 +52,10 @@ const THIRD_SNAP = 1e-15;
  * and the evaluation's clamp to the hull then keeps their segments within to the last bit.
  */
 export function writeSegment(
-  seg: Float64Array, k: number, interpolation: KeyInterpolation,
+  seg: Float64Array, o: number, table: boolean, interpolation: KeyInterpolation,
   ta: number, tb: number, va: number, vb: number,
   outDt: number, outDv: number, inDt: number, inDv: number,
 ): boolean {
-  const o = k * STRIDE;
   const span = tb - ta;
   let u1 = 1 / 3, u2 = 2 / 3, v1: number, v2: number;
   if (interpolation === 'constant') {
@@ -87,7 +90,11 @@ export function writeSegment(
   seg[o + INV_SPAN] = 1 / span;
   seg[o + U1] = u1;
   seg[o + U2] = u2;
-  seg[o + SOLVE] = u1 === 1 / 3 && u2 === 2 / 3 ? 0 : 1;
+  const solve = u1 === 1 / 3 && u2 === 2 / 3 ? 0 : 1;
+  // the track makes room for tables wherever a key takes given handles (track.ts); handles it
+  // makes itself are a third of their interval long, so this is a mistake in the engine
+  if (solve === 1 && !table) throw new Error('keyframes: a segment with handles off the thirds in a track without room for tables');
+  seg[o + SOLVE] = solve;
   // Bernstein to monomial: c1 = 3 (V1 - V0), c2 = 3 (V0 - 2 V1 + V2), c3 = V3 - V0 + 3 (V1 - V2)
   seg[o + C0] = va;
   seg[o + C1] = 3 * (v1 - va);
@@ -106,8 +113,8 @@ export function writeSegment(
   seg[o + P1] = 3 * u1;
   seg[o + P2] = 3 * (u2 - 2 * u1);
   seg[o + P3] = 1 + 3 * (u1 - u2);
-  for (let i = o; i < o + TABLE; i++) if (!Number.isFinite(seg[i]!)) return false;
-  writeInverseTable(seg, o);
+  for (let i = o; i < o + RECORD; i++) if (!Number.isFinite(seg[i]!)) return false;
+  if (seg[o + SOLVE] === 1) writeInverseTable(seg, o);
   return true;
 }
 
@@ -125,7 +132,7 @@ const MAX_STEPS = 64;
 const S_ROUNDING = 2.3e-16;
 
 /**
- * The s in [0, 1] with X(s) = tau (X of the segment's u1, u2; see STRIDE), from `start`.
+ * The s in [0, 1] with X(s) = tau (X of the segment's u1, u2; see RECORD), from `start`.
  * Halley's method (cubic convergence: from the table's start, a few 1e-7 off, one step
  * mostly leaves below 1e-17), safeguarded by bisection: X is increasing, so the sign of
  * X(s) - tau tells which side of s the root is on, and a bracket [lo, hi] kept around it
@@ -180,7 +187,6 @@ const NODES = new Float64Array(2 * (TABLE_INTERVALS + 1));
  * then four numbers read and a cubic (tableStart), not its coefficients made every time.
  */
 function writeInverseTable(seg: Float64Array, o: number): void {
-  if (seg[o + SOLVE] === 0) return; // s = tau: no table needed
   const u1 = seg[o + U1]!, u2 = seg[o + U2]!;
   for (let j = 0; j <= TABLE_INTERVALS; j++) NODES[2 * j] = solveTime(j / TABLE_INTERVALS, u1, u2);
   for (let j = 0; j <= TABLE_INTERVALS; j++) {

@@ -1,11 +1,11 @@
 import { findSegment } from './segmentCursor';
 import { InvalidInputError } from '../errors';
 import {
-  C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, P1, P2, P3, SOLVE, segmentParameter, solveCubic, STRIDE, TA, TB,
-  tableStart, timeSlope, U1, U2, writeSegment,
+  C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, P1, P2, P3, RECORD, SOLVE, segmentParameter, solveCubic, TA, TABLE_SIZE,
+  TB, tableStart, timeSlope, U1, U2, writeSegment,
 } from './bezierSegment';
 import { handleAt, resolveHandles } from './handles';
-import { checkKeys, type ResolvedKey, type ScalarKey } from './keys';
+import { checkKeys, type HandleType, type ResolvedKey, type ScalarKey } from './keys';
 
 /**
  * A track: one articulation variable (the chapter's avar) keyed over time, Blender's F-curve
@@ -51,9 +51,14 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
   const { times, values, interpolation, handleType } = checked;
   const { inHandle, outHandle } = resolveHandles(checked);
   const n = times.length;
-  const segments = new Float64Array(Math.max(0, n - 1) * STRIDE);
-  const build = (k: number): boolean => writeSegment(segments, k, interpolation[k]!, times[k]!, times[k + 1]!, values[k]!,
-    values[k + 1]!, outHandle[2 * k]!, outHandle[2 * k + 1]!, inHandle[2 * k + 2]!, inHandle[2 * k + 3]!);
+  // room for inverse tables only where a time solve can come: auto, auto-clamped and vector
+  // handles are a third of their interval long in time (handles.ts), so only a Bezier segment
+  // beside a free or aligned key can have handles off the thirds
+  const tables = interpolation.some((ipo, k) => ipo === 'bezier' && k + 1 < n && (givenHandles(handleType[k]!) || givenHandles(handleType[k + 1]!)));
+  const stride = tables ? RECORD + TABLE_SIZE : RECORD;
+  const segments = new Float64Array(Math.max(0, n - 1) * stride);
+  const build = (k: number): boolean => writeSegment(segments, k * stride, tables, interpolation[k]!, times[k]!, times[k + 1]!,
+    values[k]!, values[k + 1]!, outHandle[2 * k]!, outHandle[2 * k + 1]!, inHandle[2 * k + 2]!, inHandle[2 * k + 3]!);
   // A segment is written when first evaluated: playback at the playhead reads one segment of
   // a track, and an editor rebuilding 100 tracks of 100 keys every drag step would otherwise
   // write 10 000. The refusal stays at construction: with every value and handle dv within
@@ -74,7 +79,12 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
     time: times[i]!, value: values[i]!, interpolation: interpolation[i]!, handleType: handleType[i]!,
     inHandle: handleAt(inHandle, i), outHandle: handleAt(outHandle, i),
   }));
-  return new KeyframeTrack(report, times, values, segments, build);
+  return new KeyframeTrack(report, times, values, segments, stride, build);
+}
+
+/** Whether keys of this handle type take the handles given (which may lie off the thirds). */
+function givenHandles(type: HandleType): boolean {
+  return type === 'free' || type === 'aligned';
 }
 
 /** Values and handle offsets within this keep every segment number finite (see createTrack). */
@@ -96,7 +106,7 @@ class KeyframeTrack implements Track {
   private readonly lastValue: number;
   private readonly lastSegment: number;
   /**
-   * The offset (k STRIDE) of the segment found last: playback samples in order, so the next
+   * The offset (k stride) of the segment found last: playback samples in order, so the next
    * time is in it or in the one after (its record's TA, TB say), else findSegment bisects.
    */
   private last = 0;
@@ -110,6 +120,8 @@ class KeyframeTrack implements Track {
     values: Float64Array,
     /** Segment records (bezierSegment.ts), all zeros until a segment is first read. */
     private readonly segments: Float64Array,
+    /** Numbers a segment: a record, and its table in a track that may solve for time. */
+    private readonly stride: number,
     private readonly build: (k: number) => boolean,
   ) {
     const n = times.length;
@@ -148,8 +160,8 @@ class KeyframeTrack implements Track {
       throw new InvalidInputError('k', `must be a segment index from 0 to ${this.times.length - 2}, got ${String(k)}`);
     }
     if (!(out instanceof Float64Array) || out.length < 8) throw new InvalidInputError('out', 'must be a Float64Array of at least 8 numbers');
-    this.ensure(k * STRIDE);
-    const seg = this.segments, o = k * STRIDE, ta = this.times[k]!, span = this.times[k + 1]! - ta;
+    this.ensure(k * this.stride);
+    const seg = this.segments, o = k * this.stride, ta = this.times[k]!, span = this.times[k + 1]! - ta;
     // the control values from the Bernstein differences the segment keeps (bezierSegment.ts: D, E, F)
     const v0 = seg[o + C0]!, v1 = v0 + seg[o + D]!, v2 = v1 + seg[o + E]!;
     out[0] = ta; out[1] = v0;
@@ -165,7 +177,7 @@ class KeyframeTrack implements Track {
     const seg = this.segments;
     let o: number, s: number;
     if (time === this.endTime) {
-      o = this.lastSegment * STRIDE;
+      o = this.lastSegment * this.stride;
       this.ensure(o);
       s = 1;
     } else {
@@ -187,7 +199,7 @@ class KeyframeTrack implements Track {
     if (!(time >= seg[o + TA]! && time < seg[o + TB]!)) {
       // where evenly spaced keys put it (locate's first probe, here so that keys on a grid of
       // frames sampled in any order make no call); a record not yet written holds no time
-      o = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0) * STRIDE;
+      o = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0) * this.stride;
       if (time >= seg[o + TA]! && time < seg[o + TB]!) this.last = o;
       else o = this.locate(time);
     }
@@ -212,10 +224,10 @@ class KeyframeTrack implements Track {
     const times = this.times;
     let k = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0);
     if (!(time >= times[k]! && time < times[k + 1]!)) {
-      const next = this.last / STRIDE + 1;
+      const next = this.last / this.stride + 1;
       k = next <= this.lastSegment && time >= times[next]! && time < times[next + 1]! ? next : findSegment(times, time);
     }
-    const o = k * STRIDE;
+    const o = k * this.stride;
     this.ensure(o);
     return (this.last = o);
   }
@@ -234,6 +246,6 @@ class KeyframeTrack implements Track {
 
   /** Writes the segment at offset o if it is not yet (its numbers are finite: see createTrack). */
   private ensure(o: number): void {
-    if (this.segments[o + INV_SPAN] === 0) this.build(o / STRIDE);
+    if (this.segments[o + INV_SPAN] === 0) this.build(o / this.stride);
   }
 }

@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  endSlope, segmentParameter, SOLVE, solveTime, STRIDE, timeSlope, U1, U2, writeSegment,
+  endSlope, RECORD, segmentParameter, SOLVE, solveTime, TABLE_SIZE, timeSlope, U1, U2, writeSegment,
 } from '../../../src/engine/keyframes/bezierSegment';
 import { seeded } from '../../helpers/seeded';
 import { bezier, bisectTime } from './reference';
@@ -14,8 +14,8 @@ const overlong = fc.tuple(fc.double({ min: 0, max: 10, noNaN: true }), fc.double
   fc.double({ min: -5, max: 5, noNaN: true }), fc.double({ min: -5, max: 5, noNaN: true }));
 
 function segmentOf(outDt: number, inDt: number, outDv: number, inDv: number, span = 1): Float64Array {
-  const seg = new Float64Array(STRIDE);
-  expect(writeSegment(seg, 0, 'bezier', 2, 2 + span, 0, 1, outDt * span, outDv, -inDt * span, inDv)).toBe(true);
+  const seg = new Float64Array(RECORD + TABLE_SIZE);
+  expect(writeSegment(seg, 0, true, 'bezier', 2, 2 + span, 0, 1, outDt * span, outDv, -inDt * span, inDv)).toBe(true);
   return seg;
 }
 
@@ -44,11 +44,16 @@ describe('keyframes/bezierSegment', () => {
       expect(seg[SOLVE]).toBe(1);
     });
 
+    it('refuses to write a segment off the thirds into a record without room for its table (the track makes room)', () => {
+      expect(() => writeSegment(new Float64Array(RECORD), 0, false, 'bezier', 0, 1, 0, 1, 0.3, 0, -0.5, 0)).toThrow(/without room for tables/);
+      expect(writeSegment(new Float64Array(RECORD), 0, false, 'bezier', 0, 3, 0, 1, 1, 0.2, -1, 0.4)).toBe(true);
+    });
+
     it('needs no time solve with handles at a third, nor on constant and linear segments', () => {
       expect(segmentOf(1 / 3, 1 / 3, 0.2, -0.4)[SOLVE]).toBe(0);
       for (const ipo of ['constant', 'linear'] as const) {
-        const seg = new Float64Array(STRIDE);
-        writeSegment(seg, 0, ipo, 0, 1, 0, 1, 0.9, 5, -0.01, 5);
+        const seg = new Float64Array(RECORD);
+        writeSegment(seg, 0, false, ipo, 0, 1, 0, 1, 0.9, 5, -0.01, 5);
         expect(seg[SOLVE]).toBe(0);
       }
       expect(segmentOf(0.3, 1 / 3, 0, 0)[SOLVE]).toBe(1);
