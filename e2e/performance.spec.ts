@@ -19,10 +19,11 @@ import { projectWithKeys } from './perfProject';
  * effects all land in them). Not page.mouse.move: with the button down, Playwright's drag
  * support runs two scripts of its own in the page per move (listeners for an HTML drag, a
  * timer), about 1 ms a move of script that is not the app's. The drag's first WARMUP_MOVES
- * moves (V8 compiling what a move runs) are reported on their own, apart from the moves after. The DevTools protocol's Performance.getMetrics is read before and after, in
- * two sessions: thread time (CPU the main thread used: what the code costs; a loaded machine's
- * preemption does not count) and wall time (how long the main thread was busy, preempted or
- * blocked included). The same loop without a move gives the cost of the measuring itself.
+ * moves (V8 compiling what a move runs) are reported on their own, apart from the moves after.
+ * The DevTools protocol's Performance.getMetrics is read before and after, in two sessions:
+ * thread time (CPU the main thread used: what the code costs; a loaded machine's preemption
+ * does not count) and wall time (how long the main thread was busy, preempted or blocked
+ * included). The same loop without a move gives the cost of the measuring itself.
  * Then more of the same drag runs under the V8 sampling profiler, summarized by function
  * through the build's source maps, per move.
  */

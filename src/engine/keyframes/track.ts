@@ -107,7 +107,7 @@ class KeyframeTrack implements Track {
   private readonly lastSegment: number;
   /**
    * The offset (k stride) of the segment found last: playback samples in order, so the next
-   * time is in it or in the one after (its record's TA, TB say), else findSegment bisects.
+   * time is in it or in the one after (segmentOf).
    */
   private last = 0;
   /** Segments per unit of time, (n - 1) / (endTime - startTime), for locate's first probe. */
@@ -181,7 +181,7 @@ class KeyframeTrack implements Track {
       this.ensure(o);
       s = 1;
     } else {
-      o = this.segmentAt(time);
+      o = this.segmentOf(time);
       s = this.localParameter(o, time);
     }
     const inverseSpan = seg[o + INV_SPAN]!, u1 = seg[o + U1]!, u2 = seg[o + U2]!;
@@ -194,15 +194,7 @@ class KeyframeTrack implements Track {
   private valueAt(time: number): number {
     if (!(time > this.startTime)) return this.firstValue;
     if (!(time < this.endTime)) return this.lastValue;
-    const seg = this.segments;
-    let o = this.last;
-    if (!(time >= seg[o + TA]! && time < seg[o + TB]!)) {
-      // where evenly spaced keys put it (locate's first probe, here so that keys on a grid of
-      // frames sampled in any order make no call); a record not yet written holds no time
-      o = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0) * this.stride;
-      if (time >= seg[o + TA]! && time < seg[o + TB]!) this.last = o;
-      else o = this.locate(time);
-    }
+    const seg = this.segments, o = this.segmentOf(time);
     // min: the product may round past 1 just before t_b
     const tau = Math.min(1, (time - seg[o + TA]!) * seg[o + INV_SPAN]!);
     const s = seg[o + SOLVE] === 0 ? tau : solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, tableStart(seg, o, tau));
@@ -213,29 +205,32 @@ class KeyframeTrack implements Track {
   }
 
   /**
-   * The offset of the segment with t_k <= time < t_k+1 (time inside the keys) when it is not
-   * the one found last (valueAt checks that first), written if it is not yet: the segment
-   * where time would fall were the keys evenly spaced (one probe: keys on a regular grid of
-   * frames, as baked or captured motion has, are found in O(1) in any order), else the next
-   * (playback), else by bisection. Both checks read the track's times, a small array kept
-   * in cache, not the records: a probe that misses costs no record's cache line.
+   * The offset of the segment with t_k <= time < t_k+1 (time inside the keys): the one found
+   * last (its record's TA, TB say), else the one where time would fall were the keys evenly
+   * spaced (one probe: keys on a regular grid of frames, as baked or captured motion has, are
+   * found in O(1) in any order, with no call; a record not yet written holds no time), else
+   * locate's.
+   */
+  private segmentOf(time: number): number {
+    const seg = this.segments;
+    let o = this.last;
+    if (time >= seg[o + TA]! && time < seg[o + TB]!) return o;
+    o = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0) * this.stride;
+    if (time >= seg[o + TA]! && time < seg[o + TB]!) return (this.last = o);
+    return this.locate(time);
+  }
+
+  /**
+   * segmentOf's segment where its two checks miss, written if it is not yet: the one after
+   * the segment found last (playback, across a key), else by bisection. Both read the
+   * track's times, a small array kept in cache, not the records.
    */
   private locate(time: number): number {
-    const times = this.times;
-    let k = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0);
-    if (!(time >= times[k]! && time < times[k + 1]!)) {
-      const next = this.last / this.stride + 1;
-      k = next <= this.lastSegment && time >= times[next]! && time < times[next + 1]! ? next : findSegment(times, time);
-    }
+    const times = this.times, next = this.last / this.stride + 1;
+    const k = next <= this.lastSegment && time >= times[next]! && time < times[next + 1]! ? next : findSegment(times, time);
     const o = k * this.stride;
     this.ensure(o);
     return (this.last = o);
-  }
-
-  /** The offset of the segment with t_k <= time < t_k+1, for derivative. */
-  private segmentAt(time: number): number {
-    const seg = this.segments, o = this.last;
-    return time >= seg[o + TA]! && time < seg[o + TB]! ? o : this.locate(time);
   }
 
   /** s of the segment at offset o at `time` (in the segment): tau = (time - t_k) / span, solved for s where the handles are not at thirds. */

@@ -116,21 +116,17 @@ const ARC_U = new Float64Array(2);
  * as slerp sums it: past the near arcs the two give the same bits.
  */
 export function slerpArc(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
-  const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
-  const bx = b[0]!, by = b[1]!, bz = b[2]!, bw = b[3]!;
   // each of a and b unit (a check on |a|^2 + |b|^2 alone would pass a long a with a short
   // b), and u in [0, 1] (u (1 - u) >= 0 exactly there); NaN fails both. One test, then the
   // throw names the field.
-  const ea = unitGap(ax, ay, az, aw), eb = unitGap(bx, by, bz, bw);
+  const ea = unitGap(a[0]!, a[1]!, a[2]!, a[3]!), eb = unitGap(b[0]!, b[1]!, b[2]!, b[3]!);
   if (!(Math.max(Math.abs(ea), Math.abs(eb)) <= UNIT_SQUARED && u * (1 - u) >= 0)) throwBadSlerp(a, b, u);
-  ARC_U[0] = u;
-  ARC_U[1] = 2 + (ea + eb);
-  return arcSlerp(out, a, b, (ax * bx + ay * by) + (az * bz + aw * bw) < 0 ? -1 : 1);
+  return slerpUnit(out, a, b, u);
 }
 
 /**
- * slerpArc without its checks, for a and b known unit (to rounding) and u in [0, 1]: the
- * Bezier's de Casteljau steps between points that are its own slerps' results.
+ * slerpArc without its checks (slerpArc's after them), for a and b known unit (to rounding)
+ * and u in [0, 1]: the Bezier's de Casteljau steps between points that are its own slerps' results.
  */
 export function slerpUnit(out: Float64Array, a: QuatLike, b: QuatLike, u: number): Float64Array {
   const ax = a[0]!, ay = a[1]!, az = a[2]!, aw = a[3]!;
