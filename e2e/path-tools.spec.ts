@@ -14,9 +14,10 @@ async function openPathTools(page: Page): Promise<string[]> {
 
 /**
  * Where the surface under the preview's centre ends to the left and to the right along a row
- * (the background is dark, the grid only thin lines), in page coordinates.
+ * (the background is dark, the grid only thin lines), in page coordinates; `edge` is the
+ * canvas's right end.
  */
-async function surfaceSpan(page: Page): Promise<{ centre: { x: number; y: number }; left: number; right: number }> {
+async function surfaceSpan(page: Page): Promise<{ centre: { x: number; y: number }; left: number; right: number; edge: number }> {
   const canvas = page.getByTestId('preview-canvas');
   const box = (await canvas.boundingBox())!;
   const [left, right] = await canvas.evaluate((element: HTMLCanvasElement) => {
@@ -33,7 +34,23 @@ async function surfaceSpan(page: Page): Promise<{ centre: { x: number; y: number
     while (r < copy.width - 1 && lit(r + 1)) r++;
     return [l, r];
   });
-  return { centre: { x: box.x + box.width / 2, y: box.y + box.height / 2 }, left: box.x + left, right: box.x + right };
+  return { centre: { x: box.x + box.width / 2, y: box.y + box.height / 2 }, left: box.x + left, right: box.x + right, edge: box.x + box.width };
+}
+
+/**
+ * surfaceSpan once the view has settled after Frame: the same span on two reads 150 ms apart
+ * (on a loaded machine the framed view can land after a fixed wait, and a span read off the
+ * view before it sends the test's clicks off the surface, or off the canvas).
+ */
+async function settledSpan(page: Page): Promise<Awaited<ReturnType<typeof surfaceSpan>>> {
+  let last = await surfaceSpan(page);
+  for (let tries = 0; tries < 40; tries++) {
+    await page.waitForTimeout(150);
+    const now = await surfaceSpan(page);
+    if (now.left === last.left && now.right === last.right) return now;
+    last = now;
+  }
+  return last;
 }
 
 async function click(page: Page, at: { x: number; y: number }): Promise<void> {
@@ -49,13 +66,13 @@ test.describe('path tools', () => {
     await page.getByTestId('surface-sample').selectOption('sphere');
     await page.getByTestId('view-top').click();
     await page.getByTestId('preview-frame').click();
-    await page.waitForTimeout(200);
-    const { centre, right } = await surfaceSpan(page);
+    const { centre, right, edge } = await settledSpan(page);
     const radius = right - centre.x;
     expect(radius).toBeGreaterThan(40);
     // a miss first: the status says so and nothing is picked
     await page.keyboard.press('a');
-    await click(page, { x: centre.x + 3 * radius, y: centre.y });
+    // past the sphere, still on the canvas
+    await click(page, { x: Math.min(centre.x + 3 * radius, (right + edge) / 2), y: centre.y });
     await expect(page.getByTestId('surface-status')).toContainText('missed the surface');
     await click(page, { x: centre.x - 0.6 * radius, y: centre.y });
     await expect(page.getByTestId('surface-instruction')).toContainText(/vertex \d+ picked/);
@@ -98,8 +115,7 @@ test.describe('path tools', () => {
     const errors = await openPathTools(page);
     await page.getByTestId('view-top').click();
     await page.getByTestId('preview-frame').click();
-    await page.waitForTimeout(200);
-    const { centre, left, right } = await surfaceSpan(page);
+    const { centre, left, right } = await settledSpan(page);
     // the terrain is 10 units across, centred; from the top x runs right and z down the canvas
     const unitPx = (right - left) / 10;
     expect(unitPx).toBeGreaterThan(20);
