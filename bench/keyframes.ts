@@ -187,7 +187,7 @@ function timeTable(scenes: ReadonlyMap<KeySet, Scene>, random: Random): void {
     '  ours (+ write): objects[i].position.x = tracks[i].evaluate(t), the same end effect; ours evaluate: the sum of the values;',
     "  three interpolant: the track's BezierInterpolant.evaluate(t) alone (no mixer), three's cost of the curve itself.",
     `goal: ours (+ write) at most half of the mixer's time, mixer/ours >= ${TIME_GOAL} (the issue measured the mixer at 152 ns).`,
-    "auto-clamped handles sit at a third of their interval (X(s) = s, no time solve); free ones need our time solve (inverse-table start, Halley steps), as three's Newton solve always runs.",
+    "auto-clamped handles sit at a third of their interval (X(s) = s, no time solve); free ones need our time solve (one Halley step from the inverse table's certified piece), as three's Newton solve always runs.",
   ]);
   printGrid('12b. ours, in order vs random order (evaluate alone, ns per track-sample; the segment cache vs bisection over 23 segments)', [
     'keys', 'in order', 'random', 'random / in order',
@@ -204,14 +204,23 @@ function constructionTable(random: Random): void {
     for (let i = 0; i < CONSTRUCTION_KEYS / KEYS; i++) {
       for (const k of keySet(random, kind)) keys.push({ ...k, time: k.time + i * KEYS });
     }
-    const [ours] = compareMany([{ ops: keys.length, run: () => createTrack(keys).endTime }], { warmupMs: 100, roundMs: 40, rounds: 7 });
-    rows.push([kind, String(keys.length), ns(ours!), ns(ours! * keys.length)]);
+    const sampleEach = (track: Track) => {
+      let acc = 0;
+      for (const key of keys) acc += track.evaluate(key.time + 0.5);
+      return acc;
+    };
+    const [built, sampled] = compareMany([
+      { ops: keys.length, run: () => createTrack(keys).endTime },
+      { ops: keys.length, run: () => sampleEach(createTrack(keys)) },
+    ], { warmupMs: 100, roundMs: 40, rounds: 7 });
+    rows.push([kind, String(keys.length), ns(built!), ns(built! * keys.length), ns(sampled!), ns(sampled! * keys.length)]);
   }
   printGrid(`13. Construction (information): createTrack of ${CONSTRUCTION_KEYS} keys, once per edit`, [
-    'keys', 'count', 'per key', 'whole track',
+    'keys', 'count', 'per key', 'whole track', 'and each segment read once, per key', 'whole track',
   ], rows, [
-    'checks the keys, resolves the handles and writes the segments; a segment whose handles are not at a third also',
-    "  solves its time at 17 points for the inverse table that starts every later solve. three's tracks precompute nothing.",
+    'createTrack checks the keys and resolves the handles; a segment is written when first read: its record, and where its',
+    '  handles are not at a third, the first time it solves for time, its inverse table (25 solves, 24 quintic pieces, each',
+    "  piece's certificate: inverseTable.ts). three's tracks precompute nothing.",
   ]);
 }
 

@@ -3,7 +3,7 @@ import type { KeyInterpolation } from './keys';
 /**
  * A track's segments, one record each in one Float64Array: RECORD numbers, followed where the
  * track may need a time solve (a key with free or aligned handles) by the segment's inverse
- * table, TABLE_SIZE more (the track's stride: RECORD or RECORD + TABLE_SIZE; a track of
+ * table (inverseTable.ts; the track's stride: RECORD or RECORD + TABLE_SIZE; a track of
  * auto-clamped keys keeps no tables). Every segment, constant and linear too, is the 2D cubic
  * Bezier from (t_a, v_a) to (t_b, v_b) written in the local s in [0, 1] and in time units of
  * its span, tau = (time - t_a) / span:
@@ -15,22 +15,18 @@ import type { KeyInterpolation } from './keys';
  * finite), so a record still all zeros is one not yet written (the track writes a segment
  * when first read, and TA = TB = 0 holds no time); SOLVE is 0 when u1 = 1/3 and u2 = 2/3,
  * where X(s) = s and no time solve is needed (constant, linear, and every Bezier between
- * auto, auto-clamped or vector keys), else 1; LO, HI bound the control values
+ * auto, auto-clamped or vector keys), else TABLE_PENDING until the inverse table is written
+ * and then its certificate (inverseTable.ts); LO, HI bound the control values
  * (the convex hull); D, E, F are V1 - V0, V2 - V1, V3 - V2, for the slope at an end where
- * dX/ds = 0; P1..P3 are X in monomials. TABLE holds the inverse s(tau) as 16 cubic pieces,
- * where the solve starts.
+ * dX/ds = 0; P1..P3 are X in monomials.
  */
 export const TA = 0, TB = 1, INV_SPAN = 2, SOLVE = 3, C0 = 4, C1 = 5, C2 = 6, C3 = 7, LO = 8, HI = 9;
 export const U1 = 10, U2 = 11, D = 12, E = 13, F = 14;
 /** X(s) = P1 s + P2 s^2 + P3 s^3, the time in monomials for the solve. */
 export const P1 = 15, P2 = 16, P3 = 17;
 export const RECORD = 18;
-/**
- * TABLE .. TABLE + 63: on each sixteenth of tau, j / 16 to (j + 1) / 16, the cubic Hermite
- * piece of s(tau) in w = 16 tau - j as four coefficients (writeInverseTable), where the solve
- * starts (tableStart).
- */
-export const TABLE = 18, TABLE_SIZE = 64;
+/** SOLVE of a segment that solves for time before its inverse table is written (inverseTable.ts). */
+export const TABLE_PENDING = 2 ** 25;
 
 /** Handles whose time lands within this of a third of the span run at s = tau (time error below 1e-15 of the span). */
 const THIRD_SNAP = 1e-15;
@@ -90,10 +86,10 @@ export function writeSegment(
   seg[o + INV_SPAN] = 1 / span;
   seg[o + U1] = u1;
   seg[o + U2] = u2;
-  const solve = u1 === 1 / 3 && u2 === 2 / 3 ? 0 : 1;
+  const solve = u1 === 1 / 3 && u2 === 2 / 3 ? 0 : TABLE_PENDING;
   // the track makes room for tables wherever a key takes given handles (track.ts); handles it
   // makes itself are a third of their interval long, so this is a mistake in the engine
-  if (solve === 1 && !table) throw new Error('keyframes: a segment with handles off the thirds in a track without room for tables');
+  if (solve !== 0 && !table) throw new Error('keyframes: a segment with handles off the thirds in a track without room for tables');
   seg[o + SOLVE] = solve;
   // Bernstein to monomial: c1 = 3 (V1 - V0), c2 = 3 (V0 - 2 V1 + V2), c3 = V3 - V0 + 3 (V1 - V2)
   seg[o + C0] = va;
@@ -114,7 +110,6 @@ export function writeSegment(
   seg[o + P2] = 3 * (u2 - 2 * u1);
   seg[o + P3] = 1 + 3 * (u1 - u2);
   for (let i = o; i < o + RECORD; i++) if (!Number.isFinite(seg[i]!)) return false;
-  if (seg[o + SOLVE] === 1) writeInverseTable(seg, o);
   return true;
 }
 
@@ -133,8 +128,8 @@ const S_ROUNDING = 2.3e-16;
 
 /**
  * The s in [0, 1] with X(s) = tau (X of the segment's u1, u2; see RECORD), from `start`.
- * Halley's method (cubic convergence: from the table's start, a few 1e-7 off, one step
- * mostly leaves below 1e-17), safeguarded by bisection: X is increasing, so the sign of
+ * Halley's method (cubic convergence: from a start 1e-6 off, one step leaves about
+ * 1e-18), safeguarded by bisection: X is increasing, so the sign of
  * X(s) - tau tells which side of s the root is on, and a bracket [lo, hi] kept around it
  * takes the midpoint whenever a step would leave it (or its denominator vanishes). The
  * residual after a step delta comes from the cubic's exact Taylor expansion,
@@ -155,7 +150,7 @@ export function solveCubic(tau: number, p1: number, p2: number, p3: number, star
   if (!(tau > 0)) return 0;
   if (tau >= 1) return 1;
   let lo = 0, hi = 1, s = start;
-  let r = (s * p1 - tau) + s * s * (p2 + s * p3); // Estrin's form, as tableStart's
+  let r = (s * p1 - tau) + s * s * (p2 + s * p3); // Estrin's form, as the inverse table's pieces
   for (let step = 0; step < MAX_STEPS; step++) {
     if (r === 0) return s;
     if (r < 0) lo = s;
@@ -171,62 +166,11 @@ export function solveCubic(tau: number, p1: number, p2: number, p3: number, star
   return s;
 }
 
-/** The inverse table's intervals: s(tau) and its slope at tau = j / 16, j = 0 .. 16, start the solve. */
-const TABLE_INTERVALS = 16;
-
-/** s and ds/dx at the table's 17 points, while writeInverseTable makes its pieces. */
-const NODES = new Float64Array(2 * (TABLE_INTERVALS + 1));
-
-/**
- * Fills segment o's inverse table: at x = 16 tau = j, s_j (solved from tau itself, at
- * construction) and ds/dx = 1 / (16 X'(s_j)), capped at 3 times the larger neighbouring
- * secant (Fritsch and Carlson's bound, which keeps each cubic piece monotone; it also
- * stands in for the infinite slope where a handle of dt 0 makes X' = 0 at an end); then
- * each interval's Hermite piece on the unit interval, s0 + m0 w + (3 ds - 2 m0 - m1) w^2 +
- * (m0 + m1 - 2 ds) w^3 with ds = s1 - s0, as its four coefficients: the sample's start is
- * then four numbers read and a cubic (tableStart), not its coefficients made every time.
- */
-function writeInverseTable(seg: Float64Array, o: number): void {
-  const u1 = seg[o + U1]!, u2 = seg[o + U2]!;
-  for (let j = 0; j <= TABLE_INTERVALS; j++) NODES[2 * j] = solveTime(j / TABLE_INTERVALS, u1, u2);
-  for (let j = 0; j <= TABLE_INTERVALS; j++) {
-    const before = j > 0 ? NODES[2 * j]! - NODES[2 * j - 2]! : 0;
-    const after = j < TABLE_INTERVALS ? NODES[2 * j + 2]! - NODES[2 * j]! : 0;
-    const slope = 1 / (TABLE_INTERVALS * timeSlope(NODES[2 * j]!, u1, u2));
-    NODES[2 * j + 1] = Math.min(slope, 3 * Math.max(before, after));
-  }
-  for (let j = 0, t = o + TABLE; j < TABLE_INTERVALS; j++, t += 4) {
-    const s0 = NODES[2 * j]!, m0 = NODES[2 * j + 1]!, m1 = NODES[2 * j + 3]!, ds = NODES[2 * j + 2]! - s0;
-    seg[t] = s0;
-    seg[t + 1] = m0;
-    seg[t + 2] = 3 * ds - 2 * m0 - m1;
-    seg[t + 3] = m0 + m1 - 2 * ds;
-  }
-}
-
-/**
- * s of the segment at offset o for tau in [0, 1]: tau itself where the handles sit at a
- * third, else solveTime from the cubic Hermite interpolation of the segment's inverse
- * table: off by about h^4 / 384 max|d4s/dtau4| with h = 1/16, a few 1e-7 for handles not
- * close to vertical, so that one Halley step ends nine solves in ten (two the others).
- */
-export function segmentParameter(seg: Float64Array, o: number, tau: number): number {
-  if (seg[o + SOLVE] === 0) return tau;
-  return solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, tableStart(seg, o, tau));
-}
-
-/**
- * The solve's start at tau of the segment at offset o (its handles not at thirds): the cubic
- * Hermite interpolation of its inverse table (segmentParameter). Apart from it so that the
- * track's evaluation calls it and solveCubic directly: the engine inlines both there, not
- * one function holding both.
- */
-export function tableStart(seg: Float64Array, o: number, tau: number): number {
-  const x = tau * TABLE_INTERVALS;
-  const j = Math.min(TABLE_INTERVALS - 1, x | 0);
-  const w = x - j, t = o + TABLE + 4 * j;
-  // the piece's cubic in Estrin's form, (a + b w) + w^2 (c + d w): two products apart, not three in a chain
-  return (seg[t]! + w * seg[t + 1]!) + w * w * (seg[t + 2]! + w * seg[t + 3]!);
+/** V(s) of the segment at offset o (Estrin's form), kept within the hull of its control values, where the Bezier lies and rounding must not carry it out. */
+export function segmentValue(seg: Float64Array, o: number, s: number): number {
+  const v = (seg[o + C0]! + s * seg[o + C1]!) + s * s * (seg[o + C2]! + s * seg[o + C3]!);
+  const lo = seg[o + LO]!, hi = seg[o + HI]!;
+  return v < lo ? lo : v > hi ? hi : v;
 }
 
 /**

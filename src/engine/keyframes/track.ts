@@ -1,9 +1,9 @@
 import { findSegment } from './segmentCursor';
 import { InvalidInputError } from '../errors';
 import {
-  C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, P1, P2, P3, RECORD, SOLVE, segmentParameter, solveCubic, TA, TABLE_SIZE,
-  TB, tableStart, timeSlope, U1, U2, writeSegment,
+  C0, C1, C2, C3, D, E, endSlope, F, INV_SPAN, RECORD, SOLVE, segmentValue, TA, TB, timeSlope, U1, U2, writeSegment,
 } from './bezierSegment';
+import { oneStepTime, segmentParameter, TABLE_SIZE, tableTime } from './inverseTable';
 import { handleAt, resolveHandles } from './handles';
 import { checkKeys, type HandleType, type ResolvedKey, type ScalarKey } from './keys';
 
@@ -197,11 +197,17 @@ class KeyframeTrack implements Track {
     const seg = this.segments, o = this.segmentOf(time);
     // min: the product may round past 1 just before t_b
     const tau = Math.min(1, (time - seg[o + TA]!) * seg[o + INV_SPAN]!);
-    const s = seg[o + SOLVE] === 0 ? tau : solveCubic(tau, seg[o + P1]!, seg[o + P2]!, seg[o + P3]!, tableStart(seg, o, tau));
-    const v = seg[o + C0]! + s * (seg[o + C1]! + s * (seg[o + C2]! + s * seg[o + C3]!));
-    // the Bezier lies in the hull of its control values; rounding must not carry it out
-    const lo = seg[o + LO]!, hi = seg[o + HI]!;
-    return v < lo ? lo : v > hi ? hi : v;
+    const s = seg[o + SOLVE] === 0 ? tau : oneStepTime(seg, o, tau);
+    // NaN: a piece of the inverse table its certificate leaves out, or a table not written
+    // yet; the solve's loop then runs in a call of its own, which keeps the registers of this,
+    // the sample's path, free of anything that call would need kept across it
+    if (s !== s) return this.solvedValue(o, tau);
+    return segmentValue(seg, o, s);
+  }
+
+  /** valueAt's value where oneStepTime declines: the solve from the table (tableTime). */
+  private solvedValue(o: number, tau: number): number {
+    return segmentValue(this.segments, o, tableTime(this.segments, o, tau));
   }
 
   /**

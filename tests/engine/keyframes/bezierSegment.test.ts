@@ -1,8 +1,9 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
-  endSlope, RECORD, segmentParameter, SOLVE, solveTime, TABLE_SIZE, timeSlope, U1, U2, writeSegment,
+  endSlope, RECORD, SOLVE, solveTime, TABLE_PENDING, timeSlope, U1, U2, writeSegment,
 } from '../../../src/engine/keyframes/bezierSegment';
+import { TABLE_SIZE, tableTime } from '../../../src/engine/keyframes/inverseTable';
 import { seeded } from '../../helpers/seeded';
 import { bezier, bisectTime } from './reference';
 
@@ -41,7 +42,7 @@ describe('keyframes/bezierSegment', () => {
       const seg = segmentOf(3, 1, 3, 0);
       expect(seg[U1]).toBe(0.75);
       expect(seg[U2]).toBe(0.75);
-      expect(seg[SOLVE]).toBe(1);
+      expect(seg[SOLVE]).toBe(TABLE_PENDING);
     });
 
     it('refuses to write a segment off the thirds into a record without room for its table (the track makes room)', () => {
@@ -56,7 +57,7 @@ describe('keyframes/bezierSegment', () => {
         writeSegment(seg, 0, false, ipo, 0, 1, 0, 1, 0.9, 5, -0.01, 5);
         expect(seg[SOLVE]).toBe(0);
       }
-      expect(segmentOf(0.3, 1 / 3, 0, 0)[SOLVE]).toBe(1);
+      expect(segmentOf(0.3, 1 / 3, 0, 0)[SOLVE]).toBe(TABLE_PENDING);
     });
   });
 
@@ -86,7 +87,7 @@ describe('keyframes/bezierSegment', () => {
         for (let j = 0; j <= 1000; j++) {
           const tau = j / 1000;
           // what evaluate uses: s = tau at thirds, else the solve from the inverse table's Hermite start
-          const s = segmentParameter(seg, 0, tau);
+          const s = seg[SOLVE] === 0 ? tau : tableTime(seg, 0, tau);
           if (!(s > previous)) backwards++;
           residual = Math.max(residual, Math.abs(timeOf(u1, u2, s) - tau));
           previous = s;
