@@ -26,6 +26,9 @@ export const BREAKS = Float64Array.from(BREAK_CELLS, (c) => c / CELLS);
 const PIECE_OF_CELL = Uint8Array.from({ length: CELLS + 1 }, (_, c) => (c === CELLS ? PIECES - 1 : BREAK_CELLS.findIndex((b) => b > c) - 1));
 /** Six coefficients a piece, of dt^0 .. dt^5 with dt = tau - its start. */
 const PIECE_SIZE = 6;
+/** For each cell, its piece's start and the piece's offset in the table: two loads side by side, not one after the other. */
+const CELL_START = Float64Array.from(PIECE_OF_CELL, (j) => BREAKS[j]!);
+const CELL_PIECE = Int32Array.from(PIECE_OF_CELL, (j) => TABLE + PIECE_SIZE * j);
 export const TABLE_SIZE = PIECES * PIECE_SIZE;
 
 /** SOLVE once the table is written: this bit, and bit j for each piece j the certificate covers. */
@@ -37,9 +40,9 @@ const CERTIFIED = 2 ** 24;
  * is not written yet: the caller then takes tableTime.
  */
 export function oneStepTime(seg: Float64Array, o: number, tau: number): number {
-  const j = PIECE_OF_CELL[(tau * CELLS) | 0]!;
-  if (((seg[o + SOLVE]! >> j) & 1) === 0) return NaN;
-  const s = pieceAt(seg, o + TABLE + PIECE_SIZE * j, tau - BREAKS[j]!);
+  const cell = (tau * CELLS) | 0;
+  if (((seg[o + SOLVE]! >> PIECE_OF_CELL[cell]!) & 1) === 0) return NaN;
+  const s = pieceAt(seg, o + CELL_PIECE[cell]!, tau - CELL_START[cell]!);
   const p1 = seg[o + P1]!, p2 = seg[o + P2]!, p3 = seg[o + P3]!;
   // solveCubic's step (residual in Estrin's form, X', X''/2), with no test after it
   const r = (s * p1 - tau) + s * s * (p2 + s * p3);
