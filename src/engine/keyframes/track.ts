@@ -195,8 +195,9 @@ class KeyframeTrack implements Track {
     if (!(time > this.startTime)) return this.firstValue;
     if (!(time < this.endTime)) return this.lastValue;
     const seg = this.segments, o = this.segmentOf(time);
-    // min: the product may round past 1 just before t_b
-    const tau = Math.min(1, (time - seg[o + TA]!) * seg[o + INV_SPAN]!);
+    // tau <= 1 with no clamp: time - t_a <= span (rounding is monotone), and span RN(1 / span) is
+    // within 2^-53 of 1, so it rounds to at most 1 (tests/engine/keyframes/properties.test.ts)
+    const tau = (time - seg[o + TA]!) * seg[o + INV_SPAN]!;
     const s = seg[o + SOLVE] === 0 ? tau : oneStepTime(seg, o, tau);
     // NaN: a piece of the inverse table its certificate leaves out, or a table not written
     // yet; the solve's loop then runs in a call of its own, which keeps the registers of this,
@@ -242,7 +243,7 @@ class KeyframeTrack implements Track {
   /** s of the segment at offset o at `time` (in the segment): tau = (time - t_k) / span, solved for s where the handles are not at thirds. */
   private localParameter(o: number, time: number): number {
     const seg = this.segments;
-    return segmentParameter(seg, o, Math.min(1, (time - seg[o + TA]!) * seg[o + INV_SPAN]!));
+    return segmentParameter(seg, o, (time - seg[o + TA]!) * seg[o + INV_SPAN]!);
   }
 
   /** Writes the segment at offset o if it is not yet (its numbers are finite: see createTrack). */

@@ -55,6 +55,16 @@ describe('keyframes/track (properties)', () => {
       }), seeded());
     });
 
+    it('never has tau past 1 inside a segment, the product it takes without a clamp (property)', () => {
+      // t - t_a <= span by rounding's monotonicity, and |span RN(1 / span) - 1| <= 2^-53, which rounds to at most 1
+      fc.assert(fc.property(fc.double({ min: -1e6, max: 1e6, noNaN: true }), fc.double({ min: 1e-9, max: 1e6, noNaN: true }), (ta, span) => {
+        const tb = ta + span;
+        if (!(tb > ta)) return;
+        const below = tb - Math.max(Math.abs(tb) * Number.EPSILON, Number.MIN_VALUE);
+        for (const t of [below, tb - (tb - ta) * 1e-16, (ta + tb) / 2]) if (t >= ta && t < tb) expect((t - ta) * (1 / (tb - ta))).toBeLessThanOrEqual(1);
+      }), seeded(2000));
+    });
+
     it('never overshoots a key with auto-clamped keys: every segment within [min(va, vb), max(va, vb)] (property)', () => {
       fc.assert(fc.property(keyList({ minLength: 2, maxLength: 10, handleTypes: ['auto-clamped'], interpolations: ['bezier'] }), (keys) => {
         const track = createTrack(keys);
