@@ -67,7 +67,7 @@ export function tableStart(seg: Float64Array, o: number, tau: number): number {
   return Math.min(1, Math.max(0, pieceAt(seg, o + TABLE + PIECE_SIZE * j, tau - BREAKS[j]!)));
 }
 
-/** Whether piece j of a written table at offset o is certified (tests, and the bench's count). */
+/** Whether piece j of the written table of the segment at offset o is certified (the tests read it). */
 export function pieceCertified(seg: Float64Array, o: number, j: number): boolean {
   return ((seg[o + SOLVE]! >> j) & 1) === 1;
 }
