@@ -222,7 +222,8 @@ class KeyframeTrack implements Track {
     const seg = this.segments;
     let o = this.last;
     if (time >= seg[o + TA]! && time < seg[o + TB]!) return o;
-    o = Math.min(this.lastSegment, ((time - this.startTime) * this.segmentsPerTime) | 0) * this.stride;
+    const k = ((time - this.startTime) * this.segmentsPerTime) | 0;
+    o = (k < this.lastSegment ? k : this.lastSegment) * this.stride;
     if (time >= seg[o + TA]! && time < seg[o + TB]!) return (this.last = o);
     return this.locate(time);
   }
