@@ -166,13 +166,6 @@ export function solveCubic(tau: number, p1: number, p2: number, p3: number, star
   return s;
 }
 
-/** V(s) of the segment at offset o (Estrin's form), kept within the hull of its control values, where the Bezier lies and rounding must not carry it out. */
-export function segmentValue(seg: Float64Array, o: number, s: number): number {
-  const v = (seg[o + C0]! + s * seg[o + C1]!) + s * s * (seg[o + C2]! + s * seg[o + C3]!);
-  const lo = seg[o + LO]!, hi = seg[o + HI]!;
-  return v < lo ? lo : v > hi ? hi : v;
-}
-
 /**
  * dX/ds at s, in Bernstein form 3 ((1-s)^2 u1 + 2 s (1-s) (u2 - u1) + s^2 (1 - u2)): a sum of
  * terms >= 0, so it is never negative by rounding and keeps its relative accuracy where it

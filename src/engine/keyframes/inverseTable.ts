@@ -31,6 +31,9 @@ const CELL_START = Float64Array.from(PIECE_OF_CELL, (j) => BREAKS[j]!);
 const CELL_PIECE = Int32Array.from(PIECE_OF_CELL, (j) => TABLE + PIECE_SIZE * j);
 export const TABLE_SIZE = PIECES * PIECE_SIZE;
 
+/** The record's offsets oneStepTime reads, as this module's own constants (track.ts: AT_TA says why). */
+const AT_SOLVE = SOLVE, AT_P1 = P1, AT_P2 = P2, AT_P3 = P3;
+
 /** SOLVE once the table is written: this bit, and bit j for each piece j the certificate covers. */
 const CERTIFIED = 2 ** 24;
 
@@ -41,9 +44,9 @@ const CERTIFIED = 2 ** 24;
  */
 export function oneStepTime(seg: Float64Array, o: number, tau: number): number {
   const cell = (tau * CELLS) | 0;
-  if (((seg[o + SOLVE]! >> PIECE_OF_CELL[cell]!) & 1) === 0) return NaN;
+  if (((seg[o + AT_SOLVE]! >> PIECE_OF_CELL[cell]!) & 1) === 0) return NaN;
   const s = pieceAt(seg, o + CELL_PIECE[cell]!, tau - CELL_START[cell]!);
-  const p1 = seg[o + P1]!, p2 = seg[o + P2]!, p3 = seg[o + P3]!;
+  const p1 = seg[o + AT_P1]!, p2 = seg[o + AT_P2]!, p3 = seg[o + AT_P3]!;
   // solveCubic's step (residual in Estrin's form, X', X''/2), with no test after it
   const r = (s * p1 - tau) + s * s * (p2 + s * p3);
   const d = p1 + s * (2 * p2 + 3 * p3 * s), h = p2 + 3 * p3 * s;

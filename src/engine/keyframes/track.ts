@@ -1,7 +1,7 @@
 import { findSegment } from './segmentCursor';
 import { InvalidInputError } from '../errors';
 import {
-  C0, C1, C2, C3, D, E, endSlope, F, INV_SPAN, RECORD, SOLVE, segmentValue, TA, TB, timeSlope, U1, U2, writeSegment,
+  C0, C1, C2, C3, D, E, endSlope, F, HI, INV_SPAN, LO, RECORD, SOLVE, TA, TB, timeSlope, U1, U2, writeSegment,
 } from './bezierSegment';
 import { oneStepTime, segmentParameter, TABLE_SIZE, tableTime } from './inverseTable';
 import { handleAt, resolveHandles } from './handles';
@@ -85,6 +85,23 @@ export function createTrack(keys: ReadonlyArray<ScalarKey>): Track {
 /** Whether keys of this handle type take the handles given (which may lie off the thirds). */
 function givenHandles(type: HandleType): boolean {
   return type === 'free' || type === 'aligned';
+}
+
+/**
+ * The record offsets the sample's path reads (valueAt, segmentOf, segmentValue), as this
+ * module's own constants: in optimized code V8 reads an imported binding through its module
+ * cell at every use (a load, and a check that it is initialized) but folds a module's own
+ * constant (same-process A/B of the sample: 0.86-0.93 of the time in random order, with
+ * inverseTable.ts's oneStepTime done the same way).
+ */
+const AT_TA = TA, AT_TB = TB, AT_INV_SPAN = INV_SPAN, AT_SOLVE = SOLVE;
+const AT_C0 = C0, AT_C1 = C1, AT_C2 = C2, AT_C3 = C3, AT_LO = LO, AT_HI = HI;
+
+/** V(s) of the segment at offset o (Estrin's form), kept within the hull of its control values, where the Bezier lies and rounding must not carry it out. */
+function segmentValue(seg: Float64Array, o: number, s: number): number {
+  const v = (seg[o + AT_C0]! + s * seg[o + AT_C1]!) + s * s * (seg[o + AT_C2]! + s * seg[o + AT_C3]!);
+  const lo = seg[o + AT_LO]!, hi = seg[o + AT_HI]!;
+  return v < lo ? lo : v > hi ? hi : v;
 }
 
 /** Values and handle offsets within this keep every segment number finite (see createTrack). */
@@ -197,8 +214,8 @@ class KeyframeTrack implements Track {
     const seg = this.segments, o = this.segmentOf(time);
     // tau <= 1 with no clamp: time - t_a <= span (rounding is monotone), and span RN(1 / span) is
     // within 2^-53 of 1, so it rounds to at most 1 (tests/engine/keyframes/properties.test.ts)
-    const tau = (time - seg[o + TA]!) * seg[o + INV_SPAN]!;
-    const s = seg[o + SOLVE] === 0 ? tau : oneStepTime(seg, o, tau);
+    const tau = (time - seg[o + AT_TA]!) * seg[o + AT_INV_SPAN]!;
+    const s = seg[o + AT_SOLVE] === 0 ? tau : oneStepTime(seg, o, tau);
     // NaN: a piece of the inverse table its certificate leaves out, or a table not written
     // yet; the solve's loop then runs in a call of its own, which keeps the registers of this,
     // the sample's path, free of anything that call would need kept across it
@@ -221,10 +238,10 @@ class KeyframeTrack implements Track {
   private segmentOf(time: number): number {
     const seg = this.segments;
     let o = this.last;
-    if (time >= seg[o + TA]! && time < seg[o + TB]!) return o;
+    if (time >= seg[o + AT_TA]! && time < seg[o + AT_TB]!) return o;
     const k = ((time - this.startTime) * this.segmentsPerTime) | 0;
     o = (k < this.lastSegment ? k : this.lastSegment) * this.stride;
-    if (time >= seg[o + TA]! && time < seg[o + TB]!) return (this.last = o);
+    if (time >= seg[o + AT_TA]! && time < seg[o + AT_TB]!) return (this.last = o);
     return this.locate(time);
   }
 
