@@ -91,17 +91,23 @@ function scene(random: Random, kind: KeySet): Scene {
 function sameCurves(scenes: ReadonlyMap<KeySet, Scene>): boolean {
   const rows: string[][] = [];
   let allOk = true;
-  for (const [kind, s] of scenes) {
-    let worst = 0, range = 0;
-    for (const t of s.ours) for (const k of t.keys) range = Math.max(range, Math.abs(k.value));
-    for (let f = 0; f < 4 * FRAMES; f++) {
+  const all = [...scenes];
+  const worst = all.map(() => 0);
+  // the key sets in turn, time by time: the engine's evaluate (one function for both) meets a
+  // free handle's solve before it is first optimized, as the mixer meets both sets of curves
+  for (let f = 0; f < 4 * FRAMES; f++) {
+    all.forEach(([, s], j) => {
       const time = (f / (4 * FRAMES)) * s.duration;
       s.mixer.setTime(time);
-      for (let i = 0; i < TRACKS; i++) worst = Math.max(worst, Math.abs(s.objects[i]!.position.x - s.ours[i]!.evaluate(time)));
-    }
-    const ok = worst <= SAME_CURVE * range;
+      for (let i = 0; i < TRACKS; i++) worst[j] = Math.max(worst[j]!, Math.abs(s.objects[i]!.position.x - s.ours[i]!.evaluate(time)));
+    });
+  }
+  for (const [j, [kind, s]] of all.entries()) {
+    let range = 0;
+    for (const t of s.ours) for (const k of t.keys) range = Math.max(range, Math.abs(k.value));
+    const ok = worst[j]! <= SAME_CURVE * range;
     allOk &&= ok;
-    rows.push([`${kind}: max |three - ours| / max |value|`, sci(worst / range), `<= ${sci(SAME_CURVE)}`, met(ok)]);
+    rows.push([`${kind}: max |three - ours| / max |value|`, sci(worst[j]! / range), `<= ${sci(SAME_CURVE)}`, met(ok)]);
   }
   printGrid('11. Same curves: AnimationMixer (InterpolateBezier) onto position.x vs createTrack(keys).evaluate (correctness; a NO fails the run)', [
     'keys', 'difference', 'bound', 'met?',
@@ -161,15 +167,30 @@ function sides(s: Scene, sampleTimes: Float64Array): Timed[] {
   ];
 }
 
+/** Every row's sides run in turns for this long a key set, all rows before any is timed (timeTable). */
+const ALL_ROWS_WARMUP_MS = 120;
+
 function timeTable(scenes: ReadonlyMap<KeySet, Scene>, random: Random): void {
   const rows: string[][] = [];
   const orderRows: string[][] = [];
-  for (const [kind, s] of scenes) {
+  const configs = [...scenes].map(([kind, s]) => {
     const inOrder = Float64Array.from({ length: FRAMES }, (_, f) => (f / FRAMES) * s.duration);
     const shuffled = Float64Array.from({ length: RANDOM_SAMPLES }, () => random() * s.duration);
+    return { kind, orders: [['in order', sides(s, inOrder)], ['random order', sides(s, shuffled)]] as const };
+  });
+  // Both sides' functions are shared by every row (one evaluate for both key sets and orders,
+  // one mixer): warmed on all four rows first, so that no row is timed while code optimized for
+  // the rows before it is thrown away for a path it had not met (random order's probe, a free
+  // handle's solve) and compiled again, for ours and three's alike
+  const everySide = configs.flatMap(({ orders }) => orders.flatMap(([, timed]) => timed));
+  // in turns of a few ms, so that each row's paths are met before the first function is optimized
+  for (const start = performance.now(); performance.now() - start < ALL_ROWS_WARMUP_MS * configs.length;) {
+    for (const side of everySide) for (const turn = performance.now(); performance.now() - turn < 2;) side.run();
+  }
+  for (const { kind, orders } of configs) {
     const results: number[][] = [];
-    for (const [label, ts] of [['in order', inOrder], ['random order', shuffled]] as const) {
-      const [mixer, ours, bare, interpolant] = compareMany(sides(s, ts), TIMING) as [number, number, number, number];
+    for (const [label, timed] of orders) {
+      const [mixer, ours, bare, interpolant] = compareMany(timed, TIMING) as [number, number, number, number];
       results.push([ours, bare]);
       const ratio = mixer / ours;
       rows.push([`${kind}, ${label}`, ns(mixer), ns(ours), times(ratio), ns(bare), ns(interpolant), times(interpolant / bare),
@@ -182,7 +203,8 @@ function timeTable(scenes: ReadonlyMap<KeySet, Scene>, random: Random): void {
   ], rows, [
     `${TRACKS} tracks bound by PropertyBinding to position.x of ${TRACKS} Object3Ds under one root, one clip, one action;`,
     `  in order: ${FRAMES} frames over the clip (playback); random: ${RANDOM_SAMPLES} seeded times. ns = per track and sample,`,
-    `  median of ${TIMING.rounds} interleaved rounds of process CPU time after warm-up (harness.ts).`,
+    `  median of ${TIMING.rounds} interleaved rounds of process CPU time after warm-up (harness.ts), the four rows warmed in turns`,
+    '  first (and section 11 takes the two key sets in turn), so that no row is timed on code compiled for the rows before it.',
     'three mixer: mixer.setTime(t) per sample (interpolate, accumulate by weight, apply through the bindings);',
     '  ours (+ write): objects[i].position.x = tracks[i].evaluate(t), the same end effect; ours evaluate: the sum of the values;',
     "  three interpolant: the track's BezierInterpolant.evaluate(t) alone (no mixer), three's cost of the curve itself.",
