@@ -70,6 +70,7 @@ export class ProjectStore {
   private version = 0;
   private readonly listeners = new Set<() => void>();
   private readonly commitListeners = new Set<() => void>();
+  private readonly gestureEndListeners = new Set<() => void>();
 
   constructor(project: Project, private readonly limit = 500) {
     this.current = project;
@@ -107,6 +108,15 @@ export class ProjectStore {
     return () => this.commitListeners.delete(listener);
   };
 
+  /**
+   * Hears the end of each gesture, ended or cancelled, whether or not it changed the project:
+   * for what waits for a drag to end (the readouts a drag does not redraw at every step).
+   */
+  subscribeGestureEnds = (listener: () => void): (() => void) => {
+    this.gestureEndListeners.add(listener);
+    return () => this.gestureEndListeners.delete(listener);
+  };
+
   /** One edit, one undo step. */
   apply(label: string, edit: (project: Project) => Project): void {
     if (this.gesture) this.endGesture();
@@ -141,6 +151,7 @@ export class ProjectStore {
     if (!gesture) return;
     this.gesture = null;
     this.record(gesture.label, gesture.base, this.current);
+    this.gestureEnded();
   }
 
   /**
@@ -152,6 +163,11 @@ export class ProjectStore {
     if (!gesture) return;
     this.gesture = null;
     this.set(gesture.base);
+    this.gestureEnded();
+  }
+
+  private gestureEnded(): void {
+    for (const listener of this.gestureEndListeners) listener();
   }
 
   /** The label of the gesture under way, or null. */

@@ -68,6 +68,32 @@ describe('document/history', () => {
       expect(store.project).toEqual(original);
     });
 
+    it('subscribeGestureEnds: hears each gesture end, cancel and one that changed nothing, and nothing else', () => {
+      const store = new ProjectStore(sampleProject());
+      const heard: string[] = [];
+      const stop = store.subscribeGestureEnds(() => heard.push(`${store.inGesture ? 'in' : 'out'} ${store.canUndo ? store.undoLabel : '-'}`));
+      store.apply('Typed x', (p) => move(p, 0, [1, 0, 0]));
+      store.beginGesture('Drag');
+      store.updateGesture((p) => move(p, 0, [2, 0, 0]));
+      expect(heard).toEqual([]);
+      store.endGesture();
+      store.beginGesture('Drag back');
+      store.updateGesture((p) => move(p, 0, [5, 0, 0]));
+      store.updateGesture((p) => move(p, 0, [2, 0, 0]));
+      store.endGesture();
+      store.beginGesture('Cancelled');
+      store.updateGesture((p) => move(p, 0, [7, 0, 0]));
+      store.cancelGesture();
+      // an edit in the middle of a gesture ends it first
+      store.beginGesture('Interrupted');
+      store.apply('Typed y', (p) => move(p, 0, [2, 4, 0]));
+      expect(heard).toEqual(['out Drag', 'out Drag', 'out Drag', 'out Drag']);
+      stop();
+      store.beginGesture('Unheard');
+      store.endGesture();
+      expect(heard).toHaveLength(4);
+    });
+
     it('undoes and redoes each edit as one step', () => {
       const store = new ProjectStore(sampleProject());
       const original = store.project;

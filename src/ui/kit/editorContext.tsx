@@ -1,4 +1,4 @@
-import { createContext, useCallback, useContext, useSyncExternalStore } from 'react';
+import { createContext, useCallback, useContext, useRef, useSyncExternalStore } from 'react';
 import {
   animatesRecords, evaluateProject, focusOf, projectAt,
   type EditorSession, type EvaluatedProject, type Focus, type Project, type ProjectStore, type SessionState, type TrackTarget,
@@ -78,21 +78,77 @@ export function useEvaluated(): EvaluatedProject {
   return evaluateProject(useProjectAtPlayhead());
 }
 
+/** The project evaluated at the playhead now (what useEvaluated gives), for a handler or a selector. */
+export function evaluatedAtPlayhead(store: ProjectStore, session: EditorSession): EvaluatedProject {
+  const project = store.getSnapshot();
+  return evaluateProject(animatesRecords(project) ? projectAt(project, playheadOf(store, session)) : project);
+}
+
 /**
  * One value worked out from the project evaluated at the playhead; re-renders only when that
- * value changes (compared with Object.is, so `select` should return a string or a number):
- * for a panel that shows a line about the project (the preview's legend), which a drag that
- * moves a key should not redraw with all it holds.
+ * value changes (compared with Object.is, so `select` should return a string, a number or a
+ * record the evaluation keeps): for a part of a panel that shows one thing of the project (the
+ * preview's legend, the path's curve in a view), which a drag that moves a key should not
+ * redraw with all the panel holds.
  */
 export function useEvaluatedValue<T>(select: (evaluated: EvaluatedProject) => T): T {
   const { store, session } = useEditor();
-  const subscribe = useCallback((changed: () => void) => {
+  return useSyncExternalStore(useStoreAndSession(), () => select(evaluatedAtPlayhead(store, session)));
+}
+
+/** Subscribes to both the project and the session (what the project at the playhead depends on). */
+function useStoreAndSession(): (changed: () => void) => () => void {
+  const { store, session } = useEditor();
+  return useCallback((changed: () => void) => {
     const stops = [store.subscribe(changed), session.subscribe(changed)];
     return () => stops.forEach((stop) => stop());
   }, [store, session]);
+}
+
+/** How long a drag rests (no change) before the readouts that wait for its end are brought up to date. */
+export const SETTLE_MS = 250;
+
+/**
+ * A readout's value worked out from the project evaluated at the playhead, which a drag does
+ * not redraw at every step (issue 16, defect 10: the views follow a drag live, the numbers
+ * about it need not): outside a gesture it follows every change, as useEvaluatedValue does;
+ * during one it keeps the value it had and is read again when the gesture ends (or is
+ * cancelled), and, unless `idle` is false, once the drag has rested SETTLE_MS. `isEqual`
+ * keeps the value it had when a new one is the same (a selector that builds a new array).
+ */
+export function useSettledValue<T>(select: (evaluated: EvaluatedProject) => T, options: { idle?: boolean; isEqual?: (a: T, b: T) => boolean } = {}): T {
+  const { store, session } = useEditor();
+  const { idle = true, isEqual = Object.is } = options;
+  const held = useRef<{ value: T; stale: boolean } | null>(null);
+  const subscribe = useCallback((changed: () => void) => {
+    let timer: ReturnType<typeof setTimeout> | undefined;
+    const now = () => {
+      clearTimeout(timer);
+      timer = undefined;
+      if (held.current) held.current.stale = true;
+      changed();
+    };
+    const later = () => {
+      if (!store.inGesture) return now();
+      clearTimeout(timer);
+      timer = idle ? setTimeout(now, SETTLE_MS) : undefined;
+    };
+    const stops = [store.subscribe(later), session.subscribe(later), store.subscribeGestureEnds(now)];
+    return () => {
+      clearTimeout(timer);
+      stops.forEach((stop) => stop());
+    };
+  }, [store, session, idle]);
   return useSyncExternalStore(subscribe, () => {
-    const project = store.getSnapshot();
-    return select(evaluateProject(animatesRecords(project) ? projectAt(project, playheadOf(store, session)) : project));
+    const last = held.current;
+    if (last && !last.stale && store.inGesture) return last.value;
+    const next = select(evaluatedAtPlayhead(store, session));
+    if (last && isEqual(last.value, next)) {
+      last.stale = false;
+      return last.value;
+    }
+    held.current = { value: next, stale: false };
+    return next;
   });
 }
 
@@ -101,9 +157,16 @@ export function useSession(): SessionState {
   return useSyncExternalStore(session.subscribe, session.getSnapshot);
 }
 
-/** The records this workspace edits. */
+/** The records this workspace edits; re-renders only when one of them is another record (not on every edit). */
 export function useFocus(): Focus {
-  return focusOf(useProject());
+  const { store } = useEditor();
+  const last = useRef<Focus | null>(null);
+  return useSyncExternalStore(store.subscribe, () => {
+    const next = focusOf(store.getSnapshot());
+    const before = last.current;
+    if (before && before.objectId === next.objectId && before.pathId === next.pathId && before.cameraId === next.cameraId) return before;
+    return (last.current = next);
+  });
 }
 
 /** The playhead, kept within the scene. */
