@@ -2,7 +2,7 @@ import { useEffect, useRef } from 'react';
 import {
   keyField, removeTrackKey, stopAnimating, trackOf, TRACK_KEY_MERGE_SEC, type TrackTarget,
 } from '../../document/index';
-import { useEditor, usePlayhead, useProject } from './editorContext';
+import { useEditor, usePlayhead, useProjectValue } from './editorContext';
 
 /** What I keys now: the field the pointer is over (beside its key button), as Blender's I over a field; null over none. */
 let hoveredKeyer: (() => void) | null = null;
@@ -24,12 +24,13 @@ import { formatNumber } from './format';
  */
 export function KeyButton({ target, value, label, testId }: { target: TrackTarget; value: number; label: string; testId?: string }) {
   const { store } = useEditor();
-  const project = useProject();
+  // its track only (a record the project keeps), so an edit of anything else does not draw it again
+  const track = useProjectValue((p) => trackOf(p, target) ?? null);
+  const fps = useProjectValue((p) => p.fps);
   const playhead = usePlayhead();
-  const track = trackOf(project, target);
   const keyHere = track?.keys.find((k) => Math.abs(k.timeSec - playhead) <= TRACK_KEY_MERGE_SEC) ?? null;
   const state = keyHere ? 'key' : track ? 'animated' : 'static';
-  const frame = formatNumber(playhead * project.fps, 1);
+  const frame = formatNumber(playhead * fps, 1);
   const title = state === 'key'
     ? `${label} has a key at frame ${frame}: click to remove it; Shift+click stops animating ${label}`
     : state === 'animated'

@@ -1,5 +1,5 @@
 import { keyField, trackCurve, trackOf, type TrackTarget } from '../../document/index';
-import { useEditor, usePlayhead, useProject } from './editorContext';
+import { useEditor, usePlayhead, useProjectValue } from './editorContext';
 import { formatNumber } from './format';
 import { KeyButton } from './KeyButton';
 import { NumberField, type NumberFieldProps } from './NumberField';
@@ -21,13 +21,14 @@ export interface KeyedNumberFieldProps extends NumberFieldProps {
  */
 export function KeyedNumberField({ target, keyTestId, keyLabel, value, onChange, ...field }: KeyedNumberFieldProps) {
   const { store } = useEditor();
-  const project = useProject();
+  // its track only (a record the project keeps), so an edit of anything else does not draw it again
+  const track = useProjectValue((p) => trackOf(p, target) ?? null);
+  const fps = useProjectValue((p) => p.fps);
   const playhead = usePlayhead();
-  const track = trackOf(project, target);
   const now = track ? trackCurve(track).evaluate(playhead) : value;
   const set = (next: number): string | void => {
     if (!track) return onChange(next);
-    store.edit(`Key ${keyLabel ?? field.label} at frame ${formatNumber(playhead * project.fps, 1)}`, (p) => keyField(p, target, playhead, next).project);
+    store.edit(`Key ${keyLabel ?? field.label} at frame ${formatNumber(playhead * fps, 1)}`, (p) => keyField(p, target, playhead, next).project);
   };
   return (
     <span className="keyed-field">
