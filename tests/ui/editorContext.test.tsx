@@ -30,10 +30,10 @@ describe('ui/kit/editorContext', () => {
   });
 
   describe('useSettledValue', () => {
-    function watch(store: ProjectStore, idle?: boolean) {
+    function watch(store: ProjectStore, idle?: boolean, live?: boolean) {
       const seen: number[] = [];
       mount(store, () => {
-        seen.push(useSettledValue(firstKeyX, { idle }));
+        seen.push(useSettledValue(firstKeyX, { idle, live }));
         return null;
       });
       return seen;
@@ -79,6 +79,16 @@ describe('ui/kit/editorContext', () => {
       expect(seen).toEqual([start]);
       act(() => store.endGesture());
       expect(seen).toEqual([start, start + 1]);
+    });
+
+    it('with live follows each step of a gesture (a field scrubbed in the panel itself)', () => {
+      const store = new ProjectStore(sampleProject());
+      const seen = watch(store, true, true);
+      const start = seen[0]!;
+      act(() => store.beginGesture('scrub'));
+      act(() => moveFirstKey(store, start + 1));
+      act(() => moveFirstKey(store, start + 2));
+      expect(seen).toEqual([start, start + 1, start + 2]);
     });
 
     it('comes back to the start of a cancelled drag, and to it after a drag that ends where it began', () => {

@@ -113,13 +113,16 @@ export const SETTLE_MS = 250;
  * not redraw at every step (issue 16, defect 10: the views follow a drag live, the numbers
  * about it need not): outside a gesture it follows every change, as useEvaluatedValue does;
  * during one it keeps the value it had and is read again when the gesture ends (or is
- * cancelled), and, unless `idle` is false, once the drag has rested SETTLE_MS. `isEqual`
- * keeps the value it had when a new one is the same (a selector that builds a new array).
+ * cancelled), and, unless `idle` is false, once the drag has rested SETTLE_MS. `live` makes it
+ * follow a gesture's every step after all (the panel's own scrubbed field). `isEqual` keeps the
+ * value it had when a new one is the same (a selector that builds a new array).
  */
-export function useSettledValue<T>(select: (evaluated: EvaluatedProject) => T, options: { idle?: boolean; isEqual?: (a: T, b: T) => boolean } = {}): T {
+export function useSettledValue<T>(select: (evaluated: EvaluatedProject) => T, options: { idle?: boolean; live?: boolean; isEqual?: (a: T, b: T) => boolean } = {}): T {
   const { store, session } = useEditor();
-  const { idle = true, isEqual = Object.is } = options;
+  const { idle = true, live = false, isEqual = Object.is } = options;
   const held = useRef<{ value: T; stale: boolean } | null>(null);
+  const following = useRef(live);
+  following.current = live;
   const subscribe = useCallback((changed: () => void) => {
     let timer: ReturnType<typeof setTimeout> | undefined;
     const now = () => {
@@ -129,7 +132,7 @@ export function useSettledValue<T>(select: (evaluated: EvaluatedProject) => T, o
       changed();
     };
     const later = () => {
-      if (!store.inGesture) return now();
+      if (!store.inGesture || following.current) return now();
       clearTimeout(timer);
       timer = idle ? setTimeout(now, SETTLE_MS) : undefined;
     };
@@ -141,7 +144,7 @@ export function useSettledValue<T>(select: (evaluated: EvaluatedProject) => T, o
   }, [store, session, idle]);
   return useSyncExternalStore(subscribe, () => {
     const last = held.current;
-    if (last && !last.stale && store.inGesture) return last.value;
+    if (last && !last.stale && store.inGesture && !live) return last.value;
     const next = select(evaluatedAtPlayhead(store, session));
     if (last && isEqual(last.value, next)) {
       last.stale = false;

@@ -1,6 +1,6 @@
 import { useMemo, type PointerEvent } from 'react';
 import { moveCameraTarget } from '../../../document/index';
-import { useEditor, useEvaluated, useFocus } from '../../kit/editorContext';
+import { useEditor, useEvaluatedValue, useFocus } from '../../kit/editorContext';
 import { formatNumber } from '../../kit/format';
 import type { OrthoOverlayProps } from '../../kit/orthoOverlay';
 import { withViewCoordinates, worldToPx, verticalAxis } from '../../kit/orthoView';
@@ -14,9 +14,8 @@ import { svgPolylineOf } from '../../kit/svgPath';
 export function TargetOverlay({ view, axes, toWorld, startDrag }: OrthoOverlayProps) {
   const { store } = useEditor();
   const { cameraId } = useFocus();
-  const evaluated = useEvaluated();
-  const target = cameraId ? evaluated.cameras[cameraId]?.target : null;
-  // the target's line is drawn again when it or the view changes, not on every edit of the project (a path key's drag)
+  // the target only (kept while its record is): a path key's drag does not draw it again
+  const target = useEvaluatedValue((evaluated) => (cameraId ? evaluated.cameras[cameraId]?.target ?? null : null));
   const line = target?.line ?? null;
   const d = useMemo(() => (line ? svgPolylineOf(line, (points, o) => worldToPx(view, points, o)) : ''), [line, view]);
   if (!cameraId || !target) return null;
@@ -58,8 +57,7 @@ export function TargetOverlay({ view, axes, toWorld, startDrag }: OrthoOverlayPr
 /** The legend line for the target, when there is one. */
 export function TargetLegend() {
   const { cameraId } = useFocus();
-  const evaluated = useEvaluated();
-  const target = cameraId ? evaluated.cameras[cameraId]?.target : null;
-  if (!target) return null;
-  return <span><i className="swatch target-swatch" /> {target.kind === 'point' ? 'what the camera looks at' : 'the camera\'s target path'} (drag it)</span>;
+  const kind = useEvaluatedValue((evaluated) => (cameraId ? evaluated.cameras[cameraId]?.target?.kind ?? null : null));
+  if (!kind) return null;
+  return <span><i className="swatch target-swatch" /> {kind === 'point' ? 'what the camera looks at' : 'the camera\'s target path'} (drag it)</span>;
 }

@@ -1,26 +1,37 @@
-import { memo } from 'react';
+import { memo, useState } from 'react';
 import {
   focusOf, keyTangent, MAX_COORDINATE, removePathKey, setNumbersAt, setPathKeyShape, setPathKeyTangent, setPathKeyTime, setTimingMode,
-  type Id, type PathDoc, type Project, type Vec3,
+  type Id, type Project, type Vec3,
 } from '../../../document/index';
 import { curveDescriptor } from '../../../engine/index';
-import { useEditor, usePlayhead, useProject, useSession } from '../../kit/editorContext';
+import { useEditor, usePlayhead, useProjectValue, useSession, useSettledValue } from '../../kit/editorContext';
 import { DRAW_TOOL } from './drawTool';
 import { formatNumber } from '../../kit/format';
 import { KeyButton } from '../../kit/KeyButton';
 import { KeyedNumberField } from '../../kit/KeyedNumberField';
 import { NumberField, RangeField } from '../../kit/NumberField';
 
-/** Typed values for the selected key: position, and its tangent or tension/continuity/bias. */
-export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
-  pathId: Id; path: PathDoc; selectedKey: Id | null; onSelect: (keyId: Id | null) => void;
+/**
+ * Typed values for the selected key: position, and its tangent or tension/continuity/bias.
+ * Readouts of a drag: they follow it when it rests or ends, not at every step (issue 16,
+ * defect 10); a value typed, stepped or scrubbed here is shown at once.
+ */
+export const KeyInspector = memo(function KeyInspector({ pathId, selectedKey, onSelect }: {
+  pathId: Id; selectedKey: Id | null; onSelect: (keyId: Id | null) => void;
 }) {
   const { store } = useEditor();
-  const project = useProject();
+  // a value scrubbed here is shown at every step of its drag
+  const [scrubbing, setScrubbing] = useState(false);
+  const path = useSettledValue((evaluated) => evaluated.paths[pathId]?.path ?? null, { live: scrubbing });
+  const fps = useProjectValue((p) => p.fps);
+  const keyTimes = useProjectValue((p) => {
+    const { objectId } = focusOf(p);
+    return objectId !== null && p.objects[objectId]?.timing.mode === 'key-times';
+  });
   const playhead = usePlayhead();
   const drawing = useSession().tool === DRAW_TOOL;
-  const index = path.keys.findIndex((k) => k.id === selectedKey);
-  if (selectedKey === null || index < 0) {
+  const index = path ? path.keys.findIndex((k) => k.id === selectedKey) : -1;
+  if (!path || selectedKey === null || index < 0) {
     return (
       <div className="inspector muted" data-testid="key-inspector">
         <div className="inspector-row">{drawing
@@ -33,8 +44,14 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
   const keyId = key.id;
   const n = index + 1;
   const scrub = {
-    onScrubStart: () => store.beginGesture(`Drag value of key ${n}`),
-    onScrubEnd: () => store.endGesture(),
+    onScrubStart: () => {
+      setScrubbing(true);
+      store.beginGesture(`Drag value of key ${n}`);
+    },
+    onScrubEnd: () => {
+      store.endGesture();
+      setScrubbing(false);
+    },
   };
   const edit = (label: string, change: (project: Project) => Project) => store.edit(label, change);
   const target = (field: string) => ({ collection: 'paths' as const, recordId: pathId, field: `keys.${keyId}.${field}` });
@@ -65,8 +82,7 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
         <button type="button" title="Delete this key (Delete)"
           onClick={() => { store.apply(`Delete key ${n}`, (p) => removePathKey(p, pathId, keyId)); onSelect(null); }}>Delete</button>
       </div>
-      <KeyTime pathId={pathId} keyId={keyId} n={n} timeSec={key.timeSec} fps={project.fps} playhead={playhead}
-        keyTimes={focusOf(project).objectId !== null && project.objects[focusOf(project).objectId!]?.timing.mode === 'key-times'} />
+      <KeyTime pathId={pathId} keyId={keyId} n={n} timeSec={key.timeSec} fps={fps} playhead={playhead} keyTimes={keyTimes} />
       {tangent && (
         <div className="inspector-row">
           <span className="row-label">Tangent {key.tangent ? '' : '(auto)'}</span>
@@ -96,7 +112,7 @@ export function KeyInspector({ pathId, path, selectedKey, onSelect }: {
       )}
     </div>
   );
-}
+});
 
 /**
  * When the object is at this key: pinned to a frame (the speed then follows the key times,

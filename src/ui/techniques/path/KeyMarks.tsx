@@ -2,6 +2,7 @@ import { memo, type PointerEvent } from 'react';
 import type { Id, PathDoc, Vec3 } from '../../../document/index';
 import { formatNumber } from '../../kit/format';
 import { worldToPx, type ViewAxes, type ViewTransform } from '../../kit/orthoView';
+import { usePathKeys } from './PathViewParts';
 
 /** The key marks in groups [start, end): about the square root of the count a group, at least 8. */
 export function keyGroups(count: number): [number, number][] {
@@ -10,6 +11,23 @@ export function keyGroups(count: number): [number, number][] {
   for (let start = 0; start < count; start += size) groups.push([start, Math.min(count, start + size)]);
   return groups;
 }
+
+/**
+ * Every key of the path in a view, in groups: it reads the keys itself, so a step of a key's
+ * drag draws this, the one group holding the key, and its mark again (not the view).
+ */
+export const KeyMarks = memo(function KeyMarks({ pathId, view, selectedKey, onDown }: {
+  pathId: Id; view: ViewTransform; selectedKey: Id | null; onDown: KeyMarkGroupProps['onDown'];
+}) {
+  const keys = usePathKeys(pathId);
+  return (
+    <>
+      {keyGroups(keys.length).map(([start, end]) => (
+        <KeyMarkGroup key={start} keys={keys} start={start} end={end} view={view} axes={view.axes} selectedKey={selectedKey} onDown={onDown} />
+      ))}
+    </>
+  );
+});
 
 interface KeyMarkGroupProps {
   keys: PathDoc['keys'];
@@ -26,7 +44,7 @@ interface KeyMarkGroupProps {
  * edits one key and copies only it): React then compares a group's marks, not every key's
  * mark in both views on every move (with 400 keys, 800 of them; issue 16, defect 10).
  */
-export const KeyMarkGroup = memo(function KeyMarkGroup({ keys, start, end, view, axes, selectedKey, onDown }: KeyMarkGroupProps) {
+const KeyMarkGroup = memo(function KeyMarkGroup({ keys, start, end, view, axes, selectedKey, onDown }: KeyMarkGroupProps) {
   const marks = [];
   for (let i = start; i < end; i++) {
     const key = keys[i]!;

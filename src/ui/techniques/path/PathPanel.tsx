@@ -1,10 +1,10 @@
-import { memo, useCallback, useMemo, useRef, useState } from 'react';
+import { memo, useCallback, useMemo, useState, useSyncExternalStore } from 'react';
 import {
   effectiveParameterization, isClosed, setClosed, setParameterization, setPathKind,
-  type EvaluatedPath, type Id, type PathDoc,
+  type Id, type PathDoc,
 } from '../../../document/index';
-import { arcLength, ARC_LENGTH_METHODS, CURVE_KINDS, curveDescriptor, InvalidInputError, type ArcLengthMethod, type Curve, type CurveKind } from '../../../engine/index';
-import { useEditor, useEvaluated, useFocus, useSession, useViewSetting } from '../../kit/editorContext';
+import { arcLength, ARC_LENGTH_METHODS, CURVE_KINDS, curveDescriptor, InvalidInputError, type ArcLengthMethod, type CurveKind } from '../../../engine/index';
+import { useEditor, useEvaluatedValue, useFocus, useSettledValue, useViewSetting } from '../../kit/editorContext';
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { DrawToggle } from './DrawToggle';
 import { formatNumber } from '../../kit/format';
@@ -12,7 +12,7 @@ import { describeCurveProblem } from '../../kit/messages';
 import { NumberField } from '../../kit/NumberField';
 import { CURVE_INFO } from './curveInfo';
 import { KeyInspector } from './KeyInspector';
-import { PathView, type PathTicks } from './PathView';
+import { PathView } from './PathView';
 
 /**
  * The path editor: the curve kind and its options, the path in a top and a front view
@@ -21,33 +21,47 @@ import { PathView, type PathTicks } from './PathView';
  */
 export function PathPanel() {
   const { pathId } = useFocus();
-  const evaluated = useEvaluated();
-  const path = pathId ? evaluated.paths[pathId] : undefined;
-  if (!pathId || !path) {
+  const exists = useEvaluatedValue((evaluated) => pathId !== null && evaluated.paths[pathId] !== undefined);
+  if (!pathId || !exists) {
     return <EmptyPanel className="path-panel" label="Path" text="This project has no path to edit." />;
   }
-  return <PathEditor pathId={pathId} evaluated={path} />;
+  return <PathEditor pathId={pathId} />;
 }
 
-function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPath }) {
+/**
+ * Drawn again when what it shows of the path changes (its kind, spacing, closed, why it does
+ * not work), not on every step of a key's drag: the views' parts that the drag moves read the
+ * path themselves, and the readouts (the key's numbers, the length, the six methods) follow
+ * the drag when it rests or ends (issue 16, defect 10).
+ */
+function PathEditor({ pathId }: { pathId: Id }) {
   const editor = useEditor();
-  const { store, session } = editor;
-  const path = evaluated.path;
-  const selection = useSession().selection;
-  const selectedKey = selection?.family === 'path' && selection.recordId === pathId ? selection.keyId : null;
-  const onSelect = (keyId: Id | null) => session.select(keyId === null ? null : { family: 'path', recordId: pathId, keyId });
+  const { session } = editor;
+  const kind = useEvaluatedValue((evaluated) => evaluated.paths[pathId]?.path.kind ?? 'catmull-rom');
+  const parameterization = useEvaluatedValue((evaluated) => {
+    const path = evaluated.paths[pathId]?.path;
+    return path ? effectiveParameterization(path) ?? null : null;
+  });
+  const closed = useEvaluatedValue((evaluated) => {
+    const path = evaluated.paths[pathId]?.path;
+    return path ? isClosed(path) : false;
+  });
+  const problem = useEvaluatedValue((evaluated) => {
+    const path = evaluated.paths[pathId];
+    return path?.error ? describeCurveProblem(path.path, path.error) : null;
+  });
+  const selectedKey = useSelectedPathKey(pathId);
+  const onSelect = useCallback((keyId: Id | null) => session.select(keyId === null ? null : { family: 'path', recordId: pathId, keyId }), [session, pathId]);
   const [tickCount, setTickCount] = useViewSetting('path.ticks', 20);
   const [showEqualU, setShowEqualU] = useViewSetting('path.equalU', true);
   const [framePresses, setFramePresses] = useState(0);
   const frameRequest = framePresses + editor.frameRequest;
-  const ticks = useMemo(() => computeTicks(evaluated, tickCount, showEqualU), [evaluated, tickCount, showEqualU]);
   const frame = useCallback(() => setFramePresses((n) => n + 1), []);
-  const info = CURVE_INFO[path.kind];
-  const problem = evaluated.error ? describeCurveProblem(path, evaluated.error) : null;
+  const info = CURVE_INFO[kind];
 
   return (
     <section className="panel path-panel" aria-label="Path">
-      <PathHeader pathId={pathId} kind={path.kind} parameterization={effectiveParameterization(path) ?? null} closed={isClosed(path)} onFrame={frame} />
+      <PathHeader pathId={pathId} kind={kind} parameterization={parameterization} closed={closed} onFrame={frame} />
       <p className="curve-summary">
         <strong>{info.label}.</strong> {info.summary}
       </p>
@@ -55,7 +69,7 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
       <p className={problem ? 'error status-line' : 'status-line'} role={problem ? 'alert' : undefined} title={problem ?? undefined} data-testid={problem ? 'curve-error' : undefined}>{problem ?? '\u00a0'}</p>
       <div className="path-views">
         {(['xz', 'xy'] as const).map((axes) => (
-          <PathView key={axes} axes={axes} title={axes === 'xz' ? 'Top' : 'Front'} path={evaluated} ticks={ticks}
+          <PathView key={axes} axes={axes} title={axes === 'xz' ? 'Top' : 'Front'} pathId={pathId} tickCount={Math.max(0, tickCount)} showEqualU={showEqualU}
             selectedKey={selectedKey} onSelect={onSelect} frameRequest={frameRequest} />
         ))}
       </div>
@@ -66,15 +80,27 @@ function PathEditor({ pathId, evaluated }: { pathId: Id; evaluated: EvaluatedPat
           {' '}at equal arc length</span>
         <EqualUToggle checked={showEqualU} onChange={setShowEqualU} />
         {editor.orthoOverlays.map(({ id, legend: Legend }) => (Legend ? <Legend key={id} /> : null))}
-        {evaluated.arcLength && <span data-testid="path-length">length {formatNumber(evaluated.arcLength.length, 4)}</span>}
+        <PathLength pathId={pathId} />
       </div>
-      <KeyInspector pathId={pathId} path={path} selectedKey={selectedKey} onSelect={onSelect} />
-      {/* always there, so the views keep their size when the path starts or stops working */}
-      {evaluated.curve ? <ArcLengthMethods curve={evaluated.curve} busy={store.inGesture} /> : (
-        <details className="methods" aria-disabled="true"><summary>Arc length by each method</summary><p className="muted">Once the path works, its length by each of the six methods shows here.</p></details>
-      )}
+      <KeyInspector pathId={pathId} selectedKey={selectedKey} onSelect={onSelect} />
+      <ArcLengthMethods pathId={pathId} />
     </section>
   );
+}
+
+/** The selected key of this path, or null. */
+function useSelectedPathKey(pathId: Id): Id | null {
+  const { session } = useEditor();
+  return useSyncExternalStore(session.subscribe, () => {
+    const selection = session.getSnapshot().selection;
+    return selection?.family === 'path' && selection.recordId === pathId ? selection.keyId : null;
+  });
+}
+
+/** The path's length, a readout: it follows a drag when the drag rests or ends. */
+function PathLength({ pathId }: { pathId: Id }) {
+  const length = useSettledValue((evaluated) => evaluated.paths[pathId]?.arcLength?.length ?? null);
+  return length !== null && <span data-testid="path-length">length {formatNumber(length, 4)}</span>;
 }
 
 /**
@@ -137,22 +163,6 @@ const EqualUToggle = memo(function EqualUToggle({ checked, onChange }: { checked
   );
 });
 
-function computeTicks(evaluated: EvaluatedPath, count: number, showEqualU: boolean): PathTicks | null {
-  const { curve, arcLength: byLength } = evaluated;
-  if (!curve || !byLength || count <= 0) return null;
-  const atEqualDistance = new Float64Array((count + 1) * 3);
-  const tangents = new Float64Array((count + 1) * 3);
-  const tangent = new Float64Array(3);
-  for (let i = 0; i <= count; i++) {
-    const u = byLength.parameterAt((byLength.length * i) / count);
-    curve.point(u, atEqualDistance.subarray(i * 3, i * 3 + 3));
-    curve.derivative(u, tangent);
-    tangents.set(tangent, i * 3);
-  }
-  const atEqualU = showEqualU ? curve.pointsInto(new Float64Array(count + 1).map((_, i) => i / count), new Float64Array((count + 1) * 3)) : null;
-  return { atEqualDistance, tangentsAtEqualDistance: tangents, atEqualU };
-}
-
 const METHOD_LABELS: Record<ArcLengthMethod, string> = {
   analytic: 'Analytic',
   'forward-differencing': 'Forward differencing (1000 steps: the supersampling points, by additions)',
@@ -162,16 +172,16 @@ const METHOD_LABELS: Record<ArcLengthMethod, string> = {
   'adaptive-gauss': 'Adaptive Gauss (default)',
 };
 
-/** The chapter's six arc-length methods on this path, side by side, with their error. */
-function ArcLengthMethods({ curve: live, busy }: { curve: Curve; busy: boolean }) {
+/**
+ * The chapter's six arc-length methods on this path, side by side, with their error: measured
+ * again when a drag ends, not on every step of it (nor when it rests).
+ */
+function ArcLengthMethods({ pathId }: { pathId: Id }) {
   // open or shut is a view setting: remembered, and the gallery's arc-length card opens it
   const [open, setOpen] = useViewSetting('path.methods', false);
-  // measured again when a drag ends, not on every step of it
-  const settled = useRef(live);
-  if (!busy) settled.current = live;
-  const curve = settled.current;
+  const curve = useSettledValue((evaluated) => evaluated.paths[pathId]?.curve ?? null, { idle: false });
   const rows = useMemo(() => {
-    if (!open) return [];
+    if (!open || !curve) return [];
     const reference = arcLength(curve);
     return ARC_LENGTH_METHODS.map((method) => {
       const started = performance.now();
@@ -184,6 +194,10 @@ function ArcLengthMethods({ curve: live, busy }: { curve: Curve; busy: boolean }
       }
     });
   }, [curve, open]);
+  // always there, so the views keep their size when the path starts or stops working
+  if (!curve) {
+    return <details className="methods" aria-disabled="true"><summary>Arc length by each method</summary><p className="muted">Once the path works, its length by each of the six methods shows here.</p></details>;
+  }
   return (
     <details className="methods" open={open} data-testid="arc-length-methods" onToggle={(e) => {
       const now = (e.target as HTMLDetailsElement).open;

@@ -4,31 +4,27 @@ import {
   type EvaluatedPath, type Id, type PathDoc, type Vec3,
 } from '../../../document/index';
 import { curveDescriptor } from '../../../engine/index';
-import { useEditor, usePlayhead, useEvaluated, useFocus, useSession } from '../../kit/editorContext';
+import { evaluatedAtPlayhead, useEditor, useEvaluatedValue, usePlayhead, useSession } from '../../kit/editorContext';
 import { formatNumber, gridStep } from '../../kit/format';
 import type { OrthoOverlayProps } from '../../kit/orthoOverlay';
 import {
   clampZoom, distanceToSegmentPx, fitView, pxToWorld, verticalAxis, withViewCoordinates, worldToPx,
   type ViewAxes, type ViewTransform,
 } from '../../kit/orthoView';
-import { SvgPolylineCache, svgPolylineOf } from '../../kit/svgPath';
+import { svgPolylineOf } from '../../kit/svgPath';
 import { useElementSize } from '../../kit/useElementSize';
 import { useGestureDrag } from '../../kit/useGestureDrag';
 import { DRAW_TOOL, useDrawTool } from './drawTool';
-import { KeyMarkGroup, keyGroups } from './KeyMarks';
-
-/** Ticks along the path: at equal arc length (with the tangent there) and at equal u. */
-export interface PathTicks {
-  readonly atEqualDistance: Float64Array;
-  readonly tangentsAtEqualDistance: Float64Array;
-  readonly atEqualU: Float64Array | null;
-}
+import { KeyMarks } from './KeyMarks';
+import { ControlPolygon, CurveLine, ObjectDot, PathTicksLayer, TangentHandles } from './PathViewParts';
 
 export interface PathViewProps {
   axes: ViewAxes;
   title: string;
-  path: EvaluatedPath;
-  ticks: PathTicks | null;
+  pathId: Id;
+  /** Frame ticks: intervals of equal arc length (0 for none), and whether rings at equal u are drawn too. */
+  tickCount: number;
+  showEqualU: boolean;
   selectedKey: Id | null;
   onSelect: (keyId: Id | null) => void;
   /** Changing this number frames the view on the path again. */
@@ -45,15 +41,18 @@ const AXIS_NAMES = ['x', 'y', 'z'];
  * to shape it and double-click the handle to make it automatic again; drag empty space
  * to pan, wheel to zoom. Escape during a drag puts everything back. Other families draw
  * their marks here too (the camera's target), through the overlays the shell hands on.
+ * The view is drawn again when it is panned, zoomed, resized or its selection changes; what a
+ * drag of a key changes (the curve, ticks, keys, the object's dot) are parts that read the
+ * path themselves (PathViewParts), and the handlers read the path as it is when they run.
  */
-export function PathView(props: PathViewProps) {
-  const { axes, title, path: evaluatedPath, ticks, selectedKey, onSelect, frameRequest } = props;
+export const PathView = memo(function PathView(props: PathViewProps) {
+  const { axes, title, pathId, tickCount, showEqualU, selectedKey, onSelect, frameRequest } = props;
   const editor = useEditor();
-  const { store } = editor;
-  const evaluated = useEvaluated();
-  const focus = useFocus();
+  const { store, session } = editor;
+  const kind = useEvaluatedValue((evaluated) => evaluated.paths[pathId]?.path.kind ?? null);
   const playhead = usePlayhead();
-  const path = evaluatedPath.path;
+  /** The path evaluated at the playhead as it is now (a handler's, not a render's). */
+  const evaluatedPathNow = (): EvaluatedPath | undefined => evaluatedAtPlayhead(store, session).paths[pathId];
   const [container, size] = useElementSize<HTMLDivElement>();
   const [view, setView] = useState<ViewTransform | null>(null);
   const lastHandlePress = useRef<{ keyId: Id; side: number; time: number } | null>(null);
@@ -62,12 +61,10 @@ export function PathView(props: PathViewProps) {
   const a = verticalAxis(axes);
   const drawing = useSession().tool === DRAW_TOOL;
   // a drawing done, the tool is put down and the Smooth tab shows what came of it
-  const draw = useDrawTool(editor, axes, path, () => {
+  const draw = useDrawTool(editor, axes, () => evaluatedPathNow()?.path ?? null, () => {
     editor.session.setTool('none');
     editor.session.setView({ 'shell.tab': 'smooth' });
   });
-
-  const objectPosition = focus.objectId ? evaluated.objects[focus.objectId]?.positionAt(playhead) ?? null : null;
 
   // frame on first layout and on request; afterwards keep the user's pan and zoom through resizes
   const framedFor = useRef(-1);
@@ -75,7 +72,9 @@ export function PathView(props: PathViewProps) {
     if (size[0] === 0 || size[1] === 0) return;
     if (framedFor.current !== frameRequest) {
       framedFor.current = frameRequest;
-      const all = [...path.keys.flatMap((k) => k.position), ...(evaluatedPath.samples ?? []), ...editor.framePoints(evaluated)];
+      const evaluated = evaluatedAtPlayhead(store, session);
+      const now = evaluated.paths[pathId];
+      const all = [...(now?.path.keys.flatMap((k) => k.position) ?? []), ...(now?.samples ?? []), ...editor.framePoints(evaluated)];
       setView(fitView(axes, all, size[0], size[1]));
     } else {
       setView((v) => (v && (v.widthPx !== size[0] || v.heightPx !== size[1]) ? { ...v, widthPx: size[0], heightPx: size[1] } : v));
@@ -83,8 +82,7 @@ export function PathView(props: PathViewProps) {
     // the framing reads the project as it is when asked; it is not redone on every edit
   }, [size, frameRequest, axes]);
 
-  const descriptor = curveDescriptor(path.kind);
-  const tangents = descriptor.tangentHandles ? path.keys.map((_, i) => keyTangent(path, i)) : null;
+  const descriptor = kind ? curveDescriptor(kind) : null;
 
   const localPx = (event: PointerEvent): [number, number] => {
     const box = (event.currentTarget as Element).closest('svg')!.getBoundingClientRect();
@@ -95,13 +93,14 @@ export function PathView(props: PathViewProps) {
     return pxToWorld(view!, x, y);
   };
   // the path as it is at the playhead: a drag of an animated key keys it there
-  const currentPath = (): PathDoc | undefined => projectAt(store.project, playhead).paths[path.id];
+  const currentPath = (): PathDoc | undefined => projectAt(store.project, playhead).paths[pathId];
 
   const onKeyDown = (event: PointerEvent, keyId: Id, index: number) => {
-    if (event.button !== 0 || !view) return;
+    const pressed = evaluatedPathNow()?.path.keys[index];
+    if (event.button !== 0 || !view || !pressed) return;
     event.stopPropagation();
     const [wx, wy] = toWorld(event);
-    const p = path.keys[index]!.position;
+    const p = pressed.position;
     const offset = [p[0] - wx, p[a] - wy];
     onSelect(keyId);
     drag.start(event, `Move key ${index + 1}`, (move) => {
@@ -109,7 +108,7 @@ export function PathView(props: PathViewProps) {
       if (!key) return;
       const [mx, my] = toWorld(move);
       const position = withViewCoordinates(axes, key.position, mx + offset[0]!, my + offset[1]!);
-      store.updateGesture((project) => movePathKey(project, path.id, keyId, position, playhead));
+      store.updateGesture((project) => movePathKey(project, pathId, keyId, position, playhead));
     });
   };
 
@@ -128,7 +127,7 @@ export function PathView(props: PathViewProps) {
     lastHandlePress.current = { keyId, side, time: now };
     if (last && last.keyId === keyId && last.side === side && now - last.time < 400) {
       lastHandlePress.current = null;
-      store.apply(`Auto tangent of key ${index + 1}`, (p) => setPathKeyTangent(p, path.id, keyId, null));
+      store.apply(`Auto tangent of key ${index + 1}`, (p) => setPathKeyTangent(p, pathId, keyId, null));
       return;
     }
     onSelect(keyId);
@@ -142,9 +141,12 @@ export function PathView(props: PathViewProps) {
       // handles sit at K +- T/3 (the Bezier control points), so T = +-3 (H - K)
       const handle = withViewCoordinates(axes, [key[0] + (side * t[0]) / 3, key[1] + (side * t[1]) / 3, key[2] + (side * t[2]) / 3], wx, wy);
       const tangent = [0, 1, 2].map((i) => 3 * side * (handle[i]! - key[i]!)) as Vec3;
-      store.updateGesture((project) => setPathKeyTangent(project, path.id, keyId, tangent));
+      store.updateGesture((project) => setPathKeyTangent(project, pathId, keyId, tangent));
     });
   };
+  const handleDownNow = useRef(onHandleDown);
+  handleDownNow.current = onHandleDown;
+  const stableHandleDown = useCallback((event: PointerEvent, keyId: Id, index: number, side: 1 | -1) => handleDownNow.current(event, keyId, index, side), []);
 
   const onBackgroundDown = (event: PointerEvent<SVGSVGElement>) => {
     if (event.button !== 0 || !view) return;
@@ -171,8 +173,11 @@ export function PathView(props: PathViewProps) {
   };
 
   const addKeyAt = ([x, y]: [number, number], [wx, wy]: [number, number]) => {
+    const now = evaluatedPathNow();
+    if (!now) return;
+    const path = now.path;
     const keys = path.keys;
-    const hit = nearestOnCurve(view!, evaluatedPath.samples, x, y);
+    const hit = nearestOnCurve(view!, now.samples, x, y);
     const inserting = hit !== null && hit.distancePx <= INSERT_DISTANCE_PX && keys.length >= 2;
     // a click on the curve goes in between the keys it passes there, in curve order
     const index = inserting ? keysBefore(path, hit!.u) : keys.length;
@@ -180,7 +185,7 @@ export function PathView(props: PathViewProps) {
     const hidden = axes === 'xz' ? 1 : 2;
     const depth = inserting ? hit!.point[hidden]! : (keys[keys.length - 1]?.position[hidden] ?? 0);
     const position: Vec3 = axes === 'xz' ? [wx, depth, wy] : [wx, wy, depth];
-    const result = insertPathKey(store.project, path.id, index, position);
+    const result = insertPathKey(store.project, pathId, index, position);
     if (!result.keyId) return;
     store.apply(`Add key ${index + 1}`, () => result.project);
     onSelect(result.keyId);
@@ -211,14 +216,16 @@ export function PathView(props: PathViewProps) {
     return () => element.removeEventListener('wheel', onWheel);
   }, [axes, view !== null]);
 
-  // the curve's text made again only where a drag moved it (in the view it is drawn in)
-  const [curveText] = useState(() => new SvgPolylineCache());
-  const curveD = useMemo(() => (view && evaluatedPath.samples ? curveText.of(evaluatedPath.samples, view, (p, o) => worldToPx(view, p, o)) : ''), [view, evaluatedPath.samples]);
-
-  const overlayProps: OrthoOverlayProps | null = view ? {
-    view, axes, toWorld,
-    startDrag: (event, label, onMove) => drag.start(event, label, onMove),
-  } : null;
+  // the overlays' props change only with the view: a step of a drag does not draw them again
+  const startDrag = drag.start;
+  const overlayProps = useMemo((): OrthoOverlayProps | null => (view ? {
+    view, axes,
+    toWorld: (event) => {
+      const [x, y] = localPx(event);
+      return pxToWorld(view, x, y);
+    },
+    startDrag: (event, label, onMove) => startDrag(event, label, onMove),
+  } : null), [view, axes, startDrag]);
 
   return (
     <div className="path-view" ref={container}>
@@ -229,44 +236,19 @@ export function PathView(props: PathViewProps) {
         <svg ref={svg} width={size[0]} height={size[1]} data-testid={`path-view-${axes}`} onPointerDown={onBackgroundDown} {...drag.handlers}
           className={drawing ? 'drawing' : undefined}>
           <Grid view={view} />
-          {descriptor.showsControlPolygon && (
-            <polyline className="control-polygon" points={path.keys.map((k) => worldToPx(view, k.position).join(',')).join(' ')} />
-          )}
-          <path className="curve" d={curveD} data-testid={`curve-${axes}`} />
-          {ticks && <Ticks view={view} ticks={ticks} />}
+          {descriptor?.showsControlPolygon && <ControlPolygon pathId={pathId} view={view} />}
+          <CurveLine pathId={pathId} view={view} />
+          {tickCount > 0 && <PathTicksLayer pathId={pathId} view={view} count={tickCount} showEqualU={showEqualU} />}
           {draw.live && <path className="live-stroke" d={svgPolylineOf(Float64Array.from(draw.live), (p, o) => worldToPx(view, p, o))} />}
           {overlayProps && editor.orthoOverlays.map(({ id, component: Overlay }) => <Overlay key={id} {...overlayProps} />)}
-          {objectPosition && evaluatedPath.curve && (() => {
-            const [x, y] = worldToPx(view, objectPosition);
-            return <circle className="object-dot" cx={x} cy={y} r={5} />;
-          })()}
-          {tangents && path.keys.map((key, i) => {
-            if (key.id !== selectedKey) return null;
-            const t = tangents[i]!;
-            const [kx, ky] = worldToPx(view, key.position);
-            return [1, -1].map((side) => {
-              if ((side === -1 && i === 0) || (side === 1 && i === path.keys.length - 1)) return null;
-              const h: Vec3 = [key.position[0] + (side * t[0]) / 3, key.position[1] + (side * t[1]) / 3, key.position[2] + (side * t[2]) / 3];
-              const [hx, hy] = worldToPx(view, h);
-              return (
-                <g key={`h${key.id}${side}`} className={`handle${key.tangent ? ' free' : ''}`}>
-                  <line x1={kx} y1={ky} x2={hx} y2={hy} />
-                  <rect x={hx - 4} y={hy - 4} width={8} height={8} data-testid={`handle-${axes}-${i}-${side === 1 ? 'out' : 'in'}`}
-                    onPointerDown={(e) => onHandleDown(e, key.id, i, side as 1 | -1)}>
-                    <title>{key.tangent ? 'Tangent handle (double-click for automatic)' : 'Automatic tangent: drag to set it'}</title>
-                  </rect>
-                </g>
-              );
-            });
-          })}
-          {keyGroups(path.keys.length).map(([start, end]) => (
-            <KeyMarkGroup key={start} keys={path.keys} start={start} end={end} view={view} axes={axes} selectedKey={selectedKey} onDown={stableKeyDown} />
-          ))}
+          <ObjectDot pathId={pathId} view={view} />
+          {descriptor?.tangentHandles && selectedKey !== null && <TangentHandles pathId={pathId} view={view} selectedKey={selectedKey} onDown={stableHandleDown} />}
+          <KeyMarks pathId={pathId} view={view} selectedKey={selectedKey} onDown={stableKeyDown} />
         </svg>
       )}
     </div>
   );
-}
+});
 
 /** The sample of the drawn curve nearest (x, y) in the view: its u, distance and 3D point. */
 function nearestOnCurve(view: ViewTransform, samples: Float64Array | null, x: number, y: number): { u: number; distancePx: number; point: Vec3 } | null {
@@ -320,34 +302,3 @@ const Grid = memo(function Grid({ view }: { view: ViewTransform }) {
   }
   return <g>{lines}</g>;
 });
-
-/**
- * The frame ticks: one path of short cross lines at equal distance and one of small rings at
- * equal u, so a drag that moves every tick sets two attributes, not four per tick.
- */
-function Ticks({ view, ticks }: { view: ViewTransform; ticks: PathTicks }) {
-  const a = verticalAxis(view.axes);
-  const sign = view.axes === 'xz' ? 1 : -1;
-  const p = ticks.atEqualDistance, t = ticks.tangentsAtEqualDistance;
-  let across = '';
-  for (let i = 0; i < p.length; i += 3) {
-    const [x, y] = worldToPx(view, p, i);
-    const tx = t[i]!, ty = sign * t[i + a]!;
-    const norm = Math.hypot(tx, ty) || 1;
-    const nx = (-ty / norm) * 7, ny = (tx / norm) * 7;
-    across += `M${(x - nx).toFixed(1)} ${(y - ny).toFixed(1)}L${(x + nx).toFixed(1)} ${(y + ny).toFixed(1)}`;
-  }
-  let rings = '';
-  if (ticks.atEqualU) {
-    for (let i = 0; i < ticks.atEqualU.length; i += 3) {
-      const [x, y] = worldToPx(view, ticks.atEqualU, i);
-      rings += `M${(x - 3).toFixed(1)} ${y.toFixed(1)}a3 3 0 1 0 6 0a3 3 0 1 0 -6 0`;
-    }
-  }
-  return (
-    <g data-testid={`ticks-${view.axes}`} data-distance-ticks={p.length / 3} data-u-ticks={ticks.atEqualU ? ticks.atEqualU.length / 3 : 0}>
-      <path className="tick-distance" d={across} />
-      {rings && <path className="tick-u" d={rings} />}
-    </g>
-  );
-}

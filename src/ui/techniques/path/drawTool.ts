@@ -15,7 +15,7 @@ const MIN_STEP_PX = 1.5;
  * move adds a point, the release hands the drawing to the document (drawPath: kept, smoothed
  * and fitted with keys, one undo step). Escape drops the drawing.
  */
-export function useDrawTool(editor: EditorContextValue, axes: ViewAxes, path: PathDoc, onDrawn: () => void) {
+export function useDrawTool(editor: EditorContextValue, axes: ViewAxes, pathNow: () => PathDoc | null, onDrawn: () => void) {
   const { store, notify } = editor;
   const [live, setLive] = useState<number[] | null>(null);
   const begin = (
@@ -24,6 +24,8 @@ export function useDrawTool(editor: EditorContextValue, axes: ViewAxes, path: Pa
     localPx: (event: PointerEvent) => [number, number],
     startDrag: (event: PointerEvent, label: null, onMove: (event: PointerEvent) => void, onEnd: (cancelled: boolean) => void) => void,
   ) => {
+    const path = pathNow();
+    if (!path) return;
     const depthFrom: Vec3 = path.keys[path.keys.length - 1]?.position ?? [0, 0, 0];
     const points: number[] = [], timesSec: number[] = [];
     const t0 = event.timeStamp;
