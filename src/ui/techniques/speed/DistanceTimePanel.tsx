@@ -1,10 +1,12 @@
-import { useCallback, useEffect, useId, useMemo, useRef, useState, type PointerEvent } from 'react';
+import { memo, useCallback, useEffect, useId, useMemo, useRef, useState, type PointerEvent } from 'react';
 import {
-  insertTimingKey, keyDistances, moveTimingKey, setPathKeyTime, timingKeyBounds, timingKeyValue,
-  type EvaluatedObject, type Id, type TimingDoc, type TimingKeyList,
+  insertTimingKey, moveTimingKey, setPathKeyTime, timingKeyBounds, timingKeyValue,
+  type Id, type TimingDoc, type TimingKeyList,
 } from '../../../document/index';
 import type { SpeedCurve } from '../../../engine/index';
-import { goToTime, useEditor, useEvaluated, useFocus, usePlayhead, useProject, useSession, useViewSetting } from '../../kit/editorContext';
+import {
+  evaluatedAtPlayhead, goToTime, useEditor, useEvaluatedValue, useFocus, usePlayhead, useProjectValue, useSession, useSettledValue, useViewSetting,
+} from '../../kit/editorContext';
 import { EmptyPanel } from '../../kit/EmptyPanel';
 import { formatNumber } from '../../kit/format';
 import { describeTimingProblem } from '../../kit/messages';
@@ -12,7 +14,7 @@ import { svgPolyline } from '../../kit/svgPath';
 import { TIME_MARGIN, timeAxis, zoomWindow } from '../../kit/timeAxis';
 import { useElementSize } from '../../kit/useElementSize';
 import { BlockedMark, TimingKeyInspector, type Blocked } from './TimingKeyInspector';
-import { PathKeyMarks } from './PathKeyMarks';
+import { PathKeyMarks, TimedPathKeys } from './PathKeyMarks';
 import { SpeedHeader } from './SpeedHeader';
 import { TimeGrid } from './TimeGrid';
 import { useGestureDrag } from '../../kit/useGestureDrag';
@@ -36,22 +38,30 @@ function plotHeights(graphHeightPx: number): { distance: number; velocity: numbe
  */
 export function DistanceTimePanel() {
   const { objectId } = useFocus();
-  const evaluated = useEvaluated();
-  const object = objectId ? evaluated.objects[objectId] : undefined;
-  if (!objectId || !object) return <EmptyPanel className="timing-panel" label="Speed control" text="Nothing in this project moves along a path." />;
-  return <SpeedEditor objectId={objectId} object={object} />;
+  // the timing record (kept while it is not edited: a path key's drag leaves it as it is)
+  const timing = useEvaluatedValue((evaluated) => (objectId ? evaluated.objects[objectId]?.object.timing ?? null : null));
+  if (!objectId || !timing) return <EmptyPanel className="timing-panel" label="Speed control" text="Nothing in this project moves along a path." />;
+  return <SpeedEditor objectId={objectId} timing={timing} />;
 }
 
-function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObject }) {
+/**
+ * Drawn again when the timing, its ease, the playhead or the graph's frame changes, not on
+ * every step of a path key's drag: the path's keys along the distance follow the drag as
+ * parts of their own (PathKeyMarks), and the numbers scaled by the path's length are readouts
+ * that follow it when it rests or ends (issue 16, defect 10).
+ */
+const SpeedEditor = memo(function SpeedEditor({ objectId, timing }: { objectId: Id; timing: TimingDoc }) {
   const { store, session } = useEditor();
-  const project = useProject();
   const timeSec = usePlayhead();
   const selection = useSession().selection;
   const [units] = useViewSetting<'frames' | 'seconds'>('time.units', 'frames');
-  const timing = object.object.timing;
-  const { ease, easeError } = object.motion;
-  const length = object.path?.arcLength?.length ?? null;
-  const pathKeysAlong = object.path ? keyDistances(object.path) : null;
+  // the ease of a timing record is kept while the record is (with key times it follows the path, live)
+  const ease = useEvaluatedValue((evaluated) => evaluated.objects[objectId]?.motion.ease ?? null);
+  const easeError = useEvaluatedValue((evaluated) => evaluated.objects[objectId]?.motion.easeError ?? null);
+  const length = useSettledValue((evaluated) => evaluated.objects[objectId]?.path?.arcLength?.length ?? null);
+  const anyKeyTimed = useEvaluatedValue((evaluated) => evaluated.objects[objectId]?.path?.path.keys.some((k) => k.timeSec !== null) ?? false);
+  const fps = useProjectValue((p) => p.fps);
+  const duration = useProjectValue((p) => p.durationSec);
   const selected = selection?.family === 'speed' && selection.recordId === objectId ? selection : null;
   const onSelect = (list: TimingKeyList, keyId: Id | null) => session.select(keyId === null ? null : { family: 'speed', recordId: objectId, part: list, keyId });
   const [container, [width, graphHeight]] = useElementSize<HTMLDivElement>();
@@ -59,8 +69,6 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
   const drag = useGestureDrag(store);
   const frozenScale = useRef<number | null>(null);
   const [blocked, setBlocked] = useState<Blocked | null>(null);
-  const fps = project.fps;
-  const duration = project.durationSec;
   const distanceScale = length ?? 1;
   const plotWidth = Math.max(50, width - MARGIN.left - MARGIN.right);
   const velocityTop = MARGIN.top + DISTANCE_HEIGHT + MARGIN.gap;
@@ -156,8 +164,9 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
 
   /** A timed path key dragged in time (its distance is the path's: only its time moves). */
   const onPathKeyDown = (event: PointerEvent, keyId: Id, index: number) => {
-    const pathId = object.object.pathId;
-    const key = object.path?.path.keys.find((k) => k.id === keyId);
+    const object = evaluatedAtPlayhead(store, session).objects[objectId];
+    const pathId = object?.object.pathId;
+    const key = object?.path?.path.keys.find((k) => k.id === keyId);
     if (event.button !== 0 || !pathId || key?.timeSec == null) return;
     event.stopPropagation();
     session.select({ family: 'path', recordId: pathId, keyId });
@@ -216,13 +225,13 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
             : '\u00a0'}
       </p>
       {showingSelected ? (
-        <TimingKeyInspector objectId={objectId} project={project} list={selectedList!} keyId={selected!.keyId!} length={length} ease={ease} />
+        <TimingKeyInspector objectId={objectId} list={selectedList!} keyId={selected!.keyId!} length={length} ease={ease} />
       ) : (
         <div className="inspector-row timing-inspector muted" data-testid="timing-key-hint">
           {timing.mode === 'preset'
             ? 'Choose an ease and shape it with its parameters, or switch to distance or velocity keys to draw the motion yourself. Drag the graph to scrub.'
             : timing.mode === 'key-times'
-              ? (object.path?.path.keys.some((k) => k.timeSec !== null)
+              ? (anyKeyTimed
                 ? 'The motion passes each timed path key (diamonds) at its time; drag one sideways to retime it. Select a key in the Path panel to pin or free it.'
                 : 'No path key has a time yet: select a key in the Path panel and pin it to a frame. Untimed, the motion runs at constant speed.')
             : `Click the graph to add a key; click a key to type its time and ${timing.mode === 'distance-time' ? 'distance' : 'speed'}; Delete removes it.`}
@@ -262,13 +271,8 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
               <path className="velocity-curve" d={velocityMode ? relativePath : velocityPath} data-testid="velocity-curve" />
             </g>
             {/* where the path's keys fall along the distance (every mode): a dashed line and the key's number */}
-            {pathKeysAlong && pathKeysAlong.length <= 60 && <PathKeyMarks along={pathKeysAlong} yOf={sY} left={MARGIN.left} width={plotWidth} />}
-            {timing.mode === 'key-times' && pathKeysAlong && object.path!.path.keys.map((key, i) => key.timeSec === null ? null : (
-              <path key={key.id} className="timed-key" data-testid={`timed-key-${i}`} onPointerDown={(e) => onPathKeyDown(e, key.id, i)}
-                d={`M${xOf(key.timeSec / duration)},${sY(pathKeysAlong[i]!) - 7}l7,7l-7,7l-7,-7z`}>
-                <title>{`Key ${i + 1} at frame ${formatNumber(key.timeSec * fps, 2)} (${formatNumber(key.timeSec, 3)} s); drag to retime`}</title>
-              </path>
-            ))}
+            <PathKeyMarks objectId={objectId} yOf={sY} left={MARGIN.left} width={plotWidth} />
+            {timing.mode === 'key-times' && <TimedPathKeys objectId={objectId} xOf={xOf} yOf={sY} duration={duration} fps={fps} onDown={onPathKeyDown} />}
             {/* the playhead under the keys: a key under it can still be grabbed */}
             {t >= 0 && t <= 1 && (
               <g className="playhead">
@@ -295,7 +299,7 @@ function SpeedEditor({ objectId, object }: { objectId: Id; object: EvaluatedObje
       </div>
     </section>
   );
-}
+});
 
 /**
  * The drawn speed shape, as the engine interpolates it: its velocity ease is v(t) / area,

@@ -3,17 +3,18 @@ import {
   type Id, type Project, type TimingDoc, type TimingKeyList,
 } from '../../../document/index';
 import type { SpeedCurve } from '../../../engine/index';
-import { useEditor } from '../../kit/editorContext';
+import { useEditor, useProject } from '../../kit/editorContext';
 import { NumberField } from '../../kit/NumberField';
 
 /** A drag stopped where it would need negative speed: the key, and what to say. */
 export type Blocked = { list: TimingKeyList; keyId: Id; message: string };
 
 /** Typed values for the selected speed key: its time in seconds, its distance (or relative speed). */
-export function TimingKeyInspector({ objectId, project, list, keyId, length, ease }: {
-  objectId: Id; project: Project; list: TimingKeyList; keyId: Id; length: number | null; ease: SpeedCurve | null;
+export function TimingKeyInspector({ objectId, list, keyId, length, ease }: {
+  objectId: Id; list: TimingKeyList; keyId: Id; length: number | null; ease: SpeedCurve | null;
 }) {
   const { store } = useEditor();
+  const project = useProject();
   const timing = project.objects[objectId]!.timing;
   const index = timing[list].findIndex((k) => k.id === keyId);
   const key = timing[list][index]!;
