@@ -78,10 +78,20 @@ export function useEvaluated(): EvaluatedProject {
   return evaluateProject(useProjectAtPlayhead());
 }
 
-/** The project evaluated at the playhead now (what useEvaluated gives), for a handler or a selector. */
+let lastAtPlayhead: { project: Project; timeSec: number; evaluated: EvaluatedProject } | null = null;
+
+/**
+ * The project evaluated at the playhead now (what useEvaluated gives), for a handler or a
+ * selector; the last answer is kept, so the many parts that read it after an edit share one.
+ */
 export function evaluatedAtPlayhead(store: ProjectStore, session: EditorSession): EvaluatedProject {
   const project = store.getSnapshot();
-  return evaluateProject(animatesRecords(project) ? projectAt(project, playheadOf(store, session)) : project);
+  const timeSec = playheadOf(store, session);
+  const last = lastAtPlayhead;
+  if (last && last.project === project && last.timeSec === timeSec) return last.evaluated;
+  const evaluated = evaluateProject(animatesRecords(project) ? projectAt(project, timeSec) : project);
+  lastAtPlayhead = { project, timeSec, evaluated };
+  return evaluated;
 }
 
 /**
@@ -109,6 +119,35 @@ function useStoreAndSession(): (changed: () => void) => () => void {
 export const SETTLE_MS = 250;
 
 /**
+ * One timer for every readout of a store waiting for its drag to rest: a step of the drag only
+ * notes when it came (no timer set and cleared per readout per step); the timer, once due,
+ * looks again and tells the readouts when SETTLE_MS have passed since the last step.
+ */
+class Settler {
+  readonly waiting = new Set<() => void>();
+  private lastStep = 0;
+  private timer: ReturnType<typeof setTimeout> | undefined;
+
+  step(): void {
+    this.lastStep = Date.now();
+    this.timer ??= setTimeout(this.due, SETTLE_MS);
+  }
+
+  private readonly due = (): void => {
+    const left = this.lastStep + SETTLE_MS - Date.now();
+    this.timer = left > 0 ? setTimeout(this.due, left) : undefined;
+    if (left <= 0) for (const settle of [...this.waiting]) settle();
+  };
+}
+
+const settlers = new WeakMap<ProjectStore, Settler>();
+function settlerOf(store: ProjectStore): Settler {
+  let settler = settlers.get(store);
+  if (!settler) settlers.set(store, (settler = new Settler()));
+  return settler;
+}
+
+/**
  * A readout's value worked out from the project evaluated at the playhead, which a drag does
  * not redraw at every step (issue 16, defect 10: the views follow a drag live, the numbers
  * about it need not): outside a gesture it follows every change, as useEvaluatedValue does;
@@ -124,21 +163,19 @@ export function useSettledValue<T>(select: (evaluated: EvaluatedProject) => T, o
   const following = useRef(live);
   following.current = live;
   const subscribe = useCallback((changed: () => void) => {
-    let timer: ReturnType<typeof setTimeout> | undefined;
+    const settler = settlerOf(store);
     const now = () => {
-      clearTimeout(timer);
-      timer = undefined;
       if (held.current) held.current.stale = true;
       changed();
     };
     const later = () => {
-      if (!store.inGesture || following.current) return now();
-      clearTimeout(timer);
-      timer = idle ? setTimeout(now, SETTLE_MS) : undefined;
+      if (!store.inGesture || following.current) now();
+      else if (idle) settler.step();
     };
+    if (idle) settler.waiting.add(now);
     const stops = [store.subscribe(later), session.subscribe(later), store.subscribeGestureEnds(now)];
     return () => {
-      clearTimeout(timer);
+      settler.waiting.delete(now);
       stops.forEach((stop) => stop());
     };
   }, [store, session, idle]);
