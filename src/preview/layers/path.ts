@@ -17,6 +17,8 @@ const KEY_RADIUS = 0.12;
  */
 export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
   const line = new THREE.Line(new THREE.BufferGeometry(), new THREE.LineBasicMaterial({ color: PREVIEW_COLORS.path }));
+  // the path is what the preview is about: never culled, so a step of a drag does not measure its bounding sphere (401 points, twice)
+  line.frustumCulled = false;
   const keys = new THREE.Group();
   const keyGeometry = new THREE.SphereGeometry(KEY_RADIUS, 16, 12);
   const keyMaterial = new THREE.MeshStandardMaterial({ color: PREVIEW_COLORS.key });
@@ -58,7 +60,8 @@ export function pathLayer({ scene, store }: LayerContext): PreviewLayer {
         } else {
           geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(0), 3));
         }
-        geometry.computeBoundingSphere();
+        // made again by three where it needs one (nothing here casts rays at the line)
+        geometry.boundingSphere = null;
       }
       const selection = state.selection;
       const selectedKey = selection?.family === 'path' && selection.recordId === pathId ? selection.keyId : null;
