@@ -272,34 +272,36 @@ test.describe('editor details', () => {
     await expect.poll(() => pathSignature(page)).toBe(automatic);
   });
 
-  test('in a key\'s drag the views follow each step; the key\'s numbers and the length follow once the drag rests, and at its end', async ({ page }) => {
+  test('in a key\'s drag the views follow each step; the key\'s numbers, tooltip and the length follow once the drag rests or ends', async ({ page }) => {
     await openEditor(page);
     const mark = page.getByTestId('key-xz-2');
     const title = mark.locator('title');
     const curve = page.getByTestId('curve-xz');
-    const keyMarks = page.getByTestId('path-key-marks').locator('path');
-    /** The key's x as its mark in the Top view has it ("Key 3: (x, y, z)", two decimals). */
-    const markX = async () => Number(/\(([^,]+),/.exec((await title.textContent()) ?? '')![1]);
+    const keyLines = page.getByTestId('path-key-marks').locator('path');
+    /** The key's x as its tooltip in the Top view has it ("Key 3: (x, y, z)", two decimals). */
+    const titleX = async () => Number(/\(([^,]+),/.exec((await title.textContent()) ?? '')![1]);
     const fieldX = async () => Number(await page.getByTestId('key-x').inputValue());
     const length = () => page.getByTestId('path-length').textContent();
     const start = await centerOf(mark);
     await page.mouse.move(start.x, start.y);
     await page.mouse.down();
     await expect(page.getByTestId('key-inspector')).toContainText('Key 3');
-    const before = { title: await title.textContent(), curve: await curve.getAttribute('d'), marks: await keyMarks.getAttribute('d'), length: await length() };
+    const before = { x: await fieldX(), curve: await curve.getAttribute('d'), lines: await keyLines.getAttribute('d'), length: await length() };
     await page.mouse.move(start.x + 30, start.y + 20, { steps: 3 });
-    // the button still held: the views have followed (the key, the curve, where the keys fall along the speed graph)
-    await expect(title).not.toHaveText(before.title!);
+    // the button still held: the views have followed (the key's dot, the curve, where the keys fall along the speed graph)
+    await expect.poll(async () => (await mark.boundingBox())!.x).toBeGreaterThan(start.x + 20);
     await expect(curve).not.toHaveAttribute('d', before.curve!);
-    await expect(keyMarks).not.toHaveAttribute('d', before.marks!);
+    await expect(keyLines).not.toHaveAttribute('d', before.lines!);
     // and, the pointer resting, the readouts too
-    await expect.poll(async () => Math.abs((await fieldX()) - (await markX()))).toBeLessThan(0.006);
+    await expect.poll(fieldX).not.toBe(before.x);
     await expect.poll(length).not.toBe(before.length);
-    const rested = await length();
+    const rested = { x: await fieldX(), length: await length() };
     await page.mouse.move(start.x + 60, start.y + 30, { steps: 2 });
     await page.mouse.up();
-    await expect.poll(async () => Math.abs((await fieldX()) - (await markX()))).toBeLessThan(0.006);
-    await expect.poll(length).not.toBe(rested);
+    // at the end, each says where the key is: the field, the tooltip, the length
+    await expect.poll(fieldX).not.toBe(rested.x);
+    await expect.poll(async () => Math.abs((await fieldX()) - (await titleX()))).toBeLessThan(0.006);
+    await expect.poll(length).not.toBe(rested.length);
     await shoot(page, '11-key-drag-readouts');
   });
 

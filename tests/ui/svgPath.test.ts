@@ -45,6 +45,10 @@ describe('ui/kit/svgPath', () => {
       const text = cache.of(moved, mapping, counting);
       expect(calls).toBe(32); // that run again, no other
       expect(text).toBe(svgPolylineOf(moved, toPx(1)));
+      // the same points in the same view: the last text, nothing mapped
+      calls = 0;
+      expect(cache.of(moved, mapping, counting)).toBe(text);
+      expect(calls).toBe(0);
     });
   });
 });

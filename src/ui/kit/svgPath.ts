@@ -33,8 +33,11 @@ export class SvgPolylineCache {
   private points: ArrayLike<number> | null = null;
   private mapping: unknown = null;
   private readonly runs: string[] = [];
+  private text = '';
 
   of(points: ArrayLike<number>, mapping: unknown, toPx: (points: ArrayLike<number>, offset: number) => [number, number]): string {
+    // the same points in the same view: the text made last
+    if (points === this.points && mapping === this.mapping) return this.text;
     const count = Math.floor(points.length / 3);
     const last = this.points;
     const comparable = last !== null && mapping === this.mapping && last.length === points.length;
@@ -52,7 +55,8 @@ export class SvgPolylineCache {
     this.runs.length = run;
     this.points = points;
     this.mapping = mapping;
-    return this.runs.join('');
+    this.text = this.runs.join('');
+    return this.text;
   }
 }
 

@@ -1,75 +1,73 @@
-import { memo, type PointerEvent } from 'react';
-import type { Id, PathDoc, Vec3 } from '../../../document/index';
+import { memo, useMemo, useRef, type PointerEvent } from 'react';
+import type { Id, PathDoc } from '../../../document/index';
+import { useEvaluatedValue } from '../../kit/editorContext';
 import { formatNumber } from '../../kit/format';
+import { setChanged, setTextChanged, useLiveDraw } from '../../kit/liveDraw';
 import { worldToPx, type ViewAxes, type ViewTransform } from '../../kit/orthoView';
-import { usePathKeys } from './PathViewParts';
 
-/** The key marks in groups [start, end): about the square root of the count a group, at least 8. */
-export function keyGroups(count: number): [number, number][] {
-  const size = Math.max(8, Math.ceil(Math.sqrt(count)));
-  const groups: [number, number][] = [];
-  for (let start = 0; start < count; start += size) groups.push([start, Math.min(count, start + size)]);
-  return groups;
-}
+/** Between key ids in KeyMarks' one string of them (ids are letters, digits, '-' and '_'). */
+const ID_SEPARATOR = '\u0000';
 
 /**
- * Every key of the path in a view, in groups: it reads the keys itself, so a step of a key's
- * drag draws this, the one group holding the key, and its mark again (not the view).
+ * Every key of the path in a view: its dot, its number and its coordinates as a tooltip. React
+ * makes the marks (one per key, the selected one larger) and makes them again only when the
+ * keys are others or the selection changes; where each sits is drawn outside React
+ * (useLiveDraw), so a step of a key's drag sets one attribute of the moved key's mark (where
+ * its group is) and renders nothing; its tooltip follows when the drag ends (issue 16, defect 10).
  */
 export const KeyMarks = memo(function KeyMarks({ pathId, view, selectedKey, onDown }: {
-  pathId: Id; view: ViewTransform; selectedKey: Id | null; onDown: KeyMarkGroupProps['onDown'];
+  pathId: Id; view: ViewTransform; selectedKey: Id | null; onDown: (event: PointerEvent, keyId: Id, index: number) => void;
 }) {
-  const keys = usePathKeys(pathId);
+  // which keys there are, in order, as one string: the same while a drag moves them
+  const ids = useEvaluatedValue((evaluated) => evaluated.paths[pathId]?.path.keys.map((k) => k.id).join(ID_SEPARATOR) ?? '');
+  const keyIds = useMemo(() => (ids === '' ? [] : ids.split(ID_SEPARATOR)), [ids]);
+  const marks = useRef<SVGGElement>(null);
+  useLiveDraw((evaluated, settled) => {
+    const keys = evaluated.paths[pathId]?.path.keys;
+    const shown = marks.current?.children;
+    // keys added or taken away: React makes their marks first, then they are drawn
+    if (!keys || !shown || shown.length !== keys.length) return;
+    for (let i = 0; i < keys.length; i++) drawMark(shown[i]!, keys[i]!, i, view, settled);
+  }, [pathId, view, keyIds]);
   return (
-    <>
-      {keyGroups(keys.length).map(([start, end]) => (
-        <KeyMarkGroup key={start} keys={keys} start={start} end={end} view={view} axes={view.axes} selectedKey={selectedKey} onDown={onDown} />
-      ))}
-    </>
+    <g ref={marks}>
+      {keyIds.map((keyId, i) => <KeyMark key={keyId} index={i} keyId={keyId} axes={view.axes} selected={keyId === selectedKey} onDown={onDown} />)}
+    </g>
   );
 });
 
-interface KeyMarkGroupProps {
-  keys: PathDoc['keys'];
-  start: number;
-  end: number;
-  view: ViewTransform;
-  axes: ViewAxes;
-  selectedKey: Id | null;
-  onDown: (event: PointerEvent, keyId: Id, index: number) => void;
-}
+/** The key each mark last showed, so a step of a drag writes only the marks of the keys it moved. */
+const drawnKey = new WeakMap<Element, { key: PathDoc['keys'][number]; index: number; view: ViewTransform; titled: boolean }>();
 
 /**
- * The marks of keys start to end, drawn again only when one of those keys changes (a drag
- * edits one key and copies only it): React then compares a group's marks, not every key's
- * mark in both views on every move (with 400 keys, 800 of them; issue 16, defect 10).
+ * Puts a key's mark where the key is (its group moved: the dot and its number with it) and,
+ * `settled`, its coordinates in the tooltip; mid-drag the tooltip waits (nothing shows it then).
  */
-const KeyMarkGroup = memo(function KeyMarkGroup({ keys, start, end, view, axes, selectedKey, onDown }: KeyMarkGroupProps) {
-  const marks = [];
-  for (let i = start; i < end; i++) {
-    const key = keys[i]!;
-    const [x, y] = worldToPx(view, key.position);
-    marks.push(<KeyMark key={key.id} x={x} y={y} index={i} keyId={key.id} position={key.position} axes={axes} selected={key.id === selectedKey} onDown={onDown} />);
-  }
-  return <>{marks}</>;
-}, (before, after) => {
-  if (before.start !== after.start || before.end !== after.end || before.view !== after.view || before.axes !== after.axes
-    || before.selectedKey !== after.selectedKey || before.onDown !== after.onDown || before.keys.length !== after.keys.length) return false;
-  for (let i = after.start; i < after.end; i++) if (before.keys[i] !== after.keys[i]) return false;
-  return true;
-});
+function drawMark(mark: Element, key: PathDoc['keys'][number], index: number, view: ViewTransform, settled: boolean): void {
+  const drawn = drawnKey.get(mark);
+  const same = drawn !== undefined && drawn.key === key && drawn.index === index && drawn.view === view;
+  if (same && (drawn.titled || !settled)) return;
+  const dot = mark.firstElementChild;
+  // not yet this key's mark (a list of other keys as long): React is about to make it so
+  if (!dot || dot.getAttribute('data-key-id') !== key.id) return;
+  const [x, y] = worldToPx(view, key.position);
+  setChanged(mark, 'transform', `translate(${x} ${y})`);
+  const title = dot.firstElementChild;
+  const titled = settled || !title?.textContent;
+  if (titled) setTextChanged(title, `Key ${index + 1}: (${key.position.map((c) => formatNumber(c, 2)).join(', ')})`);
+  drawnKey.set(mark, { key, index, view, titled });
+}
 
-/** One key in a view: its dot, its number and its coordinates as a tooltip; drawn again only when it changes. */
-const KeyMark = memo(function KeyMark({ x, y, index, keyId, position, axes, selected, onDown }: {
-  x: number; y: number; index: number; keyId: Id; position: Vec3; axes: ViewAxes; selected: boolean;
-  onDown: (event: PointerEvent, keyId: Id, index: number) => void;
+/** One key's mark as React makes it, about its own place: what it is (which key, selected or not), not where (drawMark). */
+const KeyMark = memo(function KeyMark({ index, keyId, axes, selected, onDown }: {
+  index: number; keyId: Id; axes: ViewAxes; selected: boolean; onDown: (event: PointerEvent, keyId: Id, index: number) => void;
 }) {
   return (
     <g className={`key${selected ? ' selected' : ''}`}>
-      <circle cx={x} cy={y} r={selected ? 7 : 6} data-testid={`key-${axes}-${index}`} data-key-id={keyId} onPointerDown={(e) => onDown(e, keyId, index)}>
-        <title>{`Key ${index + 1}: (${position.map((c) => formatNumber(c, 2)).join(', ')})`}</title>
+      <circle r={selected ? 7 : 6} data-testid={`key-${axes}-${index}`} data-key-id={keyId} onPointerDown={(e) => onDown(e, keyId, index)}>
+        <title />
       </circle>
-      <text x={x + 9} y={y - 8}>{index + 1}</text>
+      <text x={9} y={-8}>{index + 1}</text>
     </g>
   );
 });

@@ -1,14 +1,16 @@
-import { memo, useMemo, useState, type PointerEvent } from 'react';
+import { useRef, useState, type PointerEvent } from 'react';
 import { keyTangent, type EvaluatedPath, type Id, type PathDoc, type Vec3 } from '../../../document/index';
 import { useEvaluatedValue, useFocus, usePlayhead } from '../../kit/editorContext';
+import { setChanged, useLiveDraw } from '../../kit/liveDraw';
 import { verticalAxis, worldToPx, type ViewTransform } from '../../kit/orthoView';
 import { SvgPolylineCache } from '../../kit/svgPath';
 
 /*
  * The parts of a path view that a drag of a key changes, each a component of its own that
- * reads the path itself: a step of the drag draws these again and not the view around them
- * (its grid, its handlers, the other families' overlays), as tldraw's shapes each follow their
- * own record (issue 16, defect 10).
+ * reads the path itself: a step of the drag draws these and not the view around them (its
+ * grid, its handlers, the other families' overlays). The curve, the ticks and the keys' marks
+ * are drawn outside React (useLiveDraw): a step sets their attributes and renders nothing
+ * (issue 16, defect 10).
  */
 
 const NO_KEYS: PathDoc['keys'] = [];
@@ -20,10 +22,13 @@ export function usePathKeys(pathId: Id): PathDoc['keys'] {
 
 /** The drawn curve, its text made again only where a drag moved it (in the view it is drawn in). */
 export function CurveLine({ pathId, view }: { pathId: Id; view: ViewTransform }) {
-  const samples = useEvaluatedValue((evaluated) => evaluated.paths[pathId]?.samples ?? null);
+  const line = useRef<SVGPathElement>(null);
   const [text] = useState(() => new SvgPolylineCache());
-  const d = useMemo(() => (samples ? text.of(samples, view, (p, o) => worldToPx(view, p, o)) : ''), [samples, view]);
-  return <path className="curve" d={d} data-testid={`curve-${view.axes}`} />;
+  useLiveDraw((evaluated) => {
+    const samples = evaluated.paths[pathId]?.samples ?? null;
+    setChanged(line.current, 'd', samples ? text.of(samples, view, (p, o) => worldToPx(view, p, o)) : '');
+  }, [pathId, view]);
+  return <path ref={line} className="curve" data-testid={`curve-${view.axes}`} />;
 }
 
 /** The dashed polygon through the keys, for the kinds the curve does not pass through them all. */
@@ -32,16 +37,20 @@ export function ControlPolygon({ pathId, view }: { pathId: Id; view: ViewTransfo
   return <polyline className="control-polygon" points={keys.map((k) => worldToPx(view, k.position).join(',')).join(' ')} />;
 }
 
-/** Where the object is at the playhead, while the path works. */
+/** Where the object is at the playhead, while the path works; drawn again only when it moves (not on every step of a drag that leaves it). */
 export function ObjectDot({ pathId, view }: { pathId: Id; view: ViewTransform }) {
   const { objectId } = useFocus();
   const playhead = usePlayhead();
-  const object = useEvaluatedValue((evaluated) => (objectId && evaluated.paths[pathId]?.curve ? evaluated.objects[objectId] ?? null : null));
-  const position = object?.positionAt(playhead) ?? null;
-  if (!position) return null;
-  const [x, y] = worldToPx(view, position);
+  // the place as text, so an edit that leaves it where it was draws nothing again
+  const at = useEvaluatedValue((evaluated) => {
+    const position = objectId && evaluated.paths[pathId]?.curve ? evaluated.objects[objectId]?.positionAt(playhead, DOT_AT) : null;
+    return position ? `${position[0]} ${position[1]} ${position[2]}` : null;
+  });
+  if (at === null) return null;
+  const [x, y] = worldToPx(view, at.split(' ').map(Number));
   return <circle className="object-dot" cx={x} cy={y} r={5} />;
 }
+const DOT_AT = new Float64Array(3);
 
 /** The selected key's tangent handles (Hermite and Bezier): K +- T/3, the Bezier control points. */
 export function TangentHandles({ pathId, view, selectedKey, onDown }: {
@@ -107,18 +116,37 @@ function computeTicks(evaluated: EvaluatedPath, count: number, showEqualU: boole
   return { atEqualDistance, tangentsAtEqualDistance: tangents, atEqualU };
 }
 
-/** The path's frame ticks in a view: `count` intervals of equal arc length, and of equal u when shown. */
+/**
+ * The path's frame ticks in a view, `count` intervals of equal arc length and of equal u when
+ * shown: one path of short cross lines at equal distance and one of small rings at equal u,
+ * so a drag that moves every tick sets two attributes, not four per tick.
+ */
 export function PathTicksLayer({ pathId, view, count, showEqualU }: { pathId: Id; view: ViewTransform; count: number; showEqualU: boolean }) {
-  const evaluated = useEvaluatedValue((e) => e.paths[pathId] ?? null);
-  const ticks = evaluated ? ticksOf(evaluated, count, showEqualU) : null;
-  return ticks && <Ticks view={view} ticks={ticks} />;
+  const measured = useEvaluatedValue((evaluated) => {
+    const path = evaluated.paths[pathId];
+    return Boolean(path?.curve && path.arcLength);
+  });
+  const group = useRef<SVGGElement>(null), across = useRef<SVGPathElement>(null), rings = useRef<SVGPathElement>(null);
+  useLiveDraw((evaluated) => {
+    const path = evaluated.paths[pathId];
+    const ticks = path ? ticksOf(path, count, showEqualU) : null;
+    if (!ticks) return;
+    setChanged(group.current, 'data-distance-ticks', String(ticks.atEqualDistance.length / 3));
+    setChanged(group.current, 'data-u-ticks', String(ticks.atEqualU ? ticks.atEqualU.length / 3 : 0));
+    setChanged(across.current, 'd', acrossText(view, ticks));
+    if (ticks.atEqualU) setChanged(rings.current, 'd', ringsText(view, ticks.atEqualU));
+  }, [pathId, view, count, showEqualU, measured]);
+  if (!measured || count <= 0) return null;
+  return (
+    <g ref={group} data-testid={`ticks-${view.axes}`}>
+      <path ref={across} className="tick-distance" />
+      {showEqualU && <path ref={rings} className="tick-u" />}
+    </g>
+  );
 }
 
-/**
- * The frame ticks: one path of short cross lines at equal distance and one of small rings at
- * equal u, so a drag that moves every tick sets two attributes, not four per tick.
- */
-const Ticks = memo(function Ticks({ view, ticks }: { view: ViewTransform; ticks: PathTicks }) {
+/** The cross lines at equal distance, across the curve's tangent there. */
+function acrossText(view: ViewTransform, ticks: PathTicks): string {
   const a = verticalAxis(view.axes);
   const sign = view.axes === 'xz' ? 1 : -1;
   const p = ticks.atEqualDistance, t = ticks.tangentsAtEqualDistance;
@@ -130,17 +158,15 @@ const Ticks = memo(function Ticks({ view, ticks }: { view: ViewTransform; ticks:
     const nx = (-ty / norm) * 7, ny = (tx / norm) * 7;
     across += `M${(x - nx).toFixed(1)} ${(y - ny).toFixed(1)}L${(x + nx).toFixed(1)} ${(y + ny).toFixed(1)}`;
   }
+  return across;
+}
+
+/** The rings at equal u. */
+function ringsText(view: ViewTransform, atEqualU: Float64Array): string {
   let rings = '';
-  if (ticks.atEqualU) {
-    for (let i = 0; i < ticks.atEqualU.length; i += 3) {
-      const [x, y] = worldToPx(view, ticks.atEqualU, i);
-      rings += `M${(x - 3).toFixed(1)} ${y.toFixed(1)}a3 3 0 1 0 6 0a3 3 0 1 0 -6 0`;
-    }
+  for (let i = 0; i < atEqualU.length; i += 3) {
+    const [x, y] = worldToPx(view, atEqualU, i);
+    rings += `M${(x - 3).toFixed(1)} ${y.toFixed(1)}a3 3 0 1 0 6 0a3 3 0 1 0 -6 0`;
   }
-  return (
-    <g data-testid={`ticks-${view.axes}`} data-distance-ticks={p.length / 3} data-u-ticks={ticks.atEqualU ? ticks.atEqualU.length / 3 : 0}>
-      <path className="tick-distance" d={across} />
-      {rings && <path className="tick-u" d={rings} />}
-    </g>
-  );
-});
+  return rings;
+}

@@ -1,7 +1,8 @@
-import type { PointerEvent } from 'react';
-import { keyDistances, type Id } from '../../../document/index';
-import { useEvaluatedValue } from '../../kit/editorContext';
+import { useRef, type PointerEvent } from 'react';
+import { keyDistances, type EvaluatedProject, type Id } from '../../../document/index';
+import { useEvaluatedValue, useSettledValue } from '../../kit/editorContext';
 import { formatNumber } from '../../kit/format';
+import { setChanged, useLiveDraw } from '../../kit/liveDraw';
 
 /** Label spacing: a key's number is shown only this far (px) below or above the last one shown. */
 const KEY_LABEL_GAP_PX = 10;
@@ -11,35 +12,43 @@ const MOST_MARKED = 60;
 /** Where the keys of the object's path fall along it, as fractions of its length; null while it cannot be measured. */
 function useKeysAlong(objectId: Id): readonly number[] | null {
   // memoized on the evaluated path: the same array until the path changes
-  return useEvaluatedValue((evaluated) => {
-    const path = evaluated.objects[objectId]?.path;
-    return path ? keyDistances(path) : null;
-  });
+  return useEvaluatedValue((evaluated) => keysAlong(evaluated, objectId));
+}
+
+function keysAlong(evaluated: EvaluatedProject, objectId: Id): readonly number[] | null {
+  const path = evaluated.objects[objectId]?.path;
+  return path ? keyDistances(path) : null;
 }
 
 /**
- * Where the path's keys fall along the distance: one dashed path of lines across the plot
- * (one attribute to update while a key is dragged) and the keys' numbers on the right,
- * those that would overlap the one before left out. It reads the path itself, so a drag of a
- * path key draws this again and not the graph around it.
+ * Where the path's keys fall along the distance: one dashed path of lines across the plot,
+ * drawn outside React (useLiveDraw: one attribute a step of a path key's drag, no render),
+ * and the keys' numbers on the right, those that would overlap the one before left out: they
+ * name the lines and follow a drag when it rests or ends (issue 16, defect 10).
  */
 export function PathKeyMarks({ objectId, yOf, left, width }: { objectId: Id; yOf: (s: number) => number; left: number; width: number }) {
-  const along = useKeysAlong(objectId);
-  if (!along || along.length > MOST_MARKED) return null;
-  let lines = '';
+  const count = useEvaluatedValue((evaluated) => keysAlong(evaluated, objectId)?.length ?? null);
+  const settled = useSettledValue((evaluated) => keysAlong(evaluated, objectId));
+  const lines = useRef<SVGPathElement>(null);
+  useLiveDraw((evaluated) => {
+    const along = keysAlong(evaluated, objectId);
+    if (!along) return;
+    let d = '';
+    for (let i = 0; i < along.length; i++) d += `M${left},${yOf(along[i]!).toFixed(1)}h${width}`;
+    setChanged(lines.current, 'd', d);
+  }, [objectId, yOf, left, width, count]);
+  if (count === null || count > MOST_MARKED) return null;
   const labels: Array<{ index: number; y: number }> = [];
   let lastLabelY = -Infinity;
-  for (let i = 0; i < along.length; i++) {
-    const y = yOf(along[i]!);
-    lines += `M${left},${y.toFixed(1)}h${width}`;
-    if (Math.abs(y - lastLabelY) >= KEY_LABEL_GAP_PX) {
-      labels.push({ index: i, y });
-      lastLabelY = y;
-    }
+  for (let i = 0; settled && i < settled.length; i++) {
+    const y = yOf(settled[i]!);
+    if (Math.abs(y - lastLabelY) < KEY_LABEL_GAP_PX) continue;
+    labels.push({ index: i, y });
+    lastLabelY = y;
   }
   return (
-    <g className="path-key-mark" data-testid="path-key-marks" data-count={along.length}>
-      <path d={lines} />
+    <g className="path-key-mark" data-testid="path-key-marks" data-count={count}>
+      <path ref={lines} />
       {labels.map(({ index, y }) => <text key={index} x={left + width + 2} y={y + 3}>{index + 1}</text>)}
     </g>
   );
