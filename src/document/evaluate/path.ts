@@ -113,13 +113,15 @@ export interface EvaluatedPath {
   readonly arcLength: ArcLengthParameterization | null;
 }
 
+/** Where the drawn curve is sampled: CURVE_SAMPLES + 1 equal steps in u (read, never written: made once). */
+const SAMPLE_US = Float64Array.from({ length: CURVE_SAMPLES + 1 }, (_, i) => i / CURVE_SAMPLES);
+
 /** Builds, samples and measures a path; memoized on the path record. */
 export const evaluatePath = memoize((path: PathDoc): EvaluatedPath => {
   const built = buildCurve(path);
   if (!built.ok) return { path, curve: null, error: built.error, samples: null, arcLength: null };
   const curve = built.value;
-  const us = new Float64Array(CURVE_SAMPLES + 1).map((_, i) => i / CURVE_SAMPLES);
-  const samples = curve.pointsInto(us, new Float64Array(us.length * 3));
+  const samples = curve.pointsInto(SAMPLE_US, new Float64Array(SAMPLE_US.length * 3));
   const measured = attempt(() => parameterizeByArcLength(curve));
   return measured.ok
     ? { path, curve, error: null, samples, arcLength: measured.value }
