@@ -15,8 +15,10 @@ import { projectWithKeys } from './perfProject';
  *
  * How: each move is one mouse event sent to the browser's input (the DevTools protocol's
  * Input.dispatchMouseEvent, as a real mouse's arrives) followed by an animation frame and a task
- * (the React commit, the preview's redraw in its requestAnimationFrame, and React's passive
- * effects all land in them). Not page.mouse.move: with the button down, Playwright's drag
+ * (the edit and the views' live parts in the event, the preview's redraw in its
+ * requestAnimationFrame, any React commit and its passive effects all land in them). The
+ * readouts that follow the drag when it rests (the key's numbers, the length) are measured
+ * apart: the pointer held still REST_MS after the moves. Not page.mouse.move: with the button down, Playwright's drag
  * support runs two scripts of its own in the page per move (listeners for an HTML drag, a
  * timer), about 1 ms a move of script that is not the app's. The drag's first WARMUP_MOVES
  * moves (V8 compiling what a move runs) are reported on their own, apart from the moves after.
@@ -39,6 +41,8 @@ const WARMUP_MOVES = 10;
 /** Moves under the profiler; PERF_PROFILED_MOVES=40 gives steadier hotspots in a longer run. */
 const PROFILED_MOVES: Record<number, number> = { 40: Number(process.env.PERF_PROFILED_MOVES) || 12, 400: Number(process.env.PERF_PROFILED_MOVES) || 5 };
 const results: Record<string, unknown> = {};
+/** Longer than the editor's SETTLE_MS (250 ms, src/ui/kit/editorContext.tsx): the drag's readouts are brought up to date in it. */
+const REST_MS = 400;
 
 type Metrics = Record<string, number>;
 
@@ -171,6 +175,12 @@ test.describe('performance', () => {
         movesWall.push(spent(w0, w1));
       }
 
+      // the pointer held still: the readouts follow the drag
+      [t0] = await both(thread, wall);
+      await page.waitForTimeout(REST_MS);
+      await settle(page);
+      const rest = spent(t0, await metrics(thread));
+
       // more of the same drag under the sampling profiler
       const profiled = PROFILED_MOVES[count]!;
       await thread.send('Profiler.enable');
@@ -216,6 +226,7 @@ test.describe('performance', () => {
         measuringAloneThread: measuring,
         pressThread: press,
         releaseThread: release,
+        restThread: { restMs: REST_MS, ...rest },
         moveAndFrameRoundTripMs: stats(roundTripMs),
         profile: {
           moves: profiled,
@@ -233,7 +244,7 @@ test.describe('performance', () => {
         `  thread task  median ${num(perMove.task.median)}  p90 ${num(perMove.task.p90)}  (script ${num(perMove.script.median)} / ${num(perMove.script.p90)}, layout ${num(perMove.layout.median)}, style ${num(perMove.style.median)})`,
         `  wall task    median ${num(perMoveWall.task.median)}  p90 ${num(perMoveWall.task.p90)}  (script ${num(perMoveWall.script.median)} / ${num(perMoveWall.script.p90)})`,
         `  first ${WARMUP_MOVES} moves  task median ${num(summarize(firstMoves).task.median)} (script ${num(summarize(firstMoves).script.median)}, max ${num(summarize(firstMoves).script.max)})`,
-        `  measuring alone ${num(baselineTask.median)} (script ${num(measuring.script.median)}); press ${num(press.task)}; release ${num(release.task)}; move to frame round trip median ${num(stats(roundTripMs).median)}`,
+        `  measuring alone ${num(baselineTask.median)} (script ${num(measuring.script.median)}); press ${num(press.task)}; release ${num(release.task)}; at rest ${REST_MS} ms ${num(rest.task)} (script ${num(rest.script)}); move to frame round trip median ${num(stats(roundTripMs).median)}`,
         `  profile, ${profiled} moves: sampled ${summary.busyMs.toFixed(2)} ms/move for ${(underProfiler.task / profiled).toFixed(2)} ms thread time; scaled self ms/move by area:`,
         ...summary.byArea.slice(0, 10).map((a) => `    ${num(a.selfMs * scale)}  ${a.area}`),
         `  hottest functions, scaled self (total) ms/move:`,
