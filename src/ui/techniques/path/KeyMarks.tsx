@@ -19,7 +19,7 @@ export const KeyMarks = memo(function KeyMarks({ pathId, view, selectedKey, onDo
   pathId: Id; view: ViewTransform; selectedKey: Id | null; onDown: (event: PointerEvent, keyId: Id, index: number) => void;
 }) {
   // which keys there are, in order, as one string: the same while a drag moves them
-  const ids = useEvaluatedValue((evaluated) => evaluated.paths[pathId]?.path.keys.map((k) => k.id).join(ID_SEPARATOR) ?? '');
+  const ids = useEvaluatedValue((evaluated) => keyIdsOf(evaluated.paths[pathId]?.path.keys ?? null));
   const keyIds = useMemo(() => (ids === '' ? [] : ids.split(ID_SEPARATOR)), [ids]);
   const marks = useRef<SVGGElement>(null);
   useLiveDraw((evaluated, settled) => {
@@ -35,6 +35,20 @@ export const KeyMarks = memo(function KeyMarks({ pathId, view, selectedKey, onDo
     </g>
   );
 });
+
+let lastKeys: PathDoc['keys'] | null = null;
+let lastIds = '';
+
+/** The keys' ids in order as one string; made again only when they are other keys than the last asked (not when keys move). */
+function keyIdsOf(keys: PathDoc['keys'] | null): string {
+  if (!keys) return '';
+  if (keys !== lastKeys) {
+    const before = lastKeys;
+    if (!before || before.length !== keys.length || keys.some((k, i) => k.id !== before[i]!.id)) lastIds = keys.map((k) => k.id).join(ID_SEPARATOR);
+    lastKeys = keys;
+  }
+  return lastIds;
+}
 
 /** The key each mark last showed, so a step of a drag writes only the marks of the keys it moved. */
 const drawnKey = new WeakMap<Element, { key: PathDoc['keys'][number]; index: number; view: ViewTransform; titled: boolean }>();

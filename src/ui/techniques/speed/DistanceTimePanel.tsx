@@ -59,7 +59,8 @@ const SpeedEditor = memo(function SpeedEditor({ objectId, timing }: { objectId: 
   const ease = useEvaluatedValue((evaluated) => evaluated.objects[objectId]?.motion.ease ?? null);
   const easeError = useEvaluatedValue((evaluated) => evaluated.objects[objectId]?.motion.easeError ?? null);
   const length = useSettledValue((evaluated) => evaluated.objects[objectId]?.path?.arcLength?.length ?? null);
-  const anyKeyTimed = useEvaluatedValue((evaluated) => evaluated.objects[objectId]?.path?.path.keys.some((k) => k.timeSec !== null) ?? false);
+  // (the hint of key-times timing only)
+  const anyKeyTimed = useEvaluatedValue((evaluated) => timing.mode === 'key-times' && (evaluated.objects[objectId]?.path?.path.keys.some((k) => k.timeSec !== null) ?? false));
   const fps = useProjectValue((p) => p.fps);
   const duration = useProjectValue((p) => p.durationSec);
   const selected = selection?.family === 'speed' && selection.recordId === objectId ? selection : null;

@@ -27,17 +27,22 @@ function keysAlong(evaluated: EvaluatedProject, objectId: Id): readonly number[]
  * name the lines and follow a drag when it rests or ends (issue 16, defect 10).
  */
 export function PathKeyMarks({ objectId, yOf, left, width }: { objectId: Id; yOf: (s: number) => number; left: number; width: number }) {
-  const count = useEvaluatedValue((evaluated) => keysAlong(evaluated, objectId)?.length ?? null);
-  const settled = useSettledValue((evaluated) => keysAlong(evaluated, objectId));
+  // how many keys (null while the path cannot be measured), without measuring where they fall
+  const count = useEvaluatedValue((evaluated) => {
+    const path = evaluated.objects[objectId]?.path;
+    return path?.arcLength ? path.path.keys.length : null;
+  });
+  const marked = count !== null && count <= MOST_MARKED;
+  const settled = useSettledValue((evaluated) => (marked ? keysAlong(evaluated, objectId) : null));
   const lines = useRef<SVGPathElement>(null);
   useLiveDraw((evaluated) => {
-    const along = keysAlong(evaluated, objectId);
+    const along = marked ? keysAlong(evaluated, objectId) : null;
     if (!along) return;
     let d = '';
     for (let i = 0; i < along.length; i++) d += `M${left},${yOf(along[i]!).toFixed(1)}h${width}`;
     setChanged(lines.current, 'd', d);
   }, [objectId, yOf, left, width, count]);
-  if (count === null || count > MOST_MARKED) return null;
+  if (!marked) return null;
   const labels: Array<{ index: number; y: number }> = [];
   let lastLabelY = -Infinity;
   for (let i = 0; settled && i < settled.length; i++) {
