@@ -99,6 +99,19 @@ export function compareMany(sides: readonly Timed[], options: TimingOptions = {}
   return results.map(median);
 }
 
+/**
+ * Runs every side given, in turns of a few ms, for `totalMs` in all: for a table whose rows
+ * are timed one after another (compareMany each) on code they share (one engine function for
+ * several key sets or orders), so that every row's paths are met before that code is first
+ * optimized, and no row is timed while code compiled for the rows before it is thrown away and
+ * made again. compareMany's own warm-up does this within one row.
+ */
+export function warmInTurns(sides: readonly Timed[], totalMs: number, turnMs = 2): void {
+  for (const start = performance.now(); performance.now() - start < totalMs;) {
+    for (const side of sides) for (const turn = performance.now(); performance.now() - turn < turnMs;) side.run();
+  }
+}
+
 /** Seeded PRNG (mulberry32), so random orders are the same every run. */
 export function mulberry32(seed: number): () => number {
   let a = seed >>> 0;

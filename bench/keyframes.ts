@@ -11,7 +11,7 @@ import {
   AnimationClip, AnimationMixer, InterpolateBezier, NumberKeyframeTrack, Object3D, type Interpolant,
 } from 'three';
 import { createShapeKeys, createTrack, type ScalarKey, type Track } from '../src/engine/index';
-import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed, met } from './harness';
+import { compareMany, mulberry32, ns, printGrid, sci, times, type Timed, met, warmInTurns } from './harness';
 
 const TRACKS = 64;
 const KEYS = 24;              // one a second: the clip lasts 23 s
@@ -178,15 +178,9 @@ function timeTable(scenes: ReadonlyMap<KeySet, Scene>, random: Random): void {
     const shuffled = Float64Array.from({ length: RANDOM_SAMPLES }, () => random() * s.duration);
     return { kind, orders: [['in order', sides(s, inOrder)], ['random order', sides(s, shuffled)]] as const };
   });
-  // Both sides' functions are shared by every row (one evaluate for both key sets and orders,
-  // one mixer): warmed on all four rows first, so that no row is timed while code optimized for
-  // the rows before it is thrown away for a path it had not met (random order's probe, a free
-  // handle's solve) and compiled again, for ours and three's alike
-  const everySide = configs.flatMap(({ orders }) => orders.flatMap(([, timed]) => timed));
-  // in turns of a few ms, so that each row's paths are met before the first function is optimized
-  for (const start = performance.now(); performance.now() - start < ALL_ROWS_WARMUP_MS * configs.length;) {
-    for (const side of everySide) for (const turn = performance.now(); performance.now() - turn < 2;) side.run();
-  }
+  // one evaluate for both key sets and orders, one mixer: every row warmed before any is timed
+  // (random order's probe and a free handle's solve met before the first optimization), for ours and three's alike
+  warmInTurns(configs.flatMap(({ orders }) => orders.flatMap(([, timed]) => timed)), ALL_ROWS_WARMUP_MS * configs.length);
   for (const { kind, orders } of configs) {
     const results: number[][] = [];
     for (const [label, timed] of orders) {

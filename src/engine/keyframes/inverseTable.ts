@@ -66,8 +66,8 @@ export function segmentParameter(seg: Float64Array, o: number, tau: number): num
 
 /** The table's start for tau (written table): its piece at tau, kept within [0, 1] where solveCubic brackets the root. */
 export function tableStart(seg: Float64Array, o: number, tau: number): number {
-  const j = PIECE_OF_CELL[(tau * CELLS) | 0]!;
-  return Math.min(1, Math.max(0, pieceAt(seg, o + TABLE + PIECE_SIZE * j, tau - BREAKS[j]!)));
+  const cell = (tau * CELLS) | 0;
+  return Math.min(1, Math.max(0, pieceAt(seg, o + CELL_PIECE[cell]!, tau - CELL_START[cell]!)));
 }
 
 /** Whether piece j of the written table of the segment at offset o is certified (the tests read it). */

@@ -127,7 +127,7 @@ class KeyframeTrack implements Track {
    * time is in it or in the one after (segmentOf).
    */
   private last = 0;
-  /** Segments per unit of time, (n - 1) / (endTime - startTime), for locate's first probe. */
+  /** Segments per unit of time, (n - 1) / (endTime - startTime), for segmentOf's evenly spaced probe. */
   private readonly segmentsPerTime: number;
   private reported: ReadonlyArray<ResolvedKey> | null = null;
 
